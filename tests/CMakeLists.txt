@@ -1,0 +1,9 @@
+include(RetraceTesting)
+
+add_library(retrace_test_support STATIC support/TestSupport.cpp support/TestSupport.h)
+target_include_directories(retrace_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(retrace_test_support PUBLIC Qt6::Core Qt6::Test)
+
+add_subdirectory(cmake)
+add_subdirectory(app)
+add_subdirectory(ui)

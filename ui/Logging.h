@@ -1,0 +1,6 @@
+#pragma once
+
+#include <QLoggingCategory>
+
+// Logging categories of ui; switch them with QT_LOGGING_RULES or retrace --verbose/--quiet.
+Q_DECLARE_LOGGING_CATEGORY(lcUi)  // retrace.ui
