@@ -3,5 +3,5 @@ file(GLOB_RECURSE RETRACE_HARDWARE_SOURCES CONFIGURE_DEPENDS *.cpp *.h)
 add_library(hardware STATIC ${RETRACE_HARDWARE_SOURCES})
 target_include_directories(hardware PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hardware
-  PUBLIC core Qt6::Core
-  PRIVATE Qt6::SerialPort opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+  PUBLIC core Qt6::Core opencv_core
+  PRIVATE Qt6::SerialPort opencv_imgproc opencv_imgcodecs opencv_videoio)

@@ -1,0 +1,33 @@
+#include "core/CameraModel.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace retrace {
+
+CameraModel CameraModel::fromFov(int width, int height, double hfov_deg, double vfov_deg) {
+  CameraModel m;
+  m.width = width;
+  m.height = height;
+  const double toRad = std::numbers::pi / 180.0;
+  m.fx_px = 0.5 * width / std::tan(0.5 * hfov_deg * toRad);
+  m.fy_px = 0.5 * height / std::tan(0.5 * vfov_deg * toRad);
+  m.cx_px = 0.5 * (width - 1);
+  m.cy_px = 0.5 * (height - 1);
+  return m;
+}
+
+CameraModel CameraModel::scaledTo(int newWidth, int newHeight) const {
+  CameraModel m = *this;
+  const double sx = double(newWidth) / width;
+  const double sy = double(newHeight) / height;
+  m.width = newWidth;
+  m.height = newHeight;
+  m.fx_px = fx_px * sx;
+  m.fy_px = fy_px * sy;
+  m.cx_px = (cx_px + 0.5) * sx - 0.5;
+  m.cy_px = (cy_px + 0.5) * sy - 0.5;
+  return m;
+}
+
+}  // namespace retrace
