@@ -6,4 +6,6 @@ target_link_libraries(retrace_test_support PUBLIC Qt6::Core Qt6::Test)
 
 add_subdirectory(cmake)
 add_subdirectory(app)
+add_subdirectory(core)
+add_subdirectory(hardware)
 add_subdirectory(ui)
