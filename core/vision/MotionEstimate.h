@@ -17,9 +17,9 @@ struct MotionEstimate {
   /// reference looks further to the right.
   double yaw_deg = 0.0;
   /// Means over the inliers (over all matches when the geometry is not valid), pixels.
-  double mean_du_px = 0.0;    ///< mean |u - u'|
-  double mean_dv_px = 0.0;    ///< mean |v - v'|
-  double mean_duv_px = 0.0;   ///< mean sqrt(Δu² + Δv²)
+  double mean_du_px = 0.0;   ///< mean |u - u'|
+  double mean_dv_px = 0.0;   ///< mean |v - v'|
+  double mean_duv_px = 0.0;  ///< mean sqrt(Δu² + Δv²)
 };
 
 }  // namespace retrace::vision

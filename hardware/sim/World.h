@@ -104,6 +104,16 @@ struct Door {
   friend bool operator==(const Door&, const Door&) = default;
 };
 
+/// A small high-contrast disc at a known 3D point (x, y up, z), always facing the camera; used to
+/// check the camera geometry against the pinhole model.
+struct Marker {
+  double x_m = 0.0;
+  double y_m = 0.0;  ///< height above the floor
+  double z_m = 0.0;
+  double radius_m = 0.02;
+  friend bool operator==(const Marker&, const Marker&) = default;
+};
+
 /// Exposure gain at a time; gains between keys are interpolated linearly.
 struct LightingKey {
   double t_s = 0.0;
@@ -140,6 +150,7 @@ struct World {
   std::vector<Actor> actors;
   std::vector<Door> doors;
   std::vector<LightingKey> lighting;
+  std::vector<Marker> markers;
   std::optional<RouteSpec> route;
 
   /// Exposure gain at t_s (1 when there is no lighting schedule).
