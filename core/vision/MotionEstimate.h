@@ -20,6 +20,9 @@ struct MotionEstimate {
   double mean_du_px = 0.0;   ///< mean |u - u'|
   double mean_dv_px = 0.0;   ///< mean |v - v'|
   double mean_duv_px = 0.0;  ///< mean sqrt(Δu² + Δv²)
+  /// Median of the signed u - u' (current minus reference), pixels: > 0 means the scene sits
+  /// further right in the current view, so turning right (w > 0) reduces it.
+  double median_du_px = 0.0;
 };
 
 }  // namespace retrace::vision
