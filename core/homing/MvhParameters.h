@@ -1,0 +1,52 @@
+#pragma once
+
+namespace retrace::homing {
+
+/// Which displacement decides the arrival at a waypoint.
+enum class ArrivalSignal {
+  MeanAbsDv,   ///< mean |v - v'|: MVH, the paper's method
+  MeanAbsDuv,  ///< mean sqrt(Δu² + Δv²): the paper's ablation (Table II, "proposed trajectory")
+};
+
+/// Every parameter of multi-waypoint visual homing, with the paper's values as defaults.
+/// Pixel values are stated at the paper's camera (320×240, fx = 265.2 px) and are multiplied by
+/// pixelScale = fx / reference_fx_px of the camera in use, so a 640×480 camera behaves the same.
+struct MvhParameters {
+  double reference_fx_px = 265.2;  ///< focal length at which the pixel values below are stated
+
+  // State 1: search by rotating in fixed steps.
+  int search_min_matches = 20;    ///< paper: "at least 20 matched SIFT features"
+  double search_step_deg = 20.0;  ///< rotation between two looks; must be < HFOV (62.2°)
+  double search_turn_dps = 30.0;  ///< turn rate while stepping
+  double search_settle_s = 0.2;   ///< wait after each step before judging a frame
+
+  // State 2: approach along φ.
+  int geometry_min_matches = 8;         ///< paper: 8 matches suffice for the epipolar geometry
+  double speed_gain_mps_per_px = 0.03;  ///< v = gain · mean |Δv| (paper: v ∝ mean |Δv|)
+  double max_speed_mps = 0.5;           ///< cap (the replay's maximal speed)
+  double min_speed_mps = 0.03;          ///< floor, so the robot never stalls short of a waypoint
+  double steer_gain_per_s = 1.0;        ///< w_dps = gain · φ_deg
+  double max_steer_dps = 30.0;
+  double turn_in_place_deg = 12.0;  ///< |φ| beyond this at the start: turn before driving
+  /// Below this mean |Δv| the baseline is too short for a reliable φ: hold the heading.
+  double hold_heading_dv_px = 5.0;
+  double arrival_dv_px = 4.0;  ///< paper: local minimum of mean |Δv| below 4 px
+  ArrivalSignal arrival_signal = ArrivalSignal::MeanAbsDv;
+
+  // Local-minimum detection (arrival and alignment).
+  int minimum_median_window = 3;   ///< frames in the running median that rejects single bad frames
+  int minimum_confirm_frames = 3;  ///< consecutive frames above the minimum that confirm it
+  double minimum_rise_px = 0.3;    ///< a rise must exceed this (and minimum_rise_fraction · min)
+  double minimum_rise_fraction = 0.15;
+
+  // State 3: final heading alignment.
+  double align_turn_dps = 4.0;  ///< fixed angular velocity (the teaching turn rate)
+  double align_du_px = 10.0;    ///< paper: local minimum of mean |Δu| below 10 px
+  double align_max_deg = 90.0;  ///< give up aligning (lost) beyond this much rotation
+
+  // Lost: never drive blind.
+  double lost_after_s = 2.0;  ///< too few matches this long in approach → stop and search again
+  double search_full_turn_deg = 360.0;  ///< a search that turned this far without a match: lost
+};
+
+}  // namespace retrace::homing

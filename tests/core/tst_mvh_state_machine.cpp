@@ -1,0 +1,158 @@
+// The MVH state machine on synthetic motion estimates: search, approach, arrival, alignment, loss.
+#include <QTest>
+#include <cmath>
+
+#include "core/homing/MvhStateMachine.h"
+
+using namespace retrace::homing;
+using retrace::vision::MotionEstimate;
+
+namespace {
+constexpr double kDt = 0.1;
+
+MotionEstimate seen(double dv_px, double phi_deg = 0.0, double du_px = 0.0, int matches = 120) {
+  MotionEstimate e;
+  e.matches = matches;
+  e.inliers = matches * 3 / 4;
+  e.geometryValid = matches >= 8;
+  e.mean_dv_px = dv_px;
+  e.mean_du_px = std::abs(du_px);
+  e.mean_duv_px = std::hypot(du_px, dv_px);
+  e.phi_deg = phi_deg;
+  e.median_du_px = du_px;
+  return e;
+}
+
+MotionEstimate unseen() { return seen(0.0, 0.0, 0.0, 3); }
+}  // namespace
+
+class TestMvhStateMachine : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void searchRotatesInStepsAndGivesUpAfterAFullTurn() {
+    MvhParameters p;
+    MvhStateMachine m(p, 1.0, 3, {-1});
+    double turned = 0.0;
+    double t = 0.0;
+    HomingDecision d;
+    for (; t < 60.0; t += kDt) {
+      d = m.step(t, unseen());
+      QCOMPARE(d.command.v_mps, 0.0);
+      QVERIFY(d.command.w_dps <= 0.0);  // searching to the left, as asked
+      turned += -d.command.w_dps * kDt;
+      if (d.state == HomingState::Lost) break;
+    }
+    QCOMPARE(d.state, HomingState::Lost);
+    QVERIFY(QByteArray(d.reason).contains("full turn"));
+    QVERIFY2(turned >= 360.0 && turned < 360.0 + 2 * p.search_step_deg,
+             qPrintable(QString::number(turned)));
+  }
+
+  void aMatchingViewEndsTheSearchAtOnce() {
+    MvhStateMachine m(MvhParameters{}, 1.0, 2);
+    const HomingDecision d = m.step(0.0, seen(20.0, 2.0));
+    QCOMPARE(d.state, HomingState::Approach);
+    QVERIFY(d.command.v_mps > 0.0);
+  }
+
+  void speedFollowsDvBetweenFloorAndCap() {
+    MvhParameters p;
+    p.max_speed_mps = 0.4;
+    MvhStateMachine m(p, 1.0, 2);
+    QCOMPARE(m.step(0.0, seen(100.0)).command.v_mps, 0.4);
+    QCOMPARE(m.step(0.1, seen(99.0)).command.v_mps, 0.4);
+    QVERIFY(qFuzzyCompare(m.step(0.2, seen(10.0)).command.v_mps, 10.0 * p.speed_gain_mps_per_px));
+    QCOMPARE(m.step(0.3, seen(9.5)).command.v_mps, 9.5 * p.speed_gain_mps_per_px);
+  }
+
+  void steersTowardsPhiAndHoldsTheHeadingAtShortBaseline() {
+    MvhStateMachine m(MvhParameters{}, 1.0, 2);
+    QVERIFY(m.step(0.0, seen(30.0, 5.0)).command.w_dps > 0.0);
+    QVERIFY(m.step(0.1, seen(29.0, -5.0)).command.w_dps < 0.0);
+    // Δv below the hold threshold: φ is unreliable; drive straight.
+    QCOMPARE(m.step(0.2, seen(3.0, 25.0)).command.w_dps, 0.0);
+  }
+
+  void turnsInPlaceBeforeDrivingWhenFarOffCourse() {
+    MvhStateMachine m(MvhParameters{}, 1.0, 2);
+    const HomingDecision d = m.step(0.0, seen(30.0, -30.0));
+    QCOMPARE(d.command.v_mps, 0.0);
+    QVERIFY(d.command.w_dps < 0.0);
+  }
+
+  void arrivesNearTheMinimumAndSwitchesToTheNextWaypoint() {
+    // A 1-D approach: Δv = 8 px per metre of distance to the waypoint, 3 m away.
+    MvhStateMachine m(MvhParameters{}, 1.0, 2);
+    double distance_m = 3.0;
+    HomingDecision d;
+    double t = 0.0;
+    for (; t < 200.0; t += kDt) {
+      d = m.step(t, seen(8.0 * std::abs(distance_m)));
+      if (d.arrived) break;
+      distance_m -= d.command.v_mps * kDt;
+    }
+    QVERIFY(d.arrived);
+    QCOMPARE(d.arrivedWaypoint, 0);
+    QCOMPARE(d.state, HomingState::Search);
+    QCOMPARE(d.waypoint, 1);
+    QCOMPARE(d.command.v_mps, 0.0);
+    QVERIFY2(distance_m < 0.0 && distance_m > -0.06, qPrintable(QString::number(distance_m)));
+  }
+
+  void lastWaypointAlignsTheHeadingThenFinishes() {
+    MvhParameters p;
+    MvhStateMachine m(p, 1.0, 1);
+    double distance_m = 1.0;
+    HomingDecision d;
+    double t = 0.0;
+    for (; t < 100.0 && !d.arrived; t += kDt) {
+      d = m.step(t, seen(8.0 * std::abs(distance_m), 0.0, 30.0));
+      distance_m -= d.command.v_mps * kDt;
+    }
+    QCOMPARE(d.state, HomingState::Align);
+    // Heading error of 6 degrees: Δu = 4.6 px per degree, the scene sits to the right.
+    double error_deg = 6.0;
+    for (; t < 200.0 && d.state == HomingState::Align; t += kDt) {
+      d = m.step(t, seen(0.3, 0.0, 4.6 * error_deg));
+      QCOMPARE(d.command.v_mps, 0.0);
+      error_deg -= d.command.w_dps * kDt;
+      if (d.state == HomingState::Align) QCOMPARE(d.command.w_dps, p.align_turn_dps);
+    }
+    QCOMPARE(d.state, HomingState::Finished);
+    QVERIFY2(std::abs(error_deg) < 3.0, qPrintable(QString::number(error_deg)));
+    QCOMPARE(m.step(t, seen(0.3)).command.w_dps, 0.0);
+  }
+
+  void losingTheViewStopsAndSearchesAgain() {
+    MvhParameters p;
+    MvhStateMachine m(p, 1.0, 2);
+    m.step(0.0, seen(20.0));
+    double t = kDt;
+    HomingDecision d = m.step(t, unseen());
+    QCOMPARE(d.state, HomingState::Approach);
+    QCOMPARE(d.command.v_mps, 0.0);  // never drive blind
+    QCOMPARE(d.command.w_dps, 0.0);
+    for (; t < p.lost_after_s + 0.5; t += kDt) d = m.step(t, unseen());
+    QCOMPARE(d.state, HomingState::Search);
+  }
+
+  void pixelThresholdsScaleWithTheFocalLength() {
+    // At twice the focal length, Δv doubles for the same geometry: speed and arrival agree.
+    MvhStateMachine a(MvhParameters{}, 1.0, 2);
+    MvhStateMachine b(MvhParameters{}, 2.0, 2);
+    QCOMPARE(a.step(0.0, seen(10.0)).command.v_mps, b.step(0.0, seen(20.0)).command.v_mps);
+  }
+
+  void operatorStopCommandsZero() {
+    MvhStateMachine m(MvhParameters{}, 1.0, 2);
+    m.step(0.0, seen(20.0));
+    m.stop();
+    const HomingDecision d = m.step(0.1, seen(20.0));
+    QCOMPARE(d.state, HomingState::Stopped);
+    QCOMPARE(d.command.v_mps, 0.0);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestMvhStateMachine)
+#include "tst_mvh_state_machine.moc"
