@@ -2,3 +2,5 @@ retrace_add_test(tst_local_minimum SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_local_m
                  LIBS core LABELS unit)
 retrace_add_test(tst_mvh_state_machine SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_mvh_state_machine.cpp
                  LIBS core LABELS unit)
+retrace_add_test(tst_replay_output SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_replay_output.cpp
+                 LIBS core LABELS unit)

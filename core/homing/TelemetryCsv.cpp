@@ -1,0 +1,152 @@
+#include "core/homing/TelemetryCsv.h"
+
+#include <QFile>
+#include <QLocale>
+#include <QTextStream>
+
+namespace retrace::homing {
+
+namespace {
+const char* const kColumns[] = {
+    "t_s",        "state",   "waypoint",       "matches",  "inliers",       "mean_du_px",
+    "mean_dv_px", "phi_deg", "v_mps",          "w_dps",    "processing_ms", "arrived",
+    "gt_x_m",     "gt_z_m",  "gt_heading_deg", "odom_x_m", "odom_z_m",      "odom_heading_deg"};
+constexpr int kColumnCount = int(sizeof(kColumns) / sizeof(kColumns[0]));
+
+QString number(double v) { return QString::number(v, 'g', QLocale::FloatingPointShortest); }
+
+void appendPose(QStringList& cells, const std::optional<Pose2D>& pose) {
+  if (pose) {
+    cells << number(pose->x_m) << number(pose->z_m) << number(pose->heading_deg);
+  } else {
+    cells << QString() << QString() << QString();
+  }
+}
+
+std::optional<HomingState> parseState(const QString& name) {
+  for (HomingState s : {HomingState::Search, HomingState::Approach, HomingState::Align,
+                        HomingState::Finished, HomingState::Lost, HomingState::Stopped}) {
+    if (name == QLatin1String(homingStateName(s))) return s;
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+QString telemetryCsvHeader() {
+  QStringList names;
+  for (const char* c : kColumns) names << QLatin1String(c);
+  return names.join(QLatin1Char(','));
+}
+
+TelemetryCsvWriter::TelemetryCsvWriter() = default;
+TelemetryCsvWriter::~TelemetryCsvWriter() { close(nullptr); }
+
+bool TelemetryCsvWriter::open(const QString& path, QString* error) {
+  file_ = std::make_unique<QFile>(path);
+  if (!file_->open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
+    if (error) *error = QStringLiteral("%1: %2").arg(path, file_->errorString());
+    file_.reset();
+    return false;
+  }
+  stream_ = std::make_unique<QTextStream>(file_.get());
+  *stream_ << telemetryCsvHeader() << '\n';
+  stream_->flush();
+  return true;
+}
+
+void TelemetryCsvWriter::write(const TelemetryRow& row) {
+  if (!stream_) return;
+  const TelemetryRecord& r = row.record;
+  QStringList cells{number(r.t_s),
+                    QLatin1String(homingStateName(r.state)),
+                    QString::number(r.waypoint),
+                    QString::number(r.matches),
+                    QString::number(r.inliers),
+                    number(r.mean_du_px),
+                    number(r.mean_dv_px),
+                    number(r.phi_deg),
+                    number(r.v_mps),
+                    number(r.w_dps),
+                    number(r.processing_ms),
+                    r.arrived ? QStringLiteral("1") : QStringLiteral("0")};
+  appendPose(cells, row.groundTruth);
+  appendPose(cells, row.odometry);
+  *stream_ << cells.join(QLatin1Char(',')) << '\n';
+  if (++unflushed_ >= 10) {
+    stream_->flush();
+    unflushed_ = 0;
+  }
+}
+
+bool TelemetryCsvWriter::close(QString* error) {
+  if (!file_) return true;
+  stream_->flush();
+  const bool ok = file_->error() == QFileDevice::NoError;
+  if (!ok && error) *error = QStringLiteral("%1: %2").arg(file_->fileName(), file_->errorString());
+  stream_.reset();
+  file_->close();
+  file_.reset();
+  return ok;
+}
+
+std::optional<std::vector<TelemetryRow>> readTelemetryCsv(const QString& path, QString* error) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
+    if (error) *error = QStringLiteral("%1: %2").arg(path, file.errorString());
+    return std::nullopt;
+  }
+  QTextStream in(&file);
+  const QString header = in.readLine();
+  if (header != telemetryCsvHeader()) {
+    if (error) *error = QStringLiteral("%1: line 1: not a Retrace telemetry header").arg(path);
+    return std::nullopt;
+  }
+  std::vector<TelemetryRow> rows;
+  int lineNo = 1;
+  while (!in.atEnd()) {
+    const QString line = in.readLine();
+    ++lineNo;
+    if (line.isEmpty()) continue;
+    const QStringList c = line.split(QLatin1Char(','));
+    const auto fail = [&](const QString& what) {
+      if (error) *error = QStringLiteral("%1: line %2: %3").arg(path).arg(lineNo).arg(what);
+      return std::nullopt;
+    };
+    if (c.size() != kColumnCount) {
+      return fail(QStringLiteral("expected %1 columns, got %2").arg(kColumnCount).arg(c.size()));
+    }
+    TelemetryRow row;
+    TelemetryRecord& r = row.record;
+    bool ok = true;
+    const auto num = [&](int i) {
+      bool good = false;
+      const double v = c[i].toDouble(&good);
+      ok = ok && good;
+      return v;
+    };
+    r.t_s = num(0);
+    const auto state = parseState(c[1]);
+    if (!state) return fail(QStringLiteral("state: unknown state '%1'").arg(c[1]));
+    r.state = *state;
+    r.waypoint = int(num(2));
+    r.matches = int(num(3));
+    r.inliers = int(num(4));
+    r.mean_du_px = num(5);
+    r.mean_dv_px = num(6);
+    r.phi_deg = num(7);
+    r.v_mps = num(8);
+    r.w_dps = num(9);
+    r.processing_ms = num(10);
+    r.arrived = c[11] == QLatin1String("1");
+    for (int base : {12, 15}) {
+      if (c[base].isEmpty()) continue;
+      const Pose2D pose{num(base), num(base + 1), num(base + 2)};
+      (base == 12 ? row.groundTruth : row.odometry) = pose;
+    }
+    if (!ok) return fail(QStringLiteral("a number could not be read"));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace retrace::homing
