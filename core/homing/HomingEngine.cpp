@@ -1,0 +1,84 @@
+#include "core/homing/HomingEngine.h"
+
+#include <chrono>
+
+#include "core/route/Route.h"
+#include "core/vision/PaperCamera.h"
+
+namespace retrace::homing {
+
+namespace {
+MvhParameters withMinimum(MvhParameters p, const vision::MotionEstimatorSettings& vision) {
+  p.geometry_min_matches = std::max(p.geometry_min_matches, vision.motion.minCorrespondences);
+  return p;
+}
+
+vision::MotionEstimatorSettings matchingRoute(vision::MotionEstimatorSettings s,
+                                              const route::Route& route) {
+  s.features.type = route.features;
+  return s;
+}
+
+std::vector<vision::ReferenceFeatures> extractAll(const route::Route& route,
+                                                  vision::MotionEstimator& estimator) {
+  std::vector<vision::ReferenceFeatures> refs;
+  refs.reserve(route.waypoints.size());
+  for (const route::Waypoint& w : route.waypoints) refs.push_back(estimator.makeReference(w.image));
+  return refs;
+}
+}  // namespace
+
+std::vector<int> HomingEngine::searchDirections(const route::Route& route) {
+  std::vector<int> directions(route.waypoints.size(), 1);
+  for (size_t i = 1; i < route.waypoints.size(); ++i) {
+    const double turn = wrapDeg(route.waypoints[i].odometry.heading_deg -
+                                route.waypoints[i - 1].odometry.heading_deg);
+    directions[i] = turn < 0.0 ? -1 : 1;
+  }
+  return directions;
+}
+
+HomingEngine::HomingEngine(const route::Route& route, HomingEngineSettings settings)
+    : HomingEngine(route, {}, std::move(settings)) {}
+
+HomingEngine::HomingEngine(const route::Route& route,
+                           std::vector<vision::ReferenceFeatures> references,
+                           HomingEngineSettings settings)
+    : settings_(std::move(settings)),
+      estimator_(route.camera, matchingRoute(settings_.vision, route)),
+      references_(references.empty() ? extractAll(route, estimator_) : std::move(references)),
+      machine_(withMinimum(settings_.mvh, settings_.vision), vision::pixelScale(route.camera),
+               int(references_.size()), searchDirections(route)) {}
+
+HomingStep HomingEngine::step(const cv::Mat& frame, double t_s) {
+  const auto started = std::chrono::steady_clock::now();
+  HomingStep out;
+  const int target = machine_.target();
+  const bool active = machine_.state() == HomingState::Search ||
+                      machine_.state() == HomingState::Approach ||
+                      machine_.state() == HomingState::Align;
+  if (active && target < int(references_.size())) {
+    out.motion = estimator_.estimate(frame, references_[target]);
+  }
+  vision::MotionEstimate estimate = out.motion.estimate;
+  if (out.motion.shortBaseline()) estimate.phi_deg = 0.0;
+  out.decision = machine_.step(t_s, estimate);
+
+  TelemetryRecord& r = out.record;
+  r.t_s = t_s;
+  r.state = out.decision.state;
+  r.waypoint = out.decision.arrived ? out.decision.arrivedWaypoint : out.decision.waypoint;
+  r.matches = estimate.matches;
+  r.inliers = estimate.inliers;
+  r.mean_du_px = estimate.mean_du_px;
+  r.mean_dv_px = estimate.mean_dv_px;
+  r.phi_deg = estimate.phi_deg;
+  r.v_mps = out.decision.command.v_mps;
+  r.w_dps = out.decision.command.w_dps;
+  r.arrived = out.decision.arrived;
+  r.processing_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+  return out;
+}
+
+}  // namespace retrace::homing

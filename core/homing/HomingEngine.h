@@ -1,0 +1,59 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/homing/MvhStateMachine.h"
+#include "core/homing/Telemetry.h"
+#include "core/vision/MotionEstimator.h"
+
+namespace retrace::route {
+struct Route;
+}
+
+namespace retrace::homing {
+
+struct HomingEngineSettings {
+  MvhParameters mvh;
+  vision::MotionEstimatorSettings vision;
+};
+
+/// The result of one homing step.
+struct HomingStep {
+  HomingDecision decision;
+  TelemetryRecord record;
+  vision::MotionResult motion;  ///< the estimate against the target that was current
+};
+
+/// The replay's per-frame work, the same for the GUI's worker and the headless replay: extract
+/// the current frame's features, match them against the target waypoint's cached reference,
+/// estimate the geometry, and let the MVH state machine decide. Owns no robot and no clock.
+class HomingEngine {
+ public:
+  /// References are extracted from the route's images once, here.
+  HomingEngine(const route::Route& route, HomingEngineSettings settings = {});
+  /// With references computed elsewhere (e.g. a route's feature cache), one per waypoint.
+  HomingEngine(const route::Route& route, std::vector<vision::ReferenceFeatures> references,
+               HomingEngineSettings settings = {});
+
+  HomingStep step(const cv::Mat& frame, double t_s);
+  /// The operator stopped the replay.
+  void stop() { machine_.stop(); }
+
+  HomingState state() const { return machine_.state(); }
+  int target() const { return machine_.target(); }
+  int waypointCount() const { return int(references_.size()); }
+  const vision::ReferenceFeatures& reference(int index) const { return references_[index]; }
+  const HomingEngineSettings& settings() const { return settings_; }
+
+  /// +1 to search waypoint i turning right, -1 left: the sign of the turn taught before it.
+  static std::vector<int> searchDirections(const route::Route& route);
+
+ private:
+  HomingEngineSettings settings_;
+  vision::MotionEstimator estimator_;
+  std::vector<vision::ReferenceFeatures> references_;
+  MvhStateMachine machine_;
+};
+
+}  // namespace retrace::homing
