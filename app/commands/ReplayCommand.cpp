@@ -1,0 +1,137 @@
+// retrace replay: replays a taught route in the simulator and writes report.json and
+// telemetry.csv.
+#include <QCoreApplication>
+#include <QDir>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+#include "app/Arguments.h"
+#include "app/Command.h"
+#include "core/route/RouteStorage.h"
+#include "hardware/sim/SimReplayRun.h"
+#include "hardware/sim/WorldLoader.h"
+
+namespace retrace::app {
+
+namespace {
+
+class ReplayCommand : public Command {
+  Q_DECLARE_TR_FUNCTIONS(ReplayCommand)
+
+ public:
+  QString name() const override { return QStringLiteral("replay"); }
+  QString summary() const override {
+    return tr("Replay a taught route in the simulator and report the waypoint errors.");
+  }
+  void addOptions(QCommandLineParser& parser) const override {
+    parser.addOption(
+        {"world", tr("World file or builtin:NAME (default: the route's world)."), tr("world")});
+    parser.addOption({"route", tr("Route folder (NAME.retrace)."), tr("route")});
+    parser.addOption({"method", tr("mvh (default) or mvh-disp."), tr("method")});
+    parser.addOption({"max-speed-mps", tr("Maximal replay speed (default 0.5)."), tr("m/s")});
+    parser.addOption(
+        {"start", tr("Start pose (default: where the route was taught from)."), tr("x,z,heading")});
+    parser.addOption({"seed", tr("Seed of the odometry and sensor noise (default 1)."), tr("n")});
+    parser.addOption({"out", tr("Folder for report.json and telemetry.csv."), tr("dir")});
+  }
+
+  int run(const QCommandLineParser& parser, Console& console) override {
+    if (!parser.positionalArguments().isEmpty()) {
+      return console.fail(kExitUsage,
+                          tr("unexpected argument '%1'").arg(parser.positionalArguments().first()));
+    }
+    const auto routePath = requiredOption(parser, "route", console);
+    if (!routePath) return kExitUsage;
+    const auto out = requiredOption(parser, "out", console);
+    if (!out) return kExitUsage;
+    const auto maxSpeed = numberOption(parser, "max-speed-mps", 0.5, 0.01, 5.0, console);
+    const auto seed = numberOption(parser, "seed", 1, 0, 4294967295.0, console);
+    if (!maxSpeed || !seed) return kExitUsage;
+
+    sim::SimReplaySettings settings;
+    settings.engine.mvh.max_speed_mps = *maxSpeed;
+    settings.seed = std::uint64_t(*seed);
+    QString method = parser.isSet("method") ? parser.value("method") : QStringLiteral("mvh");
+    if (method == QLatin1String("mvh-disp")) {
+      settings.engine.mvh.arrival_signal = homing::ArrivalSignal::MeanAbsDuv;
+    } else if (method != QLatin1String("mvh")) {
+      return console.fail(kExitUsage,
+                          tr("--method: expected mvh or mvh-disp, got '%1'").arg(method));
+    }
+    if (parser.isSet("start")) {
+      settings.start = parsePose(parser.value("start"));
+      if (!settings.start) {
+        return console.fail(kExitUsage, tr("--start: expected X,Z,HEADING in metres and degrees, "
+                                           "got '%1'")
+                                            .arg(parser.value("start")));
+      }
+    }
+
+    const route::LoadResult loaded = route::RouteStorage::load(*routePath);
+    if (!loaded.ok()) return console.fail(kExitUsage, loaded.error->toString());
+    const route::Route& route = *loaded.route;
+    const QString worldName = parser.isSet("world") ? parser.value("world") : route.world;
+    if (worldName.isEmpty()) {
+      return console.fail(kExitUsage, tr("--world is required: the route names no world"));
+    }
+    sim::WorldError worldError;
+    const auto world = sim::loadWorld(worldName, &worldError);
+    if (!world) return console.fail(kExitUsage, worldError.message());
+
+    if (!QDir().mkpath(*out)) {
+      return console.fail(kExitUsage, tr("--out: cannot create the folder %1").arg(*out));
+    }
+    QDir dir(*out);
+    homing::TelemetryCsvWriter telemetry;
+    QString error;
+    if (!telemetry.open(dir.filePath("telemetry.csv"), &error)) {
+      return console.fail(kExitUsage, error);
+    }
+    homing::ReplayReport report =
+        sim::runSimReplay(*world, route, settings,
+                          [&telemetry](const homing::TelemetryRow& row) { telemetry.write(row); });
+    report.method = method;
+    report.route = *routePath;
+    if (!telemetry.close(&error)) return console.fail(kExitTaskFailed, error);
+
+    QSaveFile file(dir.filePath("report.json"));
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(QJsonDocument(report.toJson()).toJson()) < 0 || !file.commit()) {
+      return console.fail(kExitTaskFailed, tr("%1: %2").arg(file.fileName(), file.errorString()));
+    }
+
+    QTextStream& o = console.out();
+    o << (report.success ? tr("success") : tr("failed: %1").arg(report.failure)) << '\n';
+    o << tr("duration %1 s, distance %2 m, collisions %3")
+             .arg(report.duration_s, 0, 'f', 1)
+             .arg(report.distance_m, 0, 'f', 2)
+             .arg(report.collisions)
+      << '\n';
+    for (const homing::WaypointResult& w : report.waypoints) {
+      if (!w.reached) {
+        o << tr("waypoint %1 (%2): not reached").arg(w.index).arg(w.kind) << '\n';
+      } else if (w.lateral_error_m) {
+        o << tr("waypoint %1 (%2): lateral %3 cm, forward %4 cm, heading %5 deg, at %6 s")
+                 .arg(w.index)
+                 .arg(w.kind)
+                 .arg(*w.lateral_error_m * 100, 0, 'f', 1)
+                 .arg(*w.forward_error_m * 100, 0, 'f', 1)
+                 .arg(*w.heading_error_deg, 0, 'f', 1)
+                 .arg(w.arrival_time_s, 0, 'f', 1)
+          << '\n';
+      } else {
+        o << tr("waypoint %1 (%2): reached at %3 s").arg(w.index).arg(w.kind).arg(w.arrival_time_s)
+          << '\n';
+      }
+    }
+    o << tr("wrote %1 and %2").arg(dir.filePath("report.json"), dir.filePath("telemetry.csv"))
+      << Qt::endl;
+    return report.success ? kExitSuccess : kExitTaskFailed;
+  }
+};
+
+}  // namespace
+}  // namespace retrace::app
+
+using retrace::app::ReplayCommand;
+RETRACE_REGISTER_COMMAND(ReplayCommand)

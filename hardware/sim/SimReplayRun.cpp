@@ -1,0 +1,144 @@
+#include "hardware/sim/SimReplayRun.h"
+
+#include <QCoreApplication>
+#include <cmath>
+
+#include "core/route/Route.h"
+#include "hardware/Logging.h"
+#include "hardware/sim/SimCamera.h"
+#include "hardware/sim/Simulation.h"
+
+namespace retrace::sim {
+
+namespace {
+bool atRest(const SimRobot& robot) {
+  const auto twist = robot.actualTwist();
+  return std::abs(twist.v_mps) < 1e-4 && std::abs(twist.w_dps) < 1e-3;
+}
+
+QString tr(const char* text) { return QCoreApplication::translate("SimReplay", text); }
+}  // namespace
+
+Pose2D defaultReplayStart(const World& world, const route::Route& route) {
+  const QJsonObject& t = route.teaching;
+  if (t.contains("start_x_m") && t.contains("start_z_m") && t.contains("start_heading_deg")) {
+    return {t["start_x_m"].toDouble(), t["start_z_m"].toDouble(),
+            t["start_heading_deg"].toDouble()};
+  }
+  if (world.route) return world.route->start;
+  if (!route.waypoints.empty()) {
+    return route.waypoints.front().groundTruth.value_or(route.waypoints.front().odometry);
+  }
+  return {};
+}
+
+homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
+                                  const SimReplaySettings& settings, const TelemetrySink& sink) {
+  homing::ReplayReport report;
+  report.world = world.sourcePath;
+  report.route = route.name;
+  for (size_t i = 0; i < route.waypoints.size(); ++i) {
+    homing::WaypointResult w;
+    w.index = int(i);
+    w.kind = route::waypointKindName(route.waypoints[i].kind);
+    report.waypoints.push_back(w);
+  }
+
+  SimRobotSettings robotSettings;
+  robotSettings.odometry_seed = settings.seed;
+  Simulation sim(world, robotSettings);
+  SimRobot& robot = sim.robot();
+  const Pose2D start = settings.start.value_or(defaultReplayStart(world, route));
+  robot.setPose(start);
+  robot.resetOdometry(start);
+  sim.setCamera(std::make_unique<SimCamera>(sim.world(), sim.clock(),
+                                            [&robot] { return robot.groundTruth(); }));
+  hw::Camera& camera = *sim.camera();
+  QString cameraError;
+  if (!camera.open(&cameraError)) {
+    report.failure = tr("the camera did not open: %1").arg(cameraError);
+    return report;
+  }
+  homing::HomingEngine engine(route, settings.engine);
+
+  const double period = settings.timing.control_period_s;
+  const double latency = std::min(settings.timing.processing_latency_s, period);
+  const double timeout_s = settings.timeout_s > 0 ? settings.timeout_s
+                                                  : 120.0 + 60.0 * double(route.waypoints.size()) +
+                                                        20.0 * route.taughtLength_m();
+
+  int measurePending = -1;  // waypoint whose error is measured once the robot is at rest
+  bool finished = false;
+  Pose2D last = robot.groundTruth();
+  while (sim.time_s() < timeout_s) {
+    const double t = sim.time_s();
+    const auto frame = camera.grab();
+    if (!frame) {
+      report.failure = tr("the camera gave no frame");
+      break;
+    }
+    if (measurePending >= 0 && atRest(robot)) {
+      const route::Waypoint& w = route.waypoints[measurePending];
+      if (w.groundTruth) {
+        homing::measureWaypointError(report.waypoints[measurePending], robot.groundTruth(),
+                                     *w.groundTruth);
+      }
+      measurePending = -1;
+      if (finished) break;
+    }
+    if (finished) {
+      robot.command(0.0, 0.0);
+      sim.runUntil(t + period);
+      continue;
+    }
+
+    const homing::HomingStep step = engine.step(frame->image, t);
+    homing::TelemetryRow row;
+    row.record = step.record;
+    row.groundTruth = robot.groundTruth();
+    row.odometry = robot.odometry().pose;
+    if (sink) sink(row);
+
+    if (step.decision.arrived) {
+      homing::WaypointResult& w = report.waypoints[step.decision.arrivedWaypoint];
+      w.reached = true;
+      w.arrival_time_s = t;
+      measurePending = step.decision.arrivedWaypoint;
+    }
+    if (step.decision.state == homing::HomingState::Finished) {
+      // Aligned: measure the final waypoint again, heading included, once at rest.
+      finished = true;
+      measurePending = int(route.waypoints.size()) - 1;
+    } else if (step.decision.state == homing::HomingState::Lost) {
+      report.failure = tr("lost at waypoint %1: %2")
+                           .arg(step.decision.waypoint)
+                           .arg(QString::fromUtf8(step.decision.reason));
+      break;
+    }
+
+    sim.runUntil(t + latency);
+    robot.command(step.decision.command.v_mps, step.decision.command.w_dps);
+    sim.runUntil(t + period);
+    const Pose2D now = robot.groundTruth();
+    report.distance_m += std::hypot(now.x_m - last.x_m, now.z_m - last.z_m);
+    last = now;
+    if (robot.status().fault == hw::RobotFault::Collision) {
+      report.failure = tr("collision: %1").arg(robot.status().faultMessage);
+      break;
+    }
+  }
+  robot.emergencyStop();
+  report.duration_s = sim.time_s();
+  report.collisions = robot.collisionCount();
+  if (report.failure.isEmpty() && !finished) {
+    report.failure = tr("timed out after %1 s at waypoint %2").arg(timeout_s).arg(engine.target());
+  }
+  bool all = true;
+  for (const auto& w : report.waypoints) all = all && w.reached;
+  report.success = report.failure.isEmpty() && finished && all;
+  qCInfo(lcSim) << "replay" << (report.success ? "succeeded" : "failed") << "after"
+                << report.duration_s << "s" << report.failure;
+  return report;
+}
+
+}  // namespace retrace::sim

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+
+#include "core/Pose.h"
+#include "core/homing/HomingEngine.h"
+#include "core/homing/ReplayReport.h"
+#include "core/homing/TelemetryCsv.h"
+#include "hardware/sim/SimTiming.h"
+#include "hardware/sim/World.h"
+
+namespace retrace::route {
+struct Route;
+}
+
+namespace retrace::sim {
+
+struct SimReplaySettings {
+  homing::HomingEngineSettings engine;
+  SimTiming timing;
+  std::optional<Pose2D> start;  ///< default: where the route was taught from
+  std::uint64_t seed = 1;       ///< odometry and sensor noise
+  double timeout_s = 0.0;       ///< 0: from the route's length
+};
+
+using TelemetrySink = std::function<void(const homing::TelemetryRow&)>;
+
+/// Where a replay of `route` starts by default: the teaching start stored in the route, else the
+/// world's route start, else the first waypoint's taught pose.
+Pose2D defaultReplayStart(const World& world, const route::Route& route);
+
+/// Replays `route` in `world` by MVH in simulated time; every step goes to `sink`. The report's
+/// errors are measured by ground truth in each waypoint's taught frame, with the robot at rest.
+homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
+                                  const SimReplaySettings& settings,
+                                  const TelemetrySink& sink = {});
+
+}  // namespace retrace::sim

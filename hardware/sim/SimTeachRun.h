@@ -1,0 +1,27 @@
+#pragma once
+
+#include <QString>
+#include <optional>
+
+#include "core/route/Route.h"
+#include "core/teach/TeachSession.h"
+#include "hardware/sim/ScriptedOperator.h"
+#include "hardware/sim/SimTiming.h"
+#include "hardware/sim/World.h"
+
+namespace retrace::sim {
+
+struct SimTeachSettings {
+  ScriptedOperatorSettings driving;
+  teach::TeachSessionSettings session;
+  SimTiming timing;
+  std::uint64_t seed = 1;  ///< odometry noise
+  double timeout_s = 0.0;  ///< 0: from the route's length and turns
+};
+
+/// Teaches the world's `route` headlessly: the scripted operator drives it in the simulator and a
+/// TeachSession records the waypoints. Nothing on failure, with *error saying why.
+std::optional<route::Route> runSimTeach(const World& world, const SimTeachSettings& settings,
+                                        const QString& routeName, QString* error);
+
+}  // namespace retrace::sim
