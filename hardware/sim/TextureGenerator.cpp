@@ -1,0 +1,495 @@
+#include "hardware/sim/TextureGenerator.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace retrace::sim {
+
+namespace {
+
+constexpr double kTexelsPerMetre = 256.0;
+constexpr int kMaxSide = 1024;
+
+int sideFor(double tile_m, int minSide = 64) {
+  int side = minSide;
+  while (side < kMaxSide && side < tile_m * kTexelsPerMetre) side *= 2;
+  return side;
+}
+
+/// Seamless fractal value noise in [0, 1]: `cells` random values per side, resized cubically with
+/// wrap-around borders, one octave per doubling of `cells` up to `octaves`.
+cv::Mat fractalNoise(cv::RNG& rng, int side, int cellsX, int cellsY, int octaves,
+                     double persistence = 0.5) {
+  cv::Mat sum(side, side, CV_32F, cv::Scalar(0));
+  double amplitude = 1.0;
+  double total = 0.0;
+  for (int o = 0; o < octaves; ++o) {
+    const int cx = std::min(side, cellsX << o);
+    const int cy = std::min(side, cellsY << o);
+    cv::Mat grid(cy, cx, CV_32F);
+    rng.fill(grid, cv::RNG::UNIFORM, 0.0, 1.0);
+    const int pad = 2;
+    cv::Mat padded;
+    cv::copyMakeBorder(grid, padded, pad, pad, pad, pad, cv::BORDER_WRAP);
+    // Cubic upsampling of the wrapped grid straight into the tile (cheaper than resizing the
+    // padded grid and cropping it).
+    const double kx = double(side) / cx, ky = double(side) / cy;
+    const cv::Matx23d toGrid(1.0 / kx, 0.0, 0.5 / kx - 0.5 + pad, 0.0, 1.0 / ky,
+                             0.5 / ky - 0.5 + pad);
+    cv::Mat big;
+    cv::warpAffine(padded, big, toGrid, cv::Size(side, side),
+                   cv::INTER_CUBIC | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
+    sum += amplitude * big;
+    total += amplitude;
+    amplitude *= persistence;
+  }
+  sum /= total;
+  return sum;
+}
+
+cv::Vec3b jitter(cv::RNG& rng, cv::Vec3b c, int amount) {
+  cv::Vec3b out;
+  const int common = rng.uniform(-amount, amount + 1);
+  for (int i = 0; i < 3; ++i) {
+    out[i] = cv::saturate_cast<uchar>(c[i] + common + rng.uniform(-amount / 3, amount / 3 + 1));
+  }
+  return out;
+}
+
+cv::Vec3b randomColour(cv::RNG& rng, int lo = 20, int hi = 235) {
+  return cv::Vec3b(uchar(rng.uniform(lo, hi)), uchar(rng.uniform(lo, hi)),
+                   uchar(rng.uniform(lo, hi)));
+}
+
+/// Multiplies each pixel of `img` by (1 + amplitude * (noise - 0.5) * 2).
+void modulate(cv::Mat& img, const cv::Mat& noise, double amplitude) {
+  for (int y = 0; y < img.rows; ++y) {
+    auto* p = img.ptr<cv::Vec3b>(y);
+    const float* n = noise.ptr<float>(y);
+    for (int x = 0; x < img.cols; ++x) {
+      const double f = 1.0 + amplitude * (2.0 * n[x] - 1.0);
+      for (int c = 0; c < 3; ++c) p[x][c] = cv::saturate_cast<uchar>(p[x][c] * f);
+    }
+  }
+}
+
+cv::Mat paint(cv::RNG& rng, int side, cv::Vec3b colour, double mottle) {
+  cv::Mat img(side, side, CV_8UC3, cv::Scalar(colour[0], colour[1], colour[2]));
+  modulate(img, fractalNoise(rng, side, 2, 2, 3), mottle);
+  return img;
+}
+
+cv::Vec3b paintColour(cv::RNG& rng) {
+  static const std::array<cv::Vec3b, 6> palette = {
+      cv::Vec3b(200, 210, 215), cv::Vec3b(170, 200, 210), cv::Vec3b(190, 190, 180),
+      cv::Vec3b(150, 170, 185), cv::Vec3b(205, 200, 190), cv::Vec3b(160, 180, 160)};
+  return jitter(rng, palette[rng.uniform(0, int(palette.size()))], 12);
+}
+
+const char* const kWords[] = {"EXIT",    "LAB 3",   "ROBOTICS", "SEMINAR", "NOTICE", "ROOM 214",
+                              "VISION",  "TALK",    "OPEN DAY", "PARKING", "CAFE",   "LIBRARY",
+                              "MEETING", "SAFETY",  "PHYSICS",  "2024",    "HOMING", "FIRE DOOR",
+                              "STAIRS",  "LECTURE", "WELCOME",  "B-12",    "QUIET",  "PRINTER"};
+
+void drawText(cv::Mat& img, cv::RNG& rng, cv::Rect area, cv::Vec3b ink) {
+  const int lines = rng.uniform(2, 7);
+  const int lineHeight = std::max(8, area.height / (lines + 1));
+  for (int i = 0; i < lines; ++i) {
+    const char* word = kWords[rng.uniform(0, int(std::size(kWords)))];
+    const int font = rng.uniform(0, 2) == 0 ? cv::FONT_HERSHEY_SIMPLEX : cv::FONT_HERSHEY_DUPLEX;
+    int baseline = 0;
+    const cv::Size unit = cv::getTextSize(word, font, 1.0, 2, &baseline);
+    double scale = std::min(0.85 * area.width / unit.width, 0.7 * lineHeight / unit.height);
+    scale *= rng.uniform(0.5, 1.0);
+    const int thickness = std::max(1, int(scale * rng.uniform(1.5, 3.0)));
+    const cv::Point org(area.x + rng.uniform(2, std::max(3, area.width / 6)),
+                        area.y + (i + 1) * lineHeight);
+    cv::putText(img, word, org, font, scale, cv::Scalar(ink[0], ink[1], ink[2]), thickness,
+                cv::LINE_AA);
+  }
+}
+
+void drawShapes(cv::Mat& img, cv::RNG& rng, cv::Rect area) {
+  const int n = rng.uniform(3, 9);
+  for (int i = 0; i < n; ++i) {
+    const cv::Vec3b c = randomColour(rng);
+    const cv::Scalar colour(c[0], c[1], c[2]);
+    const cv::Point centre(area.x + rng.uniform(0, area.width),
+                           area.y + rng.uniform(0, area.height));
+    const int r = rng.uniform(4, std::max(5, std::min(area.width, area.height) / 3));
+    switch (rng.uniform(0, 3)) {
+      case 0:
+        cv::circle(img, centre, r, colour, cv::FILLED, cv::LINE_AA);
+        break;
+      case 1:
+        cv::rectangle(img, centre - cv::Point(r, r / 2), centre + cv::Point(r, r / 2), colour,
+                      cv::FILLED, cv::LINE_AA);
+        break;
+      default: {
+        const std::array<cv::Point, 3> tri = {centre + cv::Point(0, -r), centre + cv::Point(r, r),
+                                              centre + cv::Point(-r, r)};
+        cv::fillConvexPoly(img, tri.data(), 3, colour, cv::LINE_AA);
+      }
+    }
+  }
+}
+
+void drawPhoto(cv::Mat& img, cv::RNG& rng, cv::Rect area) {
+  const int side = 64;
+  cv::Mat n1 = fractalNoise(rng, side, 2, 2, 4, 0.6);
+  cv::Mat n2 = fractalNoise(rng, side, 4, 4, 3, 0.6);
+  const cv::Vec3b a = randomColour(rng), b = randomColour(rng), c = randomColour(rng);
+  cv::Mat photo(side, side, CV_8UC3);
+  for (int y = 0; y < side; ++y) {
+    for (int x = 0; x < side; ++x) {
+      const float u = n1.at<float>(y, x), v = n2.at<float>(y, x);
+      cv::Vec3b p;
+      for (int k = 0; k < 3; ++k)
+        p[k] = cv::saturate_cast<uchar>(a[k] * u + b[k] * (1 - u) * v + c[k] * (1 - v) * 0.5);
+      photo.at<cv::Vec3b>(y, x) = p;
+    }
+  }
+  // Some blobs that read as objects in a photograph.
+  for (int i = rng.uniform(2, 6); i > 0; --i) {
+    const cv::Vec3b col = randomColour(rng);
+    cv::ellipse(photo, cv::Point(rng.uniform(0, side), rng.uniform(0, side)),
+                cv::Size(rng.uniform(3, 16), rng.uniform(3, 16)), rng.uniform(0, 180), 0, 360,
+                cv::Scalar(col[0], col[1], col[2]), cv::FILLED, cv::LINE_AA);
+  }
+  cv::Mat resized;
+  cv::resize(photo, resized, area.size(), 0, 0, cv::INTER_CUBIC);
+  resized.copyTo(img(area));
+}
+
+cv::Mat posters(cv::RNG& rng, int side, double tile_m) {
+  cv::Mat img = paint(rng, side, paintColour(rng), 0.04);
+  const double pxPerM = side / tile_m;
+  // Row of a height above the floor (the tile's bottom row is the floor).
+  auto rowAt = [&](double y_m) { return int(std::lround(side - y_m * pxPerM)); };
+  const cv::Rect canvas(0, 0, side, side);
+  double x_m = rng.uniform(0.05, 0.3);
+  while (x_m < tile_m - 0.3) {
+    const double w_m = std::min(rng.uniform(0.3, 1.1), tile_m - 0.05 - x_m);
+    const double h_m = rng.uniform(0.35, 1.0);
+    const double bottom_m = rng.uniform(0.35, 1.9 - h_m + 0.35);
+    cv::Rect r(int(x_m * pxPerM), rowAt(bottom_m + h_m), int(w_m * pxPerM), int(h_m * pxPerM));
+    r &= canvas;
+    if (r.width > 12 && r.height > 12) {
+      const cv::Vec3b frame =
+          rng.uniform(0, 2) ? cv::Vec3b(30, 30, 30) : randomColour(rng, 20, 120);
+      const cv::Vec3b paper =
+          rng.uniform(0, 3) ? cv::Vec3b(235, 240, 240) : randomColour(rng, 120, 250);
+      cv::rectangle(img, r, cv::Scalar(frame[0], frame[1], frame[2]), cv::FILLED);
+      const int border = std::max(2, int(0.02 * pxPerM));
+      cv::Rect inner(r.x + border, r.y + border, r.width - 2 * border, r.height - 2 * border);
+      if (inner.width > 8 && inner.height > 8) {
+        cv::rectangle(img, inner, cv::Scalar(paper[0], paper[1], paper[2]), cv::FILLED);
+        // A poster: a photo on top, text below, or shapes and text.
+        const int photoH = inner.height * rng.uniform(30, 60) / 100;
+        const cv::Rect top(inner.x + 3, inner.y + 3, inner.width - 6, photoH - 3);
+        const cv::Rect bottom(inner.x, inner.y + photoH, inner.width, inner.height - photoH);
+        const int layout = rng.uniform(0, 3);
+        if (top.width > 4 && top.height > 4) {
+          if (layout == 0)
+            drawShapes(img, rng, top);
+          else
+            drawPhoto(img, rng, top);
+        }
+        const cv::Vec3b ink = rng.uniform(0, 2) ? cv::Vec3b(20, 20, 20) : randomColour(rng, 0, 120);
+        if (layout == 2) drawShapes(img, rng, bottom);
+        drawText(img, rng, bottom, ink);
+      }
+    }
+    x_m += w_m + rng.uniform(0.1, 0.6);
+  }
+  // Small fixtures between the posters: light switches, signs, sockets.
+  for (int i = rng.uniform(2, 6); i > 0; --i) {
+    const cv::Point p(rng.uniform(0, side), rowAt(rng.uniform(0.25, 1.4)));
+    const cv::Vec3b c = rng.uniform(0, 2) ? cv::Vec3b(245, 245, 245) : randomColour(rng);
+    const int s = int(rng.uniform(0.05, 0.12) * pxPerM);
+    cv::rectangle(img, cv::Rect(p.x, p.y, s, s * 3 / 2) & canvas, cv::Scalar(c[0], c[1], c[2]),
+                  cv::FILLED, cv::LINE_AA);
+    cv::rectangle(img, cv::Rect(p.x, p.y, s, s * 3 / 2) & canvas, cv::Scalar(60, 60, 60), 1,
+                  cv::LINE_AA);
+  }
+  // A skirting board along the floor.
+  const cv::Vec3b skirt = jitter(rng, cv::Vec3b(70, 80, 90), 20);
+  cv::rectangle(img, cv::Rect(0, rowAt(0.1), side, side - rowAt(0.1)),
+                cv::Scalar(skirt[0], skirt[1], skirt[2]), cv::FILLED);
+  return img;
+}
+
+cv::Mat brick(cv::RNG& rng, int side) {
+  const cv::Vec3b mortar = jitter(rng, cv::Vec3b(175, 185, 190), 10);
+  cv::Mat img(side, side, CV_8UC3, cv::Scalar(mortar[0], mortar[1], mortar[2]));
+  const cv::Vec3b base = jitter(rng, cv::Vec3b(60, 80, 150), 20);
+  const int perRow = 8;  // even, so that mirroring a tile in x keeps the bond
+  const int rows = 32;
+  const int bw = side / perRow;
+  const int bh = side / rows;
+  const int gap = std::max(2, side / 256);
+  for (int r = 0; r < rows; ++r) {
+    const int offset = (r % 2) * bw / 2;
+    for (int k = -1; k < perRow; ++k) {
+      const cv::Vec3b c = jitter(rng, base, 45);
+      const int x0 = k * bw + offset;
+      for (int y = r * bh + gap / 2; y < (r + 1) * bh - (gap + 1) / 2; ++y) {
+        for (int x = x0 + gap / 2; x < x0 + bw - (gap + 1) / 2; ++x) {
+          img.at<cv::Vec3b>(y, (x + side) % side) = c;
+        }
+      }
+    }
+  }
+  modulate(img, fractalNoise(rng, side, 16, 16, 4, 0.7), 0.25);
+  // Stains and chips so that bricks differ at every scale.
+  for (int i = 0; i < 60; ++i) {
+    const cv::Vec3b c = jitter(rng, i % 2 ? cv::Vec3b(40, 45, 60) : cv::Vec3b(170, 180, 200), 20);
+    cv::circle(img, cv::Point(rng.uniform(0, side), rng.uniform(0, side)), rng.uniform(1, 5),
+               cv::Scalar(c[0], c[1], c[2]), cv::FILLED, cv::LINE_AA);
+  }
+  return img;
+}
+
+cv::Mat wood(cv::RNG& rng, int side) {
+  cv::Mat grain = fractalNoise(rng, side, 16, 2, 4, 0.55);
+  cv::Mat fine = fractalNoise(rng, side, 64, 4, 2, 0.5);
+  const cv::Vec3b base = jitter(rng, cv::Vec3b(60, 105, 150), 20);
+  cv::Mat img(side, side, CV_8UC3);
+  for (int y = 0; y < side; ++y) {
+    for (int x = 0; x < side; ++x) {
+      const float g = grain.at<float>(y, x);
+      const float rings = 0.5f + 0.5f * std::sin(40.0f * g + 6.0f * fine.at<float>(y, x));
+      const float f = 0.65f + 0.5f * rings * g;
+      cv::Vec3b p;
+      for (int c = 0; c < 3; ++c) p[c] = cv::saturate_cast<uchar>(base[c] * f);
+      img.at<cv::Vec3b>(y, x) = p;
+    }
+  }
+  // Plank joints and a few knots.
+  const int planks = 4;
+  for (int k = 0; k < planks; ++k) {
+    cv::line(img, cv::Point(k * side / planks, 0), cv::Point(k * side / planks, side - 1),
+             cv::Scalar(25, 40, 60), std::max(1, side / 200));
+  }
+  for (int i = rng.uniform(3, 8); i > 0; --i) {
+    cv::ellipse(img, cv::Point(rng.uniform(0, side), rng.uniform(0, side)),
+                cv::Size(rng.uniform(3, 8), rng.uniform(6, 16)), 0, 0, 360, cv::Scalar(30, 50, 80),
+                cv::FILLED, cv::LINE_AA);
+  }
+  return img;
+}
+
+cv::Mat noise(cv::RNG& rng, int side) {
+  cv::Mat n = fractalNoise(rng, side, 8, 8, 6, 0.6);
+  cv::Mat m = fractalNoise(rng, side, 4, 4, 3, 0.5);
+  const cv::Vec3b a = randomColour(rng, 10, 120), b = randomColour(rng, 140, 250);
+  cv::Mat img(side, side, CV_8UC3);
+  for (int y = 0; y < side; ++y) {
+    for (int x = 0; x < side; ++x) {
+      const float t = std::clamp(
+          0.5f + 2.2f * (n.at<float>(y, x) - 0.5f) + 0.3f * (m.at<float>(y, x) - 0.5f), 0.0f, 1.0f);
+      cv::Vec3b p;
+      for (int c = 0; c < 3; ++c) p[c] = cv::saturate_cast<uchar>(a[c] * (1 - t) + b[c] * t);
+      img.at<cv::Vec3b>(y, x) = p;
+    }
+  }
+  return img;
+}
+
+cv::Mat carpet(cv::RNG& rng, int side) {
+  const cv::Vec3b base = jitter(rng, cv::Vec3b(95, 85, 80), 20);
+  cv::Mat img(side, side, CV_8UC3, cv::Scalar(base[0], base[1], base[2]));
+  modulate(img, fractalNoise(rng, side, 32, 32, 4, 0.8), 0.35);
+  modulate(img, fractalNoise(rng, side, 4, 4, 2, 0.5), 0.15);
+  cv::Mat speckle(side, side, CV_16SC3);
+  rng.fill(speckle, cv::RNG::NORMAL, 0.0, 14.0);
+  cv::Mat img16;
+  img.convertTo(img16, CV_16SC3);
+  img16 += speckle;
+  img16.convertTo(img, CV_8UC3);
+  return img;
+}
+
+cv::Mat ceilingTiles(cv::RNG& rng, int side) {
+  const int tiles = 4;  // per side of the texture tile
+  const int ts = side / tiles;
+  const int bar = std::max(2, side / 200);
+  cv::Mat img(side, side, CV_8UC3);
+  const cv::Vec3b base = jitter(rng, cv::Vec3b(225, 228, 230), 8);
+  for (int ty = 0; ty < tiles; ++ty) {
+    for (int tx = 0; tx < tiles; ++tx) {
+      const cv::Rect r(tx * ts, ty * ts, ts, ts);
+      cv::Mat tile = img(r);
+      const int kind = rng.uniform(0, 10);
+      if (kind == 0) {  // a light
+        tile.setTo(cv::Scalar(250, 250, 250));
+        for (int k = 1; k < 4; ++k) {
+          cv::line(tile, cv::Point(k * ts / 4, bar * 3), cv::Point(k * ts / 4, ts - bar * 3),
+                   cv::Scalar(200, 205, 210), 2, cv::LINE_AA);
+        }
+      } else if (kind == 1) {  // a vent
+        tile.setTo(cv::Scalar(190, 195, 200));
+        for (int k = 2; k < 14; ++k) {
+          cv::line(tile, cv::Point(ts / 6, k * ts / 16), cv::Point(ts * 5 / 6, k * ts / 16),
+                   cv::Scalar(90, 95, 100), 2, cv::LINE_AA);
+        }
+      } else {  // acoustic tile with fissures, each tile different
+        const cv::Vec3b c = jitter(rng, base, 10);
+        tile.setTo(cv::Scalar(c[0], c[1], c[2]));
+        for (int i = rng.uniform(30, 90); i > 0; --i) {
+          const cv::Point p(rng.uniform(0, ts), rng.uniform(0, ts));
+          const int shade = rng.uniform(120, 200);
+          if (rng.uniform(0, 3) == 0) {
+            cv::line(tile, p, p + cv::Point(rng.uniform(-6, 7), rng.uniform(-6, 7)),
+                     cv::Scalar(shade, shade, shade + 5), 1, cv::LINE_AA);
+          } else {
+            cv::circle(tile, p, rng.uniform(1, 3), cv::Scalar(shade, shade, shade + 5), cv::FILLED,
+                       cv::LINE_AA);
+          }
+        }
+        if (rng.uniform(0, 6) == 0) {  // a water stain
+          cv::ellipse(tile,
+                      cv::Point(rng.uniform(ts / 4, ts * 3 / 4), rng.uniform(ts / 4, ts * 3 / 4)),
+                      cv::Size(rng.uniform(8, ts / 3), rng.uniform(8, ts / 3)), rng.uniform(0, 180),
+                      0, 360, cv::Scalar(170, 190, 200), cv::FILLED, cv::LINE_AA);
+        }
+      }
+      // The T-bar grid: half a bar on each edge, so tiles (and mirrored tiles) join seamlessly.
+      const cv::Scalar barColour(150, 150, 150);
+      tile.rowRange(0, bar).setTo(barColour);
+      tile.rowRange(ts - bar, ts).setTo(barColour);
+      tile.colRange(0, bar).setTo(barColour);
+      tile.colRange(ts - bar, ts).setTo(barColour);
+    }
+  }
+  return img;
+}
+
+cv::Mat imageTexture(const TextureSpec& spec, QString* error) {
+  const QByteArray path = QFile::encodeName(spec.imagePath);
+  cv::Mat img = cv::imread(path.toStdString(), cv::IMREAD_COLOR);
+  if (img.empty()) {
+    if (error) {
+      *error = QCoreApplication::translate("TextureGenerator", "%1: cannot read the image")
+                   .arg(spec.imagePath);
+    }
+    return cv::Mat(64, 64, CV_8UC3, cv::Scalar(128, 128, 128));
+  }
+  int side = 64;
+  while (side < kMaxSide && side < std::max(img.cols, img.rows)) side *= 2;
+  cv::Mat out;
+  cv::resize(img, out, cv::Size(side, side), 0, 0, cv::INTER_AREA);
+  return out;
+}
+
+}  // namespace
+
+std::uint64_t mixSeed(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t z = a * 0x9E3779B97F4A7C15ull + b + 0x632BE59BD9B4E019ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+double defaultTileMetres(TextureKind kind) {
+  switch (kind) {
+    case TextureKind::Posters:
+      return 4.0;
+    case TextureKind::Brick:
+      return 2.0;
+    case TextureKind::Wood:
+      return 1.0;
+    case TextureKind::Noise:
+      return 2.0;
+    case TextureKind::Paint:
+      return 2.0;
+    case TextureKind::Carpet:
+      return 2.0;
+    case TextureKind::CeilingTiles:
+      return 2.4;
+    case TextureKind::Image:
+      return 2.0;
+  }
+  return 1.0;
+}
+
+int tileMirrorMask(TextureKind kind) {
+  switch (kind) {
+    case TextureKind::Brick:
+      return 1;
+    case TextureKind::CeilingTiles:
+      return 3;
+    default:
+      return 0;
+  }
+}
+
+cv::Mat generateTexture(const TextureSpec& spec, std::uint32_t worldSeed, QString* error) {
+  const double tile_m = spec.tile_m > 0.0 ? spec.tile_m : defaultTileMetres(spec.kind);
+  cv::RNG rng(mixSeed(mixSeed(worldSeed, spec.seed), std::uint64_t(spec.kind) + 1));
+  switch (spec.kind) {
+    case TextureKind::Posters:
+      return posters(rng, sideFor(tile_m), tile_m);
+    case TextureKind::Brick:
+      return brick(rng, sideFor(tile_m));
+    case TextureKind::Wood:
+      return wood(rng, sideFor(tile_m));
+    case TextureKind::Noise:
+      return noise(rng, sideFor(tile_m));
+    case TextureKind::Paint:
+      return paint(rng, 128, paintColour(rng), 0.02);
+    case TextureKind::Carpet:
+      return carpet(rng, sideFor(tile_m));
+    case TextureKind::CeilingTiles:
+      return ceilingTiles(rng, sideFor(tile_m));
+    case TextureKind::Image:
+      return imageTexture(spec, error);
+  }
+  return paint(rng, 64, cv::Vec3b(128, 128, 128), 0.0);
+}
+
+cv::Mat generatePersonTexture(std::uint64_t seed, double height_m) {
+  cv::RNG rng(mixSeed(seed, 0xAC7043));
+  const int side = 256;
+  const double pxPerM = side / height_m;
+  auto rowAt = [&](double y_m) {
+    return std::clamp(int(std::lround(side - y_m * pxPerM)), 0, side);
+  };
+  cv::Mat img(side, side, CV_8UC3);
+  const cv::Vec3b trousers = jitter(rng, cv::Vec3b(50, 40, 35), 15);
+  const cv::Vec3b shirt = randomColour(rng, 40, 230);
+  const cv::Vec3b skin = jitter(rng, cv::Vec3b(120, 150, 195), 30);
+  const cv::Vec3b hair = jitter(rng, cv::Vec3b(30, 35, 45), 15);
+  const int waist = rowAt(0.47 * height_m);
+  const int neck = rowAt(height_m - 0.25);
+  const int hairline = rowAt(height_m - 0.07);
+  img.rowRange(waist, side).setTo(cv::Scalar(trousers[0], trousers[1], trousers[2]));
+  img.rowRange(neck, waist).setTo(cv::Scalar(shirt[0], shirt[1], shirt[2]));
+  img.rowRange(hairline, neck).setTo(cv::Scalar(skin[0], skin[1], skin[2]));
+  img.rowRange(0, hairline).setTo(cv::Scalar(hair[0], hair[1], hair[2]));
+  // The back of the head is hair; the face looks along the middle column.
+  img(cv::Rect(0, hairline, side / 4, neck - hairline))
+      .setTo(cv::Scalar(hair[0], hair[1], hair[2]));
+  img(cv::Rect(side * 3 / 4, hairline, side / 4, neck - hairline))
+      .setTo(cv::Scalar(hair[0], hair[1], hair[2]));
+  // A pattern on the shirt (stripes or a print) and shoes.
+  if (rng.uniform(0, 2)) {
+    const cv::Vec3b stripe = randomColour(rng);
+    for (int y = neck + 6; y < waist; y += 10) {
+      cv::line(img, cv::Point(0, y), cv::Point(side - 1, y),
+               cv::Scalar(stripe[0], stripe[1], stripe[2]), 3);
+    }
+  } else {
+    drawShapes(img, rng, cv::Rect(side / 3, neck + 10, side / 3, (waist - neck) / 2));
+  }
+  img.rowRange(rowAt(0.08), side).setTo(cv::Scalar(20, 20, 20));
+  modulate(img, fractalNoise(rng, side, 8, 8, 3, 0.5), 0.15);
+  return img;
+}
+
+}  // namespace retrace::sim
