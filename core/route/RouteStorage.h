@@ -1,0 +1,81 @@
+#pragma once
+
+#include <QString>
+#include <QStringList>
+#include <optional>
+#include <vector>
+
+#include "core/route/Route.h"
+#include "core/route/RouteError.h"
+
+namespace retrace::route {
+
+class FileSystem;
+
+/// How to load a route.
+struct LoadOptions {
+  /// Where the folder lives; nullptr means FileSystem::local().
+  FileSystem* fileSystem = nullptr;
+  /// When NAME.retrace is missing but the backup of an interrupted save (.NAME.retrace.backup)
+  /// exists, move the backup back into place and load it (and say so in the notices).
+  bool recoverBackup = true;
+};
+
+/// A loaded route, or why there is none.
+struct LoadResult {
+  std::optional<Route> route;
+  std::optional<RouteError> error;
+  /// Things the user should know that did not stop loading (a backup recovered, leftovers seen).
+  QStringList notices;
+  bool ok() const { return route.has_value(); }
+};
+
+/// How to save a route.
+struct SaveOptions {
+  /// Where to write; nullptr means FileSystem::local().
+  FileSystem* fileSystem = nullptr;
+};
+
+/// The outcome of a save.
+struct SaveResult {
+  std::optional<RouteError> error;
+  QStringList notices;    ///< problems that did not fail the save (a leftover not removed)
+  int imagesEncoded = 0;  ///< images written as new PNG files
+  int imagesLinked = 0;   ///< unchanged image files linked or copied from where they were
+  /// After a successful save, where each waypoint's image now lies (see adoptSavedImages()).
+  std::vector<ImageFileOrigin> origins;
+  bool ok() const { return !error.has_value(); }
+};
+
+/// Reads and writes route folders (`NAME.retrace/` with route.json, images/ and features/; see
+/// docs/route-format.md).
+///
+/// Saving is atomic: everything is written and flushed into a sibling temporary folder
+/// (.NAME.retrace.tmp-XXXXXX), then the previous folder is renamed to .NAME.retrace.backup, the
+/// new one renamed into place and the backup removed. A failure at any step leaves the previous
+/// copy in place (or, after a crash between the two renames, in the backup, which the next load
+/// or save moves back). Loading validates everything and names the file, the field and the
+/// problem.
+class RouteStorage {
+ public:
+  /// Loads and validates the route in `folder` (with or without a trailing slash), images
+  /// included. The error names route.json or the image file, the field and the problem.
+  static LoadResult load(const QString& folder, const LoadOptions& options = {});
+
+  /// Validates `route` and saves it atomically to `folder`, whose parent must exist. Images whose
+  /// origin still holds the same pixels are linked instead of encoded again; the feature cache of
+  /// the previous copy is kept for the images that remain.
+  static SaveResult save(const Route& route, const QString& folder,
+                         const SaveOptions& options = {});
+
+  /// Points each waypoint's image origin at the file a successful save wrote, so that the next
+  /// save of the same route links instead of encoding.
+  static void adoptSavedImages(Route& route, const SaveResult& saved);
+
+  /// The backup name of `folder` during a save: `.NAME.retrace.backup` beside it.
+  static QString backupPath(const QString& folder);
+  /// Temporary folders of unfinished saves of `folder` that exist now (`.NAME.retrace.tmp-*`).
+  static QStringList temporaryPaths(const QString& folder);
+};
+
+}  // namespace retrace::route
