@@ -9,7 +9,9 @@ namespace retrace::sim {
 
 Simulation::Simulation(World world, SimRobotSettings robotSettings)
     : world_(std::move(world)),
-      robot_(std::make_unique<SimRobot>(world_, clock_, std::move(robotSettings))) {}
+      robot_(std::make_unique<SimRobot>(world_, clock_, std::move(robotSettings))) {
+  robot_->open(nullptr);  // the simulated robot is always there: no link to bring up
+}
 
 Simulation::~Simulation() = default;
 

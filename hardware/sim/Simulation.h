@@ -14,8 +14,8 @@ namespace retrace::sim {
 
 /// A simulated run: a World, the simulated clock and the robot driving in it, plus an optional
 /// camera (usually a SimCamera looking from robot().groundTruth()). Time moves only in step().
-/// The robot starts at the world's route start, if any. Not copyable: the robot and the camera
-/// refer to the world and the clock held here.
+/// The robot starts open (connected) at the world's route start, if any. Not copyable: the robot
+/// and the camera refer to the world and the clock held here.
 class Simulation {
  public:
   explicit Simulation(World world, SimRobotSettings robotSettings = {});

@@ -228,7 +228,12 @@ void TestRobotFactory::simWithSimulationDrivesItsRobot() {
   QSignalSpy statuses(robot.get(), &Robot::statusChanged);
   QVERIFY(robot->open(&error));
   QVERIFY(robot->status().connected);
+  robot->close();  // status changes of the simulation's robot come through the link
   QCOMPARE(statuses.size(), 1);
+  QVERIFY(!statuses.last().at(0).value<RobotStatus>().connected);
+  QVERIFY(robot->open(&error));
+  QCOMPARE(statuses.size(), 2);
+  QVERIFY(statuses.last().at(0).value<RobotStatus>().connected);
   for (int k = 0; k < 10; ++k) {
     robot->command(0.5, 0.0);
     simulation.step(0.1);

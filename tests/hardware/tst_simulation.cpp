@@ -76,12 +76,12 @@ void TestSimulation::robotStartsAtRouteStart() {
   QCOMPARE(sim.robot().groundTruth(), (Pose2D{1.0, 2.0, 90.0}));
   QCOMPARE(sim.robot().odometry().pose, (Pose2D{1.0, 2.0, 90.0}));
   QCOMPARE(sim.world().name, QStringLiteral("hall"));
+  QVERIFY(sim.robot().status().connected);  // ready to take commands
   QCOMPARE(sim.time_s(), 0.0);
 }
 
 void TestSimulation::stepAdvancesClockAndRobot() {
   Simulation sim(hall());
-  QVERIFY(sim.robot().open(nullptr));
   QSignalSpy odometry(&sim.robot(), &hw::Robot::odometryChanged);
   for (int k = 0; k < 30; ++k) {  // 3 s of 0.5 m/s along +x, commanded at 10 Hz
     sim.robot().command(0.5, 0.0);
