@@ -5,3 +5,10 @@ target_include_directories(hardware PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hardware
   PUBLIC core Qt6::Core opencv_core
   PRIVATE Qt6::SerialPort opencv_imgproc opencv_imgcodecs opencv_videoio)
+
+# The built-in worlds (builtin:NAME), embedded as Qt resources under :/worlds.
+file(GLOB RETRACE_BUILTIN_WORLDS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/worlds/*.json)
+qt_add_resources(hardware retrace_worlds
+  PREFIX /worlds
+  BASE ${PROJECT_SOURCE_DIR}/resources/worlds
+  FILES ${RETRACE_BUILTIN_WORLDS})

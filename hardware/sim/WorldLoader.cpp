@@ -1,0 +1,523 @@
+#include "hardware/sim/WorldLoader.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonParseError>
+#include <QRegularExpression>
+#include <array>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+
+#include "hardware/Logging.h"
+#include "hardware/sim/WorldJsonField.h"
+
+namespace retrace::sim {
+
+using detail::FieldError;
+using detail::formatNumber;
+using detail::JsonField;
+using detail::JsonObjectReader;
+using detail::WorldLoaderText;
+
+namespace {
+
+constexpr int kFormatVersion = 1;
+constexpr qint64 kMaxFileBytes = 16 * 1024 * 1024;
+constexpr double kMinWallLength_m = 0.01;
+constexpr double kSamePoint_m = 1e-3;
+constexpr double kMaxSize_m = 1000.0;
+constexpr double kMaxTime_s = 1e6;
+
+struct KindName {
+  TextureKind kind;
+  const char* name;
+};
+constexpr std::array<KindName, 8> kKindNames{{{TextureKind::Posters, "posters"},
+                                              {TextureKind::Brick, "brick"},
+                                              {TextureKind::Wood, "wood"},
+                                              {TextureKind::Noise, "noise"},
+                                              {TextureKind::Paint, "paint"},
+                                              {TextureKind::Carpet, "carpet"},
+                                              {TextureKind::CeilingTiles, "ceiling-tiles"},
+                                              {TextureKind::Image, "image"}}};
+
+QStringList kindNames() {
+  QStringList names;
+  for (const KindName& k : kKindNames) names << QString::fromLatin1(k.name);
+  return names;
+}
+
+double distance(const Vec2& a, const Vec2& b) { return std::hypot(b.x - a.x, b.z - a.z); }
+
+/// Reads one world document; throws FieldError.
+class WorldReader {
+ public:
+  explicit WorldReader(QString baseDir) : baseDir_(std::move(baseDir)) {}
+
+  World read(const QJsonObject& root) {
+    const JsonField rootField(root, QString());
+    readHeader(root);
+    const JsonObjectReader top = rootField.object(
+        {"format", "version", "name", "seed", "camera", "robot", "floor", "ceiling", "walls",
+         "boxes", "actors", "doors", "lighting", "markers", "route"});
+    World world;
+    world.name = top.required("name").string().trimmed();
+    if (world.name.isEmpty()) top.required("name").fail(WorldLoaderText::tr("must not be empty"));
+    if (auto seed = top.optional("seed")) world.seed = seed->seed();
+    if (auto floor = top.optional("floor")) world.floor = readFloor(*floor);
+    if (auto ceiling = top.optional("ceiling")) world.ceiling = readCeiling(*ceiling);
+    ceiling_m_ = world.ceiling.height_m;
+    world.camera = readCamera(top.required("camera"));
+    world.robot = readRobot(top.required("robot"));
+    if (auto walls = top.optional("walls")) {
+      for (const JsonField& wall : walls->elements()) world.walls.push_back(readWall(wall));
+      resolveRepeats(world.walls, *walls);
+    }
+    if (auto boxes = top.optional("boxes")) {
+      for (const JsonField& box : boxes->elements()) world.boxes.push_back(readBox(box));
+    }
+    if (auto actors = top.optional("actors")) {
+      for (const JsonField& actor : actors->elements()) world.actors.push_back(readActor(actor));
+    }
+    if (auto doors = top.optional("doors")) {
+      const auto list = doors->elements();
+      for (const JsonField& door : list) world.doors.push_back(readDoor(door, world.walls));
+      checkDoorOverlaps(world.doors, list);
+    }
+    if (auto lighting = top.optional("lighting")) world.lighting = readLighting(*lighting);
+    if (auto markers = top.optional("markers")) {
+      for (const JsonField& marker : markers->elements()) {
+        world.markers.push_back(readMarker(marker));
+      }
+    }
+    if (auto route = top.optional("route")) world.route = readRoute(*route);
+    return world;
+  }
+
+ private:
+  static void readHeader(const QJsonObject& root) {
+    const JsonField format(root.value("format"), QStringLiteral("format"));
+    if (!root.contains("format")) {
+      format.fail(
+          WorldLoaderText::tr("required key is missing; a world file starts with "
+                              "\"format\": \"retrace-world\""));
+    }
+    if (format.string() != QLatin1String("retrace-world")) {
+      format.fail(
+          WorldLoaderText::tr("expected \"retrace-world\" (got \"%1\")").arg(format.string()));
+    }
+    const JsonField version(root.value("version"), QStringLiteral("version"));
+    if (!root.contains("version")) version.fail(WorldLoaderText::tr("required key is missing"));
+    const auto v = version.integer(1, 1000000);
+    if (v != kFormatVersion) {
+      version.fail(
+          WorldLoaderText::tr("version %1 is not supported (this Retrace reads version %2)")
+              .arg(v)
+              .arg(kFormatVersion));
+    }
+  }
+
+  TextureSpec readTexture(const JsonField& field, bool onWall) const {
+    const JsonObjectReader o = field.object({"kind", "seed", "tile_m", "path", "repeat_of"});
+    TextureSpec spec;
+    if (auto repeat = o.optional("repeat_of")) {
+      if (!onWall)
+        repeat->fail(WorldLoaderText::tr("repeat_of is allowed on a wall's texture only"));
+      o.requireOnly("repeat_of",
+                    WorldLoaderText::tr("a texture with repeat_of takes no other key (it is a copy "
+                                        "of the other wall's texture)"));
+      spec.repeatOfWall = static_cast<int>(repeat->integer(0, 1000000));
+      return spec;
+    }
+    const JsonField kindField = o.required("kind");
+    const auto kind = textureKindFromName(kindField.string());
+    if (!kind) {
+      kindField.fail(WorldLoaderText::tr("unknown texture kind \"%1\" (expected one of: %2)")
+                         .arg(kindField.string(), kindNames().join(", ")));
+    }
+    spec.kind = *kind;
+    if (spec.kind == TextureKind::Image) {
+      if (auto seed = o.optional("seed")) spec.seed = seed->seed();
+      spec.imagePath = readImagePath(o.required("path"));
+    } else {
+      spec.seed = o.required("seed").seed();
+      if (auto path = o.optional("path")) {
+        path->fail(WorldLoaderText::tr("path is only for textures of kind \"image\""));
+      }
+    }
+    if (auto tile = o.optional("tile_m")) spec.tile_m = tile->positive(kMaxSize_m);
+    return spec;
+  }
+
+  QString readImagePath(const JsonField& field) const {
+    const QString relative = field.string();
+    if (relative.isEmpty()) field.fail(WorldLoaderText::tr("must not be empty"));
+    const QString path = QDir::cleanPath(QDir(baseDir_).absoluteFilePath(relative));
+    const QFileInfo info(path);
+    if (!info.exists()) field.fail(WorldLoaderText::tr("image file %1 does not exist").arg(path));
+    if (!info.isFile() || !info.isReadable()) {
+      field.fail(WorldLoaderText::tr("image file %1 is not a readable file").arg(path));
+    }
+    // Decoding at 1/8 size is cheap and proves the file is an image OpenCV can read.
+    const cv::Mat probe =
+        cv::imread(QFile::encodeName(path).toStdString(), cv::IMREAD_REDUCED_GRAYSCALE_8);
+    if (probe.empty()) {
+      field.fail(WorldLoaderText::tr("%1 is not an image file that can be read").arg(path));
+    }
+    return path;
+  }
+
+  SurfaceSpec readFloor(const JsonField& field) const {
+    const JsonObjectReader o = field.object({"texture"});
+    return SurfaceSpec{0.0, readTexture(o.required("texture"), false)};
+  }
+
+  SurfaceSpec readCeiling(const JsonField& field) const {
+    const JsonObjectReader o = field.object({"height_m", "texture"});
+    return SurfaceSpec{o.required("height_m").positive(100.0),
+                       readTexture(o.required("texture"), false)};
+  }
+
+  CameraSpec readCamera(const JsonField& field) const {
+    const JsonObjectReader o = field.object({"width", "height", "hfov_deg", "vfov_deg", "height_m",
+                                             "noise_sigma", "motion_blur", "radial_k1", "color"});
+    CameraSpec c;
+    c.width = static_cast<int>(o.required("width").integer(16, 4096));
+    c.height = static_cast<int>(o.required("height").integer(16, 4096));
+    c.hfov_deg = o.required("hfov_deg").strictlyBetween(0.0, 180.0);
+    c.vfov_deg = o.required("vfov_deg").strictlyBetween(0.0, 180.0);
+    const JsonField height = o.required("height_m");
+    c.height_m = height.positive(kMaxSize_m);
+    if (c.height_m >= ceiling_m_) {
+      height.fail(WorldLoaderText::tr("%1 m is not below the ceiling (%2 m)")
+                      .arg(formatNumber(c.height_m), formatNumber(ceiling_m_)));
+    }
+    c.noise_sigma = o.required("noise_sigma").nonNegative(64.0);
+    if (auto blur = o.optional("motion_blur")) c.motion_blur = blur->nonNegative(1.0);
+    if (auto k1 = o.optional("radial_k1")) c.radial_k1 = k1->between(-1.0, 1.0);
+    if (auto color = o.optional("color")) c.color = color->boolean();
+    return c;
+  }
+
+  static RobotSpec readRobot(const JsonField& field) {
+    const JsonObjectReader o =
+        field.object({"max_speed_mps", "max_accel_mps2", "max_turn_dps", "latency_s",
+                      "odometry_noise", "max_turn_accel_dps2", "radius_m", "watchdog_s"});
+    RobotSpec r;
+    r.max_speed_mps = o.required("max_speed_mps").positive(10.0);
+    r.max_accel_mps2 = o.required("max_accel_mps2").positive(100.0);
+    r.max_turn_dps = o.required("max_turn_dps").positive(3600.0);
+    r.latency_s = o.required("latency_s").nonNegative(10.0);
+    r.odometry_noise = o.required("odometry_noise").nonNegative(1.0);
+    if (auto a = o.optional("max_turn_accel_dps2")) r.max_turn_accel_dps2 = a->positive(36000.0);
+    if (auto radius = o.optional("radius_m")) r.radius_m = radius->positive(5.0);
+    if (auto watchdog = o.optional("watchdog_s")) r.watchdog_s = watchdog->positive(60.0);
+    return r;
+  }
+
+  double readHeightBelowCeiling(const JsonField& field) const {
+    const double h = field.positive(kMaxSize_m);
+    if (h > ceiling_m_ + 1e-9) {
+      field.fail(WorldLoaderText::tr("%1 m is above the ceiling (%2 m)")
+                     .arg(formatNumber(h), formatNumber(ceiling_m_)));
+    }
+    return h;
+  }
+
+  Wall readWall(const JsonField& field) const {
+    const JsonObjectReader o = field.object({"from", "to", "height_m", "texture"});
+    Wall wall;
+    wall.from = o.required("from").point();
+    const JsonField to = o.required("to");
+    wall.to = to.point();
+    if (distance(wall.from, wall.to) < kMinWallLength_m) {
+      to.fail(WorldLoaderText::tr("the wall has no length (to equals from)"));
+    }
+    wall.height_m = ceiling_m_;
+    if (auto height = o.optional("height_m")) wall.height_m = readHeightBelowCeiling(*height);
+    wall.texture = readTexture(o.required("texture"), true);
+    return wall;
+  }
+
+  static void resolveRepeats(std::vector<Wall>& walls, const JsonField& list) {
+    const std::vector<Wall> original = walls;
+    for (size_t i = 0; i < walls.size(); ++i) {
+      const int target = original[i].texture.repeatOfWall;
+      if (target < 0) continue;
+      const JsonField field(QJsonValue(target),
+                            list.indexPath(static_cast<qsizetype>(i)) + ".texture.repeat_of");
+      if (target >= static_cast<int>(walls.size())) {
+        field.fail(WorldLoaderText::tr("wall %1 does not exist (the world has %2 walls)")
+                       .arg(target)
+                       .arg(walls.size()));
+      }
+      if (target == static_cast<int>(i)) {
+        field.fail(WorldLoaderText::tr("a wall cannot repeat its own texture"));
+      }
+      const int next = original[static_cast<size_t>(target)].texture.repeatOfWall;
+      if (next >= 0) {
+        field.fail(WorldLoaderText::tr("wall %1 itself repeats wall %2; name wall %2 here (no "
+                                       "chains of repeat_of)")
+                       .arg(target)
+                       .arg(next));
+      }
+      walls[i].texture = original[static_cast<size_t>(target)].texture;
+      walls[i].texture.repeatOfWall = target;
+    }
+  }
+
+  Box readBox(const JsonField& field) const {
+    const JsonObjectReader o = field.object({"center", "size_m", "yaw_deg", "texture"});
+    Box box;
+    box.center = o.required("center").point();
+    const JsonField size = o.required("size_m");
+    size.numbers(3);
+    const QJsonArray sizes = size.value().toArray();
+    box.size_x_m = JsonField(sizes[0], size.indexPath(0)).positive(kMaxSize_m);
+    box.size_z_m = JsonField(sizes[1], size.indexPath(1)).positive(kMaxSize_m);
+    box.height_m = readHeightBelowCeiling(JsonField(sizes[2], size.indexPath(2)));
+    if (auto yaw = o.optional("yaw_deg")) box.yaw_deg = yaw->between(-360.0, 360.0);
+    box.texture = readTexture(o.required("texture"), false);
+    return box;
+  }
+
+  Actor readActor(const JsonField& field) const {
+    const JsonObjectReader o = field.object(
+        {"kind", "path", "speed_mps", "start_s", "loop", "radius_m", "height_m", "texture"});
+    Actor actor;
+    const JsonField kind = o.required("kind");
+    actor.kind = kind.string();
+    if (actor.kind != QLatin1String("person")) {
+      kind.fail(
+          WorldLoaderText::tr("unknown actor kind \"%1\" (expected: person)").arg(actor.kind));
+    }
+    const JsonField path = o.required("path");
+    for (const JsonField& point : path.elements()) actor.path.push_back(point.point());
+    if (actor.path.empty()) path.fail(WorldLoaderText::tr("expected at least one point"));
+    actor.speed_mps = o.required("speed_mps").nonNegative(10.0);
+    actor.start_s = o.required("start_s").nonNegative(kMaxTime_s);
+    actor.loop = o.required("loop").boolean();
+    if (auto radius = o.optional("radius_m")) actor.radius_m = radius->positive(5.0);
+    if (auto height = o.optional("height_m")) actor.height_m = readHeightBelowCeiling(*height);
+    if (auto texture = o.optional("texture")) actor.texture = readTexture(*texture, false);
+    return actor;
+  }
+
+  Door readDoor(const JsonField& field, const std::vector<Wall>& walls) const {
+    const JsonObjectReader o =
+        field.object({"wall", "at_m", "width_m", "height_m", "opens_at_s", "texture"});
+    Door door;
+    const JsonField wallField = o.required("wall");
+    const auto index = wallField.integer(0, 1000000);
+    if (index >= static_cast<qint64>(walls.size())) {
+      wallField.fail(WorldLoaderText::tr("wall %1 does not exist (the world has %2 walls)")
+                         .arg(index)
+                         .arg(walls.size()));
+    }
+    door.wall = static_cast<int>(index);
+    const Wall& wall = walls[static_cast<size_t>(index)];
+    const double length = distance(wall.from, wall.to);
+    door.at_m = o.required("at_m").nonNegative(kMaxSize_m);
+    const JsonField width = o.required("width_m");
+    door.width_m = width.positive(kMaxSize_m);
+    if (door.at_m + door.width_m > length + 1e-9) {
+      width.fail(WorldLoaderText::tr("the door (from %1 m to %2 m along the wall) does not fit in "
+                                     "wall %3, which is %4 m long")
+                     .arg(formatNumber(door.at_m), formatNumber(door.at_m + door.width_m))
+                     .arg(index)
+                     .arg(formatNumber(length)));
+    }
+    if (auto height = o.optional("height_m")) {
+      door.height_m = height->positive(kMaxSize_m);
+      if (door.height_m > wall.height_m + 1e-9) {
+        height->fail(WorldLoaderText::tr("%1 m is higher than wall %2 (%3 m)")
+                         .arg(formatNumber(door.height_m))
+                         .arg(index)
+                         .arg(formatNumber(wall.height_m)));
+      }
+    } else {
+      door.height_m = std::min(door.height_m, wall.height_m);
+    }
+    door.opens_at_s = o.required("opens_at_s").between(-1.0, kMaxTime_s);
+    if (door.opens_at_s < 0.0) door.opens_at_s = -1.0;
+    if (auto texture = o.optional("texture")) door.texture = readTexture(*texture, false);
+    return door;
+  }
+
+  static void checkDoorOverlaps(const std::vector<Door>& doors,
+                                const std::vector<JsonField>& list) {
+    for (size_t i = 0; i < doors.size(); ++i) {
+      for (size_t j = 0; j < i; ++j) {
+        const Door& a = doors[i];
+        const Door& b = doors[j];
+        if (a.wall == b.wall && a.at_m < b.at_m + b.width_m && b.at_m < a.at_m + a.width_m) {
+          JsonField(list[i].value(), list[i].keyPath("at_m"))
+              .fail(
+                  WorldLoaderText::tr("the door overlaps doors[%1] on wall %2").arg(j).arg(a.wall));
+        }
+      }
+    }
+  }
+
+  static std::vector<LightingKey> readLighting(const JsonField& field) {
+    std::vector<LightingKey> keys;
+    for (const JsonField& element : field.elements()) {
+      const JsonObjectReader o = element.object({"t_s", "gain"});
+      LightingKey key;
+      const JsonField t = o.required("t_s");
+      key.t_s = t.nonNegative(kMaxTime_s);
+      if (!keys.empty() && key.t_s <= keys.back().t_s) {
+        t.fail(WorldLoaderText::tr("times must increase: %1 s is not after the previous key's %2 s")
+                   .arg(formatNumber(key.t_s), formatNumber(keys.back().t_s)));
+      }
+      key.gain = o.required("gain").positive(16.0);
+      keys.push_back(key);
+    }
+    return keys;
+  }
+
+  Marker readMarker(const JsonField& field) const {
+    const JsonObjectReader o = field.object({"at", "radius_m"});
+    const JsonField at = o.required("at");
+    at.numbers(3);
+    const QJsonArray xyz = at.value().toArray();
+    Marker marker;
+    marker.x_m = JsonField(xyz[0], at.indexPath(0))
+                     .between(-detail::kMaxCoordinate_m, detail::kMaxCoordinate_m);
+    marker.y_m = JsonField(xyz[1], at.indexPath(1)).between(0.0, ceiling_m_);
+    marker.z_m = JsonField(xyz[2], at.indexPath(2))
+                     .between(-detail::kMaxCoordinate_m, detail::kMaxCoordinate_m);
+    if (auto radius = o.optional("radius_m")) marker.radius_m = radius->positive(10.0);
+    return marker;
+  }
+
+  static RouteSpec readRoute(const JsonField& field) {
+    const JsonObjectReader o = field.object({"start", "waypoints"});
+    const JsonField start = o.required("start");
+    start.numbers(3);
+    const QJsonArray pose = start.value().toArray();
+    RouteSpec route;
+    route.start.x_m = JsonField(pose[0], start.indexPath(0))
+                          .between(-detail::kMaxCoordinate_m, detail::kMaxCoordinate_m);
+    route.start.z_m = JsonField(pose[1], start.indexPath(1))
+                          .between(-detail::kMaxCoordinate_m, detail::kMaxCoordinate_m);
+    route.start.heading_deg = JsonField(pose[2], start.indexPath(2)).between(-360.0, 360.0);
+    const JsonField waypoints = o.required("waypoints");
+    Vec2 previous{route.start.x_m, route.start.z_m};
+    for (const JsonField& element : waypoints.elements()) {
+      const Vec2 w = element.point();
+      if (distance(w, previous) < kSamePoint_m) {
+        element.fail(route.waypoints.empty()
+                         ? WorldLoaderText::tr("the first waypoint is the start position")
+                         : WorldLoaderText::tr("repeats the previous waypoint"));
+      }
+      route.waypoints.push_back(w);
+      previous = w;
+    }
+    if (route.waypoints.empty())
+      waypoints.fail(WorldLoaderText::tr("expected at least one waypoint"));
+    return route;
+  }
+
+  QString baseDir_;
+  double ceiling_m_ = 2.6;
+};
+
+std::optional<World> loadParsed(const QByteArray& json, const QString& errorName,
+                                const QString& sourcePath, const QString& baseDir,
+                                WorldError* error) {
+  auto refuse = [&](const QString& path, const QString& problem) -> std::optional<World> {
+    if (error) *error = WorldError{errorName, path, problem};
+    qCDebug(lcSim) << "refused world" << errorName << path << problem;
+    return std::nullopt;
+  };
+  QJsonParseError parseError;
+  const QJsonDocument document = QJsonDocument::fromJson(json, &parseError);
+  if (parseError.error != QJsonParseError::NoError) {
+    return refuse(QString(), WorldLoaderText::tr("invalid JSON at offset %1: %2")
+                                 .arg(parseError.offset)
+                                 .arg(parseError.errorString()));
+  }
+  if (!document.isObject()) {
+    return refuse(QString(), WorldLoaderText::tr("expected a JSON object at the top level"));
+  }
+  try {
+    World world = WorldReader(baseDir).read(document.object());
+    world.sourcePath = sourcePath;
+    return world;
+  } catch (const FieldError& e) {
+    return refuse(e.path, e.problem);
+  }
+}
+
+}  // namespace
+
+QString WorldError::message() const {
+  if (path.isEmpty()) return QStringLiteral("%1: %2").arg(file, problem);
+  return QStringLiteral("%1: %2: %3").arg(file, path, problem);
+}
+
+QString textureKindName(TextureKind kind) {
+  for (const KindName& k : kKindNames) {
+    if (k.kind == kind) return QString::fromLatin1(k.name);
+  }
+  return QString();
+}
+
+std::optional<TextureKind> textureKindFromName(QStringView name) {
+  for (const KindName& k : kKindNames) {
+    if (name == QLatin1String(k.name)) return k.kind;
+  }
+  return std::nullopt;
+}
+
+std::optional<World> loadWorldFromJson(const QByteArray& json, const QString& sourceName,
+                                       const QString& baseDir, WorldError* error) {
+  return loadParsed(json, sourceName, sourceName, baseDir, error);
+}
+
+QStringList builtinWorldNames() {
+  QStringList names;
+  const QStringList files =
+      QDir(QStringLiteral(":/worlds")).entryList({QStringLiteral("*.json")}, QDir::Files);
+  for (const QString& file : files) names << file.chopped(5);
+  names.sort();
+  return names;
+}
+
+std::optional<World> loadWorld(const QString& fileOrBuiltin, WorldError* error) {
+  auto refuse = [&](const QString& problem) -> std::optional<World> {
+    if (error) *error = WorldError{fileOrBuiltin, QString(), problem};
+    return std::nullopt;
+  };
+  if (fileOrBuiltin.startsWith(kBuiltinWorldPrefix)) {
+    const QString name = fileOrBuiltin.mid(kBuiltinWorldPrefix.size());
+    static const QRegularExpression valid(QStringLiteral("^[a-z0-9][a-z0-9-]*$"));
+    QFile file(QStringLiteral(":/worlds/%1.json").arg(name));
+    if (!valid.match(name).hasMatch() || !file.open(QIODevice::ReadOnly)) {
+      return refuse(WorldLoaderText::tr("no built-in world of this name (there are: %1)")
+                        .arg(builtinWorldNames().join(", ")));
+    }
+    return loadParsed(file.readAll(), fileOrBuiltin, fileOrBuiltin, QStringLiteral(":/worlds"),
+                      error);
+  }
+  const QFileInfo info(fileOrBuiltin);
+  if (!info.exists()) return refuse(WorldLoaderText::tr("no such file"));
+  if (!info.isFile()) return refuse(WorldLoaderText::tr("not a file"));
+  if (info.size() > kMaxFileBytes) {
+    return refuse(WorldLoaderText::tr("the file is too large for a world (%1 bytes; at most %2)")
+                      .arg(info.size())
+                      .arg(kMaxFileBytes));
+  }
+  QFile file(fileOrBuiltin);
+  if (!file.open(QIODevice::ReadOnly)) {
+    return refuse(WorldLoaderText::tr("cannot read: %1").arg(file.errorString()));
+  }
+  return loadParsed(file.readAll(), fileOrBuiltin, info.absoluteFilePath(), info.absolutePath(),
+                    error);
+}
+
+}  // namespace retrace::sim
