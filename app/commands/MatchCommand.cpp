@@ -1,0 +1,198 @@
+// `retrace match A B`: what the homing core sees between two images, for a user debugging them.
+#include <QCoreApplication>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonValue>
+#include <optional>
+
+#include "app/Command.h"
+#include "core/vision/CameraFile.h"
+#include "core/vision/FeatureExtractor.h"
+#include "core/vision/FeatureMatcher.h"
+#include "core/vision/ImageFile.h"
+#include "core/vision/MatchDrawing.h"
+#include "core/vision/MotionEstimator.h"
+#include "core/vision/PaperCamera.h"
+
+namespace retrace::app {
+
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("MatchCommand", text); }
+
+QString number(double value, int decimals = 2) { return QString::number(value, 'f', decimals); }
+
+}  // namespace
+
+class MatchCommand : public Command {
+ public:
+  QString name() const override { return QStringLiteral("match"); }
+
+  QString summary() const override {
+    return tr("Match two images: matches, inliers, direction φ, yaw, mean |Δu| and |Δv|.");
+  }
+
+  void addOptions(QCommandLineParser& parser) const override {
+    parser.addPositionalArgument(QStringLiteral("A"),
+                                 tr("The current view (camera 1), an image file."));
+    parser.addPositionalArgument(
+        QStringLiteral("B"),
+        tr("The reference view (camera 2), the same size. φ > 0: B was taken to the right of A."));
+    parser.addOption({QStringLiteral("camera"),
+                      tr("OpenCV calibration file (camera_matrix, distortion_coefficients, "
+                         "image_width, image_height). Without it a nominal camera is assumed: "
+                         "62.2° horizontal field of view, square pixels, centred."),
+                      tr("file")});
+    parser.addOption({QStringLiteral("features"), tr("Feature type: sift (default), orb or akaze."),
+                      tr("type"), QStringLiteral("sift")});
+    parser.addOption({QStringLiteral("out"),
+                      tr("Write both images side by side with the matches drawn (inliers green, "
+                         "outliers red) to this PNG file."),
+                      tr("file")});
+    parser.addOption({QStringLiteral("json"), tr("Print a JSON object instead of text.")});
+  }
+
+  int run(const QCommandLineParser& parser, Console& console) override {
+    const QStringList files = parser.positionalArguments();
+    if (files.size() != 2) {
+      return console.fail(kExitUsage,
+                          tr("expects two image files, A and B (got %1)").arg(files.size()));
+    }
+    const QString featureName = parser.value(QStringLiteral("features"));
+    const auto type = vision::parseFeatureType(featureName);
+    if (!type) {
+      return console.fail(
+          kExitUsage,
+          tr("--features: unknown feature type '%1' (use sift, orb or akaze)").arg(featureName));
+    }
+
+    QString error;
+    const cv::Mat a = vision::readImage(files[0], &error);
+    if (a.empty()) return console.fail(kExitUsage, error);
+    const cv::Mat b = vision::readImage(files[1], &error);
+    if (b.empty()) return console.fail(kExitUsage, error);
+    if (a.size() != b.size()) {
+      return console.fail(kExitUsage, tr("%1 is %2×%3 but %4 is %5×%6: the two images must have "
+                                         "the same size")
+                                          .arg(files[0])
+                                          .arg(a.cols)
+                                          .arg(a.rows)
+                                          .arg(files[1])
+                                          .arg(b.cols)
+                                          .arg(b.rows));
+    }
+
+    std::optional<vision::CameraCalibration> calibration;
+    const QString cameraFile = parser.value(QStringLiteral("camera"));
+    if (parser.isSet(QStringLiteral("camera"))) {
+      calibration = vision::readCameraFile(cameraFile, &error);
+      if (!calibration) return console.fail(kExitUsage, tr("--camera: %1").arg(error));
+      const CameraModel& c = calibration->camera;
+      if (c.width != a.cols || c.height != a.rows) {
+        return console.fail(kExitUsage, tr("--camera: %1 is calibrated for %2×%3 images but the "
+                                           "images are %4×%5")
+                                            .arg(cameraFile)
+                                            .arg(c.width)
+                                            .arg(c.height)
+                                            .arg(a.cols)
+                                            .arg(a.rows));
+      }
+    }
+
+    vision::FeatureExtractorParams extractorParams;
+    extractorParams.type = *type;
+    vision::FeatureExtractor extractor(extractorParams);
+    const vision::FeatureSet fa = extractor.extract(a);
+    const vision::FeatureSet fb = extractor.extract(b);
+    vision::FeatureMatcher matcher;
+    const std::vector<cv::DMatch> matches = matcher.match(fa, fb);
+    std::vector<cv::Point2f> pa, pb;
+    vision::matchedPoints(fa, fb, matches, pa, pb);
+
+    vision::MotionParams params;
+    const CameraModel nominal = vision::nominalCamera(a.cols, a.rows);
+    params.nominalCamera = nominal;
+    vision::MotionResult result;
+    if (calibration) {
+      CameraModel camera = calibration->camera;
+      if (calibration->needsFullDistortion()) {
+        // CameraModel carries k1, k2 only: remove the whole lens model here instead.
+        const auto ua = vision::undistortPixels(pa, *calibration);
+        const auto ub = vision::undistortPixels(pb, *calibration);
+        camera.k1 = camera.k2 = 0.0;
+        result = vision::estimateMotion(ua, ub, &camera, params);
+      } else {
+        result = vision::estimateMotion(pa, pb, &camera, params);
+      }
+    } else {
+      result = vision::estimateMotion(pa, pb, nullptr, params);
+    }
+    const vision::MotionEstimate& e = result.estimate;
+
+    const QString outFile = parser.value(QStringLiteral("out"));
+    if (parser.isSet(QStringLiteral("out"))) {
+      const cv::Mat picture = vision::drawMatchPicture(a, b, pa, pb, result.inlierMask);
+      if (!vision::writePng(outFile, picture, &error)) {
+        return console.fail(kExitUsage, tr("--out: %1").arg(error));
+      }
+    }
+
+    const bool phiKnown = e.geometryValid && !result.shortBaseline();
+    if (parser.isSet(QStringLiteral("json"))) {
+      QJsonObject o;
+      o[QStringLiteral("matches")] = e.matches;
+      o[QStringLiteral("inliers")] = e.inliers;
+      o[QStringLiteral("phi_deg")] = phiKnown ? QJsonValue(e.phi_deg) : QJsonValue();
+      o[QStringLiteral("yaw_deg")] = e.geometryValid ? QJsonValue(e.yaw_deg) : QJsonValue();
+      o[QStringLiteral("mean_du_px")] = e.mean_du_px;
+      o[QStringLiteral("mean_dv_px")] = e.mean_dv_px;
+      o[QStringLiteral("mean_duv_px")] = e.mean_duv_px;
+      o[QStringLiteral("calibrated")] = e.calibrated;
+      o[QStringLiteral("nominal_camera")] = !calibration.has_value();
+      console.out() << QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented));
+    } else {
+      QTextStream& out = console.out();
+      const QString unknown = tr("unknown");
+      out << "features: " << vision::featureTypeName(*type) << '\n';
+      out << "keypoints_a: " << fa.keypoints.size() << '\n';
+      out << "keypoints_b: " << fb.keypoints.size() << '\n';
+      out << "matches: " << e.matches << '\n';
+      out << "inliers: " << e.inliers << '\n';
+      out << "phi_deg: " << (phiKnown ? number(e.phi_deg) : unknown) << '\n';
+      out << "yaw_deg: " << (e.geometryValid ? number(e.yaw_deg) : unknown) << '\n';
+      out << "mean_du_px: " << number(e.mean_du_px) << '\n';
+      out << "mean_dv_px: " << number(e.mean_dv_px) << '\n';
+      out << "mean_duv_px: " << number(e.mean_duv_px) << '\n';
+      out << "calibrated: " << (e.calibrated ? "true" : "false") << '\n';
+      out << "nominal_camera: " << (calibration ? "false" : "true") << '\n';
+      if (calibration) {
+        const CameraModel& c = calibration->camera;
+        out << "camera: "
+            << tr("%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)")
+                   .arg(cameraFile, number(c.fx_px, 1), number(c.fy_px, 1), number(c.cx_px, 1),
+                        number(c.cy_px, 1))
+            << '\n';
+      } else {
+        out << "camera: "
+            << tr("nominal, assumed because no --camera was given: %1° horizontal field of view "
+                  "across %2 px (fx = fy = %3 px, centred); φ and yaw are approximate")
+                   .arg(number(vision::kPaperHfov_deg, 1))
+                   .arg(a.cols)
+                   .arg(number(nominal.fx_px, 1))
+            << '\n';
+      }
+      out << "geometry: "
+          << (result.problem == vision::MotionProblem::None
+                  ? tr("valid")
+                  : vision::describeProblem(result.problem))
+          << '\n';
+      if (parser.isSet(QStringLiteral("out"))) out << "picture: " << outFile << '\n';
+    }
+    console.out().flush();
+    return e.geometryValid ? kExitSuccess : kExitTaskFailed;
+  }
+};
+
+RETRACE_REGISTER_COMMAND(MatchCommand)
+
+}  // namespace retrace::app

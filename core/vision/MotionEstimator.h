@@ -1,0 +1,137 @@
+#pragma once
+
+#include <QString>
+#include <opencv2/core/matx.hpp>
+#include <opencv2/core/types.hpp>
+#include <optional>
+#include <vector>
+
+#include "core/CameraModel.h"
+#include "core/vision/FeatureExtractor.h"
+#include "core/vision/FeatureMatcher.h"
+#include "core/vision/MotionEstimate.h"
+#include "core/vision/PaperCamera.h"
+#include "core/vision/ReferenceFeatures.h"
+
+namespace retrace::vision {
+
+/// The robust estimator of the epipolar geometry.
+enum class RobustMethod {
+  Ransac,  ///< cv::RANSAC / cv::FM_RANSAC (deterministic: OpenCV seeds it the same every call)
+  Magsac,  ///< cv::USAC_MAGSAC (OpenCV 4.6 fixes its iterations at 1000)
+};
+
+/// Settings of the geometric verification. Pixel values are stated at the paper's camera
+/// (fx = 265.2 px) and multiplied by pixelScale() of the camera in use.
+struct MotionParams {
+  /// Fewest correspondences (and inliers) for the epipolar geometry; the paper's 8.
+  int minCorrespondences = 8;
+  double ransacThreshold_px = 1.0;  ///< epipolar distance of an inlier
+  /// The least-squares polish of E fits the points within this multiple of the threshold.
+  double refineBand = 2.0;
+  double confidence = 0.999;
+  int maxIterations = 1000;
+  RobustMethod method = RobustMethod::Ransac;
+  /// Below this median parallax (what is left of the flow once the estimated rotation is undone)
+  /// the translation cannot be told from noise: the baseline is too short for φ.
+  double minParallax_px = 0.75;
+  /// ... or below this multiple of the median epipolar residual (the noise of the matches).
+  double parallaxToNoise = 3.0;
+  /// The camera assumed for φ and yaw (E = Kᵀ F K) when no calibrated camera is given.
+  CameraModel nominalCamera = paperCamera();
+};
+
+/// Why an estimate carries no (or no complete) geometry.
+enum class MotionProblem {
+  None,
+  TooFewMatches,     ///< fewer correspondences than MotionParams::minCorrespondences
+  TooFewInliers,     ///< the robust fit kept fewer inliers than that
+  EstimationFailed,  ///< the robust fit or the decomposition found nothing
+  ShortBaseline,     ///< geometry valid, but the translation is unobservable: φ is set to 0
+  SizeMismatch,      ///< the two images (or the camera) differ in size
+  TypeMismatch,      ///< the two feature sets are of different types
+};
+
+/// One line saying what the problem means (translated); empty for None.
+QString describeProblem(MotionProblem problem);
+
+/// A MotionEstimate plus what produced it.
+struct MotionResult {
+  MotionEstimate estimate;
+  MotionProblem problem = MotionProblem::None;
+  /// True when the baseline is too short for φ: hold the last good heading. The inliers, yaw and
+  /// the mean displacements are still valid (estimate.geometryValid stays true).
+  bool shortBaseline() const { return problem == MotionProblem::ShortBaseline; }
+  double medianParallax_px = 0.0;  ///< median derotated flow over the inliers
+  /// Feature matches (queryIdx: current, trainIdx: reference); empty for the point API.
+  std::vector<cv::DMatch> matches;
+  std::vector<unsigned char> inlierMask;  ///< per correspondence: 1 for an inlier
+  cv::Matx33d R = cv::Matx33d::eye();     ///< X_reference = R · X_current + t
+  cv::Vec3d t = cv::Vec3d(0, 0, 0);       ///< unit length when the geometry is valid
+};
+
+/// Mean and median displacements between corresponding points (current minus reference).
+struct Displacement {
+  double mean_du_px = 0.0;
+  double mean_dv_px = 0.0;
+  double mean_duv_px = 0.0;
+  double median_du_px = 0.0;
+  int count = 0;
+};
+
+/// Displacements over the correspondences whose mask entry is non-zero (all when `mask` is
+/// empty).
+Displacement meanDisplacement(const std::vector<cv::Point2f>& current,
+                              const std::vector<cv::Point2f>& reference,
+                              const std::vector<unsigned char>& mask = {});
+
+/// The motion from the current view to the reference view, from point correspondences
+/// (current[i] ↔ reference[i], pixels). With a camera, the essential matrix (calibrated; points
+/// are undistorted first when the camera has k1/k2); without, the fundamental matrix picks the
+/// inliers and E = Kᵀ F K with params.nominalCamera gives φ and yaw (calibrated = false).
+MotionResult estimateMotion(const std::vector<cv::Point2f>& current,
+                            const std::vector<cv::Point2f>& reference, const CameraModel* camera,
+                            const MotionParams& params = {});
+
+/// Matches two feature sets, then estimateMotion() on the matched keypoints.
+MotionResult estimateMotion(const FeatureSet& current, const FeatureSet& reference,
+                            const CameraModel* camera, const MatchParams& matchParams = {},
+                            const MotionParams& params = {});
+
+/// Everything the per-frame path needs.
+struct MotionEstimatorSettings {
+  FeatureExtractorParams features;
+  MatchParams matching;
+  MotionParams motion;
+};
+
+/// The per-frame path of homing: extract the current frame's features once, match them against
+/// cached reference features, estimate the geometry. Holds its detector and matcher buffers, so
+/// nothing is reallocated per frame. One per thread.
+class MotionEstimator {
+ public:
+  /// `camera`: the calibrated camera; none means uncalibrated, with nominalCamera() of the
+  /// image size assumed for φ and yaw.
+  explicit MotionEstimator(std::optional<CameraModel> camera,
+                           MotionEstimatorSettings settings = {});
+
+  const std::optional<CameraModel>& camera() const { return camera_; }
+  const MotionEstimatorSettings& settings() const { return settings_; }
+
+  FeatureSet extract(const cv::Mat& image) { return extractor_.extract(image); }
+  ReferenceFeatures makeReference(const cv::Mat& image);
+
+  MotionResult estimate(const cv::Mat& currentImage, const ReferenceFeatures& reference);
+  /// With the current frame's features already extracted (e.g. to try several references).
+  MotionResult estimate(const FeatureSet& current, cv::Size currentSize,
+                        const ReferenceFeatures& reference);
+
+ private:
+  std::optional<CameraModel> camera_;
+  MotionEstimatorSettings settings_;
+  FeatureExtractor extractor_;
+  FeatureMatcher matcher_;
+  std::vector<cv::Point2f> currentPoints_, referencePoints_;
+};
+
+}  // namespace retrace::vision

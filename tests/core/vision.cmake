@@ -1,0 +1,13 @@
+# Vision primitives: features, matching, epipolar geometry, camera files, match pictures.
+set(_vision ${CMAKE_CURRENT_LIST_DIR})
+retrace_add_test(tst_motion_geometry SOURCES ${_vision}/tst_motion_geometry.cpp ${_vision}/VisionScene.h
+                 LIBS core LABELS unit)
+retrace_add_test(tst_displacement_geometry
+                 SOURCES ${_vision}/tst_displacement_geometry.cpp ${_vision}/VisionScene.h
+                 LIBS core LABELS unit)
+retrace_add_test(tst_feature_matching SOURCES ${_vision}/tst_feature_matching.cpp
+                 LIBS core LABELS unit TIMEOUT 180)
+retrace_add_test(tst_camera_file SOURCES ${_vision}/tst_camera_file.cpp LIBS core LABELS unit)
+retrace_add_test(tst_match_drawing SOURCES ${_vision}/tst_match_drawing.cpp LIBS core LABELS unit)
+retrace_add_test(tst_match_command SOURCES ${_vision}/tst_match_command.cpp
+                 LIBS core LABELS integration NEEDS_APP)
