@@ -430,7 +430,11 @@ void Renderer::Impl::paintHit(float* col, const Hit& h, double cx, double cz, do
       const float fp = (z * lateral_m + z * z / (drop * fy)) * tpm;
       sampleTexture<C>(t, float(cx + z * dx) * invTile, float(cz + z * dz) * invTile, fp, fp, tmp);
       float* p = col + v * C;
-      for (int c = 0; c < C; ++c) p[c] += alpha * (tmp[c] - p[c]);
+      if (alpha >= 1.0f) {
+        for (int c = 0; c < C; ++c) p[c] = tmp[c];
+      } else {
+        for (int c = 0; c < C; ++c) p[c] += alpha * (tmp[c] - p[c]);
+      }
     }
   }
   const float z = float(h.depth);
@@ -466,7 +470,12 @@ void Renderer::Impl::paintHit(float* col, const Hit& h, double cx, double cz, do
       }
     }
     float* p = col + v * C;
-    for (int c = 0; c < C; ++c) p[c] += alpha * (tmp[c] - p[c]);
+    if (alpha >= 1.0f) {
+      // Opaque: overwrite (rows hidden by the nearest opaque hit were never painted before).
+      for (int c = 0; c < C; ++c) p[c] = tmp[c];
+    } else {
+      for (int c = 0; c < C; ++c) p[c] += alpha * (tmp[c] - p[c]);
+    }
   }
 }
 

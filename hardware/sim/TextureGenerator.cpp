@@ -225,7 +225,7 @@ cv::Mat posters(cv::RNG& rng, int side, double tile_m) {
 }
 
 cv::Mat brick(cv::RNG& rng, int side) {
-  const cv::Vec3b mortar = jitter(rng, cv::Vec3b(175, 185, 190), 10);
+  const cv::Vec3b mortar = jitter(rng, cv::Vec3b(145, 152, 158), 10);
   cv::Mat img(side, side, CV_8UC3, cv::Scalar(mortar[0], mortar[1], mortar[2]));
   const cv::Vec3b base = jitter(rng, cv::Vec3b(60, 80, 150), 20);
   const int perRow = 8;  // even, so that mirroring a tile in x keeps the bond
@@ -236,7 +236,7 @@ cv::Mat brick(cv::RNG& rng, int side) {
   for (int r = 0; r < rows; ++r) {
     const int offset = (r % 2) * bw / 2;
     for (int k = -1; k < perRow; ++k) {
-      const cv::Vec3b c = jitter(rng, base, 45);
+      const cv::Vec3b c = jitter(rng, base, 20);
       const int x0 = k * bw + offset;
       for (int y = r * bh + gap / 2; y < (r + 1) * bh - (gap + 1) / 2; ++y) {
         for (int x = x0 + gap / 2; x < x0 + bw - (gap + 1) / 2; ++x) {
@@ -245,9 +245,9 @@ cv::Mat brick(cv::RNG& rng, int side) {
       }
     }
   }
-  modulate(img, fractalNoise(rng, side, 16, 16, 4, 0.7), 0.25);
+  modulate(img, fractalNoise(rng, side, 16, 16, 3, 0.5), 0.12);
   // Stains and chips so that bricks differ at every scale.
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 20; ++i) {
     const cv::Vec3b c = jitter(rng, i % 2 ? cv::Vec3b(40, 45, 60) : cv::Vec3b(170, 180, 200), 20);
     cv::circle(img, cv::Point(rng.uniform(0, side), rng.uniform(0, side)), rng.uniform(1, 5),
                cv::Scalar(c[0], c[1], c[2]), cv::FILLED, cv::LINE_AA);
@@ -285,7 +285,7 @@ cv::Mat wood(cv::RNG& rng, int side) {
 }
 
 cv::Mat noise(cv::RNG& rng, int side) {
-  cv::Mat n = fractalNoise(rng, side, 8, 8, 6, 0.6);
+  cv::Mat n = fractalNoise(rng, side, 8, 8, 5, 0.5);
   cv::Mat m = fractalNoise(rng, side, 4, 4, 3, 0.5);
   const cv::Vec3b a = randomColour(rng, 10, 120), b = randomColour(rng, 140, 250);
   cv::Mat img(side, side, CV_8UC3);
