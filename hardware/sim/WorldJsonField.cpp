@@ -12,21 +12,21 @@ namespace {
 QString typeName(const QJsonValue& value) {
   switch (value.type()) {
     case QJsonValue::Null:
-      return WorldLoaderText::tr("null");
+      return QCoreApplication::translate("WorldLoader", "null");
     case QJsonValue::Bool:
-      return WorldLoaderText::tr("true or false");
+      return QCoreApplication::translate("WorldLoader", "true or false");
     case QJsonValue::Double:
-      return WorldLoaderText::tr("a number");
+      return QCoreApplication::translate("WorldLoader", "a number");
     case QJsonValue::String:
-      return WorldLoaderText::tr("a string");
+      return QCoreApplication::translate("WorldLoader", "a string");
     case QJsonValue::Array:
-      return WorldLoaderText::tr("an array");
+      return QCoreApplication::translate("WorldLoader", "an array");
     case QJsonValue::Object:
-      return WorldLoaderText::tr("an object");
+      return QCoreApplication::translate("WorldLoader", "an object");
     case QJsonValue::Undefined:
       break;
   }
-  return WorldLoaderText::tr("nothing");
+  return QCoreApplication::translate("WorldLoader", "nothing");
 }
 
 }  // namespace
@@ -48,34 +48,40 @@ void JsonField::fail(const QString& problem) const { throw FieldError{path_, pro
 
 double JsonField::number() const {
   if (!value_.isDouble())
-    fail(WorldLoaderText::tr("expected a number, got %1").arg(typeName(value_)));
+    fail(QCoreApplication::translate("WorldLoader", "expected a number, got %1")
+             .arg(typeName(value_)));
   const double v = value_.toDouble();
-  if (!std::isfinite(v)) fail(WorldLoaderText::tr("expected a finite number"));
+  if (!std::isfinite(v))
+    fail(QCoreApplication::translate("WorldLoader", "expected a finite number"));
   return v;
 }
 
 double JsonField::positive(double max) const {
   const double v = number();
-  if (v <= 0.0) fail(WorldLoaderText::tr("must be positive (got %1)").arg(formatNumber(v)));
+  if (v <= 0.0)
+    fail(QCoreApplication::translate("WorldLoader", "must be positive (got %1)")
+             .arg(formatNumber(v)));
   if (v > max)
-    fail(
-        WorldLoaderText::tr("must be at most %1 (got %2)").arg(formatNumber(max), formatNumber(v)));
+    fail(QCoreApplication::translate("WorldLoader", "must be at most %1 (got %2)")
+             .arg(formatNumber(max), formatNumber(v)));
   return v;
 }
 
 double JsonField::nonNegative(double max) const {
   const double v = number();
-  if (v < 0.0) fail(WorldLoaderText::tr("must not be negative (got %1)").arg(formatNumber(v)));
+  if (v < 0.0)
+    fail(QCoreApplication::translate("WorldLoader", "must not be negative (got %1)")
+             .arg(formatNumber(v)));
   if (v > max)
-    fail(
-        WorldLoaderText::tr("must be at most %1 (got %2)").arg(formatNumber(max), formatNumber(v)));
+    fail(QCoreApplication::translate("WorldLoader", "must be at most %1 (got %2)")
+             .arg(formatNumber(max), formatNumber(v)));
   return v;
 }
 
 double JsonField::between(double min, double max) const {
   const double v = number();
   if (v < min || v > max) {
-    fail(WorldLoaderText::tr("must be between %1 and %2 (got %3)")
+    fail(QCoreApplication::translate("WorldLoader", "must be between %1 and %2 (got %3)")
              .arg(formatNumber(min), formatNumber(max), formatNumber(v)));
   }
   return v;
@@ -84,7 +90,8 @@ double JsonField::between(double min, double max) const {
 double JsonField::strictlyBetween(double min, double max) const {
   const double v = number();
   if (v <= min || v >= max) {
-    fail(WorldLoaderText::tr("must be greater than %1 and less than %2 (got %3)")
+    fail(QCoreApplication::translate("WorldLoader",
+                                     "must be greater than %1 and less than %2 (got %3)")
              .arg(formatNumber(min), formatNumber(max), formatNumber(v)));
   }
   return v;
@@ -92,13 +99,15 @@ double JsonField::strictlyBetween(double min, double max) const {
 
 std::int64_t JsonField::integer(std::int64_t min, std::int64_t max) const {
   if (!value_.isDouble())
-    fail(WorldLoaderText::tr("expected a whole number, got %1").arg(typeName(value_)));
+    fail(QCoreApplication::translate("WorldLoader", "expected a whole number, got %1")
+             .arg(typeName(value_)));
   const double v = value_.toDouble();
   if (!std::isfinite(v) || std::trunc(v) != v) {
-    fail(WorldLoaderText::tr("expected a whole number (got %1)").arg(formatNumber(v)));
+    fail(QCoreApplication::translate("WorldLoader", "expected a whole number (got %1)")
+             .arg(formatNumber(v)));
   }
   if (v < static_cast<double>(min) || v > static_cast<double>(max)) {
-    fail(WorldLoaderText::tr("must be between %1 and %2 (got %3)")
+    fail(QCoreApplication::translate("WorldLoader", "must be between %1 and %2 (got %3)")
              .arg(QString::number(min), QString::number(max), formatNumber(v)));
   }
   return static_cast<std::int64_t>(v);
@@ -110,13 +119,15 @@ std::uint32_t JsonField::seed() const {
 
 QString JsonField::string() const {
   if (!value_.isString())
-    fail(WorldLoaderText::tr("expected a string, got %1").arg(typeName(value_)));
+    fail(QCoreApplication::translate("WorldLoader", "expected a string, got %1")
+             .arg(typeName(value_)));
   return value_.toString();
 }
 
 bool JsonField::boolean() const {
   if (!value_.isBool())
-    fail(WorldLoaderText::tr("expected true or false, got %1").arg(typeName(value_)));
+    fail(QCoreApplication::translate("WorldLoader", "expected true or false, got %1")
+             .arg(typeName(value_)));
   return value_.toBool();
 }
 
@@ -124,7 +135,8 @@ std::vector<double> JsonField::numbers(qsizetype count) const {
   const QJsonArray array = value_.toArray();
   bool ok = value_.isArray() && array.size() == count;
   for (qsizetype i = 0; ok && i < array.size(); ++i) ok = array[i].isDouble();
-  if (!ok) fail(WorldLoaderText::tr("expected an array of %1 numbers").arg(count));
+  if (!ok)
+    fail(QCoreApplication::translate("WorldLoader", "expected an array of %1 numbers").arg(count));
   std::vector<double> result;
   for (qsizetype i = 0; i < array.size(); ++i) {
     result.push_back(JsonField(array[i], indexPath(i)).number());
@@ -142,7 +154,8 @@ Vec2 JsonField::point() const {
 
 std::vector<JsonField> JsonField::elements() const {
   if (!value_.isArray())
-    fail(WorldLoaderText::tr("expected an array, got %1").arg(typeName(value_)));
+    fail(QCoreApplication::translate("WorldLoader", "expected an array, got %1")
+             .arg(typeName(value_)));
   const QJsonArray array = value_.toArray();
   std::vector<JsonField> result;
   result.reserve(static_cast<size_t>(array.size()));
@@ -152,13 +165,14 @@ std::vector<JsonField> JsonField::elements() const {
 
 JsonObjectReader JsonField::object(const QStringList& allowedKeys) const {
   if (!value_.isObject())
-    fail(WorldLoaderText::tr("expected an object, got %1").arg(typeName(value_)));
+    fail(QCoreApplication::translate("WorldLoader", "expected an object, got %1")
+             .arg(typeName(value_)));
   const QJsonObject object = value_.toObject();
   for (auto it = object.begin(); it != object.end(); ++it) {
     if (!allowedKeys.contains(it.key())) {
-      throw FieldError{
-          keyPath(it.key()),
-          WorldLoaderText::tr("unknown key (expected one of: %1)").arg(allowedKeys.join(", "))};
+      throw FieldError{keyPath(it.key()), QCoreApplication::translate(
+                                              "WorldLoader", "unknown key (expected one of: %1)")
+                                              .arg(allowedKeys.join(", "))};
     }
   }
   return JsonObjectReader(object, *this);
@@ -169,7 +183,8 @@ JsonObjectReader::JsonObjectReader(QJsonObject object, JsonField self)
 
 JsonField JsonObjectReader::required(const QString& key) const {
   if (!object_.contains(key))
-    throw FieldError{self_.keyPath(key), WorldLoaderText::tr("required key is missing")};
+    throw FieldError{self_.keyPath(key),
+                     QCoreApplication::translate("WorldLoader", "required key is missing")};
   return JsonField(object_.value(key), self_.keyPath(key));
 }
 

@@ -3,7 +3,6 @@
 // Internal to the world loader: reading JSON values that know their path ("walls[3].to") so that
 // every refusal names the field. Not part of the public API.
 
-#include <QCoreApplication>
 #include <QJsonObject>
 #include <QJsonValue>
 #include <QString>
@@ -15,11 +14,6 @@
 #include "hardware/sim/World.h"
 
 namespace retrace::sim::detail {
-
-/// The translation context of every message of the world loader.
-class WorldLoaderText {
-  Q_DECLARE_TR_FUNCTIONS(WorldLoader)
-};
 
 /// Thrown while reading a world; caught by the loader and turned into a WorldError.
 struct FieldError {

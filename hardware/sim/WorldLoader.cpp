@@ -1,5 +1,6 @@
 #include "hardware/sim/WorldLoader.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -20,7 +21,6 @@ using detail::FieldError;
 using detail::formatNumber;
 using detail::JsonField;
 using detail::JsonObjectReader;
-using detail::WorldLoaderText;
 
 namespace {
 
@@ -65,7 +65,8 @@ class WorldReader {
          "boxes", "actors", "doors", "lighting", "markers", "route"});
     World world;
     world.name = top.required("name").string().trimmed();
-    if (world.name.isEmpty()) top.required("name").fail(WorldLoaderText::tr("must not be empty"));
+    if (world.name.isEmpty())
+      top.required("name").fail(QCoreApplication::translate("WorldLoader", "must not be empty"));
     if (auto seed = top.optional("seed")) world.seed = seed->seed();
     if (auto floor = top.optional("floor")) world.floor = readFloor(*floor);
     if (auto ceiling = top.optional("ceiling")) world.ceiling = readCeiling(*ceiling);
@@ -101,22 +102,24 @@ class WorldReader {
   static void readHeader(const QJsonObject& root) {
     const JsonField format(root.value("format"), QStringLiteral("format"));
     if (!root.contains("format")) {
-      format.fail(
-          WorldLoaderText::tr("required key is missing; a world file starts with "
-                              "\"format\": \"retrace-world\""));
+      format.fail(QCoreApplication::translate("WorldLoader",
+                                              "required key is missing; a world file starts with "
+                                              "\"format\": \"retrace-world\""));
     }
     if (format.string() != QLatin1String("retrace-world")) {
       format.fail(
-          WorldLoaderText::tr("expected \"retrace-world\" (got \"%1\")").arg(format.string()));
+          QCoreApplication::translate("WorldLoader", "expected \"retrace-world\" (got \"%1\")")
+              .arg(format.string()));
     }
     const JsonField version(root.value("version"), QStringLiteral("version"));
-    if (!root.contains("version")) version.fail(WorldLoaderText::tr("required key is missing"));
+    if (!root.contains("version"))
+      version.fail(QCoreApplication::translate("WorldLoader", "required key is missing"));
     const auto v = version.integer(1, 1000000);
     if (v != kFormatVersion) {
-      version.fail(
-          WorldLoaderText::tr("version %1 is not supported (this Retrace reads version %2)")
-              .arg(v)
-              .arg(kFormatVersion));
+      version.fail(QCoreApplication::translate(
+                       "WorldLoader", "version %1 is not supported (this Retrace reads version %2)")
+                       .arg(v)
+                       .arg(kFormatVersion));
     }
   }
 
@@ -125,17 +128,20 @@ class WorldReader {
     TextureSpec spec;
     if (auto repeat = o.optional("repeat_of")) {
       if (!onWall)
-        repeat->fail(WorldLoaderText::tr("repeat_of is allowed on a wall's texture only"));
-      o.requireOnly("repeat_of",
-                    WorldLoaderText::tr("a texture with repeat_of takes no other key (it is a copy "
-                                        "of the other wall's texture)"));
+        repeat->fail(QCoreApplication::translate("WorldLoader",
+                                                 "repeat_of is allowed on a wall's texture only"));
+      o.requireOnly("repeat_of", QCoreApplication::translate(
+                                     "WorldLoader",
+                                     "a texture with repeat_of takes no other key (it is a copy "
+                                     "of the other wall's texture)"));
       spec.repeatOfWall = static_cast<int>(repeat->integer(0, 1000000));
       return spec;
     }
     const JsonField kindField = o.required("kind");
     const auto kind = textureKindFromName(kindField.string());
     if (!kind) {
-      kindField.fail(WorldLoaderText::tr("unknown texture kind \"%1\" (expected one of: %2)")
+      kindField.fail(QCoreApplication::translate(
+                         "WorldLoader", "unknown texture kind \"%1\" (expected one of: %2)")
                          .arg(kindField.string(), kindNames().join(", ")));
     }
     spec.kind = *kind;
@@ -145,7 +151,8 @@ class WorldReader {
     } else {
       spec.seed = o.required("seed").seed();
       if (auto path = o.optional("path")) {
-        path->fail(WorldLoaderText::tr("path is only for textures of kind \"image\""));
+        path->fail(QCoreApplication::translate("WorldLoader",
+                                               "path is only for textures of kind \"image\""));
       }
     }
     if (auto tile = o.optional("tile_m")) spec.tile_m = tile->positive(kMaxSize_m);
@@ -154,18 +161,24 @@ class WorldReader {
 
   QString readImagePath(const JsonField& field) const {
     const QString relative = field.string();
-    if (relative.isEmpty()) field.fail(WorldLoaderText::tr("must not be empty"));
+    if (relative.isEmpty())
+      field.fail(QCoreApplication::translate("WorldLoader", "must not be empty"));
     const QString path = QDir::cleanPath(QDir(baseDir_).absoluteFilePath(relative));
     const QFileInfo info(path);
-    if (!info.exists()) field.fail(WorldLoaderText::tr("image file %1 does not exist").arg(path));
+    if (!info.exists())
+      field.fail(
+          QCoreApplication::translate("WorldLoader", "image file %1 does not exist").arg(path));
     if (!info.isFile() || !info.isReadable()) {
-      field.fail(WorldLoaderText::tr("image file %1 is not a readable file").arg(path));
+      field.fail(QCoreApplication::translate("WorldLoader", "image file %1 is not a readable file")
+                     .arg(path));
     }
     // Decoding at 1/8 size is cheap and proves the file is an image OpenCV can read.
     const cv::Mat probe =
         cv::imread(QFile::encodeName(path).toStdString(), cv::IMREAD_REDUCED_GRAYSCALE_8);
     if (probe.empty()) {
-      field.fail(WorldLoaderText::tr("%1 is not an image file that can be read").arg(path));
+      field.fail(
+          QCoreApplication::translate("WorldLoader", "%1 is not an image file that can be read")
+              .arg(path));
     }
     return path;
   }
@@ -192,7 +205,7 @@ class WorldReader {
     const JsonField height = o.required("height_m");
     c.height_m = height.positive(kMaxSize_m);
     if (c.height_m >= ceiling_m_) {
-      height.fail(WorldLoaderText::tr("%1 m is not below the ceiling (%2 m)")
+      height.fail(QCoreApplication::translate("WorldLoader", "%1 m is not below the ceiling (%2 m)")
                       .arg(formatNumber(c.height_m), formatNumber(ceiling_m_)));
     }
     c.noise_sigma = o.required("noise_sigma").nonNegative(64.0);
@@ -221,7 +234,7 @@ class WorldReader {
   double readHeightBelowCeiling(const JsonField& field) const {
     const double h = field.positive(kMaxSize_m);
     if (h > ceiling_m_ + 1e-9) {
-      field.fail(WorldLoaderText::tr("%1 m is above the ceiling (%2 m)")
+      field.fail(QCoreApplication::translate("WorldLoader", "%1 m is above the ceiling (%2 m)")
                      .arg(formatNumber(h), formatNumber(ceiling_m_)));
     }
     return h;
@@ -234,7 +247,8 @@ class WorldReader {
     const JsonField to = o.required("to");
     wall.to = to.point();
     if (distance(wall.from, wall.to) < kMinWallLength_m) {
-      to.fail(WorldLoaderText::tr("the wall has no length (to equals from)"));
+      to.fail(
+          QCoreApplication::translate("WorldLoader", "the wall has no length (to equals from)"));
     }
     wall.height_m = ceiling_m_;
     if (auto height = o.optional("height_m")) wall.height_m = readHeightBelowCeiling(*height);
@@ -250,19 +264,23 @@ class WorldReader {
       const JsonField field(QJsonValue(target),
                             list.indexPath(static_cast<qsizetype>(i)) + ".texture.repeat_of");
       if (target >= static_cast<int>(walls.size())) {
-        field.fail(WorldLoaderText::tr("wall %1 does not exist (the world has %2 walls)")
+        field.fail(QCoreApplication::translate("WorldLoader",
+                                               "wall %1 does not exist (the world has %2 walls)")
                        .arg(target)
                        .arg(walls.size()));
       }
       if (target == static_cast<int>(i)) {
-        field.fail(WorldLoaderText::tr("a wall cannot repeat its own texture"));
+        field.fail(
+            QCoreApplication::translate("WorldLoader", "a wall cannot repeat its own texture"));
       }
       const int next = original[static_cast<size_t>(target)].texture.repeatOfWall;
       if (next >= 0) {
-        field.fail(WorldLoaderText::tr("wall %1 itself repeats wall %2; name wall %2 here (no "
-                                       "chains of repeat_of)")
-                       .arg(target)
-                       .arg(next));
+        field.fail(
+            QCoreApplication::translate("WorldLoader",
+                                        "wall %1 itself repeats wall %2; name wall %2 here (no "
+                                        "chains of repeat_of)")
+                .arg(target)
+                .arg(next));
       }
       walls[i].texture = original[static_cast<size_t>(target)].texture;
       walls[i].texture.repeatOfWall = target;
@@ -292,11 +310,13 @@ class WorldReader {
     actor.kind = kind.string();
     if (actor.kind != QLatin1String("person")) {
       kind.fail(
-          WorldLoaderText::tr("unknown actor kind \"%1\" (expected: person)").arg(actor.kind));
+          QCoreApplication::translate("WorldLoader", "unknown actor kind \"%1\" (expected: person)")
+              .arg(actor.kind));
     }
     const JsonField path = o.required("path");
     for (const JsonField& point : path.elements()) actor.path.push_back(point.point());
-    if (actor.path.empty()) path.fail(WorldLoaderText::tr("expected at least one point"));
+    if (actor.path.empty())
+      path.fail(QCoreApplication::translate("WorldLoader", "expected at least one point"));
     actor.speed_mps = o.required("speed_mps").nonNegative(10.0);
     actor.start_s = o.required("start_s").nonNegative(kMaxTime_s);
     actor.loop = o.required("loop").boolean();
@@ -313,7 +333,8 @@ class WorldReader {
     const JsonField wallField = o.required("wall");
     const auto index = wallField.integer(0, 1000000);
     if (index >= static_cast<qint64>(walls.size())) {
-      wallField.fail(WorldLoaderText::tr("wall %1 does not exist (the world has %2 walls)")
+      wallField.fail(QCoreApplication::translate("WorldLoader",
+                                                 "wall %1 does not exist (the world has %2 walls)")
                          .arg(index)
                          .arg(walls.size()));
     }
@@ -324,19 +345,22 @@ class WorldReader {
     const JsonField width = o.required("width_m");
     door.width_m = width.positive(kMaxSize_m);
     if (door.at_m + door.width_m > length + 1e-9) {
-      width.fail(WorldLoaderText::tr("the door (from %1 m to %2 m along the wall) does not fit in "
-                                     "wall %3, which is %4 m long")
-                     .arg(formatNumber(door.at_m), formatNumber(door.at_m + door.width_m))
-                     .arg(index)
-                     .arg(formatNumber(length)));
+      width.fail(
+          QCoreApplication::translate("WorldLoader",
+                                      "the door (from %1 m to %2 m along the wall) does not fit in "
+                                      "wall %3, which is %4 m long")
+              .arg(formatNumber(door.at_m), formatNumber(door.at_m + door.width_m))
+              .arg(index)
+              .arg(formatNumber(length)));
     }
     if (auto height = o.optional("height_m")) {
       door.height_m = height->positive(kMaxSize_m);
       if (door.height_m > wall.height_m + 1e-9) {
-        height->fail(WorldLoaderText::tr("%1 m is higher than wall %2 (%3 m)")
-                         .arg(formatNumber(door.height_m))
-                         .arg(index)
-                         .arg(formatNumber(wall.height_m)));
+        height->fail(
+            QCoreApplication::translate("WorldLoader", "%1 m is higher than wall %2 (%3 m)")
+                .arg(formatNumber(door.height_m))
+                .arg(index)
+                .arg(formatNumber(wall.height_m)));
       }
     } else {
       door.height_m = std::min(door.height_m, wall.height_m);
@@ -355,8 +379,10 @@ class WorldReader {
         const Door& b = doors[j];
         if (a.wall == b.wall && a.at_m < b.at_m + b.width_m && b.at_m < a.at_m + a.width_m) {
           JsonField(list[i].value(), list[i].keyPath("at_m"))
-              .fail(
-                  WorldLoaderText::tr("the door overlaps doors[%1] on wall %2").arg(j).arg(a.wall));
+              .fail(QCoreApplication::translate("WorldLoader",
+                                                "the door overlaps doors[%1] on wall %2")
+                        .arg(j)
+                        .arg(a.wall));
         }
       }
     }
@@ -370,7 +396,8 @@ class WorldReader {
       const JsonField t = o.required("t_s");
       key.t_s = t.nonNegative(kMaxTime_s);
       if (!keys.empty() && key.t_s <= keys.back().t_s) {
-        t.fail(WorldLoaderText::tr("times must increase: %1 s is not after the previous key's %2 s")
+        t.fail(QCoreApplication::translate(
+                   "WorldLoader", "times must increase: %1 s is not after the previous key's %2 s")
                    .arg(formatNumber(key.t_s), formatNumber(keys.back().t_s)));
       }
       key.gain = o.required("gain").positive(16.0);
@@ -410,15 +437,17 @@ class WorldReader {
     for (const JsonField& element : waypoints.elements()) {
       const Vec2 w = element.point();
       if (distance(w, previous) < kSamePoint_m) {
-        element.fail(route.waypoints.empty()
-                         ? WorldLoaderText::tr("the first waypoint is the start position")
-                         : WorldLoaderText::tr("repeats the previous waypoint"));
+        element.fail(
+            route.waypoints.empty()
+                ? QCoreApplication::translate("WorldLoader",
+                                              "the first waypoint is the start position")
+                : QCoreApplication::translate("WorldLoader", "repeats the previous waypoint"));
       }
       route.waypoints.push_back(w);
       previous = w;
     }
     if (route.waypoints.empty())
-      waypoints.fail(WorldLoaderText::tr("expected at least one waypoint"));
+      waypoints.fail(QCoreApplication::translate("WorldLoader", "expected at least one waypoint"));
     return route;
   }
 
@@ -437,12 +466,14 @@ std::optional<World> loadParsed(const QByteArray& json, const QString& errorName
   QJsonParseError parseError;
   const QJsonDocument document = QJsonDocument::fromJson(json, &parseError);
   if (parseError.error != QJsonParseError::NoError) {
-    return refuse(QString(), WorldLoaderText::tr("invalid JSON at offset %1: %2")
-                                 .arg(parseError.offset)
-                                 .arg(parseError.errorString()));
+    return refuse(QString(),
+                  QCoreApplication::translate("WorldLoader", "invalid JSON at offset %1: %2")
+                      .arg(parseError.offset)
+                      .arg(parseError.errorString()));
   }
   if (!document.isObject()) {
-    return refuse(QString(), WorldLoaderText::tr("expected a JSON object at the top level"));
+    return refuse(QString(), QCoreApplication::translate(
+                                 "WorldLoader", "expected a JSON object at the top level"));
   }
   try {
     World world = WorldReader(baseDir).read(document.object());
@@ -498,23 +529,26 @@ std::optional<World> loadWorld(const QString& fileOrBuiltin, WorldError* error) 
     static const QRegularExpression valid(QStringLiteral("^[a-z0-9][a-z0-9-]*$"));
     QFile file(QStringLiteral(":/worlds/%1.json").arg(name));
     if (!valid.match(name).hasMatch() || !file.open(QIODevice::ReadOnly)) {
-      return refuse(WorldLoaderText::tr("no built-in world of this name (there are: %1)")
+      return refuse(QCoreApplication::translate("WorldLoader",
+                                                "no built-in world of this name (there are: %1)")
                         .arg(builtinWorldNames().join(", ")));
     }
     return loadParsed(file.readAll(), fileOrBuiltin, fileOrBuiltin, QStringLiteral(":/worlds"),
                       error);
   }
   const QFileInfo info(fileOrBuiltin);
-  if (!info.exists()) return refuse(WorldLoaderText::tr("no such file"));
-  if (!info.isFile()) return refuse(WorldLoaderText::tr("not a file"));
+  if (!info.exists()) return refuse(QCoreApplication::translate("WorldLoader", "no such file"));
+  if (!info.isFile()) return refuse(QCoreApplication::translate("WorldLoader", "not a file"));
   if (info.size() > kMaxFileBytes) {
-    return refuse(WorldLoaderText::tr("the file is too large for a world (%1 bytes; at most %2)")
+    return refuse(QCoreApplication::translate(
+                      "WorldLoader", "the file is too large for a world (%1 bytes; at most %2)")
                       .arg(info.size())
                       .arg(kMaxFileBytes));
   }
   QFile file(fileOrBuiltin);
   if (!file.open(QIODevice::ReadOnly)) {
-    return refuse(WorldLoaderText::tr("cannot read: %1").arg(file.errorString()));
+    return refuse(
+        QCoreApplication::translate("WorldLoader", "cannot read: %1").arg(file.errorString()));
   }
   return loadParsed(file.readAll(), fileOrBuiltin, info.absoluteFilePath(), info.absolutePath(),
                     error);
