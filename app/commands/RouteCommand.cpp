@@ -48,7 +48,7 @@ class RouteCommand : public Command {
       return console.fail(kExitUsage,
                           tr("unknown action '%1'; expected check or info").arg(action));
     }
-    const QString folder = args[1];
+    const QString folder = QDir::cleanPath(args[1]);
     const route::LoadResult loaded = route::RouteStorage::load(folder);
     if (!loaded.ok()) return console.fail(kExitUsage, loaded.error->toString());
     for (const QString& notice : loaded.notices)

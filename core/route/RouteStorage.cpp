@@ -145,8 +145,13 @@ QStringList RouteStorage::temporaryPaths(const QString& folder) {
 LoadResult RouteStorage::load(const QString& folderArgument, const LoadOptions& options) {
   FileSystem& fs = options.fileSystem ? *options.fileSystem : FileSystem::local();
   LoadResult result;
-  const QString display = QDir::cleanPath(folderArgument);
-  const QString folder = absolute(folderArgument);
+  // NAME.retrace/route.json names the route too.
+  const QFileInfo given(QDir::cleanPath(folderArgument));
+  const QString folderPath = given.isFile() && given.fileName() == routeJsonName()
+                                 ? given.path()
+                                 : QDir::cleanPath(folderArgument);
+  const QString display = folderPath;
+  const QString folder = absolute(folderPath);
   auto failWith = [&](RouteError error) {
     result.error = std::move(error);
     return result;

@@ -117,13 +117,17 @@ class TestRouteRoundTrip : public QObject {
              QStringList{QStringLiteral("r.retrace")});
   }
 
-  void folderMayBeGivenWithATrailingSlash() {
+  void folderMayBeGivenWithATrailingSlashOrAsItsRouteJson() {
     QTemporaryDir dir;
     const Route route = test::syntheticRoute(2);
     QVERIFY(RouteStorage::save(route, dir.filePath(QStringLiteral("a.retrace/"))).ok());
     const LoadResult loaded = RouteStorage::load(dir.filePath(QStringLiteral("a.retrace/")));
     QVERIFY2(loaded.ok(), test::why(loaded).constData());
     QVERIFY(*loaded.route == route);
+    const LoadResult byFile =
+        RouteStorage::load(dir.filePath(QStringLiteral("a.retrace/route.json")));
+    QVERIFY2(byFile.ok(), test::why(byFile).constData());
+    QVERIFY(*byFile.route == route);
   }
 
   void savingAgainLinksUnchangedImagesAndEncodesChangedOnes() {
