@@ -77,11 +77,17 @@ bool LocalFileSystem::linkOrCopy(const QString& from, const QString& to, QString
   fs::create_hard_link(toPath(from), toPath(to), code);
   if (!code) return true;
   // No hard links here (another device, a FAT stick): copy the bytes durably instead.
+  return LocalFileSystem::copyFile(from, to, error);
+}
+
+bool LocalFileSystem::copyFile(const QString& from, const QString& to, QString* error) {
+  std::error_code code;
+  if (fs::exists(toPath(to), code)) return fail(error, tr("the destination already exists"));
   QFile source(from);
   if (!source.open(QIODevice::ReadOnly)) return fail(error, source.errorString());
   const QByteArray data = source.readAll();
   if (source.error() != QFileDevice::NoError) return fail(error, source.errorString());
-  return writeFile(to, data, error);
+  return LocalFileSystem::writeFile(to, data, error);
 }
 
 bool LocalFileSystem::rename(const QString& from, const QString& to, QString* error) {

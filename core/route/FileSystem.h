@@ -22,8 +22,12 @@ class FileSystem {
   /// one, and the data is on the disk (fsync) before this returns.
   virtual bool writeFile(const QString& path, const QByteArray& data, QString* error) = 0;
   /// Makes `to` a copy of the existing file `from`: a hard link where the file system allows
-  /// one, a durable copy otherwise. `to` must not exist.
+  /// one, a durable copy otherwise. `to` must not exist. Only for files whose other name is
+  /// about to go away (the previous copy of a route being saved again), so that no two routes
+  /// share a file that a program editing it in place would change in both.
   virtual bool linkOrCopy(const QString& from, const QString& to, QString* error) = 0;
+  /// Copies the existing file `from` to `to` durably; `to` must not exist.
+  virtual bool copyFile(const QString& from, const QString& to, QString* error) = 0;
   /// Renames a file or directory; `to` must not exist.
   virtual bool rename(const QString& from, const QString& to, QString* error) = 0;
   /// Removes a file or a directory with everything in it. A path that does not exist is removed.
@@ -42,6 +46,7 @@ class LocalFileSystem : public FileSystem {
   bool makeDirectory(const QString& path, QString* error) override;
   bool writeFile(const QString& path, const QByteArray& data, QString* error) override;
   bool linkOrCopy(const QString& from, const QString& to, QString* error) override;
+  bool copyFile(const QString& from, const QString& to, QString* error) override;
   bool rename(const QString& from, const QString& to, QString* error) override;
   bool removeTree(const QString& path, QString* error) override;
   void syncDirectory(const QString& path) override;

@@ -14,8 +14,8 @@ class FileSystem;
 /// The autosave of a route being taught. Each waypoint is on disk when append() returns: its image
 /// is written and flushed first, then route.json is replaced atomically. After a crash or a
 /// pulled cable, the journal folder is a valid route of every waypoint appended before, which
-/// recover() loads. finish() saves the route to its destination (linking the journal's images,
-/// not encoding them again) and removes the journal.
+/// recover() loads. finish() saves the route to its destination (reusing the journal's image
+/// files, not encoding them again) and removes the journal.
 ///
 /// The journal folder has the layout of a route folder. It should not be the destination itself,
 /// so that teaching again over an existing route never damages it before the new one is saved.

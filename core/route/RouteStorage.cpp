@@ -353,7 +353,11 @@ SaveResult RouteStorage::save(const Route& route, const QString& folderArgument,
       QString readReason;
       const auto bytes = readFile(known->path, &readReason);
       if (bytes && sha1(*bytes) == known->fileSha1) {
-        if (!fs.linkOrCopy(known->path, target, &reason)) {
+        // Link only files of the previous copy, which goes away; copy anything else (another
+        // route, a journal) so that no two routes share a file.
+        const bool ownFile = known->path.startsWith(folder + QLatin1Char('/'));
+        if (!(ownFile ? fs.linkOrCopy(known->path, target, &reason)
+                      : fs.copyFile(known->path, target, &reason))) {
           return abandon(
               QDir::toNativeSeparators(target), field,
               QCoreApplication::translate("RouteStorage", "cannot link or copy %1 here: %2")

@@ -41,7 +41,7 @@ struct SaveResult {
   std::optional<RouteError> error;
   QStringList notices;    ///< problems that did not fail the save (a leftover not removed)
   int imagesEncoded = 0;  ///< images written as new PNG files
-  int imagesLinked = 0;   ///< unchanged image files linked or copied from where they were
+  int imagesLinked = 0;   ///< image files reused (linked or copied) instead of encoded
   /// After a successful save, where each waypoint's image now lies (see adoptSavedImages()).
   std::vector<ImageFileOrigin> origins;
   bool ok() const { return !error.has_value(); }
@@ -62,9 +62,10 @@ class RouteStorage {
   /// included. The error names route.json or the image file, the field and the problem.
   static LoadResult load(const QString& folder, const LoadOptions& options = {});
 
-  /// Validates `route` and saves it atomically to `folder`, whose parent must exist. Images whose
-  /// origin still holds the same pixels are linked instead of encoded again; the feature cache of
-  /// the previous copy is kept for the images that remain.
+  /// Validates `route` and saves it atomically to `folder`, whose parent must exist. An image
+  /// whose pixels a known file still holds (ImageFileOrigin) reuses that file instead of being
+  /// encoded again: hard-linked from the previous copy of `folder`, copied from anywhere else.
+  /// The feature cache of the previous copy is kept for the images that remain.
   static SaveResult save(const Route& route, const QString& folder,
                          const SaveOptions& options = {});
 

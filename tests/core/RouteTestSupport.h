@@ -110,6 +110,9 @@ class ScriptedFileSystem : public route::LocalFileSystem {
     return step(QStringLiteral("link ") + to, error) &&
            LocalFileSystem::linkOrCopy(from, to, error);
   }
+  bool copyFile(const QString& from, const QString& to, QString* error) override {
+    return step(QStringLiteral("copy ") + to, error) && LocalFileSystem::copyFile(from, to, error);
+  }
   bool rename(const QString& from, const QString& to, QString* error) override {
     return step(QStringLiteral("rename ") + from + QStringLiteral(" -> ") + to, error) &&
            LocalFileSystem::rename(from, to, error);

@@ -4,6 +4,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <cstring>
+#include <filesystem>
 
 #include "core/route/RouteJson.h"
 #include "core/route/RouteStorage.h"
@@ -154,6 +155,24 @@ class TestRouteRoundTrip : public QObject {
     QCOMPARE(again.imagesEncoded, 0);
     QCOMPARE(again.imagesLinked, 4);
     QVERIFY(*RouteStorage::load(folder).route == route);
+  }
+
+  void saveAsCopiesTheFilesSoThatNoTwoRoutesShareOne() {
+    QTemporaryDir dir;
+    const QString a = dir.filePath(QStringLiteral("a.retrace"));
+    const QString b = dir.filePath(QStringLiteral("b.retrace"));
+    QVERIFY(RouteStorage::save(test::syntheticRoute(3), a).ok());
+    const Route route = *RouteStorage::load(a).route;
+    const SaveResult saved = RouteStorage::save(route, b);
+    QVERIFY(saved.ok());
+    QCOMPARE(saved.imagesLinked, 3);  // reused, not encoded again
+    QCOMPARE(saved.imagesEncoded, 0);
+    for (const QString& folder : {a, b}) {
+      const QString png = folder + QStringLiteral("/images/0001.png");
+      QCOMPARE(std::filesystem::hard_link_count(QFile::encodeName(png).toStdString()),
+               std::uintmax_t(1));
+    }
+    QVERIFY(*RouteStorage::load(b).route == route);
   }
 
   void anOriginWhoseFileChangedIsNotTrusted() {
