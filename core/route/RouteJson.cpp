@@ -5,6 +5,7 @@
 #include <QJsonDocument>
 #include <QJsonParseError>
 #include <QRegularExpression>
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
@@ -314,12 +315,18 @@ std::optional<RouteError> parseRouteJson(const QByteArray& bytes, const QString&
   QJsonParseError parseError;
   const QJsonDocument document = QJsonDocument::fromJson(bytes, &parseError);
   if (parseError.error != QJsonParseError::NoError) {
-    return RouteError{
-        file, QString(),
-        QCoreApplication::translate("RouteJson", "not valid JSON at byte %1 of %2: %3")
-            .arg(parseError.offset)
-            .arg(bytes.size())
-            .arg(parseError.errorString())};
+    const qsizetype offset = std::min<qsizetype>(parseError.offset, bytes.size());
+    const QByteArray before = bytes.left(offset);
+    const qsizetype line = before.count('\n') + 1;
+    const qsizetype column = before.size() - (before.lastIndexOf('\n') + 1) + 1;
+    return RouteError{file, QString(),
+                      QCoreApplication::translate(
+                          "RouteJson", "not valid JSON at line %1, column %2 (byte %3 of %4): %5")
+                          .arg(line)
+                          .arg(column)
+                          .arg(offset)
+                          .arg(bytes.size())
+                          .arg(parseError.errorString())};
   }
   if (!document.isObject()) {
     return RouteError{file, QString(),

@@ -75,7 +75,7 @@ class TestRouteCli : public QObject {
     QTest::newRow("missing image") << "image"
                                    << "/route.json: waypoints[1].image: the image file";
     QTest::newRow("truncated") << "truncated"
-                               << "/route.json: not valid JSON at byte";
+                               << "/route.json: not valid JSON at line";
   }
 
   void brokenRouteIsOneLineAndExitTwo() {

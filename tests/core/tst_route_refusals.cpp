@@ -147,7 +147,7 @@ class TestRouteRefusals : public QObject {
     QTest::addColumn<QString>("file");  // relative to the route folder; empty: the folder
     QTest::addColumn<QString>("message");
     const QString json = QStringLiteral("/route.json");
-    QTest::newRow("truncated route.json") << "truncated" << json << ": not valid JSON at byte ";
+    QTest::newRow("truncated route.json") << "truncated" << json << ": not valid JSON at line ";
     QTest::newRow("not an object") << "not an object" << json << ": expected a JSON object";
     QTest::newRow("no route.json") << "no route.json" << json << ": the file does not exist";
     QTest::newRow("no folder") << "no folder"
