@@ -1,0 +1,87 @@
+#include "core/dataset/DatasetJson.h"
+
+#include <QCoreApplication>
+#include <QFile>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+namespace retrace::dataset {
+
+namespace {
+QString tr(const char* text) { return QCoreApplication::translate("DatasetJson", text); }
+constexpr const char* kFormat = "retrace-dataset";
+constexpr int kVersion = 1;
+}  // namespace
+
+QJsonObject completionJson(bool complete, std::uint64_t frames, std::uint64_t dropped,
+                           const QString& failure) {
+  QJsonObject o{
+      {"complete", complete}, {"frames", qint64(frames)}, {"frames_dropped", qint64(dropped)}};
+  if (!failure.isEmpty()) o["failure"] = failure;
+  return o;
+}
+
+bool writeDatasetInfo(const QString& path, const DatasetInfo& info, const QJsonObject& recording,
+                      QString* error) {
+  const CameraModel& c = info.camera;
+  QJsonObject camera{{"width", c.width}, {"height", c.height}, {"fx_px", c.fx_px},
+                     {"fy_px", c.fy_px}, {"cx_px", c.cx_px},   {"cy_px", c.cy_px},
+                     {"k1", c.k1},       {"k2", c.k2}};
+  QJsonObject root{{"format", kFormat},     {"version", kVersion},
+                   {"source", info.source}, {"camera_uri", info.camera_uri},
+                   {"camera", camera},      {"world", info.world},
+                   {"route", info.route},   {"notes", info.notes},
+                   {"recording", recording}};
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly) || file.write(QJsonDocument(root).toJson()) < 0 ||
+      !file.commit()) {
+    if (error) *error = tr("%1: cannot be written: %2").arg(path, file.errorString());
+    return false;
+  }
+  return true;
+}
+
+bool readDatasetInfo(const QString& path, DatasetInfo* info, QString* error) {
+  auto fail = [&](const QString& message) {
+    if (error) *error = tr("%1: %2").arg(path, message);
+    return false;
+  };
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly)) return fail(file.errorString());
+  QJsonParseError parseError;
+  const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parseError);
+  if (!doc.isObject()) {
+    return fail(tr("not JSON: %1 at byte %2").arg(parseError.errorString()).arg(parseError.offset));
+  }
+  const QJsonObject root = doc.object();
+  if (root["format"].toString() != QLatin1String(kFormat)) {
+    return fail(tr("'format' must be \"%1\"").arg(kFormat));
+  }
+  if (root["version"].toInt(-1) != kVersion) {
+    return fail(tr("'version' %1 is not supported (expected %2)")
+                    .arg(root["version"].toVariant().toString())
+                    .arg(kVersion));
+  }
+  const QJsonObject camera = root["camera"].toObject();
+  for (const char* key : {"width", "height", "fx_px", "fy_px", "cx_px", "cy_px"}) {
+    if (!camera[key].isDouble()) return fail(tr("'camera.%1' is missing or not a number").arg(key));
+  }
+  CameraModel& c = info->camera;
+  c.width = camera["width"].toInt();
+  c.height = camera["height"].toInt();
+  if (c.width <= 0 || c.height <= 0) return fail(tr("'camera' must have a positive size"));
+  c.fx_px = camera["fx_px"].toDouble();
+  c.fy_px = camera["fy_px"].toDouble();
+  c.cx_px = camera["cx_px"].toDouble();
+  c.cy_px = camera["cy_px"].toDouble();
+  c.k1 = camera["k1"].toDouble();
+  c.k2 = camera["k2"].toDouble();
+  info->source = root["source"].toString();
+  info->camera_uri = root["camera_uri"].toString();
+  info->world = root["world"].toString();
+  info->route = root["route"].toString();
+  info->notes = root["notes"].toString();
+  return true;
+}
+
+}  // namespace retrace::dataset

@@ -1,0 +1,19 @@
+#pragma once
+
+#include <QString>
+
+#include "core/CameraModel.h"
+
+namespace retrace::route {
+
+struct Route;
+
+/// Whether a replay may use `camera` for `route`: its resolution and intrinsics (fx, fy, cx, cy
+/// within 1 %, k1 and k2 within 0.01) must be the route's. With `allowRescale` (the user asked
+/// for it) a camera of another resolution or calibration is accepted, as long as its aspect ratio
+/// is the route's: images are then rescaled to the route's size. False with one translated line
+/// in *error saying what differs.
+bool checkCameraMatchesRoute(const CameraModel& camera, const Route& route, bool allowRescale,
+                             QString* error);
+
+}  // namespace retrace::route

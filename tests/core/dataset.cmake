@@ -1,0 +1,4 @@
+retrace_add_test(tst_dataset_roundtrip SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_dataset_roundtrip.cpp
+                 LIBS core LABELS unit)
+retrace_add_test(tst_recorded_replay SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_recorded_replay.cpp
+                 LIBS hardware LABELS integration NEEDS_APP TIMEOUT 600)
