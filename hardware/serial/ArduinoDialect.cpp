@@ -1,0 +1,106 @@
+#include "hardware/serial/ArduinoDialect.h"
+
+#include <QCoreApplication>
+#include <cmath>
+
+namespace retrace::hw::serial {
+
+using namespace arduino;
+
+namespace {
+QString tr(const char* text) { return QCoreApplication::translate("ArduinoRobot", text); }
+constexpr size_t kMaxPending = 16;
+constexpr double kImplausible_mps = 5.0;  // an encoder jump faster than this is garbage
+}  // namespace
+
+void ArduinoDialect::reset() {
+  parser_.reset();
+  pending_s_.clear();
+  havePrevious_ = false;
+}
+
+QByteArray ArduinoDialect::sent(QByteArray command) {
+  if (pending_s_.size() < kMaxPending) pending_s_.push_back(now_s_);
+  return command;
+}
+
+QByteArray ArduinoDialect::startSequence() { return sent(encodeMotorTargets(0, 0)); }
+
+QByteArray ArduinoDialect::driveCommand(double v_mps, double w_dps, QString* clamped) {
+  double left = 0.0, right = 0.0;
+  wheelSpeedsFromTwist(v_mps, w_dps, base_.base_m, &left, &right);
+  if (clampWheelSpeeds(base_.max_wheel_mps, &left, &right) && clamped) {
+    *clamped = tr("arduino: v=%1 m/s, w=%2 deg/s needs a wheel faster than max_wheel_mps=%3; "
+                  "both wheels scaled down")
+                   .arg(v_mps)
+                   .arg(w_dps)
+                   .arg(base_.max_wheel_mps);
+  }
+  return sent(encodeMotorTargets(ticksPerFrame(left, base_.ticks_per_m, base_.pid_rate_hz),
+                                 ticksPerFrame(right, base_.ticks_per_m, base_.pid_rate_hz)));
+}
+
+QByteArray ArduinoDialect::stopCommand() { return sent(encodeMotorTargets(0, 0)); }
+
+QByteArray ArduinoDialect::pollCommand(double now_s) {
+  now_s_ = now_s;
+  return sent(encodeReadEncoders());
+}
+
+void ArduinoDialect::checkTimeouts(double now_s, std::vector<SerialEvent>* events) {
+  now_s_ = now_s;
+  if (!pending_s_.empty() && now_s - pending_s_.front() > base_.reply_timeout_ms / 1000.0) {
+    SerialEvent e;
+    e.kind = SerialEvent::Kind::BadData;
+    e.message = tr("no reply within %1 ms").arg(base_.reply_timeout_ms);
+    events->push_back(e);
+    pending_s_.clear();
+  }
+}
+
+void ArduinoDialect::consume(const QByteArray& bytes, double now_s,
+                             std::vector<SerialEvent>* events) {
+  now_s_ = now_s;
+  for (const Reply& r : parser_.feed(bytes)) {
+    if (r.kind == Reply::Kind::Garbage) {
+      SerialEvent e;
+      e.kind = SerialEvent::Kind::BadData;
+      e.message = tr("unexpected reply '%1'").arg(QString::fromLatin1(r.text.left(32)));
+      events->push_back(e);
+      continue;
+    }
+    if (!pending_s_.empty()) pending_s_.pop_front();
+    if (r.kind == Reply::Kind::Invalid) {
+      SerialEvent e;
+      e.kind = SerialEvent::Kind::BadData;
+      e.message = tr("the firmware answered 'Invalid Command' (is it ros_arduino_bridge?)");
+      events->push_back(e);
+      continue;
+    }
+    events->push_back({SerialEvent::Kind::ValidData});
+    if (r.kind != Reply::Kind::Encoders) continue;
+    if (havePrevious_) {
+      const double dl = double(r.left - previousLeft_) / base_.ticks_per_m;
+      const double dr = double(r.right - previousRight_) / base_.ticks_per_m;
+      const double dt = std::max(now_s - previousAt_s_, 1e-3);
+      if (std::max(std::abs(dl), std::abs(dr)) / dt > kImplausible_mps) {
+        SerialEvent e;
+        e.kind = SerialEvent::Kind::BadData;
+        e.message = tr("implausible encoder jump %1 %2").arg(r.left).arg(r.right);
+        events->push_back(e);
+      } else {
+        SerialEvent t;
+        t.kind = SerialEvent::Kind::WheelTravel;
+        t.left_m = dl;
+        t.right_m = dr;
+        events->push_back(t);
+      }
+    }
+    havePrevious_ = true;
+    previousLeft_ = r.left;
+    previousRight_ = r.right;
+    previousAt_s_ = now_s;
+  }
+}
+
+}  // namespace retrace::hw::serial

@@ -1,0 +1,93 @@
+#include "hardware/serial/KobukiDialect.h"
+
+#include <QCoreApplication>
+#include <algorithm>
+#include <numbers>
+
+namespace retrace::hw::serial {
+
+using namespace kobuki;
+
+namespace {
+QString tr(const char* text) { return QCoreApplication::translate("KobukiRobot", text); }
+constexpr double kBatteryEmpty_V = 13.2;
+constexpr double kBatteryFull_V = 16.7;
+}  // namespace
+
+void KobukiDialect::reset() {
+  parser_.reset();
+  havePrevious_ = false;
+}
+
+QByteArray KobukiDialect::driveCommand(double v_mps, double w_dps, QString* clamped) {
+  double left = 0.0, right = 0.0;
+  wheelSpeedsFromTwist(v_mps, w_dps, kWheelBase_m, &left, &right);
+  if (!clampWheelSpeeds(kMaxWheelSpeed_mmps / 1000.0, &left, &right))
+    return encodeBaseControl(baseControlFromTwist(v_mps, w_dps, kWheelBase_m));
+  if (clamped) {
+    *clamped = tr("kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both "
+                  "wheels scaled down")
+                   .arg(v_mps)
+                   .arg(w_dps)
+                   .arg(kMaxWheelSpeed_mmps);
+  }
+  const double v = (left + right) / 2.0;
+  const double w = (left - right) / kWheelBase_m * 180.0 / std::numbers::pi;
+  return encodeBaseControl(baseControlFromTwist(v, w, kWheelBase_m));
+}
+
+QByteArray KobukiDialect::stopCommand() { return encodeBaseControl({0, 0}); }
+
+void KobukiDialect::consume(const QByteArray& bytes, double now_s,
+                            std::vector<SerialEvent>* events) {
+  (void)now_s;
+  const std::vector<BasicSensors> frames = parser_.feed(bytes);
+  const int bad = parser_.badChecksums() + parser_.skippedBytes();
+  if (bad != reportedBad_) {
+    SerialEvent e;
+    e.kind = SerialEvent::Kind::BadData;
+    e.message = tr("%1 bad checksums, %2 bytes skipped so far")
+                    .arg(parser_.badChecksums())
+                    .arg(parser_.skippedBytes());
+    events->push_back(e);
+    reportedBad_ = bad;
+  }
+  for (const BasicSensors& s : frames) {
+    events->push_back({SerialEvent::Kind::ValidData});
+    if (havePrevious_) {
+      SerialEvent t;
+      t.kind = SerialEvent::Kind::WheelTravel;
+      t.left_m = ticksToMetres(tickDelta(previousLeft_, s.leftEncoder));
+      t.right_m = ticksToMetres(tickDelta(previousRight_, s.rightEncoder));
+      events->push_back(t);
+    }
+    havePrevious_ = true;
+    previousLeft_ = s.leftEncoder;
+    previousRight_ = s.rightEncoder;
+    SerialEvent battery;
+    battery.kind = SerialEvent::Kind::Battery;
+    battery.battery_pct = std::clamp(
+        (s.battery_dV / 10.0 - kBatteryEmpty_V) / (kBatteryFull_V - kBatteryEmpty_V) * 100.0, 0.0,
+        100.0);
+    events->push_back(battery);
+    if (s.wheelDrop & (kDropLeft | kDropRight)) {
+      SerialEvent f;
+      f.kind = SerialEvent::Kind::Fault;
+      f.fault = RobotFault::WheelDrop;
+      f.message = (s.wheelDrop & kDropLeft) ? tr("kobuki: left wheel dropped")
+                                            : tr("kobuki: right wheel dropped");
+      events->push_back(f);
+    }
+    if (s.bumper & (kBumperLeft | kBumperCentre | kBumperRight)) {
+      SerialEvent f;
+      f.kind = SerialEvent::Kind::Fault;
+      f.fault = RobotFault::Collision;
+      f.message = (s.bumper & kBumperCentre) ? tr("kobuki: centre bumper pressed")
+                  : (s.bumper & kBumperLeft) ? tr("kobuki: left bumper pressed")
+                                             : tr("kobuki: right bumper pressed");
+      events->push_back(f);
+    }
+  }
+}
+
+}  // namespace retrace::hw::serial

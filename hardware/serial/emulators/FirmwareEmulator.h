@@ -1,0 +1,119 @@
+#pragma once
+
+#include <QByteArray>
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <random>
+
+#include "core/Pose.h"
+
+class QSocketNotifier;
+class QTimer;
+
+namespace retrace::hw::serial {
+
+/// Failures a firmware emulator can be switched into.
+enum class EmulatorFault {
+  Silence,      ///< sends nothing (commands are still obeyed)
+  Garbage,      ///< random bytes between the real ones
+  BadChecksum,  ///< every frame's checksum is wrong
+  Bump,         ///< the bumper is pressed
+  WheelDrop,    ///< a wheel is dropped (the Create 2 also falls back to Passive)
+};
+
+struct EmulatorSettings {
+  double wheel_base_m = 0.235;
+  int tick_period_ms = 5;  ///< integration step of the simulated base
+  Pose2D start;
+  std::uint64_t seed = 1;  ///< garbage bytes
+};
+
+/// A robot's firmware on the master side of a pseudo-terminal: the driver opens slavePath() as
+/// its serial port. The base moves with hardware/sim/Kinematics at the wheel speeds the commands
+/// set (wall-clock time, integrated every tick), and encoders count the wheels' travel. A
+/// subclass speaks the protocol. unplug() closes the pty (the port vanishes); plugIn() opens a
+/// new one, re-pointing linkPath() when one is set.
+class FirmwareEmulator : public QObject {
+  Q_OBJECT
+
+ public:
+  ~FirmwareEmulator() override;
+
+  /// Opens the pty and starts the firmware; false with *error on failure.
+  bool start(QString* error);
+  /// The /dev/pts/N path of the current pty (empty while unplugged).
+  QString slavePath() const { return slavePath_; }
+  /// A stable path (a symlink to the slave) that survives unplug/plugIn; set before start().
+  void setLinkPath(const QString& path) { linkPath_ = path; }
+  QString linkPath() const { return linkPath_; }
+  void unplug();
+  bool plugIn(QString* error);
+  bool pluggedIn() const { return master_ >= 0; }
+
+  void setFault(EmulatorFault fault, bool on);
+  bool fault(EmulatorFault fault) const { return (faults_ & (1u << unsigned(fault))) != 0; }
+
+  Pose2D truth() const { return truth_; }
+  void setTruth(const Pose2D& pose) { truth_ = pose; }
+  double leftWheel_mps() const { return left_mps_; }
+  double rightWheel_mps() const { return right_mps_; }
+  /// Total wheel travel (signed), metres.
+  double leftTravel_m() const { return leftTravel_m_; }
+  double rightTravel_m() const { return rightTravel_m_; }
+  /// Time the emulator has run, seconds.
+  double time_s() const { return t_s_; }
+  /// Bytes received from the driver since start.
+  long long bytesReceived() const { return received_; }
+  /// Brings the integration up to now (also done every tick).
+  void advance();
+
+ signals:
+  /// The wheel speeds changed because of a command (or the firmware's own stop).
+  void wheelSpeedsChanged(double left_mps, double right_mps);
+
+ protected:
+  FirmwareEmulator(EmulatorSettings settings, QObject* parent);
+  /// Bytes the driver wrote.
+  virtual void onReceived(const QByteArray& bytes) = 0;
+  /// Called every tick after the motion is integrated (stream frames from here).
+  virtual void onTick() = 0;
+  /// A new pty: forget protocol state (modes, streams).
+  virtual void onPlugIn() {}
+  /// Writes to the driver (nothing while Silence; random bytes are mixed in while Garbage).
+  void send(const QByteArray& bytes);
+  void setWheelSpeeds(double left_mps, double right_mps);
+  std::mt19937_64& random() { return random_; }
+  const EmulatorSettings& settings() const { return settings_; }
+
+ private:
+  void readMaster();
+  void tick();
+
+  EmulatorSettings settings_;
+  int master_ = -1;
+  int slave_ = -1;
+  QString slavePath_;
+  QString linkPath_;
+  QSocketNotifier* notifier_ = nullptr;
+  QTimer* timer_ = nullptr;
+  QElapsedTimer clock_;
+  double t_s_ = 0.0;
+  unsigned faults_ = 0;
+  Pose2D truth_;
+  double left_mps_ = 0.0;
+  double right_mps_ = 0.0;
+  double leftTravel_m_ = 0.0;
+  double rightTravel_m_ = 0.0;
+  long long received_ = 0;
+  std::mt19937_64 random_;
+};
+
+/// The emulator for a protocol name ("create2", "kobuki", "arduino"); null when unknown.
+/// Arduino uses ticks_per_m 1000, base_m 0.3 and pid_rate_hz 30 unless given.
+std::unique_ptr<FirmwareEmulator> makeFirmwareEmulator(const QString& protocol,
+                                                       const Pose2D& start,
+                                                       QObject* parent = nullptr);
+
+}  // namespace retrace::hw::serial
