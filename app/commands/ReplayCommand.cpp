@@ -7,6 +7,7 @@
 
 #include "app/Arguments.h"
 #include "app/Command.h"
+#include "core/homing/MvhParameterTable.h"
 #include "core/route/RouteStorage.h"
 #include "hardware/sim/SimReplayRun.h"
 #include "hardware/sim/WorldLoader.h"
@@ -33,6 +34,8 @@ class ReplayCommand : public Command {
         {"start", tr("Start pose (default: where the route was taught from)."), tr("x,z,heading")});
     parser.addOption({"seed", tr("Seed of the odometry and sensor noise (default 1)."), tr("n")});
     parser.addOption({"out", tr("Folder for report.json and telemetry.csv."), tr("dir")});
+    parser.addOption({"param", tr("Set an MVH parameter, e.g. arrival_dv_px=4 (repeatable)."),
+                      tr("name=value")});
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
@@ -57,6 +60,12 @@ class ReplayCommand : public Command {
     } else if (method != QLatin1String("mvh")) {
       return console.fail(kExitUsage,
                           tr("--method: expected mvh or mvh-disp, got '%1'").arg(method));
+    }
+    for (const QString& assignment : parser.values("param")) {
+      QString error;
+      if (!homing::setMvhParameter(settings.engine.mvh, assignment, &error)) {
+        return console.fail(kExitUsage, tr("--param: %1").arg(error));
+      }
     }
     if (parser.isSet("start")) {
       settings.start = parsePose(parser.value("start"));

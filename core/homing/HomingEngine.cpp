@@ -61,7 +61,10 @@ HomingStep HomingEngine::step(const cv::Mat& frame, double t_s) {
     out.motion = estimator_.estimate(frame, references_[target]);
   }
   vision::MotionEstimate estimate = out.motion.estimate;
-  if (out.motion.shortBaseline()) estimate.phi_deg = 0.0;
+  if (out.motion.shortBaseline()) {
+    estimate.phi_deg = 0.0;
+    estimate.shortBaseline = true;
+  }
   out.decision = machine_.step(t_s, estimate);
 
   TelemetryRecord& r = out.record;

@@ -27,21 +27,31 @@ struct MvhParameters {
   double min_speed_mps = 0.03;          ///< floor, so the robot never stalls short of a waypoint
   double steer_gain_per_s = 1.0;        ///< w_dps = gain · φ_deg
   double max_steer_dps = 30.0;
+  /// A forward camera sees a waypoint ahead: |φ| beyond this is a bad estimate; hold the heading.
+  double max_steer_phi_deg = 60.0;
   double turn_in_place_deg = 12.0;  ///< |φ| beyond this at the start: turn before driving
   /// Below this mean |Δv| the baseline is too short for a reliable φ: hold the heading.
   double hold_heading_dv_px = 5.0;
   double arrival_dv_px = 4.0;  ///< paper: local minimum of mean |Δv| below 4 px
   ArrivalSignal arrival_signal = ArrivalSignal::MeanAbsDv;
+  /// 1: measure mean |Δv| after undoing the rotation estimated from E, so that a heading
+  /// difference does not lift its minimum (our refinement of the paper; see docs/methods.md).
+  /// 0: the paper's raw mean |Δv|. Speed and arrival both use the chosen signal.
+  int arrival_derotate = 1;
 
   // Local-minimum detection (arrival and alignment).
-  int minimum_median_window = 3;   ///< frames in the running median that rejects single bad frames
-  int minimum_confirm_frames = 3;  ///< consecutive frames above the minimum that confirm it
+  int minimum_median_window = 5;   ///< frames in the running median that rejects single bad frames
+  int minimum_confirm_frames = 6;  ///< consecutive frames above the minimum that confirm it
   double minimum_rise_px = 0.3;    ///< a rise must exceed this (and minimum_rise_fraction · min)
-  double minimum_rise_fraction = 0.15;
+  double minimum_rise_fraction = 0.5;
 
   // State 3: final heading alignment.
   double align_turn_dps = 4.0;  ///< fixed angular velocity (the teaching turn rate)
   double align_du_px = 10.0;    ///< paper: local minimum of mean |Δu| below 10 px
+  /// Frames of the running median and of the confirmation while aligning: shorter than for the
+  /// arrival, as mean |Δu| changes fast and cleanly under a pure rotation.
+  int align_median_window = 3;
+  int align_confirm_frames = 2;
   double align_max_deg = 90.0;  ///< give up aligning (lost) beyond this much rotation
 
   // Lost: never drive blind.

@@ -18,7 +18,7 @@ MvhStateMachine::MvhStateMachine(const MvhParameters& parameters, double pixelSc
       waypointCount_(waypointCount),
       searchDirections_(std::move(searchDirections)),
       arrival_(minimumSettings(parameters.arrival_dv_px)),
-      alignment_(minimumSettings(parameters.align_du_px)) {
+      alignment_(alignmentSettings()) {
   if (waypointCount_ <= 0) state_ = HomingState::Finished;
 }
 
@@ -32,13 +32,25 @@ LocalMinimumDetector::Settings MvhStateMachine::minimumSettings(double threshold
   return s;
 }
 
+LocalMinimumDetector::Settings MvhStateMachine::alignmentSettings() const {
+  LocalMinimumDetector::Settings s = minimumSettings(p_.align_du_px);
+  s.medianWindow = p_.align_median_window;
+  s.confirmFrames = p_.align_confirm_frames;
+  return s;
+}
+
 int MvhStateMachine::searchDirection() const {
   if (target_ < int(searchDirections_.size()) && searchDirections_[target_] < 0) return -1;
   return 1;
 }
 
+double MvhStateMachine::dvSignal(const vision::MotionEstimate& e) const {
+  return p_.arrival_derotate && e.mean_dv_derotated_px >= 0.0 ? e.mean_dv_derotated_px
+                                                              : e.mean_dv_px;
+}
+
 double MvhStateMachine::approachSignal(const vision::MotionEstimate& e) const {
-  return p_.arrival_signal == ArrivalSignal::MeanAbsDuv ? e.mean_duv_px : e.mean_dv_px;
+  return p_.arrival_signal == ArrivalSignal::MeanAbsDuv ? e.mean_duv_px : dvSignal(e);
 }
 
 HomingDecision MvhStateMachine::decision(DriveCommand command, const char* reason) const {
@@ -151,18 +163,24 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
     return d;
   }
 
-  if (!moving_ && std::abs(e.phi_deg) > p_.turn_in_place_deg) {
-    // Rotate at the departing waypoint to face the target, then drive straight at it.
-    return decision({0.0, clampAbs(p_.steer_gain_per_s * e.phi_deg, p_.max_steer_dps)});
+  const bool phiUsable = std::abs(e.phi_deg) <= p_.max_steer_phi_deg && !e.shortBaseline;
+  if (!moving_) {
+    // Rotate at the departing waypoint to face the target, then drive straight at it. A target
+    // that is not ahead (or whose direction is unknown) is not driven to: keep turning.
+    if (!phiUsable) return decision({0.0, searchDirection() * p_.search_turn_dps});
+    if (std::abs(e.phi_deg) > p_.turn_in_place_deg) {
+      return decision({0.0, clampAbs(p_.steer_gain_per_s * e.phi_deg, p_.max_steer_dps)});
+    }
   }
   moving_ = true;
   double w = 0.0;
-  if (e.mean_dv_px > p_.hold_heading_dv_px * scale_) {
+  const double dv = dvSignal(e);
+  if (phiUsable && dv > p_.hold_heading_dv_px * scale_) {
     w = clampAbs(p_.steer_gain_per_s * e.phi_deg, p_.max_steer_dps);
     lastPhiHeld_deg_ = e.phi_deg;
   }
-  const double v = std::clamp(p_.speed_gain_mps_per_px * e.mean_dv_px / scale_, p_.min_speed_mps,
-                              p_.max_speed_mps);
+  const double v =
+      std::clamp(p_.speed_gain_mps_per_px * dv / scale_, p_.min_speed_mps, p_.max_speed_mps);
   return decision({v, w});
 }
 

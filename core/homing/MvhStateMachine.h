@@ -59,7 +59,9 @@ class MvhStateMachine {
   HomingDecision alignStep(double t_s, const vision::MotionEstimate& e);
   HomingDecision decision(DriveCommand command, const char* reason = "") const;
   LocalMinimumDetector::Settings minimumSettings(double threshold_px) const;
+  LocalMinimumDetector::Settings alignmentSettings() const;
   double approachSignal(const vision::MotionEstimate& e) const;
+  double dvSignal(const vision::MotionEstimate& e) const;
   int searchDirection() const;
 
   MvhParameters p_;

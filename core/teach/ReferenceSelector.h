@@ -5,9 +5,9 @@ namespace retrace::teach {
 /// Parameters of reference selection while teaching (the paper's section 3.1).
 struct ReferenceSelectionParameters {
   /// A new intermediate reference is taken when the matches with the last reference fall below
-  /// max(min_matches, fraction · the matches it had when first compared).
-  int min_matches = 60;
-  double fraction = 0.35;
+  /// max(min_matches, fraction · the inliers it had when first compared).
+  int min_matches = 40;
+  double fraction = 0.3;
   /// Do not take two references closer together than this, in metres of odometry.
   double min_spacing_m = 0.3;
 };

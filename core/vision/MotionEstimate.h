@@ -10,6 +10,8 @@ struct MotionEstimate {
   int inliers = 0;             ///< correspondences consistent with the epipolar geometry
   bool geometryValid = false;  ///< E (or F) was estimated and decomposed from enough inliers
   bool calibrated = false;     ///< the essential matrix was used (else the fundamental matrix)
+  /// The baseline is too short for φ (it is then 0): hold the heading.
+  bool shortBaseline = false;
   /// Direction from the current camera to the reference camera's centre, degrees;
   /// > 0 means the reference was taken to the right. atan2(c.x, c.z) with c = -Rᵀt.
   double phi_deg = 0.0;
@@ -23,6 +25,10 @@ struct MotionEstimate {
   /// Median of the signed u - u' (current minus reference), pixels: > 0 means the scene sits
   /// further right in the current view, so turning right (w > 0) reduces it.
   double median_du_px = 0.0;
+  /// Mean |Δv| over the inliers after the estimated rotation is undone (current points carried
+  /// into the reference camera's orientation), pixels: zero at the waypoint whatever the heading.
+  /// < 0 when unknown (no valid geometry).
+  double mean_dv_derotated_px = -1.0;
 };
 
 }  // namespace retrace::vision

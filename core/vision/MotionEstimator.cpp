@@ -67,6 +67,25 @@ double medianParallax(const std::vector<cv::Point2f>& current,
   return median(residuals);
 }
 
+/// Mean |v' - v| over the inliers once the current points are rotated into the reference
+/// camera's orientation (H = K R K⁻¹): what is left is the translation's share alone.
+double meanDerotatedDv(const std::vector<cv::Point2f>& current,
+                       const std::vector<cv::Point2f>& reference,
+                       const std::vector<unsigned char>& mask, const cv::Matx33d& K,
+                       const cv::Matx33d& R) {
+  const cv::Matx33d H = K * R * K.inv();
+  double sum = 0.0;
+  int count = 0;
+  for (size_t i = 0; i < current.size(); ++i) {
+    if (!mask[i]) continue;
+    const cv::Vec3d q = H * cv::Vec3d(current[i].x, current[i].y, 1.0);
+    if (q[2] <= 1e-12) continue;
+    sum += std::abs(q[1] / q[2] - reference[i].y);
+    ++count;
+  }
+  return count > 0 ? sum / count : -1.0;
+}
+
 }  // namespace
 
 QString describeProblem(MotionProblem problem) {
@@ -260,6 +279,7 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
     r.medianParallax_px = parallax;
     e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
     e.phi_deg = 0.0;
+    e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
     return r;
   }
 
@@ -288,6 +308,7 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   // The reference camera's centre seen from the current camera: c = -Rᵀ t.
   const cv::Vec3d c = -(r.R.t() * r.t);
   e.phi_deg = std::atan2(c[0], c[2]) * kToDeg;
+  e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
   return r;
 }
 

@@ -103,7 +103,9 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
       homing::WaypointResult& w = report.waypoints[step.decision.arrivedWaypoint];
       w.reached = true;
       w.arrival_time_s = t;
-      measurePending = step.decision.arrivedWaypoint;
+      const route::Waypoint& taught = route.waypoints[w.index];
+      if (taught.groundTruth)
+        homing::measureWaypointError(w, *row.groundTruth, *taught.groundTruth);
     }
     if (step.decision.state == homing::HomingState::Finished) {
       // Aligned: measure the final waypoint again, heading included, once at rest.

@@ -82,13 +82,14 @@ class TestMvhStateMachine : public QObject {
   }
 
   void arrivesNearTheMinimumAndSwitchesToTheNextWaypoint() {
-    // A 1-D approach: Δv = 8 px per metre of distance to the waypoint, 3 m away.
+    // A 1-D approach: Δv = 12 px per metre of distance to the waypoint (features about 5 m
+    // away, 1 m above or below the camera), 3 m away.
     MvhStateMachine m(MvhParameters{}, 1.0, 2);
     double distance_m = 3.0;
     HomingDecision d;
     double t = 0.0;
     for (; t < 200.0; t += kDt) {
-      d = m.step(t, seen(8.0 * std::abs(distance_m)));
+      d = m.step(t, seen(12.0 * std::abs(distance_m)));
       if (d.arrived) break;
       distance_m -= d.command.v_mps * kDt;
     }

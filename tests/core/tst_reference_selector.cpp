@@ -10,7 +10,10 @@ class TestReferenceSelector : public QObject {
 
  private slots:
   void capturesAnIntermediateWaypointWhenMatchesFallLow() {
-    ReferenceSelector s;
+    ReferenceSelectionParameters p;
+    p.min_matches = 60;
+    p.fraction = 0.35;
+    ReferenceSelector s(p);
     QCOMPARE(s.start(0.0), ReferenceAction::CaptureDeparting);
     QCOMPARE(s.onFrame(TeachMotion::Driving, 300, 0.05), ReferenceAction::None);  // first: 300
     QCOMPARE(s.onFrame(TeachMotion::Driving, 200, 0.5), ReferenceAction::None);
