@@ -95,7 +95,7 @@ class TestRecordedReplay : public QObject {
     QTemporaryDir dir;
     const QString routePath = dir.filePath("arena.retrace");
     const auto saved = route::RouteStorage::save(*route, routePath);
-    QVERIFY2(saved.ok(), qPrintable(saved.error->toString()));
+    QVERIFY2(saved.ok(), saved.ok() ? "" : qPrintable(saved.error->toString()));
     const auto loaded = route::RouteStorage::load(routePath);
     QVERIFY(loaded.ok());
 
