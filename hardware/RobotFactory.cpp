@@ -6,6 +6,10 @@
 #include <cmath>
 
 #include "hardware/Robot.h"
+#include "hardware/serial/ArduinoDialect.h"
+#include "hardware/serial/Create2Dialect.h"
+#include "hardware/serial/KobukiDialect.h"
+#include "hardware/serial/SerialRobot.h"
 #include "hardware/sim/SimRobot.h"
 #include "hardware/sim/SimRobotLink.h"
 #include "hardware/sim/Simulation.h"
@@ -47,6 +51,51 @@ std::unique_ptr<Robot> makeSimRobot(const RobotUri& uri, const RobotContext& ctx
                                               "'%1' needs a simulated world, and none is loaded")
                       .arg(uri.text));
   return nullptr;
+}
+
+std::unique_ptr<Robot> makeSerialRobot(const RobotUri& uri, QString* error) {
+  if (uri.path.isEmpty()) {
+    setError(error, QCoreApplication::translate(
+                        "RobotFactory", "'%1' names no serial port (e.g. %2:/dev/ttyUSB0)")
+                        .arg(uri.text, uri.scheme));
+    return nullptr;
+  }
+  const bool arduino = uri.scheme == QLatin1String("arduino");
+  QStringList keys{QStringLiteral("baud")};
+  if (arduino) {
+    keys << QStringLiteral("ticks_per_m") << QStringLiteral("base_m")
+         << QStringLiteral("pid_rate_hz") << QStringLiteral("max_wheel_mps");
+  }
+  if (!uri.checkKeys(keys, error)) return nullptr;
+  serial::SerialRobotSettings settings;
+  settings.uri = uri.text;
+  settings.portName = uri.path;
+  settings.baud = arduino ? serial::arduino::kDefaultBaud : serial::create2::kDefaultBaud;
+  if (!uri.readInt(QStringLiteral("baud"), &settings.baud, 300, 4000000, error)) return nullptr;
+  std::unique_ptr<serial::SerialDialect> dialect;
+  if (uri.scheme == QLatin1String("create2")) {
+    dialect = std::make_unique<serial::Create2Dialect>();
+  } else if (uri.scheme == QLatin1String("kobuki")) {
+    dialect = std::make_unique<serial::KobukiDialect>();
+  } else {
+    for (const char* key : {"ticks_per_m", "base_m"}) {
+      if (!uri.has(QString::fromLatin1(key))) {
+        setError(error, QCoreApplication::translate(
+                            "RobotFactory",
+                            "'%1' needs %2 (e.g. arduino:/dev/ttyACM0?ticks_per_m=1000&base_m=0.3)")
+                            .arg(uri.text, QString::fromLatin1(key)));
+        return nullptr;
+      }
+    }
+    serial::ArduinoBaseSettings base;
+    if (!uri.readDouble(QStringLiteral("ticks_per_m"), &base.ticks_per_m, 1.0, 1e7, error) ||
+        !uri.readDouble(QStringLiteral("base_m"), &base.base_m, 0.01, 10.0, error) ||
+        !uri.readDouble(QStringLiteral("pid_rate_hz"), &base.pid_rate_hz, 1.0, 1000.0, error) ||
+        !uri.readDouble(QStringLiteral("max_wheel_mps"), &base.max_wheel_mps, 0.01, 10.0, error))
+      return nullptr;
+    dialect = std::make_unique<serial::ArduinoDialect>(base);
+  }
+  return std::make_unique<serial::SerialRobot>(std::move(dialect), settings);
 }
 
 }  // namespace
@@ -166,12 +215,18 @@ std::optional<RobotUri> parseRobotUri(const QString& text, QString* error) {
   return uri;
 }
 
-QStringList knownRobotSchemes() { return {QStringLiteral("sim")}; }
+QStringList knownRobotSchemes() {
+  return {QStringLiteral("sim"), QStringLiteral("create2"), QStringLiteral("kobuki"),
+          QStringLiteral("arduino")};
+}
 
 std::unique_ptr<Robot> makeRobot(const QString& text, const RobotContext& ctx, QString* error) {
   const std::optional<RobotUri> uri = parseRobotUri(text, error);
   if (!uri) return nullptr;
   if (uri->scheme == QLatin1String("sim")) return makeSimRobot(*uri, ctx, error);
+  if (uri->scheme == QLatin1String("create2") || uri->scheme == QLatin1String("kobuki") ||
+      uri->scheme == QLatin1String("arduino"))
+    return makeSerialRobot(*uri, error);
   setError(error,
            QCoreApplication::translate("RobotFactory", "unknown robot scheme '%1' (known: %2)")
                .arg(uri->scheme, knownRobotSchemes().join(QStringLiteral(", "))));

@@ -84,8 +84,10 @@ std::vector<CommandLine> CommandParser::feed(const QByteArray& bytes) {
       bool ok = false;
       // `u` takes Kp:Kd:Ki:Ko; keep it whole as "well formed" without numbers.
       const long long v = p.toLongLong(&ok);
-      if (ok) cmd.args.push_back(v);
-      else if (cmd.letter != 'u') cmd.wellFormed = false;
+      if (ok)
+        cmd.args.push_back(v);
+      else if (cmd.letter != 'u')
+        cmd.wellFormed = false;
     }
     out.push_back(cmd);
   }

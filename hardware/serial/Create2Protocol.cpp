@@ -170,7 +170,8 @@ std::vector<Sensors> StreamParser::feed(const QByteArray& bytes) {
     }
     if (buffer_.size() - pos < n + 3) break;
     std::uint8_t sum = 0;
-    for (qsizetype i = pos; i < pos + n + 3; ++i) sum = std::uint8_t(sum + std::uint8_t(buffer_[i]));
+    for (qsizetype i = pos; i < pos + n + 3; ++i)
+      sum = std::uint8_t(sum + std::uint8_t(buffer_[i]));
     if (sum != 0) {
       ++badChecksums_;
       ++skippedBytes_;

@@ -32,7 +32,8 @@ BaseControl baseControlFromTwist(double v_mps, double w_dps, double wheelBase_m)
   if (std::abs(wz) < kEpsilon) return {roundToInt16(v_mmps), 0};
   if (std::abs(v_mps) < kEpsilon) return {roundToInt16(wz * b_mm / 2.0), 1};
   const double radius_mm = v_mmps / wz;
-  const double speed = radius_mm > 0 ? (radius_mm + b_mm / 2.0) * wz : (radius_mm - b_mm / 2.0) * wz;
+  const double speed =
+      radius_mm > 0 ? (radius_mm + b_mm / 2.0) * wz : (radius_mm - b_mm / 2.0) * wz;
   if (std::abs(radius_mm) > 32767.0) return {roundToInt16(v_mmps), 0};
   int r = roundToInt16(radius_mm);
   if (r == 0 || r == 1) r = radius_mm > 0 ? 2 : -1;  // not the special cases

@@ -172,8 +172,7 @@ class SerialRobot::Worker final : public QObject {
         clampReported_ = true;
         qCWarning(lcSerial).noquote() << clamped;
         QMetaObject::invokeMethod(
-            robot_, [r = robot_, clamped] { emit r->limitApplied(clamped); },
-            Qt::QueuedConnection);
+            robot_, [r = robot_, clamped] { emit r->limitApplied(clamped); }, Qt::QueuedConnection);
       }
       write(bytes);
     } else {
@@ -395,8 +394,8 @@ bool SerialRobot::open(QString* error) {
 void SerialRobot::close() {
   if (!open_) return;
   open_ = false;
-  QMetaObject::invokeMethod(worker_, [w = worker_] { w->shutdown(); },
-                            Qt::BlockingQueuedConnection);
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_] { w->shutdown(); }, Qt::BlockingQueuedConnection);
 }
 
 void SerialRobot::command(double v_mps, double w_dps) {
@@ -411,8 +410,8 @@ void SerialRobot::command(double v_mps, double w_dps) {
     shared_->commandAt_s = steadyNow_s();
   }
   if (open_ && !shared_->sendPending.exchange(true)) {
-    QMetaObject::invokeMethod(worker_, [w = worker_] { w->sendMotionNow(); },
-                              Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_] { w->sendMotionNow(); }, Qt::QueuedConnection);
   }
 }
 
@@ -429,13 +428,13 @@ void SerialRobot::emergencyStop() {
 
 void SerialRobot::clearEmergencyStop() {
   shared_->emergency = false;
-  QMetaObject::invokeMethod(worker_, [w = worker_] { w->clearFault(true); },
-                            Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_] { w->clearFault(true); }, Qt::QueuedConnection);
 }
 
 void SerialRobot::clearFault() {
-  QMetaObject::invokeMethod(worker_, [w = worker_] { w->clearFault(false); },
-                            Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_] { w->clearFault(false); }, Qt::QueuedConnection);
 }
 
 OdometrySample SerialRobot::odometry() const {

@@ -20,7 +20,7 @@ struct SerialRobotSettings {
   int repeat_period_ms = 100;  ///< the last command is sent again at this period
   /// When the application sends no command for this long, the driver sends stop (the robot
   /// stops well within 300 ms with the defaults: watchdog + one repeat period).
-  int watchdog_ms = 200;
+  int watchdog_ms = 150;
   int link_timeout_ms = 1000;     ///< no valid data for this long: the link is lost
   int reconnect_period_ms = 500;  ///< after a loss, reopen the port at this period
   int max_backlog_bytes = 256;    ///< writes beyond this backlog are dropped (bounded queue)

@@ -19,8 +19,8 @@ QByteArray bytes(std::initializer_list<int> values) {
   return out;
 }
 QByteArray create2Frame(int bumps, int mode, int left, int right) {
-  return create2::encodeSensorFrame(std::uint8_t(bumps), create2::OiMode(mode),
-                                    std::uint16_t(left), std::uint16_t(right));
+  return create2::encodeSensorFrame(std::uint8_t(bumps), create2::OiMode(mode), std::uint16_t(left),
+                                    std::uint16_t(right));
 }
 QByteArray kobukiFrame(std::uint16_t left, std::uint16_t right, std::uint8_t bumper = 0) {
   kobuki::BasicSensors s;
@@ -59,22 +59,22 @@ void TestSerialCodecs::create2Commands_data() {
   QTest::addColumn<QByteArray>("expected");
   QTest::newRow("spec: drive -200 mm/s radius 500")
       << create2::encodeDrive(-200, 500) << bytes({137, 255, 56, 1, 244});
-  QTest::newRow("drive direct stop") << create2::encodeDriveDirect(0, 0)
-                                     << bytes({145, 0, 0, 0, 0});
+  QTest::newRow("drive direct stop")
+      << create2::encodeDriveDirect(0, 0) << bytes({145, 0, 0, 0, 0});
   QTest::newRow("drive direct right first")
       << create2::encodeDriveDirect(100, -100) << bytes({145, 0, 100, 255, 156});
-  QTest::newRow("drive direct clamps") << create2::encodeDriveDirect(900, -700)
-                                       << bytes({145, 1, 244, 254, 12});
+  QTest::newRow("drive direct clamps")
+      << create2::encodeDriveDirect(900, -700) << bytes({145, 1, 244, 254, 12});
   QTest::newRow("stream 7 43 44") << create2::encodeStream({7, 43, 44})
                                   << bytes({148, 3, 7, 43, 44});
   QTest::newRow("pause stream") << create2::encodePauseResumeStream(false) << bytes({150, 0});
   Create2Dialect d;
   QString clamped;
-  QTest::newRow("dialect 0.2 m/s straight") << d.driveCommand(0.2, 0.0, &clamped)
-                                            << bytes({145, 0, 200, 0, 200});
+  QTest::newRow("dialect 0.2 m/s straight")
+      << d.driveCommand(0.2, 0.0, &clamped) << bytes({145, 0, 200, 0, 200});
   // 90 deg/s to the right: the left wheel runs forward at pi/2 * 0.1175 m/s = 184.6 mm/s.
-  QTest::newRow("dialect spin right") << d.driveCommand(0.0, 90.0, &clamped)
-                                      << bytes({145, 255, 71, 0, 185});
+  QTest::newRow("dialect spin right")
+      << d.driveCommand(0.0, 90.0, &clamped) << bytes({145, 255, 71, 0, 185});
   QTest::newRow("dialect start") << d.startSequence()
                                  << bytes({128, 131, 145, 0, 0, 0, 0, 148, 4, 7, 35, 43, 44});
   QTest::newRow("dialect shutdown") << d.shutdownSequence() << bytes({150, 0, 173});
@@ -116,8 +116,8 @@ void TestSerialCodecs::create2Frames_data() {
   QTest::newRow("corrupted checksum") << QList<QByteArray>{corrupt} << 0 << 1;
   QTest::newRow("corrupted then valid") << QList<QByteArray>{corrupt + a} << 1 << 1;
   QTest::newRow("split byte by byte") << split << 2 << 0;
-  QTest::newRow("split in the header") << QList<QByteArray>{a.left(1), a.mid(1, 5), a.mid(6)}
-                                       << 1 << 0;
+  QTest::newRow("split in the header")
+      << QList<QByteArray>{a.left(1), a.mid(1, 5), a.mid(6)} << 1 << 0;
   QTest::newRow("several in one read") << QList<QByteArray>{a + b + a} << 3 << 0;
   QTest::newRow("garbage with fake headers before")
       << QList<QByteArray>{bytes({0, 19, 19, 200, 7, 19, 10, 1, 2, 3}) + a} << 1 << -1;
@@ -189,8 +189,7 @@ void TestSerialCodecs::kobukiBaseControl_data() {
     e.append(char(kobuki::checksum(e.mid(2))));
     QTest::newRow("arc right") << 0.1 << 0.5 * 180.0 / std::numbers::pi << e;
   }
-  QTest::newRow("stop") << 0.0 << 0.0
-                        << bytes({0xAA, 0x55, 0x06, 0x01, 0x04, 0, 0, 0, 0, 0x03});
+  QTest::newRow("stop") << 0.0 << 0.0 << bytes({0xAA, 0x55, 0x06, 0x01, 0x04, 0, 0, 0, 0, 0x03});
 }
 
 void TestSerialCodecs::kobukiBaseControl() {

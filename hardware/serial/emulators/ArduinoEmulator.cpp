@@ -15,8 +15,7 @@ EmulatorSettings arduinoSettings(const Pose2D& start, const ArduinoEmulatorSetti
 }
 }  // namespace
 
-ArduinoEmulator::ArduinoEmulator(const Pose2D& start, ArduinoEmulatorSettings base,
-                                 QObject* parent)
+ArduinoEmulator::ArduinoEmulator(const Pose2D& start, ArduinoEmulatorSettings base, QObject* parent)
     : FirmwareEmulator(arduinoSettings(start, base), parent), base_(base) {}
 
 void ArduinoEmulator::onPlugIn() { parser_ = CommandParser(); }
@@ -40,7 +39,8 @@ void ArduinoEmulator::onReceived(const QByteArray& bytes) {
           break;
         }
         lastMotor_s_ = time_s();
-        if (fault(EmulatorFault::Bump)) setWheelSpeeds(0, 0);
+        if (fault(EmulatorFault::Bump))
+          setWheelSpeeds(0, 0);
         else
           setWheelSpeeds(wheelSpeed_mps(int(c.args[0]), base_.ticks_per_m, base_.pid_rate_hz),
                          wheelSpeed_mps(int(c.args[1]), base_.ticks_per_m, base_.pid_rate_hz));
@@ -51,7 +51,8 @@ void ArduinoEmulator::onReceived(const QByteArray& bytes) {
         const auto ticks = [&](double travel_m) {
           return QByteArray::number(qint64(std::floor(travel_m * base_.ticks_per_m)));
         };
-        reply(ticks(leftTravel_m() - leftOffset_m_) + ' ' + ticks(rightTravel_m() - rightOffset_m_));
+        reply(ticks(leftTravel_m() - leftOffset_m_) + ' ' +
+              ticks(rightTravel_m() - rightOffset_m_));
         break;
       }
       case 'r':

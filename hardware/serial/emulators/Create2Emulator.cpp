@@ -71,9 +71,12 @@ void Create2Emulator::execute() {
           const double v = std::clamp<int>(int16Be(input_, 1), -500, 500) / 1000.0;
           const int r = int16Be(input_, 3);
           const double b = kWheelBase_m;
-          if (r == -32768 || r == 32767) setWheelSpeeds(v, v);
-          else if (r == -1) setWheelSpeeds(v, -v);  // clockwise
-          else if (r == 1) setWheelSpeeds(-v, v);
+          if (r == -32768 || r == 32767)
+            setWheelSpeeds(v, v);
+          else if (r == -1)
+            setWheelSpeeds(v, -v);  // clockwise
+          else if (r == 1)
+            setWheelSpeeds(-v, v);
           else {
             const double R = r / 1000.0;  // > 0 turns left
             setWheelSpeeds(v * (R - b / 2) / R, v * (R + b / 2) / R);
@@ -113,7 +116,8 @@ void Create2Emulator::onTick() {
   std::uint8_t bumps = 0;
   if (fault(EmulatorFault::Bump)) bumps |= kBumpLeft | kBumpRight;
   if (fault(EmulatorFault::WheelDrop)) bumps |= kDropLeft;
-  QByteArray frame = encodeSensorFrame(bumps, mode_, counts(leftTravel_m()), counts(rightTravel_m()));
+  QByteArray frame =
+      encodeSensorFrame(bumps, mode_, counts(leftTravel_m()), counts(rightTravel_m()));
   if (fault(EmulatorFault::BadChecksum)) frame[frame.size() - 1] = char(frame.back() + 1);
   send(frame);
 }

@@ -1,16 +1,16 @@
 #include "hardware/serial/emulators/FirmwareEmulator.h"
 
+#include <fcntl.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
 #include <QCoreApplication>
 #include <QFile>
 #include <QSocketNotifier>
 #include <QTimer>
 #include <cerrno>
 #include <cmath>
-#include <fcntl.h>
 #include <numbers>
-#include <pty.h>
-#include <termios.h>
-#include <unistd.h>
 
 #include "hardware/Logging.h"
 #include "hardware/sim/Kinematics.h"
@@ -92,7 +92,8 @@ void FirmwareEmulator::setFault(EmulatorFault fault, bool on) {
 void FirmwareEmulator::send(const QByteArray& bytes) {
   if (master_ < 0 || fault(EmulatorFault::Silence)) return;
   QByteArray out;
-  if (fault(EmulatorFault::Garbage)) {
+  // A noisy line: a burst of random bytes before one write in three.
+  if (fault(EmulatorFault::Garbage) && std::uniform_int_distribution<int>(0, 2)(random_) == 0) {
     std::uniform_int_distribution<int> byte(0, 255);
     const int n = std::uniform_int_distribution<int>(1, 12)(random_);
     for (int i = 0; i < n; ++i) out.append(char(byte(random_)));

@@ -17,7 +17,7 @@ namespace retrace::hw::serial {
 /// Failures a firmware emulator can be switched into.
 enum class EmulatorFault {
   Silence,      ///< sends nothing (commands are still obeyed)
-  Garbage,      ///< random bytes between the real ones
+  Garbage,      ///< bursts of random bytes before one write in three
   BadChecksum,  ///< every frame's checksum is wrong
   Bump,         ///< the bumper is pressed
   WheelDrop,    ///< a wheel is dropped (the Create 2 also falls back to Passive)
@@ -112,8 +112,7 @@ class FirmwareEmulator : public QObject {
 
 /// The emulator for a protocol name ("create2", "kobuki", "arduino"); null when unknown.
 /// Arduino uses ticks_per_m 1000, base_m 0.3 and pid_rate_hz 30 unless given.
-std::unique_ptr<FirmwareEmulator> makeFirmwareEmulator(const QString& protocol,
-                                                       const Pose2D& start,
+std::unique_ptr<FirmwareEmulator> makeFirmwareEmulator(const QString& protocol, const Pose2D& start,
                                                        QObject* parent = nullptr);
 
 }  // namespace retrace::hw::serial

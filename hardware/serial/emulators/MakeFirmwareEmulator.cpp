@@ -5,8 +5,8 @@
 
 namespace retrace::hw::serial {
 
-std::unique_ptr<FirmwareEmulator> makeFirmwareEmulator(const QString& protocol,
-                                                       const Pose2D& start, QObject* parent) {
+std::unique_ptr<FirmwareEmulator> makeFirmwareEmulator(const QString& protocol, const Pose2D& start,
+                                                       QObject* parent) {
   if (protocol == QLatin1String("create2")) return std::make_unique<Create2Emulator>(start, parent);
   if (protocol == QLatin1String("kobuki")) return std::make_unique<KobukiEmulator>(start, parent);
   if (protocol == QLatin1String("arduino"))

@@ -1,0 +1,18 @@
+// The arduino driver against its firmware emulator over a pseudo-terminal.
+#include "tests/hardware/SerialLinkChecks.h"
+
+using namespace retrace::test;
+
+class TestSerialArduino : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void odometryMatchesTruth() { checkOdometryMatchesTruth("arduino"); }
+  void watchdogStopsWhenCommandsCease() { checkWatchdogStops("arduino"); }
+  void unplugIsDetectedAndReconnectWaitsForTheOperator() { checkUnplugAndReconnect("arduino"); }
+  void garbageNeverCrashesNorMoves() { checkGarbage("arduino"); }
+  void emergencyStopGoesOutAtOnce() { checkEmergencyStop("arduino"); }
+};
+
+QTEST_GUILESS_MAIN(TestSerialArduino)
+#include "tst_serial_arduino.moc"
