@@ -10,6 +10,7 @@
 #include "app/Command.h"
 #include "hardware/Robot.h"
 #include "hardware/RobotFactory.h"
+#include "hardware/serial/SerialRobot.h"
 
 namespace retrace::app {
 
@@ -92,6 +93,12 @@ class DriveCommand : public Command {
                        faulted = true;
                        console.out() << tr("fault: %1: %2").arg(faultName(f), message) << Qt::endl;
                      });
+    if (auto* serial = qobject_cast<hw::serial::SerialRobot*>(robot.get())) {
+      QObject::connect(serial, &hw::serial::SerialRobot::limitApplied, serial,
+                       [&](const QString& message) {
+                         console.out() << tr("limit: %1").arg(message) << Qt::endl;
+                       });
+    }
     gInterrupted = 0;
     auto previous = std::signal(SIGINT, onInterrupt);
 
@@ -124,7 +131,7 @@ class DriveCommand : public Command {
     console.out() << tr("stopped") << Qt::endl;
     robot->close();
     std::signal(SIGINT, previous);
-    if (!answered) return kExitTaskFailed;
+    if (!answered || gInterrupted) return kExitTaskFailed;
     return faulted ? kExitTaskFailed : kExitSuccess;
   }
 
