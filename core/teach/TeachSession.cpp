@@ -86,6 +86,15 @@ TeachEvent TeachSession::finish(const cv::Mat& frame, double t_s, const Pose2D& 
   trackDistance(odometry);
   started_ = true;
   finished_ = true;
+  // An intermediate waypoint just before the end adds nothing but a stop: the final replaces it.
+  if (!route_.waypoints.empty() &&
+      route_.waypoints.back().kind == route::WaypointKind::Intermediate) {
+    const Pose2D& last = route_.waypoints.back().odometry;
+    if (std::hypot(odometry.x_m - last.x_m, odometry.z_m - last.z_m) <
+        settings_.selection.min_spacing_m) {
+      route_.waypoints.pop_back();
+    }
+  }
   return capture(selector_.finish(), frame, t_s, odometry, groundTruth);
 }
 
