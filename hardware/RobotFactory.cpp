@@ -55,8 +55,8 @@ std::unique_ptr<Robot> makeSimRobot(const RobotUri& uri, const RobotContext& ctx
 
 std::unique_ptr<Robot> makeSerialRobot(const RobotUri& uri, QString* error) {
   if (uri.path.isEmpty()) {
-    setError(error, QCoreApplication::translate(
-                        "RobotFactory", "'%1' names no serial port (e.g. %2:/dev/ttyUSB0)")
+    setError(error, QCoreApplication::translate("RobotFactory",
+                                                "'%1' names no serial port (e.g. %2:/dev/ttyUSB0)")
                         .arg(uri.text, uri.scheme));
     return nullptr;
   }

@@ -43,7 +43,8 @@ std::optional<route::Route> runSimTeach(const World& world, const SimTeachSettin
   hw::Camera& camera = *sim.camera();
   QString cameraError;
   if (!camera.open(&cameraError)) {
-    return fail(QCoreApplication::translate("SimTeach", "the camera did not open: %1").arg(cameraError));
+    return fail(
+        QCoreApplication::translate("SimTeach", "the camera did not open: %1").arg(cameraError));
   }
 
   teach::TeachSession session(camera.model(), settings.session, routeName);

@@ -187,7 +187,8 @@ void TestRobotFactory::rejectsUnknownKeys() {
 void TestRobotFactory::unknownSchemeNamesTheKnownOnes() {
   QString error;
   QVERIFY(!makeRobot("roomba:/dev/ttyUSB0", {}, &error));
-  QCOMPARE(error, QStringLiteral("unknown robot scheme 'roomba' (known: sim, create2, kobuki, arduino)"));
+  QCOMPARE(error,
+           QStringLiteral("unknown robot scheme 'roomba' (known: sim, create2, kobuki, arduino)"));
   QCOMPARE(knownRobotSchemes(), (QStringList{"sim", "create2", "kobuki", "arduino"}));
 }
 
