@@ -86,14 +86,17 @@ class TestRecordedReplay : public QObject {
  private slots:
   void offlineArrivalsMatchTheLiveRun() {
     sim::WorldError worldError;
-    const auto world = sim::loadWorld("builtin:homing-arena", &worldError);
+    const auto world = sim::loadWorld("builtin:hall-rectangle", &worldError);
     QVERIFY2(world, qPrintable(worldError.message()));
     QString error;
-    const auto route = sim::runSimTeach(*world, {}, "arena", &error);
+    auto route = sim::runSimTeach(*world, {}, "hall", &error);
     QVERIFY2(route, qPrintable(error));
-    QVERIFY(route->waypoints.size() >= 2);
+    // The first three waypoints are enough to compare arrivals, and keep the test short.
+    QVERIFY(route->waypoints.size() >= 4);
+    route->waypoints.resize(3);
+    route->waypoints.back().kind = route::WaypointKind::Final;
     QTemporaryDir dir;
-    const QString routePath = dir.filePath("arena.retrace");
+    const QString routePath = dir.filePath("hall.retrace");
     const auto saved = route::RouteStorage::save(*route, routePath);
     QVERIFY2(saved.ok(), saved.ok() ? "" : qPrintable(saved.error->toString()));
     const auto loaded = route::RouteStorage::load(routePath);
@@ -106,7 +109,7 @@ class TestRecordedReplay : public QObject {
     info.source = "sim-replay";
     info.camera_uri = "sim:";
     info.camera = loaded.route->camera;
-    info.world = "builtin:homing-arena";
+    info.world = "builtin:hall-rectangle";
     info.route = routePath;
     const QString datasetPath = dir.filePath("run");
     QVERIFY2(recorder.open(datasetPath, info, &error), qPrintable(error));
