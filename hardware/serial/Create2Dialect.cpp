@@ -59,16 +59,7 @@ void Create2Dialect::consume(const QByteArray& bytes, double now_s,
                              std::vector<SerialEvent>* events) {
   (void)now_s;
   const std::vector<Sensors> frames = parser_.feed(bytes);
-  const int bad = parser_.badChecksums() + parser_.skippedBytes();
-  if (bad != reportedBad_) {
-    SerialEvent e;
-    e.kind = SerialEvent::Kind::BadData;
-    e.message = tr("%1 bad checksums, %2 bytes skipped so far")
-                    .arg(parser_.badChecksums())
-                    .arg(parser_.skippedBytes());
-    events->push_back(e);
-    reportedBad_ = bad;
-  }
+  reportBadData(parser_.badChecksums(), parser_.skippedBytes(), &reportedBad_, events);
   for (const Sensors& s : frames) {
     if (!s.bumpsAndDrops || !s.mode || !s.leftCounts || !s.rightCounts) continue;
     events->push_back({SerialEvent::Kind::ValidData});

@@ -42,16 +42,7 @@ void KobukiDialect::consume(const QByteArray& bytes, double now_s,
                             std::vector<SerialEvent>* events) {
   (void)now_s;
   const std::vector<BasicSensors> frames = parser_.feed(bytes);
-  const int bad = parser_.badChecksums() + parser_.skippedBytes();
-  if (bad != reportedBad_) {
-    SerialEvent e;
-    e.kind = SerialEvent::Kind::BadData;
-    e.message = tr("%1 bad checksums, %2 bytes skipped so far")
-                    .arg(parser_.badChecksums())
-                    .arg(parser_.skippedBytes());
-    events->push_back(e);
-    reportedBad_ = bad;
-  }
+  reportBadData(parser_.badChecksums(), parser_.skippedBytes(), &reportedBad_, events);
   for (const BasicSensors& s : frames) {
     events->push_back({SerialEvent::Kind::ValidData});
     if (havePrevious_) {

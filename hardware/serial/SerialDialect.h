@@ -79,4 +79,10 @@ inline bool clampWheelSpeeds(double max_mps, double* left_mps, double* right_mps
   return true;
 }
 
+/// Appends one BadData event when the parser's running count of bad checksums and skipped bytes
+/// has grown since `*reported` (then updated), so corruption is reported as it accumulates, not
+/// once per byte. Shared by the dialects whose frames carry checksums.
+void reportBadData(int badChecksums, int skippedBytes, int* reported,
+                   std::vector<SerialEvent>* events);
+
 }  // namespace retrace::hw::serial
