@@ -1,6 +1,7 @@
 #include "core/homing/HomingEngine.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "core/route/Route.h"
 #include "core/vision/PaperCamera.h"
@@ -28,14 +29,17 @@ std::vector<vision::ReferenceFeatures> extractAll(const route::Route& route,
 }
 }  // namespace
 
-std::vector<int> HomingEngine::searchDirections(const route::Route& route) {
-  std::vector<int> directions(route.waypoints.size(), 1);
+MvhRouteHints HomingEngine::routeHints(const route::Route& route) {
+  MvhRouteHints hints;
+  hints.searchDirections.assign(route.waypoints.size(), 1);
+  hints.legLengths_m.assign(route.waypoints.size(), 0.0);
   for (size_t i = 1; i < route.waypoints.size(); ++i) {
-    const double turn = wrapDeg(route.waypoints[i].odometry.heading_deg -
-                                route.waypoints[i - 1].odometry.heading_deg);
-    directions[i] = turn < 0.0 ? -1 : 1;
+    const Pose2D& a = route.waypoints[i - 1].odometry;
+    const Pose2D& b = route.waypoints[i].odometry;
+    hints.searchDirections[i] = wrapDeg(b.heading_deg - a.heading_deg) < 0.0 ? -1 : 1;
+    hints.legLengths_m[i] = std::hypot(b.x_m - a.x_m, b.z_m - a.z_m);
   }
-  return directions;
+  return hints;
 }
 
 HomingEngine::HomingEngine(const route::Route& route, HomingEngineSettings settings)
@@ -48,7 +52,7 @@ HomingEngine::HomingEngine(const route::Route& route,
       estimator_(route.camera, matchingRoute(settings_.vision, route)),
       references_(references.empty() ? extractAll(route, estimator_) : std::move(references)),
       machine_(withMinimum(settings_.mvh, settings_.vision), vision::pixelScale(route.camera),
-               int(references_.size()), searchDirections(route)) {}
+               int(references_.size()), routeHints(route)) {}
 
 HomingStep HomingEngine::step(const cv::Mat& frame, double t_s) {
   const auto started = std::chrono::steady_clock::now();
@@ -79,6 +83,8 @@ HomingStep HomingEngine::step(const cv::Mat& frame, double t_s) {
   r.v_mps = out.decision.command.v_mps;
   r.w_dps = out.decision.command.w_dps;
   r.arrived = out.decision.arrived;
+  r.yaw_deg = estimate.yaw_deg;
+  r.arrival_signal_px = out.decision.signal_px;
   r.processing_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
   return out;

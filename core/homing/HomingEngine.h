@@ -46,8 +46,9 @@ class HomingEngine {
   const vision::ReferenceFeatures& reference(int index) const { return references_[index]; }
   const HomingEngineSettings& settings() const { return settings_; }
 
-  /// +1 to search waypoint i turning right, -1 left: the sign of the turn taught before it.
-  static std::vector<int> searchDirections(const route::Route& route);
+  /// What the state machine learns from the taught poses: the search direction of waypoint i
+  /// (the sign of the turn taught before it) and the taught distance from waypoint i-1 to i.
+  static MvhRouteHints routeHints(const route::Route& route);
 
  private:
   HomingEngineSettings settings_;

@@ -30,10 +30,18 @@ struct MvhParameters {
   /// A forward camera sees a waypoint ahead: |φ| beyond this is a bad estimate; hold the heading.
   double max_steer_phi_deg = 60.0;
   double turn_in_place_deg = 12.0;  ///< |φ| beyond this at the start: turn before driving
+  /// Frames in the running median of the waypoint's bearing relative to the reference heading
+  /// (φ − yaw), which rejects single bad φ estimates; the robot steers on that median plus the
+  /// current yaw, so a held bearing stays right while the robot turns. 1: raw φ, as the paper.
+  int steer_median_window = 5;
   /// Below this mean |Δv| the baseline is too short for a reliable φ: hold the heading.
   double hold_heading_dv_px = 5.0;
   double arrival_dv_px = 4.0;  ///< paper: local minimum of mean |Δv| below 4 px
   ArrivalSignal arrival_signal = ArrivalSignal::MeanAbsDv;
+  /// After an arrival, the next arrival needs at least this fraction of the taught distance
+  /// between the two waypoints driven (dead-reckoned from the commanded speeds), so that a noisy
+  /// dip right after the switch is not taken for the next waypoint. 0: off, as the paper.
+  double arrival_min_travel_fraction = 0.5;
   /// 1: measure mean |Δv| after undoing the rotation estimated from E, so that a heading
   /// difference does not lift its minimum (our refinement of the paper; see docs/methods.md).
   /// 0: the paper's raw mean |Δv|. Speed and arrival both use the chosen signal.
@@ -46,6 +54,11 @@ struct MvhParameters {
   double minimum_rise_fraction = 0.5;
 
   // State 3: final heading alignment.
+  /// 1: before aligning, back up by the distance driven since the minimum of the arrival signal
+  /// (the detector confirms it a few frames late), at backtrack_speed_mps. 0: stop where the
+  /// minimum was confirmed, as the paper.
+  int final_backtrack = 1;
+  double backtrack_speed_mps = 0.03;
   double align_turn_dps = 4.0;  ///< fixed angular velocity (the teaching turn rate)
   double align_du_px = 10.0;    ///< paper: local minimum of mean |Δu| below 10 px
   /// Frames of the running median and of the confirmation while aligning: shorter than for the

@@ -9,14 +9,23 @@ namespace retrace::homing {
 
 namespace {
 double clampAbs(double value, double limit) { return std::clamp(value, -limit, limit); }
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+constexpr size_t kRecentSteps = 200;  ///< steps of motion history kept for the backtrack
+constexpr double kMaxBacktrack_m = 0.3;
 }  // namespace
 
 MvhStateMachine::MvhStateMachine(const MvhParameters& parameters, double pixelScale,
-                                 int waypointCount, std::vector<int> searchDirections)
+                                 int waypointCount, MvhRouteHints hints)
     : p_(parameters),
       scale_(pixelScale > 0.0 ? pixelScale : 1.0),
       waypointCount_(waypointCount),
-      searchDirections_(std::move(searchDirections)),
+      hints_(std::move(hints)),
       arrival_(minimumSettings(parameters.arrival_dv_px)),
       alignment_(alignmentSettings()) {
   if (waypointCount_ <= 0) state_ = HomingState::Finished;
@@ -40,8 +49,40 @@ LocalMinimumDetector::Settings MvhStateMachine::alignmentSettings() const {
 }
 
 int MvhStateMachine::searchDirection() const {
-  if (target_ < int(searchDirections_.size()) && searchDirections_[target_] < 0) return -1;
+  if (target_ < int(hints_.searchDirections.size()) && hints_.searchDirections[target_] < 0) {
+    return -1;
+  }
   return 1;
+}
+
+bool MvhStateMachine::arrivalGateOpen() const {
+  if (p_.arrival_min_travel_fraction <= 0.0 || target_ < 1 ||
+      target_ >= int(hints_.legLengths_m.size())) {
+    return true;
+  }
+  const double leg = hints_.legLengths_m[target_];
+  return leg <= 0.0 || travelled_m_ >= p_.arrival_min_travel_fraction * leg;
+}
+
+double MvhStateMachine::distanceSinceMinimum_m() const {
+  // The smoothed minimum lags the frame it stands for by half the median window.
+  const size_t steps =
+      size_t(arrival_.samplesSinceMinimum() + std::max(0, p_.minimum_median_window - 1) / 2);
+  double sum = 0.0;
+  const size_t n = std::min(steps, recentSpeeds_.size());
+  for (size_t i = recentSpeeds_.size() - n; i < recentSpeeds_.size(); ++i) sum += recentSpeeds_[i];
+  return std::clamp(sum, 0.0, kMaxBacktrack_m);
+}
+
+double MvhStateMachine::steeringBearing(const vision::MotionEstimate& e, bool fresh) {
+  if (fresh) {
+    bearings_deg_.push_back(e.phi_deg - e.yaw_deg);
+    while (int(bearings_deg_.size()) > std::max(1, p_.steer_median_window)) {
+      bearings_deg_.pop_front();
+    }
+  }
+  if (bearings_deg_.empty()) return e.phi_deg;
+  return median({bearings_deg_.begin(), bearings_deg_.end()}) + e.yaw_deg;
 }
 
 double MvhStateMachine::dvSignal(const vision::MotionEstimate& e) const {
@@ -77,33 +118,50 @@ void MvhStateMachine::enterApproach() {
   arrival_.reset();
   moving_ = false;
   lastGood_s_ = lastStep_s_;
-  lastPhiHeld_deg_ = 0.0;
+  bearings_deg_.clear();
 }
 
-void MvhStateMachine::enterAlign(const vision::MotionEstimate& estimate) {
+void MvhStateMachine::enterAlign(const vision::MotionEstimate& estimate, double backtrack_m) {
   state_ = HomingState::Align;
   alignment_.reset();
   alignTurned_deg_ = 0.0;
   alignDirection_ = estimate.median_du_px >= 0.0 ? 1 : -1;
+  backtrackLeft_m_ = p_.final_backtrack ? backtrack_m : 0.0;
+  alignPhase_ = backtrackLeft_m_ > 0.0 ? AlignPhase::Backtrack : AlignPhase::Rotate;
 }
 
 HomingDecision MvhStateMachine::step(double t_s, const vision::MotionEstimate& e) {
   const double dt = lastStep_s_ < 0.0 ? 0.0 : std::max(0.0, t_s - lastStep_s_);
   lastStep_s_ = t_s;
+  // Dead reckoning from the commands: how far the last command moved the robot.
+  const double moved_m = lastCommand_.v_mps * dt;
+  travelled_m_ += std::abs(moved_m);
+  recentSpeeds_.push_back(moved_m);
+  while (recentSpeeds_.size() > kRecentSteps) recentSpeeds_.pop_front();
+
+  HomingDecision d = decision({});
   switch (state_) {
     case HomingState::Search:
-      return searchStep(t_s, e);
+      d = searchStep(t_s, e);
+      break;
     case HomingState::Approach:
-      return approachStep(t_s, e);
+      d = approachStep(t_s, e);
+      break;
     case HomingState::Align:
-      alignTurned_deg_ += dt * p_.align_turn_dps;
-      return alignStep(t_s, e);
+      if (alignPhase_ == AlignPhase::Rotate) {
+        alignTurned_deg_ += dt * p_.align_turn_dps;
+      } else {
+        backtrackLeft_m_ -= std::abs(moved_m);
+      }
+      d = alignStep(t_s, e);
+      break;
     case HomingState::Finished:
     case HomingState::Lost:
     case HomingState::Stopped:
       break;
   }
-  return decision({});
+  lastCommand_ = d.command;
+  return d;
 }
 
 HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstimate& e) {
@@ -146,16 +204,18 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
   lastGood_s_ = t_s;
 
   const double signal = approachSignal(e);
-  if (moving_ && arrival_.add(signal)) {
+  if (moving_ && arrivalGateOpen() && arrival_.add(signal)) {
     HomingDecision d;
     d.arrived = true;
     d.arrivedWaypoint = target_;
+    d.signal_px = signal;
     qCInfo(lcHoming) << "arrived at waypoint" << target_ << "at t =" << t_s << "s, min"
                      << arrival_.minimum() << "px";
     if (target_ + 1 >= waypointCount_) {
-      enterAlign(e);
+      enterAlign(e, distanceSinceMinimum_m());
     } else {
       ++target_;
+      travelled_m_ = 0.0;
       enterSearch(t_s, false);
     }
     d.state = state_;
@@ -164,28 +224,37 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
   }
 
   const bool phiUsable = std::abs(e.phi_deg) <= p_.max_steer_phi_deg && !e.shortBaseline;
-  if (!moving_) {
+  const double dv = dvSignal(e);
+  // φ is trusted while the baseline is long enough; below that the last bearings are held.
+  const bool fresh = phiUsable && (!moving_ || dv > p_.hold_heading_dv_px * scale_);
+  const bool known = fresh || !bearings_deg_.empty();
+  const double bearing = steeringBearing(e, fresh);
+  if (!moving_ && (!known || std::abs(bearing) > p_.turn_in_place_deg)) {
     // Rotate at the departing waypoint to face the target, then drive straight at it. A target
     // that is not ahead (or whose direction is unknown) is not driven to: keep turning.
-    if (!phiUsable) return decision({0.0, searchDirection() * p_.search_turn_dps});
-    if (std::abs(e.phi_deg) > p_.turn_in_place_deg) {
-      return decision({0.0, clampAbs(p_.steer_gain_per_s * e.phi_deg, p_.max_steer_dps)});
-    }
+    const double w = known ? clampAbs(p_.steer_gain_per_s * bearing, p_.max_steer_dps)
+                           : searchDirection() * p_.search_turn_dps;
+    HomingDecision d = decision({0.0, w});
+    d.signal_px = signal;
+    return d;
   }
   moving_ = true;
-  double w = 0.0;
-  const double dv = dvSignal(e);
-  if (phiUsable && dv > p_.hold_heading_dv_px * scale_) {
-    w = clampAbs(p_.steer_gain_per_s * e.phi_deg, p_.max_steer_dps);
-    lastPhiHeld_deg_ = e.phi_deg;
-  }
+  const double w = known ? clampAbs(p_.steer_gain_per_s * bearing, p_.max_steer_dps) : 0.0;
   const double v =
       std::clamp(p_.speed_gain_mps_per_px * dv / scale_, p_.min_speed_mps, p_.max_speed_mps);
-  return decision({v, w});
+  HomingDecision d = decision({v, w});
+  d.signal_px = signal;
+  return d;
 }
 
 HomingDecision MvhStateMachine::alignStep(double t_s, const vision::MotionEstimate& e) {
   (void)t_s;
+  if (alignPhase_ == AlignPhase::Backtrack) {
+    // Undo the overshoot of the late-confirmed minimum, then align from there.
+    if (backtrackLeft_m_ > 1e-4) return decision({-p_.backtrack_speed_mps, 0.0});
+    alignPhase_ = AlignPhase::Rotate;
+    alignDirection_ = e.median_du_px >= 0.0 ? 1 : -1;
+  }
   if (alignTurned_deg_ > p_.align_max_deg) {
     state_ = HomingState::Lost;
     return decision({}, "the final heading could not be aligned");
@@ -193,12 +262,15 @@ HomingDecision MvhStateMachine::alignStep(double t_s, const vision::MotionEstima
   if (e.matches < p_.geometry_min_matches) {
     return decision({0.0, alignDirection_ * p_.align_turn_dps});
   }
+  HomingDecision d;
   if (alignment_.add(e.mean_du_px)) {
     state_ = HomingState::Finished;
-    HomingDecision d = decision({});
-    return d;
+    d = decision({});
+  } else {
+    d = decision({0.0, alignDirection_ * p_.align_turn_dps});
   }
-  return decision({0.0, alignDirection_ * p_.align_turn_dps});
+  d.signal_px = e.mean_du_px;
+  return d;
 }
 
 }  // namespace retrace::homing

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deque>
 #include <vector>
 
 #include "core/homing/LocalMinimumDetector.h"
@@ -23,6 +24,17 @@ struct HomingDecision {
   bool arrived = false;  ///< this step detected the arrival at the previous target
   int arrivedWaypoint = -1;
   const char* reason = "";  ///< why the replay is lost or stopped; empty otherwise
+  double signal_px = -1.0;  ///< the arrival (or alignment) signal of this frame; < 0 if none
+};
+
+/// What the state machine knows of the taught route besides the images.
+struct MvhRouteHints {
+  /// +1 to search waypoint i turning right, -1 turning left (e.g. the sign of the taught turn
+  /// there); missing entries mean +1.
+  std::vector<int> searchDirections;
+  /// Taught distance from waypoint i-1 to waypoint i, metres (entry 0 unused); missing or
+  /// non-positive entries mean unknown.
+  std::vector<double> legLengths_m;
 };
 
 /// Multi-waypoint visual homing as the paper's Fig. 5: search (rotate in steps until the target
@@ -31,10 +43,8 @@ struct HomingDecision {
 /// estimates; no images, no time source of its own.
 class MvhStateMachine {
  public:
-  /// `searchDirections[i]` is +1 to search waypoint i turning right, -1 turning left (e.g. the
-  /// sign of the taught turn there); missing entries mean +1.
   MvhStateMachine(const MvhParameters& parameters, double pixelScale, int waypointCount,
-                  std::vector<int> searchDirections = {});
+                  MvhRouteHints hints = {});
 
   /// Decides the command for the frame taken at t_s, given its estimate against the current
   /// target waypoint's reference image.
@@ -50,10 +60,11 @@ class MvhStateMachine {
 
  private:
   enum class SearchPhase { Evaluate, Rotate, Settle };
+  enum class AlignPhase { Backtrack, Rotate };
 
   void enterSearch(double t_s, bool afterLoss);
   void enterApproach();
-  void enterAlign(const vision::MotionEstimate& estimate);
+  void enterAlign(const vision::MotionEstimate& estimate, double backtrack_m);
   HomingDecision searchStep(double t_s, const vision::MotionEstimate& e);
   HomingDecision approachStep(double t_s, const vision::MotionEstimate& e);
   HomingDecision alignStep(double t_s, const vision::MotionEstimate& e);
@@ -63,11 +74,16 @@ class MvhStateMachine {
   double approachSignal(const vision::MotionEstimate& e) const;
   double dvSignal(const vision::MotionEstimate& e) const;
   int searchDirection() const;
+  /// The steering bearing: the median of the recent bearings relative to the reference heading
+  /// plus the current yaw; `fresh` adds this frame's φ to the median first.
+  double steeringBearing(const vision::MotionEstimate& e, bool fresh);
+  bool arrivalGateOpen() const;
+  double distanceSinceMinimum_m() const;
 
   MvhParameters p_;
   double scale_;
   int waypointCount_;
-  std::vector<int> searchDirections_;
+  MvhRouteHints hints_;
 
   HomingState state_ = HomingState::Search;
   int target_ = 0;
@@ -81,9 +97,15 @@ class MvhStateMachine {
   LocalMinimumDetector arrival_;
   bool moving_ = false;
   double lastGood_s_ = 0.0;
-  double lastPhiHeld_deg_ = 0.0;
+  std::deque<double> bearings_deg_;  ///< φ − yaw of the recent usable frames
+  std::deque<double> recentSpeeds_;  ///< v·dt of the recent steps, newest last, metres
+  double travelled_m_ = 0.0;         ///< since the arrival at the previous waypoint
+  bool gateWasOpen_ = false;
+  DriveCommand lastCommand_;
 
   // Align.
+  AlignPhase alignPhase_ = AlignPhase::Rotate;
+  double backtrackLeft_m_ = 0.0;
   LocalMinimumDetector alignment_;
   int alignDirection_ = 1;
   double alignTurned_deg_ = 0.0;

@@ -31,6 +31,10 @@ struct TelemetryRecord {
   double w_dps = 0.0;  ///< commanded
   double processing_ms = 0.0;
   bool arrived = false;  ///< this step detected the arrival at `waypoint`
+  double yaw_deg = 0.0;  ///< heading of the target's reference view relative to the current one
+  /// The signal whose local minimum decides the arrival (mean |Δv|, derotated unless the
+  /// parameters say otherwise; mean √(Δu²+Δv²) for mvh-disp), pixels; < 0 when unknown.
+  double arrival_signal_px = -1.0;
 };
 
 }  // namespace retrace::homing

@@ -8,9 +8,10 @@ namespace retrace::homing {
 
 namespace {
 const char* const kColumns[] = {
-    "t_s",        "state",   "waypoint",       "matches",  "inliers",       "mean_du_px",
-    "mean_dv_px", "phi_deg", "v_mps",          "w_dps",    "processing_ms", "arrived",
-    "gt_x_m",     "gt_z_m",  "gt_heading_deg", "odom_x_m", "odom_z_m",      "odom_heading_deg"};
+    "t_s",           "state",      "waypoint",         "matches", "inliers",
+    "mean_du_px",    "mean_dv_px", "phi_deg",          "v_mps",   "w_dps",
+    "processing_ms", "arrived",    "gt_x_m",           "gt_z_m",  "gt_heading_deg",
+    "odom_x_m",      "odom_z_m",   "odom_heading_deg", "yaw_deg", "arrival_signal_px"};
 constexpr int kColumnCount = int(sizeof(kColumns) / sizeof(kColumns[0]));
 
 QString number(double v) { return QString::number(v, 'g', QLocale::FloatingPointShortest); }
@@ -71,6 +72,7 @@ void TelemetryCsvWriter::write(const TelemetryRow& row) {
                     r.arrived ? QStringLiteral("1") : QStringLiteral("0")};
   appendPose(cells, row.groundTruth);
   appendPose(cells, row.odometry);
+  cells << number(r.yaw_deg) << number(r.arrival_signal_px);
   *stream_ << cells.join(QLatin1Char(',')) << '\n';
   if (++unflushed_ >= 10) {
     stream_->flush();
@@ -143,6 +145,8 @@ std::optional<std::vector<TelemetryRow>> readTelemetryCsv(const QString& path, Q
       const Pose2D pose{num(base), num(base + 1), num(base + 2)};
       (base == 12 ? row.groundTruth : row.odometry) = pose;
     }
+    r.yaw_deg = num(18);
+    r.arrival_signal_px = num(19);
     if (!ok) return fail(QStringLiteral("a number could not be read"));
     rows.push_back(row);
   }

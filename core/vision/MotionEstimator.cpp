@@ -10,6 +10,7 @@
 
 #include "core/Logging.h"
 #include "core/vision/EssentialRefinement.h"
+#include "core/vision/PlanarMotion.h"
 
 namespace retrace::vision {
 
@@ -84,6 +85,65 @@ double meanDerotatedDv(const std::vector<cv::Point2f>& current,
     ++count;
   }
   return count > 0 ? sum / count : -1.0;
+}
+
+/// The calibrated estimate under the planar-motion model (rotation about the vertical axis,
+/// translation in the floor plane): see PlanarMotion.h.
+void estimatePlanar(MotionResult& r, const std::vector<cv::Point2f>& current,
+                    const std::vector<cv::Point2f>& reference, const std::vector<cv::Vec3d>& x1,
+                    const std::vector<cv::Vec3d>& x2, const cv::Matx33d& K, double threshold,
+                    int minimum, const MotionParams& params, const CameraModel& model) {
+  MotionEstimate& e = r.estimate;
+  PlanarFitParams fitParams;
+  fitParams.threshold = threshold;
+  fitParams.refineBand = params.refineBand;
+  fitParams.confidence = params.confidence;
+  fitParams.maxIterations = params.maxIterations;
+  const PlanarFit fit = fitPlanarMotion(x1, x2, fitParams);
+  if (!fit.ok) {
+    r.problem = MotionProblem::EstimationFailed;
+    applyDisplacement(e, meanDisplacement(current, reference));
+    return;
+  }
+  r.inlierMask = fit.inliers;
+  e.inliers = fit.inlierCount;
+  if (e.inliers < minimum) {
+    r.problem = MotionProblem::TooFewInliers;
+    applyDisplacement(e, meanDisplacement(current, reference));
+    return;
+  }
+  e.geometryValid = true;
+  applyDisplacement(e, meanDisplacement(current, reference, r.inlierMask));
+
+  const cv::Matx33d R = planarRotation(fit.motion.theta_rad);
+  const cv::Matx33d Rrot = planarRotation(planarRotationOnly(x1, x2, r.inlierMask));
+  const cv::Matx33d E = planarEssential(fit.motion);
+  std::vector<double> residuals;
+  residuals.reserve(e.inliers);
+  const double focal = 0.5 * (model.fx_px + model.fy_px);
+  for (size_t i = 0; i < x1.size(); ++i) {
+    if (r.inlierMask[i]) residuals.push_back(sampsonDistance(E, x1[i], x2[i]) * focal);
+  }
+  const double noise_px = median(residuals);
+  const double parallaxE = medianParallax(current, reference, r.inlierMask, K, R);
+  const double parallaxRot = medianParallax(current, reference, r.inlierMask, K, Rrot);
+  const double parallax = std::min(parallaxE, parallaxRot);
+  const double shortBelow =
+      std::max(params.minParallax_px * pixelScale(model), params.parallaxToNoise * noise_px);
+  r.medianParallax_px = parallax;
+  if (parallax < shortBelow) {
+    r.problem = MotionProblem::ShortBaseline;
+    r.R = parallaxRot <= parallaxE ? Rrot : R;
+    r.t = cv::Vec3d(0, 0, 0);
+    e.phi_deg = 0.0;
+  } else {
+    r.R = R;
+    r.t = planarTranslation(fit.motion.alpha_rad);
+    const cv::Vec3d c = -(r.R.t() * r.t);
+    e.phi_deg = std::atan2(c[0], c[2]) * kToDeg;
+  }
+  e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
+  e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
 }
 
 }  // namespace
@@ -176,6 +236,19 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   }
 
   const double threshold_px = params.ransacThreshold_px * pixelScale(model);
+  const cv::Matx33d Kinv = K.inv();
+  std::vector<cv::Vec3d> x1(n), x2(n);
+  for (int i = 0; i < n; ++i) {
+    x1[i] = Kinv * cv::Vec3d(current[i].x, current[i].y, 1.0);
+    x2[i] = Kinv * cv::Vec3d(reference[i].x, reference[i].y, 1.0);
+  }
+  const double focal = 0.5 * (model.fx_px + model.fy_px);
+  const double threshold = threshold_px / focal;  // in normalized units
+  if (camera && params.planar) {
+    estimatePlanar(r, current, reference, x1, x2, K, threshold, minimum, params, model);
+    return r;
+  }
+
   cv::Mat mask;
   cv::Mat E;
   try {
@@ -208,14 +281,6 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   }
 
   // Polish E on all inliers, take the inliers of the polished model, polish once more.
-  const cv::Matx33d Kinv = K.inv();
-  std::vector<cv::Vec3d> x1(n), x2(n);
-  for (int i = 0; i < n; ++i) {
-    x1[i] = Kinv * cv::Vec3d(current[i].x, current[i].y, 1.0);
-    x2[i] = Kinv * cv::Vec3d(reference[i].x, reference[i].y, 1.0);
-  }
-  const double focal = 0.5 * (model.fx_px + model.fy_px);
-  const double threshold = threshold_px / focal;  // in normalized units
   // The polish fits the points within a wider band than the inlier threshold: cutting the noise
   // distribution at the threshold of the (biased) RANSAC model would keep the bias.
   const double fitThreshold = params.refineBand * threshold;

@@ -32,6 +32,11 @@ struct MotionParams {
   double confidence = 0.999;
   int maxIterations = 1000;
   RobustMethod method = RobustMethod::Ransac;
+  /// The camera moves on a level floor, its y axis vertical: with a calibrated camera, fit the
+  /// two-degree-of-freedom planar motion (yaw, direction of travel) instead of a general
+  /// essential matrix (five). Much steadier φ, yaw and derotated Δv; false for a handheld or
+  /// tilted camera.
+  bool planar = true;
   /// Below this median parallax (what is left of the flow once the estimated rotation is undone)
   /// the translation cannot be told from noise: the baseline is too short for φ.
   double minParallax_px = 0.75;

@@ -32,7 +32,7 @@ class TestMvhStateMachine : public QObject {
  private slots:
   void searchRotatesInStepsAndGivesUpAfterAFullTurn() {
     MvhParameters p;
-    MvhStateMachine m(p, 1.0, 3, {-1});
+    MvhStateMachine m(p, 1.0, 3, MvhRouteHints{{-1}, {}});
     double turned = 0.0;
     double t = 0.0;
     HomingDecision d;
@@ -69,9 +69,30 @@ class TestMvhStateMachine : public QObject {
   void steersTowardsPhiAndHoldsTheHeadingAtShortBaseline() {
     MvhStateMachine m(MvhParameters{}, 1.0, 2);
     QVERIFY(m.step(0.0, seen(30.0, 5.0)).command.w_dps > 0.0);
+    double t = 0.1;
+    HomingDecision d;
+    for (int i = 0; i < 5; ++i, t += kDt) d = m.step(t, seen(29.0, -5.0));
+    QVERIFY(d.command.w_dps < 0.0);  // a sustained bearing wins the median
+    // One wild φ among good ones does not turn the robot the other way.
+    d = m.step(t, seen(28.0, 45.0));
+    QVERIFY(d.command.w_dps < 0.0);
+    // Δv below the hold threshold: φ is unreliable and ignored; the held bearing (−5°) stays.
+    t += kDt;
+    d = m.step(t, seen(3.0, 25.0));
+    QCOMPARE(d.command.w_dps, -5.0 * MvhParameters{}.steer_gain_per_s);
+    // The held bearing is relative to the reference heading: when the robot has turned 5° left
+    // (the reference now looks 5° further right), the waypoint lies straight ahead.
+    MotionEstimate turned = seen(3.0, 25.0);
+    turned.yaw_deg = 5.0;
+    QCOMPARE(m.step(t + kDt, turned).command.w_dps, 0.0);
+  }
+
+  void rawPhiWithAMedianWindowOfOne() {
+    MvhParameters p;
+    p.steer_median_window = 1;
+    MvhStateMachine m(p, 1.0, 2);
+    QVERIFY(m.step(0.0, seen(30.0, 5.0)).command.w_dps > 0.0);
     QVERIFY(m.step(0.1, seen(29.0, -5.0)).command.w_dps < 0.0);
-    // Δv below the hold threshold: φ is unreliable; drive straight.
-    QCOMPARE(m.step(0.2, seen(3.0, 25.0)).command.w_dps, 0.0);
   }
 
   void turnsInPlaceBeforeDrivingWhenFarOffCourse() {
@@ -101,7 +122,7 @@ class TestMvhStateMachine : public QObject {
     QVERIFY2(distance_m < 0.0 && distance_m > -0.06, qPrintable(QString::number(distance_m)));
   }
 
-  void lastWaypointAlignsTheHeadingThenFinishes() {
+  void lastWaypointBacksUpThenAlignsTheHeadingThenFinishes() {
     MvhParameters p;
     MvhStateMachine m(p, 1.0, 1);
     double distance_m = 1.0;
@@ -112,7 +133,20 @@ class TestMvhStateMachine : public QObject {
       distance_m -= d.command.v_mps * kDt;
     }
     QCOMPARE(d.state, HomingState::Align);
-    // Heading error of 6 degrees: Δu = 4.6 px per degree, the scene sits to the right.
+    const double overshoot_m = -distance_m;
+    QVERIFY2(overshoot_m > 0.01, qPrintable(QString::number(overshoot_m)));
+    // First it backs up by the distance driven since the minimum, straight.
+    for (; t < 100.0; t += kDt) {
+      d = m.step(t, seen(8.0 * std::abs(distance_m), 0.0, 30.0));
+      if (d.command.v_mps >= 0.0) break;
+      QCOMPARE(d.command.w_dps, 0.0);
+      distance_m -= d.command.v_mps * kDt;
+    }
+    QVERIFY2(
+        std::abs(distance_m) < 0.01 && std::abs(distance_m) < overshoot_m,
+        qPrintable(
+            QString("overshoot %1 m, after backing up %2 m").arg(overshoot_m).arg(distance_m)));
+    // Then it aligns. Heading error of 6 degrees: Δu = 4.6 px per degree, scene to the right.
     double error_deg = 6.0;
     for (; t < 200.0 && d.state == HomingState::Align; t += kDt) {
       d = m.step(t, seen(0.3, 0.0, 4.6 * error_deg));
@@ -123,6 +157,51 @@ class TestMvhStateMachine : public QObject {
     QCOMPARE(d.state, HomingState::Finished);
     QVERIFY2(std::abs(error_deg) < 3.0, qPrintable(QString::number(error_deg)));
     QCOMPARE(m.step(t, seen(0.3)).command.w_dps, 0.0);
+  }
+
+  void withoutBacktrackTheLastWaypointAlignsAtOnce() {
+    MvhParameters p;
+    p.final_backtrack = 0;
+    MvhStateMachine m(p, 1.0, 1);
+    double distance_m = 1.0;
+    HomingDecision d;
+    double t = 0.0;
+    for (; t < 100.0 && !d.arrived; t += kDt) {
+      d = m.step(t, seen(8.0 * std::abs(distance_m), 0.0, 30.0));
+      distance_m -= d.command.v_mps * kDt;
+    }
+    QCOMPARE(d.state, HomingState::Align);
+    d = m.step(t, seen(0.3, 0.0, 20.0));
+    QCOMPARE(d.command.v_mps, 0.0);
+    QCOMPARE(d.command.w_dps, p.align_turn_dps);
+  }
+
+  void aDipRightAfterTheSwitchIsNotTheNextWaypoint() {
+    // Waypoint 1 lies 1 m past waypoint 0. Right after the switch, the signal dips and rises
+    // (a noisy view); the arrival waits until half the taught leg has been driven.
+    MvhStateMachine m(MvhParameters{}, 1.0, 3, MvhRouteHints{{}, {0.0, 1.0, 1.0}});
+    double distance_m = 0.5;  // to waypoint 0
+    double t = 0.0;
+    HomingDecision d;
+    for (; t < 100.0 && !d.arrived; t += kDt) {
+      d = m.step(t, seen(12.0 * std::abs(distance_m)));
+      distance_m -= d.command.v_mps * kDt;
+    }
+    QCOMPARE(d.waypoint, 1);
+    distance_m += 1.0;  // now to waypoint 1
+    const double startOfLeg_m = distance_m;
+    int frame = 0;
+    for (; t < 200.0; t += kDt, ++frame) {
+      const double dip = frame < 12 ? 3.0 - 2.0 * std::abs(frame - 4) / 4.0 : 0.0;
+      const double dv = frame < 12 ? std::max(0.5, dip) : 12.0 * std::abs(distance_m);
+      d = m.step(t, seen(dv));
+      if (d.arrived) break;
+      distance_m -= d.command.v_mps * kDt;
+    }
+    QVERIFY(d.arrived);
+    QCOMPARE(d.arrivedWaypoint, 1);
+    QVERIFY2(startOfLeg_m - distance_m > 0.5,
+             qPrintable(QString("driven %1 m").arg(startOfLeg_m - distance_m)));
   }
 
   void losingTheViewStopsAndSearchesAgain() {
