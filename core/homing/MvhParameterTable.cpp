@@ -47,6 +47,7 @@ const Entry kEntries[] = {
     RETRACE_PARAM(arrival_min_travel_fraction),
     RETRACE_PARAM(final_backtrack),
     RETRACE_PARAM(backtrack_speed_mps),
+    RETRACE_PARAM(search_return_to_best),
 };
 #undef RETRACE_PARAM
 }  // namespace

@@ -19,6 +19,10 @@ struct MvhParameters {
   double search_step_deg = 20.0;  ///< rotation between two looks; must be < HFOV (62.2°)
   double search_turn_dps = 30.0;  ///< turn rate while stepping
   double search_settle_s = 0.2;   ///< wait after each step before judging a frame
+  /// 1: after a full turn without a match, turn back to the view that had the most inliers
+  /// (at least geometry_min_matches) and approach from there if it still holds; only then lost.
+  /// 0: lost after the full turn, as the paper.
+  int search_return_to_best = 1;
 
   // State 2: approach along φ.
   int geometry_min_matches = 8;         ///< paper: 8 matches suffice for the epipolar geometry

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/Logging.h"
+#include "core/Pose.h"
 
 namespace retrace::homing {
 
@@ -18,6 +19,7 @@ double median(std::vector<double> values) {
 
 constexpr size_t kRecentSteps = 200;  ///< steps of motion history kept for the backtrack
 constexpr double kMaxBacktrack_m = 0.3;
+constexpr double kReturnTolerance_deg = 1.5;
 }  // namespace
 
 MvhStateMachine::MvhStateMachine(const MvhParameters& parameters, double pixelScale,
@@ -110,6 +112,10 @@ void MvhStateMachine::enterSearch(double t_s, bool afterLoss) {
   searchPhase_ = SearchPhase::Evaluate;
   phaseUntil_s_ = t_s;
   searchTurned_deg_ = 0.0;
+  searchAngle_deg_ = 0.0;
+  bestInliers_ = 0;
+  bestAngle_deg_ = 0.0;
+  returnedToBest_ = false;
   if (afterLoss) qCInfo(lcHoming) << "lost the view of waypoint" << target_ << "- searching";
 }
 
@@ -142,6 +148,7 @@ HomingDecision MvhStateMachine::step(double t_s, const vision::MotionEstimate& e
   HomingDecision d = decision({});
   switch (state_) {
     case HomingState::Search:
+      searchAngle_deg_ += lastCommand_.w_dps * dt;
       d = searchStep(t_s, e);
       break;
     case HomingState::Approach:
@@ -171,6 +178,21 @@ HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstim
     lastGood_s_ = t_s;
     return approachStep(t_s, e);
   }
+  // Remember the direction of the best view short of a match, to come back to after a full turn.
+  if (e.geometryValid && e.inliers >= p_.geometry_min_matches && e.inliers > bestInliers_) {
+    bestInliers_ = e.inliers;
+    bestAngle_deg_ = searchAngle_deg_;
+  }
+  if (searchPhase_ == SearchPhase::ReturnToBest) {
+    const double remaining = wrapDeg(bestAngle_deg_ - searchAngle_deg_);
+    if (std::abs(remaining) > kReturnTolerance_deg) {
+      const double w = std::clamp(2.0 * remaining, -p_.search_turn_dps, p_.search_turn_dps);
+      return decision({0.0, std::abs(w) < 2.0 ? std::copysign(2.0, remaining) : w});
+    }
+    searchPhase_ = SearchPhase::Settle;
+    phaseUntil_s_ = t_s + p_.search_settle_s;
+    returnedToBest_ = true;
+  }
   if (searchPhase_ == SearchPhase::Rotate) {
     if (t_s < phaseUntil_s_) return decision({0.0, searchDirection() * p_.search_turn_dps});
     searchPhase_ = SearchPhase::Settle;
@@ -180,8 +202,24 @@ HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstim
     if (t_s < phaseUntil_s_) return decision({});
     searchPhase_ = SearchPhase::Evaluate;
   }
+  if (returnedToBest_) {
+    // Back at the best view of the turn: approach when it still gives a geometry, else lost.
+    if (e.geometryValid && e.inliers >= p_.geometry_min_matches) {
+      qCInfo(lcHoming) << "waypoint" << target_ << "found again at its best view (" << e.inliers
+                       << "inliers)";
+      enterApproach();
+      lastGood_s_ = t_s;
+      return approachStep(t_s, e);
+    }
+    state_ = HomingState::Lost;
+    return decision({}, "the target image was not found in a full turn");
+  }
   // Evaluate: this frame did not match; turn one more step, or give up after a full turn.
   if (searchTurned_deg_ >= p_.search_full_turn_deg) {
+    if (p_.search_return_to_best && bestInliers_ > 0) {
+      searchPhase_ = SearchPhase::ReturnToBest;
+      return searchStep(t_s, e);
+    }
     state_ = HomingState::Lost;
     return decision({}, "the target image was not found in a full turn");
   }

@@ -59,7 +59,7 @@ class MvhStateMachine {
   const MvhParameters& parameters() const { return p_; }
 
  private:
-  enum class SearchPhase { Evaluate, Rotate, Settle };
+  enum class SearchPhase { Evaluate, Rotate, Settle, ReturnToBest };
   enum class AlignPhase { Backtrack, Rotate };
 
   void enterSearch(double t_s, bool afterLoss);
@@ -92,6 +92,10 @@ class MvhStateMachine {
   SearchPhase searchPhase_ = SearchPhase::Evaluate;
   double phaseUntil_s_ = 0.0;
   double searchTurned_deg_ = 0.0;
+  double searchAngle_deg_ = 0.0;  ///< turned since the search began (dead-reckoned), signed
+  int bestInliers_ = 0;           ///< best view short of a match, and where it was
+  double bestAngle_deg_ = 0.0;
+  bool returnedToBest_ = false;
 
   // Approach.
   LocalMinimumDetector arrival_;

@@ -46,9 +46,14 @@ TeachEvent TeachSession::capture(ReferenceAction action, const cv::Mat& frame, d
   w.t_s = t_s;
   route_.waypoints.push_back(std::move(w));
   event.waypoint = int(route_.waypoints.size()) - 1;
+  event.features = reference_.empty() ? 0 : int(reference_.points().size());
   qCInfo(lcRoute) << "captured waypoint" << event.waypoint
                   << route::waypointKindName(route_.waypoints.back().kind) << "at t =" << t_s
-                  << "s";
+                  << "s," << event.features << "features";
+  if (event.features < settings_.warn_below_features) {
+    qCWarning(lcRoute) << "waypoint" << event.waypoint << "has only" << event.features
+                       << "features: the replay may not find it again (a blank wall?)";
+  }
   return event;
 }
 
@@ -72,12 +77,31 @@ TeachEvent TeachSession::onFrame(const cv::Mat& frame, double t_s, TeachMotion m
   return event;
 }
 
+bool TeachSession::dropCloseIntermediate(const Pose2D& odometry) {
+  // An intermediate waypoint just before a stop or the end adds nothing but a leg too short to
+  // home on: the stop (or final) waypoint replaces it.
+  if (route_.waypoints.empty() ||
+      route_.waypoints.back().kind != route::WaypointKind::Intermediate) {
+    return false;
+  }
+  const Pose2D& last = route_.waypoints.back().odometry;
+  if (std::hypot(odometry.x_m - last.x_m, odometry.z_m - last.z_m) >=
+      settings_.selection.min_spacing_m) {
+    return false;
+  }
+  route_.waypoints.pop_back();
+  return true;
+}
+
 TeachEvent TeachSession::markStop(const cv::Mat& frame, double t_s, const Pose2D& odometry,
                                   const std::optional<Pose2D>& groundTruth) {
   if (finished_) return {};
   trackDistance(odometry);
   started_ = true;
-  return capture(selector_.markStop(distance_m_), frame, t_s, odometry, groundTruth);
+  const bool replaced = dropCloseIntermediate(odometry);
+  TeachEvent event = capture(selector_.markStop(distance_m_), frame, t_s, odometry, groundTruth);
+  event.replacedPrevious = replaced;
+  return event;
 }
 
 TeachEvent TeachSession::finish(const cv::Mat& frame, double t_s, const Pose2D& odometry,
@@ -86,16 +110,10 @@ TeachEvent TeachSession::finish(const cv::Mat& frame, double t_s, const Pose2D& 
   trackDistance(odometry);
   started_ = true;
   finished_ = true;
-  // An intermediate waypoint just before the end adds nothing but a stop: the final replaces it.
-  if (!route_.waypoints.empty() &&
-      route_.waypoints.back().kind == route::WaypointKind::Intermediate) {
-    const Pose2D& last = route_.waypoints.back().odometry;
-    if (std::hypot(odometry.x_m - last.x_m, odometry.z_m - last.z_m) <
-        settings_.selection.min_spacing_m) {
-      route_.waypoints.pop_back();
-    }
-  }
-  return capture(selector_.finish(), frame, t_s, odometry, groundTruth);
+  const bool replaced = dropCloseIntermediate(odometry);
+  TeachEvent event = capture(selector_.finish(), frame, t_s, odometry, groundTruth);
+  event.replacedPrevious = replaced;
+  return event;
 }
 
 }  // namespace retrace::teach

@@ -16,6 +16,9 @@ struct TeachSessionSettings {
   vision::MotionEstimatorSettings vision;
   /// Compare the view with the last reference at most this often while driving.
   double compare_period_s = 0.5;
+  /// A waypoint image with fewer features than this is hard to find again on replay (MVH's
+  /// search needs 20 matches): its capture is logged as a warning.
+  int warn_below_features = 40;
 };
 
 /// What one teaching step did.
@@ -23,6 +26,10 @@ struct TeachEvent {
   ReferenceAction action = ReferenceAction::None;
   int waypoint = -1;  ///< index of the waypoint captured, -1 when none (or a departing image)
   int matches = -1;   ///< inliers with the last reference, when compared at this step
+  /// The intermediate waypoint captured just before lay too close to this stop or final
+  /// waypoint and was dropped: this one took its index.
+  bool replacedPrevious = false;
+  int features = -1;  ///< features of the waypoint image captured, -1 when none was captured
 };
 
 /// Records a route while an operator (a person, or the simulator's scripted operator) drives:
@@ -57,6 +64,8 @@ class TeachSession {
                      const Pose2D& odometry, const std::optional<Pose2D>& groundTruth);
   void setReference(const cv::Mat& frame);
   void trackDistance(const Pose2D& odometry);
+  /// Drops the last waypoint when it is an intermediate closer than the minimum spacing.
+  bool dropCloseIntermediate(const Pose2D& odometry);
 
   TeachSessionSettings settings_;
   vision::MotionEstimator estimator_;
