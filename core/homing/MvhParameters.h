@@ -59,8 +59,9 @@ struct MvhParameters {
 
   // State 3: final heading alignment.
   /// 1: before aligning, back up by the distance driven since the minimum of the arrival signal
-  /// (the detector confirms it a few frames late), at backtrack_speed_mps. 0: stop where the
-  /// minimum was confirmed, as the paper.
+  /// (the detector confirms it a few frames late), at backtrack_speed_mps; and after aligning,
+  /// turn back by the angle turned since the minimum of mean |Δu|. 0: stop where each minimum
+  /// was confirmed, as the paper.
   int final_backtrack = 1;
   double backtrack_speed_mps = 0.03;
   double align_turn_dps = 4.0;  ///< fixed angular velocity (the teaching turn rate)

@@ -66,14 +66,17 @@ bool MvhStateMachine::arrivalGateOpen() const {
   return leg <= 0.0 || travelled_m_ >= p_.arrival_min_travel_fraction * leg;
 }
 
-double MvhStateMachine::distanceSinceMinimum_m() const {
+MvhStateMachine::StepMotion MvhStateMachine::motionSinceMinimum(
+    const LocalMinimumDetector& detector, int medianWindow) const {
   // The smoothed minimum lags the frame it stands for by half the median window.
-  const size_t steps =
-      size_t(arrival_.samplesSinceMinimum() + std::max(0, p_.minimum_median_window - 1) / 2);
-  double sum = 0.0;
-  const size_t n = std::min(steps, recentSpeeds_.size());
-  for (size_t i = recentSpeeds_.size() - n; i < recentSpeeds_.size(); ++i) sum += recentSpeeds_[i];
-  return std::clamp(sum, 0.0, kMaxBacktrack_m);
+  const size_t steps = size_t(detector.samplesSinceMinimum() + std::max(0, medianWindow - 1) / 2);
+  StepMotion sum;
+  const size_t n = std::min(steps, recentMotion_.size());
+  for (size_t i = recentMotion_.size() - n; i < recentMotion_.size(); ++i) {
+    sum.moved_m += recentMotion_[i].moved_m;
+    sum.turned_deg += recentMotion_[i].turned_deg;
+  }
+  return sum;
 }
 
 double MvhStateMachine::steeringBearing(const vision::MotionEstimate& e, bool fresh) {
@@ -142,8 +145,8 @@ HomingDecision MvhStateMachine::step(double t_s, const vision::MotionEstimate& e
   // Dead reckoning from the commands: how far the last command moved the robot.
   const double moved_m = lastCommand_.v_mps * dt;
   travelled_m_ += std::abs(moved_m);
-  recentSpeeds_.push_back(moved_m);
-  while (recentSpeeds_.size() > kRecentSteps) recentSpeeds_.pop_front();
+  recentMotion_.push_back({moved_m, lastCommand_.w_dps * dt});
+  while (recentMotion_.size() > kRecentSteps) recentMotion_.pop_front();
 
   HomingDecision d = decision({});
   switch (state_) {
@@ -157,8 +160,10 @@ HomingDecision MvhStateMachine::step(double t_s, const vision::MotionEstimate& e
     case HomingState::Align:
       if (alignPhase_ == AlignPhase::Rotate) {
         alignTurned_deg_ += dt * p_.align_turn_dps;
-      } else {
+      } else if (alignPhase_ == AlignPhase::Backtrack) {
         backtrackLeft_m_ -= std::abs(moved_m);
+      } else {
+        turnBackLeft_deg_ -= std::abs(lastCommand_.w_dps * dt);
       }
       d = alignStep(t_s, e);
       break;
@@ -250,7 +255,8 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
     qCInfo(lcHoming) << "arrived at waypoint" << target_ << "at t =" << t_s << "s, min"
                      << arrival_.minimum() << "px";
     if (target_ + 1 >= waypointCount_) {
-      enterAlign(e, distanceSinceMinimum_m());
+      const double overshoot_m = motionSinceMinimum(arrival_, p_.minimum_median_window).moved_m;
+      enterAlign(e, std::clamp(overshoot_m, 0.0, kMaxBacktrack_m));
     } else {
       ++target_;
       travelled_m_ = 0.0;
@@ -300,10 +306,25 @@ HomingDecision MvhStateMachine::alignStep(double t_s, const vision::MotionEstima
   if (e.matches < p_.geometry_min_matches) {
     return decision({0.0, alignDirection_ * p_.align_turn_dps});
   }
+  if (alignPhase_ == AlignPhase::TurnBack) {
+    // Undo the rotation past the minimum of mean |Δu|, then stop there.
+    if (turnBackLeft_deg_ > 0.05) return decision({0.0, -alignDirection_ * p_.align_turn_dps});
+    state_ = HomingState::Finished;
+    return decision({});
+  }
   HomingDecision d;
   if (alignment_.add(e.mean_du_px)) {
-    state_ = HomingState::Finished;
-    d = decision({});
+    turnBackLeft_deg_ =
+        p_.final_backtrack
+            ? std::abs(motionSinceMinimum(alignment_, p_.align_median_window).turned_deg)
+            : 0.0;
+    if (turnBackLeft_deg_ > 0.05) {
+      alignPhase_ = AlignPhase::TurnBack;
+      d = decision({0.0, -alignDirection_ * p_.align_turn_dps});
+    } else {
+      state_ = HomingState::Finished;
+      d = decision({});
+    }
   } else {
     d = decision({0.0, alignDirection_ * p_.align_turn_dps});
   }

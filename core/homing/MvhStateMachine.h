@@ -60,7 +60,11 @@ class MvhStateMachine {
 
  private:
   enum class SearchPhase { Evaluate, Rotate, Settle, ReturnToBest };
-  enum class AlignPhase { Backtrack, Rotate };
+  enum class AlignPhase { Backtrack, Rotate, TurnBack };
+  struct StepMotion {
+    double moved_m = 0.0;     ///< v·dt of the step
+    double turned_deg = 0.0;  ///< w·dt of the step
+  };
 
   void enterSearch(double t_s, bool afterLoss);
   void enterApproach();
@@ -78,7 +82,8 @@ class MvhStateMachine {
   /// plus the current yaw; `fresh` adds this frame's φ to the median first.
   double steeringBearing(const vision::MotionEstimate& e, bool fresh);
   bool arrivalGateOpen() const;
-  double distanceSinceMinimum_m() const;
+  /// What the commands did since the frame of the detector's smoothed minimum.
+  StepMotion motionSinceMinimum(const LocalMinimumDetector& detector, int medianWindow) const;
 
   MvhParameters p_;
   double scale_;
@@ -101,15 +106,16 @@ class MvhStateMachine {
   LocalMinimumDetector arrival_;
   bool moving_ = false;
   double lastGood_s_ = 0.0;
-  std::deque<double> bearings_deg_;  ///< φ − yaw of the recent usable frames
-  std::deque<double> recentSpeeds_;  ///< v·dt of the recent steps, newest last, metres
-  double travelled_m_ = 0.0;         ///< since the arrival at the previous waypoint
+  std::deque<double> bearings_deg_;      ///< φ − yaw of the recent usable frames
+  std::deque<StepMotion> recentMotion_;  ///< what the recent commands did, newest last
+  double travelled_m_ = 0.0;             ///< since the arrival at the previous waypoint
   bool gateWasOpen_ = false;
   DriveCommand lastCommand_;
 
   // Align.
   AlignPhase alignPhase_ = AlignPhase::Rotate;
   double backtrackLeft_m_ = 0.0;
+  double turnBackLeft_deg_ = 0.0;
   LocalMinimumDetector alignment_;
   int alignDirection_ = 1;
   double alignTurned_deg_ = 0.0;

@@ -152,10 +152,11 @@ class TestMvhStateMachine : public QObject {
       d = m.step(t, seen(0.3, 0.0, 4.6 * error_deg));
       QCOMPARE(d.command.v_mps, 0.0);
       error_deg -= d.command.w_dps * kDt;
-      if (d.state == HomingState::Align) QCOMPARE(d.command.w_dps, p.align_turn_dps);
+      if (d.state == HomingState::Align) QCOMPARE(std::abs(d.command.w_dps), p.align_turn_dps);
     }
     QCOMPARE(d.state, HomingState::Finished);
-    QVERIFY2(std::abs(error_deg) < 3.0, qPrintable(QString::number(error_deg)));
+    // It turned back by what it turned past the minimum: well within the 3° asked.
+    QVERIFY2(std::abs(error_deg) < 1.0, qPrintable(QString::number(error_deg)));
     QCOMPARE(m.step(t, seen(0.3)).command.w_dps, 0.0);
   }
 

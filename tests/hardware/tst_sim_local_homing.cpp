@@ -1,8 +1,13 @@
-// Teach the homing arena's single waypoint with the scripted operator, then home to it by MVH
-// from offset starts (the paper's Table II set-up): every run arrives, within the paper's bound.
+// Local homing in the homing arena, the paper's Table II set-up: random scene seeds, starts
+// within ±0.5 m laterally and 1.0–2.0 m behind the waypoint, turned up to ±15° off the
+// waypoint direction. Each trial teaches the arena's single waypoint with the scripted operator,
+// then homes to it by MVH. Every run must arrive within the paper's 17 cm, and the mean errors
+// must beat the paper's real robot (5.76 cm lateral, 7.36 cm forward) by reaching our targets of
+// 3 cm and 4 cm.
 #include <QTest>
 #include <cmath>
 #include <numbers>
+#include <random>
 
 #include "core/route/Route.h"
 #include "hardware/sim/SimReplayRun.h"
@@ -11,60 +16,83 @@
 
 using namespace retrace;
 
+namespace {
+constexpr int kTrials = 30;
+
+struct Start {
+  std::uint32_t sceneSeed;
+  double lateral_m, behind_m, heading_deg;
+};
+
+std::vector<Start> randomStarts() {
+  std::mt19937 rng(2026);
+  std::uniform_int_distribution<std::uint32_t> seed(1, 1000000);
+  std::uniform_real_distribution<double> lateral(-0.5, 0.5), behind(1.0, 2.0), heading(-15, 15);
+  std::vector<Start> starts;
+  for (int i = 0; i < kTrials; ++i) {
+    const std::uint32_t s = seed(rng);
+    const double l = lateral(rng), b = behind(rng), h = heading(rng);
+    starts.push_back({s, l, b, h});
+  }
+  return starts;
+}
+}  // namespace
+
 class TestSimLocalHoming : public QObject {
   Q_OBJECT
 
- private:
-  sim::World world_;
-  route::Route route_;
-
  private slots:
-  void initTestCase() {
+  void homesFromRandomStarts() {
     sim::WorldError error;
-    const auto world = sim::loadWorld("builtin:homing-arena", &error);
-    QVERIFY2(world, qPrintable(error.message()));
-    world_ = *world;
-    QString why;
-    const auto route = sim::runSimTeach(world_, {}, "arena", &why);
-    QVERIFY2(route, qPrintable(why));
-    route_ = *route;
-    QCOMPARE(route_.waypoints.size(), size_t(1));
-    QCOMPARE(route_.waypoints.back().kind, route::WaypointKind::Final);
-    QVERIFY(route_.waypoints.back().groundTruth.has_value());
-  }
+    const auto arena = sim::loadWorld("builtin:homing-arena", &error);
+    QVERIFY2(arena, qPrintable(error.message()));
+    double sumLateral_m = 0.0, sumForward_m = 0.0, worstHeading_deg = 0.0;
+    int trial = 0;
+    for (const Start& s : randomStarts()) {
+      sim::World world = *arena;
+      world.seed = s.sceneSeed;
+      QString why;
+      const auto route = sim::runSimTeach(world, {}, "arena", &why);
+      QVERIFY2(route, qPrintable(why));
+      QCOMPARE(route->waypoints.size(), size_t(1));
+      QCOMPARE(route->waypoints.back().kind, route::WaypointKind::Final);
+      QVERIFY(route->waypoints.back().groundTruth.has_value());
 
-  void homesFromOffsetStarts_data() {
-    QTest::addColumn<double>("lateral_m");
-    QTest::addColumn<double>("behind_m");
-    QTest::addColumn<double>("heading_deg");
-    QTest::newRow("straight behind") << 0.0 << 1.5 << 0.0;
-    QTest::newRow("left, turned right") << -0.4 << 1.2 << 10.0;
-    QTest::newRow("right, turned left") << 0.45 << 1.8 << -12.0;
-  }
-
-  void homesFromOffsetStarts() {
-    QFETCH(double, lateral_m);
-    QFETCH(double, behind_m);
-    QFETCH(double, heading_deg);
-    const Pose2D w = *route_.waypoints.back().groundTruth;
-    const double h = w.heading_deg * std::numbers::pi / 180.0;
-    // Right of heading h is (cos h, -sin h); forward is (sin h, cos h).
-    sim::SimReplaySettings settings;
-    settings.start = Pose2D{w.x_m + lateral_m * std::cos(h) - behind_m * std::sin(h),
-                            w.z_m - lateral_m * std::sin(h) - behind_m * std::cos(h),
-                            w.heading_deg + heading_deg};
-    const homing::ReplayReport report = sim::runSimReplay(world_, route_, settings);
-    QVERIFY2(report.success, qPrintable(report.failure));
-    QCOMPARE(report.collisions, 0);
-    const homing::WaypointResult& r = report.waypoints.back();
-    qInfo(
-        "start lateral %.2f m, behind %.2f m, heading %.0f deg: lateral %.1f cm, forward %.1f "
-        "cm, heading %.1f deg",
-        lateral_m, behind_m, heading_deg, *r.lateral_error_m * 100, *r.forward_error_m * 100,
-        *r.heading_error_deg);
-    QVERIFY2(std::abs(*r.lateral_error_m) < 0.17, "lateral error beyond the paper's 17 cm");
-    QVERIFY2(std::abs(*r.forward_error_m) < 0.17, "forward error beyond the paper's 17 cm");
-    QVERIFY2(std::abs(*r.heading_error_deg) < 5.0, "final heading not aligned");
+      const Pose2D w = *route->waypoints.back().groundTruth;
+      const double h = w.heading_deg * std::numbers::pi / 180.0;
+      // Right of heading h is (cos h, -sin h); forward is (sin h, cos h).
+      sim::SimReplaySettings settings;
+      settings.seed = s.sceneSeed;
+      settings.start = Pose2D{w.x_m + s.lateral_m * std::cos(h) - s.behind_m * std::sin(h),
+                              w.z_m - s.lateral_m * std::sin(h) - s.behind_m * std::cos(h),
+                              w.heading_deg + s.heading_deg};
+      const homing::ReplayReport report = sim::runSimReplay(world, *route, settings);
+      const QByteArray label = QString("trial %1 (scene %2, lateral %3 m, behind %4 m, %5°)")
+                                   .arg(trial)
+                                   .arg(s.sceneSeed)
+                                   .arg(s.lateral_m, 0, 'f', 2)
+                                   .arg(s.behind_m, 0, 'f', 2)
+                                   .arg(s.heading_deg, 0, 'f', 1)
+                                   .toUtf8();
+      QVERIFY2(report.success, (label + ": " + report.failure.toUtf8()).constData());
+      QCOMPARE(report.collisions, 0);
+      const homing::WaypointResult& r = report.waypoints.back();
+      qInfo("%s: lateral %.1f cm, forward %.1f cm, heading %.1f deg", label.constData(),
+            *r.lateral_error_m * 100, *r.forward_error_m * 100, *r.heading_error_deg);
+      QVERIFY2(std::abs(*r.lateral_error_m) < 0.17, label + ": lateral error beyond 17 cm");
+      QVERIFY2(std::abs(*r.forward_error_m) < 0.17, label + ": forward error beyond 17 cm");
+      QVERIFY2(std::abs(*r.heading_error_deg) < 3.0, label + ": final heading not aligned");
+      sumLateral_m += std::abs(*r.lateral_error_m);
+      sumForward_m += std::abs(*r.forward_error_m);
+      worstHeading_deg = std::max(worstHeading_deg, std::abs(*r.heading_error_deg));
+      ++trial;
+    }
+    const double lateral_cm = 100.0 * sumLateral_m / kTrials;
+    const double forward_cm = 100.0 * sumForward_m / kTrials;
+    qInfo("%d trials: mean |lateral| %.2f cm, mean |forward| %.2f cm, worst heading %.2f deg",
+          kTrials, lateral_cm, forward_cm, worstHeading_deg);
+    QVERIFY2(lateral_cm <= 3.0, qPrintable(QString("mean lateral %1 cm").arg(lateral_cm)));
+    QVERIFY2(forward_cm <= 4.0, qPrintable(QString("mean forward %1 cm").arg(forward_cm)));
   }
 };
 
