@@ -5,6 +5,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "core/homing/CachedReferences.h"
 #include "core/route/FeatureCache.h"
 #include "core/route/RouteStorage.h"
 #include "tests/core/RouteTestSupport.h"
@@ -195,6 +196,28 @@ class TestRouteFeatureCache : public QObject {
     FeatureCache cache(folder, route.features, "p", counting(extractor));
     QCOMPARE(cache.build(reloaded), 0);
     QCOMPARE(extractor.calls, 4);
+  }
+
+  void replayReferencesComeFromTheCacheOnTheSecondRun() {
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(QStringLiteral("r.retrace"));
+    QVERIFY(RouteStorage::save(test::syntheticRoute(3), folder).ok());
+    const Route route = *RouteStorage::load(folder).route;
+    int computed = -1;
+    const auto first = homing::cachedReferences(folder, route, {}, &computed);
+    QCOMPARE(computed, 3);
+    QCOMPARE(first.size(), size_t(3));
+    const auto second = homing::cachedReferences(folder, route, {}, &computed);
+    QCOMPARE(computed, 0);
+    for (size_t i = 0; i < first.size(); ++i) {
+      QCOMPARE(second[i].points(), first[i].points());
+      QCOMPARE(second[i].imageSize(), route.waypoints[i].image.size());
+    }
+    // Other extractor settings make the files stale: computed again.
+    vision::FeatureExtractorParams other;
+    other.siftContrastThreshold = 0.02;
+    homing::cachedReferences(folder, route, other, &computed);
+    QCOMPARE(computed, 3);
   }
 };
 
