@@ -1,4 +1,4 @@
-// Local homing in the homing arena, the paper's Table II set-up: random scene seeds, starts
+// Local homing in the homing arena, the paper's Table II set-up: six random scenes, 30 starts
 // within ±0.5 m laterally and 1.0–2.0 m behind the waypoint, turned up to ±15° off the
 // waypoint direction. Each trial teaches the arena's single waypoint with the scripted operator,
 // then homes to it by MVH. Every run must arrive within the paper's 17 cm, and the mean errors
@@ -7,6 +7,7 @@
 #include <QTest>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "core/route/Route.h"
@@ -18,6 +19,7 @@ using namespace retrace;
 
 namespace {
 constexpr int kTrials = 30;
+constexpr int kStartsPerScene = 5;  ///< six random scenes, each taught once
 
 struct Start {
   std::uint32_t sceneSeed;
@@ -29,10 +31,11 @@ std::vector<Start> randomStarts() {
   std::uniform_int_distribution<std::uint32_t> seed(1, 1000000);
   std::uniform_real_distribution<double> lateral(-0.5, 0.5), behind(1.0, 2.0), heading(-15, 15);
   std::vector<Start> starts;
+  std::uint32_t scene = 0;
   for (int i = 0; i < kTrials; ++i) {
-    const std::uint32_t s = seed(rng);
+    if (i % kStartsPerScene == 0) scene = seed(rng);
     const double l = lateral(rng), b = behind(rng), h = heading(rng);
-    starts.push_back({s, l, b, h});
+    starts.push_back({scene, l, b, h});
   }
   return starts;
 }
@@ -48,12 +51,15 @@ class TestSimLocalHoming : public QObject {
     QVERIFY2(arena, qPrintable(error.message()));
     double sumLateral_m = 0.0, sumForward_m = 0.0, worstHeading_deg = 0.0;
     int trial = 0;
+    sim::World world = *arena;
+    std::optional<route::Route> route;
     for (const Start& s : randomStarts()) {
-      sim::World world = *arena;
-      world.seed = s.sceneSeed;
-      QString why;
-      const auto route = sim::runSimTeach(world, {}, "arena", &why);
-      QVERIFY2(route, qPrintable(why));
+      if (!route || world.seed != s.sceneSeed) {
+        world.seed = s.sceneSeed;
+        QString why;
+        route = sim::runSimTeach(world, {}, "arena", &why);
+        QVERIFY2(route, qPrintable(why));
+      }
       QCOMPARE(route->waypoints.size(), size_t(1));
       QCOMPARE(route->waypoints.back().kind, route::WaypointKind::Final);
       QVERIFY(route->waypoints.back().groundTruth.has_value());
@@ -62,7 +68,7 @@ class TestSimLocalHoming : public QObject {
       const double h = w.heading_deg * std::numbers::pi / 180.0;
       // Right of heading h is (cos h, -sin h); forward is (sin h, cos h).
       sim::SimReplaySettings settings;
-      settings.seed = s.sceneSeed;
+      settings.seed = s.sceneSeed + std::uint64_t(trial);
       settings.start = Pose2D{w.x_m + s.lateral_m * std::cos(h) - s.behind_m * std::sin(h),
                               w.z_m - s.lateral_m * std::sin(h) - s.behind_m * std::cos(h),
                               w.heading_deg + s.heading_deg};
