@@ -7,33 +7,19 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
-#include <numbers>
 #include <opencv2/core/utility.hpp>
 #include <vector>
 
 #include "app/Arguments.h"
 #include "app/Command.h"
+#include "app/commands/BenchSupport.h"
+#include "app/commands/HomingBenchmark.h"
 #include "hardware/sim/Renderer.h"
 #include "hardware/sim/WorldLoader.h"
 
 namespace retrace::app {
 
 namespace {
-
-/// What every benchmark gets from the command line.
-struct BenchInput {
-  sim::World world;
-  int frames = 200;
-};
-
-/// One line of the result table: a configuration and its timings in milliseconds.
-struct BenchRow {
-  QString configuration;
-  std::vector<double> samples_ms;  ///< wall-clock time
-  std::vector<double> cpu_ms;      ///< CPU time of the thread (robust against a loaded machine)
-  double setup_ms = 0.0;           ///< one-off preparation (not in the samples)
-};
 
 /// Median and spread of a set of timings.
 struct Spread {
@@ -62,46 +48,6 @@ Spread spreadOf(std::vector<double> v) {
   std::sort(dev.begin(), dev.end());
   s.mad = quantile(dev, 0.5);
   return s;
-}
-
-/// Poses along the world's route (start, then towards each waypoint in turn), evenly spaced by
-/// distance, each looking towards the next waypoint; around the middle of the walls when the
-/// world has no route.
-std::vector<Pose2D> posesAlongRoute(const sim::World& world, int count) {
-  std::vector<Pose2D> poses;
-  if (world.route && !world.route->waypoints.empty()) {
-    std::vector<sim::Vec2> points{{world.route->start.x_m, world.route->start.z_m}};
-    points.insert(points.end(), world.route->waypoints.begin(), world.route->waypoints.end());
-    const double length = world.route->length_m();
-    for (int i = 0; i < count; ++i) {
-      double s = length * (i + 0.5) / count;
-      for (std::size_t k = 1; k < points.size(); ++k) {
-        const double dx = points[k].x - points[k - 1].x, dz = points[k].z - points[k - 1].z;
-        const double d = std::hypot(dx, dz);
-        if (s <= d || k + 1 == points.size()) {
-          const double f = d > 0 ? std::min(1.0, s / d) : 0.0;
-          const double heading = std::atan2(dx, dz) * 180.0 / std::numbers::pi;
-          poses.push_back({points[k - 1].x + f * dx, points[k - 1].z + f * dz, heading});
-          break;
-        }
-        s -= d;
-      }
-    }
-    return poses;
-  }
-  double x = 0, z = 0;
-  for (const sim::Wall& w : world.walls) {
-    x += 0.5 * (w.from.x + w.to.x) / double(world.walls.size());
-    z += 0.5 * (w.from.z + w.to.z) / double(world.walls.size());
-  }
-  for (int i = 0; i < count; ++i) poses.push_back({x, z, 360.0 * i / count});
-  return poses;
-}
-
-double threadCpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
 }
 
 std::vector<BenchRow> benchRender(const BenchInput& in) {
@@ -146,6 +92,11 @@ const Benchmark kBenchmarks[] = {
      QT_TRANSLATE_NOOP("BenchCommand",
                        "ms per rendered camera frame at 320x240 and 640x480 along the route"),
      "builtin:hallway-l35-similar", &benchRender},
+    {"homing",
+     QT_TRANSLATE_NOOP("BenchCommand",
+                       "ms per homing step (features, matching, geometry, decision) with SIFT and "
+                       "ORB at 320x240 and 640x480 along the route"),
+     "builtin:hallway-l35-similar", &benchHoming},
 };
 
 }  // namespace
@@ -211,6 +162,11 @@ class BenchCommand : public Command {
     cv::setNumThreads(1);
     BenchInput input{std::move(*world), int(*frames)};
     const std::vector<BenchRow> rows = bench->run(input);
+    if (rows.empty()) {
+      return console.fail(kExitUsage, tr("--world: %1 has nothing to measure for benchmark %2 "
+                                         "(it needs a route with a leg longer than 0.75 m)")
+                                          .arg(worldName, QLatin1String(bench->name)));
+    }
 
     QTextStream& out = console.out();
     out << tr("benchmark %1, world %2, one thread").arg(QLatin1String(bench->name), worldName)
@@ -241,10 +197,30 @@ class BenchCommand : public Command {
                  .arg(row.setup_ms, 9, 'f', 1)
           << Qt::endl;
     }
+    printDetails(rows, out);
     return kExitSuccess;
   }
 
  private:
+  /// The medians of the rows' further quantities (stage times, counts), one column each.
+  static void printDetails(const std::vector<BenchRow>& rows, QTextStream& out) {
+    const auto withDetails = std::find_if(rows.begin(), rows.end(),
+                                          [](const BenchRow& r) { return !r.details.empty(); });
+    if (withDetails == rows.end()) return;
+    out << Qt::endl << tr("medians per sample:") << Qt::endl;
+    QString header = QStringLiteral("%1").arg(tr("configuration"), -14);
+    for (const BenchDetail& d : withDetails->details)
+      header += QStringLiteral(" %1").arg(d.name, 16);
+    out << header << Qt::endl;
+    for (const BenchRow& row : rows) {
+      QString line = QStringLiteral("%1").arg(row.configuration, -14);
+      for (const BenchDetail& d : row.details) {
+        line += QStringLiteral(" %1").arg(spreadOf(d.values).median, 16, 'f', 3);
+      }
+      out << line << Qt::endl;
+    }
+  }
+
   static QString benchmarkNames() {
     QStringList names;
     for (const Benchmark& b : kBenchmarks) names << QLatin1String(b.name);

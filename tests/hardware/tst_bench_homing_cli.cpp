@@ -1,0 +1,103 @@
+// `retrace bench homing` from the command line: four configurations, real work in each.
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QMap>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "tests/support/TestSupport.h"
+
+using retrace::test::runRetrace;
+
+namespace {
+
+const QStringList kConfigurations{QStringLiteral("sift-320x240"), QStringLiteral("sift-640x480"),
+                                  QStringLiteral("orb-320x240"), QStringLiteral("orb-640x480")};
+
+/// The table whose header starts with "configuration" and contains `column`: for each
+/// configuration, its values by column name.
+QMap<QString, QMap<QString, double>> table(const QString& out, const QString& column) {
+  QMap<QString, QMap<QString, double>> rows;
+  QStringList header;
+  for (const QString& line : out.split(QLatin1Char('\n'))) {
+    const QStringList fields = line.split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    if (fields.isEmpty()) {
+      header.clear();
+      continue;
+    }
+    if (fields.first() == QLatin1String("configuration")) {
+      header = fields.contains(column) ? fields : QStringList();
+      continue;
+    }
+    if (header.isEmpty() || fields.size() != header.size()) continue;
+    for (int i = 1; i < fields.size(); ++i) {
+      bool ok = false;
+      const double value = fields[i].toDouble(&ok);
+      if (ok) rows[fields.first()][header[i]] = value;
+    }
+  }
+  return rows;
+}
+
+}  // namespace
+
+class BenchHomingCliTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void measuresFourConfigurationsWithRealWork() {
+    const auto r = runRetrace({QStringLiteral("bench"), QStringLiteral("homing"),
+                               QStringLiteral("--frames"), QStringLiteral("5")},
+                              300000);
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    const QString out = QString::fromUtf8(r.out);
+    QVERIFY2(out.contains(QLatin1String("builtin:hallway-l35-similar")), qPrintable(out));
+    const auto timings = table(out, QStringLiteral("median_ms"));
+    const auto details = table(out, QStringLiteral("inliers"));
+    QCOMPARE(timings.size(), 4);
+    for (const QString& configuration : kConfigurations) {
+      QVERIFY2(timings.contains(configuration),
+               qPrintable(configuration + QLatin1Char('\n') + out));
+      const auto& t = timings[configuration];
+      QCOMPARE(t.value(QStringLiteral("samples")), 5.0);
+      QVERIFY2(t.value(QStringLiteral("median_ms")) > 0.0, qPrintable(out));
+      QVERIFY2(t.value(QStringLiteral("cpu_median_ms")) > 0.0, qPrintable(out));
+      QVERIFY2(details.contains(configuration), qPrintable(out));
+      const auto& d = details[configuration];
+      // Work was done: features matched, and the geometry kept enough inliers for MVH.
+      QVERIFY2(d.value(QStringLiteral("inliers")) >= 8.0, qPrintable(out));
+      QVERIFY2(d.value(QStringLiteral("matches")) >= d.value(QStringLiteral("inliers")),
+               qPrintable(out));
+      QVERIFY2(d.value(QStringLiteral("extract_cpu_ms")) > 0.0, qPrintable(out));
+    }
+    // Four times the pixels cost more for the same detector.
+    QVERIFY2(timings[QStringLiteral("sift-640x480")][QStringLiteral("cpu_median_ms")] >
+                 timings[QStringLiteral("sift-320x240")][QStringLiteral("cpu_median_ms")],
+             qPrintable(out));
+  }
+
+  void refusesAWorldWithoutARoute() {
+    QFile file(retrace::test::sourceDir() + QStringLiteral("/resources/worlds/homing-arena.json"));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QJsonObject world = QJsonDocument::fromJson(file.readAll()).object();
+    QVERIFY(world.contains(QLatin1String("route")));
+    world.remove(QStringLiteral("route"));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("no-route.json"));
+    QFile out(path);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(QJsonDocument(world).toJson());
+    out.close();
+    const auto r =
+        runRetrace({QStringLiteral("bench"), QStringLiteral("homing"), QStringLiteral("--world"),
+                    path, QStringLiteral("--frames"), QStringLiteral("5")});
+    QCOMPARE(r.exitCode, 2);
+    const QString err = QString::fromUtf8(r.err);
+    QVERIFY2(err.contains(QLatin1String("--world")) && err.contains(QLatin1String("route")),
+             qPrintable(err));
+  }
+};
+
+QTEST_GUILESS_MAIN(BenchHomingCliTest)
+#include "tst_bench_homing_cli.moc"
