@@ -3,10 +3,11 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QJsonDocument>
-#include <QSaveFile>
 
 #include "app/Arguments.h"
 #include "app/Command.h"
+#include "core/AtomicFile.h"
+#include "core/dataset/DatasetRecorder.h"
 #include "core/homing/MvhParameterTable.h"
 #include "core/route/RouteStorage.h"
 #include "hardware/sim/SimReplayRun.h"
@@ -36,6 +37,10 @@ class ReplayCommand : public Command {
     parser.addOption({"out", tr("Folder for report.json and telemetry.csv."), tr("dir")});
     parser.addOption({"param", tr("Set an MVH parameter, e.g. arrival_dv_px=4 (repeatable)."),
                       tr("name=value")});
+    parser.addOption({"record",
+                      tr("Also record the run as a dataset in this new folder "
+                         "(docs/dataset-format.md), for replay-offline."),
+                      tr("dir")});
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
@@ -96,17 +101,34 @@ class ReplayCommand : public Command {
     if (!telemetry.open(dir.filePath("telemetry.csv"), &error)) {
       return console.fail(kExitUsage, error);
     }
+    // Simulated time: waiting for the disk stalls no robot, and the dataset keeps every frame.
+    dataset::DatasetRecorderSettings recorderSettings;
+    recorderSettings.wait_when_full = true;
+    dataset::DatasetRecorder recorder(recorderSettings);
+    if (parser.isSet("record")) {
+      dataset::DatasetInfo info;
+      info.source = QStringLiteral("sim-replay");
+      info.camera_uri = QStringLiteral("sim:");
+      info.camera = route.camera;
+      info.world = worldName;
+      info.route = *routePath;
+      if (!recorder.open(parser.value("record"), info, &error)) {
+        return console.fail(kExitUsage, tr("--record: %1").arg(error));
+      }
+      settings.recorder = &recorder;
+    }
     homing::ReplayReport report =
         sim::runSimReplay(*world, route, settings,
                           [&telemetry](const homing::TelemetryRow& row) { telemetry.write(row); });
     report.method = method;
     report.route = *routePath;
     if (!telemetry.close(&error)) return console.fail(kExitTaskFailed, error);
+    QString recordingError;
+    const bool recorded = !settings.recorder || recorder.finish(&recordingError);
 
-    QSaveFile file(dir.filePath("report.json"));
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(QJsonDocument(report.toJson()).toJson()) < 0 || !file.commit()) {
-      return console.fail(kExitTaskFailed, tr("%1: %2").arg(file.fileName(), file.errorString()));
+    if (!writeFileAtomically(dir.filePath("report.json"), QJsonDocument(report.toJson()).toJson(),
+                             &error)) {
+      return console.fail(kExitTaskFailed, error);
     }
 
     QTextStream& o = console.out();
@@ -135,6 +157,16 @@ class ReplayCommand : public Command {
     }
     o << tr("wrote %1 and %2").arg(dir.filePath("report.json"), dir.filePath("telemetry.csv"))
       << Qt::endl;
+    if (settings.recorder && recorded) {
+      o << tr("recorded %1 frames (%2 dropped) in %3")
+               .arg(recorder.framesWritten())
+               .arg(recorder.framesDropped())
+               .arg(parser.value("record"))
+        << Qt::endl;
+    } else if (settings.recorder) {
+      // The run is what counts: a failed recording is a warning, not a failed replay.
+      console.err() << tr("warning: the recording stopped: %1").arg(recordingError) << Qt::endl;
+    }
     return report.success ? kExitSuccess : kExitTaskFailed;
   }
 };

@@ -2,12 +2,12 @@
 // recorded image sequence, frame by frame, without driving.
 #include <QCoreApplication>
 #include <QDir>
-#include <QSaveFile>
 
 #include <opencv2/imgproc.hpp>
 
 #include "app/Arguments.h"
 #include "app/Command.h"
+#include "core/AtomicFile.h"
 #include "core/dataset/Dataset.h"
 #include "core/homing/HomingEngine.h"
 #include "core/homing/TelemetryCsv.h"
@@ -33,7 +33,10 @@ class ReplayOfflineCommand : public Command {
     parser.addOption({"method", tr("mvh (default) or mvh-disp."), tr("method")});
     parser.addOption(
         {"allow-rescale", tr("Accept a dataset camera of another resolution or calibration.")});
-    parser.addOption({"out", tr("Folder for telemetry.csv and arrivals.csv."), tr("dir")});
+    parser.addOption({"out",
+                      tr("Folder for telemetry.csv, arrivals.csv and the trajectories in TUM "
+                         "format (odometry.tum, ground_truth.tum)."),
+                      tr("dir")});
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
@@ -78,12 +81,7 @@ class ReplayOfflineCommand : public Command {
     if (!telemetry.open(dir.filePath("telemetry.csv"), &error)) {
       return console.fail(kExitUsage, error);
     }
-    QSaveFile arrivals(dir.filePath("arrivals.csv"));
-    if (!arrivals.open(QIODevice::WriteOnly | QIODevice::Text)) {
-      return console.fail(kExitUsage,
-                          tr("%1: %2").arg(arrivals.fileName(), arrivals.errorString()));
-    }
-    arrivals.write("waypoint,frame_seq,t_s\n");
+    QByteArray arrivals = "waypoint,frame_seq,t_s\n";
 
     homing::HomingEngine engine(route, settings);
     QTextStream& o = console.out();
@@ -106,11 +104,11 @@ class ReplayOfflineCommand : public Command {
       row.odometry = dataset::poseAt(dataset->odometry, f.t_s);
       telemetry.write(row);
       if (step.decision.arrived) {
-        arrivals.write(QStringLiteral("%1,%2,%3\n")
-                           .arg(step.decision.arrivedWaypoint)
-                           .arg(f.seq)
-                           .arg(f.t_s, 0, 'g', 17)
-                           .toUtf8());
+        arrivals += QStringLiteral("%1,%2,%3\n")
+                        .arg(step.decision.arrivedWaypoint)
+                        .arg(f.seq)
+                        .arg(f.t_s, 0, 'g', 17)
+                        .toUtf8();
         o << tr("arrived at waypoint %1 at frame %2 (%3 s)")
                  .arg(step.decision.arrivedWaypoint)
                  .arg(f.seq)
@@ -121,17 +119,26 @@ class ReplayOfflineCommand : public Command {
       if (state == homing::HomingState::Finished || state == homing::HomingState::Lost) break;
     }
     if (!telemetry.close(&error)) return console.fail(kExitTaskFailed, error);
-    if (!arrivals.commit()) {
-      return console.fail(kExitTaskFailed,
-                          tr("%1: %2").arg(arrivals.fileName(), arrivals.errorString()));
+    if (!writeFileAtomically(dir.filePath("arrivals.csv"), arrivals, &error)) {
+      return console.fail(kExitTaskFailed, error);
+    }
+    // The recorded trajectories, for evo and similar tools.
+    QStringList written = {dir.filePath("telemetry.csv"), dir.filePath("arrivals.csv")};
+    const std::pair<const std::vector<dataset::PoseSample>*, const char*> trajectories[] = {
+        {&dataset->odometry, "odometry.tum"}, {&dataset->groundTruth, "ground_truth.tum"}};
+    for (const auto& [samples, name] : trajectories) {
+      if (samples->empty()) continue;
+      if (!dataset::writeTumTrajectory(dir.filePath(name), *samples, &error)) {
+        return console.fail(kExitTaskFailed, error);
+      }
+      written << dir.filePath(name);
     }
     o << tr("%1 of %2 frames processed, final state %3")
              .arg(steps)
              .arg(dataset->frames.size())
              .arg(QString::fromLatin1(homing::homingStateName(engine.state())))
       << '\n';
-    o << tr("wrote %1 and %2").arg(dir.filePath("telemetry.csv"), dir.filePath("arrivals.csv"))
-      << Qt::endl;
+    o << tr("wrote %1").arg(written.join(QStringLiteral(", "))) << Qt::endl;
     return engine.state() == homing::HomingState::Finished ? kExitSuccess : kExitTaskFailed;
   }
 };

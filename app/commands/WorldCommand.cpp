@@ -1,11 +1,11 @@
 // `retrace world check|list|map`: inspect world files and the built-in worlds.
 #include <QCoreApplication>
 #include <QFileInfo>
-#include <QSaveFile>
 #include <algorithm>
 #include <limits>
 
 #include "app/Command.h"
+#include "core/AtomicFile.h"
 #include "hardware/sim/WorldLoader.h"
 #include "hardware/sim/WorldMap.h"
 
@@ -193,14 +193,8 @@ class WorldCommand : public Command {
     }
     const QByteArray png = sim::encodePng(image);
     if (png.isEmpty()) return console.fail(kExitTaskFailed, tr("could not encode the map as PNG"));
-    QSaveFile file(outPath);
-    if (!file.open(QIODevice::WriteOnly)) {
-      return console.fail(kExitUsage, tr("%1: cannot write: %2").arg(outPath, file.errorString()));
-    }
-    file.write(png);
-    if (!file.commit()) {
-      return console.fail(kExitUsage, tr("%1: cannot write: %2").arg(outPath, file.errorString()));
-    }
+    QString error;
+    if (!writeFileAtomically(outPath, png, &error)) return console.fail(kExitUsage, error);
     console.out() << tr("wrote %1 (%2x%3 px)").arg(outPath).arg(image.cols).arg(image.rows)
                   << Qt::endl;
     return kExitSuccess;

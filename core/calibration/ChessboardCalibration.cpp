@@ -4,16 +4,17 @@
 #include <QDateTime>
 #include <QDir>
 #include <QFileInfo>
-#include <QSaveFile>
 #include <algorithm>
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/persistence.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include <opencv2/imgcodecs.hpp>
+#include "core/AtomicFile.h"
 #include "core/Logging.h"
 #include "core/NaturalSort.h"
+#include "core/calibration/ChessboardDetection.h"
 
 namespace retrace::calibration {
 
@@ -63,14 +64,9 @@ bool ChessboardCalibrator::addView(const cv::Mat& image, const QString& name, QS
   }
   CalibrationView view;
   view.name = name;
-  const cv::Size pattern(settings_.inner_columns, settings_.inner_rows);
-  std::vector<cv::Point2f> corners;
-  view.boardFound = cv::findChessboardCorners(
-      grey, pattern, corners,
-      cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_FAST_CHECK | cv::CALIB_CB_NORMALIZE_IMAGE);
+  const std::vector<cv::Point2f> corners = findChessboard(grey, settings_, BoardSearch::Refined);
+  view.boardFound = !corners.empty();
   if (view.boardFound) {
-    cv::cornerSubPix(grey, corners, cv::Size(11, 11), cv::Size(-1, -1),
-                     cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 30, 1e-4));
     data_->corners.push_back(corners);
     data_->viewIndex.push_back(int(views_.size()));
     for (const auto& c : corners) lastCorners_.emplace_back(c.x, c.y);
@@ -187,15 +183,7 @@ bool writeCalibrationFile(const QString& path, const CalibrationResult& result, 
   } catch (const cv::Exception& ex) {
     return fail(error, tr("%1: %2").arg(path, QString::fromStdString(ex.msg).simplified()));
   }
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) {
-    return fail(error, tr("%1: cannot be written: %2").arg(path, file.errorString()));
-  }
-  file.write(text.data(), qint64(text.size()));
-  if (!file.commit()) {
-    return fail(error, tr("%1: cannot be written: %2").arg(path, file.errorString()));
-  }
-  return true;
+  return writeFileAtomically(path, QByteArray(text.data(), qsizetype(text.size())), error);
 }
 
 QStringList expandImagePattern(const QString& pattern) {

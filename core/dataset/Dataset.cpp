@@ -3,13 +3,13 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
-#include <QSaveFile>
 #include <QTextStream>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/AtomicFile.h"
 #include "core/dataset/DatasetJson.h"
 
 namespace retrace::dataset {
@@ -144,12 +144,8 @@ std::optional<Pose2D> poseAt(const std::vector<PoseSample>& samples, double t_s)
 
 bool writeTumTrajectory(const QString& path, const std::vector<PoseSample>& samples,
                         QString* error) {
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
-    if (error) *error = tr("%1: cannot be written: %2").arg(path, file.errorString());
-    return false;
-  }
-  QTextStream out(&file);
+  QByteArray bytes;
+  QTextStream out(&bytes);
   out.setRealNumberPrecision(9);
   out << "# timestamp tx ty tz qx qy qz qw\n";
   for (const PoseSample& s : samples) {
@@ -158,11 +154,7 @@ bool writeTumTrajectory(const QString& path, const std::vector<PoseSample>& samp
         << ' ' << 0.0 << ' ' << std::sin(half) << ' ' << 0.0 << ' ' << std::cos(half) << '\n';
   }
   out.flush();
-  if (!file.commit()) {
-    if (error) *error = tr("%1: cannot be written: %2").arg(path, file.errorString());
-    return false;
-  }
-  return true;
+  return writeFileAtomically(path, bytes, error);
 }
 
 }  // namespace retrace::dataset

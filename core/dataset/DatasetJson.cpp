@@ -3,7 +3,8 @@
 #include <QCoreApplication>
 #include <QFile>
 #include <QJsonDocument>
-#include <QSaveFile>
+
+#include "core/AtomicFile.h"
 
 namespace retrace::dataset {
 
@@ -32,13 +33,7 @@ bool writeDatasetInfo(const QString& path, const DatasetInfo& info, const QJsonO
                    {"camera", camera},      {"world", info.world},
                    {"route", info.route},   {"notes", info.notes},
                    {"recording", recording}};
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly) || file.write(QJsonDocument(root).toJson()) < 0 ||
-      !file.commit()) {
-    if (error) *error = tr("%1: cannot be written: %2").arg(path, file.errorString());
-    return false;
-  }
-  return true;
+  return writeFileAtomically(path, QJsonDocument(root).toJson(), error);
 }
 
 bool readDatasetInfo(const QString& path, DatasetInfo* info, QString* error) {

@@ -91,9 +91,15 @@ bool DatasetRecorder::open(const QString& folder, const DatasetInfo& info, QStri
 void DatasetRecorder::push(Item item) {
   if (!open_ || failed_) return;
   {
-    std::lock_guard lock(mutex_);
+    std::unique_lock lock(mutex_);
     if (stopping_) return;
     if (item.kind == Item::Frame) {
+      if (settings_.wait_when_full) {
+        room_.wait(lock, [this] {
+          return stopping_ || failed_ || queuedFrames_ < settings_.max_queued_frames;
+        });
+        if (stopping_ || failed_) return;
+      }
       if (queuedFrames_ >= settings_.max_queued_frames) {
         ++framesDropped_;
         return;
@@ -160,6 +166,7 @@ void DatasetRecorder::stopWithFailure(const QString& message) {
     queue_.clear();
     queuedFrames_ = 0;
   }
+  room_.notify_all();
   qCWarning(lcCore).noquote() << message;
 }
 
@@ -173,6 +180,7 @@ void DatasetRecorder::run() {
       batch.swap(queue_);
       queuedFrames_ = 0;
     }
+    room_.notify_all();
     for (Item& item : batch) {
       if (failed_) break;
       write(item);
@@ -289,6 +297,7 @@ bool DatasetRecorder::finish(QString* error) {
     stopping_ = true;
   }
   wake_.notify_one();
+  room_.notify_all();
   if (thread_.joinable()) thread_.join();
   open_ = false;
   for (QFile* f : {&files_->frames, &files_->odometry, &files_->commands, &files_->groundTruth}) {

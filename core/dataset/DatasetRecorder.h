@@ -16,6 +16,9 @@ namespace retrace::dataset {
 struct DatasetRecorderSettings {
   /// Frames waiting for the disk beyond this are dropped (and counted): the caller never waits.
   int max_queued_frames = 64;
+  /// For runs in simulated time, where waiting for the disk stalls no robot: addFrame() waits for
+  /// room instead of dropping, so the dataset holds every frame whatever the host's load.
+  bool wait_when_full = false;
   /// Stop the recording when the dataset would grow beyond this many bytes (0: no limit), exactly
   /// as when the disk is full.
   std::int64_t max_bytes = 0;
@@ -68,6 +71,7 @@ class DatasetRecorder {
   std::thread thread_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
+  std::condition_variable room_;
   std::deque<Item> queue_;
   int queuedFrames_ = 0;
   bool stopping_ = false;

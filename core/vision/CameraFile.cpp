@@ -2,9 +2,10 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
-#include <QSaveFile>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/persistence.hpp>
+
+#include "core/AtomicFile.h"
 
 namespace retrace::vision {
 
@@ -136,15 +137,7 @@ bool writeCameraFile(const QString& path, const CameraCalibration& calibration, 
   } catch (const cv::Exception& ex) {
     return fail(error, tr("%1: %2").arg(path, QString::fromStdString(ex.msg).simplified()));
   }
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) {
-    return fail(error, tr("%1: cannot be written: %2").arg(path, file.errorString()));
-  }
-  file.write(text.data(), qint64(text.size()));
-  if (!file.commit()) {
-    return fail(error, tr("%1: cannot be written: %2").arg(path, file.errorString()));
-  }
-  return true;
+  return writeFileAtomically(path, QByteArray(text.data(), qsizetype(text.size())), error);
 }
 
 std::vector<cv::Point2f> undistortPixels(const std::vector<cv::Point2f>& points,

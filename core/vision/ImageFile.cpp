@@ -3,9 +3,10 @@
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
+
+#include "core/AtomicFile.h"
 
 namespace retrace::vision {
 
@@ -49,13 +50,8 @@ bool writePng(const QString& path, const cv::Mat& image, QString* error) {
   } catch (const cv::Exception&) {
     return fail(tr("%1: the image could not be encoded as PNG").arg(path));
   }
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) {
-    return fail(tr("%1: cannot be written: %2").arg(path, file.errorString()));
-  }
-  file.write(reinterpret_cast<const char*>(png.data()), qint64(png.size()));
-  if (!file.commit()) return fail(tr("%1: cannot be written: %2").arg(path, file.errorString()));
-  return true;
+  return writeFileAtomically(
+      path, QByteArray(reinterpret_cast<const char*>(png.data()), qsizetype(png.size())), error);
 }
 
 }  // namespace retrace::vision

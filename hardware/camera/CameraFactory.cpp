@@ -105,4 +105,17 @@ std::unique_ptr<Camera> makeCamera(const QString& uri, const CameraContext& cont
   return camera;
 }
 
+QString cameraUriWithCalibration(const QString& uri, const QString& calibrationPath) {
+  QString base = uri;
+  QUrlQuery query;
+  const int question = uri.indexOf(QLatin1Char('?'));
+  if (question >= 0) {
+    query.setQuery(uri.mid(question + 1));
+    base = uri.left(question);
+  }
+  query.removeAllQueryItems(QStringLiteral("calibration"));
+  query.addQueryItem(QStringLiteral("calibration"), calibrationPath);
+  return base + QLatin1Char('?') + query.toString(QUrl::FullyDecoded);
+}
+
 }  // namespace retrace::hw

@@ -39,4 +39,9 @@ std::unique_ptr<Camera> makeCamera(const QString& uri, const CameraContext& cont
 /// "device", "file", "images", "sim".
 QStringList knownCameraSchemes();
 
+/// The camera URI with its calibration file set to `calibrationPath` (replacing any previous
+/// one, keeping the other options): how a calibration is attached to a camera, e.g.
+/// `device:0?width=640` → `device:0?width=640&calibration=/home/me/camera.yml`.
+QString cameraUriWithCalibration(const QString& uri, const QString& calibrationPath);
+
 }  // namespace retrace::hw

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/Clock.h"
 #include "hardware/Logging.h"
 #include "hardware/serial/SerialDialect.h"
 #include "hardware/sim/Kinematics.h"
@@ -24,6 +25,10 @@ QString tr(const char* text) { return QCoreApplication::translate("SerialRobot",
 double steadyNow_s() {
   using namespace std::chrono;
   return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+double now_s(const SerialRobotSettings& settings) {
+  return settings.clock ? settings.clock->now_s() : steadyNow_s();
 }
 
 const QEvent::Type kEmergencyStopEvent = QEvent::Type(QEvent::registerEventType());
@@ -61,7 +66,7 @@ class SerialRobot::Worker final : public QObject {
   }
 
   bool start(QString* error) {
-    startedAt_s_ = steadyNow_s();
+    startedAt_s_ = now_s(settings_);
     if (!openPort(error)) return false;
     timer_->start(settings_.repeat_period_ms);
     return true;
@@ -81,7 +86,7 @@ class SerialRobot::Worker final : public QObject {
 
   void sendMotionNow() {
     shared_->sendPending = false;
-    if (port_->isOpen()) sendMotion(steadyNow_s());
+    if (port_->isOpen()) sendMotion(now_s(settings_));
   }
 
   void clearFault(bool clearEmergency) {
@@ -132,7 +137,7 @@ class SerialRobot::Worker final : public QObject {
     badDataReported_ = false;
     clampReported_ = false;
     watchdogReported_ = false;
-    const double now = steadyNow_s();
+    const double now = now_s(settings_);
     lastValidData_s_ = now;
     lastTravel_s_ = -1.0;
     write(dialect_->startSequence());
@@ -181,7 +186,7 @@ class SerialRobot::Worker final : public QObject {
   }
 
   void tick() {
-    const double now = steadyNow_s();
+    const double now = now_s(settings_);
     if (!port_->isOpen()) {
       if (now - lastAttempt_s_ >= settings_.reconnect_period_ms / 1000.0) {
         lastAttempt_s_ = now;
@@ -208,7 +213,7 @@ class SerialRobot::Worker final : public QObject {
   void onReadyRead() {
     const QByteArray bytes = port_->readAll();
     if (bytes.isEmpty()) return;
-    const double now = steadyNow_s();
+    const double now = now_s(settings_);
     std::vector<SerialEvent> events;
     dialect_->consume(bytes, now, &events);
     process(events, now);
@@ -235,7 +240,7 @@ class SerialRobot::Worker final : public QObject {
     linkUp_ = false;
     status_.connected = false;
     held_ = true;
-    lastAttempt_s_ = steadyNow_s();
+    lastAttempt_s_ = now_s(settings_);
     if (!lostReported_) {
       lostReported_ = true;
       latch(RobotFault::LinkLost, message, true);
@@ -407,7 +412,7 @@ void SerialRobot::command(double v_mps, double w_dps) {
     QMutexLocker lock(&shared_->mutex);
     shared_->v_mps = v_mps;
     shared_->w_dps = w_dps;
-    shared_->commandAt_s = steadyNow_s();
+    shared_->commandAt_s = now_s(settings_);
   }
   if (open_ && !shared_->sendPending.exchange(true)) {
     QMetaObject::invokeMethod(

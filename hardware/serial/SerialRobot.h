@@ -7,6 +7,10 @@
 
 class QThread;
 
+namespace retrace {
+class Clock;
+}
+
 namespace retrace::hw::serial {
 
 class SerialDialect;
@@ -24,6 +28,11 @@ struct SerialRobotSettings {
   int link_timeout_ms = 1000;     ///< no valid data for this long: the link is lost
   int reconnect_period_ms = 500;  ///< after a loss, reopen the port at this period
   int max_backlog_bytes = 256;    ///< writes beyond this backlog are dropped (bounded queue)
+  /// The time the watchdog, the link timeout, reconnects and odometry are measured on; null: the
+  /// steady wall clock. A simulated clock lets a test step the whole serial path in simulated
+  /// time (the repeat timer still polls, but nothing times out while the clock stands still). It
+  /// is read from the driver's thread, so it must be safe to read from there, and outlive it.
+  const Clock* clock = nullptr;
 };
 
 /// What the driver has seen since it was opened.

@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <cmath>
 
+#include "core/dataset/DatasetRecorder.h"
 #include "core/route/Route.h"
 #include "hardware/Logging.h"
 #include "hardware/sim/SimCamera.h"
@@ -17,6 +18,17 @@ bool atRest(const SimRobot& robot) {
 }
 
 QString tr(const char* text) { return QCoreApplication::translate("SimReplay", text); }
+
+/// One step into the dataset; queued only, the recorder writes on its own thread.
+void record(dataset::DatasetRecorder& recorder, double t, const hw::Frame& frame,
+            const homing::TelemetryRow& row, const homing::DriveCommand& command) {
+  if (!recorder.recording()) return;
+  recorder.addFrame(frame.image, t, frame.seq);
+  if (row.odometry) recorder.addOdometry(t, *row.odometry);
+  if (row.groundTruth) recorder.addGroundTruth(t, *row.groundTruth);
+  recorder.addTelemetry(row);
+  recorder.addCommand(t, command.v_mps, command.w_dps);
+}
 }  // namespace
 
 Pose2D defaultReplayStart(const World& world, const route::Route& route) {
@@ -98,6 +110,7 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
     row.groundTruth = robot.groundTruth();
     row.odometry = robot.odometry().pose;
     if (sink) sink(row);
+    if (settings.recorder) record(*settings.recorder, t, *frame, row, step.decision.command);
 
     if (step.decision.arrived) {
       homing::WaypointResult& w = report.waypoints[step.decision.arrivedWaypoint];

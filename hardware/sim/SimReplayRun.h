@@ -14,6 +14,9 @@
 namespace retrace::route {
 struct Route;
 }
+namespace retrace::dataset {
+class DatasetRecorder;
+}
 
 namespace retrace::sim {
 
@@ -23,6 +26,9 @@ struct SimReplaySettings {
   std::optional<Pose2D> start;  ///< default: where the route was taught from
   std::uint64_t seed = 1;       ///< odometry and sensor noise
   double timeout_s = 0.0;       ///< 0: from the route's length
+  /// When set (and opened by the caller), every step is recorded: the frame, odometry, ground
+  /// truth, telemetry and the command. A recorder that fails only stops recording, never the run.
+  dataset::DatasetRecorder* recorder = nullptr;
 };
 
 using TelemetrySink = std::function<void(const homing::TelemetryRow&)>;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/Clock.h"
 #include "hardware/Logging.h"
 #include "hardware/sim/Kinematics.h"
 
@@ -28,9 +29,9 @@ FirmwareEmulator::~FirmwareEmulator() { unplug(); }
 
 bool FirmwareEmulator::start(QString* error) {
   clock_.start();
-  t_s_ = 0.0;
+  t_s_ = externalClock_ ? externalClock_->now_s() : 0.0;
   if (!plugIn(error)) return false;
-  timer_->start(settings_.tick_period_ms);
+  if (!externalClock_) timer_->start(settings_.tick_period_ms);
   return true;
 }
 
@@ -114,7 +115,7 @@ void FirmwareEmulator::setWheelSpeeds(double left_mps, double right_mps) {
 
 void FirmwareEmulator::advance() {
   if (!clock_.isValid()) return;
-  const double now = clock_.nsecsElapsed() * 1e-9;
+  const double now = externalClock_ ? externalClock_->now_s() : clock_.nsecsElapsed() * 1e-9;
   const double dt = now - t_s_;
   if (dt <= 0) return;
   t_s_ = now;

@@ -12,6 +12,10 @@
 class QSocketNotifier;
 class QTimer;
 
+namespace retrace {
+class Clock;
+}
+
 namespace retrace::hw::serial {
 
 /// Failures a firmware emulator can be switched into.
@@ -32,8 +36,10 @@ struct EmulatorSettings {
 
 /// A robot's firmware on the master side of a pseudo-terminal: the driver opens slavePath() as
 /// its serial port. The base moves with hardware/sim/Kinematics at the wheel speeds the commands
-/// set (wall-clock time, integrated every tick), and encoders count the wheels' travel. A
-/// subclass speaks the protocol. unplug() closes the pty (the port vanishes); plugIn() opens a
+/// set, and encoders count the wheels' travel. By default time is the wall clock, integrated
+/// every tick; with setClock() it is that clock, and the owner calls step() after moving it (no
+/// timer runs), so that a test drives the firmware in simulated time. A subclass speaks the
+/// protocol. unplug() closes the pty (the port vanishes); plugIn() opens a
 /// new one, re-pointing linkPath() when one is set.
 class FirmwareEmulator : public QObject {
   Q_OBJECT
@@ -41,8 +47,14 @@ class FirmwareEmulator : public QObject {
  public:
   ~FirmwareEmulator() override;
 
+  /// Drives the firmware from `clock` instead of the wall clock; call before start(). The clock
+  /// must outlive the emulator.
+  void setClock(const Clock* clock) { externalClock_ = clock; }
   /// Opens the pty and starts the firmware; false with *error on failure.
   bool start(QString* error);
+  /// Integrates the motion up to now and sends what is due (stream frames). With the wall clock a
+  /// timer does this every tick_period_ms; with setClock() the owner calls it.
+  void step() { tick(); }
   /// The /dev/pts/N path of the current pty (empty while unplugged).
   QString slavePath() const { return slavePath_; }
   /// A stable path (a symlink to the slave) that survives unplug/plugIn; set before start().
@@ -99,6 +111,7 @@ class FirmwareEmulator : public QObject {
   QSocketNotifier* notifier_ = nullptr;
   QTimer* timer_ = nullptr;
   QElapsedTimer clock_;
+  const Clock* externalClock_ = nullptr;
   double t_s_ = 0.0;
   unsigned faults_ = 0;
   Pose2D truth_;
