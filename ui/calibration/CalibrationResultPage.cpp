@@ -1,0 +1,98 @@
+#include "ui/calibration/CalibrationResultPage.h"
+
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include "ui/calibration/CalibrationWizard.h"
+
+namespace retrace::ui {
+
+CalibrationResultPage::CalibrationResultPage(CalibrationWizard* wizard)
+    : QWizardPage(wizard), wizard_(wizard) {
+  setTitle(tr("Calibration result"));
+  setSubTitle(
+      tr("A good calibration has an RMS reprojection error below 0.5 px. Views flagged "
+         "bad are much worse than the others: go back and capture better ones."));
+  summary_ = new QLabel(this);
+  summary_->setObjectName(QStringLiteral("summary"));
+  summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  views_ = new QTreeWidget(this);
+  views_->setObjectName(QStringLiteral("views"));
+  views_->setHeaderLabels({tr("View"), tr("Error (px)"), tr("")});
+  views_->setRootIsDecorated(false);
+  views_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  path_ = new QLineEdit(this);
+  path_->setObjectName(QStringLiteral("path"));
+  save_ = new QPushButton(tr("&Save and attach to the camera"), this);
+  save_->setObjectName(QStringLiteral("save"));
+  saved_ = new QLabel(this);
+  saved_->setObjectName(QStringLiteral("saved"));
+  saved_->setWordWrap(true);
+
+  auto* file = new QHBoxLayout;
+  file->addWidget(new QLabel(tr("Calibration file:"), this));
+  file->addWidget(path_, 1);
+  file->addWidget(save_);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(summary_);
+  layout->addWidget(views_, 1);
+  layout->addLayout(file);
+  layout->addWidget(saved_);
+
+  connect(path_, &QLineEdit::textEdited, wizard_, &CalibrationWizard::setCalibrationPath);
+  connect(save_, &QPushButton::clicked, this, [this] { save(); });
+}
+
+void CalibrationResultPage::initializePage() {
+  isSaved_ = false;
+  saved_->clear();
+  views_->clear();
+  path_->setText(wizard_->calibrationPath());
+  QString error;
+  if (!wizard_->calibrate(&error)) {
+    summary_->setText(tr("The calibration failed: %1").arg(error));
+    save_->setEnabled(false);
+    emit completeChanged();
+    return;
+  }
+  const calibration::CalibrationResult& r = *wizard_->result();
+  const CameraModel& c = r.calibration.camera;
+  summary_->setText(tr("RMS reprojection error %1 px over %2 views (%3×%4)\n"
+                       "fx %5 px, fy %6 px, cx %7 px, cy %8 px")
+                        .arg(r.rms_px, 0, 'f', 3)
+                        .arg(r.usedViews)
+                        .arg(c.width)
+                        .arg(c.height)
+                        .arg(c.fx_px, 0, 'f', 1)
+                        .arg(c.fy_px, 0, 'f', 1)
+                        .arg(c.cx_px, 0, 'f', 1)
+                        .arg(c.cy_px, 0, 'f', 1));
+  for (const calibration::CalibrationView& v : r.views) {
+    if (!v.boardFound) continue;
+    auto* item = new QTreeWidgetItem(views_);
+    item->setText(0, v.name);
+    item->setText(1, QString::number(v.error_px, 'f', 3));
+    item->setText(2, v.bad ? tr("bad view") : QString());
+  }
+  save_->setEnabled(true);
+  emit completeChanged();
+}
+
+bool CalibrationResultPage::isComplete() const { return isSaved_; }
+
+void CalibrationResultPage::save() {
+  wizard_->setCalibrationPath(path_->text());
+  QString error;
+  isSaved_ = wizard_->saveCalibration(&error);
+  saved_->setText(isSaved_ ? tr("Saved. The camera is now %1").arg(wizard_->attachedCameraUri())
+                           : tr("Not saved: %1").arg(error));
+  emit completeChanged();
+}
+
+}  // namespace retrace::ui

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <QWizardPage>
+
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QTreeWidget;
+
+namespace retrace::ui {
+
+class CalibrationWizard;
+
+/// The wizard's last page: calibrates on the captured views and shows the RMS reprojection error,
+/// the intrinsics and every view's error (bad views flagged); saves the YAML and attaches it to
+/// the camera. Complete once saved.
+class CalibrationResultPage : public QWizardPage {
+  Q_OBJECT
+
+ public:
+  explicit CalibrationResultPage(CalibrationWizard* wizard);
+
+  void initializePage() override;
+  bool isComplete() const override;
+  QPushButton* saveButton() const { return save_; }
+  QLabel* summary() const { return summary_; }
+
+ private:
+  void save();
+
+  CalibrationWizard* wizard_;
+  QLabel* summary_ = nullptr;
+  QTreeWidget* views_ = nullptr;
+  QLineEdit* path_ = nullptr;
+  QPushButton* save_ = nullptr;
+  QLabel* saved_ = nullptr;
+  bool isSaved_ = false;
+};
+
+}  // namespace retrace::ui
