@@ -5,7 +5,6 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QLocale>
-#include <QSaveFile>
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/Logging.h"
