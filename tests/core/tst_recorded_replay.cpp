@@ -149,6 +149,16 @@ class TestRecordedReplay : public QObject {
         {"replay-offline", "--dataset", datasetPath, "--route", otherPath, "--out", out});
     QCOMPARE(refused.exitCode, 2);
     QVERIFY2(refused.err.contains("allow rescaling"), refused.err.constData());
+    // Explicitly rescaled, the same dataset runs (the frames are scaled to the route's size).
+    const QString rescaledOut = dir_.filePath("rescaled");
+    const auto rescaled = test::runRetrace({"replay-offline", "--dataset", datasetPath, "--route",
+                                            otherPath, "--out", rescaledOut, "--allow-rescale"},
+                                           600000);
+    QVERIFY2(rescaled.exitCode == 0 || rescaled.exitCode == 1, rescaled.err.constData());
+    const auto rescaledTelemetry =
+        homing::readTelemetryCsv(QDir(rescaledOut).filePath("telemetry.csv"), &error);
+    QVERIFY2(rescaledTelemetry, qPrintable(error));
+    QVERIFY(!rescaledTelemetry->empty());
   }
 
   void aFullDiskStopsTheRecordingNotTheReplay() {
