@@ -1,6 +1,6 @@
+#include <malloc.h>
 #include <QApplication>
 #include <QCoreApplication>
-#include <malloc.h>
 #include <memory>
 
 #include "app/CommandLine.h"
