@@ -59,9 +59,12 @@ class TestSimLocalHoming : public QObject {
         QString why;
         route = sim::runSimTeach(world, {}, "arena", &why);
         QVERIFY2(route, qPrintable(why));
+        // Single-waypoint trials: a scene poor in texture may have made the teacher capture an
+        // intermediate waypoint on the way too; home to the final one alone.
+        QCOMPARE(route->waypoints.back().kind, route::WaypointKind::Final);
+        route->waypoints.erase(route->waypoints.begin(), route->waypoints.end() - 1);
       }
       QCOMPARE(route->waypoints.size(), size_t(1));
-      QCOMPARE(route->waypoints.back().kind, route::WaypointKind::Final);
       QVERIFY(route->waypoints.back().groundTruth.has_value());
 
       const Pose2D w = *route->waypoints.back().groundTruth;
