@@ -1,6 +1,7 @@
 #include <malloc.h>
 #include <QApplication>
 #include <QCoreApplication>
+#include <QSettings>
 #include <memory>
 
 #include "app/CommandLine.h"
@@ -26,6 +27,11 @@ int main(int argc, char** argv) {
   } else {
     app = std::make_unique<QCoreApplication>(argc, argv);
   }
-  retrace::ui::installTranslations(*app, scan.language);
+  QString language = scan.language;
+  if (language.isEmpty() && scan.needsGui) {
+    // The language chosen in the application's View > Language menu.
+    language = QSettings().value(QStringLiteral("language")).toString();
+  }
+  retrace::ui::installTranslations(*app, language);
   return retrace::app::runCommandLine(arguments);
 }

@@ -1,0 +1,110 @@
+#include <QApplication>
+#include <QTimer>
+
+#include "app/Arguments.h"
+#include "app/Command.h"
+#include "ui/EventLoopStallMeter.h"
+#include "ui/MainWindow.h"
+#include "ui/ScreenshotTour.h"
+#include "ui/widgets/ReplayModeWidget.h"
+
+namespace retrace::app {
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("GuiCommand", text); }
+
+class GuiCommand final : public Command {
+ public:
+  QString name() const override { return QStringLiteral("gui"); }
+  QString summary() const override {
+    return tr("Open the operator's application (the default without a subcommand).");
+  }
+  bool needsGui() const override { return true; }
+  void addOptions(QCommandLineParser& parser) const override {
+    parser.addOption({"world", tr("Simulated world: builtin:NAME or a world file."), tr("world")});
+    parser.addOption({"route", tr("Route folder to open (NAME.retrace)."), tr("folder")});
+    parser.addOption({"robot", tr("Robot URI (default sim:)."), tr("uri")});
+    parser.addOption({"camera", tr("Camera URI (default sim:)."), tr("uri")});
+    parser.addOption({"screenshot",
+                      tr("Save each mode as PNG into this folder (teach, route, replay, map), "
+                         "then exit."),
+                      tr("folder")});
+    parser.addOption({"replay-and-quit",
+                      tr("Start the replay at once, print its summary and the GUI's worst "
+                         "event-loop stall when it ends, then exit (1 if it failed).")});
+    parser.addOption(
+        {"rate", tr("Simulated seconds per wall second (default 1; 0: as fast as possible)."),
+         tr("rate")});
+  }
+
+  int run(const QCommandLineParser& parser, Console& console) override {
+    if (!parser.positionalArguments().isEmpty()) {
+      return console.fail(kExitUsage,
+                          tr("unexpected argument '%1'").arg(parser.positionalArguments().first()));
+    }
+    const auto rate = numberOption(parser, "rate", 1.0, 0.0, 100.0, console);
+    if (!rate) return kExitUsage;
+    ui::MainWindowOptions options;
+    options.world = parser.value("world");
+    options.route = parser.value("route");
+    options.robotUri = parser.value("robot");
+    options.cameraUri = parser.value("camera");
+    const bool scripted = parser.isSet("screenshot") || parser.isSet("replay-and-quit");
+    options.offerRecovery = !scripted;
+
+    ui::MainWindow window(options);
+    if (*rate != 1.0) window.setSimulationRate(*rate);
+    window.show();
+    int exitCode = kExitSuccess;
+
+    if (parser.isSet("screenshot")) {
+      auto* tour = new ui::ScreenshotTour(&window, parser.value("screenshot"), &window);
+      QObject::connect(tour, &ui::ScreenshotTour::done, &window,
+                       [&console, &exitCode](bool ok, const QString& message) {
+                         if (ok) {
+                           console.out() << message << Qt::endl;
+                         } else {
+                           console.err() << "retrace gui: " << message << Qt::endl;
+                           exitCode = kExitTaskFailed;
+                         }
+                         QCoreApplication::exit(exitCode);
+                       });
+      QTimer::singleShot(0, tour, &ui::ScreenshotTour::start);
+    } else if (parser.isSet("replay-and-quit")) {
+      ui::ReplayModeWidget* mode = window.replayMode();
+      const auto begin = [&window, mode] {
+        window.setMode(ui::MainWindow::Mode::Replay);
+        mode->startReplay();
+      };
+      if (window.hasRoute()) {
+        QTimer::singleShot(0, &window, begin);
+      } else {
+        QObject::connect(&window, &ui::MainWindow::routeOpened, &window, begin);
+      }
+      QObject::connect(
+          mode, &ui::ReplayModeWidget::replayFinished, &window,
+          [&console, &window, &exitCode](const homing::ReplayReport& report, const QString& folder) {
+            console.out() << (report.success ? tr("success") : tr("failed: %1").arg(report.failure))
+                          << '\n'
+                          << tr("duration %1 s, distance %2 m")
+                                 .arg(report.duration_s, 0, 'f', 1)
+                                 .arg(report.distance_m, 0, 'f', 2)
+                          << '\n'
+                          << tr("worst GUI event-loop stall: %1 ms")
+                                 .arg(window.stallMeter()->worstStall_ms(), 0, 'f', 1)
+                          << '\n'
+                          << tr("wrote %1").arg(folder) << Qt::endl;
+            exitCode = report.success ? kExitSuccess : kExitTaskFailed;
+            QCoreApplication::exit(exitCode);
+          });
+    }
+    const int code = QApplication::exec();
+    return scripted ? exitCode : code;
+  }
+};
+
+}  // namespace
+}  // namespace retrace::app
+
+using retrace::app::GuiCommand;
+RETRACE_REGISTER_COMMAND(GuiCommand)

@@ -1,0 +1,32 @@
+#include "ui/EventLoopStallMeter.h"
+
+#include <QTimer>
+#include <algorithm>
+
+namespace retrace::ui {
+
+EventLoopStallMeter::EventLoopStallMeter(int interval_ms, QObject* parent)
+    : QObject(parent), timer_(new QTimer(this)), interval_ms_(interval_ms) {
+  timer_->setTimerType(Qt::PreciseTimer);
+  timer_->setInterval(interval_ms);
+  connect(timer_, &QTimer::timeout, this, [this] {
+    const qint64 now = clock_.nsecsElapsed();
+    const double gap_ms = double(now - last_ns_) / 1e6;
+    last_ns_ = now;
+    worst_ms_ = std::max(worst_ms_, gap_ms - interval_ms_);
+    ++ticks_;
+  });
+}
+
+void EventLoopStallMeter::start() {
+  worst_ms_ = 0.0;
+  ticks_ = 0;
+  clock_.start();
+  last_ns_ = 0;
+  timer_->start();
+}
+
+void EventLoopStallMeter::stop() { timer_->stop(); }
+bool EventLoopStallMeter::isRunning() const { return timer_->isActive(); }
+
+}  // namespace retrace::ui

@@ -1,0 +1,115 @@
+#pragma once
+
+#include <QMainWindow>
+#include <QString>
+
+#include "core/route/Route.h"
+#include "ui/controllers/RigTypes.h"
+
+class QButtonGroup;
+class QLabel;
+class QMenu;
+class QPushButton;
+class QStackedWidget;
+class QUndoStack;
+
+namespace retrace::ui {
+
+class DemoRouteBuilder;
+class EventLoopStallMeter;
+class ReplayController;
+class ReplayModeWidget;
+class RouteModeWidget;
+class TeachController;
+class TeachModeWidget;
+
+/// What `retrace gui` was asked to open; empty fields come from the settings or the demo.
+struct MainWindowOptions {
+  QString world;
+  QString route;
+  QString robotUri;
+  QString cameraUri;
+  bool offerRecovery = true;  ///< ask about an interrupted teaching at start
+};
+
+/// The operator's window: Teach, Route and Replay one click apart, an always-visible emergency
+/// stop (also Space and Esc, application-wide), the status bar (robot link, camera, homing loop
+/// rate, clock), menus, the connection dialog, and the settings kept in QSettings. The modes'
+/// work runs in TeachController and ReplayController; this class only wires and draws.
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  enum class Mode { Teach = 0, Route = 1, Replay = 2 };
+
+  explicit MainWindow(const MainWindowOptions& options, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  void setMode(Mode mode);
+  Mode mode() const;
+  /// Opens a route folder in the Route and Replay modes; false with *error when it does not load.
+  bool openRoute(const QString& path, QString* error = nullptr);
+  bool hasRoute() const { return !routePath_.isEmpty(); }
+  const QString& routePath() const { return routePath_; }
+  /// Simulated seconds per wall second for the next connections (<= 0: as fast as possible).
+  void setSimulationRate(double rate);
+  const RigSettings& rig() const { return rig_; }
+
+  TeachController* teachController() const { return teach_; }
+  ReplayController* replayController() const { return replay_; }
+  TeachModeWidget* teachMode() const { return teachMode_; }
+  RouteModeWidget* routeMode() const { return routeMode_; }
+  ReplayModeWidget* replayMode() const { return replayMode_; }
+  EventLoopStallMeter* stallMeter() const { return stallMeter_; }
+
+ public slots:
+  void emergencyStop();
+  void releaseEmergencyStop();
+
+ signals:
+  void routeOpened(const QString& path);
+  void message(const QString& text);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildMenus();
+  void buildStatusBar();
+  void loadSettings(const MainWindowOptions& options);
+  void saveSettings() const;
+  void prepareRoute(const MainWindowOptions& options);
+  void useDemoRoute();
+  void connectDialog();
+  void openDialog();
+  void save();
+  void saveAs();
+  void rebuildRecentMenu();
+  void startTeaching();
+  void finishTeaching();
+  void offerRecovery();
+  void applyRig(const RigSettings& rig);
+  void onModeChanged(int index);
+  void showMessage(const QString& text);
+
+  RigSettings rig_;
+  QString routePath_;
+  route::Route route_;
+  TeachController* teach_;
+  ReplayController* replay_;
+  DemoRouteBuilder* demo_;
+  EventLoopStallMeter* stallMeter_;
+  QUndoStack* undo_;
+  QStackedWidget* stack_;
+  QButtonGroup* modes_;
+  TeachModeWidget* teachMode_;
+  RouteModeWidget* routeMode_;
+  ReplayModeWidget* replayMode_;
+  QPushButton* estop_;
+  QPushButton* release_;
+  QMenu* recentMenu_ = nullptr;
+  QLabel *robotStatus_, *cameraStatus_, *loopStatus_, *clockStatus_;
+  double simTime_s_ = 0.0;
+};
+
+}  // namespace retrace::ui

@@ -1,0 +1,261 @@
+#include "ui/controllers/ReplayWorker.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QJsonDocument>
+#include <QSaveFile>
+#include <cmath>
+
+#include "core/homing/TelemetryCsv.h"
+#include "core/vision/MatchDrawing.h"
+#include "core/vision/MotionEstimator.h"
+#include "hardware/Robot.h"
+#include "hardware/sim/SimReplayRun.h"
+#include "hardware/sim/SimRobot.h"
+#include "hardware/sim/Simulation.h"
+#include "ui/ImageConversion.h"
+#include "ui/Logging.h"
+#include "ui/controllers/SimRig.h"
+
+namespace retrace::ui {
+
+namespace {
+QString tr(const char* text) { return QCoreApplication::translate("ReplayWorker", text); }
+}  // namespace
+
+QStringList replayMethods() { return {QStringLiteral("mvh"), QStringLiteral("mvh-disp")}; }
+
+bool homingSettingsFor(const QString& method, double max_speed_mps,
+                       homing::HomingEngineSettings* settings) {
+  homing::HomingEngineSettings s;
+  s.mvh.max_speed_mps = max_speed_mps;
+  if (method == QLatin1String("mvh-disp")) {
+    s.mvh.arrival_signal = homing::ArrivalSignal::MeanAbsDuv;
+  } else if (method != QLatin1String("mvh")) {
+    return false;
+  }
+  *settings = s;
+  return true;
+}
+
+ReplayWorker::ReplayWorker(RigSettings settings, route::Route route, ReplayOptions options,
+                           QObject* parent)
+    : RigWorker(std::move(settings), parent),
+      route_(std::move(route)),
+      options_(std::move(options)) {}
+
+ReplayWorker::~ReplayWorker() = default;
+
+bool ReplayWorker::setUp(QString* error) {
+  homing::HomingEngineSettings engineSettings;
+  if (!homingSettingsFor(options_.method, options_.max_speed_mps, &engineSettings)) {
+    *error = tr("unknown replay method '%1'").arg(options_.method);
+    return false;
+  }
+  if (route_.waypoints.empty()) {
+    *error = tr("the route has no waypoints");
+    return false;
+  }
+  engine_ = std::make_unique<homing::HomingEngine>(route_, engineSettings);
+  vision::MotionEstimatorSettings vision = engineSettings.vision;
+  vision.features.type = route_.features;
+  drawEstimator_ = std::make_unique<vision::MotionEstimator>(route_.camera, vision);
+  const Pose2D start =
+      options_.start.value_or(sim::defaultReplayStart(rig().simulation().world(), route_));
+  rig().placeRobot(start);
+  last_ = start;
+  return true;
+}
+
+void ReplayWorker::setState(RunState state) {
+  if (state == state_) return;
+  state_ = state;
+  emit stateChanged(state);
+}
+
+void ReplayWorker::start() {
+  if (!hasRig() || state_ != RunState::Idle) return;
+  report_ = {};
+  report_.method = options_.method;
+  report_.world = rig().simulation().world().sourcePath;
+  report_.route = route_.name;
+  for (size_t i = 0; i < route_.waypoints.size(); ++i) {
+    homing::WaypointResult w;
+    w.index = int(i);
+    w.kind = route::waypointKindName(route_.waypoints[i].kind);
+    report_.waypoints.push_back(w);
+  }
+  if (!options_.outputFolder.isEmpty()) {
+    QString error;
+    csv_ = std::make_unique<homing::TelemetryCsvWriter>();
+    if (!QDir().mkpath(options_.outputFolder) ||
+        !csv_->open(QDir(options_.outputFolder).filePath(QStringLiteral("telemetry.csv")),
+                    &error)) {
+      qCWarning(lcUi) << "telemetry not saved:" << options_.outputFolder << error;
+      csv_.reset();
+    }
+  }
+  start_s_ = rig().time_s();
+  timeout_s_ = 120.0 + 60.0 * double(route_.waypoints.size()) + 20.0 * route_.taughtLength_m();
+  setState(RunState::Running);
+}
+
+void ReplayWorker::pause() {
+  if (state_ != RunState::Running || !hasRig()) return;
+  rig().command(0.0, 0.0);
+  setState(RunState::Paused);
+}
+
+void ReplayWorker::resume() {
+  if (!hasRig()) return;
+  if (state_ == RunState::EmergencyStopped) clearEmergencyStop();
+  if (state_ == RunState::Paused || state_ == RunState::EmergencyStopped) {
+    setState(RunState::Running);
+  }
+}
+
+void ReplayWorker::stop() {
+  if (state_ == RunState::Idle || state_ == RunState::Finished || !hasRig()) return;
+  engine_->stop();
+  complete(tr("stopped by the operator"));
+}
+
+void ReplayWorker::onEmergencyStop() {
+  if (state_ == RunState::Running || state_ == RunState::Paused) {
+    setState(RunState::EmergencyStopped);
+  }
+}
+
+void ReplayWorker::tearDown() {
+  if (state_ != RunState::Idle && state_ != RunState::Finished) {
+    complete(tr("the application quit during the replay"));
+  }
+}
+
+void ReplayWorker::controlStep() {
+  SimRig& r = rig();
+  const double t = r.time_s();
+  if (state_ == RunState::Idle || state_ == RunState::Finished) {
+    r.finishStep(t, sim::Twist{});
+    return;
+  }
+  if (state_ == RunState::EmergencyStopped) {
+    r.finishStep(t, std::nullopt);
+    return;
+  }
+  if (state_ == RunState::Paused) {
+    r.finishStep(t, sim::Twist{});
+    return;
+  }
+  const auto frame = r.grab();
+  if (!frame) {
+    complete(tr("the camera gave no frame"));
+    return;
+  }
+  if (measurePending_ >= 0 && r.atRest()) {
+    const route::Waypoint& w = route_.waypoints[measurePending_];
+    if (w.groundTruth) {
+      homing::measureWaypointError(report_.waypoints[measurePending_], r.simRobot().groundTruth(),
+                                   *w.groundTruth);
+    }
+    measurePending_ = -1;
+    if (homingFinished_) {
+      complete({});
+      return;
+    }
+  }
+  if (homingFinished_) {
+    r.finishStep(t, sim::Twist{});
+    return;
+  }
+
+  const int target = engine_->target();
+  const homing::HomingStep step = engine_->step(frame->image, t);
+  homing::TelemetryRow row;
+  row.record = step.record;
+  row.groundTruth = r.simRobot().groundTruth();
+  row.odometry = r.robot().odometry().pose;
+  if (csv_) csv_->write(row);
+  emit telemetry(row);
+  if (options_.drawEvery > 0 && ++sinceDraw_ >= options_.drawEvery) {
+    sinceDraw_ = 0;
+    emitMatchPicture(frame->image, target);
+  }
+
+  if (step.decision.arrived) {
+    homing::WaypointResult& w = report_.waypoints[step.decision.arrivedWaypoint];
+    w.reached = true;
+    w.arrival_time_s = t - start_s_;
+    const route::Waypoint& taught = route_.waypoints[w.index];
+    if (taught.groundTruth) homing::measureWaypointError(w, *row.groundTruth, *taught.groundTruth);
+  }
+  if (step.decision.state == homing::HomingState::Finished) {
+    homingFinished_ = true;
+    measurePending_ = int(route_.waypoints.size()) - 1;
+  } else if (step.decision.state == homing::HomingState::Lost) {
+    complete(tr("lost at waypoint %1: %2")
+                 .arg(step.decision.waypoint + 1)
+                 .arg(QString::fromUtf8(step.decision.reason)));
+    return;
+  }
+  r.finishStep(t, sim::Twist{step.decision.command.v_mps, step.decision.command.w_dps});
+  const Pose2D now = r.simRobot().groundTruth();
+  report_.distance_m += std::hypot(now.x_m - last_.x_m, now.z_m - last_.z_m);
+  last_ = now;
+  if (r.robot().status().fault == hw::RobotFault::Collision) {
+    complete(tr("collision: %1").arg(r.robot().status().faultMessage));
+  } else if (r.time_s() - start_s_ > timeout_s_) {
+    complete(tr("timed out after %1 s at waypoint %2").arg(timeout_s_).arg(engine_->target() + 1));
+  }
+}
+
+void ReplayWorker::emitMatchPicture(const cv::Mat& frame, int target) {
+  if (target < 0 || target >= engine_->waypointCount()) return;
+  const vision::ReferenceFeatures& reference = engine_->reference(target);
+  const vision::FeatureSet current = drawEstimator_->extract(frame);
+  const vision::MotionResult m = drawEstimator_->estimate(current, frame.size(), reference);
+  std::vector<cv::Point2f> a, b;
+  std::vector<unsigned char> mask;
+  const auto& refPoints = reference.points();
+  for (size_t i = 0; i < m.matches.size(); ++i) {
+    const cv::DMatch& d = m.matches[i];
+    if (d.queryIdx < 0 || d.queryIdx >= int(current.keypoints.size()) || d.trainIdx < 0 ||
+        d.trainIdx >= int(refPoints.size())) {
+      continue;
+    }
+    a.push_back(current.keypoints[d.queryIdx].pt);
+    b.push_back(refPoints[d.trainIdx]);
+    mask.push_back(i < m.inlierMask.size() ? m.inlierMask[i] : 0);
+  }
+  const cv::Mat picture =
+      vision::drawMatchPicture(frame, route_.waypoints[target].image, a, b, mask);
+  emit matchPicture(matToQImage(picture), target);
+}
+
+void ReplayWorker::complete(const QString& failure) {
+  SimRig& r = rig();
+  r.command(0.0, 0.0);
+  r.robot().stop();
+  report_.failure = failure;
+  report_.duration_s = r.time_s() - start_s_;
+  report_.collisions = r.simRobot().collisionCount();
+  bool all = true;
+  for (const auto& w : report_.waypoints) all = all && w.reached;
+  report_.success = failure.isEmpty() && homingFinished_ && all;
+  if (report_.failure.isEmpty() && !report_.success) report_.failure = tr("not every waypoint was reached");
+  QString error;
+  if (csv_ && !csv_->close(&error)) qCWarning(lcUi) << "telemetry:" << error;
+  csv_.reset();
+  if (!options_.outputFolder.isEmpty()) {
+    QSaveFile file(QDir(options_.outputFolder).filePath(QStringLiteral("report.json")));
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(QJsonDocument(report_.toJson()).toJson()) < 0 || !file.commit()) {
+      qCWarning(lcUi) << "report not saved:" << file.fileName() << file.errorString();
+    }
+  }
+  setState(RunState::Finished);
+  qCInfo(lcUi) << "replay" << (report_.success ? "succeeded" : "failed") << report_.failure;
+  emit finished(report_, options_.outputFolder);
+}
+
+}  // namespace retrace::ui

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <QImage>
+#include <QMetaType>
+#include <QString>
+#include <cstdint>
+
+#include "core/Pose.h"
+#include "core/homing/ReplayReport.h"
+#include "core/homing/TelemetryCsv.h"
+#include "hardware/sim/SimTiming.h"
+
+namespace retrace::ui {
+
+/// What the controllers connect to and how fast they run. Copied by value to the workers.
+struct RigSettings {
+  QString world = QStringLiteral("builtin:homing-arena");  ///< "builtin:NAME" or a world file
+  QString robotUri = QStringLiteral("sim:");
+  QString cameraUri = QStringLiteral("sim:");
+  std::uint64_t seed = 1;  ///< odometry and sensor noise
+  sim::SimTiming timing;
+  /// Simulated seconds per wall-clock second; <= 0 steps as fast as the host can.
+  double rate = 1.0;
+  /// Steps only when advance() asks (tests step the simulation themselves).
+  bool manualStepping = false;
+};
+
+/// The robot's state after one control step (a small value type for queued signals).
+struct RobotSnapshot {
+  int step = 0;
+  double t_s = 0.0;  ///< simulated time
+  Pose2D groundTruth;
+  bool hasGroundTruth = false;
+  Pose2D odometry;
+  double commanded_v_mps = 0.0;
+  double commanded_w_dps = 0.0;
+  double actual_v_mps = 0.0;
+  double actual_w_dps = 0.0;
+  bool emergencyStopped = false;
+  bool connected = false;
+  QString protocol;
+  double battery_pct = -1.0;
+};
+
+/// The camera as the status bar shows it.
+struct CameraInfo {
+  QString uri;
+  int width_px = 0;
+  int height_px = 0;
+  double fps = 0.0;
+};
+
+/// What a run is doing.
+enum class RunState { Idle, Running, Paused, EmergencyStopped, Finished };
+
+/// Registers the value types above (and the telemetry and report types) for queued signals.
+void registerRigMetaTypes();
+
+}  // namespace retrace::ui
+
+Q_DECLARE_METATYPE(retrace::ui::RobotSnapshot)
+Q_DECLARE_METATYPE(retrace::ui::CameraInfo)
+Q_DECLARE_METATYPE(retrace::ui::RunState)
+Q_DECLARE_METATYPE(retrace::homing::TelemetryRow)
+Q_DECLARE_METATYPE(retrace::homing::ReplayReport)

@@ -1,0 +1,267 @@
+#include "ui/widgets/ReplayModeWidget.h"
+
+#include <QComboBox>
+#include <QDateTime>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+#include "core/homing/TelemetryCsv.h"
+#include "hardware/sim/WorldLoader.h"
+#include "ui/controllers/ReplayController.h"
+#include "ui/widgets/ImageView.h"
+#include "ui/widgets/SimMapView.h"
+#include "ui/widgets/TelemetryPlots.h"
+
+namespace retrace::ui {
+
+ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent)
+    : QWidget(parent), controller_(controller) {
+  setObjectName(QStringLiteral("replayMode"));
+  auto* top = new QHBoxLayout;
+  routeLabel_ = new QLabel(tr("No route"));
+  routeLabel_->setObjectName(QStringLiteral("replayRoute"));
+  openButton_ = new QPushButton(tr("Open route…"));
+  methodBox_ = new QComboBox;
+  methodBox_->setObjectName(QStringLiteral("replayMethod"));
+  methodBox_->addItems(replayMethods());
+  speedBox_ = new QDoubleSpinBox;
+  speedBox_->setObjectName(QStringLiteral("replayMaxSpeed"));
+  speedBox_->setRange(0.05, 1.0);
+  speedBox_->setSingleStep(0.05);
+  speedBox_->setValue(0.5);
+  speedBox_->setSuffix(tr(" m/s"));
+  startButton_ = new QPushButton(tr("Start"));
+  startButton_->setObjectName(QStringLiteral("replayStart"));
+  pauseButton_ = new QPushButton(tr("Pause"));
+  pauseButton_->setObjectName(QStringLiteral("replayPause"));
+  stopButton_ = new QPushButton(tr("Stop"));
+  stopButton_->setObjectName(QStringLiteral("replayStop"));
+  top->addWidget(new QLabel(tr("Route:")));
+  top->addWidget(routeLabel_, 1);
+  top->addWidget(openButton_);
+  top->addWidget(new QLabel(tr("Method:")));
+  top->addWidget(methodBox_);
+  top->addWidget(new QLabel(tr("Max speed:")));
+  top->addWidget(speedBox_);
+  top->addWidget(startButton_);
+  top->addWidget(pauseButton_);
+  top->addWidget(stopButton_);
+
+  stateLabel_ = new QLabel(tr("Ready"));
+  stateLabel_->setObjectName(QStringLiteral("replayState"));
+  QFont big = stateLabel_->font();
+  big.setPointSizeF(big.pointSizeF() * 1.5);
+  big.setBold(true);
+  stateLabel_->setFont(big);
+  progress_ = new QProgressBar;
+  progress_->setObjectName(QStringLiteral("replayProgress"));
+  progress_->setFormat(tr("%v of %m waypoints"));
+  notice_ = new QLabel;
+  notice_->setObjectName(QStringLiteral("replayNotice"));
+  notice_->setWordWrap(true);
+  notice_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  notice_->hide();
+
+  plots_ = new TelemetryPlots;
+  plots_->setObjectName(QStringLiteral("replayPlots"));
+  camera_ = new ImageView(tr("The camera view beside the target reference appears here."));
+  camera_->setObjectName(QStringLiteral("replayCamera"));
+  map_ = new SimMapView;
+  map_->setObjectName(QStringLiteral("replayMap"));
+  auto* right = new QSplitter(Qt::Vertical);
+  right->addWidget(camera_);
+  right->addWidget(map_);
+  auto* split = new QSplitter(Qt::Horizontal);
+  split->addWidget(plots_);
+  split->addWidget(right);
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(top);
+  auto* stateRow = new QHBoxLayout;
+  stateRow->addWidget(stateLabel_, 1);
+  stateRow->addWidget(progress_, 1);
+  layout->addLayout(stateRow);
+  layout->addWidget(notice_);
+  layout->addWidget(split, 1);
+
+  connect(openButton_, &QPushButton::clicked, this, &ReplayModeWidget::openRouteRequested);
+  connect(startButton_, &QPushButton::clicked, this, &ReplayModeWidget::startReplay);
+  connect(pauseButton_, &QPushButton::clicked, this, &ReplayModeWidget::pauseOrResume);
+  connect(stopButton_, &QPushButton::clicked, this, &ReplayModeWidget::stopReplay);
+  connect(controller_, &ReplayController::telemetry, this, &ReplayModeWidget::onTelemetry);
+  connect(controller_, &ReplayController::stateChanged, this, &ReplayModeWidget::onState);
+  connect(controller_, &ReplayController::finished, this, &ReplayModeWidget::onFinished);
+  connect(controller_, &ReplayController::matchPicture, this,
+          [this](const QImage& picture, int) { camera_->setImage(picture); });
+  connect(controller_, &ReplayController::snapshot, this, [this](const RobotSnapshot& s) {
+    map_->setRobot(s.groundTruth, s.hasGroundTruth, s.odometry);
+  });
+  connect(controller_, &ReplayController::failed, this,
+          [this](const QString& message) { setNotice(tr("Cannot replay: %1").arg(message), false); });
+  updateButtons();
+}
+
+void ReplayModeWidget::setRig(const RigSettings& rig) {
+  rig_ = rig;
+  if (const auto world = sim::loadWorld(rig.world)) map_->setWorld(*world);
+  if (!route_.waypoints.empty()) map_->setRoute(route_);
+}
+
+void ReplayModeWidget::setRoute(const QString& path, const route::Route& route) {
+  routePath_ = path;
+  route_ = route;
+  routeLabel_->setText(tr("%1 (%2 waypoints)").arg(QFileInfo(path).fileName()).arg(route.waypoints.size()));
+  routeLabel_->setToolTip(path);
+  progress_->setRange(0, int(route.waypoints.size()));
+  progress_->setValue(0);
+  map_->setRoute(route);
+  stateLabel_->setText(tr("Ready to replay"));
+  updateButtons();
+}
+
+double ReplayModeWidget::maxSpeed_mps() const { return speedBox_->value(); }
+void ReplayModeWidget::setMaxSpeed_mps(double v) { speedBox_->setValue(v); }
+QString ReplayModeWidget::method() const { return methodBox_->currentText(); }
+
+void ReplayModeWidget::setNotice(const QString& text, bool good) {
+  notice_->setText(text);
+  notice_->setStyleSheet(good ? QStringLiteral("QLabel { background: #dff3df; padding: 6px; }")
+                              : QStringLiteral("QLabel { background: #f8dcdc; padding: 6px; }"));
+  notice_->setVisible(!text.isEmpty());
+}
+
+QString ReplayModeWidget::outputFolderFor(const QString& routePath) {
+  const QFileInfo info(routePath);
+  QString base = info.fileName();
+  if (base.endsWith(QLatin1String(".retrace"))) base.chop(8);
+  return QDir(info.absolutePath())
+      .filePath(QStringLiteral("%1.replays/%2")
+                    .arg(base, QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
+}
+
+void ReplayModeWidget::startReplay() {
+  if (!hasRoute() || state_ == RunState::Running) return;
+  ReplayOptions options;
+  options.method = method();
+  options.max_speed_mps = maxSpeed_mps();
+  options.outputFolder = outputFolderFor(routePath_);
+  controller_->load(rig_, route_, options);
+  controller_->start();
+  plots_->clear();
+  map_->clearTrail();
+  map_->setRoute(route_);
+  reached_ = 0;
+  progress_->setValue(0);
+  setNotice({});
+  rateClock_.start();
+  rateSteps_ = 0;
+  stateLabel_->setText(tr("Starting…"));
+  emit replayStarted();
+}
+
+void ReplayModeWidget::pauseOrResume() {
+  if (state_ == RunState::Running) {
+    controller_->pause();
+  } else if (state_ == RunState::Paused || state_ == RunState::EmergencyStopped) {
+    controller_->resume();
+  }
+}
+
+void ReplayModeWidget::stopReplay() { controller_->stop(); }
+
+QString ReplayModeWidget::stateText(const homing::TelemetryRow& row) const {
+  const int n = int(route_.waypoints.size());
+  const int w = row.record.waypoint + 1;
+  if (row.record.arrived) return tr("Arrived at waypoint %1 of %2").arg(w).arg(n);
+  switch (row.record.state) {
+    case homing::HomingState::Search:
+      return tr("Searching for waypoint %1 of %2").arg(w).arg(n);
+    case homing::HomingState::Approach:
+      return tr("Approaching waypoint %1 of %2").arg(w).arg(n);
+    case homing::HomingState::Align:
+      return tr("Aligning heading at waypoint %1 of %2").arg(w).arg(n);
+    case homing::HomingState::Finished:
+      return tr("Arrived: route finished");
+    case homing::HomingState::Lost:
+      return tr("Lost at waypoint %1").arg(w);
+    case homing::HomingState::Stopped:
+      return tr("Stopped");
+  }
+  return {};
+}
+
+void ReplayModeWidget::onTelemetry(const homing::TelemetryRow& row) {
+  plots_->append(row.record);
+  map_->setTarget(row.record.waypoint);
+  if (row.record.arrived) progress_->setValue(++reached_);
+  if (state_ == RunState::Running) stateLabel_->setText(stateText(row));
+  ++rateSteps_;
+  if (rateClock_.elapsed() >= 1000) {
+    emit loopRateChanged(rateSteps_ * 1000.0 / double(rateClock_.restart()));
+    rateSteps_ = 0;
+  }
+}
+
+void ReplayModeWidget::onState(RunState state) {
+  state_ = state;
+  if (state == RunState::Paused) stateLabel_->setText(tr("Paused: the robot is stopped"));
+  if (state == RunState::EmergencyStopped) {
+    stateLabel_->setText(tr("Emergency stop: the robot is stopped (Resume continues)"));
+  }
+  updateButtons();
+}
+
+void ReplayModeWidget::onFinished(const homing::ReplayReport& report, const QString& folder) {
+  progress_->setValue(reached_);
+  QString text;
+  if (report.success) {
+    stateLabel_->setText(tr("Route finished"));
+    text = tr("<b>Route finished.</b> ");
+  } else {
+    stateLabel_->setText(tr("Lost (%1)").arg(report.failure));
+    text = tr("<b>The replay did not finish:</b> %1. ").arg(report.failure.toHtmlEscaped());
+  }
+  text += tr("Duration %1 s, distance %2 m, %3 of %4 waypoints reached.")
+              .arg(report.duration_s, 0, 'f', 1)
+              .arg(report.distance_m, 0, 'f', 2)
+              .arg(reached_)
+              .arg(report.waypoints.size());
+  QStringList errors;
+  for (const homing::WaypointResult& w : report.waypoints) {
+    if (w.reached && w.lateral_error_m && w.forward_error_m) {
+      errors << tr("%1: %2/%3 cm")
+                    .arg(w.index + 1)
+                    .arg(*w.lateral_error_m * 100, 0, 'f', 1)
+                    .arg(*w.forward_error_m * 100, 0, 'f', 1);
+    }
+  }
+  if (!errors.isEmpty()) {
+    text += QStringLiteral("<br>") + tr("Errors (lateral/forward): %1").arg(errors.join(QStringLiteral(", ")));
+  }
+  if (!folder.isEmpty()) text += QStringLiteral("<br>") + tr("Saved in %1").arg(folder.toHtmlEscaped());
+  setNotice(text, report.success);
+  emit replayFinished(report, folder);
+}
+
+void ReplayModeWidget::updateButtons() {
+  const bool active = state_ == RunState::Running || state_ == RunState::Paused ||
+                      state_ == RunState::EmergencyStopped;
+  startButton_->setEnabled(hasRoute() && !active);
+  openButton_->setEnabled(!active);
+  methodBox_->setEnabled(!active);
+  speedBox_->setEnabled(!active);
+  pauseButton_->setEnabled(active);
+  pauseButton_->setText(state_ == RunState::Running ? tr("Pause") : tr("Resume"));
+  stopButton_->setEnabled(active);
+}
+
+}  // namespace retrace::ui

@@ -1,0 +1,91 @@
+#pragma once
+
+#include <QElapsedTimer>
+#include <QString>
+#include <QWidget>
+
+#include "core/homing/ReplayReport.h"
+#include "core/route/Route.h"
+#include "ui/controllers/RigTypes.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+
+namespace retrace::homing {
+struct TelemetryRow;
+}
+
+namespace retrace::ui {
+
+class ImageView;
+class ReplayController;
+class SimMapView;
+class TelemetryPlots;
+
+/// The Replay mode: route, method and maximum speed; Start, Pause, Resume, Stop; the state in
+/// words and the progress along the route; live plots, the camera beside the target reference,
+/// the top-down map; a notice with the summary when the replay ends. Every replay writes
+/// telemetry.csv and report.json into NAME.replays/TIME/ beside the route.
+class ReplayModeWidget : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ReplayModeWidget(ReplayController* controller, QWidget* parent = nullptr);
+
+  void setRig(const RigSettings& rig);
+  void setRoute(const QString& path, const route::Route& route);
+  bool hasRoute() const { return !routePath_.isEmpty(); }
+  const QString& routePath() const { return routePath_; }
+  double maxSpeed_mps() const;
+  void setMaxSpeed_mps(double v);
+  QString method() const;
+  /// Shows a notice above the plots (empty: none).
+  void setNotice(const QString& text, bool good = true);
+  TelemetryPlots* plots() const { return plots_; }
+  SimMapView* map() const { return map_; }
+
+  /// Where a replay started now would write its files.
+  static QString outputFolderFor(const QString& routePath);
+
+ public slots:
+  void startReplay();
+  void pauseOrResume();
+  void stopReplay();
+
+ signals:
+  void openRouteRequested();
+  void loopRateChanged(double hz);
+  void replayStarted();
+  void replayFinished(const retrace::homing::ReplayReport& report, const QString& folder);
+
+ private:
+  void onTelemetry(const homing::TelemetryRow& row);
+  void onState(RunState state);
+  void onFinished(const homing::ReplayReport& report, const QString& folder);
+  void updateButtons();
+  QString stateText(const homing::TelemetryRow& row) const;
+
+  ReplayController* controller_;
+  RigSettings rig_;
+  QString routePath_;
+  route::Route route_;
+  QLabel* routeLabel_;
+  QComboBox* methodBox_;
+  QDoubleSpinBox* speedBox_;
+  QPushButton *openButton_, *startButton_, *pauseButton_, *stopButton_;
+  QLabel* stateLabel_;
+  QProgressBar* progress_;
+  QLabel* notice_;
+  TelemetryPlots* plots_;
+  ImageView* camera_;
+  SimMapView* map_;
+  RunState state_ = RunState::Idle;
+  QElapsedTimer rateClock_;
+  int rateSteps_ = 0;
+  int reached_ = 0;
+};
+
+}  // namespace retrace::ui

@@ -1,0 +1,158 @@
+#include "ui/widgets/SimMapView.h"
+
+#include <QPainter>
+#include <QPolygonF>
+#include <cmath>
+
+#include "core/route/Route.h"
+#include "hardware/sim/World.h"
+
+namespace retrace::ui {
+
+SimMapView::SimMapView(QWidget* parent) : QWidget(parent), trail_(20000) {
+  setMinimumSize(200, 160);
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+}
+
+SimMapView::~SimMapView() = default;
+
+void SimMapView::setWorld(const sim::World& world) {
+  walls_.clear();
+  boxes_.clear();
+  title_ = world.name;
+  bool first = true;
+  const auto grow = [&](double x, double z) {
+    if (first) {
+      minX_ = maxX_ = x;
+      minZ_ = maxZ_ = z;
+      first = false;
+    }
+    minX_ = std::min(minX_, x);
+    maxX_ = std::max(maxX_, x);
+    minZ_ = std::min(minZ_, z);
+    maxZ_ = std::max(maxZ_, z);
+  };
+  for (const sim::Wall& w : world.walls) {
+    walls_.push_back({QPointF(w.from.x, w.from.z), QPointF(w.to.x, w.to.z)});
+    grow(w.from.x, w.from.z);
+    grow(w.to.x, w.to.z);
+  }
+  for (const sim::Box& b : world.boxes) {
+    const double c = std::cos(b.yaw_deg * M_PI / 180.0), s = std::sin(b.yaw_deg * M_PI / 180.0);
+    QPolygonF poly;
+    for (const auto& [dx, dz] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+      const double lx = dx * b.size_x_m / 2, lz = dz * b.size_z_m / 2;
+      poly << QPointF(b.center.x + c * lx + s * lz, b.center.z - s * lx + c * lz);
+    }
+    boxes_.push_back(poly);
+  }
+  if (first) minX_ = minZ_ = -1, maxX_ = maxZ_ = 1;
+  trail_.clear();
+  update();
+}
+
+void SimMapView::setRoute(const route::Route& route) {
+  waypoints_.clear();
+  for (const route::Waypoint& w : route.waypoints) {
+    const Pose2D p = w.groundTruth.value_or(w.odometry);
+    waypoints_.emplace_back(p.x_m, p.z_m);
+  }
+  hasRoute_ = !waypoints_.empty();
+  target_ = -1;
+  update();
+}
+
+void SimMapView::setTarget(int waypoint) {
+  if (waypoint == target_) return;
+  target_ = waypoint;
+  update();
+}
+
+void SimMapView::setRobot(const Pose2D& groundTruth, bool hasGroundTruth, const Pose2D& odometry) {
+  truth_ = groundTruth;
+  hasTruth_ = hasGroundTruth;
+  odometry_ = odometry;
+  hasRobot_ = true;
+  const QPointF p = hasGroundTruth ? QPointF(groundTruth.x_m, groundTruth.z_m)
+                                   : QPointF(odometry.x_m, odometry.z_m);
+  if (trail_.empty() || std::hypot(trail_.back().x() - p.x(), trail_.back().y() - p.y()) > 0.02) {
+    trail_.push(p);
+  }
+  update();
+}
+
+void SimMapView::clearTrail() {
+  trail_.clear();
+  update();
+}
+
+QPointF SimMapView::toWidget(double x_m, double z_m) const {
+  const double margin = 0.5;
+  const double w = maxX_ - minX_ + 2 * margin, h = maxZ_ - minZ_ + 2 * margin;
+  const double scale = std::min((width() - 10) / w, (height() - 24) / h);
+  const double ox = (width() - w * scale) / 2, oy = 20 + (height() - 20 - h * scale) / 2;
+  return {ox + (x_m - minX_ + margin) * scale, oy + (maxZ_ + margin - z_m) * scale};
+}
+
+void SimMapView::drawRobot(QPainter& p, const Pose2D& pose, const QColor& colour,
+                           bool filled) const {
+  const QPointF c = toWidget(pose.x_m, pose.z_m);
+  const double h = pose.heading_deg * M_PI / 180.0;  // 0 looks along +z, grows clockwise
+  const QPointF tip = toWidget(pose.x_m + 0.35 * std::sin(h), pose.z_m + 0.35 * std::cos(h));
+  p.setPen(QPen(colour, 2));
+  p.setBrush(filled ? QBrush(colour) : QBrush(Qt::NoBrush));
+  p.drawEllipse(c, 6, 6);
+  p.drawLine(c, tip);
+}
+
+void SimMapView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.fillRect(rect(), QColor(250, 250, 247));
+  p.setPen(QColor(60, 60, 60));
+  p.drawText(QRect(4, 2, width() - 8, 18), Qt::AlignLeft, title_);
+  p.setPen(QPen(QColor(50, 50, 60), 3));
+  for (const Segment& s : walls_) {
+    p.drawLine(toWidget(s.from.x(), s.from.y()), toWidget(s.to.x(), s.to.y()));
+  }
+  p.setPen(QPen(QColor(120, 90, 60), 1));
+  p.setBrush(QColor(200, 170, 130));
+  for (const QPolygonF& box : boxes_) {
+    QPolygonF w;
+    for (const QPointF& q : box) w << toWidget(q.x(), q.y());
+    p.drawPolygon(w);
+  }
+  if (hasRoute_) {
+    QPolygonF line;
+    for (const QPointF& q : waypoints_) line << toWidget(q.x(), q.y());
+    p.setPen(QPen(QColor(70, 130, 220), 2, Qt::DashLine));
+    p.setBrush(Qt::NoBrush);
+    p.drawPolyline(line);
+    for (int i = 0; i < int(line.size()); ++i) {
+      const bool isTarget = i == target_;
+      p.setPen(QPen(QColor(30, 80, 180), 1));
+      p.setBrush(isTarget ? QColor(255, 170, 0) : QColor(120, 170, 240));
+      p.drawEllipse(line[i], isTarget ? 7 : 5, isTarget ? 7 : 5);
+      p.setPen(QColor(20, 40, 90));
+      p.drawText(line[i] + QPointF(7, -5), QString::number(i + 1));
+    }
+  }
+  if (trail_.size() > 1) {
+    QPolygonF trail;
+    for (std::size_t i = 0; i < trail_.size(); ++i) {
+      trail << toWidget(trail_.at(i).x(), trail_.at(i).y());
+    }
+    p.setPen(QPen(QColor(40, 170, 80), 2));
+    p.setBrush(Qt::NoBrush);
+    p.drawPolyline(trail);
+  }
+  if (hasRobot_) {
+    drawRobot(p, odometry_, QColor(150, 150, 150), false);
+    if (hasTruth_) drawRobot(p, truth_, QColor(20, 140, 60), true);
+  }
+  p.setPen(QColor(90, 90, 90));
+  p.drawText(QRect(4, height() - 18, width() - 8, 16), Qt::AlignRight,
+             tr("green: ground truth and trail · grey: odometry · blue: taught route"));
+}
+
+}  // namespace retrace::ui
