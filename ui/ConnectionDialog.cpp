@@ -31,7 +31,8 @@ ConnectionDialog::ConnectionDialog(const RigSettings& current, QWidget* parent)
   worldRow->addWidget(browse);
   robot_ = new QLineEdit(current.robotUri);
   robot_->setObjectName(QStringLiteral("connectionRobot"));
-  robot_->setToolTip(tr("Known schemes: %1").arg(hw::knownRobotSchemes().join(QStringLiteral(", "))));
+  robot_->setToolTip(
+      tr("Known schemes: %1").arg(hw::knownRobotSchemes().join(QStringLiteral(", "))));
   camera_ = new QLineEdit(current.cameraUri);
   camera_->setObjectName(QStringLiteral("connectionCamera"));
   auto* note = new QLabel(tr("The application drives the simulator (sim:) today. Serial robots "

@@ -121,8 +121,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     stallMeter_->stop();
     qCInfo(lcUi).noquote() << QStringLiteral("worst GUI event-loop stall during the replay: %1 ms")
                                   .arg(stallMeter_->worstStall_ms(), 0, 'f', 1);
-    showMessage(tr("Replay ended; worst GUI stall %1 ms")
-                    .arg(stallMeter_->worstStall_ms(), 0, 'f', 1));
+    showMessage(
+        tr("Replay ended; worst GUI stall %1 ms").arg(stallMeter_->worstStall_ms(), 0, 'f', 1));
   });
   connect(demo_, &DemoRouteBuilder::finished, this, [this](const QString& path) {
     replayMode_->setNotice({});
@@ -170,9 +170,9 @@ void MainWindow::buildMenus() {
   QMenu* language = view->addMenu(tr("&Language"));
   const QString current = QSettings().value(QStringLiteral("language")).toString();
   for (const auto& [code, name] : {std::pair{QStringLiteral(""), tr("System default")},
-                                  {QStringLiteral("en"), QStringLiteral("English")},
-                                  {QStringLiteral("de"), QStringLiteral("Deutsch")},
-                                  {QStringLiteral("zh_TW"), QStringLiteral("繁體中文")}}) {
+                                   {QStringLiteral("en"), QStringLiteral("English")},
+                                   {QStringLiteral("de"), QStringLiteral("Deutsch")},
+                                   {QStringLiteral("zh_TW"), QStringLiteral("繁體中文")}}) {
     const QString chosen = code;
     QAction* action = language->addAction(name, this, [this, chosen] {
       QSettings().setValue(QStringLiteral("language"), chosen);
@@ -217,9 +217,8 @@ void MainWindow::buildStatusBar() {
   connect(replay_, &ReplayController::snapshot, this, onSnapshot);
   connect(teach_, &TeachController::ready, this, onCamera);
   connect(replay_, &ReplayController::ready, this, onCamera);
-  connect(replayMode_, &ReplayModeWidget::loopRateChanged, this, [this](double hz) {
-    loopStatus_->setText(tr("Homing loop: %1 Hz").arg(hz, 0, 'f', 1));
-  });
+  connect(replayMode_, &ReplayModeWidget::loopRateChanged, this,
+          [this](double hz) { loopStatus_->setText(tr("Homing loop: %1 Hz").arg(hz, 0, 'f', 1)); });
   auto* clock = new QTimer(this);
   connect(clock, &QTimer::timeout, this, [this] {
     clockStatus_->setText(tr("Sim %1 s · %2")
@@ -371,17 +370,18 @@ void MainWindow::releaseEmergencyStop() {
 
 void MainWindow::startTeaching() {
   if (teach_->hasRecoverableRoute()) offerRecovery();
-  const QString name = QStringLiteral("route-%1").arg(
-      QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
+  const QString name =
+      QStringLiteral("route-%1")
+          .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
   teach_->startTeaching(name);
 }
 
 void MainWindow::finishTeaching() {
   const QString folder = dataFolder(QStringLiteral("routes"));
   QDir().mkpath(folder);
-  QString path = QFileDialog::getSaveFileName(this, tr("Save the taught route"),
-                                              QDir(folder).filePath(QStringLiteral("route.retrace")),
-                                              tr("Routes (*.retrace)"));
+  QString path = QFileDialog::getSaveFileName(
+      this, tr("Save the taught route"), QDir(folder).filePath(QStringLiteral("route.retrace")),
+      tr("Routes (*.retrace)"));
   if (path.isEmpty()) return;
   if (!path.endsWith(QLatin1String(".retrace"))) path += QStringLiteral(".retrace");
   teach_->finish(path);
@@ -399,9 +399,9 @@ void MainWindow::offerRecovery() {
   }
   const QString folder = dataFolder(QStringLiteral("routes"));
   QDir().mkpath(folder);
-  QString path = QFileDialog::getSaveFileName(this, tr("Save the recovered route"),
-                                              QDir(folder).filePath(QStringLiteral("recovered.retrace")),
-                                              tr("Routes (*.retrace)"));
+  QString path = QFileDialog::getSaveFileName(
+      this, tr("Save the recovered route"),
+      QDir(folder).filePath(QStringLiteral("recovered.retrace")), tr("Routes (*.retrace)"));
   if (path.isEmpty()) return;
   if (!path.endsWith(QLatin1String(".retrace"))) path += QStringLiteral(".retrace");
   QString error;

@@ -53,20 +53,20 @@ void ScreenshotTour::waitFor(std::function<bool()> condition, int timeout_ms, co
 
 QString ScreenshotTour::widgetReport() const {
   static const char* const names[] = {
-      "mainWindow",  "modeStack",     "modeTeach",      "modeRoute",      "modeReplay",
-      "emergencyStop", "releaseStop", "teachMode",      "teachCamera",    "teachReference",
-      "teachMatches", "joystick",     "teachSpeed",     "teachTurn",      "thumbnailStrip",
-      "teachStart",  "teachMark",     "teachFinish",    "teachDiscard",   "routeMode",
-      "waypointList", "waypointImage", "replayMode",    "replayMethod",   "replayMaxSpeed",
-      "replayStart", "replayPause",   "replayStop",     "replayState",    "replayProgress",
-      "replayPlots", "replayCamera",  "replayMap",      "statusRobot",    "statusCamera",
+      "mainWindow",     "modeStack",     "modeTeach",   "modeRoute",    "modeReplay",
+      "emergencyStop",  "releaseStop",   "teachMode",   "teachCamera",  "teachReference",
+      "teachMatches",   "joystick",      "teachSpeed",  "teachTurn",    "thumbnailStrip",
+      "teachStart",     "teachMark",     "teachFinish", "teachDiscard", "routeMode",
+      "waypointList",   "waypointImage", "replayMode",  "replayMethod", "replayMaxSpeed",
+      "replayStart",    "replayPause",   "replayStop",  "replayState",  "replayProgress",
+      "replayPlots",    "replayCamera",  "replayMap",   "statusRobot",  "statusCamera",
       "statusLoopRate", "statusClock"};
   QString text;
   for (const char* name : names) {
     const QString id = QString::fromLatin1(name);
     const bool found = window_->objectName() == id || window_->findChild<QWidget*>(id);
-    text += QStringLiteral("widget %1 %2\n").arg(id, found ? QStringLiteral("found")
-                                                         : QStringLiteral("MISSING"));
+    text += QStringLiteral("widget %1 %2\n")
+                .arg(id, found ? QStringLiteral("found") : QStringLiteral("MISSING"));
   }
   return text;
 }
@@ -88,7 +88,8 @@ void ScreenshotTour::teach() {
             teach->setDrive(0.2, 0.0);
             QTimer::singleShot(1500, this, [teach] { teach->markWaypoint(); });
             waitFor([teach] { return teach->waypointCount() >= 1; }, 120000,
-                    tr("a captured reference"), [this, teach] {
+                    tr("a captured reference"),
+                    [this, teach] {
                       teach->setDrive(0.15, 4.0);
                       QTimer::singleShot(1500, this, [this, teach] {
                         teach->setDrive(0.0, 0.0);
@@ -123,14 +124,16 @@ void ScreenshotTour::replay() {
   connect(mode, &ReplayModeWidget::replayFinished, this, [finished] { *finished = true; });
   mode->startReplay();
   waitFor([mode, finished] { return *finished || mode->plots()->sampleCount() >= kReplaySamples; },
-          600000, tr("replay telemetry"), [this, mode] {
+          600000, tr("replay telemetry"),
+          [this, mode] {
             mode->plots()->refresh();
             QTimer::singleShot(200, this, [this, mode] {
               const bool ok = save(window_, QStringLiteral("replay.png")) &&
                               save(mode->map(), QStringLiteral("map.png"));
               window_->replayController()->stop();
-              emit done(ok, ok ? widgetReport() + tr("wrote %1").arg(written_.join(QStringLiteral(", ")))
-                               : tr("cannot save the replay screenshots"));
+              emit done(
+                  ok, ok ? widgetReport() + tr("wrote %1").arg(written_.join(QStringLiteral(", ")))
+                         : tr("cannot save the replay screenshots"));
             });
           });
 }

@@ -29,12 +29,12 @@ class GuiCommand final : public Command {
                       tr("Save each mode as PNG into this folder (teach, route, replay, map), "
                          "then exit."),
                       tr("folder")});
-    parser.addOption({"replay-and-quit",
-                      tr("Start the replay at once, print its summary and the GUI's worst "
-                         "event-loop stall when it ends, then exit (1 if it failed).")});
     parser.addOption(
-        {"rate", tr("Simulated seconds per wall second (default 1; 0: as fast as possible)."),
-         tr("rate")});
+        {"replay-and-quit", tr("Start the replay at once, print its summary and the GUI's worst "
+                               "event-loop stall when it ends, then exit (1 if it failed).")});
+    parser.addOption({"rate",
+                      tr("Simulated seconds per wall second (default 1; 0: as fast as possible)."),
+                      tr("rate")});
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
@@ -83,7 +83,8 @@ class GuiCommand final : public Command {
       }
       QObject::connect(
           mode, &ui::ReplayModeWidget::replayFinished, &window,
-          [&console, &window, &exitCode](const homing::ReplayReport& report, const QString& folder) {
+          [&console, &window, &exitCode](const homing::ReplayReport& report,
+                                         const QString& folder) {
             console.out() << (report.success ? tr("success") : tr("failed: %1").arg(report.failure))
                           << '\n'
                           << tr("duration %1 s, distance %2 m")

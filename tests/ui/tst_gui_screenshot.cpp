@@ -48,10 +48,10 @@ void TestGuiScreenshot::everyModeIsRendered() {
   }
   // The window looked its widgets up by object name and printed what it found.
   QVERIFY(!run.out.contains("MISSING"));
-  for (const char* widget : {"emergencyStop", "modeTeach", "modeRoute", "modeReplay", "teachCamera",
-                             "joystick", "thumbnailStrip", "waypointList", "replayPlots",
-                             "replayCamera", "replayMap", "replayState", "statusRobot",
-                             "statusCamera", "statusLoopRate", "statusClock"}) {
+  for (const char* widget :
+       {"emergencyStop", "modeTeach", "modeRoute", "modeReplay", "teachCamera", "joystick",
+        "thumbnailStrip", "waypointList", "replayPlots", "replayCamera", "replayMap", "replayState",
+        "statusRobot", "statusCamera", "statusLoopRate", "statusClock"}) {
     QVERIFY2(run.out.contains(QByteArray("widget ") + widget + " found"), widget);
   }
   // The demo route was cached for the next start.

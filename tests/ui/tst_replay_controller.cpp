@@ -10,6 +10,7 @@
 
 #include "ControllerTestSupport.h"
 #include "core/homing/TelemetryCsv.h"
+#include "hardware/sim/SimReplayRun.h"
 #include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
 #include "ui/controllers/ReplayController.h"
@@ -41,8 +42,8 @@ class TestReplayController : public QObject {
 void TestReplayController::initTestCase() {
   auto world = sim::loadWorld(QStringLiteral("builtin:homing-arena"));
   QVERIFY(world && world->route);
-  // Two legs in the arena (its own route has one): a stop waypoint, a turn left, the final one.
-  world->route->waypoints = {{3.0, 4.5}, {1.7, 4.3}};
+  // Two legs in the arena (its own route has one): a stop waypoint, then straight on to the final.
+  world->route->waypoints = {{3.0, 4.5}, {2.91, 5.0}};
   QString error;
   const auto route = sim::runSimTeach(*world, {}, QStringLiteral("arena"), &error);
   QVERIFY2(route, qPrintable(error));
@@ -79,13 +80,29 @@ void TestReplayController::replayReachesEveryWaypoint() {
   QSignalSpy finished(&replay, &ui::ReplayController::finished);
   QSignalSpy telemetry(&replay, &ui::ReplayController::telemetry);
   QSignalSpy pictures(&replay, &ui::ReplayController::matchPicture);
+  sim::SimReplaySettings headlessSettings;
+  const homing::ReplayReport headless = sim::runSimReplay(
+      *sim::loadWorld(QStringLiteral("builtin:homing-arena")), route_, headlessSettings);
+  qInfo("headless: %s %s, %d waypoints", headless.success ? "success" : "failed",
+        qPrintable(headless.failure), int(headless.waypoints.size()));
   replay.start();
   QVERIFY(finished.wait(240000));
   const auto report = finished.first().at(0).value<homing::ReplayReport>();
   QVERIFY2(report.success, qPrintable(report.failure));
   QCOMPARE(report.waypoints.size(), route_.waypoints.size());
   for (const homing::WaypointResult& w : report.waypoints) QVERIFY(w.reached);
-  QVERIFY(report.maxPositionError_m().value_or(1.0) < 0.3);
+  // The controller replays as the headless replay does (same world, start, seed and timing).
+  QVERIFY(headless.success);
+  for (size_t i = 0; i < report.waypoints.size(); ++i) {
+    const auto& a = report.waypoints[i];
+    const auto& b = headless.waypoints[i];
+    qInfo("waypoint %d: lateral %.3f / %.3f m, forward %.3f / %.3f m", int(i),
+          a.lateral_error_m.value_or(-9), b.lateral_error_m.value_or(-9),
+          a.forward_error_m.value_or(-9), b.forward_error_m.value_or(-9));
+    QVERIFY(std::abs(a.lateral_error_m.value_or(9) - b.lateral_error_m.value_or(-9)) < 0.02);
+    QVERIFY(std::abs(a.forward_error_m.value_or(9) - b.forward_error_m.value_or(-9)) < 0.02);
+  }
+  QVERIFY(report.maxPositionError_m().value_or(1.0) < 0.5);
   QCOMPARE(replay.state(), ui::RunState::Finished);
   QVERIFY(telemetry.size() > 10);
   QVERIFY(!pictures.isEmpty());

@@ -135,7 +135,8 @@ void ReplayWorker::tearDown() {
 void ReplayWorker::controlStep() {
   SimRig& r = rig();
   const double t = r.time_s();
-  if (state_ == RunState::Idle || state_ == RunState::Finished) {
+  if (state_ == RunState::Idle) return;  // time starts with the replay: runs are repeatable
+  if (state_ == RunState::Finished) {
     r.finishStep(t, sim::Twist{});
     return;
   }
@@ -242,7 +243,8 @@ void ReplayWorker::complete(const QString& failure) {
   bool all = true;
   for (const auto& w : report_.waypoints) all = all && w.reached;
   report_.success = failure.isEmpty() && homingFinished_ && all;
-  if (report_.failure.isEmpty() && !report_.success) report_.failure = tr("not every waypoint was reached");
+  if (report_.failure.isEmpty() && !report_.success)
+    report_.failure = tr("not every waypoint was reached");
   QString error;
   if (csv_ && !csv_->close(&error)) qCWarning(lcUi) << "telemetry:" << error;
   csv_.reset();

@@ -30,8 +30,8 @@ std::unique_ptr<SimRig> SimRig::create(const RigSettings& settings, QString* err
                     .arg(settings.robotUri));
   }
   if (!settings.cameraUri.startsWith(QLatin1String("sim:"))) {
-    return fail(
-        tr("camera %1: the application shows simulated cameras (sim:) so far").arg(settings.cameraUri));
+    return fail(tr("camera %1: the application shows simulated cameras (sim:) so far")
+                    .arg(settings.cameraUri));
   }
   sim::WorldError worldError;
   auto world = sim::loadWorld(settings.world, &worldError);
@@ -44,8 +44,8 @@ std::unique_ptr<SimRig> SimRig::create(const RigSettings& settings, QString* err
   robotSettings.uri = settings.robotUri;
   rig->sim_ = std::make_unique<sim::Simulation>(std::move(*world), robotSettings);
   sim::SimRobot& robot = rig->sim_->robot();
-  rig->sim_->setCamera(std::make_unique<sim::SimCamera>(
-      rig->sim_->world(), rig->sim_->clock(), [&robot] { return robot.groundTruth(); }));
+  rig->sim_->setCamera(std::make_unique<sim::SimCamera>(rig->sim_->world(), rig->sim_->clock(),
+                                                        [&robot] { return robot.groundTruth(); }));
   QString cameraError;
   if (!rig->sim_->camera()->open(&cameraError)) {
     return fail(tr("the camera did not open: %1").arg(cameraError));

@@ -38,9 +38,8 @@ void TeachWorker::setDrive(double v_mps, double w_dps) {
 
 void TeachWorker::startTeaching(const QString& routeName, const QString& journalFolder) {
   if (!hasRig() || session_) return;
-  session_ =
-      std::make_unique<teach::TeachSession>(rig().camera().model(), teach::TeachSessionSettings{},
-                                            routeName);
+  session_ = std::make_unique<teach::TeachSession>(rig().camera().model(),
+                                                   teach::TeachSessionSettings{}, routeName);
   journaled_ = 0;
   pending_ = Pending::None;
   lastReferenceKey_.clear();

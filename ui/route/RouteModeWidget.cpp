@@ -28,8 +28,7 @@ QImage withFeatures(const cv::Mat& image, vision::FeatureType type) {
     colour = image.clone();
   }
   for (const cv::KeyPoint& k : features.keypoints) {
-    cv::circle(colour, k.pt, std::max(2, int(k.size / 4)), cv::Scalar(0, 220, 255), 1,
-               cv::LINE_AA);
+    cv::circle(colour, k.pt, std::max(2, int(k.size / 4)), cv::Scalar(0, 220, 255), 1, cv::LINE_AA);
   }
   return matToQImage(colour);
 }
@@ -72,16 +71,15 @@ void RouteModeWidget::setRoute(const QString& path, const route::Route& route) {
   list_->clear();
   for (size_t i = 0; i < route.waypoints.size(); ++i) {
     const route::Waypoint& w = route.waypoints[i];
-    const QImage thumb = matToQImage(w.image).scaled(96, 72, Qt::KeepAspectRatio,
-                                                      Qt::SmoothTransformation);
-    list_->addItem(new QListWidgetItem(
-        QIcon(QPixmap::fromImage(thumb)),
-        tr("%1  %2\nx %3 m, z %4 m, %5°")
-            .arg(i + 1)
-            .arg(route::waypointKindName(w.kind))
-            .arg(w.odometry.x_m, 0, 'f', 2)
-            .arg(w.odometry.z_m, 0, 'f', 2)
-            .arg(w.odometry.heading_deg, 0, 'f', 0)));
+    const QImage thumb =
+        matToQImage(w.image).scaled(96, 72, Qt::KeepAspectRatio, Qt::SmoothTransformation);
+    list_->addItem(new QListWidgetItem(QIcon(QPixmap::fromImage(thumb)),
+                                       tr("%1  %2\nx %3 m, z %4 m, %5°")
+                                           .arg(i + 1)
+                                           .arg(route::waypointKindName(w.kind))
+                                           .arg(w.odometry.x_m, 0, 'f', 2)
+                                           .arg(w.odometry.z_m, 0, 'f', 2)
+                                           .arg(w.odometry.heading_deg, 0, 'f', 0)));
   }
   if (!route.waypoints.empty()) list_->setCurrentRow(0);
 }

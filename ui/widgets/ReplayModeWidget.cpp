@@ -81,8 +81,9 @@ ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent
   auto* split = new QSplitter(Qt::Horizontal);
   split->addWidget(plots_);
   split->addWidget(right);
-  split->setStretchFactor(0, 3);
-  split->setStretchFactor(1, 2);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
+  split->setSizes({640, 640});
 
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(top);
@@ -105,8 +106,9 @@ ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent
   connect(controller_, &ReplayController::snapshot, this, [this](const RobotSnapshot& s) {
     map_->setRobot(s.groundTruth, s.hasGroundTruth, s.odometry);
   });
-  connect(controller_, &ReplayController::failed, this,
-          [this](const QString& message) { setNotice(tr("Cannot replay: %1").arg(message), false); });
+  connect(controller_, &ReplayController::failed, this, [this](const QString& message) {
+    setNotice(tr("Cannot replay: %1").arg(message), false);
+  });
   updateButtons();
 }
 
@@ -119,7 +121,8 @@ void ReplayModeWidget::setRig(const RigSettings& rig) {
 void ReplayModeWidget::setRoute(const QString& path, const route::Route& route) {
   routePath_ = path;
   route_ = route;
-  routeLabel_->setText(tr("%1 (%2 waypoints)").arg(QFileInfo(path).fileName()).arg(route.waypoints.size()));
+  routeLabel_->setText(
+      tr("%1 (%2 waypoints)").arg(QFileInfo(path).fileName()).arg(route.waypoints.size()));
   routeLabel_->setToolTip(path);
   progress_->setRange(0, int(route.waypoints.size()));
   progress_->setValue(0);
@@ -144,8 +147,9 @@ QString ReplayModeWidget::outputFolderFor(const QString& routePath) {
   QString base = info.fileName();
   if (base.endsWith(QLatin1String(".retrace"))) base.chop(8);
   return QDir(info.absolutePath())
-      .filePath(QStringLiteral("%1.replays/%2")
-                    .arg(base, QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
+      .filePath(
+          QStringLiteral("%1.replays/%2")
+              .arg(base, QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
 }
 
 void ReplayModeWidget::startReplay() {
@@ -245,9 +249,11 @@ void ReplayModeWidget::onFinished(const homing::ReplayReport& report, const QStr
     }
   }
   if (!errors.isEmpty()) {
-    text += QStringLiteral("<br>") + tr("Errors (lateral/forward): %1").arg(errors.join(QStringLiteral(", ")));
+    text += QStringLiteral("<br>") +
+            tr("Errors (lateral/forward): %1").arg(errors.join(QStringLiteral(", ")));
   }
-  if (!folder.isEmpty()) text += QStringLiteral("<br>") + tr("Saved in %1").arg(folder.toHtmlEscaped());
+  if (!folder.isEmpty())
+    text += QStringLiteral("<br>") + tr("Saved in %1").arg(folder.toHtmlEscaped());
   setNotice(text, report.success);
   emit replayFinished(report, folder);
 }

@@ -67,7 +67,8 @@ TeachModeWidget::TeachModeWidget(TeachController* controller, QWidget* parent)
   finish_->setObjectName(QStringLiteral("teachFinish"));
   discard_ = new QPushButton(tr("Discard"));
   discard_->setObjectName(QStringLiteral("teachDiscard"));
-  for (QWidget* w : std::initializer_list<QWidget*>{start_, mark_, finish_, discard_, speed_, turn_}) {
+  for (QWidget* w :
+       std::initializer_list<QWidget*>{start_, mark_, finish_, discard_, speed_, turn_}) {
     w->setFocusPolicy(Qt::NoFocus);
   }
 
@@ -116,10 +117,10 @@ TeachModeWidget::TeachModeWidget(TeachController* controller, QWidget* parent)
   connect(controller_, &TeachController::referenceChanged, reference_, &ImageView::setImage);
   connect(controller_, &TeachController::waypointCaptured, this,
           [this](int index, const QImage& image, const QString& kind) {
-            auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(image.scaled(
-                                                 96, 72, Qt::KeepAspectRatio,
-                                                 Qt::SmoothTransformation))),
-                                             tr("%1 %2").arg(index + 1).arg(kind));
+            auto* item =
+                new QListWidgetItem(QIcon(QPixmap::fromImage(image.scaled(
+                                        96, 72, Qt::KeepAspectRatio, Qt::SmoothTransformation))),
+                                    tr("%1 %2").arg(index + 1).arg(kind));
             strip_->addItem(item);
             strip_->scrollToItem(item);
             status_->setText(tr("Waypoint %1 captured (%2).").arg(index + 1).arg(kind));
@@ -127,8 +128,9 @@ TeachModeWidget::TeachModeWidget(TeachController* controller, QWidget* parent)
   connect(controller_, &TeachController::teachingChanged, this, [this](bool teaching) {
     if (teaching) {
       strip_->clear();
-      status_->setText(tr("Teaching: drive the route; Mark waypoint where the robot must stop and "
-                          "turn; Finish at its end."));
+      status_->setText(
+          tr("Teaching: drive the route; Mark waypoint where the robot must stop and "
+             "turn; Finish at its end."));
     } else {
       reference_->setImage({});
       matches_->setText(tr("Matches with the reference: –"));
@@ -138,9 +140,8 @@ TeachModeWidget::TeachModeWidget(TeachController* controller, QWidget* parent)
   connect(controller_, &TeachController::saved, this, [this](const QString& path, int n) {
     status_->setText(tr("Saved %1 waypoints to %2.").arg(n).arg(path));
   });
-  connect(controller_, &TeachController::saveFailed, this, [this](const QString& message) {
-    status_->setText(tr("Not saved: %1").arg(message));
-  });
+  connect(controller_, &TeachController::saveFailed, this,
+          [this](const QString& message) { status_->setText(tr("Not saved: %1").arg(message)); });
   connect(controller_, &TeachController::failed, this, [this](const QString& message) {
     live_->setPlaceholder(tr("No camera: %1").arg(message));
   });

@@ -55,7 +55,7 @@ TelemetryPlots::Chart TelemetryPlots::makeChart(const QString& title, const QStr
   c.chart = new QChart;
   c.chart->setTitle(title);
   c.chart->setMargins(QMargins(2, 2, 2, 2));
-  c.chart->legend()->setAlignment(Qt::AlignRight);
+  c.chart->legend()->setAlignment(Qt::AlignBottom);
   c.chart->setAnimationOptions(QChart::NoAnimation);
   c.x = new QValueAxis;
   c.x->setTitleText(tr("t (s)"));
@@ -120,8 +120,8 @@ void TelemetryPlots::refresh() {
     if (r.arrived) arrivals << QPointF(r.t_s, r.mean_dv_px);
     maxCount = std::max(maxCount, double(r.matches));
     maxDv = std::max(maxDv, r.mean_dv_px);
-    maxMotion = std::max({maxMotion, std::abs(r.phi_deg), std::abs(r.v_mps * 100.0),
-                          std::abs(r.w_dps)});
+    maxMotion =
+        std::max({maxMotion, std::abs(r.phi_deg), std::abs(r.v_mps * 100.0), std::abs(r.w_dps)});
   }
   matchSeries_->replace(matches);
   inlierSeries_->replace(inliers);
