@@ -19,10 +19,6 @@
 
 namespace retrace::ui {
 
-namespace {
-QString tr(const char* text) { return QCoreApplication::translate("ReplayWorker", text); }
-}  // namespace
-
 QStringList replayMethods() { return {QStringLiteral("mvh"), QStringLiteral("mvh-disp")}; }
 
 bool homingSettingsFor(const QString& method, double max_speed_mps,

@@ -17,7 +17,6 @@
 namespace retrace::ui {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("TeachWorker", text); }
 
 teach::TeachMotion motionOf(double v_mps, double w_dps) {
   if (std::abs(v_mps) > 0.005) return teach::TeachMotion::Driving;
