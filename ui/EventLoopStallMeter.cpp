@@ -14,6 +14,7 @@ EventLoopStallMeter::EventLoopStallMeter(int interval_ms, QObject* parent)
     const double gap_ms = double(now - last_ns_) / 1e6;
     last_ns_ = now;
     worst_ms_ = std::max(worst_ms_, gap_ms - interval_ms_);
+    if (gap_ms - interval_ms_ > 50.0) ++longStalls_;
     ++ticks_;
   });
 }
@@ -21,6 +22,7 @@ EventLoopStallMeter::EventLoopStallMeter(int interval_ms, QObject* parent)
 void EventLoopStallMeter::start() {
   worst_ms_ = 0.0;
   ticks_ = 0;
+  longStalls_ = 0;
   clock_.start();
   last_ns_ = 0;
   timer_->start();

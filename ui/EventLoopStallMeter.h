@@ -22,6 +22,8 @@ class EventLoopStallMeter : public QObject {
   /// The worst stall since start(), milliseconds (gap minus the interval).
   double worstStall_ms() const { return worst_ms_; }
   int ticks() const { return ticks_; }
+  /// How many stalls since start() exceeded 50 ms (the target for the worst one).
+  int longStalls() const { return longStalls_; }
 
  private:
   QTimer* timer_;
@@ -29,6 +31,7 @@ class EventLoopStallMeter : public QObject {
   int interval_ms_;
   double worst_ms_ = 0.0;
   int ticks_ = 0;
+  int longStalls_ = 0;
   qint64 last_ns_ = 0;
 };
 

@@ -94,6 +94,12 @@ void ReplayWorker::start() {
   start_s_ = rig().time_s();
   timeout_s_ = 120.0 + 60.0 * double(route_.waypoints.size()) + 20.0 * route_.taughtLength_m();
   setState(RunState::Running);
+  resumeStepping();
+}
+
+bool ReplayWorker::wantsSteps() const {
+  // Time starts with the replay and stops at its end, so that runs are repeatable.
+  return state_ != RunState::Idle && state_ != RunState::Finished;
 }
 
 void ReplayWorker::pause() {
@@ -131,11 +137,7 @@ void ReplayWorker::tearDown() {
 void ReplayWorker::controlStep() {
   SimRig& r = rig();
   const double t = r.time_s();
-  if (state_ == RunState::Idle) return;  // time starts with the replay: runs are repeatable
-  if (state_ == RunState::Finished) {
-    r.finishStep(t, sim::Twist{});
-    return;
-  }
+  if (state_ == RunState::Idle || state_ == RunState::Finished) return;
   if (state_ == RunState::EmergencyStopped) {
     r.finishStep(t, std::nullopt);
     return;

@@ -66,6 +66,7 @@ class ReplayWorker : public RigWorker {
   void controlStep() override;
   void onEmergencyStop() override;
   void tearDown() override;
+  bool wantsSteps() const override;
 
  private:
   void setState(RunState state);

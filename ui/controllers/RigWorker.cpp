@@ -58,6 +58,10 @@ void RigWorker::updateTimer() {
 
 void RigWorker::onTick() {
   if (!rig_) return;
+  if (!wantsSteps()) {
+    timer_->stop();
+    return;
+  }
   if (settings_.manualStepping) {
     if (budget_ <= 0) {
       timer_->stop();

@@ -52,6 +52,11 @@ class RigWorker : public QObject {
   virtual void onEmergencyStop() {}
   /// Before the rig goes away (the robot is stopped).
   virtual void tearDown() {}
+  /// False while there is nothing to step (e.g. before a replay starts, after it ends): the timer
+  /// then stops until resumeStepping(), and simulated time stands still.
+  virtual bool wantsSteps() const { return true; }
+  /// Restarts the pacing after wantsSteps() became true again.
+  void resumeStepping() { updateTimer(); }
 
   SimRig& rig() { return *rig_; }
   bool hasRig() const { return rig_ != nullptr; }
