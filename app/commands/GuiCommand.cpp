@@ -32,6 +32,10 @@ class GuiCommand final : public Command {
     parser.addOption(
         {"replay-and-quit", tr("Start the replay at once, print its summary and the GUI's worst "
                                "event-loop stall when it ends, then exit (1 if it failed).")});
+    parser.addOption({"stop-after",
+                      tr("With --replay-and-quit: press Stop after this many wall-clock seconds "
+                         "(0: never)."),
+                      tr("seconds")});
     parser.addOption({"rate",
                       tr("Simulated seconds per wall second (default 1; 0: as fast as possible)."),
                       tr("rate")});
@@ -43,7 +47,8 @@ class GuiCommand final : public Command {
                           tr("unexpected argument '%1'").arg(parser.positionalArguments().first()));
     }
     const auto rate = numberOption(parser, "rate", 1.0, 0.0, 100.0, console);
-    if (!rate) return kExitUsage;
+    const auto stopAfter = numberOption(parser, "stop-after", 0.0, 0.0, 86400.0, console);
+    if (!rate || !stopAfter) return kExitUsage;
     ui::MainWindowOptions options;
     options.world = parser.value("world");
     options.route = parser.value("route");
@@ -72,9 +77,13 @@ class GuiCommand final : public Command {
       QTimer::singleShot(0, tour, &ui::ScreenshotTour::start);
     } else if (parser.isSet("replay-and-quit")) {
       ui::ReplayModeWidget* mode = window.replayMode();
-      const auto begin = [&window, mode] {
+      const double stopAfter_s = *stopAfter;
+      const auto begin = [&window, mode, stopAfter_s] {
         window.setMode(ui::MainWindow::Mode::Replay);
         mode->startReplay();
+        if (stopAfter_s > 0) {
+          QTimer::singleShot(int(stopAfter_s * 1000), &window, [mode] { mode->stopReplay(); });
+        }
       };
       if (window.hasRoute()) {
         QTimer::singleShot(0, &window, begin);
