@@ -100,8 +100,10 @@ class GuiCommand final : public Command {
                                  .arg(report.duration_s, 0, 'f', 1)
                                  .arg(report.distance_m, 0, 'f', 2)
                           << '\n'
-                          << tr("worst GUI event-loop stall: %1 ms")
+                          << tr("worst GUI event-loop stall: %1 ms (%2 over 50 ms in %3 ticks)")
                                  .arg(window.stallMeter()->worstStall_ms(), 0, 'f', 1)
+                                 .arg(window.stallMeter()->longStalls())
+                                 .arg(window.stallMeter()->ticks())
                           << '\n'
                           << tr("wrote %1").arg(folder) << Qt::endl;
             exitCode = report.success ? kExitSuccess : kExitTaskFailed;
