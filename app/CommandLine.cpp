@@ -105,6 +105,9 @@ QString commandHelp(QCommandLineParser& parser, const Command& command) {
 
 PreScan preScan(const QStringList& arguments) {
   PreScan scan;
+  // Without a subcommand the window opens, unless an option asks for something else (--help,
+  // --version) or is wrong: then no QApplication, so nothing but that answer reaches the terminal.
+  bool onlyWindowOptions = true;
   for (qsizetype i = 1; i < arguments.size(); ++i) {
     const QString& arg = arguments[i];
     if (arg == QLatin1String("--lang") && i + 1 < arguments.size()) {
@@ -115,11 +118,14 @@ PreScan preScan(const QStringList& arguments) {
       break;
     } else if (!arg.startsWith(QLatin1Char('-')) && scan.subcommand.isEmpty()) {
       scan.subcommand = arg;
+    } else if (scan.subcommand.isEmpty() && arg != QLatin1String("--verbose") &&
+               arg != QLatin1String("--quiet")) {
+      onlyWindowOptions = false;
     }
   }
   const auto commands = makeCommands();
   if (scan.subcommand.isEmpty()) {
-    scan.needsGui = findCommand(commands, QStringLiteral("gui")) != nullptr;
+    scan.needsGui = onlyWindowOptions && findCommand(commands, QStringLiteral("gui")) != nullptr;
   } else if (const Command* command = findCommand(commands, scan.subcommand)) {
     scan.needsGui = command->needsGui();
   }
