@@ -74,6 +74,9 @@ struct MvhParameters {
 
   // Lost: never drive blind.
   double lost_after_s = 2.0;  ///< too few matches this long in approach → stop and search again
+  /// Searches after a lost view allowed per waypoint; one more and the replay ends as lost, so
+  /// a view that keeps coming and going cannot keep the robot searching for ever.
+  int max_searches_after_loss = 3;
   double search_full_turn_deg = 360.0;  ///< a search that turned this far without a match: lost
 };
 

@@ -221,7 +221,8 @@ HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstim
   }
   // Evaluate: this frame did not match; turn one more step, or give up after a full turn.
   if (searchTurned_deg_ >= p_.search_full_turn_deg) {
-    if (p_.search_return_to_best && bestInliers_ > 0) {
+    if (p_.search_return_to_best && bestInliers_ > 0 && !returnUsed_) {
+      returnUsed_ = true;  // once per waypoint: a second full turn without a match is lost
       searchPhase_ = SearchPhase::ReturnToBest;
       return searchStep(t_s, e);
     }
@@ -239,6 +240,11 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
   if (e.matches < p_.geometry_min_matches || !e.geometryValid) {
     // Never drive blind: stop, and search again when the view does not come back.
     if (t_s - lastGood_s_ > p_.lost_after_s) {
+      // A view that keeps coming and going must not make the robot search forever.
+      if (++searchesAfterLoss_ > p_.max_searches_after_loss) {
+        state_ = HomingState::Lost;
+        return decision({}, "the view of the target kept getting lost");
+      }
       enterSearch(t_s, true);
       return decision({});
     }
@@ -260,6 +266,8 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
     } else {
       ++target_;
       travelled_m_ = 0.0;
+      searchesAfterLoss_ = 0;
+      returnUsed_ = false;
       enterSearch(t_s, false);
     }
     d.state = state_;

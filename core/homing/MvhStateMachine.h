@@ -101,6 +101,8 @@ class MvhStateMachine {
   int bestInliers_ = 0;           ///< best view short of a match, and where it was
   double bestAngle_deg_ = 0.0;
   bool returnedToBest_ = false;
+  bool returnUsed_ = false;    ///< the return to the best view was tried for this waypoint
+  int searchesAfterLoss_ = 0;  ///< for this waypoint
 
   // Approach.
   LocalMinimumDetector arrival_;

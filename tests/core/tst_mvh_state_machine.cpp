@@ -218,6 +218,27 @@ class TestMvhStateMachine : public QObject {
     QCOMPARE(d.state, HomingState::Search);
   }
 
+  void aViewThatKeepsGettingLostEndsTheReplay() {
+    // The target shows for one frame, then vanishes for longer than lost_after_s, over and
+    // over: after max_searches_after_loss searches the replay ends as lost, it does not search
+    // for ever.
+    MvhParameters p;
+    MvhStateMachine m(p, 1.0, 2);
+    HomingDecision d;
+    double t = 0.0;
+    for (int cycle = 0; cycle < 50 && d.state != HomingState::Lost; ++cycle) {
+      d = m.step(t, seen(20.0));
+      t += kDt;
+      for (double until = t + p.lost_after_s + 0.5; t < until && d.state != HomingState::Lost;
+           t += kDt) {
+        d = m.step(t, unseen());
+      }
+    }
+    QCOMPARE(d.state, HomingState::Lost);
+    QVERIFY(QByteArray(d.reason).contains("kept getting lost"));
+    QCOMPARE(d.command.v_mps, 0.0);
+  }
+
   void pixelThresholdsScaleWithTheFocalLength() {
     // At twice the focal length, Δv doubles for the same geometry: speed and arrival agree.
     MvhStateMachine a(MvhParameters{}, 1.0, 2);
