@@ -9,6 +9,7 @@
 #include "core/AtomicFile.h"
 #include "core/dataset/DatasetRecorder.h"
 #include "core/homing/MvhParameterTable.h"
+#include "core/homing/ReplayMethod.h"
 #include "core/route/RouteStorage.h"
 #include "hardware/sim/SimReplayRun.h"
 #include "hardware/sim/WorldLoader.h"
@@ -29,13 +30,19 @@ class ReplayCommand : public Command {
     parser.addOption(
         {"world", tr("World file or builtin:NAME (default: the route's world)."), tr("world")});
     parser.addOption({"route", tr("Route folder (NAME.retrace)."), tr("route")});
-    parser.addOption({"method", tr("mvh (default) or mvh-disp."), tr("method")});
-    parser.addOption({"max-speed-mps", tr("Maximal replay speed (default 0.5)."), tr("m/s")});
+    parser.addOption({"method", tr("mvh (default), mvh-disp, evh or qvn (qvn needs a route taught "
+                                   "with --method qvn)."),
+                      tr("method")});
+    parser.addOption({"max-speed-mps",
+                      tr("Maximal replay speed of mvh, mvh-disp and evh (default 0.5, 0.5, 0.3); "
+                         "the fixed speed of qvn (default 0.1)."),
+                      tr("m/s")});
     parser.addOption(
         {"start", tr("Start pose (default: where the route was taught from)."), tr("x,z,heading")});
     parser.addOption({"seed", tr("Seed of the odometry and sensor noise (default 1)."), tr("n")});
     parser.addOption({"out", tr("Folder for report.json and telemetry.csv."), tr("dir")});
-    parser.addOption({"param", tr("Set an MVH parameter, e.g. arrival_dv_px=4 (repeatable)."),
+    parser.addOption({"param",
+                      tr("Set a parameter of the method, e.g. arrival_dv_px=4 (repeatable)."),
                       tr("name=value")});
     parser.addOption({"record",
                       tr("Also record the run as a dataset in this new folder "
@@ -52,23 +59,22 @@ class ReplayCommand : public Command {
     if (!routePath) return kExitUsage;
     const auto out = requiredOption(parser, "out", console);
     if (!out) return kExitUsage;
-    const auto maxSpeed = numberOption(parser, "max-speed-mps", 0.5, 0.01, 5.0, console);
+    const auto maxSpeed = numberOption(parser, "max-speed-mps", -1.0, 0.01, 5.0, console);
     const auto seed = numberOption(parser, "seed", 1, 0, 4294967295.0, console);
     if (!maxSpeed || !seed) return kExitUsage;
 
     sim::SimReplaySettings settings;
-    settings.engine.mvh.max_speed_mps = *maxSpeed;
+    if (parser.isSet("max-speed-mps")) settings.speed_mps = *maxSpeed;
     settings.seed = std::uint64_t(*seed);
-    QString method = parser.isSet("method") ? parser.value("method") : QStringLiteral("mvh");
-    if (method == QLatin1String("mvh-disp")) {
-      settings.engine.mvh.arrival_signal = homing::ArrivalSignal::MeanAbsDuv;
-    } else if (method != QLatin1String("mvh")) {
-      return console.fail(kExitUsage,
-                          tr("--method: expected mvh or mvh-disp, got '%1'").arg(method));
+    const QString method = parser.isSet("method") ? parser.value("method") : QStringLiteral("mvh");
+    if (!homing::replayMethodNames().contains(method)) {
+      return console.fail(kExitUsage, tr("--method: expected one of %1, got '%2'")
+                                          .arg(homing::replayMethodNames().join(", "), method));
     }
+    settings.method = method;
     for (const QString& assignment : parser.values("param")) {
       QString error;
-      if (!homing::setMvhParameter(settings.engine.mvh, assignment, &error)) {
+      if (!homing::setReplayMethodParameter(settings, method, assignment, &error)) {
         return console.fail(kExitUsage, tr("--param: %1").arg(error));
       }
     }
@@ -84,6 +90,12 @@ class ReplayCommand : public Command {
     const route::LoadResult loaded = route::RouteStorage::load(*routePath);
     if (!loaded.ok()) return console.fail(kExitUsage, loaded.error->toString());
     const route::Route& route = *loaded.route;
+    {
+      QString why;
+      if (!homing::makeReplayMethod(method, route, settings, &why)) {
+        return console.fail(kExitUsage, tr("%1: %2").arg(*routePath, why));
+      }
+    }
     const QString worldName = parser.isSet("world") ? parser.value("world") : route.world;
     if (worldName.isEmpty()) {
       return console.fail(kExitUsage, tr("--world is required: the route names no world"));
@@ -120,7 +132,6 @@ class ReplayCommand : public Command {
     homing::ReplayReport report =
         sim::runSimReplay(*world, route, settings,
                           [&telemetry](const homing::TelemetryRow& row) { telemetry.write(row); });
-    report.method = method;
     report.route = *routePath;
     if (!telemetry.close(&error)) return console.fail(kExitTaskFailed, error);
     QString recordingError;

@@ -5,6 +5,7 @@
 #include "app/Arguments.h"
 #include "app/Command.h"
 #include "core/route/RouteStorage.h"
+#include "hardware/sim/QvnTeachRun.h"
 #include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
 
@@ -27,6 +28,10 @@ class TeachCommand : public Command {
     parser.addOption({"turn-dps", tr("Teaching turn rate (default 4)."), tr("deg/s")});
     parser.addOption({"features", tr("sift (default), orb or akaze."), tr("type")});
     parser.addOption({"seed", tr("Seed of the odometry noise (default 1)."), tr("n")});
+    parser.addOption({"method",
+                      tr("mvh (default: waypoints for mvh, mvh-disp and evh) or qvn (milestones "
+                         "every 0.8 s with KLT corners, corners rounded)."),
+                      tr("method")});
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
@@ -66,10 +71,23 @@ class TeachCommand : public Command {
           tr("--out: the folder %1 does not exist").arg(QFileInfo(*out).absolutePath()));
     }
 
+    const QString method = parser.isSet("method") ? parser.value("method") : QStringLiteral("mvh");
+    if (method != QLatin1String("mvh") && method != QLatin1String("qvn")) {
+      return console.fail(kExitUsage, tr("--method: expected mvh or qvn, got '%1'").arg(method));
+    }
     QString error;
     QString routeName = QFileInfo(*out).fileName();
     if (routeName.endsWith(QLatin1String(".retrace"))) routeName.chop(8);
-    const auto route = sim::runSimTeach(*world, settings, routeName, &error);
+    std::optional<route::Route> route;
+    if (method == QLatin1String("qvn")) {
+      sim::QvnTeachSettings qvn;
+      qvn.qvn.teach_speed_mps = *speed;
+      qvn.qvn.teach_turn_dps = *turn;
+      qvn.seed = settings.seed;
+      route = sim::runQvnTeach(*world, qvn, routeName, &error);
+    } else {
+      route = sim::runSimTeach(*world, settings, routeName, &error);
+    }
     if (!route) return console.fail(kExitTaskFailed, error);
     const route::SaveResult saved = route::RouteStorage::save(*route, *out);
     if (!saved.ok()) return console.fail(kExitTaskFailed, saved.error->toString());

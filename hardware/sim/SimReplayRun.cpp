@@ -71,7 +71,14 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
     report.failure = tr("the camera did not open: %1").arg(cameraError);
     return report;
   }
-  homing::HomingEngine engine(route, settings.engine);
+  QString methodError;
+  const std::unique_ptr<homing::ReplayMethod> method =
+      homing::makeReplayMethod(settings.method, route, settings, &methodError);
+  report.method = settings.method;
+  if (!method) {
+    report.failure = methodError;
+    return report;
+  }
 
   const double period = settings.timing.control_period_s;
   const double latency = std::min(settings.timing.processing_latency_s, period);
@@ -104,7 +111,7 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
       continue;
     }
 
-    const homing::HomingStep step = engine.step(frame->image, t);
+    const homing::ReplayMethodStep step = method->step(frame->image, t);
     homing::TelemetryRow row;
     row.record = step.record;
     row.groundTruth = robot.groundTruth();
@@ -146,7 +153,7 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
   report.duration_s = sim.time_s();
   report.collisions = robot.collisionCount();
   if (report.failure.isEmpty() && !finished) {
-    report.failure = tr("timed out after %1 s at waypoint %2").arg(timeout_s).arg(engine.target());
+    report.failure = tr("timed out after %1 s at waypoint %2").arg(timeout_s).arg(method->target());
   }
   bool all = true;
   for (const auto& w : report.waypoints) all = all && w.reached;

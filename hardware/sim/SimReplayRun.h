@@ -6,6 +6,7 @@
 
 #include "core/Pose.h"
 #include "core/homing/HomingEngine.h"
+#include "core/homing/ReplayMethod.h"
 #include "core/homing/ReplayReport.h"
 #include "core/homing/TelemetryCsv.h"
 #include "hardware/sim/SimTiming.h"
@@ -20,8 +21,9 @@ class DatasetRecorder;
 
 namespace retrace::sim {
 
-struct SimReplaySettings {
-  homing::HomingEngineSettings engine;
+/// The method's settings (engine, evh, qvn, speed_mps) and the run's.
+struct SimReplaySettings : homing::ReplayMethodSettings {
+  QString method = QStringLiteral("mvh");  ///< a name of homing::replayMethodNames()
   SimTiming timing;
   std::optional<Pose2D> start;  ///< default: where the route was taught from
   std::uint64_t seed = 1;       ///< odometry and sensor noise
@@ -37,7 +39,7 @@ using TelemetrySink = std::function<void(const homing::TelemetryRow&)>;
 /// world's route start, else the first waypoint's taught pose.
 Pose2D defaultReplayStart(const World& world, const route::Route& route);
 
-/// Replays `route` in `world` by MVH in simulated time; every step goes to `sink`. The report's
+/// Replays `route` in `world` by `settings.method` in simulated time; every step goes to `sink`. The report's
 /// errors are measured by ground truth in each waypoint's taught frame, with the robot at rest.
 homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
                                   const SimReplaySettings& settings,

@@ -4,3 +4,7 @@ retrace_add_test(tst_mvh_state_machine SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_mvh
                  LIBS core LABELS unit)
 retrace_add_test(tst_replay_output SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_replay_output.cpp
                  LIBS core LABELS unit)
+retrace_add_test(tst_qvn_funnel_lane SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_qvn_funnel_lane.cpp
+                 LIBS core LABELS unit)
+retrace_add_test(tst_evh_control SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_evh_control.cpp
+                 LIBS core LABELS unit)

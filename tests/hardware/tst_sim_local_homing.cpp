@@ -6,13 +6,13 @@
 // 3 cm and 4 cm.
 #include <QTest>
 #include <cmath>
-#include <numbers>
 #include <optional>
 #include <random>
 
 #include "core/route/Route.h"
 #include "hardware/sim/SimReplayRun.h"
 #include "hardware/sim/SimTeachRun.h"
+#include "hardware/sim/StartOffset.h"
 #include "hardware/sim/WorldLoader.h"
 
 using namespace retrace;
@@ -64,14 +64,10 @@ class TestSimLocalHoming : public QObject {
       QCOMPARE(route->waypoints.back().kind, route::WaypointKind::Final);
       QVERIFY(route->waypoints.back().groundTruth.has_value());
 
-      const Pose2D w = *route->waypoints.back().groundTruth;
-      const double h = w.heading_deg * std::numbers::pi / 180.0;
-      // Right of heading h is (cos h, -sin h); forward is (sin h, cos h).
       sim::SimReplaySettings settings;
       settings.seed = s.sceneSeed + std::uint64_t(trial);
-      settings.start = Pose2D{w.x_m + s.lateral_m * std::cos(h) - s.behind_m * std::sin(h),
-                              w.z_m - s.lateral_m * std::sin(h) - s.behind_m * std::cos(h),
-                              w.heading_deg + s.heading_deg};
+      settings.start = sim::offsetPose(*route->waypoints.back().groundTruth,
+                                       {s.lateral_m, s.behind_m, s.heading_deg});
       const homing::ReplayReport report = sim::runSimReplay(world, *route, settings);
       const QByteArray label = QString("trial %1 (scene %2, lateral %3 m, behind %4 m, %5°)")
                                    .arg(trial)

@@ -1,0 +1,65 @@
+#include "core/baselines/QvnMilestones.h"
+
+#include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <cmath>
+
+namespace retrace::baselines {
+
+namespace {
+QString tr(const char* text) { return QCoreApplication::translate("QvnMilestones", text); }
+double rounded(double v) { return std::round(v * 100.0) / 100.0; }
+}  // namespace
+
+QString QvnMilestones::toJsonText() const {
+  QJsonArray segments;
+  for (const QvnSegment& s : this->segments) {
+    QJsonArray features;
+    for (size_t i = 0; i < s.start_px.size() && i < s.end_px.size(); ++i) {
+      features.append(QJsonArray{rounded(s.start_px[i].x), rounded(s.start_px[i].y),
+                                 rounded(s.end_px[i].x), rounded(s.end_px[i].y)});
+    }
+    segments.append(QJsonObject{{"curvature_per_m", s.curvature_per_m},
+                                {"duration_s", s.duration_s},
+                                {"features", features}});
+  }
+  return QString::fromUtf8(
+      QJsonDocument(QJsonObject{{"segments", segments}}).toJson(QJsonDocument::Compact));
+}
+
+std::optional<QvnMilestones> QvnMilestones::fromJsonText(const QString& text, QString* error) {
+  const auto fail = [&](const QString& why) -> std::optional<QvnMilestones> {
+    if (error) *error = tr("teaching.qvn_segments: %1").arg(why);
+    return std::nullopt;
+  };
+  QJsonParseError parseError;
+  const QJsonDocument doc = QJsonDocument::fromJson(text.toUtf8(), &parseError);
+  if (!doc.isObject()) return fail(tr("not a JSON object (%1)").arg(parseError.errorString()));
+  const QJsonValue segments = doc.object().value("segments");
+  if (!segments.isArray()) return fail(tr("'segments' must be an array"));
+  QvnMilestones m;
+  int index = 0;
+  for (const QJsonValue& v : segments.toArray()) {
+    const QJsonObject o = v.toObject();
+    if (!v.isObject() || !o.value("features").isArray() || !o.value("curvature_per_m").isDouble() ||
+        !o.value("duration_s").isDouble()) {
+      return fail(tr("segment %1: expected curvature_per_m, duration_s and features").arg(index));
+    }
+    QvnSegment s;
+    s.curvature_per_m = o.value("curvature_per_m").toDouble();
+    s.duration_s = o.value("duration_s").toDouble();
+    for (const QJsonValue& f : o.value("features").toArray()) {
+      const QJsonArray a = f.toArray();
+      if (a.size() != 4) return fail(tr("segment %1: a feature must be [u0, v0, u1, v1]").arg(index));
+      s.start_px.emplace_back(float(a[0].toDouble()), float(a[1].toDouble()));
+      s.end_px.emplace_back(float(a[2].toDouble()), float(a[3].toDouble()));
+    }
+    m.segments.push_back(std::move(s));
+    ++index;
+  }
+  return m;
+}
+
+}  // namespace retrace::baselines

@@ -1,0 +1,20 @@
+#include "core/homing/MvhReplayMethod.h"
+
+#include "core/homing/MvhParameterTable.h"
+
+namespace retrace::homing {
+
+MvhReplayMethod::MvhReplayMethod(QString name, const route::Route& route,
+                                 HomingEngineSettings settings)
+    : name_(std::move(name)), engine_(route, std::move(settings)) {}
+
+ReplayMethodStep MvhReplayMethod::step(const cv::Mat& frame, double t_s) {
+  HomingStep s = engine_.step(frame, t_s);
+  return {s.decision, s.record};
+}
+
+QJsonObject MvhReplayMethod::parameters() const {
+  return mvhParametersToJson(engine_.settings().mvh);
+}
+
+}  // namespace retrace::homing

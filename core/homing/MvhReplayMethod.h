@@ -1,0 +1,28 @@
+#pragma once
+
+#include "core/homing/HomingEngine.h"
+#include "core/homing/ReplayMethod.h"
+
+namespace retrace::homing {
+
+/// MVH (and its ablation mvh-disp) behind the ReplayMethod seam: an adapter over HomingEngine.
+class MvhReplayMethod final : public ReplayMethod {
+ public:
+  MvhReplayMethod(QString name, const route::Route& route, HomingEngineSettings settings);
+
+  QString name() const override { return name_; }
+  ReplayMethodStep step(const cv::Mat& frame, double t_s) override;
+  HomingState state() const override { return engine_.state(); }
+  int target() const override { return engine_.target(); }
+  void stop() override { engine_.stop(); }
+  int waypointCount() const override { return engine_.waypointCount(); }
+  QJsonObject parameters() const override;
+
+  const HomingEngine& engine() const { return engine_; }
+
+ private:
+  QString name_;
+  HomingEngine engine_;
+};
+
+}  // namespace retrace::homing

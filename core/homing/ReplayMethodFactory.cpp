@@ -1,0 +1,85 @@
+#include <QCoreApplication>
+
+#include "core/baselines/EvhReplayMethod.h"
+#include "core/baselines/QvnReplayMethod.h"
+#include "core/homing/MvhParameterTable.h"
+#include "core/homing/MvhReplayMethod.h"
+#include "core/homing/ReplayMethod.h"
+#include "core/route/Route.h"
+
+namespace retrace::homing {
+
+namespace {
+QString tr(const char* text) { return QCoreApplication::translate("ReplayMethod", text); }
+}  // namespace
+
+QStringList replayMethodNames() {
+  return {QStringLiteral("mvh"), QStringLiteral("mvh-disp"), QStringLiteral("evh"),
+          QStringLiteral("qvn")};
+}
+
+QString replayMethodDescription(const QString& name) {
+  if (name == QLatin1String("mvh")) return tr("MVH: multi-waypoint visual homing (the paper)");
+  if (name == QLatin1String("mvh-disp")) {
+    return tr("MVH with arrival by mean sqrt(du²+dv²) (the paper's ablation)");
+  }
+  if (name == QLatin1String("evh")) return tr("EVH: epipole-based visual homing (baseline)");
+  if (name == QLatin1String("qvn")) {
+    return tr("QVN: qualitative visual navigation, funnel lanes (baseline; needs a QVN route)");
+  }
+  return {};
+}
+
+bool replayMethodNeedsQvnRoute(const QString& name) { return name == QLatin1String("qvn"); }
+
+std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route::Route& route,
+                                               const ReplayMethodSettings& settings,
+                                               QString* error) {
+  const auto fail = [&](const QString& why) -> std::unique_ptr<ReplayMethod> {
+    if (error) *error = why;
+    return nullptr;
+  };
+  const bool qvnRoute = route.teaching.value("method").toString() == QLatin1String("qvn");
+  if (name == QLatin1String("mvh") || name == QLatin1String("mvh-disp")) {
+    if (qvnRoute) return fail(tr("%1: the route was taught for QVN; teach it for MVH").arg(name));
+    HomingEngineSettings engine = settings.engine;
+    if (name == QLatin1String("mvh-disp")) engine.mvh.arrival_signal = ArrivalSignal::MeanAbsDuv;
+    if (settings.speed_mps > 0) engine.mvh.max_speed_mps = settings.speed_mps;
+    return std::make_unique<MvhReplayMethod>(name, route, std::move(engine));
+  }
+  if (name == QLatin1String("evh")) {
+    if (qvnRoute) return fail(tr("evh: the route was taught for QVN; teach it for MVH"));
+    baselines::EvhParameters p = settings.evh;
+    if (settings.speed_mps > 0) p.max_speed_mps = settings.speed_mps;
+    return std::make_unique<baselines::EvhReplayMethod>(route, p, settings.engine.vision);
+  }
+  if (name == QLatin1String("qvn")) {
+    if (!qvnRoute || !route.teaching.contains("qvn_segments")) {
+      return fail(tr("qvn: the route has no QVN milestones; teach it with "
+                     "'retrace teach --method qvn'"));
+    }
+    QString why;
+    auto milestones =
+        baselines::QvnMilestones::fromJsonText(route.teaching.value("qvn_segments").toString(), &why);
+    if (!milestones) return fail(why);
+    if (milestones->segments.size() + 1 != route.waypoints.size()) {
+      return fail(tr("qvn: %1 milestone segments for %2 milestones")
+                      .arg(milestones->segments.size())
+                      .arg(route.waypoints.size()));
+    }
+    baselines::QvnParameters p = settings.qvn;
+    if (settings.speed_mps > 0) p.speed_mps = settings.speed_mps;
+    return std::make_unique<baselines::QvnReplayMethod>(route, std::move(*milestones), p);
+  }
+  return fail(tr("unknown method '%1' (known: %2)")
+                  .arg(name, replayMethodNames().join(QStringLiteral(", "))));
+}
+
+bool setReplayMethodParameter(ReplayMethodSettings& settings, const QString& method,
+                              const QString& assignment, QString* error) {
+  if (method == QLatin1String("evh")) return baselines::setEvhParameter(settings.evh, assignment, error);
+  if (method == QLatin1String("qvn")) return baselines::setQvnParameter(settings.qvn, assignment, error);
+  return setMvhParameter(settings.engine.mvh, assignment, error);
+}
+
+}  // namespace retrace::homing
