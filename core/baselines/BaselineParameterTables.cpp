@@ -10,7 +10,7 @@ namespace {
 const ParameterEntry<EvhParameters> kEvh[] = {
     RETRACE_EVH(reference_fx_px),       RETRACE_EVH(min_matches),
     RETRACE_EVH(orient_turn_dps),       RETRACE_EVH(orient_ratio),
-    RETRACE_EVH(orient_min_px),         RETRACE_EVH(horizon_s),
+    RETRACE_EVH(orient_min_px),         RETRACE_EVH(orient_max_deg),         RETRACE_EVH(horizon_s),
     RETRACE_EVH(gain_target),           RETRACE_EVH(gain_current),
     RETRACE_EVH(distance_estimate_m),   RETRACE_EVH(min_distance_m),
     RETRACE_EVH(max_speed_mps),         RETRACE_EVH(max_turn_dps),

@@ -109,8 +109,9 @@ homing::HomingDecision EvhController::orientStep(double t_s, const EvhObservatio
     orientTarget_px_ =
         std::abs(o.e_target_px) < done
             ? 0.0
-            : -std::copysign(std::max(p_.orient_ratio * std::abs(o.e_target_px),
-                                      p_.orient_min_px * scale_),
+            : -std::copysign(std::min(std::max(p_.orient_ratio * std::abs(o.e_target_px),
+                                               p_.orient_min_px * scale_),
+                                      alpha_ * std::tan(p_.orient_max_deg / kDegPerRad)),
                              o.e_target_px);
     orientTargetSet_ = true;
   }

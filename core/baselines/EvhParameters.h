@@ -16,9 +16,12 @@ struct EvhParameters {
   // Step 0 (the three-step variant's first step): rotate on the spot until the current epipole
   // lies on the side opposite to the target epipole, so that the linearizing v is forward.
   double orient_turn_dps = 10.0;
-  /// The current epipole is turned to -orient_ratio · target epipole (at least orient_min_px).
-  double orient_ratio = 1.0;
+  /// The current epipole is turned to -orient_ratio · target epipole (at least orient_min_px,
+  /// at most the epipole of orient_max_deg, so that the target's features stay in the field of
+  /// view: 31° either side on the paper's camera).
+  double orient_ratio = 0.5;
   double orient_min_px = 10.0;
+  double orient_max_deg = 15.0;
 
   // Step 1: both epipoles driven to zero along e_d(t) = e(0)·(1 + cos(πt/T))/2.
   double horizon_s = 15.0;    ///< T of the reference trajectories
@@ -34,7 +37,8 @@ struct EvhParameters {
 
   // Step 2: translate along the optical axis until mean sqrt(Δu²+Δv²) has its local minimum.
   double translate_speed_mps = 0.1;
-  double arrival_duv_px = 20.0;  ///< the minimum must lie below this
+  /// The minimum must lie below this; EVH stops at the minimum whatever its value, hence large.
+  double arrival_duv_px = 1000.0;
   int minimum_median_window = 5;
   int minimum_confirm_frames = 6;
   double minimum_rise_px = 0.3;
