@@ -21,8 +21,9 @@ class ExperimentCommand : public Command {
  public:
   QString name() const override { return QStringLiteral("experiment"); }
   QString summary() const override {
-    return tr("Rerun one of the paper's experiments (table1, table2, table3, fig6) in the "
-              "simulator.");
+    return tr(
+        "Rerun one of the paper's experiments (table1, table2, table3, fig6) in the "
+        "simulator.");
   }
   void addOptions(QCommandLineParser& parser) const override {
     parser.addPositionalArgument(QStringLiteral("name"), tr("table1, table2, table3 or fig6."));

@@ -30,8 +30,9 @@ class ReplayCommand : public Command {
     parser.addOption(
         {"world", tr("World file or builtin:NAME (default: the route's world)."), tr("world")});
     parser.addOption({"route", tr("Route folder (NAME.retrace)."), tr("route")});
-    parser.addOption({"method", tr("mvh (default), mvh-disp, evh or qvn (qvn needs a route taught "
-                                   "with --method qvn)."),
+    parser.addOption({"method",
+                      tr("mvh (default), mvh-disp, evh or qvn (qvn needs a route taught "
+                         "with --method qvn)."),
                       tr("method")});
     parser.addOption({"max-speed-mps",
                       tr("Maximal replay speed of mvh, mvh-disp and evh (default 0.5, 0.5, 0.3); "

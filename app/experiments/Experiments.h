@@ -22,7 +22,7 @@ struct ExperimentOptions {
   int trials = -1;  ///< < 0: the experiment's default
   std::uint64_t seed = 1;
   int jobs = 1;
-  std::vector<double> speeds_mps;  ///< table3: the replay speeds (empty: the paper's and 1 m/s)
+  std::vector<double> speeds_mps;   ///< table3: the replay speeds (empty: the paper's and 1 m/s)
   QTextStream* progress = nullptr;  ///< progress bar or lines (stderr)
   bool terminal = false;            ///< progress is a terminal
   QTextStream* out = nullptr;       ///< the summary (stdout)

@@ -82,7 +82,8 @@ ExperimentResult runFig6(const ExperimentOptions& options) {
     cv::Mat f(n, n, CV_64F);
     for (int r = 0; r < n; ++r) {
       const double z = kHalf_m - r * kStep_m;  // row 0: 5 m ahead
-      for (int col = 0; col < n; ++col) f.at<double>(r, col) = meanDv(camera, landmarks, -kHalf_m + col * kStep_m, z);
+      for (int col = 0; col < n; ++col)
+        f.at<double>(r, col) = meanDv(camera, landmarks, -kHalf_m + col * kStep_m, z);
     }
     fields[size_t(s)] = f;
   });
@@ -144,14 +145,16 @@ ExperimentResult runFig6(const ExperimentOptions& options) {
       if (v < best - 1e-9 || (v < best + 1e-9 && nearer)) best = v, bestR = r, bestC = col;
     }
   }
-  const double lateralAt1m = field.at<double>(mid, mid + 10), forwardAt1m = field.at<double>(mid - 10, mid);
+  const double lateralAt1m = field.at<double>(mid, mid + 10),
+               forwardAt1m = field.at<double>(mid - 10, mid);
   const QJsonObject json{
       {"experiment", "fig6"},
       {"seed", QString::number(options.seed)},
       {"landmark_sets", sets},
       {"landmarks_per_set", kLandmarks},
       {"landmark_depth_m", QJsonArray{6.0, 12.0}},
-      {"camera", QJsonObject{{"width", camera.width}, {"height", camera.height}, {"fx_px", camera.fx_px}}},
+      {"camera",
+       QJsonObject{{"width", camera.width}, {"height", camera.height}, {"fx_px", camera.fx_px}}},
       {"grid", QJsonObject{{"lateral_m", QJsonArray{-kHalf_m, kHalf_m}},
                            {"forward_m", QJsonArray{-kHalf_m, kHalf_m}},
                            {"step_m", kStep_m}}},
@@ -163,9 +166,10 @@ ExperimentResult runFig6(const ExperimentOptions& options) {
       {"lateral_cut", lateralJson},
       {"forward_cut", forwardJson},
       {"paper", QJsonObject{{"source", "Figs. 6 and 7 of the paper"},
-                            {"claim", "mean |v - v'| has its minimum (zero) at the waypoint; it "
-                                      "grows with the forward offset much faster than with the "
-                                      "lateral offset"}}}};
+                            {"claim",
+                             "mean |v - v'| has its minimum (zero) at the waypoint; it "
+                             "grows with the forward offset much faster than with the "
+                             "lateral offset"}}}};
   QString md;
   QTextStream m(&md);
   m << "# Fig. 6: the mean |v − v'| field around a waypoint\n\n"
@@ -180,8 +184,10 @@ ExperimentResult runFig6(const ExperimentOptions& options) {
     << "| minimum of the field | " << QString::number(best, 'f', 2) << " px at ("
     << -kHalf_m + bestC * kStep_m << ", " << kHalf_m - bestR * kStep_m
     << ") m | zero at the waypoint |\n"
-    << "| 1 m to the right | " << QString::number(lateralAt1m, 'f', 2) << " px | small: Δv grows slowly sideways |\n"
-    << "| 1 m ahead | " << QString::number(forwardAt1m, 'f', 2) << " px | larger: Δv grows with the forward offset |\n\n"
+    << "| 1 m to the right | " << QString::number(lateralAt1m, 'f', 2)
+    << " px | small: Δv grows slowly sideways |\n"
+    << "| 1 m ahead | " << QString::number(forwardAt1m, 'f', 2)
+    << " px | larger: Δv grows with the forward offset |\n\n"
     << tr("Files: fig6.csv (the field), fig6-field.png (heat map), fig6-cuts.png (the cuts, "
           "the 4 px arrival threshold dashed).")
     << "\n";

@@ -100,8 +100,8 @@ std::vector<double> niceTicks(double lo, double hi, int wanted) {
 
 cv::Mat LinePlot::render(int width, int height) const {
   cv::Mat img(height, width, CV_8UC3, kWhite);
-  const bool twoAxes = std::any_of(series.begin(), series.end(),
-                                   [](const PlotSeries& s) { return s.axis == 1; });
+  const bool twoAxes =
+      std::any_of(series.begin(), series.end(), [](const PlotSeries& s) { return s.axis == 1; });
   const cv::Rect area(80, 40, width - (twoAxes ? 160 : 100), height - 100);
   double x0, x1, y0, y1, z0 = 0, z1 = 1;
   range(series, 0, &x0, &x1, true);

@@ -34,7 +34,7 @@ struct LinePlot {
 /// title, saved as PNG.
 struct HeatMap {
   std::string title, xLabel, yLabel, valueLabel;
-  cv::Mat values;  ///< CV_64F, rows: y from top to bottom
+  cv::Mat values;                                 ///< CV_64F, rows: y from top to bottom
   double xMin = 0, xMax = 1, yMin = 0, yMax = 1;  ///< extent: y of row 0 is yMax
   double valueMax = 0;                            ///< 0: the largest value
 

@@ -70,8 +70,8 @@ ExperimentResult runTable1(const ExperimentOptions& options) {
     s.timing = paperPlatformTiming("mvh");
     s.seed = seed;
     std::vector<homing::TelemetryRow> rows;
-    const homing::ReplayReport report =
-        sim::runSimReplay(world, *route, s, [&rows](const homing::TelemetryRow& r) { rows.push_back(r); });
+    const homing::ReplayReport report = sim::runSimReplay(
+        world, *route, s, [&rows](const homing::TelemetryRow& r) { rows.push_back(r); });
     run.outcome = outcomeOf(report);
     run.outcome.telemetry = std::move(rows);
     run.maxError_m = report.maxPositionError_m();
@@ -87,7 +87,8 @@ ExperimentResult runTable1(const ExperimentOptions& options) {
            .arg(perWorld)
            .arg(options.seed)
     << "\n\n| world | shape | length (m) | waypoints | runtime (s) | largest waypoint error (cm) "
-       "| success | paper length (m) | paper runtime (s) |\n|---|---|---|---|---|---|---|---|---|\n";
+       "| success | paper length (m) | paper runtime (s) "
+       "|\n|---|---|---|---|---|---|---|---|---|\n";
   QDir dir(options.outDir);
   for (int w = 0; w < worldCount; ++w) {
     int successes = 0;
@@ -95,13 +96,14 @@ ExperimentResult runTable1(const ExperimentOptions& options) {
     int waypoints = 0;
     for (int k = 0; k < perWorld; ++k) {
       const Table1Run& run = runs[size_t(w * perWorld + k)];
-      trialRows.append(QJsonObject{{"world", kWorlds[w].world},
-                                   {"trial", k},
-                                   {"length_m", run.length_m},
-                                   {"runtime_s", run.outcome.runtime_s},
-                                   {"max_waypoint_error_m", run.maxError_m ? QJsonValue(*run.maxError_m) : QJsonValue()},
-                                   {"success", run.outcome.report.success},
-                                   {"failure", run.error.isEmpty() ? run.outcome.report.failure : run.error}});
+      trialRows.append(QJsonObject{
+          {"world", kWorlds[w].world},
+          {"trial", k},
+          {"length_m", run.length_m},
+          {"runtime_s", run.outcome.runtime_s},
+          {"max_waypoint_error_m", run.maxError_m ? QJsonValue(*run.maxError_m) : QJsonValue()},
+          {"success", run.outcome.report.success},
+          {"failure", run.error.isEmpty() ? run.outcome.report.failure : run.error}});
       length += run.length_m / perWorld;
       runtime += run.outcome.runtime_s / perWorld;
       waypoints = std::max(waypoints, run.waypoints);

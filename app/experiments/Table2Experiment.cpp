@@ -28,7 +28,8 @@ struct Table2Trial {
 
 QJsonObject paperTable2() {
   return QJsonObject{
-      {"source", "Table II of the paper: 30 trials, lateral offset within 50 cm, forward 100-200 cm"},
+      {"source",
+       "Table II of the paper: 30 trials, lateral offset within 50 cm, forward 100-200 cm"},
       {"rows", QJsonArray{QJsonObject{{"method", "mvh"},
                                       {"mean_lateral_error_m", 0.0576},
                                       {"mean_forward_error_m", 0.0736}},
@@ -164,10 +165,15 @@ ExperimentResult runTable2(const ExperimentOptions& options) {
     trialRows.append(t);
   }
   QJsonObject timing;
-  for (const QString& method : kMethods) timing.insert(method, timingToJson(paperPlatformTiming(method)));
-  const QJsonObject json{{"experiment", "table2"}, {"world", "builtin:homing-arena"},
-                         {"seed", QString::number(options.seed)}, {"timing", timing},
-                         {"rows", rows}, {"trials", trialRows}, {"paper", paperTable2()}};
+  for (const QString& method : kMethods)
+    timing.insert(method, timingToJson(paperPlatformTiming(method)));
+  const QJsonObject json{{"experiment", "table2"},
+                         {"world", "builtin:homing-arena"},
+                         {"seed", QString::number(options.seed)},
+                         {"timing", timing},
+                         {"rows", rows},
+                         {"trials", trialRows},
+                         {"paper", paperTable2()}};
   m << "\n" << tr("Per-trial results are in table2.json; the plot is table2-errors.png.") << "\n";
 
   const QDir dir(options.outDir);

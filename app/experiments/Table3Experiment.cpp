@@ -39,7 +39,8 @@ const PaperCell kPaper[] = {
 
 const PaperCell* paperCell(const QString& method, double speed_mps) {
   for (const PaperCell& c : kPaper) {
-    if (method == QLatin1String(c.method) && std::abs(c.speed_cmps - speed_mps * 100) < 1e-6) return &c;
+    if (method == QLatin1String(c.method) && std::abs(c.speed_cmps - speed_mps * 100) < 1e-6)
+      return &c;
   }
   return nullptr;
 }
@@ -57,12 +58,15 @@ QJsonObject paperTable3() {
     }
     rows.append(r);
   }
-  return QJsonObject{{"source", "Table III of the paper: U-shaped office route, MVH 6.4 m, QVN 5.3 m"},
-                     {"rows", rows}};
+  return QJsonObject{
+      {"source", "Table III of the paper: U-shaped office route, MVH 6.4 m, QVN 5.3 m"},
+      {"rows", rows}};
 }
 
 QString range(double lo, double hi, double scale, int decimals) {
-  return QStringLiteral("%1 ~ %2").arg(lo * scale, 0, 'f', decimals).arg(hi * scale, 0, 'f', decimals);
+  return QStringLiteral("%1 ~ %2")
+      .arg(lo * scale, 0, 'f', decimals)
+      .arg(hi * scale, 0, 'f', decimals);
 }
 
 struct Cell {
@@ -91,17 +95,19 @@ ExperimentResult runTable3(const ExperimentOptions& options) {
   QString mvhError, qvnError;
   TrialPool teachPool(options.jobs, *options.progress, options.terminal);
   teachPool.run(QStringLiteral("table3 teaching"), 2, [&](int i) {
-    if (i == 0) mvhRoute = sim::runSimTeach(*world, mvhTeach, QStringLiteral("office-mvh"), &mvhError);
-    if (i == 1) qvnRoute = sim::runQvnTeach(*world, qvnTeach, QStringLiteral("office-qvn"), &qvnError);
+    if (i == 0)
+      mvhRoute = sim::runSimTeach(*world, mvhTeach, QStringLiteral("office-mvh"), &mvhError);
+    if (i == 1)
+      qvnRoute = sim::runQvnTeach(*world, qvnTeach, QStringLiteral("office-qvn"), &qvnError);
   });
   if (!mvhRoute || !qvnRoute) {
     result.error = tr("teaching failed: %1").arg(!mvhRoute ? mvhError : qvnError);
     return result;
   }
 
-  const std::vector<double> speeds =
-      options.speeds_mps.empty() ? std::vector<double>{0.04, 0.08, 0.10, 0.20, 0.50, 1.00}
-                                 : options.speeds_mps;
+  const std::vector<double> speeds = options.speeds_mps.empty()
+                                         ? std::vector<double>{0.04, 0.08, 0.10, 0.20, 0.50, 1.00}
+                                         : options.speeds_mps;
   std::vector<Cell> cells;
   for (const QString method : {QStringLiteral("mvh"), QStringLiteral("qvn")}) {
     for (double v : speeds) cells.push_back({method, v});
@@ -146,7 +152,8 @@ ExperimentResult runTable3(const ExperimentOptions& options) {
   plot.title = "Table III: runtime against speed (office-u), failures not drawn";
   plot.xLabel = "replay speed (cm/s)";
   plot.yLabel = "runtime (s)";
-  PlotSeries mvhSeries{"mvh", {200, 60, 0}, {}, true, 0}, qvnSeries{"qvn", {0, 120, 220}, {}, true, 0};
+  PlotSeries mvhSeries{"mvh", {200, 60, 0}, {}, true, 0},
+      qvnSeries{"qvn", {0, 120, 220}, {}, true, 0};
   for (size_t c = 0; c < cells.size(); ++c) {
     int failures = 0;
     double lat[2] = {1e9, -1e9}, fwd[2] = {1e9, -1e9}, run[2] = {1e9, -1e9};
@@ -183,9 +190,15 @@ ExperimentResult runTable3(const ExperimentOptions& options) {
     row.insert("runtime_s", pair(run));
     rows.append(row);
     const PaperCell* p = paperCell(cells[c].method, cells[c].speed_mps);
-    const QString paperLat = !p ? QStringLiteral("–") : p->failed ? QStringLiteral("failed") : range(p->lat[0], p->lat[1], 1, 1);
-    const QString paperFwd = !p ? QStringLiteral("–") : p->failed ? QStringLiteral("failed") : range(p->fwd[0], p->fwd[1], 1, 1);
-    const QString paperRun = !p ? QStringLiteral("(beyond the paper)") : p->failed ? QStringLiteral("failed") : range(p->run[0], p->run[1], 1, 0);
+    const QString paperLat = !p          ? QStringLiteral("–")
+                             : p->failed ? QStringLiteral("failed")
+                                         : range(p->lat[0], p->lat[1], 1, 1);
+    const QString paperFwd = !p          ? QStringLiteral("–")
+                             : p->failed ? QStringLiteral("failed")
+                                         : range(p->fwd[0], p->fwd[1], 1, 1);
+    const QString paperRun = !p          ? QStringLiteral("(beyond the paper)")
+                             : p->failed ? QStringLiteral("failed")
+                                         : range(p->run[0], p->run[1], 1, 0);
     m << "| " << cells[c].method << " | " << cells[c].speed_mps * 100 << " | " << failures << "/"
       << perCell << " | " << (any ? range(lat[0], lat[1], 100, 1) : QStringLiteral("failed"))
       << " | " << (any ? range(fwd[0], fwd[1], 100, 1) : QStringLiteral("failed")) << " | "
@@ -193,17 +206,16 @@ ExperimentResult runTable3(const ExperimentOptions& options) {
       << " | " << paperFwd << " | " << paperRun << " |\n";
   }
   plot.series = {mvhSeries, qvnSeries};
-  const QJsonObject json{
-      {"experiment", "table3"},
-      {"world", "builtin:office-u"},
-      {"seed", QString::number(options.seed)},
-      {"timing", QJsonObject{{"mvh", timingToJson(paperPlatformTiming("mvh"))},
-                             {"qvn", timingToJson(paperPlatformTiming("qvn"))}}},
-      {"mvh_route_length_m", mvhRoute->taughtLength_m()},
-      {"qvn_route_length_m", qvnRoute->taughtLength_m()},
-      {"rows", rows},
-      {"trials", trialRows},
-      {"paper", paperTable3()}};
+  const QJsonObject json{{"experiment", "table3"},
+                         {"world", "builtin:office-u"},
+                         {"seed", QString::number(options.seed)},
+                         {"timing", QJsonObject{{"mvh", timingToJson(paperPlatformTiming("mvh"))},
+                                                {"qvn", timingToJson(paperPlatformTiming("qvn"))}}},
+                         {"mvh_route_length_m", mvhRoute->taughtLength_m()},
+                         {"qvn_route_length_m", qvnRoute->taughtLength_m()},
+                         {"rows", rows},
+                         {"trials", trialRows},
+                         {"paper", paperTable3()}};
   m << "\n" << tr("Per-trial results and failure reasons are in table3.json.") << "\n";
   const QDir dir(options.outDir);
   const QString jsonPath = dir.filePath("table3.json"), mdPath = dir.filePath("table3.md"),

@@ -65,8 +65,8 @@ void TrialPool::run(const QString& title, int count, const std::function<void(in
       const int width = 30;
       const int filled = width * done / count;
       progress_ << '\r' << title << " [" << QString(filled, QLatin1Char('#'))
-                << QString(width - filled, QLatin1Char('.')) << "] " << done << '/' << count
-                << "  " << tr("elapsed %1").arg(duration(elapsed));
+                << QString(width - filled, QLatin1Char('.')) << "] " << done << '/' << count << "  "
+                << tr("elapsed %1").arg(duration(elapsed));
       if (done > 0 && done < count) progress_ << "  " << tr("ETA %1").arg(duration(eta));
       progress_ << "   ";
       if (done == count) progress_ << '\n';

@@ -90,9 +90,15 @@ homing::HomingDecision EvhController::step(double t_s, const EvhObservation& o) 
   lastGood_s_ = t_s;
   homing::HomingDecision d;
   switch (phase_) {
-    case Phase::Orient: d = orientStep(t_s, o); break;
-    case Phase::Linearize: d = linearizeStep(t_s, o); break;
-    case Phase::Translate: d = translateStep(t_s, o); break;
+    case Phase::Orient:
+      d = orientStep(t_s, o);
+      break;
+    case Phase::Linearize:
+      d = linearizeStep(t_s, o);
+      break;
+    case Phase::Translate:
+      d = translateStep(t_s, o);
+      break;
   }
   lastV_mps_ = d.command.v_mps;
   return d;

@@ -69,8 +69,8 @@ homing::ReplayMethodStep EvhReplayMethod::step(const cv::Mat& frame, double t_s)
   r.inliers = motion.estimate.inliers;
   r.mean_du_px = motion.estimate.mean_du_px;
   r.mean_dv_px = motion.estimate.mean_dv_px;
-  r.phi_deg = o.geometryValid ? std::atan(o.e_current_px / alpha_px_) * 180.0 / std::numbers::pi
-                              : 0.0;
+  r.phi_deg =
+      o.geometryValid ? std::atan(o.e_current_px / alpha_px_) * 180.0 / std::numbers::pi : 0.0;
   r.v_mps = out.decision.command.v_mps;
   r.w_dps = out.decision.command.w_dps;
   r.arrived = out.decision.arrived;

@@ -37,9 +37,9 @@ bool setParameter(std::span<const ParameterEntry<P>> entries, P& p, const QStrin
     const double value = text.toDouble(&ok);
     if (eq < 0 || !ok || !std::isfinite(value)) {
       if (error) {
-        *error = QCoreApplication::translate("BaselineParameters",
-                                             "%1: expected a number, got '%2'")
-                     .arg(name, text);
+        *error =
+            QCoreApplication::translate("BaselineParameters", "%1: expected a number, got '%2'")
+                .arg(name, text);
       }
       return false;
     }

@@ -47,8 +47,8 @@ double milestoneError(const std::vector<cv::Point2f>& current,
   const size_t n = std::min(current.size(), milestone.size());
   if (n == 0) return 0.0;
   double sum = 0.0;
-  for (size_t i = 0; i < n; ++i) sum += std::hypot(current[i].x - milestone[i].x,
-                                                   current[i].y - milestone[i].y);
+  for (size_t i = 0; i < n; ++i)
+    sum += std::hypot(current[i].x - milestone[i].x, current[i].y - milestone[i].y);
   return sum / double(n);
 }
 

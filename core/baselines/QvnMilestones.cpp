@@ -52,7 +52,8 @@ std::optional<QvnMilestones> QvnMilestones::fromJsonText(const QString& text, QS
     s.duration_s = o.value("duration_s").toDouble();
     for (const QJsonValue& f : o.value("features").toArray()) {
       const QJsonArray a = f.toArray();
-      if (a.size() != 4) return fail(tr("segment %1: a feature must be [u0, v0, u1, v1]").arg(index));
+      if (a.size() != 4)
+        return fail(tr("segment %1: a feature must be [u0, v0, u1, v1]").arg(index));
       s.start_px.emplace_back(float(a[0].toDouble()), float(a[1].toDouble()));
       s.end_px.emplace_back(float(a[2].toDouble()), float(a[3].toDouble()));
     }

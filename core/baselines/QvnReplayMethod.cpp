@@ -34,8 +34,9 @@ QvnReplayMethod::QvnReplayMethod(const route::Route& route, QvnMilestones milest
       switch_(switchSettings(parameters, focal(route) / parameters.reference_fx_px)) {
   for (const route::Waypoint& w : route.waypoints) images_.push_back(qvnGrey(w.image));
   const cv::Size size = images_.empty() ? cv::Size(320, 240) : images_.front().size();
-  centre_ = route.camera.cx_px > 0 ? cv::Point2f(float(route.camera.cx_px), float(route.camera.cy_px))
-                                   : cv::Point2f(size.width / 2.0f, size.height / 2.0f);
+  centre_ = route.camera.cx_px > 0
+                ? cv::Point2f(float(route.camera.cx_px), float(route.camera.cy_px))
+                : cv::Point2f(size.width / 2.0f, size.height / 2.0f);
   if (images_.size() < 2 || milestones_.segments.size() + 1 != images_.size()) {
     state_ = homing::HomingState::Lost;
   }
@@ -111,7 +112,8 @@ homing::ReplayMethodStep QvnReplayMethod::step(const cv::Mat& frame, double t_s)
         reason = "QVN found too few features of the next segment";
       }
     } else if (t_s - segmentStart_s_ >
-               p_.segment_timeout_factor * std::max(1.0, milestones_.segments[size_t(segment_)].duration_s) *
+               p_.segment_timeout_factor *
+                   std::max(1.0, milestones_.segments[size_t(segment_)].duration_s) *
                    p_.teach_speed_mps / std::max(p_.speed_mps, 1e-3)) {
       state_ = homing::HomingState::Lost;
       reason = "QVN did not reach the milestone in time";
@@ -125,7 +127,8 @@ homing::ReplayMethodStep QvnReplayMethod::step(const cv::Mat& frame, double t_s)
     const double v = p_.speed_mps;
     double w_dps = p_.steer_gain_dps_per_px * vote.mean_violation_px / scale_;
     if (p_.use_odometry && segment_ >= 0) {
-      w_dps += milestones_.segments[size_t(segment_)].curvature_per_m * v * 180.0 / std::numbers::pi;
+      w_dps +=
+          milestones_.segments[size_t(segment_)].curvature_per_m * v * 180.0 / std::numbers::pi;
     }
     d.command = {v, std::clamp(w_dps, -p_.max_turn_dps, p_.max_turn_dps)};
   }

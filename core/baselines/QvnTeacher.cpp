@@ -48,13 +48,12 @@ void QvnTeacher::capture(const cv::Mat& grey, const cv::Mat& image, double t_s,
     s.start_px = start_;
     s.end_px = current_;
     s.duration_s = t_s - lastMilestone_s_;
-    const double turn_rad = wrapDeg(odometry.heading_deg - lastOdometry_.heading_deg) *
-                            std::numbers::pi / 180.0;
+    const double turn_rad =
+        wrapDeg(odometry.heading_deg - lastOdometry_.heading_deg) * std::numbers::pi / 180.0;
     const double maxCurvature = 5.0;  // rad/m: a turn on the spot is no curvature to follow
-    s.curvature_per_m =
-        segmentDistance_m_ > 1e-3
-            ? std::clamp(turn_rad / segmentDistance_m_, -maxCurvature, maxCurvature)
-            : 0.0;
+    s.curvature_per_m = segmentDistance_m_ > 1e-3
+                            ? std::clamp(turn_rad / segmentDistance_m_, -maxCurvature, maxCurvature)
+                            : 0.0;
     milestones_.segments.push_back(std::move(s));
   }
   route::Waypoint w;
@@ -79,8 +78,8 @@ void QvnTeacher::onFrame(const cv::Mat& image, double t_s, const Pose2D& odometr
   const cv::Mat grey = qvnGrey(image);
   if (!route_.waypoints.empty()) {
     track(grey);
-    segmentDistance_m_ += std::hypot(odometry.x_m - previousOdometry_.x_m,
-                                     odometry.z_m - previousOdometry_.z_m);
+    segmentDistance_m_ +=
+        std::hypot(odometry.x_m - previousOdometry_.x_m, odometry.z_m - previousOdometry_.z_m);
   }
   previous_ = grey.clone();
   previousOdometry_ = odometry;
@@ -94,8 +93,8 @@ void QvnTeacher::finish(const cv::Mat& image, double t_s, const Pose2D& odometry
   const cv::Mat grey = qvnGrey(image);
   if (!route_.waypoints.empty()) {
     track(grey);
-    segmentDistance_m_ += std::hypot(odometry.x_m - previousOdometry_.x_m,
-                                     odometry.z_m - previousOdometry_.z_m);
+    segmentDistance_m_ +=
+        std::hypot(odometry.x_m - previousOdometry_.x_m, odometry.z_m - previousOdometry_.z_m);
   }
   capture(grey, image, t_s, odometry, truth, route::WaypointKind::Final);
   previous_ = grey.clone();

@@ -49,7 +49,7 @@ class ReplayMethod {
 
 /// Everything any method may need; each method reads its own part.
 struct ReplayMethodSettings {
-  HomingEngineSettings engine;    ///< mvh, mvh-disp (and the vision settings EVH shares)
+  HomingEngineSettings engine;  ///< mvh, mvh-disp (and the vision settings EVH shares)
   baselines::EvhParameters evh;
   baselines::QvnParameters qvn;
   /// The replay's maximal speed (MVH, EVH) or fixed speed (QVN), m/s; < 0: each method's default.

@@ -55,12 +55,13 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
   }
   if (name == QLatin1String("qvn")) {
     if (!qvnRoute || !route.teaching.contains("qvn_segments")) {
-      return fail(tr("qvn: the route has no QVN milestones; teach it with "
-                     "'retrace teach --method qvn'"));
+      return fail(
+          tr("qvn: the route has no QVN milestones; teach it with "
+             "'retrace teach --method qvn'"));
     }
     QString why;
-    auto milestones =
-        baselines::QvnMilestones::fromJsonText(route.teaching.value("qvn_segments").toString(), &why);
+    auto milestones = baselines::QvnMilestones::fromJsonText(
+        route.teaching.value("qvn_segments").toString(), &why);
     if (!milestones) return fail(why);
     if (milestones->segments.size() + 1 != route.waypoints.size()) {
       return fail(tr("qvn: %1 milestone segments for %2 milestones")
@@ -77,8 +78,10 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
 
 bool setReplayMethodParameter(ReplayMethodSettings& settings, const QString& method,
                               const QString& assignment, QString* error) {
-  if (method == QLatin1String("evh")) return baselines::setEvhParameter(settings.evh, assignment, error);
-  if (method == QLatin1String("qvn")) return baselines::setQvnParameter(settings.qvn, assignment, error);
+  if (method == QLatin1String("evh"))
+    return baselines::setEvhParameter(settings.evh, assignment, error);
+  if (method == QLatin1String("qvn"))
+    return baselines::setQvnParameter(settings.qvn, assignment, error);
   return setMvhParameter(settings.engine.mvh, assignment, error);
 }
 

@@ -67,8 +67,8 @@ class ArcOperator {
     }
     // Follow the leg: steer back onto it, within the teaching turn rate.
     const double wanted = legHeading - std::clamp(across * 40.0, -20.0, 20.0);
-    *w = std::clamp(wrapDeg(wanted - pose.heading_deg) * 1.0, -p_.teach_turn_dps,
-                    p_.teach_turn_dps);
+    *w =
+        std::clamp(wrapDeg(wanted - pose.heading_deg) * 1.0, -p_.teach_turn_dps, p_.teach_turn_dps);
     *v = p_.teach_speed_mps;
     return true;
   }
@@ -106,9 +106,9 @@ std::optional<route::Route> runQvnTeach(const World& world, const QvnTeachSettin
   baselines::QvnTeacher teacher(settings.qvn, camera.model(), routeName);
   ArcOperator person(*world.route, settings.qvn);
   const double period = settings.timing.control_period_s;
-  const double timeout_s = settings.timeout_s > 0
-                               ? settings.timeout_s
-                               : 60.0 + 3.0 * world.route->length_m() / settings.qvn.teach_speed_mps;
+  const double timeout_s =
+      settings.timeout_s > 0 ? settings.timeout_s
+                             : 60.0 + 3.0 * world.route->length_m() / settings.qvn.teach_speed_mps;
   bool stopping = false;
   while (sim.time_s() < timeout_s) {
     const double t = sim.time_s();

@@ -39,8 +39,9 @@ using TelemetrySink = std::function<void(const homing::TelemetryRow&)>;
 /// world's route start, else the first waypoint's taught pose.
 Pose2D defaultReplayStart(const World& world, const route::Route& route);
 
-/// Replays `route` in `world` by `settings.method` in simulated time; every step goes to `sink`. The report's
-/// errors are measured by ground truth in each waypoint's taught frame, with the robot at rest.
+/// Replays `route` in `world` by `settings.method` in simulated time; every step goes to `sink`.
+/// The report's errors are measured by ground truth in each waypoint's taught frame, with the robot
+/// at rest.
 homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
                                   const SimReplaySettings& settings,
                                   const TelemetrySink& sink = {});

@@ -44,13 +44,13 @@ class TestExperiments : public QObject {
  private slots:
   void reducedTable2IsIdenticalWhateverTheJobs() {
     const QString one = dir_.filePath("t2-jobs1"), two = dir_.filePath("t2-jobs2");
-    const auto a = runRetrace({"experiment", "table2", "--trials", "3", "--seed", "7", "--jobs",
-                               "1", "--out", one},
-                              25 * kMinutes);
+    const auto a = runRetrace(
+        {"experiment", "table2", "--trials", "3", "--seed", "7", "--jobs", "1", "--out", one},
+        25 * kMinutes);
     QVERIFY2(a.exitCode == 0, a.err.constData());
-    const auto b = runRetrace({"experiment", "table2", "--trials", "3", "--seed", "7", "--jobs",
-                               "2", "--out", two},
-                              25 * kMinutes);
+    const auto b = runRetrace(
+        {"experiment", "table2", "--trials", "3", "--seed", "7", "--jobs", "2", "--out", two},
+        25 * kMinutes);
     QVERIFY2(b.exitCode == 0, b.err.constData());
     QFile fa(QDir(one).filePath("table2.json")), fb(QDir(two).filePath("table2.json"));
     QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
@@ -89,14 +89,14 @@ class TestExperiments : public QObject {
   void table3OneSpeedPerMethodHasCompleteOutput() {
     QFETCH(QString, method);
     const QString route = dir_.filePath(method + ".retrace");
-    const auto taught = runRetrace({"teach", "--world", "builtin:office-u", "--method", method,
-                                    "--out", route},
-                                   20 * kMinutes);
+    const auto taught =
+        runRetrace({"teach", "--world", "builtin:office-u", "--method", method, "--out", route},
+                   20 * kMinutes);
     QVERIFY2(taught.exitCode == 0, taught.err.constData());
     const QString out = dir_.filePath(method + "-replay");
-    const auto replayed = runRetrace({"replay", "--route", route, "--method", method,
-                                      "--max-speed-mps", "0.1", "--out", out},
-                                     20 * kMinutes);
+    const auto replayed = runRetrace(
+        {"replay", "--route", route, "--method", method, "--max-speed-mps", "0.1", "--out", out},
+        20 * kMinutes);
     QVERIFY2(replayed.exitCode == 0, (replayed.out + replayed.err).constData());
 
     QString error;
@@ -110,7 +110,8 @@ class TestExperiments : public QObject {
       QVERIFY2(w.reached && w.lateral_error_m && w.forward_error_m,
                qPrintable(QString("waypoint %1 incomplete").arg(w.index)));
     }
-    const auto rows = retrace::homing::readTelemetryCsv(QDir(out).filePath("telemetry.csv"), &error);
+    const auto rows =
+        retrace::homing::readTelemetryCsv(QDir(out).filePath("telemetry.csv"), &error);
     QVERIFY2(rows, qPrintable(error));
     QVERIFY(rows->size() > 100);
     int arrivals = 0;
@@ -126,8 +127,8 @@ class TestExperiments : public QObject {
   void refusesAMethodTheRouteWasNotTaughtFor() {
     const QString route = dir_.filePath("qvn.retrace");
     QVERIFY2(QDir(route).exists(), "needs the QVN route of the previous test");
-    const auto r = runRetrace({"replay", "--route", route, "--method", "mvh", "--out",
-                               dir_.filePath("refused")});
+    const auto r = runRetrace(
+        {"replay", "--route", route, "--method", "mvh", "--out", dir_.filePath("refused")});
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.contains("QVN"), r.err.constData());
   }
