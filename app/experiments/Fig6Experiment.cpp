@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QJsonArray>
+#include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <random>
@@ -108,10 +109,13 @@ ExperimentResult runFig6(const ExperimentOptions& options) {
   heat.valueLabel = "mean |v - v'| (px)";
   heat.values = field;
   heat.xMin = -kHalf_m, heat.xMax = kHalf_m, heat.yMin = -kHalf_m, heat.yMax = kHalf_m;
-  cv::Mat finite = field.clone();
-  cv::patchNaNs(finite, 0.0);
   double fieldMax = 0;
-  cv::minMaxLoc(finite, nullptr, &fieldMax);
+  for (int r = 0; r < n; ++r) {
+    for (int col = 0; col < n; ++col) {
+      const double v = field.at<double>(r, col);
+      if (std::isfinite(v)) fieldMax = std::max(fieldMax, v);
+    }
+  }
   heat.valueMax = std::min(fieldMax, 40.0);
 
   LinePlot cuts;

@@ -3,7 +3,6 @@
 // and one speed of Table III per method with a complete report and telemetry.
 #include <QDir>
 #include <QFile>
-#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
