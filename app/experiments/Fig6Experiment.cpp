@@ -103,7 +103,7 @@ ExperimentResult runFig6(const ExperimentOptions& options) {
     }
   }
   HeatMap heat;
-  heat.title = "Fig. 6: mean |v - v'| around a waypoint at (0, 0), facing +forward";
+  heat.title = "Fig. 6: mean |v - v'| around a waypoint at (0, 0)";
   heat.xLabel = "lateral offset (m)";
   heat.yLabel = "forward offset (m)";
   heat.valueLabel = "mean |v - v'| (px)";

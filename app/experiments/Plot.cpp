@@ -159,10 +159,10 @@ cv::Mat LinePlot::render(int width, int height) const {
   verticalText(img, yLabel, {18, area.y + area.height / 2});
   // Legend, top right inside the plot.
   int row = 0;
-  const int lx = area.x + area.width - 230;
+  const int lx = area.x + area.width - 300;
   auto legend = [&](const std::string& name, cv::Scalar colour, bool markers, bool dashed) {
     const int y = area.y + 18 + 18 * row++;
-    cv::rectangle(img, {lx - 4, y - 13}, {lx + 226, y + 5}, kWhite, cv::FILLED);
+    cv::rectangle(img, {lx - 4, y - 13}, {lx + 296, y + 5}, kWhite, cv::FILLED);
     if (markers) {
       cv::circle(img, {lx + 12, y - 4}, 4, colour, 2, cv::LINE_AA);
     } else if (dashed) {
