@@ -1,3 +1,5 @@
 retrace_add_test(tst_cli SOURCES tst_cli.cpp LABELS integration NEEDS_APP)
 retrace_add_test(tst_experiments SOURCES tst_experiments.cpp LIBS core LABELS integration slow
                  TIMEOUT 3000 NEEDS_APP)
+# Qt Test's own limit per test function (300 s by default) is too short for the reduced tables.
+set_property(TEST tst_experiments APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=2900000)

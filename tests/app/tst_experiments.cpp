@@ -41,20 +41,34 @@ class TestExperiments : public QObject {
   QTemporaryDir dir_;
 
  private slots:
-  void reducedTable2IsIdenticalWhateverTheJobs() {
-    const QString one = dir_.filePath("t2-jobs1"), two = dir_.filePath("t2-jobs2");
+  void fig6IsIdenticalWhateverTheJobs() {
+    // A tiny config: three landmark sets, each a trial of its own seed.
+    const QString one = dir_.filePath("f6-jobs1"), two = dir_.filePath("f6-jobs2");
     const auto a = runRetrace(
-        {"experiment", "table2", "--trials", "3", "--seed", "7", "--jobs", "1", "--out", one},
-        25 * kMinutes);
+        {"experiment", "fig6", "--trials", "3", "--seed", "7", "--jobs", "1", "--out", one});
     QVERIFY2(a.exitCode == 0, a.err.constData());
+    const auto b = runRetrace(
+        {"experiment", "fig6", "--trials", "3", "--seed", "7", "--jobs", "2", "--out", two});
+    QVERIFY2(b.exitCode == 0, b.err.constData());
+    QFile fa(QDir(one).filePath("fig6.json")), fb(QDir(two).filePath("fig6.json"));
+    QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
+    const QByteArray ja = fa.readAll();
+    QVERIFY(ja.size() > 1000);
+    QCOMPARE(ja, fb.readAll());
+    const auto c = runRetrace({"experiment", "fig6", "--trials", "3", "--seed", "8", "--jobs", "2",
+                               "--out", dir_.filePath("f6-seed8")});
+    QVERIFY2(c.exitCode == 0, c.err.constData());
+    QFile fc(QDir(dir_.filePath("f6-seed8")).filePath("fig6.json"));
+    QVERIFY(fc.open(QIODevice::ReadOnly));
+    QVERIFY2(fc.readAll() != ja, "another seed gave the same landmarks");
+  }
+
+  void reducedTable2() {
+    const QString two = dir_.filePath("t2");
     const auto b = runRetrace(
         {"experiment", "table2", "--trials", "3", "--seed", "7", "--jobs", "2", "--out", two},
         25 * kMinutes);
     QVERIFY2(b.exitCode == 0, b.err.constData());
-    QFile fa(QDir(one).filePath("table2.json")), fb(QDir(two).filePath("table2.json"));
-    QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
-    QCOMPARE(fa.readAll(), fb.readAll());
-
     const QJsonObject json = readJson(QDir(two).filePath("table2.json"));
     const QJsonArray rows = json.value("rows").toArray();
     QCOMPARE(rows.size(), 3);
