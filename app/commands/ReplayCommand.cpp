@@ -8,6 +8,7 @@
 #include "app/Command.h"
 #include "core/AtomicFile.h"
 #include "core/dataset/DatasetRecorder.h"
+#include "core/homing/CachedReferences.h"
 #include "core/homing/MvhParameterTable.h"
 #include "core/homing/ReplayMethod.h"
 #include "core/route/RouteStorage.h"
@@ -91,6 +92,18 @@ class ReplayCommand : public Command {
     const route::LoadResult loaded = route::RouteStorage::load(*routePath);
     if (!loaded.ok()) return console.fail(kExitUsage, loaded.error->toString());
     const route::Route& route = *loaded.route;
+    if (method == QLatin1String("mvh") || method == QLatin1String("mvh-disp")) {
+      // Reference features from the route's feature cache, written back where missing.
+      int computed = 0;
+      settings.references =
+          homing::cachedReferences(*routePath, route, settings.engine.vision.features, &computed);
+      if (computed > 0) {
+        console.err() << tr("extracted the features of %n reference image(s) into the route's "
+                            "feature cache",
+                            nullptr, computed)
+                      << Qt::endl;
+      }
+    }
     {
       QString why;
       if (!homing::makeReplayMethod(method, route, settings, &why)) {

@@ -5,8 +5,9 @@
 namespace retrace::homing {
 
 MvhReplayMethod::MvhReplayMethod(QString name, const route::Route& route,
-                                 HomingEngineSettings settings)
-    : name_(std::move(name)), engine_(route, std::move(settings)) {}
+                                 HomingEngineSettings settings,
+                                 std::vector<vision::ReferenceFeatures> references)
+    : name_(std::move(name)), engine_(route, std::move(references), std::move(settings)) {}
 
 ReplayMethodStep MvhReplayMethod::step(const cv::Mat& frame, double t_s) {
   HomingStep s = engine_.step(frame, t_s);

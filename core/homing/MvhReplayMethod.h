@@ -8,7 +8,8 @@ namespace retrace::homing {
 /// MVH (and its ablation mvh-disp) behind the ReplayMethod seam: an adapter over HomingEngine.
 class MvhReplayMethod final : public ReplayMethod {
  public:
-  MvhReplayMethod(QString name, const route::Route& route, HomingEngineSettings settings);
+  MvhReplayMethod(QString name, const route::Route& route, HomingEngineSettings settings,
+                  std::vector<vision::ReferenceFeatures> references = {});
 
   QString name() const override { return name_; }
   ReplayMethodStep step(const cv::Mat& frame, double t_s) override;

@@ -54,6 +54,9 @@ struct ReplayMethodSettings {
   baselines::QvnParameters qvn;
   /// The replay's maximal speed (MVH, EVH) or fixed speed (QVN), m/s; < 0: each method's default.
   double speed_mps = -1.0;
+  /// MVH's reference features, one per waypoint, computed elsewhere (the route's feature cache,
+  /// see cachedReferences()); empty: extracted from the route's images when the method is made.
+  std::vector<vision::ReferenceFeatures> references;
 };
 
 /// The names makeReplayMethod() knows: "mvh", "mvh-disp", "evh", "qvn".

@@ -45,7 +45,13 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
     HomingEngineSettings engine = settings.engine;
     if (name == QLatin1String("mvh-disp")) engine.mvh.arrival_signal = ArrivalSignal::MeanAbsDuv;
     if (settings.speed_mps > 0) engine.mvh.max_speed_mps = settings.speed_mps;
-    return std::make_unique<MvhReplayMethod>(name, route, std::move(engine));
+    if (!settings.references.empty() && settings.references.size() != route.waypoints.size()) {
+      return fail(tr("%1: %2 reference feature sets for %3 waypoints")
+                      .arg(name)
+                      .arg(settings.references.size())
+                      .arg(route.waypoints.size()));
+    }
+    return std::make_unique<MvhReplayMethod>(name, route, std::move(engine), settings.references);
   }
   if (name == QLatin1String("evh")) {
     if (qvnRoute) return fail(tr("evh: the route was taught for QVN; teach it for MVH"));
