@@ -29,6 +29,7 @@
 #include "ui/ConnectionDialog.h"
 #include "ui/EventLoopStallMeter.h"
 #include "ui/Logging.h"
+#include "ui/calibration/CalibrationLauncher.h"
 #include "ui/controllers/DemoRouteBuilder.h"
 #include "ui/controllers/ReplayController.h"
 #include "ui/controllers/TeachController.h"
@@ -181,6 +182,14 @@ void MainWindow::buildMenus() {
     action->setCheckable(true);
     action->setChecked(code == current);
   }
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  tools->addAction(tr("&Calibrate camera…"), this, [this] {
+    const QString attached = runCalibrationWizard(this, rig_.cameraUri);
+    if (attached.isEmpty()) return;
+    rig_.cameraUri = attached;  // used from the next connection on, and kept in the settings
+    QSettings().setValue(QStringLiteral("rig/camera"), attached);
+    showMessage(tr("Camera calibrated: %1").arg(attached));
+  });
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Retrace"), this, [this] {
     QMessageBox::about(this, tr("About Retrace"),
