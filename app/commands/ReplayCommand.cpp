@@ -11,6 +11,7 @@
 #include "core/homing/CachedReferences.h"
 #include "core/homing/MvhParameterTable.h"
 #include "core/homing/ReplayMethod.h"
+#include "core/route/CameraMatch.h"
 #include "core/route/RouteStorage.h"
 #include "hardware/sim/SimReplayRun.h"
 #include "hardware/sim/WorldLoader.h"
@@ -117,6 +118,15 @@ class ReplayCommand : public Command {
     sim::WorldError worldError;
     const auto world = sim::loadWorld(worldName, &worldError);
     if (!world) return console.fail(kExitUsage, worldError.message());
+    {
+      // The simulator's camera is the world's: it must be the camera the route was taught with.
+      QString why;
+      if (!route::checkCameraMatchesRoute(world->camera.model(), route, false, &why)) {
+        return console.fail(
+            kExitUsage,
+            tr("%1: the world's camera does not suit the route: %2").arg(worldName, why));
+      }
+    }
 
     if (!QDir().mkpath(*out)) {
       return console.fail(kExitUsage, tr("--out: cannot create the folder %1").arg(*out));

@@ -1,4 +1,5 @@
 // `retrace route check` and `retrace route info` as a user runs them.
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -114,6 +115,17 @@ class TestRouteCli : public QObject {
     const auto r = runRetrace({"route", "check", folder});
     QCOMPARE(r.exitCode, 0);
     QVERIFY2(r.out.contains("warning: the route has no final waypoint"), r.out.constData());
+  }
+
+  void replayRefusesAWorldWhoseCameraIsNotTheRoutes() {
+    // The synthetic route was taught with a 64×48 camera; the homing arena's is 320×240.
+    const QString out = dir_.filePath(QStringLiteral("replay-out"));
+    const auto r =
+        runRetrace({"replay", "--world", "builtin:homing-arena", "--route", good_, "--out", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("camera"), r.err.constData());
+    QVERIFY2(r.err.contains("builtin:homing-arena"), r.err.constData());
+    QVERIFY(!QFile::exists(out + QStringLiteral("/report.json")));
   }
 
   void usageErrorsExitTwo_data() {
