@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Fills unfinished messages of a Qt .ts file from a JSON object {source text: translation}.
 
+For a plural message (numerus="yes") the translation is a list with one string per plural form
+of the language (German: singular, plural; Chinese: one form).
+
 Maintainer tool: run `cmake --build build/test --target update_translations` to collect new
 strings, then `scripts/fill-translations.py translations/retrace_de.ts de.json`. Lists the
 messages that are still unfinished afterwards and exits 1 if there are any.
@@ -21,8 +24,22 @@ def main() -> int:
         translation = message.find("translation")
         if translation is None:
             translation = ET.SubElement(message, "translation")
+        forms = translation.findall("numerusform")
+        if message.get("numerus") == "yes":
+            empty = not forms or any(not (form.text or "").strip() for form in forms)
+            if translation.get("type") == "unfinished" or empty:
+                value = pairs.get(source)
+                if isinstance(value, str):
+                    value = [value]
+                if isinstance(value, list) and len(value) == len(forms) and all(value):
+                    for form, text in zip(forms, value):
+                        form.text = text
+                    translation.attrib.pop("type", None)
+                else:
+                    missing.append(source)
+            continue
         if translation.get("type") == "unfinished" or not (translation.text or "").strip():
-            if source in pairs:
+            if isinstance(pairs.get(source), str) and pairs[source]:
                 translation.text = pairs[source]
                 translation.attrib.pop("type", None)
             else:

@@ -5,188 +5,231 @@
     <name>Arguments</name>
     <message>
         <source>--%1: expected a number from %2 to %3, got &apos;%4&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--%1: erwartet wird eine Zahl von %2 bis %3, erhalten: &apos;%4&apos;</translation>
     </message>
     <message>
         <source>--%1 is required</source>
-        <translation type="unfinished"></translation>
+        <translation>--%1 ist erforderlich</translation>
+    </message>
+</context>
+<context>
+    <name>AtomicFile</name>
+    <message>
+        <source>%1: cannot be written: %2</source>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
     </message>
 </context>
 <context>
     <name>BenchCommand</name>
     <message>
         <source>ms per rendered camera frame at 320x240 and 640x480 along the route</source>
-        <translation type="unfinished"></translation>
+        <translation>ms pro gerendertem Kamerabild bei 320x240 und 640x480 entlang der Route</translation>
     </message>
     <message>
         <source>Time a part of Retrace on one thread (median and spread).</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Teil von Retrace auf einem Thread messen (Median und Streuung).</translation>
     </message>
     <message>
         <source>The world file or builtin:NAME (default: the benchmark&apos;s).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Weltdatei oder builtin:NAME (Vorgabe: die des Benchmarks).</translation>
     </message>
     <message>
         <source>Number of timed samples per configuration (default 200).</source>
-        <translation type="unfinished"></translation>
+        <translation>Anzahl gemessener Stichproben je Konfiguration (Vorgabe 200).</translation>
     </message>
     <message>
         <source>give one benchmark: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>einen Benchmark angeben: %1</translation>
     </message>
     <message>
         <source>unknown benchmark &apos;%1&apos;; the benchmarks are: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Benchmark &apos;%1&apos;; verfügbar sind: %2</translation>
     </message>
     <message>
         <source>--frames: expected a whole number, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--frames: erwartet wird eine ganze Zahl, erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--world: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--world: %1</translation>
     </message>
     <message>
         <source>benchmark %1, world %2, one thread</source>
-        <translation type="unfinished"></translation>
+        <translation>Benchmark %1, Welt %2, ein Thread</translation>
     </message>
     <message>
         <source>configuration</source>
-        <translation type="unfinished"></translation>
+        <translation>Konfiguration</translation>
     </message>
     <message>
         <source>samples</source>
-        <translation type="unfinished"></translation>
+        <translation>Proben</translation>
     </message>
     <message>
         <source>median_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>median_ms</translation>
     </message>
     <message>
         <source>p10_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>p10_ms</translation>
     </message>
     <message>
         <source>p90_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>p90_ms</translation>
     </message>
     <message>
         <source>mad_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>mad_ms</translation>
     </message>
     <message>
         <source>max_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>max_ms</translation>
     </message>
     <message>
         <source>cpu_median_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>cpu_median_ms</translation>
     </message>
     <message>
         <source>setup_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>setup_ms</translation>
+    </message>
+    <message>
+        <source>ms per homing step (features, matching, geometry, decision) with SIFT and ORB at 320x240 and 640x480 along the route</source>
+        <translation>ms pro Homing-Schritt (Merkmale, Matching, Geometrie, Entscheidung) mit SIFT und ORB bei 320x240 und 640x480 entlang der Route</translation>
+    </message>
+    <message>
+        <source>--world: %1 has nothing to measure for benchmark %2 (it needs a route with a leg longer than 0.75 m)</source>
+        <translation>--world: %1 bietet für Benchmark %2 nichts zu messen (er braucht eine Route mit einem Abschnitt länger als 0,75 m)</translation>
+    </message>
+    <message>
+        <source>medians per sample:</source>
+        <translation>Mediane pro Probe:</translation>
+    </message>
+    <message>
+        <source>matches</source>
+        <translation>Matches</translation>
+    </message>
+    <message>
+        <source>inliers</source>
+        <translation>Inlier</translation>
+    </message>
+    <message>
+        <source>extract_cpu_ms</source>
+        <translation>extract_cpu_ms</translation>
+    </message>
+    <message>
+        <source>match_cpu_ms</source>
+        <translation>match_cpu_ms</translation>
+    </message>
+    <message>
+        <source>geometry_cpu_ms</source>
+        <translation>geometry_cpu_ms</translation>
+    </message>
+    <message>
+        <source>decide_cpu_ms</source>
+        <translation>decide_cpu_ms</translation>
     </message>
 </context>
 <context>
     <name>CalibrateCommand</name>
     <message>
         <source>Calibrate a camera from chessboard images and write an OpenCV calibration file.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Kamera anhand von Schachbrettbildern kalibrieren und eine OpenCV-Kalibrierdatei schreiben.</translation>
     </message>
     <message>
         <source>The chessboard images: a pattern such as &apos;DIR/left*.jpg&apos; (quote it) or a folder.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Schachbrettbilder: ein Muster wie &apos;DIR/left*.jpg&apos; (in Anführungszeichen) oder ein Ordner.</translation>
     </message>
     <message>
         <source>pattern</source>
-        <translation type="unfinished"></translation>
+        <translation>Muster</translation>
     </message>
     <message>
         <source>Inner corners of the board, COLUMNSxROWS (default 9x6).</source>
-        <translation type="unfinished"></translation>
+        <translation>Innere Ecken des Bretts, SPALTENxZEILEN (Vorgabe 9x6).</translation>
     </message>
     <message>
         <source>WxH</source>
-        <translation type="unfinished"></translation>
+        <translation>BxH</translation>
     </message>
     <message>
         <source>Side of one square in metres (default 0.025).</source>
-        <translation type="unfinished"></translation>
+        <translation>Seitenlänge eines Feldes in Metern (Vorgabe 0,025).</translation>
     </message>
     <message>
         <source>metres</source>
-        <translation type="unfinished"></translation>
+        <translation>Meter</translation>
     </message>
     <message>
         <source>Keep fx = fy (OpenCV&apos;s CALIB_FIX_ASPECT_RATIO).</source>
-        <translation type="unfinished"></translation>
+        <translation>fx = fy festhalten (CALIB_FIX_ASPECT_RATIO von OpenCV).</translation>
     </message>
     <message>
         <source>The calibration file to write (YAML).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die zu schreibende Kalibrierdatei (YAML).</translation>
     </message>
     <message>
         <source>file</source>
-        <translation type="unfinished"></translation>
+        <translation>Datei</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--board: expected inner corners as COLUMNSxROWS (e.g. 9x6), got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--board: erwartet werden innere Ecken als SPALTENxZEILEN (z. B. 9x6), erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--images: no image matches &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--images: kein Bild passt zu &apos;%1&apos;</translation>
     </message>
     <message>
         <source>board found in %1 of %2 images</source>
-        <translation type="unfinished"></translation>
+        <translation>Brett in %1 von %2 Bildern gefunden</translation>
     </message>
     <message>
         <source>  %1: no board</source>
-        <translation type="unfinished"></translation>
+        <translation>  %1: kein Brett</translation>
     </message>
     <message>
         <source>  %1: %2 px%3</source>
-        <translation type="unfinished"></translation>
+        <translation>  %1: %2 px%3</translation>
     </message>
     <message>
         <source>  (bad view: much worse than the others)</source>
-        <translation type="unfinished"></translation>
+        <translation>  (schlechte Ansicht: deutlich schlechter als die anderen)</translation>
     </message>
     <message>
         <source>image %1×%2, fx %3 px, fy %4 px, cx %5 px, cy %6 px</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild %1×%2, fx %3 px, fy %4 px, cx %5 px, cy %6 px</translation>
     </message>
     <message>
         <source>distortion %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Verzeichnung %1</translation>
     </message>
     <message>
         <source>RMS reprojection error %1 px</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS-Rückprojektionsfehler %1 px</translation>
     </message>
     <message>
         <source>wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben</translation>
     </message>
 </context>
 <context>
     <name>Collision</name>
     <message>
         <source>wall %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Wand %1</translation>
     </message>
     <message>
         <source>door %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Tür %1</translation>
     </message>
     <message>
         <source>box %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Kiste %1</translation>
     </message>
 </context>
 <context>
@@ -258,652 +301,664 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <name>DriveCommand</name>
     <message>
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>keine</translation>
     </message>
     <message>
         <source>collision</source>
-        <translation type="unfinished"></translation>
+        <translation>Kollision</translation>
     </message>
     <message>
         <source>wheel drop</source>
-        <translation type="unfinished"></translation>
+        <translation>Rad abgesenkt</translation>
     </message>
     <message>
         <source>stall</source>
-        <translation type="unfinished"></translation>
+        <translation>blockiert</translation>
     </message>
     <message>
         <source>link lost</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung verloren</translation>
     </message>
     <message>
         <source>mode lost</source>
-        <translation type="unfinished"></translation>
+        <translation>Modus verloren</translation>
     </message>
     <message>
         <source>Drive a robot at a constant speed for a few seconds and print its odometry (a smoke test of the link).</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Roboter einige Sekunden mit konstanter Geschwindigkeit fahren und seine Odometrie ausgeben (ein Schnelltest der Verbindung).</translation>
     </message>
     <message>
         <source>The robot URI, e.g. create2:/dev/ttyUSB0, kobuki:/dev/ttyUSB0 or arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Roboter-URI, z. B. create2:/dev/ttyUSB0, kobuki:/dev/ttyUSB0 oder arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3.</translation>
     </message>
     <message>
         <source>Forward speed, m/s (default 0.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorwärtsgeschwindigkeit, m/s (Vorgabe 0,1).</translation>
     </message>
     <message>
         <source>Turn rate, degrees/s, &gt; 0 turns right (default 0).</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehrate, Grad/s, &gt; 0 dreht nach rechts (Vorgabe 0).</translation>
     </message>
     <message>
         <source>How long to drive, s (default 2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Fahrdauer, s (Vorgabe 2).</translation>
     </message>
     <message>
         <source>fault: %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehler: %1: %2</translation>
     </message>
     <message>
         <source>limit: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Begrenzung: %1</translation>
     </message>
     <message>
         <source>the robot on %1 does not answer</source>
-        <translation type="unfinished"></translation>
+        <translation>der Roboter an %1 antwortet nicht</translation>
     </message>
     <message>
         <source>interrupted: stopping</source>
-        <translation type="unfinished"></translation>
+        <translation>unterbrochen: wird angehalten</translation>
     </message>
     <message>
         <source>stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>angehalten</translation>
     </message>
     <message>
         <source>t=%1 s x=%2 m z=%3 m heading=%4 deg v=%5 m/s w=%6 deg/s</source>
-        <translation type="unfinished"></translation>
+        <translation>t=%1 s x=%2 m z=%3 m Richtung=%4 Grad v=%5 m/s w=%6 Grad/s</translation>
     </message>
 </context>
 <context>
     <name>EmulateCommand</name>
     <message>
         <source>Run a robot&apos;s firmware emulator on a pseudo-terminal and print its path.</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Firmware-Emulator eines Roboters auf einem Pseudoterminal starten und dessen Pfad ausgeben.</translation>
     </message>
     <message>
         <source>create2, kobuki or arduino.</source>
-        <translation type="unfinished"></translation>
+        <translation>create2, kobuki oder arduino.</translation>
     </message>
     <message>
         <source>Start at this world&apos;s route start (FILE or builtin:NAME).</source>
-        <translation type="unfinished"></translation>
+        <translation>Am Routenstart dieser Welt beginnen (DATEI oder builtin:NAME).</translation>
     </message>
     <message>
         <source>Also make this symlink to the pty, a path that stays the same.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zusätzlich diesen symbolischen Link auf das Pty anlegen, ein gleichbleibender Pfad.</translation>
     </message>
     <message>
         <source>Start with faults switched on: a comma-separated list of silence, garbage, bad-checksum, bump, wheel-drop.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit eingeschalteten Fehlern starten: eine durch Kommas getrennte Liste aus silence, garbage, bad-checksum, bump, wheel-drop.</translation>
     </message>
     <message>
         <source>give one protocol: create2, kobuki or arduino</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Protokoll angeben: create2, kobuki oder arduino</translation>
     </message>
     <message>
         <source>unknown protocol &apos;%1&apos; (known: create2, kobuki, arduino)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekanntes Protokoll &apos;%1&apos; (bekannt: create2, kobuki, arduino)</translation>
     </message>
     <message>
         <source>--fault: unknown fault &apos;%1&apos; (known: silence, garbage, bad-checksum, bump, wheel-drop)</source>
-        <translation type="unfinished"></translation>
+        <translation>--fault: unbekannter Fehler &apos;%1&apos; (bekannt: silence, garbage, bad-checksum, bump, wheel-drop)</translation>
     </message>
     <message>
         <source>try: retrace drive --robot %1:%2</source>
-        <translation type="unfinished"></translation>
+        <translation>Versuch: retrace drive --robot %1:%2</translation>
     </message>
     <message>
         <source>truth: x=%1 m z=%2 m heading=%3 deg</source>
-        <translation type="unfinished"></translation>
+        <translation>Ground Truth: x=%1 m z=%2 m Richtung=%3 Grad</translation>
     </message>
 </context>
 <context>
     <name>FirmwareEmulator</name>
     <message>
         <source>openpty failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>openpty fehlgeschlagen: %1</translation>
     </message>
     <message>
         <source>cannot make the link %1 to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>der Link %1 auf %2 kann nicht angelegt werden</translation>
     </message>
 </context>
 <context>
     <name>MotionEstimator</name>
     <message>
         <source>too few matches for the epipolar geometry</source>
-        <translation type="unfinished"></translation>
+        <translation>zu wenige Matches für die Epipolargeometrie</translation>
     </message>
     <message>
         <source>too few matches agree with one epipolar geometry</source>
-        <translation type="unfinished"></translation>
+        <translation>zu wenige Matches stimmen mit einer Epipolargeometrie überein</translation>
     </message>
     <message>
         <source>the epipolar geometry could not be estimated</source>
-        <translation type="unfinished"></translation>
+        <translation>die Epipolargeometrie konnte nicht geschätzt werden</translation>
     </message>
     <message>
         <source>the baseline is too short for a direction (the views differ by a rotation only)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Basislinie ist für eine Richtung zu kurz (die Ansichten unterscheiden sich nur durch eine Drehung)</translation>
     </message>
     <message>
         <source>the images (or the camera) differ in size</source>
-        <translation type="unfinished"></translation>
+        <translation>die Bilder (oder die Kameras) unterscheiden sich in der Größe</translation>
     </message>
     <message>
         <source>the feature sets are of different types</source>
-        <translation type="unfinished"></translation>
+        <translation>die Merkmalsmengen sind von unterschiedlichem Typ</translation>
     </message>
 </context>
 <context>
     <name>MvhParameters</name>
     <message>
         <source>%1: expected a number, got &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: erwartet wird eine Zahl, erhalten: &apos;%2&apos;</translation>
     </message>
     <message>
         <source>unknown parameter &apos;%1&apos; (known: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Parameter &apos;%1&apos; (bekannt: %2)</translation>
     </message>
 </context>
 <context>
     <name>PortsCommand</name>
     <message>
         <source>List the serial ports a robot can be plugged into.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die seriellen Schnittstellen auflisten, an die ein Roboter angeschlossen werden kann.</translation>
     </message>
     <message>
         <source>ports takes no argument</source>
-        <translation type="unfinished"></translation>
+        <translation>ports nimmt kein Argument</translation>
     </message>
     <message>
         <source>no serial ports found (pseudo-terminals from `retrace emulate` are not listed; use their /dev/pts/N path)</source>
-        <translation type="unfinished"></translation>
+        <translation>keine seriellen Schnittstellen gefunden (Pseudoterminals von `retrace emulate` werden nicht aufgeführt; ihren Pfad /dev/pts/N verwenden)</translation>
     </message>
 </context>
 <context>
     <name>RenderCommand</name>
     <message>
         <source>Render what the simulated camera sees at a pose.</source>
-        <translation type="unfinished"></translation>
+        <translation>Rendern, was die simulierte Kamera an einer Pose sieht.</translation>
     </message>
     <message>
         <source>The world file or builtin:NAME (required).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Weltdatei oder builtin:NAME (erforderlich).</translation>
     </message>
     <message>
         <source>The camera pose X,Z,HEADING in metres and degrees (heading 0 looks along +z, 90 along +x; required).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kamerapose X,Z,RICHTUNG in Metern und Grad (Richtung 0 blickt entlang +z, 90 entlang +x; erforderlich).</translation>
     </message>
     <message>
         <source>Simulated time in seconds: moves people, opens doors, sets the exposure gain and the noise (default 0).</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulierte Zeit in Sekunden: bewegt Personen, öffnet Türen, setzt Belichtungsverstärkung und Rauschen (Vorgabe 0).</translation>
     </message>
     <message>
         <source>Image width in pixels (default: the world camera&apos;s; give --height too).</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildbreite in Pixeln (Vorgabe: die der Weltkamera; auch --height angeben).</translation>
     </message>
     <message>
         <source>Image height in pixels (with --width).</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildhöhe in Pixeln (mit --width).</translation>
     </message>
     <message>
         <source>Render without sensor noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ohne Sensorrauschen rendern.</translation>
     </message>
     <message>
         <source>Write a colour image (default: the world camera&apos;s setting).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Farbbild schreiben (Vorgabe: Einstellung der Weltkamera).</translation>
     </message>
     <message>
         <source>The image file to write (.png, .jpg, .pgm; required).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die zu schreibende Bilddatei (.png, .jpg, .pgm; erforderlich).</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--pose: expected X,Z,HEADING (three numbers), got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--pose: erwartet wird X,Z,RICHTUNG (drei Zahlen), erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--width and --height go together</source>
-        <translation type="unfinished"></translation>
+        <translation>--width und --height gehören zusammen</translation>
     </message>
     <message>
         <source>--width and --height must be whole numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>--width und --height müssen ganze Zahlen sein</translation>
     </message>
     <message>
         <source>--out: cannot write images of type &apos;%1&apos; (use .png, .jpg or .pgm)</source>
-        <translation type="unfinished"></translation>
+        <translation>--out: Bilder vom Typ &apos;%1&apos; können nicht geschrieben werden (.png, .jpg oder .pgm verwenden)</translation>
     </message>
     <message>
         <source>--world: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--world: %1</translation>
     </message>
     <message>
         <source>cannot encode the image as %1</source>
-        <translation type="unfinished"></translation>
+        <translation>das Bild kann nicht als %1 kodiert werden</translation>
     </message>
     <message>
         <source>cannot write %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
         <source>%1: %2x%3 at (%4 m, %5 m, %6°), t = %7 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2x%3 bei (%4 m, %5 m, %6°), t = %7 s</translation>
     </message>
 </context>
 <context>
     <name>ReplayCommand</name>
     <message>
         <source>Replay a taught route in the simulator and report the waypoint errors.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine eingelernte Route im Simulator abfahren und die Wegpunktfehler ausgeben.</translation>
     </message>
     <message>
         <source>World file or builtin:NAME (default: the route&apos;s world).</source>
-        <translation type="unfinished"></translation>
+        <translation>Weltdatei oder builtin:NAME (Vorgabe: die Welt der Route).</translation>
     </message>
     <message>
         <source>world</source>
-        <translation type="unfinished"></translation>
+        <translation>Welt</translation>
     </message>
     <message>
         <source>Route folder (NAME.retrace).</source>
-        <translation type="unfinished"></translation>
+        <translation>Routenordner (NAME.retrace).</translation>
     </message>
     <message>
         <source>route</source>
-        <translation type="unfinished"></translation>
+        <translation>Route</translation>
     </message>
     <message>
         <source>mvh (default) or mvh-disp.</source>
-        <translation type="unfinished"></translation>
+        <translation>mvh (Vorgabe) oder mvh-disp.</translation>
     </message>
     <message>
         <source>method</source>
-        <translation type="unfinished"></translation>
+        <translation>Methode</translation>
     </message>
     <message>
         <source>Maximal replay speed (default 0.5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Maximale Wiedergabegeschwindigkeit (Vorgabe 0,5).</translation>
     </message>
     <message>
         <source>m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>m/s</translation>
     </message>
     <message>
         <source>Start pose (default: where the route was taught from).</source>
-        <translation type="unfinished"></translation>
+        <translation>Startpose (Vorgabe: der Ausgangspunkt beim Einlernen der Route).</translation>
     </message>
     <message>
         <source>x,z,heading</source>
-        <translation type="unfinished"></translation>
+        <translation>x,z,richtung</translation>
     </message>
     <message>
         <source>Seed of the odometry and sensor noise (default 1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Startwert des Odometrie- und Sensorrauschens (Vorgabe 1).</translation>
     </message>
     <message>
         <source>n</source>
-        <translation type="unfinished"></translation>
+        <translation>n</translation>
     </message>
     <message>
         <source>Folder for report.json and telemetry.csv.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ordner für report.json und telemetry.csv.</translation>
     </message>
     <message>
         <source>dir</source>
-        <translation type="unfinished"></translation>
+        <translation>ordner</translation>
     </message>
     <message>
         <source>Set an MVH parameter, e.g. arrival_dv_px=4 (repeatable).</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen MVH-Parameter setzen, z. B. arrival_dv_px=4 (wiederholbar).</translation>
     </message>
     <message>
         <source>name=value</source>
-        <translation type="unfinished"></translation>
+        <translation>name=wert</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--method: expected mvh or mvh-disp, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--method: erwartet wird mvh oder mvh-disp, erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--param: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--param: %1</translation>
     </message>
     <message>
         <source>--start: expected X,Z,HEADING in metres and degrees, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--start: erwartet wird X,Z,RICHTUNG in Metern und Grad, erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--world is required: the route names no world</source>
-        <translation type="unfinished"></translation>
+        <translation>--world ist erforderlich: die Route nennt keine Welt</translation>
     </message>
     <message>
         <source>--out: cannot create the folder %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>--out: der Ordner %1 kann nicht angelegt werden</translation>
     </message>
     <message>
         <source>success</source>
-        <translation type="unfinished"></translation>
+        <translation>Erfolg</translation>
     </message>
     <message>
         <source>failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>fehlgeschlagen: %1</translation>
     </message>
     <message>
         <source>duration %1 s, distance %2 m, collisions %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer %1 s, Strecke %2 m, Kollisionen %3</translation>
     </message>
     <message>
         <source>waypoint %1 (%2): not reached</source>
-        <translation type="unfinished"></translation>
+        <translation>Wegpunkt %1 (%2): nicht erreicht</translation>
     </message>
     <message>
         <source>waypoint %1 (%2): lateral %3 cm, forward %4 cm, heading %5 deg, at %6 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Wegpunkt %1 (%2): seitlich %3 cm, vorwärts %4 cm, Richtung %5 Grad, bei %6 s</translation>
     </message>
     <message>
         <source>waypoint %1 (%2): reached at %3 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Wegpunkt %1 (%2): erreicht bei %3 s</translation>
     </message>
     <message>
         <source>wrote %1 and %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 und %2 geschrieben</translation>
+    </message>
+    <message>
+        <source>Also record the run as a dataset in this new folder (docs/dataset-format.md), for replay-offline.</source>
+        <translation>Die Fahrt zusätzlich als Datensatz in diesem neuen Ordner aufzeichnen (docs/dataset-format.md), für replay-offline.</translation>
+    </message>
+    <message>
+        <source>--record: %1</source>
+        <translation>--record: %1</translation>
+    </message>
+    <message>
+        <source>recorded %1 frames (%2 dropped) in %3</source>
+        <translation>%1 Bilder aufgezeichnet (%2 verworfen) in %3</translation>
+    </message>
+    <message>
+        <source>warning: the recording stopped: %1</source>
+        <translation>Warnung: die Aufzeichnung wurde beendet: %1</translation>
     </message>
 </context>
 <context>
     <name>ReplayOfflineCommand</name>
     <message>
         <source>Run the homing core over a recorded dataset without driving; write its telemetry.</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Homing-Kern ohne Fahren über einen aufgezeichneten Datensatz laufen lassen; seine Telemetrie schreiben.</translation>
     </message>
     <message>
         <source>Recorded dataset folder (docs/dataset-format.md).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ordner des aufgezeichneten Datensatzes (docs/dataset-format.md).</translation>
     </message>
     <message>
         <source>dir</source>
-        <translation type="unfinished"></translation>
+        <translation>ordner</translation>
     </message>
     <message>
         <source>Route folder (NAME.retrace).</source>
-        <translation type="unfinished"></translation>
+        <translation>Routenordner (NAME.retrace).</translation>
     </message>
     <message>
         <source>route</source>
-        <translation type="unfinished"></translation>
+        <translation>Route</translation>
     </message>
     <message>
         <source>mvh (default) or mvh-disp.</source>
-        <translation type="unfinished"></translation>
+        <translation>mvh (Vorgabe) oder mvh-disp.</translation>
     </message>
     <message>
         <source>method</source>
-        <translation type="unfinished"></translation>
+        <translation>Methode</translation>
     </message>
     <message>
         <source>Accept a dataset camera of another resolution or calibration.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Folder for telemetry.csv and arrivals.csv.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Datensatzkamera mit anderer Auflösung oder Kalibrierung akzeptieren.</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--method: expected mvh or mvh-disp, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--method: erwartet wird mvh oder mvh-disp, erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>%1: the dataset holds no frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: der Datensatz enthält keine Bilder</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>--out: cannot create the folder %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--out: der Ordner %1 kann nicht angelegt werden</translation>
     </message>
     <message>
         <source>arrived at waypoint %1 at frame %2 (%3 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Wegpunkt %1 bei Bild %2 erreicht (%3 s)</translation>
     </message>
     <message>
         <source>%1 of %2 frames processed, final state %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 von %2 Bildern verarbeitet, Endzustand %3</translation>
     </message>
     <message>
-        <source>wrote %1 and %2</source>
-        <translation type="unfinished"></translation>
+        <source>Folder for telemetry.csv, arrivals.csv and the trajectories in TUM format (odometry.tum, ground_truth.tum).</source>
+        <translation>Ordner für telemetry.csv, arrivals.csv und die Trajektorien im TUM-Format (odometry.tum, ground_truth.tum).</translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation>%1 geschrieben</translation>
     </message>
 </context>
 <context>
     <name>RobotFactory</name>
     <message>
         <source>sim: takes no path, got &apos;%1&apos; in &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>sim: nimmt keinen Pfad, erhalten: &apos;%1&apos; in &apos;%2&apos;</translation>
     </message>
     <message>
         <source>&apos;%1&apos; needs a simulated world, and none is loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; braucht eine simulierte Welt, und keine ist geladen</translation>
     </message>
     <message>
         <source>&apos;%1&apos; names no serial port (e.g. %2:/dev/ttyUSB0)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; nennt keine serielle Schnittstelle (z. B. %2:/dev/ttyUSB0)</translation>
     </message>
     <message>
         <source>&apos;%1&apos; needs %2 (e.g. arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; braucht %2 (z. B. arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3)</translation>
     </message>
     <message>
         <source>bad value &apos;%1&apos; for %2 in &apos;%3&apos; (expected a number)</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiger Wert &apos;%1&apos; für %2 in &apos;%3&apos; (erwartet wird eine Zahl)</translation>
     </message>
     <message>
         <source>%1=%2 is out of range in &apos;%3&apos; (expected %4 to %5)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1=%2 liegt außerhalb des Bereichs in &apos;%3&apos; (erwartet: %4 bis %5)</translation>
     </message>
     <message>
         <source>bad value &apos;%1&apos; for %2 in &apos;%3&apos; (expected a whole number)</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiger Wert &apos;%1&apos; für %2 in &apos;%3&apos; (erwartet wird eine ganze Zahl)</translation>
     </message>
     <message>
         <source>unknown key &apos;%1&apos; for %2: (known: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Schlüssel &apos;%1&apos; für %2: (bekannt: %3)</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a robot URI (expected scheme:path?key=value, e.g. sim: or create2:/dev/ttyUSB0)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; ist keine Roboter-URI (erwartet: schema:pfad?schlüssel=wert, z. B. sim: oder create2:/dev/ttyUSB0)</translation>
     </message>
     <message>
         <source>bad robot scheme &apos;%1&apos; in &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiges Roboterschema &apos;%1&apos; in &apos;%2&apos;</translation>
     </message>
     <message>
         <source>bad query item &apos;%1&apos; in &apos;%2&apos; (expected key=value)</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiger Abfrageteil &apos;%1&apos; in &apos;%2&apos; (erwartet: schlüssel=wert)</translation>
     </message>
     <message>
         <source>key &apos;%1&apos; given twice in &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel &apos;%1&apos; zweimal angegeben in &apos;%2&apos;</translation>
     </message>
     <message>
         <source>unknown robot scheme &apos;%1&apos; (known: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekanntes Roboterschema &apos;%1&apos; (bekannt: %2)</translation>
     </message>
 </context>
 <context>
     <name>RouteCommand</name>
     <message>
         <source>Check a route folder (route check R) or list its waypoints (route info R).</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Routenordner prüfen (route check R) oder seine Wegpunkte auflisten (route info R).</translation>
     </message>
     <message>
         <source>check: validate the route and print a summary; info: list the waypoints.</source>
-        <translation type="unfinished"></translation>
+        <translation>check: die Route prüfen und eine Zusammenfassung ausgeben; info: die Wegpunkte auflisten.</translation>
     </message>
     <message>
         <source>The route folder (NAME.retrace).</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Routenordner (NAME.retrace).</translation>
     </message>
     <message numerus="yes">
         <source>expected &apos;check ROUTE&apos; or &apos;info ROUTE&apos;, got %n argument(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>erwartet wird &apos;check ROUTE&apos; oder &apos;info ROUTE&apos;, erhalten: %n Argument</numerusform>
+            <numerusform>erwartet wird &apos;check ROUTE&apos; oder &apos;info ROUTE&apos;, erhalten: %n Argumente</numerusform>
         </translation>
     </message>
     <message>
         <source>unknown action &apos;%1&apos;; expected check or info</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte Aktion &apos;%1&apos;; erwartet wird check oder info</translation>
     </message>
     <message>
         <source>note: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Hinweis: %1</translation>
     </message>
     <message>
         <source>route:         %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Route:         %1 (%2)</translation>
     </message>
     <message>
         <source>created:       %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erstellt:      %1</translation>
     </message>
     <message>
         <source>camera:        %1x%2 px, fx %3 px, fy %4 px, cx %5 px, cy %6 px, k1 %7, k2 %8</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera:        %1x%2 px, fx %3 px, fy %4 px, cx %5 px, cy %6 px, k1 %7, k2 %8</translation>
     </message>
     <message>
         <source>features:      %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Merkmale:      %1</translation>
     </message>
     <message>
         <source>world:         %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Welt:          %1</translation>
     </message>
     <message>
         <source>teaching:      %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Einlernen:     %1</translation>
     </message>
     <message>
         <source>waypoints:     %1 (%2 intermediate, %3 stop, %4 final)</source>
-        <translation type="unfinished"></translation>
+        <translation>Wegpunkte:     %1 (%2 Zwischenpunkte, %3 Halt, %4 Ziel)</translation>
     </message>
     <message>
         <source>taught length: %1 m (odometry), over %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Lernstrecke:   %1 m (Odometrie), in %2 s</translation>
     </message>
     <message>
         <source>feature cache: empty (%1; built on first use)</source>
-        <translation type="unfinished"></translation>
+        <translation>Merkmalscache: leer (%1; wird bei der ersten Nutzung angelegt)</translation>
     </message>
     <message>
         <source>feature cache: %1 of %2 images (%3; parameters: %4)</source>
-        <translation type="unfinished"></translation>
+        <translation>Merkmalscache: %1 von %2 Bildern (%3; Parameter: %4)</translation>
     </message>
     <message>
         <source>notes:         %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Notizen:       %1</translation>
     </message>
     <message>
         <source>warning: the route has no final waypoint; a replay will not align the heading at its end</source>
-        <translation type="unfinished"></translation>
+        <translation>Warnung: die Route hat keinen Zielwegpunkt; eine Wiedergabe richtet an ihrem Ende die Richtung nicht aus</translation>
     </message>
     <message numerus="yes">
         <source>%1: %n waypoint(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1: %n Wegpunkt</numerusform>
+            <numerusform>%1: %n Wegpunkte</numerusform>
         </translation>
     </message>
     <message>
         <source>odometry %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Odometrie %1</translation>
     </message>
     <message>
         <source>truth %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Ground Truth %1</translation>
     </message>
     <message>
         <source>t %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>t %1 s</translation>
     </message>
     <message>
         <source>poses are (x_m, z_m, heading_deg)</source>
-        <translation type="unfinished"></translation>
+        <translation>Posen sind (x_m, z_m, heading_deg)</translation>
     </message>
 </context>
 <context>
     <name>RouteJournal</name>
     <message>
         <source>the journal is already open</source>
-        <translation type="unfinished"></translation>
+        <translation>das Journal ist bereits geöffnet</translation>
     </message>
     <message>
         <source>already exists; recover or discard it first</source>
-        <translation type="unfinished"></translation>
+        <translation>existiert bereits; zuerst wiederherstellen oder verwerfen</translation>
     </message>
     <message>
         <source>cannot create: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht angelegt werden: %1</translation>
     </message>
     <message>
         <source>the journal is not open</source>
-        <translation type="unfinished"></translation>
+        <translation>das Journal ist nicht geöffnet</translation>
     </message>
     <message>
         <source>the image cannot be encoded as PNG</source>
-        <translation type="unfinished"></translation>
+        <translation>das Bild kann nicht als PNG kodiert werden</translation>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht geschrieben werden: %1</translation>
     </message>
     <message>
         <source>no such waypoint</source>
-        <translation type="unfinished"></translation>
+        <translation>kein solcher Wegpunkt</translation>
     </message>
     <message>
         <source>cannot remove %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht entfernt werden: %2</translation>
     </message>
     <message>
         <source>cannot remove: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht entfernt werden: %1</translation>
     </message>
     <message numerus="yes">
         <source>recovered %n waypoint(s) from the autosave %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Wegpunkt aus der automatischen Sicherung %1 wiederhergestellt</numerusform>
+            <numerusform>%n Wegpunkte aus der automatischen Sicherung %1 wiederhergestellt</numerusform>
         </translation>
     </message>
 </context>
@@ -911,1355 +966,1466 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <name>RouteJson</name>
     <message>
         <source>null</source>
-        <translation type="unfinished"></translation>
+        <translation>null</translation>
     </message>
     <message>
         <source>a boolean (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Wahrheitswert (%1)</translation>
     </message>
     <message>
         <source>a number (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Zahl (%1)</translation>
     </message>
     <message>
         <source>a string (&quot;%1&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Zeichenkette (&quot;%1&quot;)</translation>
     </message>
     <message>
         <source>an array</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Array</translation>
     </message>
     <message>
         <source>an object</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Objekt</translation>
     </message>
     <message>
         <source>nothing</source>
-        <translation type="unfinished"></translation>
+        <translation>nichts</translation>
     </message>
     <message>
         <source>unknown key (allowed here: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Schlüssel (hier erlaubt: %1)</translation>
     </message>
     <message>
         <source>required key is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>erforderlicher Schlüssel fehlt</translation>
     </message>
     <message>
         <source>expected a number, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine Zahl, erhalten: %1</translation>
     </message>
     <message>
         <source>expected an integer, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine ganze Zahl, erhalten: %1</translation>
     </message>
     <message>
         <source>expected a string, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine Zeichenkette, erhalten: %1</translation>
     </message>
     <message>
         <source>expected an object, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein Objekt, erhalten: %1</translation>
     </message>
     <message>
         <source>expected %1, got %2: waypoints must be listed in order with indices 0, 1, 2, ...</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird %1, erhalten: %2: Wegpunkte müssen der Reihe nach mit den Indizes 0, 1, 2, ... aufgeführt sein</translation>
     </message>
     <message>
         <source>expected &quot;intermediate&quot;, &quot;stop&quot; or &quot;final&quot;, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird &quot;intermediate&quot;, &quot;stop&quot; oder &quot;final&quot;, erhalten: &quot;%1&quot;</translation>
     </message>
     <message>
         <source>expected a relative path inside the route folder, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein relativer Pfad innerhalb des Routenordners, erhalten: &quot;%1&quot;</translation>
     </message>
     <message>
         <source>must be a finite number</source>
-        <translation type="unfinished"></translation>
+        <translation>muss eine endliche Zahl sein</translation>
     </message>
     <message>
         <source>the image is empty</source>
-        <translation type="unfinished"></translation>
+        <translation>das Bild ist leer</translation>
     </message>
     <message>
         <source>expected an 8-bit grey or BGR image, got %1 channel(s) of %2 bits</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein 8-Bit-Grau- oder BGR-Bild, erhalten: %1 Kanal/Kanäle mit %2 Bit</translation>
     </message>
     <message>
         <source>the image is %1x%2 but the camera is %3x%4</source>
-        <translation type="unfinished"></translation>
+        <translation>das Bild ist %1x%2, die Kamera aber %3x%4</translation>
     </message>
     <message>
         <source>not valid JSON at line %1, column %2 (byte %3 of %4): %5</source>
-        <translation type="unfinished"></translation>
+        <translation>kein gültiges JSON in Zeile %1, Spalte %2 (Byte %3 von %4): %5</translation>
     </message>
     <message>
         <source>expected a JSON object</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein JSON-Objekt</translation>
     </message>
     <message>
         <source>expected &quot;%1&quot;, got &quot;%2&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird &quot;%1&quot;, erhalten: &quot;%2&quot;</translation>
     </message>
     <message>
         <source>version %1 is not supported; this build reads version %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Version %1 wird nicht unterstützt; dieser Build liest Version %2</translation>
     </message>
     <message>
         <source>expected an ISO 8601 date and time such as &quot;2024-05-01T12:00:00Z&quot;, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet werden Datum und Uhrzeit nach ISO 8601, etwa &quot;2024-05-01T12:00:00Z&quot;, erhalten: &quot;%1&quot;</translation>
     </message>
     <message>
         <source>expected &quot;sift&quot;, &quot;orb&quot; or &quot;akaze&quot;, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird &quot;sift&quot;, &quot;orb&quot; oder &quot;akaze&quot;, erhalten: &quot;%1&quot;</translation>
     </message>
     <message>
         <source>expected an array, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein Array, erhalten: %1</translation>
     </message>
     <message>
         <source>the route has no name</source>
-        <translation type="unfinished"></translation>
+        <translation>die Route hat keinen Namen</translation>
     </message>
     <message>
         <source>not a valid date and time</source>
-        <translation type="unfinished"></translation>
+        <translation>kein gültiges Datum mit Uhrzeit</translation>
     </message>
     <message>
         <source>the resolution %1x%2 is not positive</source>
-        <translation type="unfinished"></translation>
+        <translation>die Auflösung %1x%2 ist nicht positiv</translation>
     </message>
     <message>
         <source>must be positive, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>muss positiv sein, erhalten: %1</translation>
     </message>
     <message>
         <source>expected a number, string or boolean, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine Zahl, eine Zeichenkette oder ein Wahrheitswert, erhalten: %1</translation>
     </message>
     <message>
         <source>the route has no waypoints</source>
-        <translation type="unfinished"></translation>
+        <translation>die Route hat keine Wegpunkte</translation>
     </message>
     <message>
         <source>only the last waypoint (%1) may be &quot;final&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>nur der letzte Wegpunkt (%1) darf &quot;final&quot; sein</translation>
     </message>
     <message>
         <source>expected a time of 0 s or later, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine Zeit ab 0 s, erhalten: %1</translation>
     </message>
     <message>
         <source>%1 s is earlier than the %2 s of waypoint %3; timestamps must not decrease</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s liegt vor den %2 s von Wegpunkt %3; Zeitstempel dürfen nicht abnehmen</translation>
     </message>
 </context>
 <context>
     <name>RouteStorage</name>
     <message>
         <source>the route is missing and its backup %1 from an interrupted save cannot be moved back: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>die Route fehlt, und ihre Sicherung %1 aus einem unterbrochenen Speichervorgang kann nicht zurückverschoben werden: %2</translation>
     </message>
     <message>
         <source>%1: recovered the last good copy from the backup of an interrupted save</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: die letzte gute Kopie aus der Sicherung eines unterbrochenen Speichervorgangs wiederhergestellt</translation>
     </message>
     <message>
         <source>the route folder does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>der Routenordner existiert nicht</translation>
     </message>
     <message>
         <source> (a backup exists: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation> (eine Sicherung existiert: %1)</translation>
     </message>
     <message>
         <source> (an unfinished save left %1, which is not a complete route)</source>
-        <translation type="unfinished"></translation>
+        <translation> (ein unvollständiger Speichervorgang hinterließ %1, das keine vollständige Route ist)</translation>
     </message>
     <message>
         <source>not a folder; a route is a NAME.retrace folder with route.json and images/</source>
-        <translation type="unfinished"></translation>
+        <translation>kein Ordner; eine Route ist ein Ordner NAME.retrace mit route.json und images/</translation>
     </message>
     <message>
         <source>%1: ignored %2, left by an interrupted save; the next save removes it</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 ignoriert, von einem unterbrochenen Speichervorgang hinterlassen; das nächste Speichern entfernt es</translation>
     </message>
     <message>
         <source>the file does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>die Datei existiert nicht</translation>
     </message>
     <message>
         <source>cannot be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht gelesen werden: %1</translation>
     </message>
     <message>
         <source>the image file &quot;%1&quot; does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>die Bilddatei &quot;%1&quot; existiert nicht</translation>
     </message>
     <message>
         <source>not a readable image (%1 bytes; expected a PNG file)</source>
-        <translation type="unfinished"></translation>
+        <translation>kein lesbares Bild (%1 Byte; erwartet wird eine PNG-Datei)</translation>
     </message>
     <message>
         <source>cannot save: the folder %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>Speichern nicht möglich: der Ordner %1 existiert nicht</translation>
     </message>
     <message>
         <source>cannot save: a file of that name is in the way</source>
-        <translation type="unfinished"></translation>
+        <translation>Speichern nicht möglich: eine Datei gleichen Namens steht im Weg</translation>
     </message>
     <message>
         <source>cannot remove %1, left by an interrupted save: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, von einem unterbrochenen Speichervorgang hinterlassen, kann nicht entfernt werden: %2</translation>
     </message>
     <message>
         <source>cannot remove %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht entfernt werden: %2</translation>
     </message>
     <message>
         <source>; the previous copy is unchanged</source>
-        <translation type="unfinished"></translation>
+        <translation>; die vorherige Kopie ist unverändert</translation>
     </message>
     <message>
         <source>cannot create the temporary folder: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>der temporäre Ordner kann nicht angelegt werden: %1</translation>
     </message>
     <message>
         <source>cannot find a free temporary folder name</source>
-        <translation type="unfinished"></translation>
+        <translation>kein freier Name für einen temporären Ordner gefunden</translation>
     </message>
     <message>
         <source>cannot create: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht angelegt werden: %1</translation>
     </message>
     <message>
         <source>cannot link or copy %1 here: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann hier nicht verlinkt oder kopiert werden: %2</translation>
     </message>
     <message>
         <source>the image cannot be encoded as PNG</source>
-        <translation type="unfinished"></translation>
+        <translation>das Bild kann nicht als PNG kodiert werden</translation>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht geschrieben werden: %1</translation>
     </message>
     <message>
         <source>cannot move the previous copy aside to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>die vorherige Kopie kann nicht nach %1 beiseitegelegt werden: %2</translation>
     </message>
     <message>
         <source>cannot move the new copy %1 into place: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>die neue Kopie %1 kann nicht an ihren Platz verschoben werden: %2</translation>
     </message>
     <message>
         <source>; the previous copy is in %1 (%2) and the next load moves it back</source>
-        <translation type="unfinished"></translation>
+        <translation>; die vorherige Kopie liegt in %1 (%2), und das nächste Laden verschiebt sie zurück</translation>
     </message>
     <message>
         <source>cannot remove the previous copy %1: %2; the next save removes it</source>
-        <translation type="unfinished"></translation>
+        <translation>die vorherige Kopie %1 kann nicht entfernt werden: %2; das nächste Speichern entfernt sie</translation>
+    </message>
+</context>
+<context>
+    <name>SerialDialect</name>
+    <message>
+        <source>%1 bad checksums, %2 bytes skipped so far</source>
+        <translation>bisher %1 fehlerhafte Prüfsummen, %2 Byte übersprungen</translation>
     </message>
 </context>
 <context>
     <name>SimTeach</name>
     <message>
         <source>%1: the world has no route to teach</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: die Welt hat keine Route zum Einlernen</translation>
     </message>
     <message>
         <source>the camera did not open: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
     </message>
     <message>
         <source>the camera gave no frame</source>
-        <translation type="unfinished"></translation>
+        <translation>die Kamera lieferte kein Bild</translation>
     </message>
     <message>
         <source>teaching stopped: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Einlernen abgebrochen: %1</translation>
     </message>
     <message>
         <source>teaching did not finish within %1 s of simulated time</source>
-        <translation type="unfinished"></translation>
+        <translation>das Einlernen wurde nicht innerhalb von %1 s simulierter Zeit fertig</translation>
     </message>
 </context>
 <context>
     <name>TeachCommand</name>
     <message>
         <source>Teach a simulated world&apos;s route with the scripted operator and save it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Route einer simulierten Welt mit dem geskripteten Bediener einlernen und speichern.</translation>
     </message>
     <message>
         <source>World file or builtin:NAME.</source>
-        <translation type="unfinished"></translation>
+        <translation>Weltdatei oder builtin:NAME.</translation>
     </message>
     <message>
         <source>world</source>
-        <translation type="unfinished"></translation>
+        <translation>Welt</translation>
     </message>
     <message>
         <source>Route folder to write (NAME.retrace).</source>
-        <translation type="unfinished"></translation>
+        <translation>Zu schreibender Routenordner (NAME.retrace).</translation>
     </message>
     <message>
         <source>route</source>
-        <translation type="unfinished"></translation>
+        <translation>Route</translation>
     </message>
     <message>
         <source>Teaching speed (default 0.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Geschwindigkeit beim Einlernen (Vorgabe 0,1).</translation>
     </message>
     <message>
         <source>m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>m/s</translation>
     </message>
     <message>
         <source>Teaching turn rate (default 4).</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehrate beim Einlernen (Vorgabe 4).</translation>
     </message>
     <message>
         <source>deg/s</source>
-        <translation type="unfinished"></translation>
+        <translation>Grad/s</translation>
     </message>
     <message>
         <source>sift (default), orb or akaze.</source>
-        <translation type="unfinished"></translation>
+        <translation>sift (Vorgabe), orb oder akaze.</translation>
     </message>
     <message>
         <source>type</source>
-        <translation type="unfinished"></translation>
+        <translation>typ</translation>
     </message>
     <message>
         <source>Seed of the odometry noise (default 1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Startwert des Odometrierauschens (Vorgabe 1).</translation>
     </message>
     <message>
         <source>n</source>
-        <translation type="unfinished"></translation>
+        <translation>n</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--features: expected sift, orb or akaze, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--features: erwartet wird sift, orb oder akaze, erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--out: the folder %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>--out: der Ordner %1 existiert nicht</translation>
     </message>
     <message>
         <source>taught %1 waypoints (%2 intermediate, %3 stop, %4 final), %5 m, in %6 s of simulated time</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Wegpunkte eingelernt (%2 Zwischenpunkte, %3 Halt, %4 Ziel), %5 m, in %6 s simulierter Zeit</translation>
     </message>
     <message>
         <source>saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 gespeichert</translation>
     </message>
 </context>
 <context>
     <name>TextureGenerator</name>
     <message>
         <source>%1: cannot read the image</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: das Bild kann nicht gelesen werden</translation>
     </message>
 </context>
 <context>
     <name>WorldCommand</name>
     <message>
         <source>Check a world file, list the built-in worlds or draw a map of a world.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Weltdatei prüfen, die eingebauten Welten auflisten oder eine Karte einer Welt zeichnen.</translation>
     </message>
     <message>
         <source>check FILE|builtin:NAME: validate and summarise a world; list: the built-in worlds; map: draw a top-down map.</source>
-        <translation type="unfinished"></translation>
+        <translation>check DATEI|builtin:NAME: eine Welt prüfen und zusammenfassen; list: die eingebauten Welten; map: eine Draufsicht-Karte zeichnen.</translation>
     </message>
     <message>
         <source>The world file or builtin:NAME (check).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Weltdatei oder builtin:NAME (check).</translation>
     </message>
     <message>
         <source>give an action: check, list or map</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Aktion angeben: check, list oder map</translation>
     </message>
     <message>
         <source>list takes no argument</source>
-        <translation type="unfinished"></translation>
+        <translation>list nimmt kein Argument</translation>
     </message>
     <message>
         <source>unknown action &apos;%1&apos; (expected check, list or map)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte Aktion &apos;%1&apos; (erwartet: check, list oder map)</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>give the world once, as argument or with --world</source>
-        <translation type="unfinished"></translation>
+        <translation>die Welt nur einmal angeben, als Argument oder mit --world</translation>
     </message>
     <message>
         <source>%1 needs a world: FILE or builtin:NAME</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 braucht eine Welt: DATEI oder builtin:NAME</translation>
     </message>
     <message>
         <source>world: %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Welt: %1 (%2)</translation>
     </message>
     <message>
         <source>walls: %1, boxes: %2, actors: %3, doors: %4, markers: %5, lighting keys: %6</source>
-        <translation type="unfinished"></translation>
+        <translation>Wände: %1, Kisten: %2, Akteure: %3, Türen: %4, Marker: %5, Lichtstützpunkte: %6</translation>
     </message>
     <message>
         <source>route: %1 m, waypoints: %2, start (%3, %4) heading %5 deg</source>
-        <translation type="unfinished"></translation>
+        <translation>Route: %1 m, Wegpunkte: %2, Start (%3, %4) Richtung %5 Grad</translation>
     </message>
     <message>
         <source>route: none</source>
-        <translation type="unfinished"></translation>
+        <translation>Route: keine</translation>
     </message>
     <message>
         <source>bounding box: x %1 .. %2 m, z %3 .. %4 m (%5 x %6 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Begrenzungsrahmen: x %1 .. %2 m, z %3 .. %4 m (%5 x %6 m)</translation>
     </message>
     <message>
         <source>camera: %1x%2 px, %3 x %4 deg; ceiling %5 m</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera: %1x%2 px, %3 x %4 Grad; Decke %5 m</translation>
     </message>
     <message>
         <source> (route %1 m, waypoints: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation> (Route %1 m, Wegpunkte: %2)</translation>
     </message>
     <message>
         <source>map needs --out FILE.png</source>
-        <translation type="unfinished"></translation>
+        <translation>map braucht --out DATEI.png</translation>
     </message>
     <message>
         <source>%1: the map is written as PNG; name it *.png</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: die Karte wird als PNG geschrieben; bitte *.png benennen</translation>
     </message>
     <message>
         <source>--scale-px-per-m: expected a number from %1 to %2 (got &apos;%3&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>--scale-px-per-m: erwartet wird eine Zahl von %1 bis %2 (erhalten: &apos;%3&apos;)</translation>
     </message>
     <message>
         <source>the map would be %1x%2 px (at most %3 on a side); lower --scale-px-per-m</source>
-        <translation type="unfinished"></translation>
+        <translation>die Karte wäre %1x%2 px groß (höchstens %3 je Seite); --scale-px-per-m verringern</translation>
     </message>
     <message>
         <source>could not encode the map as PNG</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot write: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>die Karte konnte nicht als PNG kodiert werden</translation>
     </message>
     <message>
         <source>wrote %1 (%2x%3 px)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben (%2x%3 px)</translation>
     </message>
     <message>
         <source>The world: FILE or builtin:NAME.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Welt: DATEI oder builtin:NAME.</translation>
     </message>
     <message>
         <source>world</source>
-        <translation type="unfinished"></translation>
+        <translation>Welt</translation>
     </message>
     <message>
         <source>Where to write the map (PNG).</source>
-        <translation type="unfinished"></translation>
+        <translation>Wohin die Karte geschrieben wird (PNG).</translation>
     </message>
     <message>
         <source>file</source>
-        <translation type="unfinished"></translation>
+        <translation>Datei</translation>
     </message>
     <message>
         <source>Pixels per metre of the map (default 40).</source>
-        <translation type="unfinished"></translation>
+        <translation>Pixel pro Meter der Karte (Vorgabe 40).</translation>
     </message>
     <message>
         <source>N</source>
-        <translation type="unfinished"></translation>
+        <translation>N</translation>
     </message>
 </context>
 <context>
     <name>WorldLoader</name>
     <message>
         <source>null</source>
-        <translation type="unfinished"></translation>
+        <translation>null</translation>
     </message>
     <message>
         <source>true or false</source>
-        <translation type="unfinished"></translation>
+        <translation>true oder false</translation>
     </message>
     <message>
         <source>a number</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Zahl</translation>
     </message>
     <message>
         <source>a string</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Zeichenkette</translation>
     </message>
     <message>
         <source>an array</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Array</translation>
     </message>
     <message>
         <source>an object</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Objekt</translation>
     </message>
     <message>
         <source>nothing</source>
-        <translation type="unfinished"></translation>
+        <translation>nichts</translation>
     </message>
     <message>
         <source>expected a number, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine Zahl, erhalten: %1</translation>
     </message>
     <message>
         <source>expected a finite number</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine endliche Zahl</translation>
     </message>
     <message>
         <source>must be positive (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>muss positiv sein (erhalten: %1)</translation>
     </message>
     <message>
         <source>must be at most %1 (got %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>darf höchstens %1 sein (erhalten: %2)</translation>
     </message>
     <message>
         <source>must not be negative (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>darf nicht negativ sein (erhalten: %1)</translation>
     </message>
     <message>
         <source>must be between %1 and %2 (got %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>muss zwischen %1 und %2 liegen (erhalten: %3)</translation>
     </message>
     <message>
         <source>must be greater than %1 and less than %2 (got %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>muss größer als %1 und kleiner als %2 sein (erhalten: %3)</translation>
     </message>
     <message>
         <source>expected a whole number, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine ganze Zahl, erhalten: %1</translation>
     </message>
     <message>
         <source>expected a whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine ganze Zahl (erhalten: %1)</translation>
     </message>
     <message>
         <source>expected a string, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine Zeichenkette, erhalten: %1</translation>
     </message>
     <message>
         <source>expected true or false, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird true oder false, erhalten: %1</translation>
     </message>
     <message>
         <source>expected an array of %1 numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein Array aus %1 Zahlen</translation>
     </message>
     <message>
         <source>expected an array, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein Array, erhalten: %1</translation>
     </message>
     <message>
         <source>expected an object, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein Objekt, erhalten: %1</translation>
     </message>
     <message>
         <source>unknown key (expected one of: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Schlüssel (erwartet wird einer von: %1)</translation>
     </message>
     <message>
         <source>required key is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>erforderlicher Schlüssel fehlt</translation>
     </message>
     <message>
         <source>must not be empty</source>
-        <translation type="unfinished"></translation>
+        <translation>darf nicht leer sein</translation>
     </message>
     <message>
         <source>required key is missing; a world file starts with &quot;format&quot;: &quot;retrace-world&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>erforderlicher Schlüssel fehlt; eine Weltdatei beginnt mit &quot;format&quot;: &quot;retrace-world&quot;</translation>
     </message>
     <message>
         <source>expected &quot;retrace-world&quot; (got &quot;%1&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird &quot;retrace-world&quot; (erhalten: &quot;%1&quot;)</translation>
     </message>
     <message>
         <source>version %1 is not supported (this Retrace reads version %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Version %1 wird nicht unterstützt (dieses Retrace liest Version %2)</translation>
     </message>
     <message>
         <source>repeat_of is allowed on a wall&apos;s texture only</source>
-        <translation type="unfinished"></translation>
+        <translation>repeat_of ist nur bei der Textur einer Wand erlaubt</translation>
     </message>
     <message>
         <source>a texture with repeat_of takes no other key (it is a copy of the other wall&apos;s texture)</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Textur mit repeat_of nimmt keinen weiteren Schlüssel (sie ist eine Kopie der Textur der anderen Wand)</translation>
     </message>
     <message>
         <source>unknown texture kind &quot;%1&quot; (expected one of: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte Texturart &quot;%1&quot; (erwartet wird eine von: %2)</translation>
     </message>
     <message>
         <source>path is only for textures of kind &quot;image&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>path gibt es nur für Texturen der Art &quot;image&quot;</translation>
     </message>
     <message>
         <source>image file %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilddatei %1 existiert nicht</translation>
     </message>
     <message>
         <source>image file %1 is not a readable file</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilddatei %1 ist keine lesbare Datei</translation>
     </message>
     <message>
         <source>%1 is not an image file that can be read</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ist keine lesbare Bilddatei</translation>
     </message>
     <message>
         <source>%1 m is not below the ceiling (%2 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m liegt nicht unter der Decke (%2 m)</translation>
     </message>
     <message>
         <source>%1 m is above the ceiling (%2 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m liegt über der Decke (%2 m)</translation>
     </message>
     <message>
         <source>the wall has no length (to equals from)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Wand hat keine Länge (to gleich from)</translation>
     </message>
     <message>
         <source>wall %1 does not exist (the world has %2 walls)</source>
-        <translation type="unfinished"></translation>
+        <translation>Wand %1 existiert nicht (die Welt hat %2 Wände)</translation>
     </message>
     <message>
         <source>a wall cannot repeat its own texture</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Wand kann nicht ihre eigene Textur wiederholen</translation>
     </message>
     <message>
         <source>wall %1 itself repeats wall %2; name wall %2 here (no chains of repeat_of)</source>
-        <translation type="unfinished"></translation>
+        <translation>Wand %1 wiederholt selbst Wand %2; hier Wand %2 angeben (keine Ketten von repeat_of)</translation>
     </message>
     <message>
         <source>unknown actor kind &quot;%1&quot; (expected: person)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte Akteurart &quot;%1&quot; (erwartet: person)</translation>
     </message>
     <message>
         <source>expected at least one point</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird mindestens ein Punkt</translation>
     </message>
     <message>
         <source>the door (from %1 m to %2 m along the wall) does not fit in wall %3, which is %4 m long</source>
-        <translation type="unfinished"></translation>
+        <translation>die Tür (von %1 m bis %2 m entlang der Wand) passt nicht in Wand %3, die %4 m lang ist</translation>
     </message>
     <message>
         <source>%1 m is higher than wall %2 (%3 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m ist höher als Wand %2 (%3 m)</translation>
     </message>
     <message>
         <source>the door overlaps doors[%1] on wall %2</source>
-        <translation type="unfinished"></translation>
+        <translation>die Tür überlappt doors[%1] an Wand %2</translation>
     </message>
     <message>
         <source>times must increase: %1 s is not after the previous key&apos;s %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeiten müssen zunehmen: %1 s liegt nicht nach den %2 s des vorherigen Stützpunkts</translation>
     </message>
     <message>
         <source>the first waypoint is the start position</source>
-        <translation type="unfinished"></translation>
+        <translation>der erste Wegpunkt ist die Startposition</translation>
     </message>
     <message>
         <source>repeats the previous waypoint</source>
-        <translation type="unfinished"></translation>
+        <translation>wiederholt den vorherigen Wegpunkt</translation>
     </message>
     <message>
         <source>expected at least one waypoint</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird mindestens ein Wegpunkt</translation>
     </message>
     <message>
         <source>invalid JSON at offset %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiges JSON an Position %1: %2</translation>
     </message>
     <message>
         <source>expected a JSON object at the top level</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein JSON-Objekt auf oberster Ebene</translation>
     </message>
     <message>
         <source>no built-in world of this name (there are: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>keine eingebaute Welt dieses Namens (vorhanden sind: %1)</translation>
     </message>
     <message>
         <source>no such file</source>
-        <translation type="unfinished"></translation>
+        <translation>keine solche Datei</translation>
     </message>
     <message>
         <source>not a file</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Datei</translation>
     </message>
     <message>
         <source>the file is too large for a world (%1 bytes; at most %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Datei ist für eine Welt zu groß (%1 Byte; höchstens %2)</translation>
     </message>
     <message>
         <source>cannot read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht gelesen werden: %1</translation>
     </message>
 </context>
 <context>
     <name>cv</name>
     <message>
         <source>%1: no such file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine solche Datei</translation>
     </message>
     <message>
         <source>%1: cannot be read</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kann nicht gelesen werden</translation>
     </message>
     <message>
         <source>%1: not a readable image</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein lesbares Bild</translation>
     </message>
 </context>
 <context>
     <name>homing</name>
     <message>
         <source>the camera did not open: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
     </message>
     <message>
         <source>the camera gave no frame</source>
-        <translation type="unfinished"></translation>
+        <translation>die Kamera lieferte kein Bild</translation>
     </message>
     <message>
         <source>lost at waypoint %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>verloren bei Wegpunkt %1: %2</translation>
     </message>
     <message>
         <source>collision: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Kollision: %1</translation>
     </message>
     <message>
         <source>timed out after %1 s at waypoint %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeitüberschreitung nach %1 s bei Wegpunkt %2</translation>
     </message>
 </context>
 <context>
     <name>retrace::app::MatchCommand</name>
     <message>
         <source>Match two images: matches, inliers, direction φ, yaw, mean |Δu| and |Δv|.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zwei Bilder abgleichen: Matches, Inlier, Richtung φ, Gierwinkel, mittleres |Δu| und |Δv|.</translation>
     </message>
     <message>
         <source>The current view (camera 1), an image file.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die aktuelle Ansicht (Kamera 1), eine Bilddatei.</translation>
     </message>
     <message>
         <source>The reference view (camera 2), the same size. φ &gt; 0: B was taken to the right of A.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Referenzansicht (Kamera 2), gleich groß. φ &gt; 0: B wurde rechts von A aufgenommen.</translation>
     </message>
     <message>
         <source>OpenCV calibration file (camera_matrix, distortion_coefficients, image_width, image_height). Without it a nominal camera is assumed: 62.2° horizontal field of view, square pixels, centred.</source>
-        <translation type="unfinished"></translation>
+        <translation>OpenCV-Kalibrierdatei (camera_matrix, distortion_coefficients, image_width, image_height). Ohne sie wird eine Nennkamera angenommen: 62,2° horizontales Sichtfeld, quadratische Pixel, zentriert.</translation>
     </message>
     <message>
         <source>file</source>
-        <translation type="unfinished"></translation>
+        <translation>Datei</translation>
     </message>
     <message>
         <source>Feature type: sift (default), orb or akaze.</source>
-        <translation type="unfinished"></translation>
+        <translation>Merkmalstyp: sift (Vorgabe), orb oder akaze.</translation>
     </message>
     <message>
         <source>type</source>
-        <translation type="unfinished"></translation>
+        <translation>typ</translation>
     </message>
     <message>
         <source>Write both images side by side with the matches drawn (inliers green, outliers red) to this PNG file.</source>
-        <translation type="unfinished"></translation>
+        <translation>Beide Bilder nebeneinander mit eingezeichneten Matches (Inlier grün, Ausreißer rot) in diese PNG-Datei schreiben.</translation>
     </message>
     <message>
         <source>Print a JSON object instead of text.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein JSON-Objekt statt Text ausgeben.</translation>
     </message>
     <message>
         <source>expects two image files, A and B (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet werden zwei Bilddateien, A und B (erhalten: %1)</translation>
     </message>
     <message>
         <source>--features: unknown feature type &apos;%1&apos; (use sift, orb or akaze)</source>
-        <translation type="unfinished"></translation>
+        <translation>--features: unbekannter Merkmalstyp &apos;%1&apos; (sift, orb oder akaze verwenden)</translation>
     </message>
     <message>
         <source>%1 is %2×%3 but %4 is %5×%6: the two images must have the same size</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ist %2×%3, aber %4 ist %5×%6: beide Bilder müssen gleich groß sein</translation>
     </message>
     <message>
         <source>--camera: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--camera: %1</translation>
     </message>
     <message>
         <source>--camera: %1 is calibrated for %2×%3 images but the images are %4×%5</source>
-        <translation type="unfinished"></translation>
+        <translation>--camera: %1 ist für Bilder mit %2×%3 kalibriert, die Bilder sind aber %4×%5</translation>
     </message>
     <message>
         <source>--out: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--out: %1</translation>
     </message>
     <message>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannt</translation>
     </message>
     <message>
         <source>%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)</translation>
     </message>
     <message>
         <source>nominal, assumed because no --camera was given: %1° horizontal field of view across %2 px (fx = fy = %3 px, centred); φ and yaw are approximate</source>
-        <translation type="unfinished"></translation>
+        <translation>nominell, angenommen, weil kein --camera angegeben wurde: %1° horizontales Sichtfeld über %2 px (fx = fy = %3 px, zentriert); φ und Gierwinkel sind Näherungen</translation>
     </message>
     <message>
         <source>valid</source>
-        <translation type="unfinished"></translation>
+        <translation>gültig</translation>
     </message>
 </context>
 <context>
     <name>retrace::calibration</name>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
     <name>retrace::calibration::ChessboardCalibrator</name>
     <message>
         <source>%1: not an 8-bit grey or colour image</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein 8-Bit-Grau- oder Farbbild</translation>
     </message>
     <message>
         <source>%1: %2×%3 pixels, but the first view has %4×%5</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2×%3 Pixel, die erste Ansicht hat aber %4×%5</translation>
     </message>
     <message>
         <source>%1: cannot be read as an image</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kann nicht als Bild gelesen werden</translation>
     </message>
     <message>
         <source>the board was found in %1 of %2 views; at least 3 are needed</source>
-        <translation type="unfinished"></translation>
+        <translation>das Brett wurde in %1 von %2 Ansichten gefunden; mindestens 3 sind nötig</translation>
     </message>
     <message>
         <source>the calibration failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>die Kalibrierung ist fehlgeschlagen: %1</translation>
     </message>
     <message>
         <source>the calibration failed: the solution is not finite</source>
-        <translation type="unfinished"></translation>
+        <translation>die Kalibrierung ist fehlgeschlagen: die Lösung ist nicht endlich</translation>
     </message>
 </context>
 <context>
     <name>retrace::dataset</name>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>%1:1: the header must be &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:1: die Kopfzeile muss &apos;%2&apos; lauten</translation>
     </message>
     <message>
         <source>%1:%2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2: %3</translation>
     </message>
     <message>
         <source>expected %1 values, got %2</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet werden %1 Werte, erhalten: %2</translation>
     </message>
     <message>
         <source>value %1 &apos;%2&apos; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>Wert %1 &apos;%2&apos; ist keine Zahl</translation>
     </message>
     <message>
         <source>the time goes backwards</source>
-        <translation type="unfinished"></translation>
+        <translation>die Zeit läuft rückwärts</translation>
     </message>
     <message>
         <source>%1: no such folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein solcher Ordner</translation>
     </message>
     <message>
         <source>expected seq,t_s,file</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird seq,t_s,file</translation>
     </message>
     <message>
         <source>seq and t_s must be numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>seq und t_s müssen Zahlen sein</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a file name in images/</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; ist kein Dateiname in images/</translation>
     </message>
     <message>
         <source>frames must be in order of time and sequence number</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilder müssen nach Zeit und Sequenznummer geordnet sein</translation>
     </message>
     <message>
         <source>not JSON: %1 at byte %2</source>
-        <translation type="unfinished"></translation>
+        <translation>kein JSON: %1 bei Byte %2</translation>
     </message>
     <message>
         <source>&apos;format&apos; must be &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;format&apos; muss &quot;%1&quot; sein</translation>
     </message>
     <message>
         <source>&apos;version&apos; %1 is not supported (expected %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;version&apos; %1 wird nicht unterstützt (erwartet: %2)</translation>
     </message>
     <message>
         <source>&apos;camera.%1&apos; is missing or not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;camera.%1&apos; fehlt oder ist keine Zahl</translation>
     </message>
     <message>
         <source>&apos;camera&apos; must have a positive size</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;camera&apos; muss eine positive Größe haben</translation>
     </message>
 </context>
 <context>
     <name>retrace::dataset::Dataset</name>
     <message>
         <source>%1: no frame %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein Bild %2</translation>
     </message>
     <message>
         <source>%1: missing or not a readable image</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: fehlt oder ist kein lesbares Bild</translation>
     </message>
 </context>
 <context>
     <name>retrace::dataset::DatasetRecorder</name>
     <message>
         <source>%1: the recorder is already recording</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: der Rekorder zeichnet bereits auf</translation>
     </message>
     <message>
         <source>%1: already holds a dataset; choose an empty folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: enthält bereits einen Datensatz; einen leeren Ordner wählen</translation>
     </message>
     <message>
         <source>%1: cannot create the folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: der Ordner kann nicht angelegt werden</translation>
     </message>
     <message>
         <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
         <source>%1: writing failed (%2); the recording stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Schreiben fehlgeschlagen (%2); die Aufzeichnung wurde beendet</translation>
     </message>
     <message>
         <source>%1: the recording reached its limit of %2 bytes (as on a full disk); it stopped after %3 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: die Aufzeichnung hat ihre Grenze von %2 Byte erreicht (wie bei voller Festplatte); sie endete nach %3 Bildern</translation>
     </message>
     <message>
         <source>%1: writing failed (%2); the recording stopped after %3 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Schreiben fehlgeschlagen (%2); die Aufzeichnung endete nach %3 Bildern</translation>
     </message>
     <message>
         <source>%1: frame %2 cannot be encoded: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Bild %2 kann nicht kodiert werden: %3</translation>
     </message>
     <message>
         <source>%1: cannot be written (%2); the recording stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kann nicht geschrieben werden (%2); die Aufzeichnung wurde beendet</translation>
     </message>
     <message>
         <source>%1; the recording stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>%1; die Aufzeichnung wurde beendet</translation>
     </message>
     <message>
         <source>%1: writing failed (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Schreiben fehlgeschlagen (%2)</translation>
     </message>
     <message>
         <source>%1; the recording is incomplete</source>
-        <translation type="unfinished"></translation>
+        <translation>%1; die Aufzeichnung ist unvollständig</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw</name>
     <message>
         <source>%1: &apos;%2&apos; must be a positive number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: &apos;%2&apos; muss eine positive Zahl sein</translation>
     </message>
     <message>
         <source>%1: not a camera URI (expected %2:...)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine Kamera-URI (erwartet: %2:...)</translation>
     </message>
     <message>
         <source>%1: unknown option &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: unbekannte Option &apos;%2&apos;</translation>
     </message>
     <message>
         <source>%1: the simulated camera needs a simulation</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: die simulierte Kamera braucht eine Simulation</translation>
     </message>
     <message>
         <source>%1: names no %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 fehlt</translation>
     </message>
     <message>
         <source>device</source>
-        <translation type="unfinished"></translation>
+        <translation>Gerät</translation>
     </message>
     <message>
         <source>file or folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Datei oder Ordner</translation>
     </message>
     <message>
         <source>%1: a device camera needs a clock</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: eine Gerätekamera braucht eine Uhr</translation>
     </message>
     <message>
         <source>%1: unknown camera scheme &apos;%2&apos; (known: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: unbekanntes Kameraschema &apos;%2&apos; (bekannt: %3)</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::CameraWatchdog</name>
     <message>
         <source>%1: reopened</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: wieder geöffnet</translation>
     </message>
     <message>
         <source>%1: reopening failed: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: erneutes Öffnen fehlgeschlagen: %2</translation>
     </message>
     <message>
         <source>camera %1 delivers again</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera %1 liefert wieder</translation>
     </message>
     <message>
         <source>camera %1 stopped delivering frames %2 s ago; reopening it</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera %1 liefert seit %2 s keine Bilder mehr; sie wird neu geöffnet</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::DeviceCamera</name>
     <message>
         <source>camera %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera %1: %2</translation>
     </message>
     <message>
         <source>camera %1: cannot be opened (no such V4L2 device, or busy)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera %1: kann nicht geöffnet werden (kein solches V4L2-Gerät oder belegt)</translation>
     </message>
     <message>
         <source>camera %1: asked %2×%3 at %4 fps, granted %5×%6 at %7 fps</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera %1: angefragt %2×%3 bei %4 fps, erhalten %5×%6 bei %7 fps</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::ImageSequenceCamera</name>
     <message>
         <source>%1: no such folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein solcher Ordner</translation>
     </message>
     <message>
         <source>%1: the folder holds no images</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: der Ordner enthält keine Bilder</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>%1:%2: expected &apos;NAME T_S&apos; or &apos;T_S&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2: erwartet wird &apos;NAME T_S&apos; oder &apos;T_S&apos;</translation>
     </message>
     <message>
         <source>%1:%2: more times than the %3 images</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2: mehr Zeiten als die %3 Bilder</translation>
     </message>
     <message>
         <source>%1:%2: names &apos;%3&apos;, but image %4 is &apos;%5&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2: nennt &apos;%3&apos;, aber Bild %4 ist &apos;%5&apos;</translation>
     </message>
     <message>
         <source>%1:%2: the time %3 s does not increase</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2: die Zeit %3 s nimmt nicht zu</translation>
     </message>
     <message>
         <source>%1: %2 times for %3 images</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 Zeiten für %3 Bilder</translation>
     </message>
     <message>
         <source>%1: not a readable 8-bit grey or colour image; skipped</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein lesbares 8-Bit-Grau- oder Farbbild; übersprungen</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::VideoFileCamera</name>
     <message>
         <source>%1: no such file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine solche Datei</translation>
     </message>
     <message>
         <source>%1: not a readable video: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein lesbares Video: %2</translation>
     </message>
     <message>
         <source>%1: not a readable video file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine lesbare Videodatei</translation>
     </message>
     <message>
         <source>%1: frame %2 cannot be decoded: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Bild %2 kann nicht dekodiert werden: %3</translation>
     </message>
     <message>
         <source>%1: truncated or corrupt: the video ended after %2 of its %3 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: abgeschnitten oder beschädigt: das Video endete nach %2 von %3 Bildern</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::serial::ArduinoDialect</name>
     <message>
         <source>arduino: v=%1 m/s, w=%2 deg/s needs a wheel faster than max_wheel_mps=%3; both wheels scaled down</source>
-        <translation type="unfinished"></translation>
+        <translation>arduino: v=%1 m/s, w=%2 Grad/s erfordert ein Rad schneller als max_wheel_mps=%3; beide Räder herunterskaliert</translation>
     </message>
     <message>
         <source>no reply within %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Antwort innerhalb von %1 ms</translation>
     </message>
     <message>
         <source>unexpected reply &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartete Antwort &apos;%1&apos;</translation>
     </message>
     <message>
         <source>the firmware answered &apos;Invalid Command&apos; (is it ros_arduino_bridge?)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Firmware antwortete &apos;Invalid Command&apos; (ist es ros_arduino_bridge?)</translation>
     </message>
     <message>
         <source>implausible encoder jump %1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>unplausibler Encodersprung %1 %2</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::serial::Create2Dialect</name>
     <message>
         <source>create2: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 bad checksums, %2 bytes skipped so far</source>
-        <translation type="unfinished"></translation>
+        <translation>create2: v=%1 m/s, w=%2 Grad/s erfordert ein Rad schneller als %3 mm/s; beide Räder herunterskaliert</translation>
     </message>
     <message>
         <source>create2: both wheels dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>create2: beide Räder abgesenkt</translation>
     </message>
     <message>
         <source>create2: left wheel dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>create2: linkes Rad abgesenkt</translation>
     </message>
     <message>
         <source>create2: right wheel dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>create2: rechtes Rad abgesenkt</translation>
     </message>
     <message>
         <source>create2: front bumper pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>create2: vorderer Stoßfänger gedrückt</translation>
     </message>
     <message>
         <source>create2: left bumper pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>create2: linker Stoßfänger gedrückt</translation>
     </message>
     <message>
         <source>create2: right bumper pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>create2: rechter Stoßfänger gedrückt</translation>
     </message>
     <message>
         <source>create2: the robot left Safe mode (OI mode %1: cliff, wheel drop or charger)</source>
-        <translation type="unfinished"></translation>
+        <translation>create2: der Roboter hat den Safe-Modus verlassen (OI-Modus %1: Absturzkante, Radabsenkung oder Ladestation)</translation>
     </message>
     <message>
         <source>create2: the robot does not enter Safe mode (OI mode %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>create2: der Roboter wechselt nicht in den Safe-Modus (OI-Modus %1)</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::serial::KobukiDialect</name>
     <message>
         <source>kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 bad checksums, %2 bytes skipped so far</source>
-        <translation type="unfinished"></translation>
+        <translation>kobuki: v=%1 m/s, w=%2 Grad/s erfordert ein Rad schneller als %3 mm/s; beide Räder herunterskaliert</translation>
     </message>
     <message>
         <source>kobuki: left wheel dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>kobuki: linkes Rad abgesenkt</translation>
     </message>
     <message>
         <source>kobuki: right wheel dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>kobuki: rechtes Rad abgesenkt</translation>
     </message>
     <message>
         <source>kobuki: centre bumper pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>kobuki: mittlerer Stoßfänger gedrückt</translation>
     </message>
     <message>
         <source>kobuki: left bumper pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>kobuki: linker Stoßfänger gedrückt</translation>
     </message>
     <message>
         <source>kobuki: right bumper pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>kobuki: rechter Stoßfänger gedrückt</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::serial::SerialRobot</name>
     <message>
         <source>cannot open %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
         <source>no valid data from the robot on %1 for %2 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>seit %2 ms keine gültigen Daten vom Roboter an %1</translation>
     </message>
     <message>
         <source>the serial link on %1 is gone: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>die serielle Verbindung an %1 ist weg: %2</translation>
     </message>
     <message>
         <source>the robot on %1 answers again; stopped until the operator resumes</source>
-        <translation type="unfinished"></translation>
+        <translation>der Roboter an %1 antwortet wieder; angehalten, bis der Bediener fortsetzt</translation>
     </message>
     <message>
         <source>bad data from the robot on %1 (%2); skipped, reported once per connection</source>
-        <translation type="unfinished"></translation>
+        <translation>fehlerhafte Daten vom Roboter an %1 (%2); übersprungen, einmal pro Verbindung gemeldet</translation>
     </message>
 </context>
 <context>
     <name>retrace::route</name>
     <message>
         <source>the camera reports no image size</source>
-        <translation type="unfinished"></translation>
+        <translation>die Kamera meldet keine Bildgröße</translation>
     </message>
     <message>
         <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5: the aspect ratios differ, so the images cannot be rescaled</source>
-        <translation type="unfinished"></translation>
+        <translation>die Bilder der Kamera sind %1×%2, die Route &apos;%3&apos; wurde mit %4×%5 eingelernt: die Seitenverhältnisse unterscheiden sich, daher lassen sich die Bilder nicht umskalieren</translation>
     </message>
     <message>
         <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5; use a camera at the route&apos;s resolution or allow rescaling</source>
-        <translation type="unfinished"></translation>
+        <translation>die Bilder der Kamera sind %1×%2, die Route &apos;%3&apos; wurde mit %4×%5 eingelernt; eine Kamera mit der Auflösung der Route verwenden oder Umskalieren erlauben</translation>
     </message>
     <message>
         <source>the camera&apos;s calibration (%1) differs from the route &apos;%2&apos; (%3); use the camera the route was taught with or allow rescaling</source>
-        <translation type="unfinished"></translation>
+        <translation>die Kalibrierung der Kamera (%1) weicht von der Route &apos;%2&apos; ab (%3); die Kamera verwenden, mit der die Route eingelernt wurde, oder Umskalieren erlauben</translation>
     </message>
 </context>
 <context>
     <name>retrace::route::LocalFileSystem</name>
     <message>
         <source>it already exists</source>
-        <translation type="unfinished"></translation>
+        <translation>existiert bereits</translation>
     </message>
     <message>
         <source>the destination already exists</source>
-        <translation type="unfinished"></translation>
+        <translation>das Ziel existiert bereits</translation>
     </message>
 </context>
 <context>
     <name>retrace::sim::SimRobot</name>
     <message>
         <source>collision with %1 at (%2, %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kollision mit %1 bei (%2, %3)</translation>
     </message>
     <message>
         <source>link to the simulated robot lost</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung zum simulierten Roboter verloren</translation>
     </message>
 </context>
 <context>
     <name>retrace::sim::SimRobotLink</name>
     <message>
         <source>the simulation behind %1 is gone</source>
-        <translation type="unfinished"></translation>
+        <translation>die Simulation hinter %1 ist nicht mehr vorhanden</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::CalibrationCapturePage</name>
+    <message>
+        <source>Capture views of the board</source>
+        <translation>Ansichten des Bretts aufnehmen</translation>
+    </message>
+    <message>
+        <source>Show the whole chessboard at different places, distances and tilts; capture a view whenever its corners are drawn. Fill the coverage map.</source>
+        <translation>Das ganze Schachbrett an verschiedenen Stellen, in verschiedenen Abständen und Neigungen zeigen; eine Ansicht aufnehmen, sobald ihre Ecken eingezeichnet sind. Die Abdeckungskarte füllen.</translation>
+    </message>
+    <message>
+        <source>Waiting for the camera…</source>
+        <translation>Warte auf die Kamera…</translation>
+    </message>
+    <message>
+        <source>&amp;Capture view</source>
+        <translation>Ansicht &amp;aufnehmen</translation>
+    </message>
+    <message>
+        <source>Coverage</source>
+        <translation>Abdeckung</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::CalibrationResultPage</name>
+    <message>
+        <source>Calibration result</source>
+        <translation>Kalibrierergebnis</translation>
+    </message>
+    <message>
+        <source>A good calibration has an RMS reprojection error below 0.5 px. Views flagged bad are much worse than the others: go back and capture better ones.</source>
+        <translation>Eine gute Kalibrierung hat einen RMS-Rückprojektionsfehler unter 0,5 px. Als schlecht markierte Ansichten sind deutlich schlechter als die anderen: zurückgehen und bessere aufnehmen.</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>Ansicht</translation>
+    </message>
+    <message>
+        <source>Error (px)</source>
+        <translation>Fehler (px)</translation>
+    </message>
+    <message>
+        <source>&amp;Save and attach to the camera</source>
+        <translation>&amp;Speichern und der Kamera zuordnen</translation>
+    </message>
+    <message>
+        <source>Calibration file:</source>
+        <translation>Kalibrierdatei:</translation>
+    </message>
+    <message>
+        <source>The calibration failed: %1</source>
+        <translation>Die Kalibrierung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>RMS reprojection error %1 px over %2 views (%3×%4)
+fx %5 px, fy %6 px, cx %7 px, cy %8 px</source>
+        <translation>RMS-Rückprojektionsfehler %1 px über %2 Ansichten (%3×%4)
+fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
+    </message>
+    <message>
+        <source>bad view</source>
+        <translation>schlechte Ansicht</translation>
+    </message>
+    <message>
+        <source>Saved. The camera is now %1</source>
+        <translation>Gespeichert. Die Kamera ist jetzt %1</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::CalibrationWizard</name>
+    <message>
+        <source>Calibrate the camera</source>
+        <translation>Kamera kalibrieren</translation>
+    </message>
+    <message>
+        <source>Hold the %1×%2 board in front of the camera.</source>
+        <translation>Das %1×%2-Brett vor die Kamera halten.</translation>
+    </message>
+    <message>
+        <source>Board found: capture this view.</source>
+        <translation>Brett gefunden: diese Ansicht aufnehmen.</translation>
+    </message>
+    <message>
+        <source>No board in view. Show the whole board, tilted a little.</source>
+        <translation>Kein Brett im Bild. Das ganze Brett zeigen, leicht geneigt.</translation>
+    </message>
+    <message>
+        <source>The board is not in view: nothing captured.</source>
+        <translation>Das Brett ist nicht im Bild: nichts aufgenommen.</translation>
+    </message>
+    <message>
+        <source>view %1</source>
+        <translation>Ansicht %1</translation>
+    </message>
+    <message>
+        <source>The board was lost in this frame: nothing captured.</source>
+        <translation>Das Brett ging in diesem Bild verloren: nichts aufgenommen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) captured; %1% of the image covered.</source>
+        <translation>
+            <numerusform>%n Ansicht aufgenommen; %1 % des Bildes abgedeckt.</numerusform>
+            <numerusform>%n Ansichten aufgenommen; %1 % des Bildes abgedeckt.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>There is no calibration to save yet.</source>
+        <translation>Es gibt noch keine Kalibrierung zum Speichern.</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::CoverageMapView</name>
+    <message>
+        <source>Where the board&apos;s corners have been captured: cover the whole image, edges and corners included.</source>
+        <translation>Wo die Ecken des Bretts aufgenommen wurden: das ganze Bild abdecken, Ränder und Ecken eingeschlossen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1% covered, %n view(s)</source>
+        <translation>
+            <numerusform>%1 % abgedeckt, %n Ansicht</numerusform>
+            <numerusform>%1 % abgedeckt, %n Ansichten</numerusform>
+        </translation>
     </message>
 </context>
 <context>
     <name>retrace::vision</name>
     <message>
         <source>%1: no such file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine solche Datei</translation>
     </message>
     <message>
         <source>%1: cannot be read</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kann nicht gelesen werden</translation>
     </message>
     <message>
         <source>%1: not an OpenCV calibration file (YAML, XML or JSON)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine OpenCV-Kalibrierdatei (YAML, XML oder JSON)</translation>
     </message>
     <message>
         <source>%1: not an OpenCV calibration file: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine OpenCV-Kalibrierdatei: %2</translation>
     </message>
     <message>
         <source>%1: the key &apos;camera_matrix&apos; is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: der Schlüssel &apos;camera_matrix&apos; fehlt</translation>
     </message>
     <message>
         <source>%1: &apos;camera_matrix&apos; must be a 3×3 matrix</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: &apos;camera_matrix&apos; muss eine 3×3-Matrix sein</translation>
     </message>
     <message>
         <source>%1: &apos;camera_matrix&apos; must have positive focal lengths fx and fy</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: &apos;camera_matrix&apos; muss positive Brennweiten fx und fy haben</translation>
     </message>
     <message>
         <source>%1: &apos;image_width&apos; is missing or not a positive integer</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: &apos;image_width&apos; fehlt oder ist keine positive ganze Zahl</translation>
     </message>
     <message>
         <source>%1: &apos;image_height&apos; is missing or not a positive integer</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: &apos;image_height&apos; fehlt oder ist keine positive ganze Zahl</translation>
     </message>
     <message>
         <source>%1: &apos;distortion_coefficients&apos; must hold 4, 5, 8, 12 or 14 values</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: &apos;distortion_coefficients&apos; muss 4, 5, 8, 12 oder 14 Werte enthalten</translation>
     </message>
     <message>
         <source>%1: &apos;distortion_coefficients&apos; are not finite</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: &apos;distortion_coefficients&apos; sind nicht endlich</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>%1: the image could not be encoded as PNG</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: das Bild konnte nicht als PNG kodiert werden</translation>
     </message>
 </context>
 </TS>

@@ -5,188 +5,231 @@
     <name>Arguments</name>
     <message>
         <source>--%1: expected a number from %2 to %3, got &apos;%4&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--%1：應為 %2 到 %3 之間的數字，得到「%4」</translation>
     </message>
     <message>
         <source>--%1 is required</source>
-        <translation type="unfinished"></translation>
+        <translation>必須指定 --%1</translation>
+    </message>
+</context>
+<context>
+    <name>AtomicFile</name>
+    <message>
+        <source>%1: cannot be written: %2</source>
+        <translation>%1：無法寫入：%2</translation>
     </message>
 </context>
 <context>
     <name>BenchCommand</name>
     <message>
         <source>ms per rendered camera frame at 320x240 and 640x480 along the route</source>
-        <translation type="unfinished"></translation>
+        <translation>沿路線以 320x240 與 640x480 繪製每張相機影像所需的 ms</translation>
     </message>
     <message>
         <source>Time a part of Retrace on one thread (median and spread).</source>
-        <translation type="unfinished"></translation>
+        <translation>在單一執行緒上測量 Retrace 的某個部分（中位數與離散程度）。</translation>
     </message>
     <message>
         <source>The world file or builtin:NAME (default: the benchmark&apos;s).</source>
-        <translation type="unfinished"></translation>
+        <translation>世界檔案或 builtin:NAME（預設：該基準測試的世界）。</translation>
     </message>
     <message>
         <source>Number of timed samples per configuration (default 200).</source>
-        <translation type="unfinished"></translation>
+        <translation>每種組態的計時取樣數（預設 200）。</translation>
     </message>
     <message>
         <source>give one benchmark: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>請指定一個基準測試：%1</translation>
     </message>
     <message>
         <source>unknown benchmark &apos;%1&apos;; the benchmarks are: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的基準測試「%1」；可用的基準測試：%2</translation>
     </message>
     <message>
         <source>--frames: expected a whole number, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--frames：應為整數，得到「%1」</translation>
     </message>
     <message>
         <source>--world: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--world：%1</translation>
     </message>
     <message>
         <source>benchmark %1, world %2, one thread</source>
-        <translation type="unfinished"></translation>
+        <translation>基準測試 %1，世界 %2，單一執行緒</translation>
     </message>
     <message>
         <source>configuration</source>
-        <translation type="unfinished"></translation>
+        <translation>組態</translation>
     </message>
     <message>
         <source>samples</source>
-        <translation type="unfinished"></translation>
+        <translation>取樣數</translation>
     </message>
     <message>
         <source>median_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>median_ms</translation>
     </message>
     <message>
         <source>p10_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>p10_ms</translation>
     </message>
     <message>
         <source>p90_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>p90_ms</translation>
     </message>
     <message>
         <source>mad_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>mad_ms</translation>
     </message>
     <message>
         <source>max_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>max_ms</translation>
     </message>
     <message>
         <source>cpu_median_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>cpu_median_ms</translation>
     </message>
     <message>
         <source>setup_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>setup_ms</translation>
+    </message>
+    <message>
+        <source>ms per homing step (features, matching, geometry, decision) with SIFT and ORB at 320x240 and 640x480 along the route</source>
+        <translation>沿路線以 SIFT 與 ORB、在 320x240 與 640x480 下每個歸航步驟（特徵、匹配、幾何、決策）所需的 ms</translation>
+    </message>
+    <message>
+        <source>--world: %1 has nothing to measure for benchmark %2 (it needs a route with a leg longer than 0.75 m)</source>
+        <translation>--world：%1 沒有可供基準測試 %2 測量的內容（需要一條有超過 0.75 m 路段的路線）</translation>
+    </message>
+    <message>
+        <source>medians per sample:</source>
+        <translation>每次取樣的中位數：</translation>
+    </message>
+    <message>
+        <source>matches</source>
+        <translation>匹配數</translation>
+    </message>
+    <message>
+        <source>inliers</source>
+        <translation>內點數</translation>
+    </message>
+    <message>
+        <source>extract_cpu_ms</source>
+        <translation>extract_cpu_ms</translation>
+    </message>
+    <message>
+        <source>match_cpu_ms</source>
+        <translation>match_cpu_ms</translation>
+    </message>
+    <message>
+        <source>geometry_cpu_ms</source>
+        <translation>geometry_cpu_ms</translation>
+    </message>
+    <message>
+        <source>decide_cpu_ms</source>
+        <translation>decide_cpu_ms</translation>
     </message>
 </context>
 <context>
     <name>CalibrateCommand</name>
     <message>
         <source>Calibrate a camera from chessboard images and write an OpenCV calibration file.</source>
-        <translation type="unfinished"></translation>
+        <translation>以棋盤格影像校正相機，並寫出 OpenCV 校正檔。</translation>
     </message>
     <message>
         <source>The chessboard images: a pattern such as &apos;DIR/left*.jpg&apos; (quote it) or a folder.</source>
-        <translation type="unfinished"></translation>
+        <translation>棋盤格影像：如「DIR/left*.jpg」的樣式（請加引號）或一個資料夾。</translation>
     </message>
     <message>
         <source>pattern</source>
-        <translation type="unfinished"></translation>
+        <translation>樣式</translation>
     </message>
     <message>
         <source>Inner corners of the board, COLUMNSxROWS (default 9x6).</source>
-        <translation type="unfinished"></translation>
+        <translation>棋盤的內角點數，欄數x列數（預設 9x6）。</translation>
     </message>
     <message>
         <source>WxH</source>
-        <translation type="unfinished"></translation>
+        <translation>寬x高</translation>
     </message>
     <message>
         <source>Side of one square in metres (default 0.025).</source>
-        <translation type="unfinished"></translation>
+        <translation>單一方格的邊長，單位公尺（預設 0.025）。</translation>
     </message>
     <message>
         <source>metres</source>
-        <translation type="unfinished"></translation>
+        <translation>公尺</translation>
     </message>
     <message>
         <source>Keep fx = fy (OpenCV&apos;s CALIB_FIX_ASPECT_RATIO).</source>
-        <translation type="unfinished"></translation>
+        <translation>固定 fx = fy（OpenCV 的 CALIB_FIX_ASPECT_RATIO）。</translation>
     </message>
     <message>
         <source>The calibration file to write (YAML).</source>
-        <translation type="unfinished"></translation>
+        <translation>要寫出的校正檔（YAML）。</translation>
     </message>
     <message>
         <source>file</source>
-        <translation type="unfinished"></translation>
+        <translation>檔案</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>非預期的引數「%1」</translation>
     </message>
     <message>
         <source>--board: expected inner corners as COLUMNSxROWS (e.g. 9x6), got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--board：內角點應為 欄數x列數（例如 9x6），得到「%1」</translation>
     </message>
     <message>
         <source>--images: no image matches &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--images：沒有符合「%1」的影像</translation>
     </message>
     <message>
         <source>board found in %1 of %2 images</source>
-        <translation type="unfinished"></translation>
+        <translation>在 %2 張影像中的 %1 張找到棋盤</translation>
     </message>
     <message>
         <source>  %1: no board</source>
-        <translation type="unfinished"></translation>
+        <translation>  %1：沒有棋盤</translation>
     </message>
     <message>
         <source>  %1: %2 px%3</source>
-        <translation type="unfinished"></translation>
+        <translation>  %1：%2 px%3</translation>
     </message>
     <message>
         <source>  (bad view: much worse than the others)</source>
-        <translation type="unfinished"></translation>
+        <translation>  （不良視角：比其他視角差很多）</translation>
     </message>
     <message>
         <source>image %1×%2, fx %3 px, fy %4 px, cx %5 px, cy %6 px</source>
-        <translation type="unfinished"></translation>
+        <translation>影像 %1×%2，fx %3 px，fy %4 px，cx %5 px，cy %6 px</translation>
     </message>
     <message>
         <source>distortion %1</source>
-        <translation type="unfinished"></translation>
+        <translation>畸變 %1</translation>
     </message>
     <message>
         <source>RMS reprojection error %1 px</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS 重投影誤差 %1 px</translation>
     </message>
     <message>
         <source>wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已寫出 %1</translation>
     </message>
 </context>
 <context>
     <name>Collision</name>
     <message>
         <source>wall %1</source>
-        <translation type="unfinished"></translation>
+        <translation>牆 %1</translation>
     </message>
     <message>
         <source>door %1</source>
-        <translation type="unfinished"></translation>
+        <translation>門 %1</translation>
     </message>
     <message>
         <source>box %1</source>
-        <translation type="unfinished"></translation>
+        <translation>箱子 %1</translation>
     </message>
 </context>
 <context>
@@ -258,649 +301,661 @@ Without a subcommand, retrace opens the graphical application.</source>
     <name>DriveCommand</name>
     <message>
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>無</translation>
     </message>
     <message>
         <source>collision</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞</translation>
     </message>
     <message>
         <source>wheel drop</source>
-        <translation type="unfinished"></translation>
+        <translation>輪子懸空</translation>
     </message>
     <message>
         <source>stall</source>
-        <translation type="unfinished"></translation>
+        <translation>卡住</translation>
     </message>
     <message>
         <source>link lost</source>
-        <translation type="unfinished"></translation>
+        <translation>連線中斷</translation>
     </message>
     <message>
         <source>mode lost</source>
-        <translation type="unfinished"></translation>
+        <translation>模式中斷</translation>
     </message>
     <message>
         <source>Drive a robot at a constant speed for a few seconds and print its odometry (a smoke test of the link).</source>
-        <translation type="unfinished"></translation>
+        <translation>讓機器人以固定速度行駛幾秒並輸出其里程計（連線的快速測試）。</translation>
     </message>
     <message>
         <source>The robot URI, e.g. create2:/dev/ttyUSB0, kobuki:/dev/ttyUSB0 or arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3.</source>
-        <translation type="unfinished"></translation>
+        <translation>機器人 URI，例如 create2:/dev/ttyUSB0、kobuki:/dev/ttyUSB0 或 arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3。</translation>
     </message>
     <message>
         <source>Forward speed, m/s (default 0.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>前進速度，m/s（預設 0.1）。</translation>
     </message>
     <message>
         <source>Turn rate, degrees/s, &gt; 0 turns right (default 0).</source>
-        <translation type="unfinished"></translation>
+        <translation>轉向速率，度/s，&gt; 0 為右轉（預設 0）。</translation>
     </message>
     <message>
         <source>How long to drive, s (default 2).</source>
-        <translation type="unfinished"></translation>
+        <translation>行駛時間，s（預設 2）。</translation>
     </message>
     <message>
         <source>fault: %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>故障：%1：%2</translation>
     </message>
     <message>
         <source>limit: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>限制：%1</translation>
     </message>
     <message>
         <source>the robot on %1 does not answer</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 上的機器人沒有回應</translation>
     </message>
     <message>
         <source>interrupted: stopping</source>
-        <translation type="unfinished"></translation>
+        <translation>已中斷：正在停止</translation>
     </message>
     <message>
         <source>stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>已停止</translation>
     </message>
     <message>
         <source>t=%1 s x=%2 m z=%3 m heading=%4 deg v=%5 m/s w=%6 deg/s</source>
-        <translation type="unfinished"></translation>
+        <translation>t=%1 s x=%2 m z=%3 m 航向=%4 度 v=%5 m/s w=%6 度/s</translation>
     </message>
 </context>
 <context>
     <name>EmulateCommand</name>
     <message>
         <source>Run a robot&apos;s firmware emulator on a pseudo-terminal and print its path.</source>
-        <translation type="unfinished"></translation>
+        <translation>在虛擬終端機上執行機器人的韌體模擬器，並輸出其路徑。</translation>
     </message>
     <message>
         <source>create2, kobuki or arduino.</source>
-        <translation type="unfinished"></translation>
+        <translation>create2、kobuki 或 arduino。</translation>
     </message>
     <message>
         <source>Start at this world&apos;s route start (FILE or builtin:NAME).</source>
-        <translation type="unfinished"></translation>
+        <translation>從此世界的路線起點開始（FILE 或 builtin:NAME）。</translation>
     </message>
     <message>
         <source>Also make this symlink to the pty, a path that stays the same.</source>
-        <translation type="unfinished"></translation>
+        <translation>另外建立指向該 pty 的符號連結，作為固定不變的路徑。</translation>
     </message>
     <message>
         <source>Start with faults switched on: a comma-separated list of silence, garbage, bad-checksum, bump, wheel-drop.</source>
-        <translation type="unfinished"></translation>
+        <translation>啟動時即開啟故障：以逗號分隔的清單，可含 silence、garbage、bad-checksum、bump、wheel-drop。</translation>
     </message>
     <message>
         <source>give one protocol: create2, kobuki or arduino</source>
-        <translation type="unfinished"></translation>
+        <translation>請指定一個協定：create2、kobuki 或 arduino</translation>
     </message>
     <message>
         <source>unknown protocol &apos;%1&apos; (known: create2, kobuki, arduino)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的協定「%1」（已知：create2、kobuki、arduino）</translation>
     </message>
     <message>
         <source>--fault: unknown fault &apos;%1&apos; (known: silence, garbage, bad-checksum, bump, wheel-drop)</source>
-        <translation type="unfinished"></translation>
+        <translation>--fault：未知的故障「%1」（已知：silence、garbage、bad-checksum、bump、wheel-drop）</translation>
     </message>
     <message>
         <source>try: retrace drive --robot %1:%2</source>
-        <translation type="unfinished"></translation>
+        <translation>試試：retrace drive --robot %1:%2</translation>
     </message>
     <message>
         <source>truth: x=%1 m z=%2 m heading=%3 deg</source>
-        <translation type="unfinished"></translation>
+        <translation>真值：x=%1 m z=%2 m 航向=%3 度</translation>
     </message>
 </context>
 <context>
     <name>FirmwareEmulator</name>
     <message>
         <source>openpty failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>openpty 失敗：%1</translation>
     </message>
     <message>
         <source>cannot make the link %1 to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>無法建立指向 %2 的連結 %1</translation>
     </message>
 </context>
 <context>
     <name>MotionEstimator</name>
     <message>
         <source>too few matches for the epipolar geometry</source>
-        <translation type="unfinished"></translation>
+        <translation>匹配太少，無法求得對極幾何</translation>
     </message>
     <message>
         <source>too few matches agree with one epipolar geometry</source>
-        <translation type="unfinished"></translation>
+        <translation>符合同一對極幾何的匹配太少</translation>
     </message>
     <message>
         <source>the epipolar geometry could not be estimated</source>
-        <translation type="unfinished"></translation>
+        <translation>無法估計對極幾何</translation>
     </message>
     <message>
         <source>the baseline is too short for a direction (the views differ by a rotation only)</source>
-        <translation type="unfinished"></translation>
+        <translation>基線太短，無法求得方向（兩個視角只差一個旋轉）</translation>
     </message>
     <message>
         <source>the images (or the camera) differ in size</source>
-        <translation type="unfinished"></translation>
+        <translation>影像（或相機）的尺寸不同</translation>
     </message>
     <message>
         <source>the feature sets are of different types</source>
-        <translation type="unfinished"></translation>
+        <translation>特徵集的類型不同</translation>
     </message>
 </context>
 <context>
     <name>MvhParameters</name>
     <message>
         <source>%1: expected a number, got &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：應為數字，得到「%2」</translation>
     </message>
     <message>
         <source>unknown parameter &apos;%1&apos; (known: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的參數「%1」（已知：%2）</translation>
     </message>
 </context>
 <context>
     <name>PortsCommand</name>
     <message>
         <source>List the serial ports a robot can be plugged into.</source>
-        <translation type="unfinished"></translation>
+        <translation>列出可連接機器人的序列埠。</translation>
     </message>
     <message>
         <source>ports takes no argument</source>
-        <translation type="unfinished"></translation>
+        <translation>ports 不接受引數</translation>
     </message>
     <message>
         <source>no serial ports found (pseudo-terminals from `retrace emulate` are not listed; use their /dev/pts/N path)</source>
-        <translation type="unfinished"></translation>
+        <translation>找不到序列埠（不會列出 `retrace emulate` 的虛擬終端機；請使用其 /dev/pts/N 路徑）</translation>
     </message>
 </context>
 <context>
     <name>RenderCommand</name>
     <message>
         <source>Render what the simulated camera sees at a pose.</source>
-        <translation type="unfinished"></translation>
+        <translation>繪製模擬相機在某個姿態下看到的畫面。</translation>
     </message>
     <message>
         <source>The world file or builtin:NAME (required).</source>
-        <translation type="unfinished"></translation>
+        <translation>世界檔案或 builtin:NAME（必填）。</translation>
     </message>
     <message>
         <source>The camera pose X,Z,HEADING in metres and degrees (heading 0 looks along +z, 90 along +x; required).</source>
-        <translation type="unfinished"></translation>
+        <translation>相機姿態 X,Z,HEADING，單位為公尺與度（航向 0 朝 +z，90 朝 +x；必填）。</translation>
     </message>
     <message>
         <source>Simulated time in seconds: moves people, opens doors, sets the exposure gain and the noise (default 0).</source>
-        <translation type="unfinished"></translation>
+        <translation>模擬時間，單位秒：會移動行人、開門，並設定曝光增益與雜訊（預設 0）。</translation>
     </message>
     <message>
         <source>Image width in pixels (default: the world camera&apos;s; give --height too).</source>
-        <translation type="unfinished"></translation>
+        <translation>影像寬度，單位像素（預設：世界相機的設定；須同時指定 --height）。</translation>
     </message>
     <message>
         <source>Image height in pixels (with --width).</source>
-        <translation type="unfinished"></translation>
+        <translation>影像高度，單位像素（與 --width 一起使用）。</translation>
     </message>
     <message>
         <source>Render without sensor noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>不加感測器雜訊進行繪製。</translation>
     </message>
     <message>
         <source>Write a colour image (default: the world camera&apos;s setting).</source>
-        <translation type="unfinished"></translation>
+        <translation>寫出彩色影像（預設：世界相機的設定）。</translation>
     </message>
     <message>
         <source>The image file to write (.png, .jpg, .pgm; required).</source>
-        <translation type="unfinished"></translation>
+        <translation>要寫出的影像檔（.png、.jpg、.pgm；必填）。</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>非預期的引數「%1」</translation>
     </message>
     <message>
         <source>--pose: expected X,Z,HEADING (three numbers), got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--pose：應為 X,Z,HEADING（三個數字），得到「%1」</translation>
     </message>
     <message>
         <source>--width and --height go together</source>
-        <translation type="unfinished"></translation>
+        <translation>--width 與 --height 須一起指定</translation>
     </message>
     <message>
         <source>--width and --height must be whole numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>--width 與 --height 必須是整數</translation>
     </message>
     <message>
         <source>--out: cannot write images of type &apos;%1&apos; (use .png, .jpg or .pgm)</source>
-        <translation type="unfinished"></translation>
+        <translation>--out：無法寫出「%1」類型的影像（請使用 .png、.jpg 或 .pgm）</translation>
     </message>
     <message>
         <source>--world: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--world：%1</translation>
     </message>
     <message>
         <source>cannot encode the image as %1</source>
-        <translation type="unfinished"></translation>
+        <translation>無法將影像編碼為 %1</translation>
     </message>
     <message>
         <source>cannot write %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>無法寫入 %1：%2</translation>
     </message>
     <message>
         <source>%1: %2x%3 at (%4 m, %5 m, %6°), t = %7 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2x%3，位於 (%4 m, %5 m, %6°)，t = %7 s</translation>
     </message>
 </context>
 <context>
     <name>ReplayCommand</name>
     <message>
         <source>Replay a taught route in the simulator and report the waypoint errors.</source>
-        <translation type="unfinished"></translation>
+        <translation>在模擬器中重播已教導的路線，並回報各航點的誤差。</translation>
     </message>
     <message>
         <source>World file or builtin:NAME (default: the route&apos;s world).</source>
-        <translation type="unfinished"></translation>
+        <translation>世界檔案或 builtin:NAME（預設：路線所屬的世界）。</translation>
     </message>
     <message>
         <source>world</source>
-        <translation type="unfinished"></translation>
+        <translation>世界</translation>
     </message>
     <message>
         <source>Route folder (NAME.retrace).</source>
-        <translation type="unfinished"></translation>
+        <translation>路線資料夾（NAME.retrace）。</translation>
     </message>
     <message>
         <source>route</source>
-        <translation type="unfinished"></translation>
+        <translation>路線</translation>
     </message>
     <message>
         <source>mvh (default) or mvh-disp.</source>
-        <translation type="unfinished"></translation>
+        <translation>mvh（預設）或 mvh-disp。</translation>
     </message>
     <message>
         <source>method</source>
-        <translation type="unfinished"></translation>
+        <translation>方法</translation>
     </message>
     <message>
         <source>Maximal replay speed (default 0.5).</source>
-        <translation type="unfinished"></translation>
+        <translation>最大重播速度（預設 0.5）。</translation>
     </message>
     <message>
         <source>m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>m/s</translation>
     </message>
     <message>
         <source>Start pose (default: where the route was taught from).</source>
-        <translation type="unfinished"></translation>
+        <translation>起始姿態（預設：教導路線時的起點）。</translation>
     </message>
     <message>
         <source>x,z,heading</source>
-        <translation type="unfinished"></translation>
+        <translation>x,z,航向</translation>
     </message>
     <message>
         <source>Seed of the odometry and sensor noise (default 1).</source>
-        <translation type="unfinished"></translation>
+        <translation>里程計與感測器雜訊的亂數種子（預設 1）。</translation>
     </message>
     <message>
         <source>n</source>
-        <translation type="unfinished"></translation>
+        <translation>n</translation>
     </message>
     <message>
         <source>Folder for report.json and telemetry.csv.</source>
-        <translation type="unfinished"></translation>
+        <translation>存放 report.json 與 telemetry.csv 的資料夾。</translation>
     </message>
     <message>
         <source>dir</source>
-        <translation type="unfinished"></translation>
+        <translation>資料夾</translation>
     </message>
     <message>
         <source>Set an MVH parameter, e.g. arrival_dv_px=4 (repeatable).</source>
-        <translation type="unfinished"></translation>
+        <translation>設定一個 MVH 參數，例如 arrival_dv_px=4（可重複）。</translation>
     </message>
     <message>
         <source>name=value</source>
-        <translation type="unfinished"></translation>
+        <translation>名稱=值</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>非預期的引數「%1」</translation>
     </message>
     <message>
         <source>--method: expected mvh or mvh-disp, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--method：應為 mvh 或 mvh-disp，得到「%1」</translation>
     </message>
     <message>
         <source>--param: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--param：%1</translation>
     </message>
     <message>
         <source>--start: expected X,Z,HEADING in metres and degrees, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--start：應為以公尺與度表示的 X,Z,HEADING，得到「%1」</translation>
     </message>
     <message>
         <source>--world is required: the route names no world</source>
-        <translation type="unfinished"></translation>
+        <translation>必須指定 --world：路線未指定世界</translation>
     </message>
     <message>
         <source>--out: cannot create the folder %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>--out：無法建立資料夾 %1</translation>
     </message>
     <message>
         <source>success</source>
-        <translation type="unfinished"></translation>
+        <translation>成功</translation>
     </message>
     <message>
         <source>failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>失敗：%1</translation>
     </message>
     <message>
         <source>duration %1 s, distance %2 m, collisions %3</source>
-        <translation type="unfinished"></translation>
+        <translation>耗時 %1 s，距離 %2 m，碰撞 %3 次</translation>
     </message>
     <message>
         <source>waypoint %1 (%2): not reached</source>
-        <translation type="unfinished"></translation>
+        <translation>航點 %1（%2）：未抵達</translation>
     </message>
     <message>
         <source>waypoint %1 (%2): lateral %3 cm, forward %4 cm, heading %5 deg, at %6 s</source>
-        <translation type="unfinished"></translation>
+        <translation>航點 %1（%2）：橫向 %3 cm，前向 %4 cm，航向 %5 度，於 %6 s</translation>
     </message>
     <message>
         <source>waypoint %1 (%2): reached at %3 s</source>
-        <translation type="unfinished"></translation>
+        <translation>航點 %1（%2）：於 %3 s 抵達</translation>
     </message>
     <message>
         <source>wrote %1 and %2</source>
-        <translation type="unfinished"></translation>
+        <translation>已寫出 %1 與 %2</translation>
+    </message>
+    <message>
+        <source>Also record the run as a dataset in this new folder (docs/dataset-format.md), for replay-offline.</source>
+        <translation>同時將這次執行錄製為資料集，存入這個新資料夾（docs/dataset-format.md），供 replay-offline 使用。</translation>
+    </message>
+    <message>
+        <source>--record: %1</source>
+        <translation>--record：%1</translation>
+    </message>
+    <message>
+        <source>recorded %1 frames (%2 dropped) in %3</source>
+        <translation>已錄製 %1 個影格（捨棄 %2 個），存於 %3</translation>
+    </message>
+    <message>
+        <source>warning: the recording stopped: %1</source>
+        <translation>警告：錄製已停止：%1</translation>
     </message>
 </context>
 <context>
     <name>ReplayOfflineCommand</name>
     <message>
         <source>Run the homing core over a recorded dataset without driving; write its telemetry.</source>
-        <translation type="unfinished"></translation>
+        <translation>不行駛，而是在錄製的資料集上執行歸航核心；寫出其遙測資料。</translation>
     </message>
     <message>
         <source>Recorded dataset folder (docs/dataset-format.md).</source>
-        <translation type="unfinished"></translation>
+        <translation>錄製的資料集資料夾（docs/dataset-format.md）。</translation>
     </message>
     <message>
         <source>dir</source>
-        <translation type="unfinished"></translation>
+        <translation>資料夾</translation>
     </message>
     <message>
         <source>Route folder (NAME.retrace).</source>
-        <translation type="unfinished"></translation>
+        <translation>路線資料夾（NAME.retrace）。</translation>
     </message>
     <message>
         <source>route</source>
-        <translation type="unfinished"></translation>
+        <translation>路線</translation>
     </message>
     <message>
         <source>mvh (default) or mvh-disp.</source>
-        <translation type="unfinished"></translation>
+        <translation>mvh（預設）或 mvh-disp。</translation>
     </message>
     <message>
         <source>method</source>
-        <translation type="unfinished"></translation>
+        <translation>方法</translation>
     </message>
     <message>
         <source>Accept a dataset camera of another resolution or calibration.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Folder for telemetry.csv and arrivals.csv.</source>
-        <translation type="unfinished"></translation>
+        <translation>接受解析度或校正不同的資料集相機。</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>非預期的引數「%1」</translation>
     </message>
     <message>
         <source>--method: expected mvh or mvh-disp, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--method：應為 mvh 或 mvh-disp，得到「%1」</translation>
     </message>
     <message>
         <source>%1: the dataset holds no frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：資料集中沒有影格</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2</translation>
     </message>
     <message>
         <source>--out: cannot create the folder %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--out：無法建立資料夾 %1</translation>
     </message>
     <message>
         <source>arrived at waypoint %1 at frame %2 (%3 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>於第 %2 影格（%3 s）抵達航點 %1</translation>
     </message>
     <message>
         <source>%1 of %2 frames processed, final state %3</source>
-        <translation type="unfinished"></translation>
+        <translation>已處理 %2 個影格中的 %1 個，最終狀態 %3</translation>
     </message>
     <message>
-        <source>wrote %1 and %2</source>
-        <translation type="unfinished"></translation>
+        <source>Folder for telemetry.csv, arrivals.csv and the trajectories in TUM format (odometry.tum, ground_truth.tum).</source>
+        <translation>存放 telemetry.csv、arrivals.csv 與 TUM 格式軌跡（odometry.tum、ground_truth.tum）的資料夾。</translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation>已寫出 %1</translation>
     </message>
 </context>
 <context>
     <name>RobotFactory</name>
     <message>
         <source>sim: takes no path, got &apos;%1&apos; in &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>sim: 不接受路徑，在「%2」中得到「%1」</translation>
     </message>
     <message>
         <source>&apos;%1&apos; needs a simulated world, and none is loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>「%1」需要模擬世界，但尚未載入任何世界</translation>
     </message>
     <message>
         <source>&apos;%1&apos; names no serial port (e.g. %2:/dev/ttyUSB0)</source>
-        <translation type="unfinished"></translation>
+        <translation>「%1」未指定序列埠（例如 %2:/dev/ttyUSB0）</translation>
     </message>
     <message>
         <source>&apos;%1&apos; needs %2 (e.g. arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3)</source>
-        <translation type="unfinished"></translation>
+        <translation>「%1」需要 %2（例如 arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3）</translation>
     </message>
     <message>
         <source>bad value &apos;%1&apos; for %2 in &apos;%3&apos; (expected a number)</source>
-        <translation type="unfinished"></translation>
+        <translation>「%3」中 %2 的值「%1」無效（應為數字）</translation>
     </message>
     <message>
         <source>%1=%2 is out of range in &apos;%3&apos; (expected %4 to %5)</source>
-        <translation type="unfinished"></translation>
+        <translation>「%3」中的 %1=%2 超出範圍（應為 %4 到 %5）</translation>
     </message>
     <message>
         <source>bad value &apos;%1&apos; for %2 in &apos;%3&apos; (expected a whole number)</source>
-        <translation type="unfinished"></translation>
+        <translation>「%3」中 %2 的值「%1」無效（應為整數）</translation>
     </message>
     <message>
         <source>unknown key &apos;%1&apos; for %2: (known: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 的未知鍵「%1」：（已知：%3）</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a robot URI (expected scheme:path?key=value, e.g. sim: or create2:/dev/ttyUSB0)</source>
-        <translation type="unfinished"></translation>
+        <translation>「%1」不是機器人 URI（應為 scheme:path?key=value，例如 sim: 或 create2:/dev/ttyUSB0）</translation>
     </message>
     <message>
         <source>bad robot scheme &apos;%1&apos; in &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>「%2」中的機器人 scheme「%1」無效</translation>
     </message>
     <message>
         <source>bad query item &apos;%1&apos; in &apos;%2&apos; (expected key=value)</source>
-        <translation type="unfinished"></translation>
+        <translation>「%2」中的查詢項目「%1」無效（應為 key=value）</translation>
     </message>
     <message>
         <source>key &apos;%1&apos; given twice in &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>「%2」中的鍵「%1」重複指定</translation>
     </message>
     <message>
         <source>unknown robot scheme &apos;%1&apos; (known: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的機器人 scheme「%1」（已知：%2）</translation>
     </message>
 </context>
 <context>
     <name>RouteCommand</name>
     <message>
         <source>Check a route folder (route check R) or list its waypoints (route info R).</source>
-        <translation type="unfinished"></translation>
+        <translation>檢查路線資料夾（route check R）或列出其航點（route info R）。</translation>
     </message>
     <message>
         <source>check: validate the route and print a summary; info: list the waypoints.</source>
-        <translation type="unfinished"></translation>
+        <translation>check：驗證路線並輸出摘要；info：列出航點。</translation>
     </message>
     <message>
         <source>The route folder (NAME.retrace).</source>
-        <translation type="unfinished"></translation>
+        <translation>路線資料夾（NAME.retrace）。</translation>
     </message>
     <message numerus="yes">
         <source>expected &apos;check ROUTE&apos; or &apos;info ROUTE&apos;, got %n argument(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>應為「check ROUTE」或「info ROUTE」，得到 %n 個引數</numerusform>
         </translation>
     </message>
     <message>
         <source>unknown action &apos;%1&apos;; expected check or info</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的動作「%1」；應為 check 或 info</translation>
     </message>
     <message>
         <source>note: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>注意：%1</translation>
     </message>
     <message>
         <source>route:         %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>路線：         %1（%2）</translation>
     </message>
     <message>
         <source>created:       %1</source>
-        <translation type="unfinished"></translation>
+        <translation>建立時間：     %1</translation>
     </message>
     <message>
         <source>camera:        %1x%2 px, fx %3 px, fy %4 px, cx %5 px, cy %6 px, k1 %7, k2 %8</source>
-        <translation type="unfinished"></translation>
+        <translation>相機：         %1x%2 px，fx %3 px，fy %4 px，cx %5 px，cy %6 px，k1 %7，k2 %8</translation>
     </message>
     <message>
         <source>features:      %1</source>
-        <translation type="unfinished"></translation>
+        <translation>特徵：         %1</translation>
     </message>
     <message>
         <source>world:         %1</source>
-        <translation type="unfinished"></translation>
+        <translation>世界：         %1</translation>
     </message>
     <message>
         <source>teaching:      %1</source>
-        <translation type="unfinished"></translation>
+        <translation>教導：         %1</translation>
     </message>
     <message>
         <source>waypoints:     %1 (%2 intermediate, %3 stop, %4 final)</source>
-        <translation type="unfinished"></translation>
+        <translation>航點：         %1（中途 %2、停靠 %3、終點 %4）</translation>
     </message>
     <message>
         <source>taught length: %1 m (odometry), over %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>教導長度：     %1 m（里程計），歷時 %2 s</translation>
     </message>
     <message>
         <source>feature cache: empty (%1; built on first use)</source>
-        <translation type="unfinished"></translation>
+        <translation>特徵快取：     空（%1；首次使用時建立）</translation>
     </message>
     <message>
         <source>feature cache: %1 of %2 images (%3; parameters: %4)</source>
-        <translation type="unfinished"></translation>
+        <translation>特徵快取：     %2 張影像中的 %1 張（%3；參數：%4）</translation>
     </message>
     <message>
         <source>notes:         %1</source>
-        <translation type="unfinished"></translation>
+        <translation>備註：         %1</translation>
     </message>
     <message>
         <source>warning: the route has no final waypoint; a replay will not align the heading at its end</source>
-        <translation type="unfinished"></translation>
+        <translation>警告：路線沒有終點航點；重播時不會在終點對齊航向</translation>
     </message>
     <message numerus="yes">
         <source>%1: %n waypoint(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1：%n 個航點</numerusform>
         </translation>
     </message>
     <message>
         <source>odometry %1</source>
-        <translation type="unfinished"></translation>
+        <translation>里程計 %1</translation>
     </message>
     <message>
         <source>truth %1</source>
-        <translation type="unfinished"></translation>
+        <translation>真值 %1</translation>
     </message>
     <message>
         <source>t %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>t %1 s</translation>
     </message>
     <message>
         <source>poses are (x_m, z_m, heading_deg)</source>
-        <translation type="unfinished"></translation>
+        <translation>姿態為 (x_m, z_m, heading_deg)</translation>
     </message>
 </context>
 <context>
     <name>RouteJournal</name>
     <message>
         <source>the journal is already open</source>
-        <translation type="unfinished"></translation>
+        <translation>日誌已開啟</translation>
     </message>
     <message>
         <source>already exists; recover or discard it first</source>
-        <translation type="unfinished"></translation>
+        <translation>已存在；請先復原或捨棄</translation>
     </message>
     <message>
         <source>cannot create: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>無法建立：%1</translation>
     </message>
     <message>
         <source>the journal is not open</source>
-        <translation type="unfinished"></translation>
+        <translation>日誌未開啟</translation>
     </message>
     <message>
         <source>the image cannot be encoded as PNG</source>
-        <translation type="unfinished"></translation>
+        <translation>無法將影像編碼為 PNG</translation>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>無法寫入：%1</translation>
     </message>
     <message>
         <source>no such waypoint</source>
-        <translation type="unfinished"></translation>
+        <translation>沒有此航點</translation>
     </message>
     <message>
         <source>cannot remove %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>無法移除 %1：%2</translation>
     </message>
     <message>
         <source>cannot remove: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>無法移除：%1</translation>
     </message>
     <message numerus="yes">
         <source>recovered %n waypoint(s) from the autosave %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>已從自動儲存 %1 復原 %n 個航點</numerusform>
         </translation>
     </message>
 </context>
@@ -908,1355 +963,1464 @@ Without a subcommand, retrace opens the graphical application.</source>
     <name>RouteJson</name>
     <message>
         <source>null</source>
-        <translation type="unfinished"></translation>
+        <translation>null</translation>
     </message>
     <message>
         <source>a boolean (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>布林值（%1）</translation>
     </message>
     <message>
         <source>a number (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>數字（%1）</translation>
     </message>
     <message>
         <source>a string (&quot;%1&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>字串（&quot;%1&quot;）</translation>
     </message>
     <message>
         <source>an array</source>
-        <translation type="unfinished"></translation>
+        <translation>陣列</translation>
     </message>
     <message>
         <source>an object</source>
-        <translation type="unfinished"></translation>
+        <translation>物件</translation>
     </message>
     <message>
         <source>nothing</source>
-        <translation type="unfinished"></translation>
+        <translation>無內容</translation>
     </message>
     <message>
         <source>unknown key (allowed here: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的鍵（此處允許：%1）</translation>
     </message>
     <message>
         <source>required key is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>缺少必要的鍵</translation>
     </message>
     <message>
         <source>expected a number, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為數字，得到 %1</translation>
     </message>
     <message>
         <source>expected an integer, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為整數，得到 %1</translation>
     </message>
     <message>
         <source>expected a string, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為字串，得到 %1</translation>
     </message>
     <message>
         <source>expected an object, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為物件，得到 %1</translation>
     </message>
     <message>
         <source>expected %1, got %2: waypoints must be listed in order with indices 0, 1, 2, ...</source>
-        <translation type="unfinished"></translation>
+        <translation>應為 %1，得到 %2：航點必須依序列出，索引為 0、1、2……</translation>
     </message>
     <message>
         <source>expected &quot;intermediate&quot;, &quot;stop&quot; or &quot;final&quot;, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>應為 &quot;intermediate&quot;、&quot;stop&quot; 或 &quot;final&quot;，得到 &quot;%1&quot;</translation>
     </message>
     <message>
         <source>expected a relative path inside the route folder, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>應為路線資料夾內的相對路徑，得到 &quot;%1&quot;</translation>
     </message>
     <message>
         <source>must be a finite number</source>
-        <translation type="unfinished"></translation>
+        <translation>必須是有限的數字</translation>
     </message>
     <message>
         <source>the image is empty</source>
-        <translation type="unfinished"></translation>
+        <translation>影像是空的</translation>
     </message>
     <message>
         <source>expected an 8-bit grey or BGR image, got %1 channel(s) of %2 bits</source>
-        <translation type="unfinished"></translation>
+        <translation>應為 8 位元灰階或 BGR 影像，得到 %1 個通道、每通道 %2 位元</translation>
     </message>
     <message>
         <source>the image is %1x%2 but the camera is %3x%4</source>
-        <translation type="unfinished"></translation>
+        <translation>影像為 %1x%2，但相機為 %3x%4</translation>
     </message>
     <message>
         <source>not valid JSON at line %1, column %2 (byte %3 of %4): %5</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 行第 %2 欄（第 %3 位元組，共 %4 位元組）不是有效的 JSON：%5</translation>
     </message>
     <message>
         <source>expected a JSON object</source>
-        <translation type="unfinished"></translation>
+        <translation>應為 JSON 物件</translation>
     </message>
     <message>
         <source>expected &quot;%1&quot;, got &quot;%2&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>應為 &quot;%1&quot;，得到 &quot;%2&quot;</translation>
     </message>
     <message>
         <source>version %1 is not supported; this build reads version %2</source>
-        <translation type="unfinished"></translation>
+        <translation>不支援版本 %1；此版本只讀取版本 %2</translation>
     </message>
     <message>
         <source>expected an ISO 8601 date and time such as &quot;2024-05-01T12:00:00Z&quot;, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>應為 ISO 8601 日期時間，如 &quot;2024-05-01T12:00:00Z&quot;，得到 &quot;%1&quot;</translation>
     </message>
     <message>
         <source>expected &quot;sift&quot;, &quot;orb&quot; or &quot;akaze&quot;, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>應為 &quot;sift&quot;、&quot;orb&quot; 或 &quot;akaze&quot;，得到 &quot;%1&quot;</translation>
     </message>
     <message>
         <source>expected an array, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為陣列，得到 %1</translation>
     </message>
     <message>
         <source>the route has no name</source>
-        <translation type="unfinished"></translation>
+        <translation>路線沒有名稱</translation>
     </message>
     <message>
         <source>not a valid date and time</source>
-        <translation type="unfinished"></translation>
+        <translation>不是有效的日期時間</translation>
     </message>
     <message>
         <source>the resolution %1x%2 is not positive</source>
-        <translation type="unfinished"></translation>
+        <translation>解析度 %1x%2 不是正值</translation>
     </message>
     <message>
         <source>must be positive, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>必須是正數，得到 %1</translation>
     </message>
     <message>
         <source>expected a number, string or boolean, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為數字、字串或布林值，得到 %1</translation>
     </message>
     <message>
         <source>the route has no waypoints</source>
-        <translation type="unfinished"></translation>
+        <translation>路線沒有航點</translation>
     </message>
     <message>
         <source>only the last waypoint (%1) may be &quot;final&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>只有最後一個航點（%1）可以是 &quot;final&quot;</translation>
     </message>
     <message>
         <source>expected a time of 0 s or later, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為 0 s 或之後的時間，得到 %1</translation>
     </message>
     <message>
         <source>%1 s is earlier than the %2 s of waypoint %3; timestamps must not decrease</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s 早於航點 %3 的 %2 s；時間戳記不可遞減</translation>
     </message>
 </context>
 <context>
     <name>RouteStorage</name>
     <message>
         <source>the route is missing and its backup %1 from an interrupted save cannot be moved back: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>路線遺失，且無法將中斷的儲存所留下的備份 %1 移回：%2</translation>
     </message>
     <message>
         <source>%1: recovered the last good copy from the backup of an interrupted save</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：已從中斷的儲存所留下的備份復原最後一份完好的副本</translation>
     </message>
     <message>
         <source>the route folder does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>路線資料夾不存在</translation>
     </message>
     <message>
         <source> (a backup exists: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>（存在備份：%1）</translation>
     </message>
     <message>
         <source> (an unfinished save left %1, which is not a complete route)</source>
-        <translation type="unfinished"></translation>
+        <translation>（未完成的儲存留下了 %1，它不是完整的路線）</translation>
     </message>
     <message>
         <source>not a folder; a route is a NAME.retrace folder with route.json and images/</source>
-        <translation type="unfinished"></translation>
+        <translation>不是資料夾；路線是一個含有 route.json 與 images/ 的 NAME.retrace 資料夾</translation>
     </message>
     <message>
         <source>%1: ignored %2, left by an interrupted save; the next save removes it</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：已忽略中斷的儲存所留下的 %2；下次儲存時會將其移除</translation>
     </message>
     <message>
         <source>the file does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>檔案不存在</translation>
     </message>
     <message>
         <source>cannot be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>無法讀取：%1</translation>
     </message>
     <message>
         <source>the image file &quot;%1&quot; does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>影像檔「%1」不存在</translation>
     </message>
     <message>
         <source>not a readable image (%1 bytes; expected a PNG file)</source>
-        <translation type="unfinished"></translation>
+        <translation>不是可讀取的影像（%1 位元組；應為 PNG 檔案）</translation>
     </message>
     <message>
         <source>cannot save: the folder %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>無法儲存：資料夾 %1 不存在</translation>
     </message>
     <message>
         <source>cannot save: a file of that name is in the way</source>
-        <translation type="unfinished"></translation>
+        <translation>無法儲存：已有同名的檔案</translation>
     </message>
     <message>
         <source>cannot remove %1, left by an interrupted save: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>無法移除中斷的儲存所留下的 %1：%2</translation>
     </message>
     <message>
         <source>cannot remove %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>無法移除 %1：%2</translation>
     </message>
     <message>
         <source>; the previous copy is unchanged</source>
-        <translation type="unfinished"></translation>
+        <translation>；先前的副本未變更</translation>
     </message>
     <message>
         <source>cannot create the temporary folder: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>無法建立暫存資料夾：%1</translation>
     </message>
     <message>
         <source>cannot find a free temporary folder name</source>
-        <translation type="unfinished"></translation>
+        <translation>找不到可用的暫存資料夾名稱</translation>
     </message>
     <message>
         <source>cannot create: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>無法建立：%1</translation>
     </message>
     <message>
         <source>cannot link or copy %1 here: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>無法在此連結或複製 %1：%2</translation>
     </message>
     <message>
         <source>the image cannot be encoded as PNG</source>
-        <translation type="unfinished"></translation>
+        <translation>無法將影像編碼為 PNG</translation>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>無法寫入：%1</translation>
     </message>
     <message>
         <source>cannot move the previous copy aside to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>無法將先前的副本移至 %1：%2</translation>
     </message>
     <message>
         <source>cannot move the new copy %1 into place: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>無法將新副本 %1 移到定位：%2</translation>
     </message>
     <message>
         <source>; the previous copy is in %1 (%2) and the next load moves it back</source>
-        <translation type="unfinished"></translation>
+        <translation>；先前的副本位於 %1（%2），下次載入時會將其移回</translation>
     </message>
     <message>
         <source>cannot remove the previous copy %1: %2; the next save removes it</source>
-        <translation type="unfinished"></translation>
+        <translation>無法移除先前的副本 %1：%2；下次儲存時會將其移除</translation>
+    </message>
+</context>
+<context>
+    <name>SerialDialect</name>
+    <message>
+        <source>%1 bad checksums, %2 bytes skipped so far</source>
+        <translation>到目前為止有 %1 個錯誤的檢查碼，略過了 %2 個位元組</translation>
     </message>
 </context>
 <context>
     <name>SimTeach</name>
     <message>
         <source>%1: the world has no route to teach</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：世界中沒有可教導的路線</translation>
     </message>
     <message>
         <source>the camera did not open: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>相機無法開啟：%1</translation>
     </message>
     <message>
         <source>the camera gave no frame</source>
-        <translation type="unfinished"></translation>
+        <translation>相機沒有提供影格</translation>
     </message>
     <message>
         <source>teaching stopped: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>教導已停止：%1</translation>
     </message>
     <message>
         <source>teaching did not finish within %1 s of simulated time</source>
-        <translation type="unfinished"></translation>
+        <translation>教導未在模擬時間 %1 s 內完成</translation>
     </message>
 </context>
 <context>
     <name>TeachCommand</name>
     <message>
         <source>Teach a simulated world&apos;s route with the scripted operator and save it.</source>
-        <translation type="unfinished"></translation>
+        <translation>以腳本操作員教導模擬世界的路線並儲存。</translation>
     </message>
     <message>
         <source>World file or builtin:NAME.</source>
-        <translation type="unfinished"></translation>
+        <translation>世界檔案或 builtin:NAME。</translation>
     </message>
     <message>
         <source>world</source>
-        <translation type="unfinished"></translation>
+        <translation>世界</translation>
     </message>
     <message>
         <source>Route folder to write (NAME.retrace).</source>
-        <translation type="unfinished"></translation>
+        <translation>要寫出的路線資料夾（NAME.retrace）。</translation>
     </message>
     <message>
         <source>route</source>
-        <translation type="unfinished"></translation>
+        <translation>路線</translation>
     </message>
     <message>
         <source>Teaching speed (default 0.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>教導速度（預設 0.1）。</translation>
     </message>
     <message>
         <source>m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>m/s</translation>
     </message>
     <message>
         <source>Teaching turn rate (default 4).</source>
-        <translation type="unfinished"></translation>
+        <translation>教導時的轉向速率（預設 4）。</translation>
     </message>
     <message>
         <source>deg/s</source>
-        <translation type="unfinished"></translation>
+        <translation>度/s</translation>
     </message>
     <message>
         <source>sift (default), orb or akaze.</source>
-        <translation type="unfinished"></translation>
+        <translation>sift（預設）、orb 或 akaze。</translation>
     </message>
     <message>
         <source>type</source>
-        <translation type="unfinished"></translation>
+        <translation>類型</translation>
     </message>
     <message>
         <source>Seed of the odometry noise (default 1).</source>
-        <translation type="unfinished"></translation>
+        <translation>里程計雜訊的亂數種子（預設 1）。</translation>
     </message>
     <message>
         <source>n</source>
-        <translation type="unfinished"></translation>
+        <translation>n</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>非預期的引數「%1」</translation>
     </message>
     <message>
         <source>--features: expected sift, orb or akaze, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--features：應為 sift、orb 或 akaze，得到「%1」</translation>
     </message>
     <message>
         <source>--out: the folder %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>--out：資料夾 %1 不存在</translation>
     </message>
     <message>
         <source>taught %1 waypoints (%2 intermediate, %3 stop, %4 final), %5 m, in %6 s of simulated time</source>
-        <translation type="unfinished"></translation>
+        <translation>已教導 %1 個航點（中途 %2、停靠 %3、終點 %4），%5 m，耗時模擬時間 %6 s</translation>
     </message>
     <message>
         <source>saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已儲存 %1</translation>
     </message>
 </context>
 <context>
     <name>TextureGenerator</name>
     <message>
         <source>%1: cannot read the image</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：無法讀取影像</translation>
     </message>
 </context>
 <context>
     <name>WorldCommand</name>
     <message>
         <source>Check a world file, list the built-in worlds or draw a map of a world.</source>
-        <translation type="unfinished"></translation>
+        <translation>檢查世界檔案、列出內建世界，或繪製世界的地圖。</translation>
     </message>
     <message>
         <source>check FILE|builtin:NAME: validate and summarise a world; list: the built-in worlds; map: draw a top-down map.</source>
-        <translation type="unfinished"></translation>
+        <translation>check FILE|builtin:NAME：驗證並摘要一個世界；list：內建世界；map：繪製俯視地圖。</translation>
     </message>
     <message>
         <source>The world file or builtin:NAME (check).</source>
-        <translation type="unfinished"></translation>
+        <translation>世界檔案或 builtin:NAME（check）。</translation>
     </message>
     <message>
         <source>give an action: check, list or map</source>
-        <translation type="unfinished"></translation>
+        <translation>請指定一個動作：check、list 或 map</translation>
     </message>
     <message>
         <source>list takes no argument</source>
-        <translation type="unfinished"></translation>
+        <translation>list 不接受引數</translation>
     </message>
     <message>
         <source>unknown action &apos;%1&apos; (expected check, list or map)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的動作「%1」（應為 check、list 或 map）</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>非預期的引數「%1」</translation>
     </message>
     <message>
         <source>give the world once, as argument or with --world</source>
-        <translation type="unfinished"></translation>
+        <translation>世界只能指定一次，以引數或以 --world 指定</translation>
     </message>
     <message>
         <source>%1 needs a world: FILE or builtin:NAME</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 需要一個世界：FILE 或 builtin:NAME</translation>
     </message>
     <message>
         <source>world: %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>世界：%1（%2）</translation>
     </message>
     <message>
         <source>walls: %1, boxes: %2, actors: %3, doors: %4, markers: %5, lighting keys: %6</source>
-        <translation type="unfinished"></translation>
+        <translation>牆：%1，箱子：%2，人物：%3，門：%4，標記：%5，光照關鍵點：%6</translation>
     </message>
     <message>
         <source>route: %1 m, waypoints: %2, start (%3, %4) heading %5 deg</source>
-        <translation type="unfinished"></translation>
+        <translation>路線：%1 m，航點：%2，起點 (%3, %4)，航向 %5 度</translation>
     </message>
     <message>
         <source>route: none</source>
-        <translation type="unfinished"></translation>
+        <translation>路線：無</translation>
     </message>
     <message>
         <source>bounding box: x %1 .. %2 m, z %3 .. %4 m (%5 x %6 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>邊界框：x %1 .. %2 m，z %3 .. %4 m（%5 x %6 m）</translation>
     </message>
     <message>
         <source>camera: %1x%2 px, %3 x %4 deg; ceiling %5 m</source>
-        <translation type="unfinished"></translation>
+        <translation>相機：%1x%2 px，%3 x %4 度；天花板 %5 m</translation>
     </message>
     <message>
         <source> (route %1 m, waypoints: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>（路線 %1 m，航點：%2）</translation>
     </message>
     <message>
         <source>map needs --out FILE.png</source>
-        <translation type="unfinished"></translation>
+        <translation>map 需要 --out FILE.png</translation>
     </message>
     <message>
         <source>%1: the map is written as PNG; name it *.png</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：地圖以 PNG 寫出；請命名為 *.png</translation>
     </message>
     <message>
         <source>--scale-px-per-m: expected a number from %1 to %2 (got &apos;%3&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>--scale-px-per-m：應為 %1 到 %2 之間的數字（得到「%3」）</translation>
     </message>
     <message>
         <source>the map would be %1x%2 px (at most %3 on a side); lower --scale-px-per-m</source>
-        <translation type="unfinished"></translation>
+        <translation>地圖會是 %1x%2 px（每邊最多 %3）；請降低 --scale-px-per-m</translation>
     </message>
     <message>
         <source>could not encode the map as PNG</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot write: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>無法將地圖編碼為 PNG</translation>
     </message>
     <message>
         <source>wrote %1 (%2x%3 px)</source>
-        <translation type="unfinished"></translation>
+        <translation>已寫出 %1（%2x%3 px）</translation>
     </message>
     <message>
         <source>The world: FILE or builtin:NAME.</source>
-        <translation type="unfinished"></translation>
+        <translation>世界：FILE 或 builtin:NAME。</translation>
     </message>
     <message>
         <source>world</source>
-        <translation type="unfinished"></translation>
+        <translation>世界</translation>
     </message>
     <message>
         <source>Where to write the map (PNG).</source>
-        <translation type="unfinished"></translation>
+        <translation>地圖的寫出位置（PNG）。</translation>
     </message>
     <message>
         <source>file</source>
-        <translation type="unfinished"></translation>
+        <translation>檔案</translation>
     </message>
     <message>
         <source>Pixels per metre of the map (default 40).</source>
-        <translation type="unfinished"></translation>
+        <translation>地圖每公尺的像素數（預設 40）。</translation>
     </message>
     <message>
         <source>N</source>
-        <translation type="unfinished"></translation>
+        <translation>N</translation>
     </message>
 </context>
 <context>
     <name>WorldLoader</name>
     <message>
         <source>null</source>
-        <translation type="unfinished"></translation>
+        <translation>null</translation>
     </message>
     <message>
         <source>true or false</source>
-        <translation type="unfinished"></translation>
+        <translation>true 或 false</translation>
     </message>
     <message>
         <source>a number</source>
-        <translation type="unfinished"></translation>
+        <translation>數字</translation>
     </message>
     <message>
         <source>a string</source>
-        <translation type="unfinished"></translation>
+        <translation>字串</translation>
     </message>
     <message>
         <source>an array</source>
-        <translation type="unfinished"></translation>
+        <translation>陣列</translation>
     </message>
     <message>
         <source>an object</source>
-        <translation type="unfinished"></translation>
+        <translation>物件</translation>
     </message>
     <message>
         <source>nothing</source>
-        <translation type="unfinished"></translation>
+        <translation>無內容</translation>
     </message>
     <message>
         <source>expected a number, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為數字，得到 %1</translation>
     </message>
     <message>
         <source>expected a finite number</source>
-        <translation type="unfinished"></translation>
+        <translation>應為有限的數字</translation>
     </message>
     <message>
         <source>must be positive (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>必須是正數（得到 %1）</translation>
     </message>
     <message>
         <source>must be at most %1 (got %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>最多只能是 %1（得到 %2）</translation>
     </message>
     <message>
         <source>must not be negative (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>不可為負數（得到 %1）</translation>
     </message>
     <message>
         <source>must be between %1 and %2 (got %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>必須介於 %1 與 %2 之間（得到 %3）</translation>
     </message>
     <message>
         <source>must be greater than %1 and less than %2 (got %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>必須大於 %1 且小於 %2（得到 %3）</translation>
     </message>
     <message>
         <source>expected a whole number, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為整數，得到 %1</translation>
     </message>
     <message>
         <source>expected a whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>應為整數（得到 %1）</translation>
     </message>
     <message>
         <source>expected a string, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為字串，得到 %1</translation>
     </message>
     <message>
         <source>expected true or false, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為 true 或 false，得到 %1</translation>
     </message>
     <message>
         <source>expected an array of %1 numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>應為含 %1 個數字的陣列</translation>
     </message>
     <message>
         <source>expected an array, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為陣列，得到 %1</translation>
     </message>
     <message>
         <source>expected an object, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>應為物件，得到 %1</translation>
     </message>
     <message>
         <source>unknown key (expected one of: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的鍵（應為下列之一：%1）</translation>
     </message>
     <message>
         <source>required key is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>缺少必要的鍵</translation>
     </message>
     <message>
         <source>must not be empty</source>
-        <translation type="unfinished"></translation>
+        <translation>不可為空</translation>
     </message>
     <message>
         <source>required key is missing; a world file starts with &quot;format&quot;: &quot;retrace-world&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>缺少必要的鍵；世界檔案以 &quot;format&quot;: &quot;retrace-world&quot; 開頭</translation>
     </message>
     <message>
         <source>expected &quot;retrace-world&quot; (got &quot;%1&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>應為 &quot;retrace-world&quot;（得到 &quot;%1&quot;）</translation>
     </message>
     <message>
         <source>version %1 is not supported (this Retrace reads version %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>不支援版本 %1（此 Retrace 只讀取版本 %2）</translation>
     </message>
     <message>
         <source>repeat_of is allowed on a wall&apos;s texture only</source>
-        <translation type="unfinished"></translation>
+        <translation>只有牆的材質可使用 repeat_of</translation>
     </message>
     <message>
         <source>a texture with repeat_of takes no other key (it is a copy of the other wall&apos;s texture)</source>
-        <translation type="unfinished"></translation>
+        <translation>含 repeat_of 的材質不接受其他鍵（它是另一面牆材質的副本）</translation>
     </message>
     <message>
         <source>unknown texture kind &quot;%1&quot; (expected one of: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的材質種類 &quot;%1&quot;（應為下列之一：%2）</translation>
     </message>
     <message>
         <source>path is only for textures of kind &quot;image&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>path 只適用於種類為 &quot;image&quot; 的材質</translation>
     </message>
     <message>
         <source>image file %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>影像檔 %1 不存在</translation>
     </message>
     <message>
         <source>image file %1 is not a readable file</source>
-        <translation type="unfinished"></translation>
+        <translation>影像檔 %1 不是可讀取的檔案</translation>
     </message>
     <message>
         <source>%1 is not an image file that can be read</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 不是可讀取的影像檔</translation>
     </message>
     <message>
         <source>%1 m is not below the ceiling (%2 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m 不在天花板（%2 m）之下</translation>
     </message>
     <message>
         <source>%1 m is above the ceiling (%2 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m 高於天花板（%2 m）</translation>
     </message>
     <message>
         <source>the wall has no length (to equals from)</source>
-        <translation type="unfinished"></translation>
+        <translation>這面牆沒有長度（to 等於 from）</translation>
     </message>
     <message>
         <source>wall %1 does not exist (the world has %2 walls)</source>
-        <translation type="unfinished"></translation>
+        <translation>牆 %1 不存在（世界中有 %2 面牆）</translation>
     </message>
     <message>
         <source>a wall cannot repeat its own texture</source>
-        <translation type="unfinished"></translation>
+        <translation>牆不能重複使用自己的材質</translation>
     </message>
     <message>
         <source>wall %1 itself repeats wall %2; name wall %2 here (no chains of repeat_of)</source>
-        <translation type="unfinished"></translation>
+        <translation>牆 %1 本身重複了牆 %2；請在此指定牆 %2（repeat_of 不可串接）</translation>
     </message>
     <message>
         <source>unknown actor kind &quot;%1&quot; (expected: person)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的人物種類 &quot;%1&quot;（應為：person）</translation>
     </message>
     <message>
         <source>expected at least one point</source>
-        <translation type="unfinished"></translation>
+        <translation>至少需要一個點</translation>
     </message>
     <message>
         <source>the door (from %1 m to %2 m along the wall) does not fit in wall %3, which is %4 m long</source>
-        <translation type="unfinished"></translation>
+        <translation>門（沿牆從 %1 m 到 %2 m）放不進長 %4 m 的牆 %3</translation>
     </message>
     <message>
         <source>%1 m is higher than wall %2 (%3 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m 高於牆 %2（%3 m）</translation>
     </message>
     <message>
         <source>the door overlaps doors[%1] on wall %2</source>
-        <translation type="unfinished"></translation>
+        <translation>此門與牆 %2 上的 doors[%1] 重疊</translation>
     </message>
     <message>
         <source>times must increase: %1 s is not after the previous key&apos;s %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>時間必須遞增：%1 s 不晚於前一個關鍵點的 %2 s</translation>
     </message>
     <message>
         <source>the first waypoint is the start position</source>
-        <translation type="unfinished"></translation>
+        <translation>第一個航點就是起始位置</translation>
     </message>
     <message>
         <source>repeats the previous waypoint</source>
-        <translation type="unfinished"></translation>
+        <translation>與前一個航點重複</translation>
     </message>
     <message>
         <source>expected at least one waypoint</source>
-        <translation type="unfinished"></translation>
+        <translation>至少需要一個航點</translation>
     </message>
     <message>
         <source>invalid JSON at offset %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>偏移 %1 處的 JSON 無效：%2</translation>
     </message>
     <message>
         <source>expected a JSON object at the top level</source>
-        <translation type="unfinished"></translation>
+        <translation>最上層應為 JSON 物件</translation>
     </message>
     <message>
         <source>no built-in world of this name (there are: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>沒有這個名稱的內建世界（現有：%1）</translation>
     </message>
     <message>
         <source>no such file</source>
-        <translation type="unfinished"></translation>
+        <translation>沒有此檔案</translation>
     </message>
     <message>
         <source>not a file</source>
-        <translation type="unfinished"></translation>
+        <translation>不是檔案</translation>
     </message>
     <message>
         <source>the file is too large for a world (%1 bytes; at most %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>檔案太大，不像是世界檔案（%1 位元組；最多 %2）</translation>
     </message>
     <message>
         <source>cannot read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>無法讀取：%1</translation>
     </message>
 </context>
 <context>
     <name>cv</name>
     <message>
         <source>%1: no such file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：沒有此檔案</translation>
     </message>
     <message>
         <source>%1: cannot be read</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：無法讀取</translation>
     </message>
     <message>
         <source>%1: not a readable image</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是可讀取的影像</translation>
     </message>
 </context>
 <context>
     <name>homing</name>
     <message>
         <source>the camera did not open: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>相機無法開啟：%1</translation>
     </message>
     <message>
         <source>the camera gave no frame</source>
-        <translation type="unfinished"></translation>
+        <translation>相機沒有提供影格</translation>
     </message>
     <message>
         <source>lost at waypoint %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>在航點 %1 迷失：%2</translation>
     </message>
     <message>
         <source>collision: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞：%1</translation>
     </message>
     <message>
         <source>timed out after %1 s at waypoint %2</source>
-        <translation type="unfinished"></translation>
+        <translation>在航點 %2 經過 %1 s 後逾時</translation>
     </message>
 </context>
 <context>
     <name>retrace::app::MatchCommand</name>
     <message>
         <source>Match two images: matches, inliers, direction φ, yaw, mean |Δu| and |Δv|.</source>
-        <translation type="unfinished"></translation>
+        <translation>比對兩張影像：匹配數、內點數、方向 φ、偏航、平均 |Δu| 與 |Δv|。</translation>
     </message>
     <message>
         <source>The current view (camera 1), an image file.</source>
-        <translation type="unfinished"></translation>
+        <translation>目前視角（相機 1），一個影像檔。</translation>
     </message>
     <message>
         <source>The reference view (camera 2), the same size. φ &gt; 0: B was taken to the right of A.</source>
-        <translation type="unfinished"></translation>
+        <translation>參考視角（相機 2），尺寸相同。φ &gt; 0：B 拍攝於 A 的右方。</translation>
     </message>
     <message>
         <source>OpenCV calibration file (camera_matrix, distortion_coefficients, image_width, image_height). Without it a nominal camera is assumed: 62.2° horizontal field of view, square pixels, centred.</source>
-        <translation type="unfinished"></translation>
+        <translation>OpenCV 校正檔（camera_matrix、distortion_coefficients、image_width、image_height）。若未提供，則假設為標稱相機：水平視野 62.2°、正方形像素、主點置中。</translation>
     </message>
     <message>
         <source>file</source>
-        <translation type="unfinished"></translation>
+        <translation>檔案</translation>
     </message>
     <message>
         <source>Feature type: sift (default), orb or akaze.</source>
-        <translation type="unfinished"></translation>
+        <translation>特徵類型：sift（預設）、orb 或 akaze。</translation>
     </message>
     <message>
         <source>type</source>
-        <translation type="unfinished"></translation>
+        <translation>類型</translation>
     </message>
     <message>
         <source>Write both images side by side with the matches drawn (inliers green, outliers red) to this PNG file.</source>
-        <translation type="unfinished"></translation>
+        <translation>將兩張影像並排並畫出匹配（內點為綠色、離群點為紅色），寫入此 PNG 檔。</translation>
     </message>
     <message>
         <source>Print a JSON object instead of text.</source>
-        <translation type="unfinished"></translation>
+        <translation>輸出 JSON 物件而非文字。</translation>
     </message>
     <message>
         <source>expects two image files, A and B (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>需要兩個影像檔 A 與 B（得到 %1 個）</translation>
     </message>
     <message>
         <source>--features: unknown feature type &apos;%1&apos; (use sift, orb or akaze)</source>
-        <translation type="unfinished"></translation>
+        <translation>--features：未知的特徵類型「%1」（請使用 sift、orb 或 akaze）</translation>
     </message>
     <message>
         <source>%1 is %2×%3 but %4 is %5×%6: the two images must have the same size</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 為 %2×%3，但 %4 為 %5×%6：兩張影像必須同樣大小</translation>
     </message>
     <message>
         <source>--camera: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--camera：%1</translation>
     </message>
     <message>
         <source>--camera: %1 is calibrated for %2×%3 images but the images are %4×%5</source>
-        <translation type="unfinished"></translation>
+        <translation>--camera：%1 是針對 %2×%3 影像校正的，但影像為 %4×%5</translation>
     </message>
     <message>
         <source>--out: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--out：%1</translation>
     </message>
     <message>
         <source>unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>未知</translation>
     </message>
     <message>
         <source>%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1（fx %2 px，fy %3 px，cx %4 px，cy %5 px）</translation>
     </message>
     <message>
         <source>nominal, assumed because no --camera was given: %1° horizontal field of view across %2 px (fx = fy = %3 px, centred); φ and yaw are approximate</source>
-        <translation type="unfinished"></translation>
+        <translation>標稱值，因未指定 --camera 而假設：%2 px 寬的水平視野為 %1°（fx = fy = %3 px，主點置中）；φ 與偏航為近似值</translation>
     </message>
     <message>
         <source>valid</source>
-        <translation type="unfinished"></translation>
+        <translation>有效</translation>
     </message>
 </context>
 <context>
     <name>retrace::calibration</name>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2</translation>
     </message>
 </context>
 <context>
     <name>retrace::calibration::ChessboardCalibrator</name>
     <message>
         <source>%1: not an 8-bit grey or colour image</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是 8 位元灰階或彩色影像</translation>
     </message>
     <message>
         <source>%1: %2×%3 pixels, but the first view has %4×%5</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2×%3 像素，但第一個視角為 %4×%5</translation>
     </message>
     <message>
         <source>%1: cannot be read as an image</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：無法當作影像讀取</translation>
     </message>
     <message>
         <source>the board was found in %1 of %2 views; at least 3 are needed</source>
-        <translation type="unfinished"></translation>
+        <translation>在 %2 個視角中的 %1 個找到棋盤；至少需要 3 個</translation>
     </message>
     <message>
         <source>the calibration failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>校正失敗：%1</translation>
     </message>
     <message>
         <source>the calibration failed: the solution is not finite</source>
-        <translation type="unfinished"></translation>
+        <translation>校正失敗：解不是有限值</translation>
     </message>
 </context>
 <context>
     <name>retrace::dataset</name>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2</translation>
     </message>
     <message>
         <source>%1:1: the header must be &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:1：標頭必須是「%2」</translation>
     </message>
     <message>
         <source>%1:%2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2: %3</translation>
     </message>
     <message>
         <source>expected %1 values, got %2</source>
-        <translation type="unfinished"></translation>
+        <translation>應有 %1 個值，得到 %2 個</translation>
     </message>
     <message>
         <source>value %1 &apos;%2&apos; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 個值「%2」不是數字</translation>
     </message>
     <message>
         <source>the time goes backwards</source>
-        <translation type="unfinished"></translation>
+        <translation>時間倒退</translation>
     </message>
     <message>
         <source>%1: no such folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：沒有此資料夾</translation>
     </message>
     <message>
         <source>expected seq,t_s,file</source>
-        <translation type="unfinished"></translation>
+        <translation>應為 seq,t_s,file</translation>
     </message>
     <message>
         <source>seq and t_s must be numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>seq 與 t_s 必須是數字</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a file name in images/</source>
-        <translation type="unfinished"></translation>
+        <translation>「%1」不是 images/ 中的檔案名稱</translation>
     </message>
     <message>
         <source>frames must be in order of time and sequence number</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>影格必須依時間與序號排序</translation>
     </message>
     <message>
         <source>not JSON: %1 at byte %2</source>
-        <translation type="unfinished"></translation>
+        <translation>不是 JSON：%1，位於第 %2 位元組</translation>
     </message>
     <message>
         <source>&apos;format&apos; must be &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;format&apos; 必須是 &quot;%1&quot;</translation>
     </message>
     <message>
         <source>&apos;version&apos; %1 is not supported (expected %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>不支援 &apos;version&apos; %1（應為 %2）</translation>
     </message>
     <message>
         <source>&apos;camera.%1&apos; is missing or not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;camera.%1&apos; 缺少或不是數字</translation>
     </message>
     <message>
         <source>&apos;camera&apos; must have a positive size</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;camera&apos; 的尺寸必須為正</translation>
     </message>
 </context>
 <context>
     <name>retrace::dataset::Dataset</name>
     <message>
         <source>%1: no frame %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：沒有第 %2 個影格</translation>
     </message>
     <message>
         <source>%1: missing or not a readable image</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：缺少或不是可讀取的影像</translation>
     </message>
 </context>
 <context>
     <name>retrace::dataset::DatasetRecorder</name>
     <message>
         <source>%1: the recorder is already recording</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：錄製器已在錄製中</translation>
     </message>
     <message>
         <source>%1: already holds a dataset; choose an empty folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：已包含資料集；請選擇空的資料夾</translation>
     </message>
     <message>
         <source>%1: cannot create the folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：無法建立資料夾</translation>
     </message>
     <message>
         <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：無法寫入：%2</translation>
     </message>
     <message>
         <source>%1: writing failed (%2); the recording stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：寫入失敗（%2）；錄製已停止</translation>
     </message>
     <message>
         <source>%1: the recording reached its limit of %2 bytes (as on a full disk); it stopped after %3 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：錄製已達 %2 位元組的上限（如同磁碟已滿）；在 %3 個影格後停止</translation>
     </message>
     <message>
         <source>%1: writing failed (%2); the recording stopped after %3 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：寫入失敗（%2）；錄製在 %3 個影格後停止</translation>
     </message>
     <message>
         <source>%1: frame %2 cannot be encoded: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：無法編碼第 %2 個影格：%3</translation>
     </message>
     <message>
         <source>%1: cannot be written (%2); the recording stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：無法寫入（%2）；錄製已停止</translation>
     </message>
     <message>
         <source>%1; the recording stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>%1；錄製已停止</translation>
     </message>
     <message>
         <source>%1: writing failed (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：寫入失敗（%2）</translation>
     </message>
     <message>
         <source>%1; the recording is incomplete</source>
-        <translation type="unfinished"></translation>
+        <translation>%1；錄製不完整</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw</name>
     <message>
         <source>%1: &apos;%2&apos; must be a positive number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：「%2」必須是正數</translation>
     </message>
     <message>
         <source>%1: not a camera URI (expected %2:...)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是相機 URI（應為 %2:...）</translation>
     </message>
     <message>
         <source>%1: unknown option &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：未知的選項「%2」</translation>
     </message>
     <message>
         <source>%1: the simulated camera needs a simulation</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：模擬相機需要一個模擬</translation>
     </message>
     <message>
         <source>%1: names no %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：未指定%2</translation>
     </message>
     <message>
         <source>device</source>
-        <translation type="unfinished"></translation>
+        <translation>裝置</translation>
     </message>
     <message>
         <source>file or folder</source>
-        <translation type="unfinished"></translation>
+        <translation>檔案或資料夾</translation>
     </message>
     <message>
         <source>%1: a device camera needs a clock</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：裝置相機需要時鐘</translation>
     </message>
     <message>
         <source>%1: unknown camera scheme &apos;%2&apos; (known: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：未知的相機 scheme「%2」（已知：%3）</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::CameraWatchdog</name>
     <message>
         <source>%1: reopened</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：已重新開啟</translation>
     </message>
     <message>
         <source>%1: reopening failed: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：重新開啟失敗：%2</translation>
     </message>
     <message>
         <source>camera %1 delivers again</source>
-        <translation type="unfinished"></translation>
+        <translation>相機 %1 恢復提供影格</translation>
     </message>
     <message>
         <source>camera %1 stopped delivering frames %2 s ago; reopening it</source>
-        <translation type="unfinished"></translation>
+        <translation>相機 %1 已有 %2 s 沒有提供影格；正在重新開啟</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::DeviceCamera</name>
     <message>
         <source>camera %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>相機 %1：%2</translation>
     </message>
     <message>
         <source>camera %1: cannot be opened (no such V4L2 device, or busy)</source>
-        <translation type="unfinished"></translation>
+        <translation>相機 %1：無法開啟（沒有此 V4L2 裝置，或裝置忙碌中）</translation>
     </message>
     <message>
         <source>camera %1: asked %2×%3 at %4 fps, granted %5×%6 at %7 fps</source>
-        <translation type="unfinished"></translation>
+        <translation>相機 %1：要求 %2×%3、%4 fps，實際為 %5×%6、%7 fps</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::ImageSequenceCamera</name>
     <message>
         <source>%1: no such folder</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：沒有此資料夾</translation>
     </message>
     <message>
         <source>%1: the folder holds no images</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：資料夾中沒有影像</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2</translation>
     </message>
     <message>
         <source>%1:%2: expected &apos;NAME T_S&apos; or &apos;T_S&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2：應為「NAME T_S」或「T_S」</translation>
     </message>
     <message>
         <source>%1:%2: more times than the %3 images</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2：時間數多於 %3 張影像</translation>
     </message>
     <message>
         <source>%1:%2: names &apos;%3&apos;, but image %4 is &apos;%5&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2：指定為「%3」，但第 %4 張影像為「%5」</translation>
     </message>
     <message>
         <source>%1:%2: the time %3 s does not increase</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2：時間 %3 s 沒有遞增</translation>
     </message>
     <message>
         <source>%1: %2 times for %3 images</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%3 張影像有 %2 個時間</translation>
     </message>
     <message>
         <source>%1: not a readable 8-bit grey or colour image; skipped</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是可讀取的 8 位元灰階或彩色影像；已略過</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::VideoFileCamera</name>
     <message>
         <source>%1: no such file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：沒有此檔案</translation>
     </message>
     <message>
         <source>%1: not a readable video: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是可讀取的影片：%2</translation>
     </message>
     <message>
         <source>%1: not a readable video file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是可讀取的影片檔</translation>
     </message>
     <message>
         <source>%1: frame %2 cannot be decoded: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：無法解碼第 %2 個影格：%3</translation>
     </message>
     <message>
         <source>%1: truncated or corrupt: the video ended after %2 of its %3 frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：檔案截斷或損毀：影片在 %3 個影格中的第 %2 個後結束</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::serial::ArduinoDialect</name>
     <message>
         <source>arduino: v=%1 m/s, w=%2 deg/s needs a wheel faster than max_wheel_mps=%3; both wheels scaled down</source>
-        <translation type="unfinished"></translation>
+        <translation>arduino：v=%1 m/s、w=%2 度/s 需要輪速超過 max_wheel_mps=%3；兩輪已等比例降速</translation>
     </message>
     <message>
         <source>no reply within %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ms 內沒有回應</translation>
     </message>
     <message>
         <source>unexpected reply &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>非預期的回應「%1」</translation>
     </message>
     <message>
         <source>the firmware answered &apos;Invalid Command&apos; (is it ros_arduino_bridge?)</source>
-        <translation type="unfinished"></translation>
+        <translation>韌體回應「Invalid Command」（是 ros_arduino_bridge 嗎？）</translation>
     </message>
     <message>
         <source>implausible encoder jump %1 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>不合理的編碼器跳動 %1 %2</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::serial::Create2Dialect</name>
     <message>
         <source>create2: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 bad checksums, %2 bytes skipped so far</source>
-        <translation type="unfinished"></translation>
+        <translation>create2：v=%1 m/s、w=%2 度/s 需要輪速超過 %3 mm/s；兩輪已等比例降速</translation>
     </message>
     <message>
         <source>create2: both wheels dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>create2：兩輪皆懸空</translation>
     </message>
     <message>
         <source>create2: left wheel dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>create2：左輪懸空</translation>
     </message>
     <message>
         <source>create2: right wheel dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>create2：右輪懸空</translation>
     </message>
     <message>
         <source>create2: front bumper pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>create2：前方保險桿被按下</translation>
     </message>
     <message>
         <source>create2: left bumper pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>create2：左側保險桿被按下</translation>
     </message>
     <message>
         <source>create2: right bumper pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>create2：右側保險桿被按下</translation>
     </message>
     <message>
         <source>create2: the robot left Safe mode (OI mode %1: cliff, wheel drop or charger)</source>
-        <translation type="unfinished"></translation>
+        <translation>create2：機器人已離開 Safe 模式（OI 模式 %1：懸崖、輪子懸空或充電座）</translation>
     </message>
     <message>
         <source>create2: the robot does not enter Safe mode (OI mode %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>create2：機器人無法進入 Safe 模式（OI 模式 %1）</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::serial::KobukiDialect</name>
     <message>
         <source>kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 bad checksums, %2 bytes skipped so far</source>
-        <translation type="unfinished"></translation>
+        <translation>kobuki：v=%1 m/s、w=%2 度/s 需要輪速超過 %3 mm/s；兩輪已等比例降速</translation>
     </message>
     <message>
         <source>kobuki: left wheel dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>kobuki：左輪懸空</translation>
     </message>
     <message>
         <source>kobuki: right wheel dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>kobuki：右輪懸空</translation>
     </message>
     <message>
         <source>kobuki: centre bumper pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>kobuki：中央保險桿被按下</translation>
     </message>
     <message>
         <source>kobuki: left bumper pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>kobuki：左側保險桿被按下</translation>
     </message>
     <message>
         <source>kobuki: right bumper pressed</source>
-        <translation type="unfinished"></translation>
+        <translation>kobuki：右側保險桿被按下</translation>
     </message>
 </context>
 <context>
     <name>retrace::hw::serial::SerialRobot</name>
     <message>
         <source>cannot open %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>無法開啟 %1：%2</translation>
     </message>
     <message>
         <source>no valid data from the robot on %1 for %2 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 ms 內沒有收到 %1 上機器人的有效資料</translation>
     </message>
     <message>
         <source>the serial link on %1 is gone: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 上的序列連線已中斷：%2</translation>
     </message>
     <message>
         <source>the robot on %1 answers again; stopped until the operator resumes</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 上的機器人恢復回應；將保持停止，直到操作員繼續</translation>
     </message>
     <message>
         <source>bad data from the robot on %1 (%2); skipped, reported once per connection</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 上的機器人傳來錯誤資料（%2）；已略過，每次連線只回報一次</translation>
     </message>
 </context>
 <context>
     <name>retrace::route</name>
     <message>
         <source>the camera reports no image size</source>
-        <translation type="unfinished"></translation>
+        <translation>相機沒有回報影像尺寸</translation>
     </message>
     <message>
         <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5: the aspect ratios differ, so the images cannot be rescaled</source>
-        <translation type="unfinished"></translation>
+        <translation>相機影像為 %1×%2，路線「%3」是以 %4×%5 教導的：長寬比不同，無法縮放影像</translation>
     </message>
     <message>
         <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5; use a camera at the route&apos;s resolution or allow rescaling</source>
-        <translation type="unfinished"></translation>
+        <translation>相機影像為 %1×%2，路線「%3」是以 %4×%5 教導的；請使用與路線解析度相同的相機，或允許縮放</translation>
     </message>
     <message>
         <source>the camera&apos;s calibration (%1) differs from the route &apos;%2&apos; (%3); use the camera the route was taught with or allow rescaling</source>
-        <translation type="unfinished"></translation>
+        <translation>相機的校正（%1）與路線「%2」（%3）不同；請使用教導路線時的相機，或允許縮放</translation>
     </message>
 </context>
 <context>
     <name>retrace::route::LocalFileSystem</name>
     <message>
         <source>it already exists</source>
-        <translation type="unfinished"></translation>
+        <translation>已存在</translation>
     </message>
     <message>
         <source>the destination already exists</source>
-        <translation type="unfinished"></translation>
+        <translation>目的地已存在</translation>
     </message>
 </context>
 <context>
     <name>retrace::sim::SimRobot</name>
     <message>
         <source>collision with %1 at (%2, %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>在 (%2, %3) 與 %1 碰撞</translation>
     </message>
     <message>
         <source>link to the simulated robot lost</source>
-        <translation type="unfinished"></translation>
+        <translation>與模擬機器人的連線中斷</translation>
     </message>
 </context>
 <context>
     <name>retrace::sim::SimRobotLink</name>
     <message>
         <source>the simulation behind %1 is gone</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 背後的模擬已不存在</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::CalibrationCapturePage</name>
+    <message>
+        <source>Capture views of the board</source>
+        <translation>擷取棋盤的視角</translation>
+    </message>
+    <message>
+        <source>Show the whole chessboard at different places, distances and tilts; capture a view whenever its corners are drawn. Fill the coverage map.</source>
+        <translation>在不同位置、距離與傾斜角度展示整個棋盤；每當角點被畫出時就擷取一個視角。請填滿覆蓋率地圖。</translation>
+    </message>
+    <message>
+        <source>Waiting for the camera…</source>
+        <translation>正在等待相機…</translation>
+    </message>
+    <message>
+        <source>&amp;Capture view</source>
+        <translation>擷取視角(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Coverage</source>
+        <translation>覆蓋率</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::CalibrationResultPage</name>
+    <message>
+        <source>Calibration result</source>
+        <translation>校正結果</translation>
+    </message>
+    <message>
+        <source>A good calibration has an RMS reprojection error below 0.5 px. Views flagged bad are much worse than the others: go back and capture better ones.</source>
+        <translation>良好的校正其 RMS 重投影誤差低於 0.5 px。標示為不良的視角比其他視角差很多：請返回並擷取更好的視角。</translation>
+    </message>
+    <message>
+        <source>View</source>
+        <translation>視角</translation>
+    </message>
+    <message>
+        <source>Error (px)</source>
+        <translation>誤差（px）</translation>
+    </message>
+    <message>
+        <source>&amp;Save and attach to the camera</source>
+        <translation>儲存並套用到相機(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Calibration file:</source>
+        <translation>校正檔：</translation>
+    </message>
+    <message>
+        <source>The calibration failed: %1</source>
+        <translation>校正失敗：%1</translation>
+    </message>
+    <message>
+        <source>RMS reprojection error %1 px over %2 views (%3×%4)
+fx %5 px, fy %6 px, cx %7 px, cy %8 px</source>
+        <translation>RMS 重投影誤差 %1 px，共 %2 個視角（%3×%4）
+fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
+    </message>
+    <message>
+        <source>bad view</source>
+        <translation>不良視角</translation>
+    </message>
+    <message>
+        <source>Saved. The camera is now %1</source>
+        <translation>已儲存。相機現在為 %1</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>未儲存：%1</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::CalibrationWizard</name>
+    <message>
+        <source>Calibrate the camera</source>
+        <translation>校正相機</translation>
+    </message>
+    <message>
+        <source>Hold the %1×%2 board in front of the camera.</source>
+        <translation>將 %1×%2 的棋盤拿到相機前方。</translation>
+    </message>
+    <message>
+        <source>Board found: capture this view.</source>
+        <translation>已找到棋盤：請擷取此視角。</translation>
+    </message>
+    <message>
+        <source>No board in view. Show the whole board, tilted a little.</source>
+        <translation>畫面中沒有棋盤。請展示整個棋盤，並稍微傾斜。</translation>
+    </message>
+    <message>
+        <source>The board is not in view: nothing captured.</source>
+        <translation>棋盤不在畫面中：未擷取任何內容。</translation>
+    </message>
+    <message>
+        <source>view %1</source>
+        <translation>視角 %1</translation>
+    </message>
+    <message>
+        <source>The board was lost in this frame: nothing captured.</source>
+        <translation>此影格中棋盤遺失：未擷取任何內容。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) captured; %1% of the image covered.</source>
+        <translation>
+            <numerusform>已擷取 %n 個視角；已覆蓋影像的 %1%。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>There is no calibration to save yet.</source>
+        <translation>目前還沒有可儲存的校正。</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::CoverageMapView</name>
+    <message>
+        <source>Where the board&apos;s corners have been captured: cover the whole image, edges and corners included.</source>
+        <translation>已擷取棋盤角點的位置：請覆蓋整個影像，包括邊緣與角落。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1% covered, %n view(s)</source>
+        <translation>
+            <numerusform>已覆蓋 %1%，%n 個視角</numerusform>
+        </translation>
     </message>
 </context>
 <context>
     <name>retrace::vision</name>
     <message>
         <source>%1: no such file</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：沒有此檔案</translation>
     </message>
     <message>
         <source>%1: cannot be read</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：無法讀取</translation>
     </message>
     <message>
         <source>%1: not an OpenCV calibration file (YAML, XML or JSON)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是 OpenCV 校正檔（YAML、XML 或 JSON）</translation>
     </message>
     <message>
         <source>%1: not an OpenCV calibration file: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：不是 OpenCV 校正檔：%2</translation>
     </message>
     <message>
         <source>%1: the key &apos;camera_matrix&apos; is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：缺少鍵 &apos;camera_matrix&apos;</translation>
     </message>
     <message>
         <source>%1: &apos;camera_matrix&apos; must be a 3×3 matrix</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：&apos;camera_matrix&apos; 必須是 3×3 矩陣</translation>
     </message>
     <message>
         <source>%1: &apos;camera_matrix&apos; must have positive focal lengths fx and fy</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：&apos;camera_matrix&apos; 的焦距 fx 與 fy 必須為正</translation>
     </message>
     <message>
         <source>%1: &apos;image_width&apos; is missing or not a positive integer</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：&apos;image_width&apos; 缺少或不是正整數</translation>
     </message>
     <message>
         <source>%1: &apos;image_height&apos; is missing or not a positive integer</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：&apos;image_height&apos; 缺少或不是正整數</translation>
     </message>
     <message>
         <source>%1: &apos;distortion_coefficients&apos; must hold 4, 5, 8, 12 or 14 values</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：&apos;distortion_coefficients&apos; 必須有 4、5、8、12 或 14 個值</translation>
     </message>
     <message>
         <source>%1: &apos;distortion_coefficients&apos; are not finite</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：&apos;distortion_coefficients&apos; 不是有限值</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2</translation>
     </message>
     <message>
         <source>%1: the image could not be encoded as PNG</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：無法將影像編碼為 PNG</translation>
     </message>
 </context>
 </TS>
