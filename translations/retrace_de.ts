@@ -2,6 +2,29 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
+    <name>ArduinoRobot</name>
+    <message>
+        <source>arduino: v=%1 m/s, w=%2 deg/s needs a wheel faster than max_wheel_mps=%3; both wheels scaled down</source>
+        <translation>arduino: v=%1 m/s, w=%2 Grad/s erfordert ein Rad schneller als max_wheel_mps=%3; beide Räder herunterskaliert</translation>
+    </message>
+    <message>
+        <source>no reply within %1 ms</source>
+        <translation>keine Antwort innerhalb von %1 ms</translation>
+    </message>
+    <message>
+        <source>unexpected reply &apos;%1&apos;</source>
+        <translation>unerwartete Antwort &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the firmware answered &apos;Invalid Command&apos; (is it ros_arduino_bridge?)</source>
+        <translation>die Firmware antwortete &apos;Invalid Command&apos; (ist es ros_arduino_bridge?)</translation>
+    </message>
+    <message>
+        <source>implausible encoder jump %1 %2</source>
+        <translation>unplausibler Encodersprung %1 %2</translation>
+    </message>
+</context>
+<context>
     <name>Arguments</name>
     <message>
         <source>--%1: expected a number from %2 to %3, got &apos;%4&apos;</source>
@@ -218,6 +241,165 @@
     </message>
 </context>
 <context>
+    <name>CameraFactory</name>
+    <message>
+        <source>%1: &apos;%2&apos; must be a positive number</source>
+        <translation>%1: &apos;%2&apos; muss eine positive Zahl sein</translation>
+    </message>
+    <message>
+        <source>%1: not a camera URI (expected %2:...)</source>
+        <translation>%1: keine Kamera-URI (erwartet: %2:...)</translation>
+    </message>
+    <message>
+        <source>%1: unknown option &apos;%2&apos;</source>
+        <translation>%1: unbekannte Option &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>%1: the simulated camera needs a simulation</source>
+        <translation>%1: die simulierte Kamera braucht eine Simulation</translation>
+    </message>
+    <message>
+        <source>%1: names no %2</source>
+        <translation>%1: %2 fehlt</translation>
+    </message>
+    <message>
+        <source>device</source>
+        <translation>Gerät</translation>
+    </message>
+    <message>
+        <source>file or folder</source>
+        <translation>Datei oder Ordner</translation>
+    </message>
+    <message>
+        <source>%1: a device camera needs a clock</source>
+        <translation>%1: eine Gerätekamera braucht eine Uhr</translation>
+    </message>
+    <message>
+        <source>%1: unknown camera scheme &apos;%2&apos; (known: %3)</source>
+        <translation>%1: unbekanntes Kameraschema &apos;%2&apos; (bekannt: %3)</translation>
+    </message>
+</context>
+<context>
+    <name>CameraFile</name>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: keine solche Datei</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read</source>
+        <translation>%1: kann nicht gelesen werden</translation>
+    </message>
+    <message>
+        <source>%1: not an OpenCV calibration file (YAML, XML or JSON)</source>
+        <translation>%1: keine OpenCV-Kalibrierdatei (YAML, XML oder JSON)</translation>
+    </message>
+    <message>
+        <source>%1: not an OpenCV calibration file: %2</source>
+        <translation>%1: keine OpenCV-Kalibrierdatei: %2</translation>
+    </message>
+    <message>
+        <source>%1: the key &apos;camera_matrix&apos; is missing</source>
+        <translation>%1: der Schlüssel &apos;camera_matrix&apos; fehlt</translation>
+    </message>
+    <message>
+        <source>%1: &apos;camera_matrix&apos; must be a 3×3 matrix</source>
+        <translation>%1: &apos;camera_matrix&apos; muss eine 3×3-Matrix sein</translation>
+    </message>
+    <message>
+        <source>%1: &apos;camera_matrix&apos; must have positive focal lengths fx and fy</source>
+        <translation>%1: &apos;camera_matrix&apos; muss positive Brennweiten fx und fy haben</translation>
+    </message>
+    <message>
+        <source>%1: &apos;image_width&apos; is missing or not a positive integer</source>
+        <translation>%1: &apos;image_width&apos; fehlt oder ist keine positive ganze Zahl</translation>
+    </message>
+    <message>
+        <source>%1: &apos;image_height&apos; is missing or not a positive integer</source>
+        <translation>%1: &apos;image_height&apos; fehlt oder ist keine positive ganze Zahl</translation>
+    </message>
+    <message>
+        <source>%1: &apos;distortion_coefficients&apos; must hold 4, 5, 8, 12 or 14 values</source>
+        <translation>%1: &apos;distortion_coefficients&apos; muss 4, 5, 8, 12 oder 14 Werte enthalten</translation>
+    </message>
+    <message>
+        <source>%1: &apos;distortion_coefficients&apos; are not finite</source>
+        <translation>%1: &apos;distortion_coefficients&apos; sind nicht endlich</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>CameraMatch</name>
+    <message>
+        <source>the camera reports no image size</source>
+        <translation>die Kamera meldet keine Bildgröße</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5: the aspect ratios differ, so the images cannot be rescaled</source>
+        <translation>die Bilder der Kamera sind %1×%2, die Route &apos;%3&apos; wurde mit %4×%5 eingelernt: die Seitenverhältnisse unterscheiden sich, daher lassen sich die Bilder nicht umskalieren</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5; use a camera at the route&apos;s resolution or allow rescaling</source>
+        <translation>die Bilder der Kamera sind %1×%2, die Route &apos;%3&apos; wurde mit %4×%5 eingelernt; eine Kamera mit der Auflösung der Route verwenden oder Umskalieren erlauben</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s calibration (%1) differs from the route &apos;%2&apos; (%3); use the camera the route was taught with or allow rescaling</source>
+        <translation>die Kalibrierung der Kamera (%1) weicht von der Route &apos;%2&apos; ab (%3); die Kamera verwenden, mit der die Route eingelernt wurde, oder Umskalieren erlauben</translation>
+    </message>
+</context>
+<context>
+    <name>CameraWatchdog</name>
+    <message>
+        <source>%1: reopened</source>
+        <translation>%1: wieder geöffnet</translation>
+    </message>
+    <message>
+        <source>%1: reopening failed: %2</source>
+        <translation>%1: erneutes Öffnen fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <source>camera %1 delivers again</source>
+        <translation>Kamera %1 liefert wieder</translation>
+    </message>
+    <message>
+        <source>camera %1 stopped delivering frames %2 s ago; reopening it</source>
+        <translation>Kamera %1 liefert seit %2 s keine Bilder mehr; sie wird neu geöffnet</translation>
+    </message>
+</context>
+<context>
+    <name>ChessboardCalibration</name>
+    <message>
+        <source>%1: not an 8-bit grey or colour image</source>
+        <translation>%1: kein 8-Bit-Grau- oder Farbbild</translation>
+    </message>
+    <message>
+        <source>%1: %2×%3 pixels, but the first view has %4×%5</source>
+        <translation>%1: %2×%3 Pixel, die erste Ansicht hat aber %4×%5</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read as an image</source>
+        <translation>%1: kann nicht als Bild gelesen werden</translation>
+    </message>
+    <message>
+        <source>the board was found in %1 of %2 views; at least 3 are needed</source>
+        <translation>das Brett wurde in %1 von %2 Ansichten gefunden; mindestens 3 sind nötig</translation>
+    </message>
+    <message>
+        <source>the calibration failed: %1</source>
+        <translation>die Kalibrierung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>the calibration failed: the solution is not finite</source>
+        <translation>die Kalibrierung ist fehlgeschlagen: die Lösung ist nicht endlich</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
     <name>Collision</name>
     <message>
         <source>wall %1</source>
@@ -295,6 +477,193 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>unknown subcommand &apos;%1&apos;; run &apos;retrace --help&apos; for the list</source>
         <translation>unbekannter Unterbefehl &apos;%1&apos;; &apos;retrace --help&apos; zeigt die Liste</translation>
+    </message>
+</context>
+<context>
+    <name>Create2Robot</name>
+    <message>
+        <source>create2: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
+        <translation>create2: v=%1 m/s, w=%2 Grad/s erfordert ein Rad schneller als %3 mm/s; beide Räder herunterskaliert</translation>
+    </message>
+    <message>
+        <source>create2: both wheels dropped</source>
+        <translation>create2: beide Räder abgesenkt</translation>
+    </message>
+    <message>
+        <source>create2: left wheel dropped</source>
+        <translation>create2: linkes Rad abgesenkt</translation>
+    </message>
+    <message>
+        <source>create2: right wheel dropped</source>
+        <translation>create2: rechtes Rad abgesenkt</translation>
+    </message>
+    <message>
+        <source>create2: front bumper pressed</source>
+        <translation>create2: vorderer Stoßfänger gedrückt</translation>
+    </message>
+    <message>
+        <source>create2: left bumper pressed</source>
+        <translation>create2: linker Stoßfänger gedrückt</translation>
+    </message>
+    <message>
+        <source>create2: right bumper pressed</source>
+        <translation>create2: rechter Stoßfänger gedrückt</translation>
+    </message>
+    <message>
+        <source>create2: the robot left Safe mode (OI mode %1: cliff, wheel drop or charger)</source>
+        <translation>create2: der Roboter hat den Safe-Modus verlassen (OI-Modus %1: Absturzkante, Radabsenkung oder Ladestation)</translation>
+    </message>
+    <message>
+        <source>create2: the robot does not enter Safe mode (OI mode %1)</source>
+        <translation>create2: der Roboter wechselt nicht in den Safe-Modus (OI-Modus %1)</translation>
+    </message>
+</context>
+<context>
+    <name>Dataset</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1:1: the header must be &apos;%2&apos;</source>
+        <translation>%1:1: die Kopfzeile muss &apos;%2&apos; lauten</translation>
+    </message>
+    <message>
+        <source>%1:%2: %3</source>
+        <translation>%1:%2: %3</translation>
+    </message>
+    <message>
+        <source>expected %1 values, got %2</source>
+        <translation>erwartet werden %1 Werte, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>value %1 &apos;%2&apos; is not a number</source>
+        <translation>Wert %1 &apos;%2&apos; ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>the time goes backwards</source>
+        <translation>die Zeit läuft rückwärts</translation>
+    </message>
+    <message>
+        <source>%1: no frame %2</source>
+        <translation>%1: kein Bild %2</translation>
+    </message>
+    <message>
+        <source>%1: missing or not a readable image</source>
+        <translation>%1: fehlt oder ist kein lesbares Bild</translation>
+    </message>
+    <message>
+        <source>%1: no such folder</source>
+        <translation>%1: kein solcher Ordner</translation>
+    </message>
+    <message>
+        <source>expected seq,t_s,file</source>
+        <translation>erwartet wird seq,t_s,file</translation>
+    </message>
+    <message>
+        <source>seq and t_s must be numbers</source>
+        <translation>seq und t_s müssen Zahlen sein</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a file name in images/</source>
+        <translation>&apos;%1&apos; ist kein Dateiname in images/</translation>
+    </message>
+    <message>
+        <source>frames must be in order of time and sequence number</source>
+        <translation>Bilder müssen nach Zeit und Sequenznummer geordnet sein</translation>
+    </message>
+</context>
+<context>
+    <name>DatasetJson</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>not JSON: %1 at byte %2</source>
+        <translation>kein JSON: %1 bei Byte %2</translation>
+    </message>
+    <message>
+        <source>&apos;format&apos; must be &quot;%1&quot;</source>
+        <translation>&apos;format&apos; muss &quot;%1&quot; sein</translation>
+    </message>
+    <message>
+        <source>&apos;version&apos; %1 is not supported (expected %2)</source>
+        <translation>&apos;version&apos; %1 wird nicht unterstützt (erwartet: %2)</translation>
+    </message>
+    <message>
+        <source>&apos;camera.%1&apos; is missing or not a number</source>
+        <translation>&apos;camera.%1&apos; fehlt oder ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>&apos;camera&apos; must have a positive size</source>
+        <translation>&apos;camera&apos; muss eine positive Größe haben</translation>
+    </message>
+</context>
+<context>
+    <name>DatasetRecorder</name>
+    <message>
+        <source>%1: the recorder is already recording</source>
+        <translation>%1: der Rekorder zeichnet bereits auf</translation>
+    </message>
+    <message>
+        <source>%1: already holds a dataset; choose an empty folder</source>
+        <translation>%1: enthält bereits einen Datensatz; einen leeren Ordner wählen</translation>
+    </message>
+    <message>
+        <source>%1: cannot create the folder</source>
+        <translation>%1: der Ordner kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>%1: cannot be written: %2</source>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>%1: writing failed (%2); the recording stopped</source>
+        <translation>%1: Schreiben fehlgeschlagen (%2); die Aufzeichnung wurde beendet</translation>
+    </message>
+    <message>
+        <source>%1: the recording reached its limit of %2 bytes (as on a full disk); it stopped after %3 frames</source>
+        <translation>%1: die Aufzeichnung hat ihre Grenze von %2 Byte erreicht (wie bei voller Festplatte); sie endete nach %3 Bildern</translation>
+    </message>
+    <message>
+        <source>%1: writing failed (%2); the recording stopped after %3 frames</source>
+        <translation>%1: Schreiben fehlgeschlagen (%2); die Aufzeichnung endete nach %3 Bildern</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 cannot be encoded: %3</source>
+        <translation>%1: Bild %2 kann nicht kodiert werden: %3</translation>
+    </message>
+    <message>
+        <source>%1: cannot be written (%2); the recording stopped</source>
+        <translation>%1: kann nicht geschrieben werden (%2); die Aufzeichnung wurde beendet</translation>
+    </message>
+    <message>
+        <source>%1; the recording stopped</source>
+        <translation>%1; die Aufzeichnung wurde beendet</translation>
+    </message>
+    <message>
+        <source>%1: writing failed (%2)</source>
+        <translation>%1: Schreiben fehlgeschlagen (%2)</translation>
+    </message>
+    <message>
+        <source>%1; the recording is incomplete</source>
+        <translation>%1; die Aufzeichnung ist unvollständig</translation>
+    </message>
+</context>
+<context>
+    <name>DeviceCamera</name>
+    <message>
+        <source>camera %1: %2</source>
+        <translation>Kamera %1: %2</translation>
+    </message>
+    <message>
+        <source>camera %1: cannot be opened (no such V4L2 device, or busy)</source>
+        <translation>Kamera %1: kann nicht geöffnet werden (kein solches V4L2-Gerät oder belegt)</translation>
+    </message>
+    <message>
+        <source>camera %1: asked %2×%3 at %4 fps, granted %5×%6 at %7 fps</source>
+        <translation>Kamera %1: angefragt %2×%3 bei %4 fps, erhalten %5×%6 bei %7 fps</translation>
     </message>
 </context>
 <context>
@@ -412,6 +781,17 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>FileSystem</name>
+    <message>
+        <source>it already exists</source>
+        <translation>existiert bereits</translation>
+    </message>
+    <message>
+        <source>the destination already exists</source>
+        <translation>das Ziel existiert bereits</translation>
+    </message>
+</context>
+<context>
     <name>FirmwareEmulator</name>
     <message>
         <source>openpty failed: %1</source>
@@ -420,6 +800,170 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>cannot make the link %1 to %2</source>
         <translation>der Link %1 auf %2 kann nicht angelegt werden</translation>
+    </message>
+</context>
+<context>
+    <name>ImageFile</name>
+    <message>
+        <source>%1: the image could not be encoded as PNG</source>
+        <translation>%1: das Bild konnte nicht als PNG kodiert werden</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: keine solche Datei</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read</source>
+        <translation>%1: kann nicht gelesen werden</translation>
+    </message>
+    <message>
+        <source>%1: not a readable image</source>
+        <translation>%1: kein lesbares Bild</translation>
+    </message>
+</context>
+<context>
+    <name>ImageSequenceCamera</name>
+    <message>
+        <source>%1: no such folder</source>
+        <translation>%1: kein solcher Ordner</translation>
+    </message>
+    <message>
+        <source>%1: the folder holds no images</source>
+        <translation>%1: der Ordner enthält keine Bilder</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1:%2: expected &apos;NAME T_S&apos; or &apos;T_S&apos;</source>
+        <translation>%1:%2: erwartet wird &apos;NAME T_S&apos; oder &apos;T_S&apos;</translation>
+    </message>
+    <message>
+        <source>%1:%2: more times than the %3 images</source>
+        <translation>%1:%2: mehr Zeiten als die %3 Bilder</translation>
+    </message>
+    <message>
+        <source>%1:%2: names &apos;%3&apos;, but image %4 is &apos;%5&apos;</source>
+        <translation>%1:%2: nennt &apos;%3&apos;, aber Bild %4 ist &apos;%5&apos;</translation>
+    </message>
+    <message>
+        <source>%1:%2: the time %3 s does not increase</source>
+        <translation>%1:%2: die Zeit %3 s nimmt nicht zu</translation>
+    </message>
+    <message>
+        <source>%1: %2 times for %3 images</source>
+        <translation>%1: %2 Zeiten für %3 Bilder</translation>
+    </message>
+    <message>
+        <source>%1: not a readable 8-bit grey or colour image; skipped</source>
+        <translation>%1: kein lesbares 8-Bit-Grau- oder Farbbild; übersprungen</translation>
+    </message>
+</context>
+<context>
+    <name>KobukiRobot</name>
+    <message>
+        <source>kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
+        <translation>kobuki: v=%1 m/s, w=%2 Grad/s erfordert ein Rad schneller als %3 mm/s; beide Räder herunterskaliert</translation>
+    </message>
+    <message>
+        <source>kobuki: left wheel dropped</source>
+        <translation>kobuki: linkes Rad abgesenkt</translation>
+    </message>
+    <message>
+        <source>kobuki: right wheel dropped</source>
+        <translation>kobuki: rechtes Rad abgesenkt</translation>
+    </message>
+    <message>
+        <source>kobuki: centre bumper pressed</source>
+        <translation>kobuki: mittlerer Stoßfänger gedrückt</translation>
+    </message>
+    <message>
+        <source>kobuki: left bumper pressed</source>
+        <translation>kobuki: linker Stoßfänger gedrückt</translation>
+    </message>
+    <message>
+        <source>kobuki: right bumper pressed</source>
+        <translation>kobuki: rechter Stoßfänger gedrückt</translation>
+    </message>
+</context>
+<context>
+    <name>MatchCommand</name>
+    <message>
+        <source>Match two images: matches, inliers, direction φ, yaw, mean |Δu| and |Δv|.</source>
+        <translation>Zwei Bilder abgleichen: Matches, Inlier, Richtung φ, Gierwinkel, mittleres |Δu| und |Δv|.</translation>
+    </message>
+    <message>
+        <source>The current view (camera 1), an image file.</source>
+        <translation>Die aktuelle Ansicht (Kamera 1), eine Bilddatei.</translation>
+    </message>
+    <message>
+        <source>The reference view (camera 2), the same size. φ &gt; 0: B was taken to the right of A.</source>
+        <translation>Die Referenzansicht (Kamera 2), gleich groß. φ &gt; 0: B wurde rechts von A aufgenommen.</translation>
+    </message>
+    <message>
+        <source>OpenCV calibration file (camera_matrix, distortion_coefficients, image_width, image_height). Without it a nominal camera is assumed: 62.2° horizontal field of view, square pixels, centred.</source>
+        <translation>OpenCV-Kalibrierdatei (camera_matrix, distortion_coefficients, image_width, image_height). Ohne sie wird eine Nennkamera angenommen: 62,2° horizontales Sichtfeld, quadratische Pixel, zentriert.</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <source>Feature type: sift (default), orb or akaze.</source>
+        <translation>Merkmalstyp: sift (Vorgabe), orb oder akaze.</translation>
+    </message>
+    <message>
+        <source>type</source>
+        <translation>typ</translation>
+    </message>
+    <message>
+        <source>Write both images side by side with the matches drawn (inliers green, outliers red) to this PNG file.</source>
+        <translation>Beide Bilder nebeneinander mit eingezeichneten Matches (Inlier grün, Ausreißer rot) in diese PNG-Datei schreiben.</translation>
+    </message>
+    <message>
+        <source>Print a JSON object instead of text.</source>
+        <translation>Ein JSON-Objekt statt Text ausgeben.</translation>
+    </message>
+    <message>
+        <source>expects two image files, A and B (got %1)</source>
+        <translation>erwartet werden zwei Bilddateien, A und B (erhalten: %1)</translation>
+    </message>
+    <message>
+        <source>--features: unknown feature type &apos;%1&apos; (use sift, orb or akaze)</source>
+        <translation>--features: unbekannter Merkmalstyp &apos;%1&apos; (sift, orb oder akaze verwenden)</translation>
+    </message>
+    <message>
+        <source>%1 is %2×%3 but %4 is %5×%6: the two images must have the same size</source>
+        <translation>%1 ist %2×%3, aber %4 ist %5×%6: beide Bilder müssen gleich groß sein</translation>
+    </message>
+    <message>
+        <source>--camera: %1</source>
+        <translation>--camera: %1</translation>
+    </message>
+    <message>
+        <source>--camera: %1 is calibrated for %2×%3 images but the images are %4×%5</source>
+        <translation>--camera: %1 ist für Bilder mit %2×%3 kalibriert, die Bilder sind aber %4×%5</translation>
+    </message>
+    <message>
+        <source>--out: %1</source>
+        <translation>--out: %1</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)</source>
+        <translation>%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)</translation>
+    </message>
+    <message>
+        <source>nominal, assumed because no --camera was given: %1° horizontal field of view across %2 px (fx = fy = %3 px, centred); φ and yaw are approximate</source>
+        <translation>nominell, angenommen, weil kein --camera angegeben wurde: %1° horizontales Sichtfeld über %2 px (fx = fy = %3 px, zentriert); φ und Gierwinkel sind Näherungen</translation>
+    </message>
+    <message>
+        <source>valid</source>
+        <translation>gültig</translation>
     </message>
 </context>
 <context>
@@ -1224,6 +1768,52 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>SerialRobot</name>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>%1 kann nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <source>no valid data from the robot on %1 for %2 ms</source>
+        <translation>seit %2 ms keine gültigen Daten vom Roboter an %1</translation>
+    </message>
+    <message>
+        <source>the serial link on %1 is gone: %2</source>
+        <translation>die serielle Verbindung an %1 ist weg: %2</translation>
+    </message>
+    <message>
+        <source>the robot on %1 answers again; stopped until the operator resumes</source>
+        <translation>der Roboter an %1 antwortet wieder; angehalten, bis der Bediener fortsetzt</translation>
+    </message>
+    <message>
+        <source>bad data from the robot on %1 (%2); skipped, reported once per connection</source>
+        <translation>fehlerhafte Daten vom Roboter an %1 (%2); übersprungen, einmal pro Verbindung gemeldet</translation>
+    </message>
+</context>
+<context>
+    <name>SimReplay</name>
+    <message>
+        <source>the camera did not open: %1</source>
+        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
+    </message>
+    <message>
+        <source>the camera gave no frame</source>
+        <translation>die Kamera lieferte kein Bild</translation>
+    </message>
+    <message>
+        <source>lost at waypoint %1: %2</source>
+        <translation>verloren bei Wegpunkt %1: %2</translation>
+    </message>
+    <message>
+        <source>collision: %1</source>
+        <translation>Kollision: %1</translation>
+    </message>
+    <message>
+        <source>timed out after %1 s at waypoint %2</source>
+        <translation>Zeitüberschreitung nach %1 s bei Wegpunkt %2</translation>
+    </message>
+</context>
+<context>
     <name>SimTeach</name>
     <message>
         <source>%1: the world has no route to teach</source>
@@ -1326,6 +1916,29 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>%1: cannot read the image</source>
         <translation>%1: das Bild kann nicht gelesen werden</translation>
+    </message>
+</context>
+<context>
+    <name>VideoFileCamera</name>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: keine solche Datei</translation>
+    </message>
+    <message>
+        <source>%1: not a readable video: %2</source>
+        <translation>%1: kein lesbares Video: %2</translation>
+    </message>
+    <message>
+        <source>%1: not a readable video file</source>
+        <translation>%1: keine lesbare Videodatei</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 cannot be decoded: %3</source>
+        <translation>%1: Bild %2 kann nicht dekodiert werden: %3</translation>
+    </message>
+    <message>
+        <source>%1: truncated or corrupt: the video ended after %2 of its %3 frames</source>
+        <translation>%1: abgeschnitten oder beschädigt: das Video endete nach %2 von %3 Bildern</translation>
     </message>
 </context>
 <context>
@@ -1671,563 +2284,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
-    <name>cv</name>
-    <message>
-        <source>%1: no such file</source>
-        <translation>%1: keine solche Datei</translation>
-    </message>
-    <message>
-        <source>%1: cannot be read</source>
-        <translation>%1: kann nicht gelesen werden</translation>
-    </message>
-    <message>
-        <source>%1: not a readable image</source>
-        <translation>%1: kein lesbares Bild</translation>
-    </message>
-</context>
-<context>
-    <name>homing</name>
-    <message>
-        <source>the camera did not open: %1</source>
-        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
-    </message>
-    <message>
-        <source>the camera gave no frame</source>
-        <translation>die Kamera lieferte kein Bild</translation>
-    </message>
-    <message>
-        <source>lost at waypoint %1: %2</source>
-        <translation>verloren bei Wegpunkt %1: %2</translation>
-    </message>
-    <message>
-        <source>collision: %1</source>
-        <translation>Kollision: %1</translation>
-    </message>
-    <message>
-        <source>timed out after %1 s at waypoint %2</source>
-        <translation>Zeitüberschreitung nach %1 s bei Wegpunkt %2</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::app::MatchCommand</name>
-    <message>
-        <source>Match two images: matches, inliers, direction φ, yaw, mean |Δu| and |Δv|.</source>
-        <translation>Zwei Bilder abgleichen: Matches, Inlier, Richtung φ, Gierwinkel, mittleres |Δu| und |Δv|.</translation>
-    </message>
-    <message>
-        <source>The current view (camera 1), an image file.</source>
-        <translation>Die aktuelle Ansicht (Kamera 1), eine Bilddatei.</translation>
-    </message>
-    <message>
-        <source>The reference view (camera 2), the same size. φ &gt; 0: B was taken to the right of A.</source>
-        <translation>Die Referenzansicht (Kamera 2), gleich groß. φ &gt; 0: B wurde rechts von A aufgenommen.</translation>
-    </message>
-    <message>
-        <source>OpenCV calibration file (camera_matrix, distortion_coefficients, image_width, image_height). Without it a nominal camera is assumed: 62.2° horizontal field of view, square pixels, centred.</source>
-        <translation>OpenCV-Kalibrierdatei (camera_matrix, distortion_coefficients, image_width, image_height). Ohne sie wird eine Nennkamera angenommen: 62,2° horizontales Sichtfeld, quadratische Pixel, zentriert.</translation>
-    </message>
-    <message>
-        <source>file</source>
-        <translation>Datei</translation>
-    </message>
-    <message>
-        <source>Feature type: sift (default), orb or akaze.</source>
-        <translation>Merkmalstyp: sift (Vorgabe), orb oder akaze.</translation>
-    </message>
-    <message>
-        <source>type</source>
-        <translation>typ</translation>
-    </message>
-    <message>
-        <source>Write both images side by side with the matches drawn (inliers green, outliers red) to this PNG file.</source>
-        <translation>Beide Bilder nebeneinander mit eingezeichneten Matches (Inlier grün, Ausreißer rot) in diese PNG-Datei schreiben.</translation>
-    </message>
-    <message>
-        <source>Print a JSON object instead of text.</source>
-        <translation>Ein JSON-Objekt statt Text ausgeben.</translation>
-    </message>
-    <message>
-        <source>expects two image files, A and B (got %1)</source>
-        <translation>erwartet werden zwei Bilddateien, A und B (erhalten: %1)</translation>
-    </message>
-    <message>
-        <source>--features: unknown feature type &apos;%1&apos; (use sift, orb or akaze)</source>
-        <translation>--features: unbekannter Merkmalstyp &apos;%1&apos; (sift, orb oder akaze verwenden)</translation>
-    </message>
-    <message>
-        <source>%1 is %2×%3 but %4 is %5×%6: the two images must have the same size</source>
-        <translation>%1 ist %2×%3, aber %4 ist %5×%6: beide Bilder müssen gleich groß sein</translation>
-    </message>
-    <message>
-        <source>--camera: %1</source>
-        <translation>--camera: %1</translation>
-    </message>
-    <message>
-        <source>--camera: %1 is calibrated for %2×%3 images but the images are %4×%5</source>
-        <translation>--camera: %1 ist für Bilder mit %2×%3 kalibriert, die Bilder sind aber %4×%5</translation>
-    </message>
-    <message>
-        <source>--out: %1</source>
-        <translation>--out: %1</translation>
-    </message>
-    <message>
-        <source>unknown</source>
-        <translation>unbekannt</translation>
-    </message>
-    <message>
-        <source>%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)</source>
-        <translation>%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)</translation>
-    </message>
-    <message>
-        <source>nominal, assumed because no --camera was given: %1° horizontal field of view across %2 px (fx = fy = %3 px, centred); φ and yaw are approximate</source>
-        <translation>nominell, angenommen, weil kein --camera angegeben wurde: %1° horizontales Sichtfeld über %2 px (fx = fy = %3 px, zentriert); φ und Gierwinkel sind Näherungen</translation>
-    </message>
-    <message>
-        <source>valid</source>
-        <translation>gültig</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::calibration</name>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::calibration::ChessboardCalibrator</name>
-    <message>
-        <source>%1: not an 8-bit grey or colour image</source>
-        <translation>%1: kein 8-Bit-Grau- oder Farbbild</translation>
-    </message>
-    <message>
-        <source>%1: %2×%3 pixels, but the first view has %4×%5</source>
-        <translation>%1: %2×%3 Pixel, die erste Ansicht hat aber %4×%5</translation>
-    </message>
-    <message>
-        <source>%1: cannot be read as an image</source>
-        <translation>%1: kann nicht als Bild gelesen werden</translation>
-    </message>
-    <message>
-        <source>the board was found in %1 of %2 views; at least 3 are needed</source>
-        <translation>das Brett wurde in %1 von %2 Ansichten gefunden; mindestens 3 sind nötig</translation>
-    </message>
-    <message>
-        <source>the calibration failed: %1</source>
-        <translation>die Kalibrierung ist fehlgeschlagen: %1</translation>
-    </message>
-    <message>
-        <source>the calibration failed: the solution is not finite</source>
-        <translation>die Kalibrierung ist fehlgeschlagen: die Lösung ist nicht endlich</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::dataset</name>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>%1:1: the header must be &apos;%2&apos;</source>
-        <translation>%1:1: die Kopfzeile muss &apos;%2&apos; lauten</translation>
-    </message>
-    <message>
-        <source>%1:%2: %3</source>
-        <translation>%1:%2: %3</translation>
-    </message>
-    <message>
-        <source>expected %1 values, got %2</source>
-        <translation>erwartet werden %1 Werte, erhalten: %2</translation>
-    </message>
-    <message>
-        <source>value %1 &apos;%2&apos; is not a number</source>
-        <translation>Wert %1 &apos;%2&apos; ist keine Zahl</translation>
-    </message>
-    <message>
-        <source>the time goes backwards</source>
-        <translation>die Zeit läuft rückwärts</translation>
-    </message>
-    <message>
-        <source>%1: no such folder</source>
-        <translation>%1: kein solcher Ordner</translation>
-    </message>
-    <message>
-        <source>expected seq,t_s,file</source>
-        <translation>erwartet wird seq,t_s,file</translation>
-    </message>
-    <message>
-        <source>seq and t_s must be numbers</source>
-        <translation>seq und t_s müssen Zahlen sein</translation>
-    </message>
-    <message>
-        <source>&apos;%1&apos; is not a file name in images/</source>
-        <translation>&apos;%1&apos; ist kein Dateiname in images/</translation>
-    </message>
-    <message>
-        <source>frames must be in order of time and sequence number</source>
-        <translation>Bilder müssen nach Zeit und Sequenznummer geordnet sein</translation>
-    </message>
-    <message>
-        <source>not JSON: %1 at byte %2</source>
-        <translation>kein JSON: %1 bei Byte %2</translation>
-    </message>
-    <message>
-        <source>&apos;format&apos; must be &quot;%1&quot;</source>
-        <translation>&apos;format&apos; muss &quot;%1&quot; sein</translation>
-    </message>
-    <message>
-        <source>&apos;version&apos; %1 is not supported (expected %2)</source>
-        <translation>&apos;version&apos; %1 wird nicht unterstützt (erwartet: %2)</translation>
-    </message>
-    <message>
-        <source>&apos;camera.%1&apos; is missing or not a number</source>
-        <translation>&apos;camera.%1&apos; fehlt oder ist keine Zahl</translation>
-    </message>
-    <message>
-        <source>&apos;camera&apos; must have a positive size</source>
-        <translation>&apos;camera&apos; muss eine positive Größe haben</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::dataset::Dataset</name>
-    <message>
-        <source>%1: no frame %2</source>
-        <translation>%1: kein Bild %2</translation>
-    </message>
-    <message>
-        <source>%1: missing or not a readable image</source>
-        <translation>%1: fehlt oder ist kein lesbares Bild</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::dataset::DatasetRecorder</name>
-    <message>
-        <source>%1: the recorder is already recording</source>
-        <translation>%1: der Rekorder zeichnet bereits auf</translation>
-    </message>
-    <message>
-        <source>%1: already holds a dataset; choose an empty folder</source>
-        <translation>%1: enthält bereits einen Datensatz; einen leeren Ordner wählen</translation>
-    </message>
-    <message>
-        <source>%1: cannot create the folder</source>
-        <translation>%1: der Ordner kann nicht angelegt werden</translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation>%1: kann nicht geschrieben werden: %2</translation>
-    </message>
-    <message>
-        <source>%1: writing failed (%2); the recording stopped</source>
-        <translation>%1: Schreiben fehlgeschlagen (%2); die Aufzeichnung wurde beendet</translation>
-    </message>
-    <message>
-        <source>%1: the recording reached its limit of %2 bytes (as on a full disk); it stopped after %3 frames</source>
-        <translation>%1: die Aufzeichnung hat ihre Grenze von %2 Byte erreicht (wie bei voller Festplatte); sie endete nach %3 Bildern</translation>
-    </message>
-    <message>
-        <source>%1: writing failed (%2); the recording stopped after %3 frames</source>
-        <translation>%1: Schreiben fehlgeschlagen (%2); die Aufzeichnung endete nach %3 Bildern</translation>
-    </message>
-    <message>
-        <source>%1: frame %2 cannot be encoded: %3</source>
-        <translation>%1: Bild %2 kann nicht kodiert werden: %3</translation>
-    </message>
-    <message>
-        <source>%1: cannot be written (%2); the recording stopped</source>
-        <translation>%1: kann nicht geschrieben werden (%2); die Aufzeichnung wurde beendet</translation>
-    </message>
-    <message>
-        <source>%1; the recording stopped</source>
-        <translation>%1; die Aufzeichnung wurde beendet</translation>
-    </message>
-    <message>
-        <source>%1: writing failed (%2)</source>
-        <translation>%1: Schreiben fehlgeschlagen (%2)</translation>
-    </message>
-    <message>
-        <source>%1; the recording is incomplete</source>
-        <translation>%1; die Aufzeichnung ist unvollständig</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw</name>
-    <message>
-        <source>%1: &apos;%2&apos; must be a positive number</source>
-        <translation>%1: &apos;%2&apos; muss eine positive Zahl sein</translation>
-    </message>
-    <message>
-        <source>%1: not a camera URI (expected %2:...)</source>
-        <translation>%1: keine Kamera-URI (erwartet: %2:...)</translation>
-    </message>
-    <message>
-        <source>%1: unknown option &apos;%2&apos;</source>
-        <translation>%1: unbekannte Option &apos;%2&apos;</translation>
-    </message>
-    <message>
-        <source>%1: the simulated camera needs a simulation</source>
-        <translation>%1: die simulierte Kamera braucht eine Simulation</translation>
-    </message>
-    <message>
-        <source>%1: names no %2</source>
-        <translation>%1: %2 fehlt</translation>
-    </message>
-    <message>
-        <source>device</source>
-        <translation>Gerät</translation>
-    </message>
-    <message>
-        <source>file or folder</source>
-        <translation>Datei oder Ordner</translation>
-    </message>
-    <message>
-        <source>%1: a device camera needs a clock</source>
-        <translation>%1: eine Gerätekamera braucht eine Uhr</translation>
-    </message>
-    <message>
-        <source>%1: unknown camera scheme &apos;%2&apos; (known: %3)</source>
-        <translation>%1: unbekanntes Kameraschema &apos;%2&apos; (bekannt: %3)</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::CameraWatchdog</name>
-    <message>
-        <source>%1: reopened</source>
-        <translation>%1: wieder geöffnet</translation>
-    </message>
-    <message>
-        <source>%1: reopening failed: %2</source>
-        <translation>%1: erneutes Öffnen fehlgeschlagen: %2</translation>
-    </message>
-    <message>
-        <source>camera %1 delivers again</source>
-        <translation>Kamera %1 liefert wieder</translation>
-    </message>
-    <message>
-        <source>camera %1 stopped delivering frames %2 s ago; reopening it</source>
-        <translation>Kamera %1 liefert seit %2 s keine Bilder mehr; sie wird neu geöffnet</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::DeviceCamera</name>
-    <message>
-        <source>camera %1: %2</source>
-        <translation>Kamera %1: %2</translation>
-    </message>
-    <message>
-        <source>camera %1: cannot be opened (no such V4L2 device, or busy)</source>
-        <translation>Kamera %1: kann nicht geöffnet werden (kein solches V4L2-Gerät oder belegt)</translation>
-    </message>
-    <message>
-        <source>camera %1: asked %2×%3 at %4 fps, granted %5×%6 at %7 fps</source>
-        <translation>Kamera %1: angefragt %2×%3 bei %4 fps, erhalten %5×%6 bei %7 fps</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::ImageSequenceCamera</name>
-    <message>
-        <source>%1: no such folder</source>
-        <translation>%1: kein solcher Ordner</translation>
-    </message>
-    <message>
-        <source>%1: the folder holds no images</source>
-        <translation>%1: der Ordner enthält keine Bilder</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>%1:%2: expected &apos;NAME T_S&apos; or &apos;T_S&apos;</source>
-        <translation>%1:%2: erwartet wird &apos;NAME T_S&apos; oder &apos;T_S&apos;</translation>
-    </message>
-    <message>
-        <source>%1:%2: more times than the %3 images</source>
-        <translation>%1:%2: mehr Zeiten als die %3 Bilder</translation>
-    </message>
-    <message>
-        <source>%1:%2: names &apos;%3&apos;, but image %4 is &apos;%5&apos;</source>
-        <translation>%1:%2: nennt &apos;%3&apos;, aber Bild %4 ist &apos;%5&apos;</translation>
-    </message>
-    <message>
-        <source>%1:%2: the time %3 s does not increase</source>
-        <translation>%1:%2: die Zeit %3 s nimmt nicht zu</translation>
-    </message>
-    <message>
-        <source>%1: %2 times for %3 images</source>
-        <translation>%1: %2 Zeiten für %3 Bilder</translation>
-    </message>
-    <message>
-        <source>%1: not a readable 8-bit grey or colour image; skipped</source>
-        <translation>%1: kein lesbares 8-Bit-Grau- oder Farbbild; übersprungen</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::VideoFileCamera</name>
-    <message>
-        <source>%1: no such file</source>
-        <translation>%1: keine solche Datei</translation>
-    </message>
-    <message>
-        <source>%1: not a readable video: %2</source>
-        <translation>%1: kein lesbares Video: %2</translation>
-    </message>
-    <message>
-        <source>%1: not a readable video file</source>
-        <translation>%1: keine lesbare Videodatei</translation>
-    </message>
-    <message>
-        <source>%1: frame %2 cannot be decoded: %3</source>
-        <translation>%1: Bild %2 kann nicht dekodiert werden: %3</translation>
-    </message>
-    <message>
-        <source>%1: truncated or corrupt: the video ended after %2 of its %3 frames</source>
-        <translation>%1: abgeschnitten oder beschädigt: das Video endete nach %2 von %3 Bildern</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::serial::ArduinoDialect</name>
-    <message>
-        <source>arduino: v=%1 m/s, w=%2 deg/s needs a wheel faster than max_wheel_mps=%3; both wheels scaled down</source>
-        <translation>arduino: v=%1 m/s, w=%2 Grad/s erfordert ein Rad schneller als max_wheel_mps=%3; beide Räder herunterskaliert</translation>
-    </message>
-    <message>
-        <source>no reply within %1 ms</source>
-        <translation>keine Antwort innerhalb von %1 ms</translation>
-    </message>
-    <message>
-        <source>unexpected reply &apos;%1&apos;</source>
-        <translation>unerwartete Antwort &apos;%1&apos;</translation>
-    </message>
-    <message>
-        <source>the firmware answered &apos;Invalid Command&apos; (is it ros_arduino_bridge?)</source>
-        <translation>die Firmware antwortete &apos;Invalid Command&apos; (ist es ros_arduino_bridge?)</translation>
-    </message>
-    <message>
-        <source>implausible encoder jump %1 %2</source>
-        <translation>unplausibler Encodersprung %1 %2</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::serial::Create2Dialect</name>
-    <message>
-        <source>create2: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
-        <translation>create2: v=%1 m/s, w=%2 Grad/s erfordert ein Rad schneller als %3 mm/s; beide Räder herunterskaliert</translation>
-    </message>
-    <message>
-        <source>create2: both wheels dropped</source>
-        <translation>create2: beide Räder abgesenkt</translation>
-    </message>
-    <message>
-        <source>create2: left wheel dropped</source>
-        <translation>create2: linkes Rad abgesenkt</translation>
-    </message>
-    <message>
-        <source>create2: right wheel dropped</source>
-        <translation>create2: rechtes Rad abgesenkt</translation>
-    </message>
-    <message>
-        <source>create2: front bumper pressed</source>
-        <translation>create2: vorderer Stoßfänger gedrückt</translation>
-    </message>
-    <message>
-        <source>create2: left bumper pressed</source>
-        <translation>create2: linker Stoßfänger gedrückt</translation>
-    </message>
-    <message>
-        <source>create2: right bumper pressed</source>
-        <translation>create2: rechter Stoßfänger gedrückt</translation>
-    </message>
-    <message>
-        <source>create2: the robot left Safe mode (OI mode %1: cliff, wheel drop or charger)</source>
-        <translation>create2: der Roboter hat den Safe-Modus verlassen (OI-Modus %1: Absturzkante, Radabsenkung oder Ladestation)</translation>
-    </message>
-    <message>
-        <source>create2: the robot does not enter Safe mode (OI mode %1)</source>
-        <translation>create2: der Roboter wechselt nicht in den Safe-Modus (OI-Modus %1)</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::serial::KobukiDialect</name>
-    <message>
-        <source>kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
-        <translation>kobuki: v=%1 m/s, w=%2 Grad/s erfordert ein Rad schneller als %3 mm/s; beide Räder herunterskaliert</translation>
-    </message>
-    <message>
-        <source>kobuki: left wheel dropped</source>
-        <translation>kobuki: linkes Rad abgesenkt</translation>
-    </message>
-    <message>
-        <source>kobuki: right wheel dropped</source>
-        <translation>kobuki: rechtes Rad abgesenkt</translation>
-    </message>
-    <message>
-        <source>kobuki: centre bumper pressed</source>
-        <translation>kobuki: mittlerer Stoßfänger gedrückt</translation>
-    </message>
-    <message>
-        <source>kobuki: left bumper pressed</source>
-        <translation>kobuki: linker Stoßfänger gedrückt</translation>
-    </message>
-    <message>
-        <source>kobuki: right bumper pressed</source>
-        <translation>kobuki: rechter Stoßfänger gedrückt</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::serial::SerialRobot</name>
-    <message>
-        <source>cannot open %1: %2</source>
-        <translation>%1 kann nicht geöffnet werden: %2</translation>
-    </message>
-    <message>
-        <source>no valid data from the robot on %1 for %2 ms</source>
-        <translation>seit %2 ms keine gültigen Daten vom Roboter an %1</translation>
-    </message>
-    <message>
-        <source>the serial link on %1 is gone: %2</source>
-        <translation>die serielle Verbindung an %1 ist weg: %2</translation>
-    </message>
-    <message>
-        <source>the robot on %1 answers again; stopped until the operator resumes</source>
-        <translation>der Roboter an %1 antwortet wieder; angehalten, bis der Bediener fortsetzt</translation>
-    </message>
-    <message>
-        <source>bad data from the robot on %1 (%2); skipped, reported once per connection</source>
-        <translation>fehlerhafte Daten vom Roboter an %1 (%2); übersprungen, einmal pro Verbindung gemeldet</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::route</name>
-    <message>
-        <source>the camera reports no image size</source>
-        <translation>die Kamera meldet keine Bildgröße</translation>
-    </message>
-    <message>
-        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5: the aspect ratios differ, so the images cannot be rescaled</source>
-        <translation>die Bilder der Kamera sind %1×%2, die Route &apos;%3&apos; wurde mit %4×%5 eingelernt: die Seitenverhältnisse unterscheiden sich, daher lassen sich die Bilder nicht umskalieren</translation>
-    </message>
-    <message>
-        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5; use a camera at the route&apos;s resolution or allow rescaling</source>
-        <translation>die Bilder der Kamera sind %1×%2, die Route &apos;%3&apos; wurde mit %4×%5 eingelernt; eine Kamera mit der Auflösung der Route verwenden oder Umskalieren erlauben</translation>
-    </message>
-    <message>
-        <source>the camera&apos;s calibration (%1) differs from the route &apos;%2&apos; (%3); use the camera the route was taught with or allow rescaling</source>
-        <translation>die Kalibrierung der Kamera (%1) weicht von der Route &apos;%2&apos; ab (%3); die Kamera verwenden, mit der die Route eingelernt wurde, oder Umskalieren erlauben</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::route::LocalFileSystem</name>
-    <message>
-        <source>it already exists</source>
-        <translation>existiert bereits</translation>
-    </message>
-    <message>
-        <source>the destination already exists</source>
-        <translation>das Ziel existiert bereits</translation>
-    </message>
-</context>
-<context>
     <name>retrace::sim::SimRobot</name>
     <message>
         <source>collision with %1 at (%2, %3)</source>
@@ -2371,61 +2427,6 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
             <numerusform>%1 % abgedeckt, %n Ansicht</numerusform>
             <numerusform>%1 % abgedeckt, %n Ansichten</numerusform>
         </translation>
-    </message>
-</context>
-<context>
-    <name>retrace::vision</name>
-    <message>
-        <source>%1: no such file</source>
-        <translation>%1: keine solche Datei</translation>
-    </message>
-    <message>
-        <source>%1: cannot be read</source>
-        <translation>%1: kann nicht gelesen werden</translation>
-    </message>
-    <message>
-        <source>%1: not an OpenCV calibration file (YAML, XML or JSON)</source>
-        <translation>%1: keine OpenCV-Kalibrierdatei (YAML, XML oder JSON)</translation>
-    </message>
-    <message>
-        <source>%1: not an OpenCV calibration file: %2</source>
-        <translation>%1: keine OpenCV-Kalibrierdatei: %2</translation>
-    </message>
-    <message>
-        <source>%1: the key &apos;camera_matrix&apos; is missing</source>
-        <translation>%1: der Schlüssel &apos;camera_matrix&apos; fehlt</translation>
-    </message>
-    <message>
-        <source>%1: &apos;camera_matrix&apos; must be a 3×3 matrix</source>
-        <translation>%1: &apos;camera_matrix&apos; muss eine 3×3-Matrix sein</translation>
-    </message>
-    <message>
-        <source>%1: &apos;camera_matrix&apos; must have positive focal lengths fx and fy</source>
-        <translation>%1: &apos;camera_matrix&apos; muss positive Brennweiten fx und fy haben</translation>
-    </message>
-    <message>
-        <source>%1: &apos;image_width&apos; is missing or not a positive integer</source>
-        <translation>%1: &apos;image_width&apos; fehlt oder ist keine positive ganze Zahl</translation>
-    </message>
-    <message>
-        <source>%1: &apos;image_height&apos; is missing or not a positive integer</source>
-        <translation>%1: &apos;image_height&apos; fehlt oder ist keine positive ganze Zahl</translation>
-    </message>
-    <message>
-        <source>%1: &apos;distortion_coefficients&apos; must hold 4, 5, 8, 12 or 14 values</source>
-        <translation>%1: &apos;distortion_coefficients&apos; muss 4, 5, 8, 12 oder 14 Werte enthalten</translation>
-    </message>
-    <message>
-        <source>%1: &apos;distortion_coefficients&apos; are not finite</source>
-        <translation>%1: &apos;distortion_coefficients&apos; sind nicht endlich</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>%1: the image could not be encoded as PNG</source>
-        <translation>%1: das Bild konnte nicht als PNG kodiert werden</translation>
     </message>
 </context>
 </TS>

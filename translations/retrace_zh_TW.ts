@@ -2,6 +2,29 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_TW">
 <context>
+    <name>ArduinoRobot</name>
+    <message>
+        <source>arduino: v=%1 m/s, w=%2 deg/s needs a wheel faster than max_wheel_mps=%3; both wheels scaled down</source>
+        <translation>arduino：v=%1 m/s、w=%2 度/s 需要輪速超過 max_wheel_mps=%3；兩輪已等比例降速</translation>
+    </message>
+    <message>
+        <source>no reply within %1 ms</source>
+        <translation>%1 ms 內沒有回應</translation>
+    </message>
+    <message>
+        <source>unexpected reply &apos;%1&apos;</source>
+        <translation>非預期的回應「%1」</translation>
+    </message>
+    <message>
+        <source>the firmware answered &apos;Invalid Command&apos; (is it ros_arduino_bridge?)</source>
+        <translation>韌體回應「Invalid Command」（是 ros_arduino_bridge 嗎？）</translation>
+    </message>
+    <message>
+        <source>implausible encoder jump %1 %2</source>
+        <translation>不合理的編碼器跳動 %1 %2</translation>
+    </message>
+</context>
+<context>
     <name>Arguments</name>
     <message>
         <source>--%1: expected a number from %2 to %3, got &apos;%4&apos;</source>
@@ -218,6 +241,165 @@
     </message>
 </context>
 <context>
+    <name>CameraFactory</name>
+    <message>
+        <source>%1: &apos;%2&apos; must be a positive number</source>
+        <translation>%1：「%2」必須是正數</translation>
+    </message>
+    <message>
+        <source>%1: not a camera URI (expected %2:...)</source>
+        <translation>%1：不是相機 URI（應為 %2:...）</translation>
+    </message>
+    <message>
+        <source>%1: unknown option &apos;%2&apos;</source>
+        <translation>%1：未知的選項「%2」</translation>
+    </message>
+    <message>
+        <source>%1: the simulated camera needs a simulation</source>
+        <translation>%1：模擬相機需要一個模擬</translation>
+    </message>
+    <message>
+        <source>%1: names no %2</source>
+        <translation>%1：未指定%2</translation>
+    </message>
+    <message>
+        <source>device</source>
+        <translation>裝置</translation>
+    </message>
+    <message>
+        <source>file or folder</source>
+        <translation>檔案或資料夾</translation>
+    </message>
+    <message>
+        <source>%1: a device camera needs a clock</source>
+        <translation>%1：裝置相機需要時鐘</translation>
+    </message>
+    <message>
+        <source>%1: unknown camera scheme &apos;%2&apos; (known: %3)</source>
+        <translation>%1：未知的相機 scheme「%2」（已知：%3）</translation>
+    </message>
+</context>
+<context>
+    <name>CameraFile</name>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1：沒有此檔案</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read</source>
+        <translation>%1：無法讀取</translation>
+    </message>
+    <message>
+        <source>%1: not an OpenCV calibration file (YAML, XML or JSON)</source>
+        <translation>%1：不是 OpenCV 校正檔（YAML、XML 或 JSON）</translation>
+    </message>
+    <message>
+        <source>%1: not an OpenCV calibration file: %2</source>
+        <translation>%1：不是 OpenCV 校正檔：%2</translation>
+    </message>
+    <message>
+        <source>%1: the key &apos;camera_matrix&apos; is missing</source>
+        <translation>%1：缺少鍵 &apos;camera_matrix&apos;</translation>
+    </message>
+    <message>
+        <source>%1: &apos;camera_matrix&apos; must be a 3×3 matrix</source>
+        <translation>%1：&apos;camera_matrix&apos; 必須是 3×3 矩陣</translation>
+    </message>
+    <message>
+        <source>%1: &apos;camera_matrix&apos; must have positive focal lengths fx and fy</source>
+        <translation>%1：&apos;camera_matrix&apos; 的焦距 fx 與 fy 必須為正</translation>
+    </message>
+    <message>
+        <source>%1: &apos;image_width&apos; is missing or not a positive integer</source>
+        <translation>%1：&apos;image_width&apos; 缺少或不是正整數</translation>
+    </message>
+    <message>
+        <source>%1: &apos;image_height&apos; is missing or not a positive integer</source>
+        <translation>%1：&apos;image_height&apos; 缺少或不是正整數</translation>
+    </message>
+    <message>
+        <source>%1: &apos;distortion_coefficients&apos; must hold 4, 5, 8, 12 or 14 values</source>
+        <translation>%1：&apos;distortion_coefficients&apos; 必須有 4、5、8、12 或 14 個值</translation>
+    </message>
+    <message>
+        <source>%1: &apos;distortion_coefficients&apos; are not finite</source>
+        <translation>%1：&apos;distortion_coefficients&apos; 不是有限值</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>CameraMatch</name>
+    <message>
+        <source>the camera reports no image size</source>
+        <translation>相機沒有回報影像尺寸</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5: the aspect ratios differ, so the images cannot be rescaled</source>
+        <translation>相機影像為 %1×%2，路線「%3」是以 %4×%5 教導的：長寬比不同，無法縮放影像</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5; use a camera at the route&apos;s resolution or allow rescaling</source>
+        <translation>相機影像為 %1×%2，路線「%3」是以 %4×%5 教導的；請使用與路線解析度相同的相機，或允許縮放</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s calibration (%1) differs from the route &apos;%2&apos; (%3); use the camera the route was taught with or allow rescaling</source>
+        <translation>相機的校正（%1）與路線「%2」（%3）不同；請使用教導路線時的相機，或允許縮放</translation>
+    </message>
+</context>
+<context>
+    <name>CameraWatchdog</name>
+    <message>
+        <source>%1: reopened</source>
+        <translation>%1：已重新開啟</translation>
+    </message>
+    <message>
+        <source>%1: reopening failed: %2</source>
+        <translation>%1：重新開啟失敗：%2</translation>
+    </message>
+    <message>
+        <source>camera %1 delivers again</source>
+        <translation>相機 %1 恢復提供影格</translation>
+    </message>
+    <message>
+        <source>camera %1 stopped delivering frames %2 s ago; reopening it</source>
+        <translation>相機 %1 已有 %2 s 沒有提供影格；正在重新開啟</translation>
+    </message>
+</context>
+<context>
+    <name>ChessboardCalibration</name>
+    <message>
+        <source>%1: not an 8-bit grey or colour image</source>
+        <translation>%1：不是 8 位元灰階或彩色影像</translation>
+    </message>
+    <message>
+        <source>%1: %2×%3 pixels, but the first view has %4×%5</source>
+        <translation>%1：%2×%3 像素，但第一個視角為 %4×%5</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read as an image</source>
+        <translation>%1：無法當作影像讀取</translation>
+    </message>
+    <message>
+        <source>the board was found in %1 of %2 views; at least 3 are needed</source>
+        <translation>在 %2 個視角中的 %1 個找到棋盤；至少需要 3 個</translation>
+    </message>
+    <message>
+        <source>the calibration failed: %1</source>
+        <translation>校正失敗：%1</translation>
+    </message>
+    <message>
+        <source>the calibration failed: the solution is not finite</source>
+        <translation>校正失敗：解不是有限值</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+</context>
+<context>
     <name>Collision</name>
     <message>
         <source>wall %1</source>
@@ -295,6 +477,193 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>unknown subcommand &apos;%1&apos;; run &apos;retrace --help&apos; for the list</source>
         <translation>未知的子命令「%1」；執行「retrace --help」查看清單</translation>
+    </message>
+</context>
+<context>
+    <name>Create2Robot</name>
+    <message>
+        <source>create2: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
+        <translation>create2：v=%1 m/s、w=%2 度/s 需要輪速超過 %3 mm/s；兩輪已等比例降速</translation>
+    </message>
+    <message>
+        <source>create2: both wheels dropped</source>
+        <translation>create2：兩輪皆懸空</translation>
+    </message>
+    <message>
+        <source>create2: left wheel dropped</source>
+        <translation>create2：左輪懸空</translation>
+    </message>
+    <message>
+        <source>create2: right wheel dropped</source>
+        <translation>create2：右輪懸空</translation>
+    </message>
+    <message>
+        <source>create2: front bumper pressed</source>
+        <translation>create2：前方保險桿被按下</translation>
+    </message>
+    <message>
+        <source>create2: left bumper pressed</source>
+        <translation>create2：左側保險桿被按下</translation>
+    </message>
+    <message>
+        <source>create2: right bumper pressed</source>
+        <translation>create2：右側保險桿被按下</translation>
+    </message>
+    <message>
+        <source>create2: the robot left Safe mode (OI mode %1: cliff, wheel drop or charger)</source>
+        <translation>create2：機器人已離開 Safe 模式（OI 模式 %1：懸崖、輪子懸空或充電座）</translation>
+    </message>
+    <message>
+        <source>create2: the robot does not enter Safe mode (OI mode %1)</source>
+        <translation>create2：機器人無法進入 Safe 模式（OI 模式 %1）</translation>
+    </message>
+</context>
+<context>
+    <name>Dataset</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>%1:1: the header must be &apos;%2&apos;</source>
+        <translation>%1:1：標頭必須是「%2」</translation>
+    </message>
+    <message>
+        <source>%1:%2: %3</source>
+        <translation>%1:%2: %3</translation>
+    </message>
+    <message>
+        <source>expected %1 values, got %2</source>
+        <translation>應有 %1 個值，得到 %2 個</translation>
+    </message>
+    <message>
+        <source>value %1 &apos;%2&apos; is not a number</source>
+        <translation>第 %1 個值「%2」不是數字</translation>
+    </message>
+    <message>
+        <source>the time goes backwards</source>
+        <translation>時間倒退</translation>
+    </message>
+    <message>
+        <source>%1: no frame %2</source>
+        <translation>%1：沒有第 %2 個影格</translation>
+    </message>
+    <message>
+        <source>%1: missing or not a readable image</source>
+        <translation>%1：缺少或不是可讀取的影像</translation>
+    </message>
+    <message>
+        <source>%1: no such folder</source>
+        <translation>%1：沒有此資料夾</translation>
+    </message>
+    <message>
+        <source>expected seq,t_s,file</source>
+        <translation>應為 seq,t_s,file</translation>
+    </message>
+    <message>
+        <source>seq and t_s must be numbers</source>
+        <translation>seq 與 t_s 必須是數字</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a file name in images/</source>
+        <translation>「%1」不是 images/ 中的檔案名稱</translation>
+    </message>
+    <message>
+        <source>frames must be in order of time and sequence number</source>
+        <translation>影格必須依時間與序號排序</translation>
+    </message>
+</context>
+<context>
+    <name>DatasetJson</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>not JSON: %1 at byte %2</source>
+        <translation>不是 JSON：%1，位於第 %2 位元組</translation>
+    </message>
+    <message>
+        <source>&apos;format&apos; must be &quot;%1&quot;</source>
+        <translation>&apos;format&apos; 必須是 &quot;%1&quot;</translation>
+    </message>
+    <message>
+        <source>&apos;version&apos; %1 is not supported (expected %2)</source>
+        <translation>不支援 &apos;version&apos; %1（應為 %2）</translation>
+    </message>
+    <message>
+        <source>&apos;camera.%1&apos; is missing or not a number</source>
+        <translation>&apos;camera.%1&apos; 缺少或不是數字</translation>
+    </message>
+    <message>
+        <source>&apos;camera&apos; must have a positive size</source>
+        <translation>&apos;camera&apos; 的尺寸必須為正</translation>
+    </message>
+</context>
+<context>
+    <name>DatasetRecorder</name>
+    <message>
+        <source>%1: the recorder is already recording</source>
+        <translation>%1：錄製器已在錄製中</translation>
+    </message>
+    <message>
+        <source>%1: already holds a dataset; choose an empty folder</source>
+        <translation>%1：已包含資料集；請選擇空的資料夾</translation>
+    </message>
+    <message>
+        <source>%1: cannot create the folder</source>
+        <translation>%1：無法建立資料夾</translation>
+    </message>
+    <message>
+        <source>%1: cannot be written: %2</source>
+        <translation>%1：無法寫入：%2</translation>
+    </message>
+    <message>
+        <source>%1: writing failed (%2); the recording stopped</source>
+        <translation>%1：寫入失敗（%2）；錄製已停止</translation>
+    </message>
+    <message>
+        <source>%1: the recording reached its limit of %2 bytes (as on a full disk); it stopped after %3 frames</source>
+        <translation>%1：錄製已達 %2 位元組的上限（如同磁碟已滿）；在 %3 個影格後停止</translation>
+    </message>
+    <message>
+        <source>%1: writing failed (%2); the recording stopped after %3 frames</source>
+        <translation>%1：寫入失敗（%2）；錄製在 %3 個影格後停止</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 cannot be encoded: %3</source>
+        <translation>%1：無法編碼第 %2 個影格：%3</translation>
+    </message>
+    <message>
+        <source>%1: cannot be written (%2); the recording stopped</source>
+        <translation>%1：無法寫入（%2）；錄製已停止</translation>
+    </message>
+    <message>
+        <source>%1; the recording stopped</source>
+        <translation>%1；錄製已停止</translation>
+    </message>
+    <message>
+        <source>%1: writing failed (%2)</source>
+        <translation>%1：寫入失敗（%2）</translation>
+    </message>
+    <message>
+        <source>%1; the recording is incomplete</source>
+        <translation>%1；錄製不完整</translation>
+    </message>
+</context>
+<context>
+    <name>DeviceCamera</name>
+    <message>
+        <source>camera %1: %2</source>
+        <translation>相機 %1：%2</translation>
+    </message>
+    <message>
+        <source>camera %1: cannot be opened (no such V4L2 device, or busy)</source>
+        <translation>相機 %1：無法開啟（沒有此 V4L2 裝置，或裝置忙碌中）</translation>
+    </message>
+    <message>
+        <source>camera %1: asked %2×%3 at %4 fps, granted %5×%6 at %7 fps</source>
+        <translation>相機 %1：要求 %2×%3、%4 fps，實際為 %5×%6、%7 fps</translation>
     </message>
 </context>
 <context>
@@ -412,6 +781,17 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>FileSystem</name>
+    <message>
+        <source>it already exists</source>
+        <translation>已存在</translation>
+    </message>
+    <message>
+        <source>the destination already exists</source>
+        <translation>目的地已存在</translation>
+    </message>
+</context>
+<context>
     <name>FirmwareEmulator</name>
     <message>
         <source>openpty failed: %1</source>
@@ -420,6 +800,170 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>cannot make the link %1 to %2</source>
         <translation>無法建立指向 %2 的連結 %1</translation>
+    </message>
+</context>
+<context>
+    <name>ImageFile</name>
+    <message>
+        <source>%1: the image could not be encoded as PNG</source>
+        <translation>%1：無法將影像編碼為 PNG</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1：沒有此檔案</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read</source>
+        <translation>%1：無法讀取</translation>
+    </message>
+    <message>
+        <source>%1: not a readable image</source>
+        <translation>%1：不是可讀取的影像</translation>
+    </message>
+</context>
+<context>
+    <name>ImageSequenceCamera</name>
+    <message>
+        <source>%1: no such folder</source>
+        <translation>%1：沒有此資料夾</translation>
+    </message>
+    <message>
+        <source>%1: the folder holds no images</source>
+        <translation>%1：資料夾中沒有影像</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>%1:%2: expected &apos;NAME T_S&apos; or &apos;T_S&apos;</source>
+        <translation>%1:%2：應為「NAME T_S」或「T_S」</translation>
+    </message>
+    <message>
+        <source>%1:%2: more times than the %3 images</source>
+        <translation>%1:%2：時間數多於 %3 張影像</translation>
+    </message>
+    <message>
+        <source>%1:%2: names &apos;%3&apos;, but image %4 is &apos;%5&apos;</source>
+        <translation>%1:%2：指定為「%3」，但第 %4 張影像為「%5」</translation>
+    </message>
+    <message>
+        <source>%1:%2: the time %3 s does not increase</source>
+        <translation>%1:%2：時間 %3 s 沒有遞增</translation>
+    </message>
+    <message>
+        <source>%1: %2 times for %3 images</source>
+        <translation>%1：%3 張影像有 %2 個時間</translation>
+    </message>
+    <message>
+        <source>%1: not a readable 8-bit grey or colour image; skipped</source>
+        <translation>%1：不是可讀取的 8 位元灰階或彩色影像；已略過</translation>
+    </message>
+</context>
+<context>
+    <name>KobukiRobot</name>
+    <message>
+        <source>kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
+        <translation>kobuki：v=%1 m/s、w=%2 度/s 需要輪速超過 %3 mm/s；兩輪已等比例降速</translation>
+    </message>
+    <message>
+        <source>kobuki: left wheel dropped</source>
+        <translation>kobuki：左輪懸空</translation>
+    </message>
+    <message>
+        <source>kobuki: right wheel dropped</source>
+        <translation>kobuki：右輪懸空</translation>
+    </message>
+    <message>
+        <source>kobuki: centre bumper pressed</source>
+        <translation>kobuki：中央保險桿被按下</translation>
+    </message>
+    <message>
+        <source>kobuki: left bumper pressed</source>
+        <translation>kobuki：左側保險桿被按下</translation>
+    </message>
+    <message>
+        <source>kobuki: right bumper pressed</source>
+        <translation>kobuki：右側保險桿被按下</translation>
+    </message>
+</context>
+<context>
+    <name>MatchCommand</name>
+    <message>
+        <source>Match two images: matches, inliers, direction φ, yaw, mean |Δu| and |Δv|.</source>
+        <translation>比對兩張影像：匹配數、內點數、方向 φ、偏航、平均 |Δu| 與 |Δv|。</translation>
+    </message>
+    <message>
+        <source>The current view (camera 1), an image file.</source>
+        <translation>目前視角（相機 1），一個影像檔。</translation>
+    </message>
+    <message>
+        <source>The reference view (camera 2), the same size. φ &gt; 0: B was taken to the right of A.</source>
+        <translation>參考視角（相機 2），尺寸相同。φ &gt; 0：B 拍攝於 A 的右方。</translation>
+    </message>
+    <message>
+        <source>OpenCV calibration file (camera_matrix, distortion_coefficients, image_width, image_height). Without it a nominal camera is assumed: 62.2° horizontal field of view, square pixels, centred.</source>
+        <translation>OpenCV 校正檔（camera_matrix、distortion_coefficients、image_width、image_height）。若未提供，則假設為標稱相機：水平視野 62.2°、正方形像素、主點置中。</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>檔案</translation>
+    </message>
+    <message>
+        <source>Feature type: sift (default), orb or akaze.</source>
+        <translation>特徵類型：sift（預設）、orb 或 akaze。</translation>
+    </message>
+    <message>
+        <source>type</source>
+        <translation>類型</translation>
+    </message>
+    <message>
+        <source>Write both images side by side with the matches drawn (inliers green, outliers red) to this PNG file.</source>
+        <translation>將兩張影像並排並畫出匹配（內點為綠色、離群點為紅色），寫入此 PNG 檔。</translation>
+    </message>
+    <message>
+        <source>Print a JSON object instead of text.</source>
+        <translation>輸出 JSON 物件而非文字。</translation>
+    </message>
+    <message>
+        <source>expects two image files, A and B (got %1)</source>
+        <translation>需要兩個影像檔 A 與 B（得到 %1 個）</translation>
+    </message>
+    <message>
+        <source>--features: unknown feature type &apos;%1&apos; (use sift, orb or akaze)</source>
+        <translation>--features：未知的特徵類型「%1」（請使用 sift、orb 或 akaze）</translation>
+    </message>
+    <message>
+        <source>%1 is %2×%3 but %4 is %5×%6: the two images must have the same size</source>
+        <translation>%1 為 %2×%3，但 %4 為 %5×%6：兩張影像必須同樣大小</translation>
+    </message>
+    <message>
+        <source>--camera: %1</source>
+        <translation>--camera：%1</translation>
+    </message>
+    <message>
+        <source>--camera: %1 is calibrated for %2×%3 images but the images are %4×%5</source>
+        <translation>--camera：%1 是針對 %2×%3 影像校正的，但影像為 %4×%5</translation>
+    </message>
+    <message>
+        <source>--out: %1</source>
+        <translation>--out：%1</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>未知</translation>
+    </message>
+    <message>
+        <source>%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)</source>
+        <translation>%1（fx %2 px，fy %3 px，cx %4 px，cy %5 px）</translation>
+    </message>
+    <message>
+        <source>nominal, assumed because no --camera was given: %1° horizontal field of view across %2 px (fx = fy = %3 px, centred); φ and yaw are approximate</source>
+        <translation>標稱值，因未指定 --camera 而假設：%2 px 寬的水平視野為 %1°（fx = fy = %3 px，主點置中）；φ 與偏航為近似值</translation>
+    </message>
+    <message>
+        <source>valid</source>
+        <translation>有效</translation>
     </message>
 </context>
 <context>
@@ -1221,6 +1765,52 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>SerialRobot</name>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>無法開啟 %1：%2</translation>
+    </message>
+    <message>
+        <source>no valid data from the robot on %1 for %2 ms</source>
+        <translation>%2 ms 內沒有收到 %1 上機器人的有效資料</translation>
+    </message>
+    <message>
+        <source>the serial link on %1 is gone: %2</source>
+        <translation>%1 上的序列連線已中斷：%2</translation>
+    </message>
+    <message>
+        <source>the robot on %1 answers again; stopped until the operator resumes</source>
+        <translation>%1 上的機器人恢復回應；將保持停止，直到操作員繼續</translation>
+    </message>
+    <message>
+        <source>bad data from the robot on %1 (%2); skipped, reported once per connection</source>
+        <translation>%1 上的機器人傳來錯誤資料（%2）；已略過，每次連線只回報一次</translation>
+    </message>
+</context>
+<context>
+    <name>SimReplay</name>
+    <message>
+        <source>the camera did not open: %1</source>
+        <translation>相機無法開啟：%1</translation>
+    </message>
+    <message>
+        <source>the camera gave no frame</source>
+        <translation>相機沒有提供影格</translation>
+    </message>
+    <message>
+        <source>lost at waypoint %1: %2</source>
+        <translation>在航點 %1 迷失：%2</translation>
+    </message>
+    <message>
+        <source>collision: %1</source>
+        <translation>碰撞：%1</translation>
+    </message>
+    <message>
+        <source>timed out after %1 s at waypoint %2</source>
+        <translation>在航點 %2 經過 %1 s 後逾時</translation>
+    </message>
+</context>
+<context>
     <name>SimTeach</name>
     <message>
         <source>%1: the world has no route to teach</source>
@@ -1323,6 +1913,29 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>%1: cannot read the image</source>
         <translation>%1：無法讀取影像</translation>
+    </message>
+</context>
+<context>
+    <name>VideoFileCamera</name>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1：沒有此檔案</translation>
+    </message>
+    <message>
+        <source>%1: not a readable video: %2</source>
+        <translation>%1：不是可讀取的影片：%2</translation>
+    </message>
+    <message>
+        <source>%1: not a readable video file</source>
+        <translation>%1：不是可讀取的影片檔</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 cannot be decoded: %3</source>
+        <translation>%1：無法解碼第 %2 個影格：%3</translation>
+    </message>
+    <message>
+        <source>%1: truncated or corrupt: the video ended after %2 of its %3 frames</source>
+        <translation>%1：檔案截斷或損毀：影片在 %3 個影格中的第 %2 個後結束</translation>
     </message>
 </context>
 <context>
@@ -1668,563 +2281,6 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
-    <name>cv</name>
-    <message>
-        <source>%1: no such file</source>
-        <translation>%1：沒有此檔案</translation>
-    </message>
-    <message>
-        <source>%1: cannot be read</source>
-        <translation>%1：無法讀取</translation>
-    </message>
-    <message>
-        <source>%1: not a readable image</source>
-        <translation>%1：不是可讀取的影像</translation>
-    </message>
-</context>
-<context>
-    <name>homing</name>
-    <message>
-        <source>the camera did not open: %1</source>
-        <translation>相機無法開啟：%1</translation>
-    </message>
-    <message>
-        <source>the camera gave no frame</source>
-        <translation>相機沒有提供影格</translation>
-    </message>
-    <message>
-        <source>lost at waypoint %1: %2</source>
-        <translation>在航點 %1 迷失：%2</translation>
-    </message>
-    <message>
-        <source>collision: %1</source>
-        <translation>碰撞：%1</translation>
-    </message>
-    <message>
-        <source>timed out after %1 s at waypoint %2</source>
-        <translation>在航點 %2 經過 %1 s 後逾時</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::app::MatchCommand</name>
-    <message>
-        <source>Match two images: matches, inliers, direction φ, yaw, mean |Δu| and |Δv|.</source>
-        <translation>比對兩張影像：匹配數、內點數、方向 φ、偏航、平均 |Δu| 與 |Δv|。</translation>
-    </message>
-    <message>
-        <source>The current view (camera 1), an image file.</source>
-        <translation>目前視角（相機 1），一個影像檔。</translation>
-    </message>
-    <message>
-        <source>The reference view (camera 2), the same size. φ &gt; 0: B was taken to the right of A.</source>
-        <translation>參考視角（相機 2），尺寸相同。φ &gt; 0：B 拍攝於 A 的右方。</translation>
-    </message>
-    <message>
-        <source>OpenCV calibration file (camera_matrix, distortion_coefficients, image_width, image_height). Without it a nominal camera is assumed: 62.2° horizontal field of view, square pixels, centred.</source>
-        <translation>OpenCV 校正檔（camera_matrix、distortion_coefficients、image_width、image_height）。若未提供，則假設為標稱相機：水平視野 62.2°、正方形像素、主點置中。</translation>
-    </message>
-    <message>
-        <source>file</source>
-        <translation>檔案</translation>
-    </message>
-    <message>
-        <source>Feature type: sift (default), orb or akaze.</source>
-        <translation>特徵類型：sift（預設）、orb 或 akaze。</translation>
-    </message>
-    <message>
-        <source>type</source>
-        <translation>類型</translation>
-    </message>
-    <message>
-        <source>Write both images side by side with the matches drawn (inliers green, outliers red) to this PNG file.</source>
-        <translation>將兩張影像並排並畫出匹配（內點為綠色、離群點為紅色），寫入此 PNG 檔。</translation>
-    </message>
-    <message>
-        <source>Print a JSON object instead of text.</source>
-        <translation>輸出 JSON 物件而非文字。</translation>
-    </message>
-    <message>
-        <source>expects two image files, A and B (got %1)</source>
-        <translation>需要兩個影像檔 A 與 B（得到 %1 個）</translation>
-    </message>
-    <message>
-        <source>--features: unknown feature type &apos;%1&apos; (use sift, orb or akaze)</source>
-        <translation>--features：未知的特徵類型「%1」（請使用 sift、orb 或 akaze）</translation>
-    </message>
-    <message>
-        <source>%1 is %2×%3 but %4 is %5×%6: the two images must have the same size</source>
-        <translation>%1 為 %2×%3，但 %4 為 %5×%6：兩張影像必須同樣大小</translation>
-    </message>
-    <message>
-        <source>--camera: %1</source>
-        <translation>--camera：%1</translation>
-    </message>
-    <message>
-        <source>--camera: %1 is calibrated for %2×%3 images but the images are %4×%5</source>
-        <translation>--camera：%1 是針對 %2×%3 影像校正的，但影像為 %4×%5</translation>
-    </message>
-    <message>
-        <source>--out: %1</source>
-        <translation>--out：%1</translation>
-    </message>
-    <message>
-        <source>unknown</source>
-        <translation>未知</translation>
-    </message>
-    <message>
-        <source>%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)</source>
-        <translation>%1（fx %2 px，fy %3 px，cx %4 px，cy %5 px）</translation>
-    </message>
-    <message>
-        <source>nominal, assumed because no --camera was given: %1° horizontal field of view across %2 px (fx = fy = %3 px, centred); φ and yaw are approximate</source>
-        <translation>標稱值，因未指定 --camera 而假設：%2 px 寬的水平視野為 %1°（fx = fy = %3 px，主點置中）；φ 與偏航為近似值</translation>
-    </message>
-    <message>
-        <source>valid</source>
-        <translation>有效</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::calibration</name>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1：%2</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::calibration::ChessboardCalibrator</name>
-    <message>
-        <source>%1: not an 8-bit grey or colour image</source>
-        <translation>%1：不是 8 位元灰階或彩色影像</translation>
-    </message>
-    <message>
-        <source>%1: %2×%3 pixels, but the first view has %4×%5</source>
-        <translation>%1：%2×%3 像素，但第一個視角為 %4×%5</translation>
-    </message>
-    <message>
-        <source>%1: cannot be read as an image</source>
-        <translation>%1：無法當作影像讀取</translation>
-    </message>
-    <message>
-        <source>the board was found in %1 of %2 views; at least 3 are needed</source>
-        <translation>在 %2 個視角中的 %1 個找到棋盤；至少需要 3 個</translation>
-    </message>
-    <message>
-        <source>the calibration failed: %1</source>
-        <translation>校正失敗：%1</translation>
-    </message>
-    <message>
-        <source>the calibration failed: the solution is not finite</source>
-        <translation>校正失敗：解不是有限值</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::dataset</name>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1：%2</translation>
-    </message>
-    <message>
-        <source>%1:1: the header must be &apos;%2&apos;</source>
-        <translation>%1:1：標頭必須是「%2」</translation>
-    </message>
-    <message>
-        <source>%1:%2: %3</source>
-        <translation>%1:%2: %3</translation>
-    </message>
-    <message>
-        <source>expected %1 values, got %2</source>
-        <translation>應有 %1 個值，得到 %2 個</translation>
-    </message>
-    <message>
-        <source>value %1 &apos;%2&apos; is not a number</source>
-        <translation>第 %1 個值「%2」不是數字</translation>
-    </message>
-    <message>
-        <source>the time goes backwards</source>
-        <translation>時間倒退</translation>
-    </message>
-    <message>
-        <source>%1: no such folder</source>
-        <translation>%1：沒有此資料夾</translation>
-    </message>
-    <message>
-        <source>expected seq,t_s,file</source>
-        <translation>應為 seq,t_s,file</translation>
-    </message>
-    <message>
-        <source>seq and t_s must be numbers</source>
-        <translation>seq 與 t_s 必須是數字</translation>
-    </message>
-    <message>
-        <source>&apos;%1&apos; is not a file name in images/</source>
-        <translation>「%1」不是 images/ 中的檔案名稱</translation>
-    </message>
-    <message>
-        <source>frames must be in order of time and sequence number</source>
-        <translation>影格必須依時間與序號排序</translation>
-    </message>
-    <message>
-        <source>not JSON: %1 at byte %2</source>
-        <translation>不是 JSON：%1，位於第 %2 位元組</translation>
-    </message>
-    <message>
-        <source>&apos;format&apos; must be &quot;%1&quot;</source>
-        <translation>&apos;format&apos; 必須是 &quot;%1&quot;</translation>
-    </message>
-    <message>
-        <source>&apos;version&apos; %1 is not supported (expected %2)</source>
-        <translation>不支援 &apos;version&apos; %1（應為 %2）</translation>
-    </message>
-    <message>
-        <source>&apos;camera.%1&apos; is missing or not a number</source>
-        <translation>&apos;camera.%1&apos; 缺少或不是數字</translation>
-    </message>
-    <message>
-        <source>&apos;camera&apos; must have a positive size</source>
-        <translation>&apos;camera&apos; 的尺寸必須為正</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::dataset::Dataset</name>
-    <message>
-        <source>%1: no frame %2</source>
-        <translation>%1：沒有第 %2 個影格</translation>
-    </message>
-    <message>
-        <source>%1: missing or not a readable image</source>
-        <translation>%1：缺少或不是可讀取的影像</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::dataset::DatasetRecorder</name>
-    <message>
-        <source>%1: the recorder is already recording</source>
-        <translation>%1：錄製器已在錄製中</translation>
-    </message>
-    <message>
-        <source>%1: already holds a dataset; choose an empty folder</source>
-        <translation>%1：已包含資料集；請選擇空的資料夾</translation>
-    </message>
-    <message>
-        <source>%1: cannot create the folder</source>
-        <translation>%1：無法建立資料夾</translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation>%1：無法寫入：%2</translation>
-    </message>
-    <message>
-        <source>%1: writing failed (%2); the recording stopped</source>
-        <translation>%1：寫入失敗（%2）；錄製已停止</translation>
-    </message>
-    <message>
-        <source>%1: the recording reached its limit of %2 bytes (as on a full disk); it stopped after %3 frames</source>
-        <translation>%1：錄製已達 %2 位元組的上限（如同磁碟已滿）；在 %3 個影格後停止</translation>
-    </message>
-    <message>
-        <source>%1: writing failed (%2); the recording stopped after %3 frames</source>
-        <translation>%1：寫入失敗（%2）；錄製在 %3 個影格後停止</translation>
-    </message>
-    <message>
-        <source>%1: frame %2 cannot be encoded: %3</source>
-        <translation>%1：無法編碼第 %2 個影格：%3</translation>
-    </message>
-    <message>
-        <source>%1: cannot be written (%2); the recording stopped</source>
-        <translation>%1：無法寫入（%2）；錄製已停止</translation>
-    </message>
-    <message>
-        <source>%1; the recording stopped</source>
-        <translation>%1；錄製已停止</translation>
-    </message>
-    <message>
-        <source>%1: writing failed (%2)</source>
-        <translation>%1：寫入失敗（%2）</translation>
-    </message>
-    <message>
-        <source>%1; the recording is incomplete</source>
-        <translation>%1；錄製不完整</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw</name>
-    <message>
-        <source>%1: &apos;%2&apos; must be a positive number</source>
-        <translation>%1：「%2」必須是正數</translation>
-    </message>
-    <message>
-        <source>%1: not a camera URI (expected %2:...)</source>
-        <translation>%1：不是相機 URI（應為 %2:...）</translation>
-    </message>
-    <message>
-        <source>%1: unknown option &apos;%2&apos;</source>
-        <translation>%1：未知的選項「%2」</translation>
-    </message>
-    <message>
-        <source>%1: the simulated camera needs a simulation</source>
-        <translation>%1：模擬相機需要一個模擬</translation>
-    </message>
-    <message>
-        <source>%1: names no %2</source>
-        <translation>%1：未指定%2</translation>
-    </message>
-    <message>
-        <source>device</source>
-        <translation>裝置</translation>
-    </message>
-    <message>
-        <source>file or folder</source>
-        <translation>檔案或資料夾</translation>
-    </message>
-    <message>
-        <source>%1: a device camera needs a clock</source>
-        <translation>%1：裝置相機需要時鐘</translation>
-    </message>
-    <message>
-        <source>%1: unknown camera scheme &apos;%2&apos; (known: %3)</source>
-        <translation>%1：未知的相機 scheme「%2」（已知：%3）</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::CameraWatchdog</name>
-    <message>
-        <source>%1: reopened</source>
-        <translation>%1：已重新開啟</translation>
-    </message>
-    <message>
-        <source>%1: reopening failed: %2</source>
-        <translation>%1：重新開啟失敗：%2</translation>
-    </message>
-    <message>
-        <source>camera %1 delivers again</source>
-        <translation>相機 %1 恢復提供影格</translation>
-    </message>
-    <message>
-        <source>camera %1 stopped delivering frames %2 s ago; reopening it</source>
-        <translation>相機 %1 已有 %2 s 沒有提供影格；正在重新開啟</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::DeviceCamera</name>
-    <message>
-        <source>camera %1: %2</source>
-        <translation>相機 %1：%2</translation>
-    </message>
-    <message>
-        <source>camera %1: cannot be opened (no such V4L2 device, or busy)</source>
-        <translation>相機 %1：無法開啟（沒有此 V4L2 裝置，或裝置忙碌中）</translation>
-    </message>
-    <message>
-        <source>camera %1: asked %2×%3 at %4 fps, granted %5×%6 at %7 fps</source>
-        <translation>相機 %1：要求 %2×%3、%4 fps，實際為 %5×%6、%7 fps</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::ImageSequenceCamera</name>
-    <message>
-        <source>%1: no such folder</source>
-        <translation>%1：沒有此資料夾</translation>
-    </message>
-    <message>
-        <source>%1: the folder holds no images</source>
-        <translation>%1：資料夾中沒有影像</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1：%2</translation>
-    </message>
-    <message>
-        <source>%1:%2: expected &apos;NAME T_S&apos; or &apos;T_S&apos;</source>
-        <translation>%1:%2：應為「NAME T_S」或「T_S」</translation>
-    </message>
-    <message>
-        <source>%1:%2: more times than the %3 images</source>
-        <translation>%1:%2：時間數多於 %3 張影像</translation>
-    </message>
-    <message>
-        <source>%1:%2: names &apos;%3&apos;, but image %4 is &apos;%5&apos;</source>
-        <translation>%1:%2：指定為「%3」，但第 %4 張影像為「%5」</translation>
-    </message>
-    <message>
-        <source>%1:%2: the time %3 s does not increase</source>
-        <translation>%1:%2：時間 %3 s 沒有遞增</translation>
-    </message>
-    <message>
-        <source>%1: %2 times for %3 images</source>
-        <translation>%1：%3 張影像有 %2 個時間</translation>
-    </message>
-    <message>
-        <source>%1: not a readable 8-bit grey or colour image; skipped</source>
-        <translation>%1：不是可讀取的 8 位元灰階或彩色影像；已略過</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::VideoFileCamera</name>
-    <message>
-        <source>%1: no such file</source>
-        <translation>%1：沒有此檔案</translation>
-    </message>
-    <message>
-        <source>%1: not a readable video: %2</source>
-        <translation>%1：不是可讀取的影片：%2</translation>
-    </message>
-    <message>
-        <source>%1: not a readable video file</source>
-        <translation>%1：不是可讀取的影片檔</translation>
-    </message>
-    <message>
-        <source>%1: frame %2 cannot be decoded: %3</source>
-        <translation>%1：無法解碼第 %2 個影格：%3</translation>
-    </message>
-    <message>
-        <source>%1: truncated or corrupt: the video ended after %2 of its %3 frames</source>
-        <translation>%1：檔案截斷或損毀：影片在 %3 個影格中的第 %2 個後結束</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::serial::ArduinoDialect</name>
-    <message>
-        <source>arduino: v=%1 m/s, w=%2 deg/s needs a wheel faster than max_wheel_mps=%3; both wheels scaled down</source>
-        <translation>arduino：v=%1 m/s、w=%2 度/s 需要輪速超過 max_wheel_mps=%3；兩輪已等比例降速</translation>
-    </message>
-    <message>
-        <source>no reply within %1 ms</source>
-        <translation>%1 ms 內沒有回應</translation>
-    </message>
-    <message>
-        <source>unexpected reply &apos;%1&apos;</source>
-        <translation>非預期的回應「%1」</translation>
-    </message>
-    <message>
-        <source>the firmware answered &apos;Invalid Command&apos; (is it ros_arduino_bridge?)</source>
-        <translation>韌體回應「Invalid Command」（是 ros_arduino_bridge 嗎？）</translation>
-    </message>
-    <message>
-        <source>implausible encoder jump %1 %2</source>
-        <translation>不合理的編碼器跳動 %1 %2</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::serial::Create2Dialect</name>
-    <message>
-        <source>create2: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
-        <translation>create2：v=%1 m/s、w=%2 度/s 需要輪速超過 %3 mm/s；兩輪已等比例降速</translation>
-    </message>
-    <message>
-        <source>create2: both wheels dropped</source>
-        <translation>create2：兩輪皆懸空</translation>
-    </message>
-    <message>
-        <source>create2: left wheel dropped</source>
-        <translation>create2：左輪懸空</translation>
-    </message>
-    <message>
-        <source>create2: right wheel dropped</source>
-        <translation>create2：右輪懸空</translation>
-    </message>
-    <message>
-        <source>create2: front bumper pressed</source>
-        <translation>create2：前方保險桿被按下</translation>
-    </message>
-    <message>
-        <source>create2: left bumper pressed</source>
-        <translation>create2：左側保險桿被按下</translation>
-    </message>
-    <message>
-        <source>create2: right bumper pressed</source>
-        <translation>create2：右側保險桿被按下</translation>
-    </message>
-    <message>
-        <source>create2: the robot left Safe mode (OI mode %1: cliff, wheel drop or charger)</source>
-        <translation>create2：機器人已離開 Safe 模式（OI 模式 %1：懸崖、輪子懸空或充電座）</translation>
-    </message>
-    <message>
-        <source>create2: the robot does not enter Safe mode (OI mode %1)</source>
-        <translation>create2：機器人無法進入 Safe 模式（OI 模式 %1）</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::serial::KobukiDialect</name>
-    <message>
-        <source>kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
-        <translation>kobuki：v=%1 m/s、w=%2 度/s 需要輪速超過 %3 mm/s；兩輪已等比例降速</translation>
-    </message>
-    <message>
-        <source>kobuki: left wheel dropped</source>
-        <translation>kobuki：左輪懸空</translation>
-    </message>
-    <message>
-        <source>kobuki: right wheel dropped</source>
-        <translation>kobuki：右輪懸空</translation>
-    </message>
-    <message>
-        <source>kobuki: centre bumper pressed</source>
-        <translation>kobuki：中央保險桿被按下</translation>
-    </message>
-    <message>
-        <source>kobuki: left bumper pressed</source>
-        <translation>kobuki：左側保險桿被按下</translation>
-    </message>
-    <message>
-        <source>kobuki: right bumper pressed</source>
-        <translation>kobuki：右側保險桿被按下</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::serial::SerialRobot</name>
-    <message>
-        <source>cannot open %1: %2</source>
-        <translation>無法開啟 %1：%2</translation>
-    </message>
-    <message>
-        <source>no valid data from the robot on %1 for %2 ms</source>
-        <translation>%2 ms 內沒有收到 %1 上機器人的有效資料</translation>
-    </message>
-    <message>
-        <source>the serial link on %1 is gone: %2</source>
-        <translation>%1 上的序列連線已中斷：%2</translation>
-    </message>
-    <message>
-        <source>the robot on %1 answers again; stopped until the operator resumes</source>
-        <translation>%1 上的機器人恢復回應；將保持停止，直到操作員繼續</translation>
-    </message>
-    <message>
-        <source>bad data from the robot on %1 (%2); skipped, reported once per connection</source>
-        <translation>%1 上的機器人傳來錯誤資料（%2）；已略過，每次連線只回報一次</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::route</name>
-    <message>
-        <source>the camera reports no image size</source>
-        <translation>相機沒有回報影像尺寸</translation>
-    </message>
-    <message>
-        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5: the aspect ratios differ, so the images cannot be rescaled</source>
-        <translation>相機影像為 %1×%2，路線「%3」是以 %4×%5 教導的：長寬比不同，無法縮放影像</translation>
-    </message>
-    <message>
-        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5; use a camera at the route&apos;s resolution or allow rescaling</source>
-        <translation>相機影像為 %1×%2，路線「%3」是以 %4×%5 教導的；請使用與路線解析度相同的相機，或允許縮放</translation>
-    </message>
-    <message>
-        <source>the camera&apos;s calibration (%1) differs from the route &apos;%2&apos; (%3); use the camera the route was taught with or allow rescaling</source>
-        <translation>相機的校正（%1）與路線「%2」（%3）不同；請使用教導路線時的相機，或允許縮放</translation>
-    </message>
-</context>
-<context>
-    <name>retrace::route::LocalFileSystem</name>
-    <message>
-        <source>it already exists</source>
-        <translation>已存在</translation>
-    </message>
-    <message>
-        <source>the destination already exists</source>
-        <translation>目的地已存在</translation>
-    </message>
-</context>
-<context>
     <name>retrace::sim::SimRobot</name>
     <message>
         <source>collision with %1 at (%2, %3)</source>
@@ -2366,61 +2422,6 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>
             <numerusform>已覆蓋 %1%，%n 個視角</numerusform>
         </translation>
-    </message>
-</context>
-<context>
-    <name>retrace::vision</name>
-    <message>
-        <source>%1: no such file</source>
-        <translation>%1：沒有此檔案</translation>
-    </message>
-    <message>
-        <source>%1: cannot be read</source>
-        <translation>%1：無法讀取</translation>
-    </message>
-    <message>
-        <source>%1: not an OpenCV calibration file (YAML, XML or JSON)</source>
-        <translation>%1：不是 OpenCV 校正檔（YAML、XML 或 JSON）</translation>
-    </message>
-    <message>
-        <source>%1: not an OpenCV calibration file: %2</source>
-        <translation>%1：不是 OpenCV 校正檔：%2</translation>
-    </message>
-    <message>
-        <source>%1: the key &apos;camera_matrix&apos; is missing</source>
-        <translation>%1：缺少鍵 &apos;camera_matrix&apos;</translation>
-    </message>
-    <message>
-        <source>%1: &apos;camera_matrix&apos; must be a 3×3 matrix</source>
-        <translation>%1：&apos;camera_matrix&apos; 必須是 3×3 矩陣</translation>
-    </message>
-    <message>
-        <source>%1: &apos;camera_matrix&apos; must have positive focal lengths fx and fy</source>
-        <translation>%1：&apos;camera_matrix&apos; 的焦距 fx 與 fy 必須為正</translation>
-    </message>
-    <message>
-        <source>%1: &apos;image_width&apos; is missing or not a positive integer</source>
-        <translation>%1：&apos;image_width&apos; 缺少或不是正整數</translation>
-    </message>
-    <message>
-        <source>%1: &apos;image_height&apos; is missing or not a positive integer</source>
-        <translation>%1：&apos;image_height&apos; 缺少或不是正整數</translation>
-    </message>
-    <message>
-        <source>%1: &apos;distortion_coefficients&apos; must hold 4, 5, 8, 12 or 14 values</source>
-        <translation>%1：&apos;distortion_coefficients&apos; 必須有 4、5、8、12 或 14 個值</translation>
-    </message>
-    <message>
-        <source>%1: &apos;distortion_coefficients&apos; are not finite</source>
-        <translation>%1：&apos;distortion_coefficients&apos; 不是有限值</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1：%2</translation>
-    </message>
-    <message>
-        <source>%1: the image could not be encoded as PNG</source>
-        <translation>%1：無法將影像編碼為 PNG</translation>
     </message>
 </context>
 </TS>

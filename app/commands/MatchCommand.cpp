@@ -18,7 +18,10 @@ namespace retrace::app {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("MatchCommand", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(MatchCommand)
+};
 
 QString number(double value, int decimals = 2) { return QString::number(value, 'f', decimals); }
 
@@ -29,41 +32,44 @@ class MatchCommand : public Command {
   QString name() const override { return QStringLiteral("match"); }
 
   QString summary() const override {
-    return tr("Match two images: matches, inliers, direction φ, yaw, mean |Δu| and |Δv|.");
+    return Tr::tr("Match two images: matches, inliers, direction φ, yaw, mean |Δu| and |Δv|.");
   }
 
   void addOptions(QCommandLineParser& parser) const override {
     parser.addPositionalArgument(QStringLiteral("A"),
-                                 tr("The current view (camera 1), an image file."));
+                                 Tr::tr("The current view (camera 1), an image file."));
     parser.addPositionalArgument(
         QStringLiteral("B"),
-        tr("The reference view (camera 2), the same size. φ > 0: B was taken to the right of A."));
+        Tr::tr(
+            "The reference view (camera 2), the same size. φ > 0: B was taken to the right of A."));
     parser.addOption({QStringLiteral("camera"),
-                      tr("OpenCV calibration file (camera_matrix, distortion_coefficients, "
-                         "image_width, image_height). Without it a nominal camera is assumed: "
-                         "62.2° horizontal field of view, square pixels, centred."),
-                      tr("file")});
-    parser.addOption({QStringLiteral("features"), tr("Feature type: sift (default), orb or akaze."),
-                      tr("type"), QStringLiteral("sift")});
-    parser.addOption({QStringLiteral("out"),
-                      tr("Write both images side by side with the matches drawn (inliers green, "
-                         "outliers red) to this PNG file."),
-                      tr("file")});
-    parser.addOption({QStringLiteral("json"), tr("Print a JSON object instead of text.")});
+                      Tr::tr("OpenCV calibration file (camera_matrix, distortion_coefficients, "
+                             "image_width, image_height). Without it a nominal camera is assumed: "
+                             "62.2° horizontal field of view, square pixels, centred."),
+                      Tr::tr("file")});
+    parser.addOption({QStringLiteral("features"),
+                      Tr::tr("Feature type: sift (default), orb or akaze."), Tr::tr("type"),
+                      QStringLiteral("sift")});
+    parser.addOption(
+        {QStringLiteral("out"),
+         Tr::tr("Write both images side by side with the matches drawn (inliers green, "
+                "outliers red) to this PNG file."),
+         Tr::tr("file")});
+    parser.addOption({QStringLiteral("json"), Tr::tr("Print a JSON object instead of text.")});
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
     const QStringList files = parser.positionalArguments();
     if (files.size() != 2) {
       return console.fail(kExitUsage,
-                          tr("expects two image files, A and B (got %1)").arg(files.size()));
+                          Tr::tr("expects two image files, A and B (got %1)").arg(files.size()));
     }
     const QString featureName = parser.value(QStringLiteral("features"));
     const auto type = vision::parseFeatureType(featureName);
     if (!type) {
-      return console.fail(
-          kExitUsage,
-          tr("--features: unknown feature type '%1' (use sift, orb or akaze)").arg(featureName));
+      return console.fail(kExitUsage,
+                          Tr::tr("--features: unknown feature type '%1' (use sift, orb or akaze)")
+                              .arg(featureName));
     }
 
     QString error;
@@ -72,30 +78,32 @@ class MatchCommand : public Command {
     const cv::Mat b = vision::readImage(files[1], &error);
     if (b.empty()) return console.fail(kExitUsage, error);
     if (a.size() != b.size()) {
-      return console.fail(kExitUsage, tr("%1 is %2×%3 but %4 is %5×%6: the two images must have "
-                                         "the same size")
-                                          .arg(files[0])
-                                          .arg(a.cols)
-                                          .arg(a.rows)
-                                          .arg(files[1])
-                                          .arg(b.cols)
-                                          .arg(b.rows));
+      return console.fail(kExitUsage,
+                          Tr::tr("%1 is %2×%3 but %4 is %5×%6: the two images must have "
+                                 "the same size")
+                              .arg(files[0])
+                              .arg(a.cols)
+                              .arg(a.rows)
+                              .arg(files[1])
+                              .arg(b.cols)
+                              .arg(b.rows));
     }
 
     std::optional<vision::CameraCalibration> calibration;
     const QString cameraFile = parser.value(QStringLiteral("camera"));
     if (parser.isSet(QStringLiteral("camera"))) {
       calibration = vision::readCameraFile(cameraFile, &error);
-      if (!calibration) return console.fail(kExitUsage, tr("--camera: %1").arg(error));
+      if (!calibration) return console.fail(kExitUsage, Tr::tr("--camera: %1").arg(error));
       const CameraModel& c = calibration->camera;
       if (c.width != a.cols || c.height != a.rows) {
-        return console.fail(kExitUsage, tr("--camera: %1 is calibrated for %2×%3 images but the "
-                                           "images are %4×%5")
-                                            .arg(cameraFile)
-                                            .arg(c.width)
-                                            .arg(c.height)
-                                            .arg(a.cols)
-                                            .arg(a.rows));
+        return console.fail(kExitUsage,
+                            Tr::tr("--camera: %1 is calibrated for %2×%3 images but the "
+                                   "images are %4×%5")
+                                .arg(cameraFile)
+                                .arg(c.width)
+                                .arg(c.height)
+                                .arg(a.cols)
+                                .arg(a.rows));
       }
     }
 
@@ -133,7 +141,7 @@ class MatchCommand : public Command {
     if (parser.isSet(QStringLiteral("out"))) {
       const cv::Mat picture = vision::drawMatchPicture(a, b, pa, pb, result.inlierMask);
       if (!vision::writePng(outFile, picture, &error)) {
-        return console.fail(kExitUsage, tr("--out: %1").arg(error));
+        return console.fail(kExitUsage, Tr::tr("--out: %1").arg(error));
       }
     }
 
@@ -152,7 +160,7 @@ class MatchCommand : public Command {
       console.out() << QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented));
     } else {
       QTextStream& out = console.out();
-      const QString unknown = tr("unknown");
+      const QString unknown = Tr::tr("unknown");
       out << "features: " << vision::featureTypeName(*type) << '\n';
       out << "keypoints_a: " << fa.keypoints.size() << '\n';
       out << "keypoints_b: " << fb.keypoints.size() << '\n';
@@ -168,14 +176,15 @@ class MatchCommand : public Command {
       if (calibration) {
         const CameraModel& c = calibration->camera;
         out << "camera: "
-            << tr("%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)")
+            << Tr::tr("%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)")
                    .arg(cameraFile, number(c.fx_px, 1), number(c.fy_px, 1), number(c.cx_px, 1),
                         number(c.cy_px, 1))
             << '\n';
       } else {
         out << "camera: "
-            << tr("nominal, assumed because no --camera was given: %1° horizontal field of view "
-                  "across %2 px (fx = fy = %3 px, centred); φ and yaw are approximate")
+            << Tr::tr(
+                   "nominal, assumed because no --camera was given: %1° horizontal field of view "
+                   "across %2 px (fx = fy = %3 px, centred); φ and yaw are approximate")
                    .arg(number(vision::kPaperHfov_deg, 1))
                    .arg(a.cols)
                    .arg(number(nominal.fx_px, 1))
@@ -183,7 +192,7 @@ class MatchCommand : public Command {
       }
       out << "geometry: "
           << (result.problem == vision::MotionProblem::None
-                  ? tr("valid")
+                  ? Tr::tr("valid")
                   : vision::describeProblem(result.problem))
           << '\n';
       if (parser.isSet(QStringLiteral("out"))) out << "picture: " << outFile << '\n';

@@ -19,7 +19,10 @@
 namespace retrace::calibration {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("ChessboardCalibration", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(ChessboardCalibration)
+};
 
 bool fail(QString* error, const QString& message) {
   if (error) *error = message;
@@ -44,12 +47,12 @@ bool ChessboardCalibrator::addView(const cv::Mat& image, const QString& name, QS
   if (error) error->clear();
   lastCorners_.clear();
   if (image.empty() || image.depth() != CV_8U || (image.channels() != 1 && image.channels() != 3)) {
-    return fail(error, tr("%1: not an 8-bit grey or colour image").arg(name));
+    return fail(error, Tr::tr("%1: not an 8-bit grey or colour image").arg(name));
   }
   if (data_->imageSize.empty()) {
     data_->imageSize = image.size();
   } else if (image.size() != data_->imageSize) {
-    return fail(error, tr("%1: %2×%3 pixels, but the first view has %4×%5")
+    return fail(error, Tr::tr("%1: %2×%3 pixels, but the first view has %4×%5")
                            .arg(name)
                            .arg(image.cols)
                            .arg(image.rows)
@@ -79,14 +82,14 @@ bool ChessboardCalibrator::addView(const cv::Mat& image, const QString& name, QS
 bool ChessboardCalibrator::addImageFile(const QString& path, QString* error) {
   const cv::Mat image = cv::imread(QFile::encodeName(path).toStdString(), cv::IMREAD_GRAYSCALE);
   if (image.empty()) {
-    return fail(error, tr("%1: cannot be read as an image").arg(path));
+    return fail(error, Tr::tr("%1: cannot be read as an image").arg(path));
   }
   return addView(image, QFileInfo(path).fileName(), error);
 }
 
 std::optional<CalibrationResult> ChessboardCalibrator::calibrate(QString* error) const {
   if (data_->corners.size() < 3) {
-    fail(error, tr("the board was found in %1 of %2 views; at least 3 are needed")
+    fail(error, Tr::tr("the board was found in %1 of %2 views; at least 3 are needed")
                     .arg(data_->corners.size())
                     .arg(views_.size()));
     return std::nullopt;
@@ -112,11 +115,12 @@ std::optional<CalibrationResult> ChessboardCalibrator::calibrate(QString* error)
     result.rms_px = cv::calibrateCamera(objectPoints, data_->corners, data_->imageSize, K, D, rvecs,
                                         tvecs, flags);
   } catch (const cv::Exception& ex) {
-    fail(error, tr("the calibration failed: %1").arg(QString::fromStdString(ex.msg).simplified()));
+    fail(error,
+         Tr::tr("the calibration failed: %1").arg(QString::fromStdString(ex.msg).simplified()));
     return std::nullopt;
   }
   if (!cv::checkRange(K) || !cv::checkRange(D)) {
-    fail(error, tr("the calibration failed: the solution is not finite"));
+    fail(error, Tr::tr("the calibration failed: the solution is not finite"));
     return std::nullopt;
   }
 
@@ -181,7 +185,7 @@ bool writeCalibrationFile(const QString& path, const CalibrationResult& result, 
     fs << "per_view_reprojection_errors" << cv::Mat(perView).clone();
     text = fs.releaseAndGetString();
   } catch (const cv::Exception& ex) {
-    return fail(error, tr("%1: %2").arg(path, QString::fromStdString(ex.msg).simplified()));
+    return fail(error, Tr::tr("%1: %2").arg(path, QString::fromStdString(ex.msg).simplified()));
   }
   return writeFileAtomically(path, QByteArray(text.data(), qsizetype(text.size())), error);
 }

@@ -15,7 +15,10 @@
 namespace retrace::dataset {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("Dataset", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(Dataset)
+};
 
 /// Reads a CSV with the given header; each data line's cells go to `row`, which returns an empty
 /// string or the problem.
@@ -24,12 +27,12 @@ bool readCsv(const QString& path, const QString& header, bool required,
   QFile file(path);
   if (!file.exists() && !required) return true;
   if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
-    if (error) *error = tr("%1: %2").arg(path, file.errorString());
+    if (error) *error = Tr::tr("%1: %2").arg(path, file.errorString());
     return false;
   }
   QTextStream in(&file);
   if (in.readLine() != header) {
-    if (error) *error = tr("%1:1: the header must be '%2'").arg(path, header);
+    if (error) *error = Tr::tr("%1:1: the header must be '%2'").arg(path, header);
     return false;
   }
   int line = 1;
@@ -39,7 +42,7 @@ bool readCsv(const QString& path, const QString& header, bool required,
     if (text.isEmpty()) continue;
     const QString problem = row(text.split(QLatin1Char(',')));
     if (!problem.isEmpty()) {
-      if (error) *error = tr("%1:%2: %3").arg(path).arg(line).arg(problem);
+      if (error) *error = Tr::tr("%1:%2: %3").arg(path).arg(line).arg(problem);
       return false;
     }
   }
@@ -47,12 +50,13 @@ bool readCsv(const QString& path, const QString& header, bool required,
 }
 
 QString numbers(const QStringList& cells, int count, double* out) {
-  if (cells.size() != count) return tr("expected %1 values, got %2").arg(count).arg(cells.size());
+  if (cells.size() != count)
+    return Tr::tr("expected %1 values, got %2").arg(count).arg(cells.size());
   for (int i = 0; i < count; ++i) {
     bool ok = false;
     out[i] = cells[i].toDouble(&ok);
     if (!ok || !std::isfinite(out[i]))
-      return tr("value %1 '%2' is not a number").arg(i + 1).arg(cells[i]);
+      return Tr::tr("value %1 '%2' is not a number").arg(i + 1).arg(cells[i]);
   }
   return {};
 }
@@ -61,7 +65,7 @@ QString poses(const QStringList& cells, std::vector<PoseSample>* samples) {
   double v[4];
   const QString problem = numbers(cells, 4, v);
   if (!problem.isEmpty()) return problem;
-  if (!samples->empty() && v[0] < samples->back().t_s) return tr("the time goes backwards");
+  if (!samples->empty() && v[0] < samples->back().t_s) return Tr::tr("the time goes backwards");
   samples->push_back({v[0], {v[1], v[2], v[3]}});
   return {};
 }
@@ -69,14 +73,14 @@ QString poses(const QStringList& cells, std::vector<PoseSample>* samples) {
 
 cv::Mat Dataset::loadImage(size_t index, QString* error) const {
   if (index >= frames.size()) {
-    if (error) *error = tr("%1: no frame %2").arg(path).arg(index);
+    if (error) *error = Tr::tr("%1: no frame %2").arg(path).arg(index);
     return {};
   }
   const QString file =
       QDir(path).filePath(QStringLiteral("%1/%2").arg(files::kImages, frames[index].file));
   cv::Mat image = cv::imread(QFile::encodeName(file).toStdString(), cv::IMREAD_UNCHANGED);
   if (image.empty()) {
-    if (error) *error = tr("%1: missing or not a readable image").arg(file);
+    if (error) *error = Tr::tr("%1: missing or not a readable image").arg(file);
   }
   return image;
 }
@@ -86,7 +90,7 @@ std::optional<Dataset> readDataset(const QString& path, QString* error) {
   d.path = path;
   const QDir dir(path);
   if (!dir.exists()) {
-    if (error) *error = tr("%1: no such folder").arg(path);
+    if (error) *error = Tr::tr("%1: no such folder").arg(path);
     return std::nullopt;
   }
   if (!readDatasetInfo(dir.filePath(files::kInfo), &d.info, error)) return std::nullopt;
@@ -94,17 +98,17 @@ std::optional<Dataset> readDataset(const QString& path, QString* error) {
       readCsv(
           dir.filePath(files::kFrames), "seq,t_s,file", true,
           [&](const QStringList& cells) -> QString {
-            if (cells.size() != 3) return tr("expected seq,t_s,file");
+            if (cells.size() != 3) return Tr::tr("expected seq,t_s,file");
             bool okSeq = false, okT = false;
             FrameRecord f{cells[0].toULongLong(&okSeq), cells[1].toDouble(&okT), cells[2]};
-            if (!okSeq || !okT) return tr("seq and t_s must be numbers");
+            if (!okSeq || !okT) return Tr::tr("seq and t_s must be numbers");
             if (f.file.isEmpty() || f.file.contains(QLatin1Char('/')) ||
                 f.file.contains(QLatin1String(".."))) {
-              return tr("'%1' is not a file name in images/").arg(f.file);
+              return Tr::tr("'%1' is not a file name in images/").arg(f.file);
             }
             if (!d.frames.empty() &&
                 !(f.t_s >= d.frames.back().t_s && f.seq > d.frames.back().seq)) {
-              return tr("frames must be in order of time and sequence number");
+              return Tr::tr("frames must be in order of time and sequence number");
             }
             d.frames.push_back(f);
             return {};

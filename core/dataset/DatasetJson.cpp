@@ -9,7 +9,10 @@
 namespace retrace::dataset {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("DatasetJson", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(DatasetJson)
+};
 constexpr const char* kFormat = "retrace-dataset";
 constexpr int kVersion = 1;
 }  // namespace
@@ -38,7 +41,7 @@ bool writeDatasetInfo(const QString& path, const DatasetInfo& info, const QJsonO
 
 bool readDatasetInfo(const QString& path, DatasetInfo* info, QString* error) {
   auto fail = [&](const QString& message) {
-    if (error) *error = tr("%1: %2").arg(path, message);
+    if (error) *error = Tr::tr("%1: %2").arg(path, message);
     return false;
   };
   QFile file(path);
@@ -46,25 +49,27 @@ bool readDatasetInfo(const QString& path, DatasetInfo* info, QString* error) {
   QJsonParseError parseError;
   const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parseError);
   if (!doc.isObject()) {
-    return fail(tr("not JSON: %1 at byte %2").arg(parseError.errorString()).arg(parseError.offset));
+    return fail(
+        Tr::tr("not JSON: %1 at byte %2").arg(parseError.errorString()).arg(parseError.offset));
   }
   const QJsonObject root = doc.object();
   if (root["format"].toString() != QLatin1String(kFormat)) {
-    return fail(tr("'format' must be \"%1\"").arg(kFormat));
+    return fail(Tr::tr("'format' must be \"%1\"").arg(kFormat));
   }
   if (root["version"].toInt(-1) != kVersion) {
-    return fail(tr("'version' %1 is not supported (expected %2)")
+    return fail(Tr::tr("'version' %1 is not supported (expected %2)")
                     .arg(root["version"].toVariant().toString())
                     .arg(kVersion));
   }
   const QJsonObject camera = root["camera"].toObject();
   for (const char* key : {"width", "height", "fx_px", "fy_px", "cx_px", "cy_px"}) {
-    if (!camera[key].isDouble()) return fail(tr("'camera.%1' is missing or not a number").arg(key));
+    if (!camera[key].isDouble())
+      return fail(Tr::tr("'camera.%1' is missing or not a number").arg(key));
   }
   CameraModel& c = info->camera;
   c.width = camera["width"].toInt();
   c.height = camera["height"].toInt();
-  if (c.width <= 0 || c.height <= 0) return fail(tr("'camera' must have a positive size"));
+  if (c.width <= 0 || c.height <= 0) return fail(Tr::tr("'camera' must have a positive size"));
   c.fx_px = camera["fx_px"].toDouble();
   c.fy_px = camera["fy_px"].toDouble();
   c.cx_px = camera["cx_px"].toDouble();

@@ -13,7 +13,10 @@
 namespace retrace::dataset {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("DatasetRecorder", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(DatasetRecorder)
+};
 
 QByteArray number(double v) { return QByteArray::number(v, 'g', QLocale::FloatingPointShortest); }
 
@@ -52,13 +55,13 @@ bool DatasetRecorder::open(const QString& folder, const DatasetInfo& info, QStri
     if (error) *error = message;
     return false;
   };
-  if (open_) return fail(tr("%1: the recorder is already recording").arg(folder));
+  if (open_) return fail(Tr::tr("%1: the recorder is already recording").arg(folder));
   QDir dir(folder);
   if (QFile::exists(dir.filePath(files::kInfo))) {
-    return fail(tr("%1: already holds a dataset; choose an empty folder").arg(folder));
+    return fail(Tr::tr("%1: already holds a dataset; choose an empty folder").arg(folder));
   }
   if (!QDir().mkpath(dir.filePath(files::kImages))) {
-    return fail(tr("%1: cannot create the folder").arg(dir.filePath(files::kImages)));
+    return fail(Tr::tr("%1: cannot create the folder").arg(dir.filePath(files::kImages)));
   }
   folder_ = folder;
   info_ = info;
@@ -73,7 +76,7 @@ bool DatasetRecorder::open(const QString& folder, const DatasetInfo& info, QStri
     QFile& f = *csvs[i].first;
     f.setFileName(dir.filePath(names[i]));
     if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(csvs[i].second) < 0) {
-      return fail(tr("%1: cannot be written: %2").arg(f.fileName(), f.errorString()));
+      return fail(Tr::tr("%1: cannot be written: %2").arg(f.fileName(), f.errorString()));
     }
   }
   QString jsonError;
@@ -187,7 +190,7 @@ void DatasetRecorder::run() {
     if (failed_) continue;
     for (QFile* f : {&files_->frames, &files_->odometry, &files_->commands, &files_->groundTruth}) {
       if (f->isOpen() && !f->flush()) {
-        stopWithFailure(tr("%1: writing failed (%2); the recording stopped")
+        stopWithFailure(Tr::tr("%1: writing failed (%2); the recording stopped")
                             .arg(f->fileName(), f->errorString()));
         break;
       }
@@ -199,15 +202,15 @@ void DatasetRecorder::write(Item& item) {
   QDir dir(folder_);
   auto writeBytes = [&](QFile& file, const QByteArray& bytes) {
     if (settings_.max_bytes > 0 && bytes_ + bytes.size() > settings_.max_bytes) {
-      stopWithFailure(tr("%1: the recording reached its limit of %2 bytes (as on a full disk); "
-                         "it stopped after %3 frames")
+      stopWithFailure(Tr::tr("%1: the recording reached its limit of %2 bytes (as on a full disk); "
+                             "it stopped after %3 frames")
                           .arg(folder_)
                           .arg(settings_.max_bytes)
                           .arg(framesWritten_));
       return false;
     }
     if (file.write(bytes) != bytes.size()) {
-      stopWithFailure(tr("%1: writing failed (%2); the recording stopped after %3 frames")
+      stopWithFailure(Tr::tr("%1: writing failed (%2); the recording stopped after %3 frames")
                           .arg(file.fileName(), file.errorString())
                           .arg(framesWritten_));
       return false;
@@ -223,7 +226,7 @@ void DatasetRecorder::write(Item& item) {
       try {
         cv::imencode(".png", item.image, png);
       } catch (const cv::Exception& ex) {
-        stopWithFailure(tr("%1: frame %2 cannot be encoded: %3")
+        stopWithFailure(Tr::tr("%1: frame %2 cannot be encoded: %3")
                             .arg(folder_)
                             .arg(item.seq)
                             .arg(QString::fromStdString(ex.msg).simplified()));
@@ -231,7 +234,7 @@ void DatasetRecorder::write(Item& item) {
       }
       QFile image(dir.filePath(QStringLiteral("%1/%2").arg(files::kImages, name)));
       if (!image.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
-        stopWithFailure(tr("%1: cannot be written (%2); the recording stopped")
+        stopWithFailure(Tr::tr("%1: cannot be written (%2); the recording stopped")
                             .arg(image.fileName(), image.errorString()));
         return;
       }
@@ -240,7 +243,7 @@ void DatasetRecorder::write(Item& item) {
         return;
       }
       if (!image.flush()) {
-        stopWithFailure(tr("%1: writing failed (%2); the recording stopped")
+        stopWithFailure(Tr::tr("%1: writing failed (%2); the recording stopped")
                             .arg(image.fileName(), image.errorString()));
         return;
       }
@@ -261,7 +264,7 @@ void DatasetRecorder::write(Item& item) {
         if (!files_->groundTruth.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
             !writeBytes(files_->groundTruth, "t_s,x_m,z_m,heading_deg\n")) {
           stopWithFailure(
-              tr("%1: cannot be written (%2); the recording stopped")
+              Tr::tr("%1: cannot be written (%2); the recording stopped")
                   .arg(files_->groundTruth.fileName(), files_->groundTruth.errorString()));
           return;
         }
@@ -276,7 +279,7 @@ void DatasetRecorder::write(Item& item) {
       if (!files_->telemetryOpen) {
         QString error;
         if (!files_->telemetry.open(dir.filePath(files::kTelemetry), &error)) {
-          stopWithFailure(tr("%1; the recording stopped").arg(error));
+          stopWithFailure(Tr::tr("%1; the recording stopped").arg(error));
           return;
         }
         files_->telemetryOpen = true;
@@ -301,14 +304,14 @@ bool DatasetRecorder::finish(QString* error) {
   open_ = false;
   for (QFile* f : {&files_->frames, &files_->odometry, &files_->commands, &files_->groundTruth}) {
     if (f->isOpen() && !f->flush() && !failed_) {
-      stopWithFailure(tr("%1: writing failed (%2)").arg(f->fileName(), f->errorString()));
+      stopWithFailure(Tr::tr("%1: writing failed (%2)").arg(f->fileName(), f->errorString()));
     }
     f->close();
   }
   if (files_->telemetryOpen) {
     QString closeError;
     if (!files_->telemetry.close(&closeError) && !failed_) {
-      stopWithFailure(tr("%1; the recording is incomplete").arg(closeError));
+      stopWithFailure(Tr::tr("%1; the recording is incomplete").arg(closeError));
     }
     files_->telemetryOpen = false;
   }

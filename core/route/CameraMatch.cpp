@@ -8,7 +8,10 @@
 namespace retrace::route {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("CameraMatch", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(CameraMatch)
+};
 
 bool close(double a, double b, double relative) {
   return std::abs(a - b) <= relative * std::max(std::abs(a), std::abs(b));
@@ -33,23 +36,24 @@ bool checkCameraMatchesRoute(const CameraModel& camera, const Route& route, bool
     return false;
   };
   if (camera.width <= 0 || camera.height <= 0) {
-    return fail(tr("the camera reports no image size"));
+    return fail(Tr::tr("the camera reports no image size"));
   }
   const double aspect = double(camera.width) / camera.height;
   const double taughtAspect = double(taught.width) / taught.height;
   if (!close(aspect, taughtAspect, 0.01)) {
-    return fail(tr("the camera's images are %1×%2, the route '%3' was taught at %4×%5: the aspect "
-                   "ratios differ, so the images cannot be rescaled")
-                    .arg(camera.width)
-                    .arg(camera.height)
-                    .arg(route.name)
-                    .arg(taught.width)
-                    .arg(taught.height));
+    return fail(
+        Tr::tr("the camera's images are %1×%2, the route '%3' was taught at %4×%5: the aspect "
+               "ratios differ, so the images cannot be rescaled")
+            .arg(camera.width)
+            .arg(camera.height)
+            .arg(route.name)
+            .arg(taught.width)
+            .arg(taught.height));
   }
   if (camera.width != taught.width || camera.height != taught.height) {
     if (allowRescale) return true;
-    return fail(tr("the camera's images are %1×%2, the route '%3' was taught at %4×%5; use a "
-                   "camera at the route's resolution or allow rescaling")
+    return fail(Tr::tr("the camera's images are %1×%2, the route '%3' was taught at %4×%5; use a "
+                       "camera at the route's resolution or allow rescaling")
                     .arg(camera.width)
                     .arg(camera.height)
                     .arg(route.name)
@@ -62,8 +66,8 @@ bool checkCameraMatchesRoute(const CameraModel& camera, const Route& route, bool
       std::abs(camera.cy_px - taught.cy_px) <= 0.01 * camera.height &&
       std::abs(camera.k1 - taught.k1) <= 0.01 && std::abs(camera.k2 - taught.k2) <= 0.01;
   if (same || allowRescale) return true;
-  return fail(tr("the camera's calibration (%1) differs from the route '%2' (%3); use the "
-                 "camera the route was taught with or allow rescaling")
+  return fail(Tr::tr("the camera's calibration (%1) differs from the route '%2' (%3); use the "
+                     "camera the route was taught with or allow rescaling")
                   .arg(describe(camera), route.name, describe(taught)));
 }
 

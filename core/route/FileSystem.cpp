@@ -36,7 +36,10 @@ bool fail(QString* error, const std::error_code& code) {
   return fail(error, QString::fromLocal8Bit(code.message()));
 }
 
-QString tr(const char* text) { return QCoreApplication::translate("FileSystem", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(FileSystem)
+};
 
 }  // namespace
 
@@ -49,7 +52,7 @@ bool LocalFileSystem::makeDirectory(const QString& path, QString* error) {
   std::error_code code;
   if (fs::create_directory(toPath(path), code)) return true;
   if (code) return fail(error, code);
-  return fail(error, tr("it already exists"));
+  return fail(error, Tr::tr("it already exists"));
 }
 
 bool LocalFileSystem::writeFile(const QString& path, const QByteArray& data, QString* error) {
@@ -73,7 +76,7 @@ bool LocalFileSystem::writeFile(const QString& path, const QByteArray& data, QSt
 
 bool LocalFileSystem::linkOrCopy(const QString& from, const QString& to, QString* error) {
   std::error_code code;
-  if (fs::exists(toPath(to), code)) return fail(error, tr("the destination already exists"));
+  if (fs::exists(toPath(to), code)) return fail(error, Tr::tr("the destination already exists"));
   fs::create_hard_link(toPath(from), toPath(to), code);
   if (!code) return true;
   // No hard links here (another device, a FAT stick): copy the bytes durably instead.
@@ -82,7 +85,7 @@ bool LocalFileSystem::linkOrCopy(const QString& from, const QString& to, QString
 
 bool LocalFileSystem::copyFile(const QString& from, const QString& to, QString* error) {
   std::error_code code;
-  if (fs::exists(toPath(to), code)) return fail(error, tr("the destination already exists"));
+  if (fs::exists(toPath(to), code)) return fail(error, Tr::tr("the destination already exists"));
   QFile source(from);
   if (!source.open(QIODevice::ReadOnly)) return fail(error, source.errorString());
   const QByteArray data = source.readAll();
@@ -93,7 +96,7 @@ bool LocalFileSystem::copyFile(const QString& from, const QString& to, QString* 
 bool LocalFileSystem::rename(const QString& from, const QString& to, QString* error) {
   std::error_code code;
   // POSIX rename() silently replaces an empty directory; never replace anything.
-  if (fs::exists(toPath(to), code)) return fail(error, tr("the destination already exists"));
+  if (fs::exists(toPath(to), code)) return fail(error, Tr::tr("the destination already exists"));
   fs::rename(toPath(from), toPath(to), code);
   if (code) return fail(error, code);
   return true;

@@ -11,7 +11,10 @@ namespace retrace::vision {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("CameraFile", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(CameraFile)
+};
 
 bool fail(QString* error, const QString& message) {
   if (error) *error = message;
@@ -38,21 +41,21 @@ bool CameraCalibration::needsFullDistortion() const {
 std::optional<CameraCalibration> readCameraFile(const QString& path, QString* error) {
   const QFileInfo info(path);
   if (!info.exists()) {
-    fail(error, tr("%1: no such file").arg(path));
+    fail(error, Tr::tr("%1: no such file").arg(path));
     return std::nullopt;
   }
   if (!info.isFile() || !info.isReadable()) {
-    fail(error, tr("%1: cannot be read").arg(path));
+    fail(error, Tr::tr("%1: cannot be read").arg(path));
     return std::nullopt;
   }
   cv::FileStorage fs;
   try {
     if (!fs.open(QFile::encodeName(path).toStdString(), cv::FileStorage::READ)) {
-      fail(error, tr("%1: not an OpenCV calibration file (YAML, XML or JSON)").arg(path));
+      fail(error, Tr::tr("%1: not an OpenCV calibration file (YAML, XML or JSON)").arg(path));
       return std::nullopt;
     }
   } catch (const cv::Exception& ex) {
-    fail(error, tr("%1: not an OpenCV calibration file: %2")
+    fail(error, Tr::tr("%1: not an OpenCV calibration file: %2")
                     .arg(path, QString::fromStdString(ex.msg).simplified()));
     return std::nullopt;
   }
@@ -62,13 +65,13 @@ std::optional<CameraCalibration> readCameraFile(const QString& path, QString* er
   try {
     const cv::FileNode matrixNode = fs["camera_matrix"];
     if (matrixNode.empty()) {
-      fail(error, tr("%1: the key 'camera_matrix' is missing").arg(path));
+      fail(error, Tr::tr("%1: the key 'camera_matrix' is missing").arg(path));
       return std::nullopt;
     }
     cv::Mat K;
     matrixNode >> K;
     if (K.rows != 3 || K.cols != 3 || K.channels() != 1) {
-      fail(error, tr("%1: 'camera_matrix' must be a 3×3 matrix").arg(path));
+      fail(error, Tr::tr("%1: 'camera_matrix' must be a 3×3 matrix").arg(path));
       return std::nullopt;
     }
     K.convertTo(K, CV_64F);
@@ -77,18 +80,19 @@ std::optional<CameraCalibration> readCameraFile(const QString& path, QString* er
     camera.cx_px = K.at<double>(0, 2);
     camera.cy_px = K.at<double>(1, 2);
     if (!(camera.fx_px > 0.0) || !(camera.fy_px > 0.0) || !cv::checkRange(K)) {
-      fail(error, tr("%1: 'camera_matrix' must have positive focal lengths fx and fy").arg(path));
+      fail(error,
+           Tr::tr("%1: 'camera_matrix' must have positive focal lengths fx and fy").arg(path));
       return std::nullopt;
     }
 
     const auto width = positiveInt(fs["image_width"]);
     const auto height = positiveInt(fs["image_height"]);
     if (!width) {
-      fail(error, tr("%1: 'image_width' is missing or not a positive integer").arg(path));
+      fail(error, Tr::tr("%1: 'image_width' is missing or not a positive integer").arg(path));
       return std::nullopt;
     }
     if (!height) {
-      fail(error, tr("%1: 'image_height' is missing or not a positive integer").arg(path));
+      fail(error, Tr::tr("%1: 'image_height' is missing or not a positive integer").arg(path));
       return std::nullopt;
     }
     camera.width = *width;
@@ -102,12 +106,12 @@ std::optional<CameraCalibration> readCameraFile(const QString& path, QString* er
       if (D.empty() || D.channels() != 1 || (D.rows != 1 && D.cols != 1) ||
           (count != 4 && count != 5 && count != 8 && count != 12 && count != 14)) {
         fail(error,
-             tr("%1: 'distortion_coefficients' must hold 4, 5, 8, 12 or 14 values").arg(path));
+             Tr::tr("%1: 'distortion_coefficients' must hold 4, 5, 8, 12 or 14 values").arg(path));
         return std::nullopt;
       }
       D.convertTo(D, CV_64F);
       if (!cv::checkRange(D)) {
-        fail(error, tr("%1: 'distortion_coefficients' are not finite").arg(path));
+        fail(error, Tr::tr("%1: 'distortion_coefficients' are not finite").arg(path));
         return std::nullopt;
       }
       calibration.distortion.assign(D.ptr<double>(), D.ptr<double>() + count);
@@ -115,7 +119,7 @@ std::optional<CameraCalibration> readCameraFile(const QString& path, QString* er
       camera.k2 = calibration.distortion[1];
     }
   } catch (const cv::Exception& ex) {
-    fail(error, tr("%1: %2").arg(path, QString::fromStdString(ex.msg).simplified()));
+    fail(error, Tr::tr("%1: %2").arg(path, QString::fromStdString(ex.msg).simplified()));
     return std::nullopt;
   }
   return calibration;
@@ -135,7 +139,7 @@ bool writeCameraFile(const QString& path, const CameraCalibration& calibration, 
     fs << "distortion_coefficients" << cv::Mat(d).clone();
     text = fs.releaseAndGetString();
   } catch (const cv::Exception& ex) {
-    return fail(error, tr("%1: %2").arg(path, QString::fromStdString(ex.msg).simplified()));
+    return fail(error, Tr::tr("%1: %2").arg(path, QString::fromStdString(ex.msg).simplified()));
   }
   return writeFileAtomically(path, QByteArray(text.data(), qsizetype(text.size())), error);
 }

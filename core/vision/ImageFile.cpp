@@ -11,7 +11,10 @@
 namespace retrace::vision {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("ImageFile", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are ImageFile::tr("...").
+struct ImageFile {
+  Q_DECLARE_TR_FUNCTIONS(ImageFile)
+};
 }  // namespace
 
 cv::Mat readImage(const QString& path, QString* error) {
@@ -20,10 +23,10 @@ cv::Mat readImage(const QString& path, QString* error) {
     return cv::Mat();
   };
   const QFileInfo info(path);
-  if (!info.exists()) return fail(tr("%1: no such file").arg(path));
+  if (!info.exists()) return fail(ImageFile::tr("%1: no such file").arg(path));
   QFile file(path);
   if (!info.isFile() || !file.open(QIODevice::ReadOnly)) {
-    return fail(tr("%1: cannot be read").arg(path));
+    return fail(ImageFile::tr("%1: cannot be read").arg(path));
   }
   const QByteArray bytes = file.readAll();
   cv::Mat image;
@@ -33,7 +36,7 @@ cv::Mat readImage(const QString& path, QString* error) {
   } catch (const cv::Exception&) {
     image.release();
   }
-  if (image.empty()) return fail(tr("%1: not a readable image").arg(path));
+  if (image.empty()) return fail(ImageFile::tr("%1: not a readable image").arg(path));
   return image;
 }
 
@@ -45,10 +48,10 @@ bool writePng(const QString& path, const cv::Mat& image, QString* error) {
   std::vector<unsigned char> png;
   try {
     if (image.empty() || !cv::imencode(".png", image, png)) {
-      return fail(tr("%1: the image could not be encoded as PNG").arg(path));
+      return fail(ImageFile::tr("%1: the image could not be encoded as PNG").arg(path));
     }
   } catch (const cv::Exception&) {
-    return fail(tr("%1: the image could not be encoded as PNG").arg(path));
+    return fail(ImageFile::tr("%1: the image could not be encoded as PNG").arg(path));
   }
   return writeFileAtomically(
       path, QByteArray(reinterpret_cast<const char*>(png.data()), qsizetype(png.size())), error);

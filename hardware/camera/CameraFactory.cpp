@@ -12,7 +12,10 @@
 namespace retrace::hw {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("CameraFactory", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(CameraFactory)
+};
 
 bool fail(QString* error, const QString& message) {
   if (error) *error = message;
@@ -27,7 +30,7 @@ bool numberOption(const QUrlQuery& query, const QString& key, const QString& uri
   bool ok = false;
   *value = query.queryItemValue(key).toDouble(&ok);
   if (!ok || !(*value > 0.0) || *value > 100000.0) {
-    return fail(error, tr("%1: '%2' must be a positive number").arg(uri, key));
+    return fail(error, Tr::tr("%1: '%2' must be a positive number").arg(uri, key));
   }
   return true;
 }
@@ -39,7 +42,7 @@ std::unique_ptr<Camera> makeCamera(const QString& uri, const CameraContext& cont
                                    QString* error) {
   const int colon = uri.indexOf(QLatin1Char(':'));
   if (colon <= 0) {
-    fail(error, tr("%1: not a camera URI (expected %2:...)")
+    fail(error, Tr::tr("%1: not a camera URI (expected %2:...)")
                     .arg(uri, knownCameraSchemes().join(QStringLiteral(":, "))));
     return nullptr;
   }
@@ -54,14 +57,14 @@ std::unique_ptr<Camera> makeCamera(const QString& uri, const CameraContext& cont
   const QStringList known{"width", "height", "fps", "calibration"};
   for (const auto& item : query.queryItems()) {
     if (!known.contains(item.first)) {
-      fail(error, tr("%1: unknown option '%2'").arg(uri, item.first));
+      fail(error, Tr::tr("%1: unknown option '%2'").arg(uri, item.first));
       return nullptr;
     }
   }
 
   if (scheme == QLatin1String("sim")) {
     if (!context.clock || !context.world || !context.groundTruthPose) {
-      fail(error, tr("%1: the simulated camera needs a simulation").arg(uri));
+      fail(error, Tr::tr("%1: the simulated camera needs a simulation").arg(uri));
       return nullptr;
     }
     return std::make_unique<sim::SimCamera>(*context.world, *context.clock,
@@ -76,14 +79,14 @@ std::unique_ptr<Camera> makeCamera(const QString& uri, const CameraContext& cont
     return nullptr;
   }
   if (rest.isEmpty()) {
-    fail(error,
-         tr("%1: names no %2")
-             .arg(uri, scheme == QLatin1String("device") ? tr("device") : tr("file or folder")));
+    fail(error, Tr::tr("%1: names no %2")
+                    .arg(uri, scheme == QLatin1String("device") ? Tr::tr("device")
+                                                                : Tr::tr("file or folder")));
     return nullptr;
   }
   if (scheme == QLatin1String("device")) {
     if (!context.clock) {
-      fail(error, tr("%1: a device camera needs a clock").arg(uri));
+      fail(error, Tr::tr("%1: a device camera needs a clock").arg(uri));
       return nullptr;
     }
     camera = std::make_unique<DeviceCamera>(rest, CameraFormat{int(width), int(height), fps},
@@ -93,7 +96,7 @@ std::unique_ptr<Camera> makeCamera(const QString& uri, const CameraContext& cont
   } else if (scheme == QLatin1String("images")) {
     camera = std::make_unique<ImageSequenceCamera>(rest, fps > 0 ? fps : 10.0);
   } else {
-    fail(error, tr("%1: unknown camera scheme '%2' (known: %3)")
+    fail(error, Tr::tr("%1: unknown camera scheme '%2' (known: %3)")
                     .arg(uri, scheme, knownCameraSchemes().join(QStringLiteral(", "))));
     return nullptr;
   }

@@ -7,7 +7,10 @@
 namespace retrace::hw {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("CameraWatchdog", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(CameraWatchdog)
+};
 }  // namespace
 
 CameraWatchdog::CameraWatchdog(Camera& camera, const Clock& clock, CameraWatchdogSettings settings,
@@ -26,9 +29,9 @@ std::optional<Frame> CameraWatchdog::poll() {
     camera_.close();
     QString error;
     if (camera_.open(&error)) {
-      qCInfo(lcCamera).noquote() << tr("%1: reopened").arg(camera_.uri());
+      qCInfo(lcCamera).noquote() << Tr::tr("%1: reopened").arg(camera_.uri());
     } else {
-      qCInfo(lcCamera).noquote() << tr("%1: reopening failed: %2").arg(camera_.uri(), error);
+      qCInfo(lcCamera).noquote() << Tr::tr("%1: reopening failed: %2").arg(camera_.uri(), error);
     }
   }
   std::optional<Frame> frame = camera_.grab();
@@ -36,7 +39,7 @@ std::optional<Frame> CameraWatchdog::poll() {
     lastFrame_s_ = now;
     if (stalled_) {
       stalled_ = false;
-      emit recovered(tr("camera %1 delivers again").arg(camera_.uri()));
+      emit recovered(Tr::tr("camera %1 delivers again").arg(camera_.uri()));
     }
     return frame;
   }
@@ -44,7 +47,7 @@ std::optional<Frame> CameraWatchdog::poll() {
     stalled_ = true;
     ++stallCount_;
     lastReopen_s_ = now;
-    const QString message = tr("camera %1 stopped delivering frames %2 s ago; reopening it")
+    const QString message = Tr::tr("camera %1 stopped delivering frames %2 s ago; reopening it")
                                 .arg(camera_.uri())
                                 .arg(now - lastFrame_s_, 0, 'f', 2);
     qCWarning(lcCamera).noquote() << message;

@@ -9,7 +9,10 @@
 namespace retrace::hw {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("DeviceCamera", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(DeviceCamera)
+};
 }  // namespace
 
 DeviceCamera::DeviceCamera(QString device, CameraFormat requested, const Clock& clock,
@@ -34,13 +37,13 @@ bool DeviceCamera::open(QString* error) {
     }
   } catch (const cv::Exception& ex) {
     if (error) {
-      *error = tr("camera %1: %2").arg(device_, QString::fromStdString(ex.msg).simplified());
+      *error = Tr::tr("camera %1: %2").arg(device_, QString::fromStdString(ex.msg).simplified());
     }
     return false;
   }
   if (!capture->isOpened()) {
     if (error)
-      *error = tr("camera %1: cannot be opened (no such V4L2 device, or busy)").arg(device_);
+      *error = Tr::tr("camera %1: cannot be opened (no such V4L2 device, or busy)").arg(device_);
     return false;
   }
   if (requested_.width > 0) capture->set(cv::CAP_PROP_FRAME_WIDTH, requested_.width);
@@ -49,7 +52,7 @@ bool DeviceCamera::open(QString* error) {
   format_.width = int(capture->get(cv::CAP_PROP_FRAME_WIDTH));
   format_.height = int(capture->get(cv::CAP_PROP_FRAME_HEIGHT));
   format_.fps = capture->get(cv::CAP_PROP_FPS);
-  qCInfo(lcCamera).noquote() << tr("camera %1: asked %2×%3 at %4 fps, granted %5×%6 at %7 fps")
+  qCInfo(lcCamera).noquote() << Tr::tr("camera %1: asked %2×%3 at %4 fps, granted %5×%6 at %7 fps")
                                     .arg(device_)
                                     .arg(requested_.width)
                                     .arg(requested_.height)
@@ -74,7 +77,7 @@ std::optional<Frame> DeviceCamera::grab() {
   try {
     ok = capture_->read(frame.image);
   } catch (const cv::Exception& ex) {
-    report(tr("camera %1: %2").arg(device_, QString::fromStdString(ex.msg).simplified()));
+    report(Tr::tr("camera %1: %2").arg(device_, QString::fromStdString(ex.msg).simplified()));
     return std::nullopt;
   }
   if (!ok || frame.image.empty()) return std::nullopt;

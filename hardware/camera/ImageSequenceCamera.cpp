@@ -13,7 +13,10 @@
 namespace retrace::hw {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("ImageSequenceCamera", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(ImageSequenceCamera)
+};
 }  // namespace
 
 ImageSequenceCamera::ImageSequenceCamera(QString folder, double fps, QObject* parent)
@@ -26,14 +29,14 @@ bool ImageSequenceCamera::open(QString* error) {
   resetStats();
   const QDir dir(folder_);
   if (!dir.exists()) {
-    if (error) *error = tr("%1: no such folder").arg(folder_);
+    if (error) *error = Tr::tr("%1: no such folder").arg(folder_);
     return false;
   }
   files_ = dir.entryList({"*.png", "*.jpg", "*.jpeg", "*.bmp", "*.pgm", "*.ppm", "*.tif", "*.tiff"},
                          QDir::Files);
   sortNaturally(files_);
   if (files_.isEmpty()) {
-    if (error) *error = tr("%1: the folder holds no images").arg(folder_);
+    if (error) *error = Tr::tr("%1: the folder holds no images").arg(folder_);
     return false;
   }
   times_s_.clear();
@@ -49,7 +52,7 @@ bool ImageSequenceCamera::open(QString* error) {
 bool ImageSequenceCamera::readTimes(const QString& path, QString* error) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
-    if (error) *error = tr("%1: %2").arg(path, file.errorString());
+    if (error) *error = Tr::tr("%1: %2").arg(path, file.errorString());
     return false;
   }
   QTextStream in(&file);
@@ -63,19 +66,21 @@ bool ImageSequenceCamera::readTimes(const QString& path, QString* error) {
     const double t = cells.last().toDouble(&ok);
     const size_t index = times_s_.size();
     if (!ok || cells.size() > 2) {
-      if (error) *error = tr("%1:%2: expected 'NAME T_S' or 'T_S'").arg(path).arg(lineNumber);
+      if (error) *error = Tr::tr("%1:%2: expected 'NAME T_S' or 'T_S'").arg(path).arg(lineNumber);
       return false;
     }
     if (index >= size_t(files_.size())) {
       if (error) {
-        *error =
-            tr("%1:%2: more times than the %3 images").arg(path).arg(lineNumber).arg(files_.size());
+        *error = Tr::tr("%1:%2: more times than the %3 images")
+                     .arg(path)
+                     .arg(lineNumber)
+                     .arg(files_.size());
       }
       return false;
     }
     if (cells.size() == 2 && cells.first() != files_[int(index)]) {
       if (error) {
-        *error = tr("%1:%2: names '%3', but image %4 is '%5'")
+        *error = Tr::tr("%1:%2: names '%3', but image %4 is '%5'")
                      .arg(path)
                      .arg(lineNumber)
                      .arg(cells.first())
@@ -86,7 +91,7 @@ bool ImageSequenceCamera::readTimes(const QString& path, QString* error) {
     }
     if (!times_s_.empty() && !(t > times_s_.back())) {
       if (error) {
-        *error = tr("%1:%2: the time %3 s does not increase").arg(path).arg(lineNumber).arg(t);
+        *error = Tr::tr("%1:%2: the time %3 s does not increase").arg(path).arg(lineNumber).arg(t);
       }
       return false;
     }
@@ -94,7 +99,8 @@ bool ImageSequenceCamera::readTimes(const QString& path, QString* error) {
   }
   if (times_s_.size() != size_t(files_.size())) {
     if (error) {
-      *error = tr("%1: %2 times for %3 images").arg(path).arg(times_s_.size()).arg(files_.size());
+      *error =
+          Tr::tr("%1: %2 times for %3 images").arg(path).arg(times_s_.size()).arg(files_.size());
     }
     return false;
   }
@@ -113,7 +119,7 @@ std::optional<Frame> ImageSequenceCamera::grab() {
     if (frame.image.empty() || frame.image.depth() != CV_8U ||
         (frame.image.channels() != 1 && frame.image.channels() != 3)) {
       ++stats_.dropped;
-      report(tr("%1: not a readable 8-bit grey or colour image; skipped").arg(path));
+      report(Tr::tr("%1: not a readable 8-bit grey or colour image; skipped").arg(path));
       continue;
     }
     frame.t_s = times_s_.empty() ? double(index) / fps_ : times_s_[index];

@@ -8,7 +8,10 @@
 namespace retrace::hw {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("VideoFileCamera", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(VideoFileCamera)
+};
 }  // namespace
 
 VideoFileCamera::VideoFileCamera(QString path, QObject* parent)
@@ -22,7 +25,7 @@ bool VideoFileCamera::open(QString* error) {
   close();
   resetStats();
   if (!QFileInfo(path_).isFile()) {
-    if (error) *error = tr("%1: no such file").arg(path_);
+    if (error) *error = Tr::tr("%1: no such file").arg(path_);
     return false;
   }
   auto capture = std::make_unique<cv::VideoCapture>();
@@ -32,13 +35,13 @@ bool VideoFileCamera::open(QString* error) {
     if (!capture->open(file, cv::CAP_FFMPEG)) capture->open(file, cv::CAP_OPENCV_MJPEG);
   } catch (const cv::Exception& ex) {
     if (error) {
-      *error = tr("%1: not a readable video: %2")
+      *error = Tr::tr("%1: not a readable video: %2")
                    .arg(path_, QString::fromStdString(ex.msg).simplified());
     }
     return false;
   }
   if (!capture->isOpened()) {
-    if (error) *error = tr("%1: not a readable video file").arg(path_);
+    if (error) *error = Tr::tr("%1: not a readable video file").arg(path_);
     return false;
   }
   format_.fps = capture->get(cv::CAP_PROP_FPS);
@@ -64,7 +67,7 @@ std::optional<Frame> VideoFileCamera::grab() {
   try {
     ok = capture_->read(frame.image);
   } catch (const cv::Exception& ex) {
-    report(tr("%1: frame %2 cannot be decoded: %3")
+    report(Tr::tr("%1: frame %2 cannot be decoded: %3")
                .arg(path_)
                .arg(seq_)
                .arg(QString::fromStdString(ex.msg).simplified()));
@@ -72,7 +75,7 @@ std::optional<Frame> VideoFileCamera::grab() {
   if (!ok || frame.image.empty()) {
     atEnd_ = true;
     if (declaredFrames_ > 0 && seq_ < std::uint64_t(declaredFrames_)) {
-      report(tr("%1: truncated or corrupt: the video ended after %2 of its %3 frames")
+      report(Tr::tr("%1: truncated or corrupt: the video ended after %2 of its %3 frames")
                  .arg(path_)
                  .arg(seq_)
                  .arg(declaredFrames_));

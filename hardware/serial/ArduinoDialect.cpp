@@ -8,7 +8,10 @@ namespace retrace::hw::serial {
 using namespace arduino;
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("ArduinoRobot", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(ArduinoRobot)
+};
 constexpr size_t kMaxPending = 16;
 constexpr double kImplausible_mps = 5.0;  // an encoder jump faster than this is garbage
 }  // namespace
@@ -30,8 +33,9 @@ QByteArray ArduinoDialect::driveCommand(double v_mps, double w_dps, QString* cla
   double left = 0.0, right = 0.0;
   wheelSpeedsFromTwist(v_mps, w_dps, base_.base_m, &left, &right);
   if (clampWheelSpeeds(base_.max_wheel_mps, &left, &right) && clamped) {
-    *clamped = tr("arduino: v=%1 m/s, w=%2 deg/s needs a wheel faster than max_wheel_mps=%3; "
-                  "both wheels scaled down")
+    *clamped = Tr::tr(
+                   "arduino: v=%1 m/s, w=%2 deg/s needs a wheel faster than max_wheel_mps=%3; "
+                   "both wheels scaled down")
                    .arg(v_mps)
                    .arg(w_dps)
                    .arg(base_.max_wheel_mps);
@@ -52,7 +56,7 @@ void ArduinoDialect::checkTimeouts(double now_s, std::vector<SerialEvent>* event
   if (!pending_s_.empty() && now_s - pending_s_.front() > base_.reply_timeout_ms / 1000.0) {
     SerialEvent e;
     e.kind = SerialEvent::Kind::BadData;
-    e.message = tr("no reply within %1 ms").arg(base_.reply_timeout_ms);
+    e.message = Tr::tr("no reply within %1 ms").arg(base_.reply_timeout_ms);
     events->push_back(e);
     pending_s_.clear();
   }
@@ -65,7 +69,7 @@ void ArduinoDialect::consume(const QByteArray& bytes, double now_s,
     if (r.kind == Reply::Kind::Garbage) {
       SerialEvent e;
       e.kind = SerialEvent::Kind::BadData;
-      e.message = tr("unexpected reply '%1'").arg(QString::fromLatin1(r.text.left(32)));
+      e.message = Tr::tr("unexpected reply '%1'").arg(QString::fromLatin1(r.text.left(32)));
       events->push_back(e);
       continue;
     }
@@ -73,7 +77,7 @@ void ArduinoDialect::consume(const QByteArray& bytes, double now_s,
     if (r.kind == Reply::Kind::Invalid) {
       SerialEvent e;
       e.kind = SerialEvent::Kind::BadData;
-      e.message = tr("the firmware answered 'Invalid Command' (is it ros_arduino_bridge?)");
+      e.message = Tr::tr("the firmware answered 'Invalid Command' (is it ros_arduino_bridge?)");
       events->push_back(e);
       continue;
     }
@@ -86,7 +90,7 @@ void ArduinoDialect::consume(const QByteArray& bytes, double now_s,
       if (std::max(std::abs(dl), std::abs(dr)) / dt > kImplausible_mps) {
         SerialEvent e;
         e.kind = SerialEvent::Kind::BadData;
-        e.message = tr("implausible encoder jump %1 %2").arg(r.left).arg(r.right);
+        e.message = Tr::tr("implausible encoder jump %1 %2").arg(r.left).arg(r.right);
         events->push_back(e);
       } else {
         SerialEvent t;

@@ -8,7 +8,10 @@ namespace retrace::hw::serial {
 using namespace create2;
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("Create2Robot", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(Create2Robot)
+};
 constexpr int kFramesToEnterSafe = 70;  // about a second of stream
 }  // namespace
 
@@ -44,8 +47,9 @@ QByteArray Create2Dialect::driveCommand(double v_mps, double w_dps, QString* cla
   double left = 0.0, right = 0.0;
   wheelSpeedsFromTwist(v_mps, w_dps, kWheelBase_m, &left, &right);
   if (clampWheelSpeeds(kMaxWheelSpeed_mmps / 1000.0, &left, &right) && clamped) {
-    *clamped = tr("create2: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both "
-                  "wheels scaled down")
+    *clamped = Tr::tr(
+                   "create2: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both "
+                   "wheels scaled down")
                    .arg(v_mps)
                    .arg(w_dps)
                    .arg(kMaxWheelSpeed_mmps);
@@ -79,18 +83,18 @@ void Create2Dialect::consume(const QByteArray& bytes, double now_s,
       SerialEvent f;
       f.kind = SerialEvent::Kind::Fault;
       f.fault = RobotFault::WheelDrop;
-      f.message = (b & kDropLeft) && (b & kDropRight) ? tr("create2: both wheels dropped")
-                  : (b & kDropLeft)                   ? tr("create2: left wheel dropped")
-                                                      : tr("create2: right wheel dropped");
+      f.message = (b & kDropLeft) && (b & kDropRight) ? Tr::tr("create2: both wheels dropped")
+                  : (b & kDropLeft)                   ? Tr::tr("create2: left wheel dropped")
+                                                      : Tr::tr("create2: right wheel dropped");
       events->push_back(f);
     }
     if (b & (kBumpLeft | kBumpRight)) {
       SerialEvent f;
       f.kind = SerialEvent::Kind::Fault;
       f.fault = RobotFault::Collision;
-      f.message = (b & kBumpLeft) && (b & kBumpRight) ? tr("create2: front bumper pressed")
-                  : (b & kBumpLeft)                   ? tr("create2: left bumper pressed")
-                                                      : tr("create2: right bumper pressed");
+      f.message = (b & kBumpLeft) && (b & kBumpRight) ? Tr::tr("create2: front bumper pressed")
+                  : (b & kBumpLeft)                   ? Tr::tr("create2: left bumper pressed")
+                                                      : Tr::tr("create2: right bumper pressed");
       events->push_back(f);
     }
     const bool driving = *s.mode == OiMode::Safe || *s.mode == OiMode::Full;
@@ -101,8 +105,9 @@ void Create2Dialect::consume(const QByteArray& bytes, double now_s,
       SerialEvent f;
       f.kind = SerialEvent::Kind::Fault;
       f.fault = RobotFault::ModeLost;
-      f.message = tr("create2: the robot left Safe mode (OI mode %1: cliff, wheel drop or "
-                     "charger)")
+      f.message = Tr::tr(
+                      "create2: the robot left Safe mode (OI mode %1: cliff, wheel drop or "
+                      "charger)")
                       .arg(int(*s.mode));
       events->push_back(f);
       seenSafe_ = false;
@@ -110,7 +115,8 @@ void Create2Dialect::consume(const QByteArray& bytes, double now_s,
       SerialEvent f;
       f.kind = SerialEvent::Kind::Fault;
       f.fault = RobotFault::ModeLost;
-      f.message = tr("create2: the robot does not enter Safe mode (OI mode %1)").arg(int(*s.mode));
+      f.message =
+          Tr::tr("create2: the robot does not enter Safe mode (OI mode %1)").arg(int(*s.mode));
       events->push_back(f);
     }
   }

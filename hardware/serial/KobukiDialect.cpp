@@ -9,7 +9,10 @@ namespace retrace::hw::serial {
 using namespace kobuki;
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("KobukiRobot", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(KobukiRobot)
+};
 constexpr double kBatteryEmpty_V = 13.2;
 constexpr double kBatteryFull_V = 16.7;
 }  // namespace
@@ -25,8 +28,9 @@ QByteArray KobukiDialect::driveCommand(double v_mps, double w_dps, QString* clam
   if (!clampWheelSpeeds(kMaxWheelSpeed_mmps / 1000.0, &left, &right))
     return encodeBaseControl(baseControlFromTwist(v_mps, w_dps, kWheelBase_m));
   if (clamped) {
-    *clamped = tr("kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both "
-                  "wheels scaled down")
+    *clamped = Tr::tr(
+                   "kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both "
+                   "wheels scaled down")
                    .arg(v_mps)
                    .arg(w_dps)
                    .arg(kMaxWheelSpeed_mmps);
@@ -65,17 +69,17 @@ void KobukiDialect::consume(const QByteArray& bytes, double now_s,
       SerialEvent f;
       f.kind = SerialEvent::Kind::Fault;
       f.fault = RobotFault::WheelDrop;
-      f.message = (s.wheelDrop & kDropLeft) ? tr("kobuki: left wheel dropped")
-                                            : tr("kobuki: right wheel dropped");
+      f.message = (s.wheelDrop & kDropLeft) ? Tr::tr("kobuki: left wheel dropped")
+                                            : Tr::tr("kobuki: right wheel dropped");
       events->push_back(f);
     }
     if (s.bumper & (kBumperLeft | kBumperCentre | kBumperRight)) {
       SerialEvent f;
       f.kind = SerialEvent::Kind::Fault;
       f.fault = RobotFault::Collision;
-      f.message = (s.bumper & kBumperCentre) ? tr("kobuki: centre bumper pressed")
-                  : (s.bumper & kBumperLeft) ? tr("kobuki: left bumper pressed")
-                                             : tr("kobuki: right bumper pressed");
+      f.message = (s.bumper & kBumperCentre) ? Tr::tr("kobuki: centre bumper pressed")
+                  : (s.bumper & kBumperLeft) ? Tr::tr("kobuki: left bumper pressed")
+                                             : Tr::tr("kobuki: right bumper pressed");
       events->push_back(f);
     }
   }

@@ -20,7 +20,10 @@
 namespace retrace::hw::serial {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("SerialRobot", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(SerialRobot)
+};
 
 double steadyNow_s() {
   using namespace std::chrono;
@@ -129,7 +132,8 @@ class SerialRobot::Worker final : public QObject {
     port_->setStopBits(QSerialPort::OneStop);
     port_->setFlowControl(QSerialPort::NoFlowControl);
     if (!port_->open(QIODevice::ReadWrite)) {
-      if (error) *error = tr("cannot open %1: %2").arg(settings_.portName, port_->errorString());
+      if (error)
+        *error = Tr::tr("cannot open %1: %2").arg(settings_.portName, port_->errorString());
       return false;
     }
     dialect_->reset();
@@ -200,7 +204,7 @@ class SerialRobot::Worker final : public QObject {
     process(events, now);
     if (!port_->isOpen()) return;
     if (now - lastValidData_s_ > settings_.link_timeout_ms / 1000.0) {
-      linkLost(tr("no valid data from the robot on %1 for %2 ms")
+      linkLost(Tr::tr("no valid data from the robot on %1 for %2 ms")
                    .arg(settings_.portName)
                    .arg(settings_.link_timeout_ms));
       return;
@@ -229,7 +233,7 @@ class SerialRobot::Worker final : public QObject {
         this,
         [this, reason] {
           if (port_->isOpen())
-            linkLost(tr("the serial link on %1 is gone: %2").arg(settings_.portName, reason));
+            linkLost(Tr::tr("the serial link on %1 is gone: %2").arg(settings_.portName, reason));
         },
         Qt::QueuedConnection);
   }
@@ -276,7 +280,7 @@ class SerialRobot::Worker final : public QObject {
             if (lostReported_) {
               lostReported_ = false;
               status_.faultMessage =
-                  tr("the robot on %1 answers again; stopped until the operator resumes")
+                  Tr::tr("the robot on %1 answers again; stopped until the operator resumes")
                       .arg(settings_.portName);
               qCInfo(lcSerial).noquote() << status_.faultMessage;
             }
@@ -307,7 +311,8 @@ class SerialRobot::Worker final : public QObject {
           if (!badDataReported_) {
             badDataReported_ = true;
             qCWarning(lcSerial).noquote()
-                << tr("bad data from the robot on %1 (%2); skipped, reported once per connection")
+                << Tr::tr(
+                       "bad data from the robot on %1 (%2); skipped, reported once per connection")
                        .arg(settings_.portName, e.message);
           }
           break;

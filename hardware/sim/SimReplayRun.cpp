@@ -17,7 +17,10 @@ bool atRest(const SimRobot& robot) {
   return std::abs(twist.v_mps) < 1e-4 && std::abs(twist.w_dps) < 1e-3;
 }
 
-QString tr(const char* text) { return QCoreApplication::translate("SimReplay", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are SimReplay::tr("...").
+struct SimReplay {
+  Q_DECLARE_TR_FUNCTIONS(SimReplay)
+};
 
 /// One step into the dataset; queued only, the recorder writes on its own thread.
 void record(dataset::DatasetRecorder& recorder, double t, const hw::Frame& frame,
@@ -68,7 +71,7 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
   hw::Camera& camera = *sim.camera();
   QString cameraError;
   if (!camera.open(&cameraError)) {
-    report.failure = tr("the camera did not open: %1").arg(cameraError);
+    report.failure = SimReplay::tr("the camera did not open: %1").arg(cameraError);
     return report;
   }
   QString methodError;
@@ -93,7 +96,7 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
     const double t = sim.time_s();
     const auto frame = camera.grab();
     if (!frame) {
-      report.failure = tr("the camera gave no frame");
+      report.failure = SimReplay::tr("the camera gave no frame");
       break;
     }
     if (measurePending >= 0 && atRest(robot)) {
@@ -132,7 +135,7 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
       finished = true;
       measurePending = int(route.waypoints.size()) - 1;
     } else if (step.decision.state == homing::HomingState::Lost) {
-      report.failure = tr("lost at waypoint %1: %2")
+      report.failure = SimReplay::tr("lost at waypoint %1: %2")
                            .arg(step.decision.waypoint)
                            .arg(QString::fromUtf8(step.decision.reason));
       break;
@@ -145,7 +148,7 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
     report.distance_m += std::hypot(now.x_m - last.x_m, now.z_m - last.z_m);
     last = now;
     if (robot.status().fault == hw::RobotFault::Collision) {
-      report.failure = tr("collision: %1").arg(robot.status().faultMessage);
+      report.failure = SimReplay::tr("collision: %1").arg(robot.status().faultMessage);
       break;
     }
   }
@@ -153,7 +156,8 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
   report.duration_s = sim.time_s();
   report.collisions = robot.collisionCount();
   if (report.failure.isEmpty() && !finished) {
-    report.failure = tr("timed out after %1 s at waypoint %2").arg(timeout_s).arg(method->target());
+    report.failure =
+        SimReplay::tr("timed out after %1 s at waypoint %2").arg(timeout_s).arg(method->target());
   }
   bool all = true;
   for (const auto& w : report.waypoints) all = all && w.reached;

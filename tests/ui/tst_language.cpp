@@ -1,8 +1,13 @@
-// Translations are embedded and picked by language: a known string comes out translated.
+// Translations are embedded and picked by language: a known string comes out translated, also
+// from core and hardware code outside any QObject (the context lupdate records must be the one
+// looked up at run time).
 #include <QCoreApplication>
 #include <QTest>
 #include <QTranslator>
 
+#include "core/vision/ImageFile.h"
+#include "hardware/Camera.h"
+#include "hardware/camera/CameraFactory.h"
 #include "ui/Language.h"
 
 class TestLanguage : public QObject {
@@ -44,6 +49,30 @@ class TestLanguage : public QObject {
     QCOMPARE(retrace::ui::installTranslations(*QCoreApplication::instance(), language),
              expectedLanguage);
     QCOMPARE(QCoreApplication::translate("CommandLine", "Subcommands:"), expected);
+  }
+
+  void messagesOutsideQObjectsAreTranslated_data() {
+    QTest::addColumn<QString>("language");
+    QTest::addColumn<QString>("imageError");
+    QTest::addColumn<QString>("cameraError");
+    QTest::newRow("de") << "de"
+                        << "keine solche Datei"
+                        << "unbekannte Option";
+    QTest::newRow("zh_TW") << "zh_TW" << QStringLiteral("沒有此檔案")
+                           << QStringLiteral("未知的選項");
+  }
+
+  void messagesOutsideQObjectsAreTranslated() {
+    QFETCH(QString, language);
+    QFETCH(QString, imageError);
+    QFETCH(QString, cameraError);
+    QCOMPARE(retrace::ui::installTranslations(*QCoreApplication::instance(), language), language);
+    QString error;
+    QVERIFY(retrace::vision::readImage(QStringLiteral("/nonexistent/retrace.png"), &error).empty());
+    QVERIFY2(error.contains(imageError), qPrintable(error));
+    error.clear();
+    QVERIFY(!retrace::hw::makeCamera(QStringLiteral("images:/tmp?colour=1"), {}, &error));
+    QVERIFY2(error.contains(cameraError), qPrintable(error));
   }
 
   void everyShippedLanguageLoads() {
