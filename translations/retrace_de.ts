@@ -1305,6 +1305,13 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>ReplayReport</name>
+    <message>
+        <source>%1: missing</source>
+        <translation>%1: fehlt</translation>
+    </message>
+</context>
+<context>
     <name>RobotFactory</name>
     <message>
         <source>sim: takes no path, got &apos;%1&apos; in &apos;%2&apos;</source>
@@ -1909,6 +1916,29 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>saved %1</source>
         <translation>%1 gespeichert</translation>
+    </message>
+</context>
+<context>
+    <name>TelemetryCsv</name>
+    <message>
+        <source>%1: line 1: not a Retrace telemetry header</source>
+        <translation>%1: Zeile 1: keine Kopfzeile einer Retrace-Telemetrie</translation>
+    </message>
+    <message>
+        <source>%1: line %2: %3</source>
+        <translation>%1: Zeile %2: %3</translation>
+    </message>
+    <message>
+        <source>expected %1 columns, got %2</source>
+        <translation>erwartet werden %1 Spalten, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>state: unknown state &apos;%1&apos;</source>
+        <translation>state: unbekannter Zustand &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>a number could not be read</source>
+        <translation>eine Zahl konnte nicht gelesen werden</translation>
     </message>
 </context>
 <context>

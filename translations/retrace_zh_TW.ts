@@ -1305,6 +1305,13 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>ReplayReport</name>
+    <message>
+        <source>%1: missing</source>
+        <translation>%1：缺少</translation>
+    </message>
+</context>
+<context>
     <name>RobotFactory</name>
     <message>
         <source>sim: takes no path, got &apos;%1&apos; in &apos;%2&apos;</source>
@@ -1906,6 +1913,29 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>saved %1</source>
         <translation>已儲存 %1</translation>
+    </message>
+</context>
+<context>
+    <name>TelemetryCsv</name>
+    <message>
+        <source>%1: line 1: not a Retrace telemetry header</source>
+        <translation>%1：第 1 行：不是 Retrace 遙測資料的標頭</translation>
+    </message>
+    <message>
+        <source>%1: line %2: %3</source>
+        <translation>%1：第 %2 行：%3</translation>
+    </message>
+    <message>
+        <source>expected %1 columns, got %2</source>
+        <translation>應有 %1 欄，得到 %2 欄</translation>
+    </message>
+    <message>
+        <source>state: unknown state &apos;%1&apos;</source>
+        <translation>state：未知的狀態「%1」</translation>
+    </message>
+    <message>
+        <source>a number could not be read</source>
+        <translation>無法讀取數字</translation>
     </message>
 </context>
 <context>

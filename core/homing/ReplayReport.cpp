@@ -1,5 +1,6 @@
 #include "core/homing/ReplayReport.h"
 
+#include <QCoreApplication>
 #include <QJsonArray>
 #include <QJsonValue>
 #include <algorithm>
@@ -8,6 +9,10 @@
 namespace retrace::homing {
 
 namespace {
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(ReplayReport)
+};
+
 QJsonValue optionalNumber(const std::optional<double>& v) {
   return v ? QJsonValue(*v) : QJsonValue(QJsonValue::Null);
 }
@@ -53,7 +58,7 @@ QJsonObject ReplayReport::toJson() const {
 std::optional<ReplayReport> ReplayReport::fromJson(const QJsonObject& json, QString* error) {
   for (const char* key : {"method", "success", "duration_s", "distance_m", "waypoints"}) {
     if (!json.contains(QLatin1String(key))) {
-      if (error) *error = QStringLiteral("%1: missing").arg(QLatin1String(key));
+      if (error) *error = Tr::tr("%1: missing").arg(QLatin1String(key));
       return std::nullopt;
     }
   }

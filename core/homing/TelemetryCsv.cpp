@@ -1,5 +1,6 @@
 #include "core/homing/TelemetryCsv.h"
 
+#include <QCoreApplication>
 #include <QFile>
 #include <QLocale>
 #include <QTextStream>
@@ -7,6 +8,10 @@
 namespace retrace::homing {
 
 namespace {
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(TelemetryCsv)
+};
+
 const char* const kColumns[] = {
     "t_s",           "state",      "waypoint",         "matches", "inliers",
     "mean_du_px",    "mean_dv_px", "phi_deg",          "v_mps",   "w_dps",
@@ -100,7 +105,7 @@ std::optional<std::vector<TelemetryRow>> readTelemetryCsv(const QString& path, Q
   QTextStream in(&file);
   const QString header = in.readLine();
   if (header != telemetryCsvHeader()) {
-    if (error) *error = QStringLiteral("%1: line 1: not a Retrace telemetry header").arg(path);
+    if (error) *error = Tr::tr("%1: line 1: not a Retrace telemetry header").arg(path);
     return std::nullopt;
   }
   std::vector<TelemetryRow> rows;
@@ -111,11 +116,11 @@ std::optional<std::vector<TelemetryRow>> readTelemetryCsv(const QString& path, Q
     if (line.isEmpty()) continue;
     const QStringList c = line.split(QLatin1Char(','));
     const auto fail = [&](const QString& what) {
-      if (error) *error = QStringLiteral("%1: line %2: %3").arg(path).arg(lineNo).arg(what);
+      if (error) *error = Tr::tr("%1: line %2: %3").arg(path).arg(lineNo).arg(what);
       return std::nullopt;
     };
     if (c.size() != kColumnCount) {
-      return fail(QStringLiteral("expected %1 columns, got %2").arg(kColumnCount).arg(c.size()));
+      return fail(Tr::tr("expected %1 columns, got %2").arg(kColumnCount).arg(c.size()));
     }
     TelemetryRow row;
     TelemetryRecord& r = row.record;
@@ -128,7 +133,7 @@ std::optional<std::vector<TelemetryRow>> readTelemetryCsv(const QString& path, Q
     };
     r.t_s = num(0);
     const auto state = parseState(c[1]);
-    if (!state) return fail(QStringLiteral("state: unknown state '%1'").arg(c[1]));
+    if (!state) return fail(Tr::tr("state: unknown state '%1'").arg(c[1]));
     r.state = *state;
     r.waypoint = int(num(2));
     r.matches = int(num(3));
@@ -147,7 +152,7 @@ std::optional<std::vector<TelemetryRow>> readTelemetryCsv(const QString& path, Q
     }
     r.yaw_deg = num(18);
     r.arrival_signal_px = num(19);
-    if (!ok) return fail(QStringLiteral("a number could not be read"));
+    if (!ok) return fail(Tr::tr("a number could not be read"));
     rows.push_back(row);
   }
   return rows;
