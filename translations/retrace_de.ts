@@ -803,6 +803,89 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>GuiCommand</name>
+    <message>
+        <source>Open the operator&apos;s application (the default without a subcommand).</source>
+        <translation>Die Bedieneranwendung öffnen (Vorgabe ohne Unterbefehl).</translation>
+    </message>
+    <message>
+        <source>Simulated world: builtin:NAME or a world file.</source>
+        <translation>Simulierte Welt: builtin:NAME oder eine Weltdatei.</translation>
+    </message>
+    <message>
+        <source>world</source>
+        <translation>Welt</translation>
+    </message>
+    <message>
+        <source>Route folder to open (NAME.retrace).</source>
+        <translation>Zu öffnender Routenordner (NAME.retrace).</translation>
+    </message>
+    <message>
+        <source>folder</source>
+        <translation>ordner</translation>
+    </message>
+    <message>
+        <source>Robot URI (default sim:).</source>
+        <translation>Roboter-URI (Vorgabe sim:).</translation>
+    </message>
+    <message>
+        <source>uri</source>
+        <translation>uri</translation>
+    </message>
+    <message>
+        <source>Camera URI (default sim:).</source>
+        <translation>Kamera-URI (Vorgabe sim:).</translation>
+    </message>
+    <message>
+        <source>Save each mode as PNG into this folder (teach, route, replay, map), then exit.</source>
+        <translation>Jeden Modus als PNG in diesem Ordner speichern (teach, route, replay, map) und dann beenden.</translation>
+    </message>
+    <message>
+        <source>Start the replay at once, print its summary and the GUI&apos;s worst event-loop stall when it ends, then exit (1 if it failed).</source>
+        <translation>Die Wiedergabe sofort starten, an ihrem Ende die Zusammenfassung und den längsten Stillstand der GUI-Ereignisschleife ausgeben, dann beenden (1, wenn sie fehlschlug).</translation>
+    </message>
+    <message>
+        <source>With --replay-and-quit: press Stop after this many wall-clock seconds (0: never).</source>
+        <translation>Mit --replay-and-quit: nach so vielen Sekunden Echtzeit Stopp drücken (0: nie).</translation>
+    </message>
+    <message>
+        <source>seconds</source>
+        <translation>sekunden</translation>
+    </message>
+    <message>
+        <source>Simulated seconds per wall second (default 1; 0: as fast as possible).</source>
+        <translation>Simulierte Sekunden pro Echtzeitsekunde (Vorgabe 1; 0: so schnell wie möglich).</translation>
+    </message>
+    <message>
+        <source>rate</source>
+        <translation>rate</translation>
+    </message>
+    <message>
+        <source>unexpected argument &apos;%1&apos;</source>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>success</source>
+        <translation>Erfolg</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>duration %1 s, distance %2 m</source>
+        <translation>Dauer %1 s, Strecke %2 m</translation>
+    </message>
+    <message>
+        <source>worst GUI event-loop stall: %1 ms (%2 over 50 ms in %3 ticks)</source>
+        <translation>längster Stillstand der GUI-Ereignisschleife: %1 ms (%2 über 50 ms in %3 Takten)</translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation>%1 geschrieben</translation>
+    </message>
+</context>
+<context>
     <name>ImageFile</name>
     <message>
         <source>%1: the image could not be encoded as PNG</source>
@@ -1821,6 +1904,25 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>SimRig</name>
+    <message>
+        <source>robot: %1</source>
+        <translation>Roboter: %1</translation>
+    </message>
+    <message>
+        <source>robot %1: the application drives simulated robots (sim:) so far; use &apos;retrace drive&apos; for serial robots</source>
+        <translation>Roboter %1: die Anwendung steuert bisher nur simulierte Roboter (sim:); für serielle Roboter &apos;retrace drive&apos; verwenden</translation>
+    </message>
+    <message>
+        <source>camera %1: the application shows simulated cameras (sim:) so far</source>
+        <translation>Kamera %1: die Anwendung zeigt bisher nur simulierte Kameras (sim:)</translation>
+    </message>
+    <message>
+        <source>the camera did not open: %1</source>
+        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
+    </message>
+</context>
+<context>
     <name>SimTeach</name>
     <message>
         <source>%1: the world has no route to teach</source>
@@ -2446,6 +2548,45 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     </message>
 </context>
 <context>
+    <name>retrace::ui::ConnectionDialog</name>
+    <message>
+        <source>Connect</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>World file…</source>
+        <translation>Weltdatei…</translation>
+    </message>
+    <message>
+        <source>Known schemes: %1</source>
+        <translation>Bekannte Schemata: %1</translation>
+    </message>
+    <message>
+        <source>The application drives the simulator (sim:) today. Serial robots (%1) work on the command line: retrace ports, retrace drive.</source>
+        <translation>Die Anwendung steuert heute den Simulator (sim:). Serielle Roboter (%1) funktionieren auf der Kommandozeile: retrace ports, retrace drive.</translation>
+    </message>
+    <message>
+        <source>Simulated world:</source>
+        <translation>Simulierte Welt:</translation>
+    </message>
+    <message>
+        <source>Robot:</source>
+        <translation>Roboter:</translation>
+    </message>
+    <message>
+        <source>Camera:</source>
+        <translation>Kamera:</translation>
+    </message>
+    <message>
+        <source>World file</source>
+        <translation>Weltdatei</translation>
+    </message>
+    <message>
+        <source>Worlds (*.json);;All files (*)</source>
+        <translation>Welten (*.json);;Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
     <name>retrace::ui::CoverageMapView</name>
     <message>
         <source>Where the board&apos;s corners have been captured: cover the whole image, edges and corners included.</source>
@@ -2457,6 +2598,686 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
             <numerusform>%1 % abgedeckt, %n Ansicht</numerusform>
             <numerusform>%1 % abgedeckt, %n Ansichten</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::JoystickPad</name>
+    <message>
+        <source>Drag to drive; let go to stop.</source>
+        <translation>Ziehen zum Fahren; loslassen zum Anhalten.</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::MainWindow</name>
+    <message>
+        <source>Retrace</source>
+        <translation>Retrace</translation>
+    </message>
+    <message>
+        <source>Teach</source>
+        <translation>Einlernen</translation>
+    </message>
+    <message>
+        <source>Route</source>
+        <translation>Route</translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Release stop</source>
+        <translation>Not-Halt lösen</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (Space / Esc)</source>
+        <translation>NOT-HALT (Leertaste / Esc)</translation>
+    </message>
+    <message>
+        <source>Route saved: %1 waypoints in %2</source>
+        <translation>Route gespeichert: %1 Wegpunkte in %2</translation>
+    </message>
+    <message>
+        <source>Replay ended; worst GUI stall %1 ms</source>
+        <translation>Wiedergabe beendet; längster GUI-Stillstand %1 ms</translation>
+    </message>
+    <message>
+        <source>The demo route could not be taught: %1</source>
+        <translation>Die Demo-Route konnte nicht eingelernt werden: %1</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;Connect…</source>
+        <translation>&amp;Verbinden…</translation>
+    </message>
+    <message>
+        <source>Ctrl+K</source>
+        <translation>Ctrl+K</translation>
+    </message>
+    <message>
+        <source>&amp;Open route…</source>
+        <translation>Route ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <source>Save &amp;as…</source>
+        <translation>Speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>&amp;Recent routes</source>
+        <translation>&amp;Zuletzt geöffnete Routen</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederherstellen</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Teach</source>
+        <translation>&amp;Einlernen</translation>
+    </message>
+    <message>
+        <source>Ctrl+1</source>
+        <translation>Ctrl+1</translation>
+    </message>
+    <message>
+        <source>&amp;Route</source>
+        <translation>&amp;Route</translation>
+    </message>
+    <message>
+        <source>Ctrl+2</source>
+        <translation>Ctrl+2</translation>
+    </message>
+    <message>
+        <source>Re&amp;play</source>
+        <translation>&amp;Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Ctrl+3</source>
+        <translation>Ctrl+3</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>Systemvorgabe</translation>
+    </message>
+    <message>
+        <source>The language changes when Retrace starts again.</source>
+        <translation>Die Sprache wechselt beim nächsten Start von Retrace.</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;About Retrace</source>
+        <translation>Über &amp;Retrace</translation>
+    </message>
+    <message>
+        <source>About Retrace</source>
+        <translation>Über Retrace</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Retrace %1&lt;/b&gt;&lt;p&gt;Visual teach-and-replay navigation for mobile robots by multi-waypoint visual homing.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;Retrace %1&lt;/b&gt;&lt;p&gt;Visuelle Teach-and-Replay-Navigation für mobile Roboter durch visuelles Homing über mehrere Wegpunkte.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Robot: not connected</source>
+        <translation>Roboter: nicht verbunden</translation>
+    </message>
+    <message>
+        <source>Camera: –</source>
+        <translation>Kamera: –</translation>
+    </message>
+    <message>
+        <source>Homing loop: –</source>
+        <translation>Homing-Schleife: –</translation>
+    </message>
+    <message>
+        <source>Robot: %1 connected</source>
+        <translation>Roboter: %1 verbunden</translation>
+    </message>
+    <message>
+        <source>Robot: link lost</source>
+        <translation>Roboter: Verbindung verloren</translation>
+    </message>
+    <message>
+        <source>, battery %1 %</source>
+        <translation>, Akku %1 %</translation>
+    </message>
+    <message>
+        <source>, EMERGENCY STOP</source>
+        <translation>, NOT-HALT</translation>
+    </message>
+    <message>
+        <source>Camera: %1×%2 at %3 fps</source>
+        <translation>Kamera: %1×%2 bei %3 fps</translation>
+    </message>
+    <message>
+        <source>Homing loop: %1 Hz</source>
+        <translation>Homing-Schleife: %1 Hz</translation>
+    </message>
+    <message>
+        <source>Sim %1 s · %2</source>
+        <translation>Sim %1 s · %2</translation>
+    </message>
+    <message>
+        <source>Teaching the demo route of %1 with the scripted operator (once; it is kept for the next start)…</source>
+        <translation>Die Demo-Route von %1 wird mit dem geskripteten Bediener eingelernt (einmalig; sie bleibt für den nächsten Start erhalten)…</translation>
+    </message>
+    <message>
+        <source>Cannot open the route: %1</source>
+        <translation>Die Route kann nicht geöffnet werden: %1</translation>
+    </message>
+    <message>
+        <source>Retrace – %1</source>
+        <translation>Retrace – %1</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the robot is stopped.</source>
+        <translation>Not-Halt: der Roboter steht.</translation>
+    </message>
+    <message>
+        <source>Stop released: the robot may move again (Resume continues a replay).</source>
+        <translation>Not-Halt gelöst: der Roboter darf sich wieder bewegen (Fortsetzen setzt eine Wiedergabe fort).</translation>
+    </message>
+    <message>
+        <source>Save the taught route</source>
+        <translation>Die eingelernte Route speichern</translation>
+    </message>
+    <message>
+        <source>Routes (*.retrace)</source>
+        <translation>Routen (*.retrace)</translation>
+    </message>
+    <message>
+        <source>Recover the route?</source>
+        <translation>Route wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>Teaching a route was interrupted. Recover the waypoints taught so far?</source>
+        <translation>Das Einlernen einer Route wurde unterbrochen. Die bisher eingelernten Wegpunkte wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>Save the recovered route</source>
+        <translation>Die wiederhergestellte Route speichern</translation>
+    </message>
+    <message>
+        <source>Not recovered</source>
+        <translation>Nicht wiederhergestellt</translation>
+    </message>
+    <message>
+        <source>Cannot connect</source>
+        <translation>Verbindung nicht möglich</translation>
+    </message>
+    <message>
+        <source>No such world: %1</source>
+        <translation>Keine solche Welt: %1</translation>
+    </message>
+    <message>
+        <source>Connected to %1</source>
+        <translation>Verbunden mit %1</translation>
+    </message>
+    <message>
+        <source>Open a route folder (NAME.retrace)</source>
+        <translation>Einen Routenordner öffnen (NAME.retrace)</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Save the route as</source>
+        <translation>Route speichern unter</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::ReplayModeWidget</name>
+    <message>
+        <source>No route</source>
+        <translation>Keine Route</translation>
+    </message>
+    <message>
+        <source>Open route…</source>
+        <translation>Route öffnen…</translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stopp</translation>
+    </message>
+    <message>
+        <source>Route:</source>
+        <translation>Route:</translation>
+    </message>
+    <message>
+        <source>Method:</source>
+        <translation>Methode:</translation>
+    </message>
+    <message>
+        <source>Max speed:</source>
+        <translation>Höchstgeschwindigkeit:</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>Bereit</translation>
+    </message>
+    <message>
+        <source>%v of %m waypoints</source>
+        <translation>%v von %m Wegpunkten</translation>
+    </message>
+    <message>
+        <source>The camera view beside the target reference appears here.</source>
+        <translation>Hier erscheint das Kamerabild neben dem Referenzbild des Ziels.</translation>
+    </message>
+    <message>
+        <source>Cannot replay: %1</source>
+        <translation>Wiedergabe nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>%1 (%2 waypoints)</source>
+        <translation>%1 (%2 Wegpunkte)</translation>
+    </message>
+    <message>
+        <source>Ready to replay</source>
+        <translation>Bereit zur Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>Startet…</translation>
+    </message>
+    <message>
+        <source>Arrived at waypoint %1 of %2</source>
+        <translation>Wegpunkt %1 von %2 erreicht</translation>
+    </message>
+    <message>
+        <source>Searching for waypoint %1 of %2</source>
+        <translation>Suche Wegpunkt %1 von %2</translation>
+    </message>
+    <message>
+        <source>Approaching waypoint %1 of %2</source>
+        <translation>Nähere mich Wegpunkt %1 von %2</translation>
+    </message>
+    <message>
+        <source>Aligning heading at waypoint %1 of %2</source>
+        <translation>Richte die Richtung an Wegpunkt %1 von %2 aus</translation>
+    </message>
+    <message>
+        <source>Arrived: route finished</source>
+        <translation>Angekommen: Route beendet</translation>
+    </message>
+    <message>
+        <source>Lost at waypoint %1</source>
+        <translation>Verloren bei Wegpunkt %1</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Angehalten</translation>
+    </message>
+    <message>
+        <source>Paused: the robot is stopped</source>
+        <translation>Pausiert: der Roboter steht</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the robot is stopped (Resume continues)</source>
+        <translation>Not-Halt: der Roboter steht (Fortsetzen setzt fort)</translation>
+    </message>
+    <message>
+        <source>Route finished</source>
+        <translation>Route beendet</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Route finished.&lt;/b&gt; </source>
+        <translation>&lt;b&gt;Route beendet.&lt;/b&gt; </translation>
+    </message>
+    <message>
+        <source>Lost (%1)</source>
+        <translation>Verloren (%1)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The replay did not finish:&lt;/b&gt; %1. </source>
+        <translation>&lt;b&gt;Die Wiedergabe wurde nicht beendet:&lt;/b&gt; %1. </translation>
+    </message>
+    <message>
+        <source>Duration %1 s, distance %2 m, %3 of %4 waypoints reached.</source>
+        <translation>Dauer %1 s, Strecke %2 m, %3 von %4 Wegpunkten erreicht.</translation>
+    </message>
+    <message>
+        <source>%1: %2/%3 cm</source>
+        <translation>%1: %2/%3 cm</translation>
+    </message>
+    <message>
+        <source>Errors (lateral/forward): %1</source>
+        <translation>Fehler (seitlich/vorwärts): %1</translation>
+    </message>
+    <message>
+        <source>Saved in %1</source>
+        <translation>Gespeichert in %1</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Fortsetzen</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::ReplayWorker</name>
+    <message>
+        <source>unknown replay method &apos;%1&apos;</source>
+        <translation>unbekannte Wiedergabemethode &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the route has no waypoints</source>
+        <translation>die Route hat keine Wegpunkte</translation>
+    </message>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>vom Bediener angehalten</translation>
+    </message>
+    <message>
+        <source>the application quit during the replay</source>
+        <translation>die Anwendung wurde während der Wiedergabe beendet</translation>
+    </message>
+    <message>
+        <source>the camera gave no frame</source>
+        <translation>die Kamera lieferte kein Bild</translation>
+    </message>
+    <message>
+        <source>lost at waypoint %1: %2</source>
+        <translation>verloren bei Wegpunkt %1: %2</translation>
+    </message>
+    <message>
+        <source>collision: %1</source>
+        <translation>Kollision: %1</translation>
+    </message>
+    <message>
+        <source>timed out after %1 s at waypoint %2</source>
+        <translation>Zeitüberschreitung nach %1 s bei Wegpunkt %2</translation>
+    </message>
+    <message>
+        <source>not every waypoint was reached</source>
+        <translation>nicht jeder Wegpunkt wurde erreicht</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::RouteModeWidget</name>
+    <message>
+        <source>No route open. Teach one, or open one with File &gt; Open.</source>
+        <translation>Keine Route geöffnet. Eine einlernen oder mit Datei &gt; Öffnen öffnen.</translation>
+    </message>
+    <message>
+        <source>Select a waypoint to see its image and features.</source>
+        <translation>Einen Wegpunkt wählen, um sein Bild und seine Merkmale zu sehen.</translation>
+    </message>
+    <message>
+        <source>%1: %2 waypoints (%3 stop), %4 m taught, %5</source>
+        <translation>%1: %2 Wegpunkte (%3 Halt), %4 m eingelernt, %5</translation>
+    </message>
+    <message>
+        <source>%1  %2
+x %3 m, z %4 m, %5°</source>
+        <translation>%1  %2
+x %3 m, z %4 m, %5°</translation>
+    </message>
+    <message>
+        <source>Waypoint %1 (%2), taught at %3 s; odometry x %4 m, z %5 m, heading %6°.</source>
+        <translation>Wegpunkt %1 (%2), eingelernt bei %3 s; Odometrie x %4 m, z %5 m, Richtung %6°.</translation>
+    </message>
+    <message>
+        <source>Notes: %1</source>
+        <translation>Notizen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::ScreenshotTour</name>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>der Ordner %1 kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>a route to replay</source>
+        <translation>eine Route zur Wiedergabe</translation>
+    </message>
+    <message>
+        <source>gave up waiting for %1</source>
+        <translation>Warten auf %1 aufgegeben</translation>
+    </message>
+    <message>
+        <source>the live camera</source>
+        <translation>das Live-Kamerabild</translation>
+    </message>
+    <message>
+        <source>a captured reference</source>
+        <translation>eine aufgenommene Referenz</translation>
+    </message>
+    <message>
+        <source>cannot save teach.png</source>
+        <translation>teach.png kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>the end of teaching</source>
+        <translation>das Ende des Einlernens</translation>
+    </message>
+    <message>
+        <source>cannot save route.png</source>
+        <translation>route.png kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>replay telemetry</source>
+        <translation>Wiedergabe-Telemetrie</translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation>%1 geschrieben</translation>
+    </message>
+    <message>
+        <source>cannot save the replay screenshots</source>
+        <translation>die Bildschirmfotos der Wiedergabe können nicht gespeichert werden</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::SimMapView</name>
+    <message>
+        <source>green: ground truth and trail · grey: odometry · blue: taught route</source>
+        <translation>grün: Ground Truth und Spur · grau: Odometrie · blau: eingelernte Route</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::TeachModeWidget</name>
+    <message>
+        <source>Connecting to the camera…</source>
+        <translation>Verbinde mit der Kamera…</translation>
+    </message>
+    <message>
+        <source>The current reference appears when teaching starts.</source>
+        <translation>Die aktuelle Referenz erscheint, wenn das Einlernen beginnt.</translation>
+    </message>
+    <message>
+        <source>Matches with the reference: –</source>
+        <translation>Matches mit der Referenz: –</translation>
+    </message>
+    <message>
+        <source>Drive to the start of the route, then press Start teaching.</source>
+        <translation>Zum Start der Route fahren, dann Einlernen starten drücken.</translation>
+    </message>
+    <message>
+        <source>Speed limit: %1 m/s</source>
+        <translation>Geschwindigkeitsgrenze: %1 m/s</translation>
+    </message>
+    <message>
+        <source>Turn limit: %1 deg/s</source>
+        <translation>Drehgrenze: %1 Grad/s</translation>
+    </message>
+    <message>
+        <source>Start teaching</source>
+        <translation>Einlernen starten</translation>
+    </message>
+    <message>
+        <source>Mark waypoint</source>
+        <translation>Wegpunkt setzen</translation>
+    </message>
+    <message>
+        <source>The robot stops here; its view becomes a stop waypoint (turn after it).</source>
+        <translation>Der Roboter hält hier; seine Ansicht wird ein Halte-Wegpunkt (danach drehen).</translation>
+    </message>
+    <message>
+        <source>Finish</source>
+        <translation>Fertig</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>Drive (joystick, arrows or WASD, Shift: fast)</source>
+        <translation>Fahren (Joystick, Pfeiltasten oder WASD, Umschalt: schnell)</translation>
+    </message>
+    <message>
+        <source>Live camera</source>
+        <translation>Live-Kamera</translation>
+    </message>
+    <message>
+        <source>Current reference</source>
+        <translation>Aktuelle Referenz</translation>
+    </message>
+    <message>
+        <source>Captured references</source>
+        <translation>Aufgenommene Referenzen</translation>
+    </message>
+    <message>
+        <source>Matches with the reference: %1</source>
+        <translation>Matches mit der Referenz: %1</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>Waypoint %1 captured (%2).</source>
+        <translation>Wegpunkt %1 aufgenommen (%2).</translation>
+    </message>
+    <message>
+        <source>Teaching: drive the route; Mark waypoint where the robot must stop and turn; Finish at its end.</source>
+        <translation>Einlernen: die Route abfahren; Wegpunkt setzen, wo der Roboter anhalten und drehen muss; am Ende Fertig.</translation>
+    </message>
+    <message>
+        <source>Saved %1 waypoints to %2.</source>
+        <translation>%1 Wegpunkte in %2 gespeichert.</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>No camera: %1</source>
+        <translation>Keine Kamera: %1</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::TeachWorker</name>
+    <message>
+        <source>nothing taught yet: drive the robot first</source>
+        <translation>noch nichts eingelernt: zuerst den Roboter fahren</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::TelemetryPlots</name>
+    <message>
+        <source>Matches and inliers</source>
+        <translation>Matches und Inlier</translation>
+    </message>
+    <message>
+        <source>count</source>
+        <translation>Anzahl</translation>
+    </message>
+    <message>
+        <source>Mean |Δv|</source>
+        <translation>Mittleres |Δv|</translation>
+    </message>
+    <message>
+        <source>px</source>
+        <translation>px</translation>
+    </message>
+    <message>
+        <source>φ, speed and turn rate</source>
+        <translation>φ, Geschwindigkeit und Drehrate</translation>
+    </message>
+    <message>
+        <source>deg, cm/s, deg/s</source>
+        <translation>Grad, cm/s, Grad/s</translation>
+    </message>
+    <message>
+        <source>matches</source>
+        <translation>Matches</translation>
+    </message>
+    <message>
+        <source>inliers</source>
+        <translation>Inlier</translation>
+    </message>
+    <message>
+        <source>mean |Δv|</source>
+        <translation>mittleres |Δv|</translation>
+    </message>
+    <message>
+        <source>arrival threshold</source>
+        <translation>Ankunftsschwelle</translation>
+    </message>
+    <message>
+        <source>arrival</source>
+        <translation>Ankunft</translation>
+    </message>
+    <message>
+        <source>φ (deg)</source>
+        <translation>φ (Grad)</translation>
+    </message>
+    <message>
+        <source>speed (cm/s)</source>
+        <translation>Geschwindigkeit (cm/s)</translation>
+    </message>
+    <message>
+        <source>turn rate (deg/s)</source>
+        <translation>Drehrate (Grad/s)</translation>
+    </message>
+    <message>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
     </message>
 </context>
 </TS>

@@ -803,6 +803,89 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>GuiCommand</name>
+    <message>
+        <source>Open the operator&apos;s application (the default without a subcommand).</source>
+        <translation>開啟操作員應用程式（不帶子命令時的預設）。</translation>
+    </message>
+    <message>
+        <source>Simulated world: builtin:NAME or a world file.</source>
+        <translation>模擬世界：builtin:NAME 或世界檔案。</translation>
+    </message>
+    <message>
+        <source>world</source>
+        <translation>世界</translation>
+    </message>
+    <message>
+        <source>Route folder to open (NAME.retrace).</source>
+        <translation>要開啟的路線資料夾（NAME.retrace）。</translation>
+    </message>
+    <message>
+        <source>folder</source>
+        <translation>資料夾</translation>
+    </message>
+    <message>
+        <source>Robot URI (default sim:).</source>
+        <translation>機器人 URI（預設 sim:）。</translation>
+    </message>
+    <message>
+        <source>uri</source>
+        <translation>uri</translation>
+    </message>
+    <message>
+        <source>Camera URI (default sim:).</source>
+        <translation>相機 URI（預設 sim:）。</translation>
+    </message>
+    <message>
+        <source>Save each mode as PNG into this folder (teach, route, replay, map), then exit.</source>
+        <translation>將每個模式（teach、route、replay、map）以 PNG 儲存到此資料夾，然後結束。</translation>
+    </message>
+    <message>
+        <source>Start the replay at once, print its summary and the GUI&apos;s worst event-loop stall when it ends, then exit (1 if it failed).</source>
+        <translation>立即開始重播，結束時輸出摘要與 GUI 事件迴圈最長的停頓，然後結束（失敗時為 1）。</translation>
+    </message>
+    <message>
+        <source>With --replay-and-quit: press Stop after this many wall-clock seconds (0: never).</source>
+        <translation>搭配 --replay-and-quit：經過這麼多秒實際時間後按下停止（0：永不）。</translation>
+    </message>
+    <message>
+        <source>seconds</source>
+        <translation>秒數</translation>
+    </message>
+    <message>
+        <source>Simulated seconds per wall second (default 1; 0: as fast as possible).</source>
+        <translation>每實際秒的模擬秒數（預設 1；0：盡可能快）。</translation>
+    </message>
+    <message>
+        <source>rate</source>
+        <translation>速率</translation>
+    </message>
+    <message>
+        <source>unexpected argument &apos;%1&apos;</source>
+        <translation>非預期的引數「%1」</translation>
+    </message>
+    <message>
+        <source>success</source>
+        <translation>成功</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>失敗：%1</translation>
+    </message>
+    <message>
+        <source>duration %1 s, distance %2 m</source>
+        <translation>耗時 %1 s，距離 %2 m</translation>
+    </message>
+    <message>
+        <source>worst GUI event-loop stall: %1 ms (%2 over 50 ms in %3 ticks)</source>
+        <translation>GUI 事件迴圈最長停頓：%1 ms（%3 個週期中有 %2 個超過 50 ms）</translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation>已寫出 %1</translation>
+    </message>
+</context>
+<context>
     <name>ImageFile</name>
     <message>
         <source>%1: the image could not be encoded as PNG</source>
@@ -1818,6 +1901,25 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>SimRig</name>
+    <message>
+        <source>robot: %1</source>
+        <translation>機器人：%1</translation>
+    </message>
+    <message>
+        <source>robot %1: the application drives simulated robots (sim:) so far; use &apos;retrace drive&apos; for serial robots</source>
+        <translation>機器人 %1：本應用程式目前只驅動模擬機器人（sim:）；序列埠機器人請使用「retrace drive」</translation>
+    </message>
+    <message>
+        <source>camera %1: the application shows simulated cameras (sim:) so far</source>
+        <translation>相機 %1：本應用程式目前只顯示模擬相機（sim:）</translation>
+    </message>
+    <message>
+        <source>the camera did not open: %1</source>
+        <translation>相機無法開啟：%1</translation>
+    </message>
+</context>
+<context>
     <name>SimTeach</name>
     <message>
         <source>%1: the world has no route to teach</source>
@@ -2442,6 +2544,45 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     </message>
 </context>
 <context>
+    <name>retrace::ui::ConnectionDialog</name>
+    <message>
+        <source>Connect</source>
+        <translation>連線</translation>
+    </message>
+    <message>
+        <source>World file…</source>
+        <translation>世界檔案…</translation>
+    </message>
+    <message>
+        <source>Known schemes: %1</source>
+        <translation>已知的 scheme：%1</translation>
+    </message>
+    <message>
+        <source>The application drives the simulator (sim:) today. Serial robots (%1) work on the command line: retrace ports, retrace drive.</source>
+        <translation>本應用程式目前驅動模擬器（sim:）。序列埠機器人（%1）可在命令列使用：retrace ports、retrace drive。</translation>
+    </message>
+    <message>
+        <source>Simulated world:</source>
+        <translation>模擬世界：</translation>
+    </message>
+    <message>
+        <source>Robot:</source>
+        <translation>機器人：</translation>
+    </message>
+    <message>
+        <source>Camera:</source>
+        <translation>相機：</translation>
+    </message>
+    <message>
+        <source>World file</source>
+        <translation>世界檔案</translation>
+    </message>
+    <message>
+        <source>Worlds (*.json);;All files (*)</source>
+        <translation>世界 (*.json);;所有檔案 (*)</translation>
+    </message>
+</context>
+<context>
     <name>retrace::ui::CoverageMapView</name>
     <message>
         <source>Where the board&apos;s corners have been captured: cover the whole image, edges and corners included.</source>
@@ -2452,6 +2593,686 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>
             <numerusform>已覆蓋 %1%，%n 個視角</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::JoystickPad</name>
+    <message>
+        <source>Drag to drive; let go to stop.</source>
+        <translation>拖曳以行駛；放開即停止。</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::MainWindow</name>
+    <message>
+        <source>Retrace</source>
+        <translation>Retrace</translation>
+    </message>
+    <message>
+        <source>Teach</source>
+        <translation>教導</translation>
+    </message>
+    <message>
+        <source>Route</source>
+        <translation>路線</translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>重播</translation>
+    </message>
+    <message>
+        <source>Release stop</source>
+        <translation>解除停止</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (Space / Esc)</source>
+        <translation>緊急停止（空白鍵 / Esc）</translation>
+    </message>
+    <message>
+        <source>Route saved: %1 waypoints in %2</source>
+        <translation>路線已儲存：%1 個航點，存於 %2</translation>
+    </message>
+    <message>
+        <source>Replay ended; worst GUI stall %1 ms</source>
+        <translation>重播結束；GUI 最長停頓 %1 ms</translation>
+    </message>
+    <message>
+        <source>The demo route could not be taught: %1</source>
+        <translation>無法教導示範路線：%1</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>檔案(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Connect…</source>
+        <translation>連線(&amp;C)…</translation>
+    </message>
+    <message>
+        <source>Ctrl+K</source>
+        <translation>Ctrl+K</translation>
+    </message>
+    <message>
+        <source>&amp;Open route…</source>
+        <translation>開啟路線(&amp;O)…</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>儲存(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save &amp;as…</source>
+        <translation>另存新檔(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>&amp;Recent routes</source>
+        <translation>最近的路線(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>結束(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>編輯(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>復原(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>檢視(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Teach</source>
+        <translation>教導(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Ctrl+1</source>
+        <translation>Ctrl+1</translation>
+    </message>
+    <message>
+        <source>&amp;Route</source>
+        <translation>路線(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Ctrl+2</source>
+        <translation>Ctrl+2</translation>
+    </message>
+    <message>
+        <source>Re&amp;play</source>
+        <translation>重播(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Ctrl+3</source>
+        <translation>Ctrl+3</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>語言(&amp;L)</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>系統預設</translation>
+    </message>
+    <message>
+        <source>The language changes when Retrace starts again.</source>
+        <translation>語言將在 Retrace 下次啟動時變更。</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>說明(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;About Retrace</source>
+        <translation>關於 Retrace(&amp;A)</translation>
+    </message>
+    <message>
+        <source>About Retrace</source>
+        <translation>關於 Retrace</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Retrace %1&lt;/b&gt;&lt;p&gt;Visual teach-and-replay navigation for mobile robots by multi-waypoint visual homing.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;Retrace %1&lt;/b&gt;&lt;p&gt;以多航點視覺歸航實現的行動機器人視覺教導與重播導航。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Robot: not connected</source>
+        <translation>機器人：未連線</translation>
+    </message>
+    <message>
+        <source>Camera: –</source>
+        <translation>相機：–</translation>
+    </message>
+    <message>
+        <source>Homing loop: –</source>
+        <translation>歸航迴圈：–</translation>
+    </message>
+    <message>
+        <source>Robot: %1 connected</source>
+        <translation>機器人：%1 已連線</translation>
+    </message>
+    <message>
+        <source>Robot: link lost</source>
+        <translation>機器人：連線中斷</translation>
+    </message>
+    <message>
+        <source>, battery %1 %</source>
+        <translation>，電量 %1%</translation>
+    </message>
+    <message>
+        <source>, EMERGENCY STOP</source>
+        <translation>，緊急停止</translation>
+    </message>
+    <message>
+        <source>Camera: %1×%2 at %3 fps</source>
+        <translation>相機：%1×%2，%3 fps</translation>
+    </message>
+    <message>
+        <source>Homing loop: %1 Hz</source>
+        <translation>歸航迴圈：%1 Hz</translation>
+    </message>
+    <message>
+        <source>Sim %1 s · %2</source>
+        <translation>模擬 %1 s · %2</translation>
+    </message>
+    <message>
+        <source>Teaching the demo route of %1 with the scripted operator (once; it is kept for the next start)…</source>
+        <translation>正在以腳本操作員教導 %1 的示範路線（僅此一次；會保留供下次啟動使用）…</translation>
+    </message>
+    <message>
+        <source>Cannot open the route: %1</source>
+        <translation>無法開啟路線：%1</translation>
+    </message>
+    <message>
+        <source>Retrace – %1</source>
+        <translation>Retrace – %1</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the robot is stopped.</source>
+        <translation>緊急停止：機器人已停止。</translation>
+    </message>
+    <message>
+        <source>Stop released: the robot may move again (Resume continues a replay).</source>
+        <translation>已解除停止：機器人可以再次移動（按「繼續」可接續重播）。</translation>
+    </message>
+    <message>
+        <source>Save the taught route</source>
+        <translation>儲存已教導的路線</translation>
+    </message>
+    <message>
+        <source>Routes (*.retrace)</source>
+        <translation>路線 (*.retrace)</translation>
+    </message>
+    <message>
+        <source>Recover the route?</source>
+        <translation>要復原路線嗎？</translation>
+    </message>
+    <message>
+        <source>Teaching a route was interrupted. Recover the waypoints taught so far?</source>
+        <translation>路線的教導被中斷了。要復原目前為止已教導的航點嗎？</translation>
+    </message>
+    <message>
+        <source>Save the recovered route</source>
+        <translation>儲存復原的路線</translation>
+    </message>
+    <message>
+        <source>Not recovered</source>
+        <translation>未復原</translation>
+    </message>
+    <message>
+        <source>Cannot connect</source>
+        <translation>無法連線</translation>
+    </message>
+    <message>
+        <source>No such world: %1</source>
+        <translation>沒有此世界：%1</translation>
+    </message>
+    <message>
+        <source>Connected to %1</source>
+        <translation>已連線到 %1</translation>
+    </message>
+    <message>
+        <source>Open a route folder (NAME.retrace)</source>
+        <translation>開啟路線資料夾（NAME.retrace）</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>已儲存 %1</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>未儲存：%1</translation>
+    </message>
+    <message>
+        <source>Save the route as</source>
+        <translation>路線另存為</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::ReplayModeWidget</name>
+    <message>
+        <source>No route</source>
+        <translation>沒有路線</translation>
+    </message>
+    <message>
+        <source>Open route…</source>
+        <translation>開啟路線…</translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>開始</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暫停</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>Route:</source>
+        <translation>路線：</translation>
+    </message>
+    <message>
+        <source>Method:</source>
+        <translation>方法：</translation>
+    </message>
+    <message>
+        <source>Max speed:</source>
+        <translation>最高速度：</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>就緒</translation>
+    </message>
+    <message>
+        <source>%v of %m waypoints</source>
+        <translation>%v / %m 個航點</translation>
+    </message>
+    <message>
+        <source>The camera view beside the target reference appears here.</source>
+        <translation>相機畫面與目標參考影像會並排顯示於此。</translation>
+    </message>
+    <message>
+        <source>Cannot replay: %1</source>
+        <translation>無法重播：%1</translation>
+    </message>
+    <message>
+        <source>%1 (%2 waypoints)</source>
+        <translation>%1（%2 個航點）</translation>
+    </message>
+    <message>
+        <source>Ready to replay</source>
+        <translation>可以重播</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>正在開始…</translation>
+    </message>
+    <message>
+        <source>Arrived at waypoint %1 of %2</source>
+        <translation>已抵達航點 %1 / %2</translation>
+    </message>
+    <message>
+        <source>Searching for waypoint %1 of %2</source>
+        <translation>正在搜尋航點 %1 / %2</translation>
+    </message>
+    <message>
+        <source>Approaching waypoint %1 of %2</source>
+        <translation>正在接近航點 %1 / %2</translation>
+    </message>
+    <message>
+        <source>Aligning heading at waypoint %1 of %2</source>
+        <translation>正在航點 %1 / %2 對齊航向</translation>
+    </message>
+    <message>
+        <source>Arrived: route finished</source>
+        <translation>已抵達：路線完成</translation>
+    </message>
+    <message>
+        <source>Lost at waypoint %1</source>
+        <translation>在航點 %1 迷失</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>已停止</translation>
+    </message>
+    <message>
+        <source>Paused: the robot is stopped</source>
+        <translation>已暫停：機器人已停止</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the robot is stopped (Resume continues)</source>
+        <translation>緊急停止：機器人已停止（按「繼續」可接續）</translation>
+    </message>
+    <message>
+        <source>Route finished</source>
+        <translation>路線完成</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Route finished.&lt;/b&gt; </source>
+        <translation>&lt;b&gt;路線完成。&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Lost (%1)</source>
+        <translation>迷失（%1）</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The replay did not finish:&lt;/b&gt; %1. </source>
+        <translation>&lt;b&gt;重播未完成：&lt;/b&gt;%1。</translation>
+    </message>
+    <message>
+        <source>Duration %1 s, distance %2 m, %3 of %4 waypoints reached.</source>
+        <translation>耗時 %1 s，距離 %2 m，抵達 %4 個航點中的 %3 個。</translation>
+    </message>
+    <message>
+        <source>%1: %2/%3 cm</source>
+        <translation>%1：%2/%3 cm</translation>
+    </message>
+    <message>
+        <source>Errors (lateral/forward): %1</source>
+        <translation>誤差（橫向/前向）：%1</translation>
+    </message>
+    <message>
+        <source>Saved in %1</source>
+        <translation>已儲存於 %1</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>繼續</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::ReplayWorker</name>
+    <message>
+        <source>unknown replay method &apos;%1&apos;</source>
+        <translation>未知的重播方法「%1」</translation>
+    </message>
+    <message>
+        <source>the route has no waypoints</source>
+        <translation>路線沒有航點</translation>
+    </message>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>已由操作員停止</translation>
+    </message>
+    <message>
+        <source>the application quit during the replay</source>
+        <translation>應用程式在重播期間結束</translation>
+    </message>
+    <message>
+        <source>the camera gave no frame</source>
+        <translation>相機沒有提供影格</translation>
+    </message>
+    <message>
+        <source>lost at waypoint %1: %2</source>
+        <translation>在航點 %1 迷失：%2</translation>
+    </message>
+    <message>
+        <source>collision: %1</source>
+        <translation>碰撞：%1</translation>
+    </message>
+    <message>
+        <source>timed out after %1 s at waypoint %2</source>
+        <translation>在航點 %2 經過 %1 s 後逾時</translation>
+    </message>
+    <message>
+        <source>not every waypoint was reached</source>
+        <translation>並非每個航點都已抵達</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::RouteModeWidget</name>
+    <message>
+        <source>No route open. Teach one, or open one with File &gt; Open.</source>
+        <translation>尚未開啟路線。請教導一條，或以「檔案 &gt; 開啟」開啟。</translation>
+    </message>
+    <message>
+        <source>Select a waypoint to see its image and features.</source>
+        <translation>選取一個航點以查看其影像與特徵。</translation>
+    </message>
+    <message>
+        <source>%1: %2 waypoints (%3 stop), %4 m taught, %5</source>
+        <translation>%1：%2 個航點（%3 個停靠），已教導 %4 m，%5</translation>
+    </message>
+    <message>
+        <source>%1  %2
+x %3 m, z %4 m, %5°</source>
+        <translation>%1  %2
+x %3 m，z %4 m，%5°</translation>
+    </message>
+    <message>
+        <source>Waypoint %1 (%2), taught at %3 s; odometry x %4 m, z %5 m, heading %6°.</source>
+        <translation>航點 %1（%2），於 %3 s 教導；里程計 x %4 m，z %5 m，航向 %6°。</translation>
+    </message>
+    <message>
+        <source>Notes: %1</source>
+        <translation>備註：%1</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::ScreenshotTour</name>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>無法建立資料夾 %1</translation>
+    </message>
+    <message>
+        <source>a route to replay</source>
+        <translation>可重播的路線</translation>
+    </message>
+    <message>
+        <source>gave up waiting for %1</source>
+        <translation>等待 %1 逾時，已放棄</translation>
+    </message>
+    <message>
+        <source>the live camera</source>
+        <translation>即時相機畫面</translation>
+    </message>
+    <message>
+        <source>a captured reference</source>
+        <translation>已擷取的參考影像</translation>
+    </message>
+    <message>
+        <source>cannot save teach.png</source>
+        <translation>無法儲存 teach.png</translation>
+    </message>
+    <message>
+        <source>the end of teaching</source>
+        <translation>教導結束</translation>
+    </message>
+    <message>
+        <source>cannot save route.png</source>
+        <translation>無法儲存 route.png</translation>
+    </message>
+    <message>
+        <source>replay telemetry</source>
+        <translation>重播遙測</translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation>已寫出 %1</translation>
+    </message>
+    <message>
+        <source>cannot save the replay screenshots</source>
+        <translation>無法儲存重播的螢幕截圖</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::SimMapView</name>
+    <message>
+        <source>green: ground truth and trail · grey: odometry · blue: taught route</source>
+        <translation>綠色：真值與軌跡 · 灰色：里程計 · 藍色：已教導的路線</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::TeachModeWidget</name>
+    <message>
+        <source>Connecting to the camera…</source>
+        <translation>正在連線到相機…</translation>
+    </message>
+    <message>
+        <source>The current reference appears when teaching starts.</source>
+        <translation>開始教導時會顯示目前的參考影像。</translation>
+    </message>
+    <message>
+        <source>Matches with the reference: –</source>
+        <translation>與參考影像的匹配數：–</translation>
+    </message>
+    <message>
+        <source>Drive to the start of the route, then press Start teaching.</source>
+        <translation>行駛到路線起點，然後按「開始教導」。</translation>
+    </message>
+    <message>
+        <source>Speed limit: %1 m/s</source>
+        <translation>速度上限：%1 m/s</translation>
+    </message>
+    <message>
+        <source>Turn limit: %1 deg/s</source>
+        <translation>轉向上限：%1 度/s</translation>
+    </message>
+    <message>
+        <source>Start teaching</source>
+        <translation>開始教導</translation>
+    </message>
+    <message>
+        <source>Mark waypoint</source>
+        <translation>標記航點</translation>
+    </message>
+    <message>
+        <source>The robot stops here; its view becomes a stop waypoint (turn after it).</source>
+        <translation>機器人會在此停下；其視角成為停靠航點（之後轉向）。</translation>
+    </message>
+    <message>
+        <source>Finish</source>
+        <translation>完成</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>捨棄</translation>
+    </message>
+    <message>
+        <source>Drive (joystick, arrows or WASD, Shift: fast)</source>
+        <translation>行駛（搖桿、方向鍵或 WASD，Shift：快速）</translation>
+    </message>
+    <message>
+        <source>Live camera</source>
+        <translation>即時相機</translation>
+    </message>
+    <message>
+        <source>Current reference</source>
+        <translation>目前參考影像</translation>
+    </message>
+    <message>
+        <source>Captured references</source>
+        <translation>已擷取的參考影像</translation>
+    </message>
+    <message>
+        <source>Matches with the reference: %1</source>
+        <translation>與參考影像的匹配數：%1</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>Waypoint %1 captured (%2).</source>
+        <translation>已擷取航點 %1（%2）。</translation>
+    </message>
+    <message>
+        <source>Teaching: drive the route; Mark waypoint where the robot must stop and turn; Finish at its end.</source>
+        <translation>教導中：沿路線行駛；在機器人必須停下並轉向處按「標記航點」；在終點按「完成」。</translation>
+    </message>
+    <message>
+        <source>Saved %1 waypoints to %2.</source>
+        <translation>已將 %1 個航點儲存到 %2。</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>未儲存：%1</translation>
+    </message>
+    <message>
+        <source>No camera: %1</source>
+        <translation>沒有相機：%1</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::TeachWorker</name>
+    <message>
+        <source>nothing taught yet: drive the robot first</source>
+        <translation>尚未教導任何內容：請先行駛機器人</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::TelemetryPlots</name>
+    <message>
+        <source>Matches and inliers</source>
+        <translation>匹配數與內點數</translation>
+    </message>
+    <message>
+        <source>count</source>
+        <translation>數量</translation>
+    </message>
+    <message>
+        <source>Mean |Δv|</source>
+        <translation>平均 |Δv|</translation>
+    </message>
+    <message>
+        <source>px</source>
+        <translation>px</translation>
+    </message>
+    <message>
+        <source>φ, speed and turn rate</source>
+        <translation>φ、速度與轉向速率</translation>
+    </message>
+    <message>
+        <source>deg, cm/s, deg/s</source>
+        <translation>度、cm/s、度/s</translation>
+    </message>
+    <message>
+        <source>matches</source>
+        <translation>匹配數</translation>
+    </message>
+    <message>
+        <source>inliers</source>
+        <translation>內點數</translation>
+    </message>
+    <message>
+        <source>mean |Δv|</source>
+        <translation>平均 |Δv|</translation>
+    </message>
+    <message>
+        <source>arrival threshold</source>
+        <translation>抵達門檻</translation>
+    </message>
+    <message>
+        <source>arrival</source>
+        <translation>抵達</translation>
+    </message>
+    <message>
+        <source>φ (deg)</source>
+        <translation>φ（度）</translation>
+    </message>
+    <message>
+        <source>speed (cm/s)</source>
+        <translation>速度（cm/s）</translation>
+    </message>
+    <message>
+        <source>turn rate (deg/s)</source>
+        <translation>轉向速率（度/s）</translation>
+    </message>
+    <message>
+        <source>t (s)</source>
+        <translation>t（s）</translation>
     </message>
 </context>
 </TS>

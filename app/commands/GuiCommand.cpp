@@ -11,40 +11,45 @@
 namespace retrace::app {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("GuiCommand", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(GuiCommand)
+};
 
 class GuiCommand final : public Command {
  public:
   QString name() const override { return QStringLiteral("gui"); }
   QString summary() const override {
-    return tr("Open the operator's application (the default without a subcommand).");
+    return Tr::tr("Open the operator's application (the default without a subcommand).");
   }
   bool needsGui() const override { return true; }
   void addOptions(QCommandLineParser& parser) const override {
-    parser.addOption({"world", tr("Simulated world: builtin:NAME or a world file."), tr("world")});
-    parser.addOption({"route", tr("Route folder to open (NAME.retrace)."), tr("folder")});
-    parser.addOption({"robot", tr("Robot URI (default sim:)."), tr("uri")});
-    parser.addOption({"camera", tr("Camera URI (default sim:)."), tr("uri")});
-    parser.addOption({"screenshot",
-                      tr("Save each mode as PNG into this folder (teach, route, replay, map), "
-                         "then exit."),
-                      tr("folder")});
     parser.addOption(
-        {"replay-and-quit", tr("Start the replay at once, print its summary and the GUI's worst "
-                               "event-loop stall when it ends, then exit (1 if it failed).")});
-    parser.addOption({"stop-after",
-                      tr("With --replay-and-quit: press Stop after this many wall-clock seconds "
-                         "(0: never)."),
-                      tr("seconds")});
-    parser.addOption({"rate",
-                      tr("Simulated seconds per wall second (default 1; 0: as fast as possible)."),
-                      tr("rate")});
+        {"world", Tr::tr("Simulated world: builtin:NAME or a world file."), Tr::tr("world")});
+    parser.addOption({"route", Tr::tr("Route folder to open (NAME.retrace)."), Tr::tr("folder")});
+    parser.addOption({"robot", Tr::tr("Robot URI (default sim:)."), Tr::tr("uri")});
+    parser.addOption({"camera", Tr::tr("Camera URI (default sim:)."), Tr::tr("uri")});
+    parser.addOption({"screenshot",
+                      Tr::tr("Save each mode as PNG into this folder (teach, route, replay, map), "
+                             "then exit."),
+                      Tr::tr("folder")});
+    parser.addOption({"replay-and-quit",
+                      Tr::tr("Start the replay at once, print its summary and the GUI's worst "
+                             "event-loop stall when it ends, then exit (1 if it failed).")});
+    parser.addOption(
+        {"stop-after",
+         Tr::tr("With --replay-and-quit: press Stop after this many wall-clock seconds "
+                "(0: never)."),
+         Tr::tr("seconds")});
+    parser.addOption(
+        {"rate", Tr::tr("Simulated seconds per wall second (default 1; 0: as fast as possible)."),
+         Tr::tr("rate")});
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
     if (!parser.positionalArguments().isEmpty()) {
-      return console.fail(kExitUsage,
-                          tr("unexpected argument '%1'").arg(parser.positionalArguments().first()));
+      return console.fail(
+          kExitUsage, Tr::tr("unexpected argument '%1'").arg(parser.positionalArguments().first()));
     }
     const auto rate = numberOption(parser, "rate", 1.0, 0.0, 100.0, console);
     const auto stopAfter = numberOption(parser, "stop-after", 0.0, 0.0, 86400.0, console);
@@ -94,18 +99,19 @@ class GuiCommand final : public Command {
           mode, &ui::ReplayModeWidget::replayFinished, &window,
           [&console, &window, &exitCode](const homing::ReplayReport& report,
                                          const QString& folder) {
-            console.out() << (report.success ? tr("success") : tr("failed: %1").arg(report.failure))
+            console.out() << (report.success ? Tr::tr("success")
+                                             : Tr::tr("failed: %1").arg(report.failure))
                           << '\n'
-                          << tr("duration %1 s, distance %2 m")
+                          << Tr::tr("duration %1 s, distance %2 m")
                                  .arg(report.duration_s, 0, 'f', 1)
                                  .arg(report.distance_m, 0, 'f', 2)
                           << '\n'
-                          << tr("worst GUI event-loop stall: %1 ms (%2 over 50 ms in %3 ticks)")
+                          << Tr::tr("worst GUI event-loop stall: %1 ms (%2 over 50 ms in %3 ticks)")
                                  .arg(window.stallMeter()->worstStall_ms(), 0, 'f', 1)
                                  .arg(window.stallMeter()->longStalls())
                                  .arg(window.stallMeter()->ticks())
                           << '\n'
-                          << tr("wrote %1").arg(folder) << Qt::endl;
+                          << Tr::tr("wrote %1").arg(folder) << Qt::endl;
             exitCode = report.success ? kExitSuccess : kExitTaskFailed;
             QCoreApplication::exit(exitCode);
           });

@@ -11,7 +11,10 @@
 namespace retrace::ui {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("SimRig", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(SimRig)
+};
 }  // namespace
 
 SimRig::~SimRig() = default;
@@ -23,14 +26,14 @@ std::unique_ptr<SimRig> SimRig::create(const RigSettings& settings, QString* err
   };
   QString uriError;
   const auto uri = hw::parseRobotUri(settings.robotUri, &uriError);
-  if (!uri) return fail(tr("robot: %1").arg(uriError));
+  if (!uri) return fail(Tr::tr("robot: %1").arg(uriError));
   if (uri->scheme != QLatin1String("sim")) {
-    return fail(tr("robot %1: the application drives simulated robots (sim:) so far; use "
-                   "'retrace drive' for serial robots")
+    return fail(Tr::tr("robot %1: the application drives simulated robots (sim:) so far; use "
+                       "'retrace drive' for serial robots")
                     .arg(settings.robotUri));
   }
   if (!settings.cameraUri.startsWith(QLatin1String("sim:"))) {
-    return fail(tr("camera %1: the application shows simulated cameras (sim:) so far")
+    return fail(Tr::tr("camera %1: the application shows simulated cameras (sim:) so far")
                     .arg(settings.cameraUri));
   }
   sim::WorldError worldError;
@@ -48,7 +51,7 @@ std::unique_ptr<SimRig> SimRig::create(const RigSettings& settings, QString* err
                                                         [&robot] { return robot.groundTruth(); }));
   QString cameraError;
   if (!rig->sim_->camera()->open(&cameraError)) {
-    return fail(tr("the camera did not open: %1").arg(cameraError));
+    return fail(Tr::tr("the camera did not open: %1").arg(cameraError));
   }
   return rig;
 }
