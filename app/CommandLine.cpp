@@ -95,9 +95,10 @@ void setUpCommandParser(QCommandLineParser& parser, const Command& command,
 
 QString commandHelp(QCommandLineParser& parser, const Command& command) {
   QString text = parser.helpText();
-  // Qt writes "Usage: retrace [options]"; show the subcommand in its place.
-  text.replace(QRegularExpression(QStringLiteral("^(\\S+: \\S+)")),
-               QStringLiteral("\\1 ") + command.name());
+  // Qt writes "Usage: retrace [options]" ("用法：retrace [選項]" in zh_TW); show the subcommand
+  // after the program, before the first bracket.
+  text.replace(QRegularExpression(QStringLiteral("^([^\\n\\[]*\\S) \\[")),
+               QStringLiteral("\\1 ") + command.name() + QStringLiteral(" ["));
   return text + QLatin1Char('\n') + exitCodeHelp();
 }
 

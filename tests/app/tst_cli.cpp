@@ -68,6 +68,21 @@ class TestCli : public QObject {
     QVERIFY2(r.out.contains(QStringLiteral("子命令：").toUtf8()), r.out.constData());
   }
 
+  void subcommandUsageNamesTheSubcommandInEveryLanguage_data() {
+    QTest::addColumn<QString>("language");
+    QTest::newRow("en") << "en";
+    QTest::newRow("de") << "de";
+    QTest::newRow("zh_TW") << "zh_TW";
+  }
+
+  void subcommandUsageNamesTheSubcommandInEveryLanguage() {
+    QFETCH(QString, language);
+    const auto r = runRetrace({"--lang", language, "help", "replay"});
+    QCOMPARE(r.exitCode, 0);
+    const QByteArray usage = r.out.left(r.out.indexOf('\n'));
+    QVERIFY2(usage.contains("retrace replay ["), usage.constData());
+  }
+
   void quietAndVerboseAreAccepted() {
     QCOMPARE(runRetrace({"--quiet", "--version"}).exitCode, 0);
     QCOMPARE(runRetrace({"--verbose", "--version"}).exitCode, 0);
