@@ -781,6 +781,99 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>ExperimentCommand</name>
+    <message>
+        <source>Rerun one of the paper&apos;s experiments (table1, table2, table3, fig6) in the simulator.</source>
+        <translation>Eines der Experimente des Artikels (table1, table2, table3, fig6) im Simulator wiederholen.</translation>
+    </message>
+    <message>
+        <source>table1, table2, table3 or fig6.</source>
+        <translation>table1, table2, table3 oder fig6.</translation>
+    </message>
+    <message>
+        <source>Folder for NAME.json, NAME.md and the plots.</source>
+        <translation>Ordner für NAME.json, NAME.md und die Diagramme.</translation>
+    </message>
+    <message>
+        <source>dir</source>
+        <translation>ordner</translation>
+    </message>
+    <message>
+        <source>Trials (table2: 30, table3: 3 per cell, table1: 1 per world, fig6: landmark sets, 1).</source>
+        <translation>Durchläufe (table2: 30, table3: 3 pro Zelle, table1: 1 pro Welt, fig6: Landmarkensätze, 1).</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>Seed of the whole run (default 1).</source>
+        <translation>Startwert des gesamten Laufs (Vorgabe 1).</translation>
+    </message>
+    <message>
+        <source>Trials run in parallel (default: all cores).</source>
+        <translation>Parallel laufende Durchläufe (Vorgabe: alle Kerne).</translation>
+    </message>
+    <message>
+        <source>table3: comma-separated replay speeds in m/s (default 0.04,0.08,0.1,0.2,0.5,1).</source>
+        <translation>table3: durch Kommas getrennte Wiedergabegeschwindigkeiten in m/s (Vorgabe 0.04,0.08,0.1,0.2,0.5,1).</translation>
+    </message>
+    <message>
+        <source>list</source>
+        <translation>list</translation>
+    </message>
+    <message>
+        <source>expected one experiment name (%1)</source>
+        <translation>erwartet wird ein Experimentname (%1)</translation>
+    </message>
+    <message>
+        <source>unknown experiment &apos;%1&apos; (known: %2)</source>
+        <translation>unbekanntes Experiment &apos;%1&apos; (bekannt: %2)</translation>
+    </message>
+    <message>
+        <source>--speeds: expected speeds from 0.01 to 1.2 m/s separated by commas, got &apos;%1&apos;</source>
+        <translation>--speeds: erwartet werden durch Kommas getrennte Geschwindigkeiten von 0.01 bis 1.2 m/s, erhalten: &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--out: cannot create the folder %1</source>
+        <translation>--out: der Ordner %1 kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>%1 done in %2 s with %3 jobs; wrote %4</source>
+        <translation>%1 fertig in %2 s mit %3 Jobs; %4 geschrieben</translation>
+    </message>
+</context>
+<context>
+    <name>Experiments</name>
+    <message>
+        <source>multi-waypoint replays of hall-rectangle, hallway-l28, hallway-l35-similar</source>
+        <translation>Wiedergaben über mehrere Wegpunkte in hall-rectangle, hallway-l28, hallway-l35-similar</translation>
+    </message>
+    <message>
+        <source>single-waypoint homing in homing-arena: mvh, evh, mvh-disp (30 trials)</source>
+        <translation>Homing zu einem Wegpunkt in homing-arena: mvh, evh, mvh-disp (30 Durchläufe)</translation>
+    </message>
+    <message>
+        <source>office-u at 4-100 cm/s: mvh against qvn (3 trials per cell)</source>
+        <translation>office-u bei 4–100 cm/s: mvh gegen qvn (3 Durchläufe pro Zelle)</translation>
+    </message>
+    <message>
+        <source>the mean |v - v&apos;| field around a waypoint (pure geometry)</source>
+        <translation>das Feld des mittleren |v - v&apos;| um einen Wegpunkt (reine Geometrie)</translation>
+    </message>
+</context>
+<context>
+    <name>Fig6</name>
+    <message>
+        <source>Pure geometry: the paper&apos;s camera (320×240, fx = %1 px, 0.45 m above the floor), %2 random landmarks inside the waypoint&apos;s field of view 6–12 m ahead, %3 landmark set(s), the robot with the waypoint&apos;s heading at every point of a 10 m × 10 m grid in 10 cm steps.</source>
+        <translation>Reine Geometrie: die Kamera des Artikels (320×240, fx = %1 px, 0,45 m über dem Boden), %2 zufällige Landmarken im Sichtfeld des Wegpunkts 6–12 m voraus, %3 Landmarkensatz/-sätze, der Roboter mit der Richtung des Wegpunkts an jedem Punkt eines Rasters von 10 m × 10 m in Schritten von 10 cm.</translation>
+    </message>
+    <message>
+        <source>Files: fig6.csv (the field), fig6-field.png (heat map), fig6-cuts.png (the cuts, the 4 px arrival threshold dashed).</source>
+        <translation>Dateien: fig6.csv (das Feld), fig6-field.png (Heatmap), fig6-cuts.png (die Schnitte, die Ankunftsschwelle von 4 px gestrichelt).</translation>
+    </message>
+</context>
+<context>
     <name>FileSystem</name>
     <message>
         <source>it already exists</source>
@@ -1088,6 +1181,13 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>Plot</name>
+    <message>
+        <source>%1: cannot encode PNG</source>
+        <translation>%1: PNG kann nicht kodiert werden</translation>
+    </message>
+</context>
+<context>
     <name>PortsCommand</name>
     <message>
         <source>List the serial ports a robot can be plugged into.</source>
@@ -1100,6 +1200,52 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>no serial ports found (pseudo-terminals from `retrace emulate` are not listed; use their /dev/pts/N path)</source>
         <translation>keine seriellen Schnittstellen gefunden (Pseudoterminals von `retrace emulate` werden nicht aufgeführt; ihren Pfad /dev/pts/N verwenden)</translation>
+    </message>
+</context>
+<context>
+    <name>QvnMilestones</name>
+    <message>
+        <source>teaching.qvn_segments: %1</source>
+        <translation>teaching.qvn_segments: %1</translation>
+    </message>
+    <message>
+        <source>not a JSON object (%1)</source>
+        <translation>kein JSON-Objekt (%1)</translation>
+    </message>
+    <message>
+        <source>&apos;segments&apos; must be an array</source>
+        <translation>&apos;segments&apos; muss ein Array sein</translation>
+    </message>
+    <message>
+        <source>segment %1: expected curvature_per_m, duration_s and features</source>
+        <translation>Segment %1: erwartet werden curvature_per_m, duration_s und features</translation>
+    </message>
+    <message>
+        <source>segment %1: a feature must be [u0, v0, u1, v1]</source>
+        <translation>Segment %1: ein Merkmal muss [u0, v0, u1, v1] sein</translation>
+    </message>
+</context>
+<context>
+    <name>QvnTeach</name>
+    <message>
+        <source>%1: the world has no route to teach</source>
+        <translation>%1: die Welt hat keine Route zum Einlernen</translation>
+    </message>
+    <message>
+        <source>the camera did not open: %1</source>
+        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
+    </message>
+    <message>
+        <source>the camera gave no frame</source>
+        <translation>die Kamera lieferte kein Bild</translation>
+    </message>
+    <message>
+        <source>teaching stopped: %1</source>
+        <translation>Einlernen abgebrochen: %1</translation>
+    </message>
+    <message>
+        <source>teaching did not finish within %1 s of simulated time</source>
+        <translation>das Einlernen wurde nicht innerhalb von %1 s simulierter Zeit fertig</translation>
     </message>
 </context>
 <context>
@@ -1200,16 +1346,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Route</translation>
     </message>
     <message>
-        <source>mvh (default) or mvh-disp.</source>
-        <translation>mvh (Vorgabe) oder mvh-disp.</translation>
-    </message>
-    <message>
         <source>method</source>
         <translation>Methode</translation>
-    </message>
-    <message>
-        <source>Maximal replay speed (default 0.5).</source>
-        <translation>Maximale Wiedergabegeschwindigkeit (Vorgabe 0,5).</translation>
     </message>
     <message>
         <source>m/s</source>
@@ -1240,20 +1378,12 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>ordner</translation>
     </message>
     <message>
-        <source>Set an MVH parameter, e.g. arrival_dv_px=4 (repeatable).</source>
-        <translation>Einen MVH-Parameter setzen, z. B. arrival_dv_px=4 (wiederholbar).</translation>
-    </message>
-    <message>
         <source>name=value</source>
         <translation>name=wert</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
         <translation>unerwartetes Argument &apos;%1&apos;</translation>
-    </message>
-    <message>
-        <source>--method: expected mvh or mvh-disp, got &apos;%1&apos;</source>
-        <translation>--method: erwartet wird mvh oder mvh-disp, erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--param: %1</source>
@@ -1314,6 +1444,65 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>warning: the recording stopped: %1</source>
         <translation>Warnung: die Aufzeichnung wurde beendet: %1</translation>
+    </message>
+    <message>
+        <source>mvh (default), mvh-disp, evh or qvn (qvn needs a route taught with --method qvn).</source>
+        <translation>mvh (Vorgabe), mvh-disp, evh oder qvn (qvn braucht eine mit --method qvn eingelernte Route).</translation>
+    </message>
+    <message>
+        <source>Maximal replay speed of mvh, mvh-disp and evh (default 0.5, 0.5, 0.3); the fixed speed of qvn (default 0.1).</source>
+        <translation>Maximale Wiedergabegeschwindigkeit von mvh, mvh-disp und evh (Vorgabe 0,5, 0,5, 0,3); die feste Geschwindigkeit von qvn (Vorgabe 0,1).</translation>
+    </message>
+    <message>
+        <source>Set a parameter of the method, e.g. arrival_dv_px=4 (repeatable).</source>
+        <translation>Einen Parameter der Methode setzen, z. B. arrival_dv_px=4 (wiederholbar).</translation>
+    </message>
+    <message>
+        <source>--method: expected one of %1, got &apos;%2&apos;</source>
+        <translation>--method: erwartet wird eines von %1, erhalten: &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ReplayMethod</name>
+    <message>
+        <source>MVH: multi-waypoint visual homing (the paper)</source>
+        <translation>MVH: visuelles Homing über mehrere Wegpunkte (der Artikel)</translation>
+    </message>
+    <message>
+        <source>MVH with arrival by mean sqrt(du²+dv²) (the paper&apos;s ablation)</source>
+        <translation>MVH mit Ankunft über den Mittelwert von sqrt(du²+dv²) (die Ablation des Artikels)</translation>
+    </message>
+    <message>
+        <source>EVH: epipole-based visual homing (baseline)</source>
+        <translation>EVH: epipolbasiertes visuelles Homing (Vergleichsverfahren)</translation>
+    </message>
+    <message>
+        <source>QVN: qualitative visual navigation, funnel lanes (baseline; needs a QVN route)</source>
+        <translation>QVN: qualitative visuelle Navigation, Trichterspuren (Vergleichsverfahren; braucht eine QVN-Route)</translation>
+    </message>
+    <message>
+        <source>%1: the route was taught for QVN; teach it for MVH</source>
+        <translation>%1: die Route wurde für QVN eingelernt; für MVH einlernen</translation>
+    </message>
+    <message>
+        <source>evh: the route was taught for QVN; teach it for MVH</source>
+        <translation>evh: die Route wurde für QVN eingelernt; für MVH einlernen</translation>
+    </message>
+    <message>
+        <source>qvn: the route has no QVN milestones; teach it with &apos;retrace teach --method qvn&apos;</source>
+        <translation>qvn: die Route hat keine QVN-Meilensteine; mit &apos;retrace teach --method qvn&apos; einlernen</translation>
+    </message>
+    <message>
+        <source>qvn: %1 milestone segments for %2 milestones</source>
+        <translation>qvn: %1 Meilensteinsegmente für %2 Meilensteine</translation>
+    </message>
+    <message>
+        <source>unknown method &apos;%1&apos; (known: %2)</source>
+        <translation>unbekannte Methode &apos;%1&apos; (bekannt: %2)</translation>
     </message>
 </context>
 <context>
@@ -1946,6 +2135,43 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>Table1</name>
+    <message>
+        <source>MVH, taught by the scripted operator at 10 cm/s and 4°/s, replayed from the teaching start at up to 0.5 m/s; %1 trial(s) per route, seed %2. Largest waypoint error: the largest |lateral| or |forward| error over all waypoints.</source>
+        <translation>MVH, vom geskripteten Bediener mit 10 cm/s und 4°/s eingelernt, vom Lernstart aus mit bis zu 0,5 m/s wiedergegeben; %1 Durchlauf/Durchläufe pro Route, Startwert %2. Größter Wegpunktfehler: der größte Betrag des seitlichen oder des Vorwärtsfehlers über alle Wegpunkte.</translation>
+    </message>
+</context>
+<context>
+    <name>Table2</name>
+    <message>
+        <source>the taught route has no waypoint</source>
+        <translation>die eingelernte Route hat keinen Wegpunkt</translation>
+    </message>
+    <message>
+        <source>%1 trials, seed %2. Start: lateral offset within ±0.5 m, forward 1.0–2.0 m behind the waypoint, heading within ±15°, a new scene seed per trial. Success: the replay finished and the final position is within 17 cm. Means of |error| over the successful trials.</source>
+        <translation>%1 Durchläufe, Startwert %2. Start: seitlicher Versatz innerhalb ±0,5 m, 1,0–2,0 m hinter dem Wegpunkt, Richtung innerhalb ±15°, ein neuer Szenen-Startwert pro Durchlauf. Erfolg: die Wiedergabe endete und die Endposition liegt innerhalb von 17 cm. Mittelwerte von |Fehler| über die erfolgreichen Durchläufe.</translation>
+    </message>
+    <message>
+        <source>Per-trial results are in table2.json; the plot is table2-errors.png.</source>
+        <translation>Die Ergebnisse je Durchlauf stehen in table2.json; das Diagramm ist table2-errors.png.</translation>
+    </message>
+</context>
+<context>
+    <name>Table3</name>
+    <message>
+        <source>teaching failed: %1</source>
+        <translation>Einlernen fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>MVH route %1 m (%2 waypoints), QVN route %3 m (%4 milestones, corners rounded on %5 m). %6 trials per cell, seed %7, start offsets within ±5 cm and ±2°. MVH takes the speed as its maximum, QVN as its fixed speed. Errors at the final waypoint, in its frame; failures: the replay did not finish or ended more than 17 cm away.</source>
+        <translation>MVH-Route %1 m (%2 Wegpunkte), QVN-Route %3 m (%4 Meilensteine, Ecken auf %5 m abgerundet). %6 Durchläufe pro Zelle, Startwert %7, Startversatz innerhalb ±5 cm und ±2°. MVH nimmt die Geschwindigkeit als Höchstwert, QVN als feste Geschwindigkeit. Fehler am letzten Wegpunkt, in dessen Bezugssystem; Fehlschläge: die Wiedergabe endete nicht oder mehr als 17 cm entfernt.</translation>
+    </message>
+    <message>
+        <source>Per-trial results and failure reasons are in table3.json.</source>
+        <translation>Die Ergebnisse je Durchlauf und die Gründe der Fehlschläge stehen in table3.json.</translation>
+    </message>
+</context>
+<context>
     <name>TeachCommand</name>
     <message>
         <source>Teach a simulated world&apos;s route with the scripted operator and save it.</source>
@@ -2019,6 +2245,18 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>saved %1</source>
         <translation>%1 gespeichert</translation>
     </message>
+    <message>
+        <source>mvh (default: waypoints for mvh, mvh-disp and evh) or qvn (milestones every 0.8 s with KLT corners, corners rounded).</source>
+        <translation>mvh (Vorgabe: Wegpunkte für mvh, mvh-disp und evh) oder qvn (Meilensteine alle 0,8 s mit KLT-Ecken, Ecken abgerundet).</translation>
+    </message>
+    <message>
+        <source>method</source>
+        <translation>Methode</translation>
+    </message>
+    <message>
+        <source>--method: expected mvh or qvn, got &apos;%1&apos;</source>
+        <translation>--method: erwartet wird mvh oder qvn, erhalten: &apos;%1&apos;</translation>
+    </message>
 </context>
 <context>
     <name>TelemetryCsv</name>
@@ -2048,6 +2286,21 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>%1: cannot read the image</source>
         <translation>%1: das Bild kann nicht gelesen werden</translation>
+    </message>
+</context>
+<context>
+    <name>TrialPool</name>
+    <message>
+        <source>elapsed %1</source>
+        <translation>vergangen %1</translation>
+    </message>
+    <message>
+        <source>ETA %1</source>
+        <translation>Restzeit %1</translation>
+    </message>
+    <message>
+        <source>%1: %2/%3 trials done, %4 elapsed</source>
+        <translation>%1: %2/%3 Durchläufe fertig, %4 vergangen</translation>
     </message>
 </context>
 <context>

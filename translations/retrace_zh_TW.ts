@@ -781,6 +781,99 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>ExperimentCommand</name>
+    <message>
+        <source>Rerun one of the paper&apos;s experiments (table1, table2, table3, fig6) in the simulator.</source>
+        <translation>在模擬器中重跑論文的某個實驗（table1、table2、table3、fig6）。</translation>
+    </message>
+    <message>
+        <source>table1, table2, table3 or fig6.</source>
+        <translation>table1、table2、table3 或 fig6。</translation>
+    </message>
+    <message>
+        <source>Folder for NAME.json, NAME.md and the plots.</source>
+        <translation>存放 NAME.json、NAME.md 與圖表的資料夾。</translation>
+    </message>
+    <message>
+        <source>dir</source>
+        <translation>資料夾</translation>
+    </message>
+    <message>
+        <source>Trials (table2: 30, table3: 3 per cell, table1: 1 per world, fig6: landmark sets, 1).</source>
+        <translation>試驗次數（table2：30，table3：每格 3 次，table1：每個世界 1 次，fig6：地標組數，1）。</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>Seed of the whole run (default 1).</source>
+        <translation>整次執行的亂數種子（預設 1）。</translation>
+    </message>
+    <message>
+        <source>Trials run in parallel (default: all cores).</source>
+        <translation>平行執行的試驗數（預設：所有核心）。</translation>
+    </message>
+    <message>
+        <source>table3: comma-separated replay speeds in m/s (default 0.04,0.08,0.1,0.2,0.5,1).</source>
+        <translation>table3：以逗號分隔的重播速度，單位 m/s（預設 0.04,0.08,0.1,0.2,0.5,1）。</translation>
+    </message>
+    <message>
+        <source>list</source>
+        <translation>list</translation>
+    </message>
+    <message>
+        <source>expected one experiment name (%1)</source>
+        <translation>應指定一個實驗名稱（%1）</translation>
+    </message>
+    <message>
+        <source>unknown experiment &apos;%1&apos; (known: %2)</source>
+        <translation>未知的實驗「%1」（已知：%2）</translation>
+    </message>
+    <message>
+        <source>--speeds: expected speeds from 0.01 to 1.2 m/s separated by commas, got &apos;%1&apos;</source>
+        <translation>--speeds：應為以逗號分隔、介於 0.01 到 1.2 m/s 的速度，得到「%1」</translation>
+    </message>
+    <message>
+        <source>--out: cannot create the folder %1</source>
+        <translation>--out：無法建立資料夾 %1</translation>
+    </message>
+    <message>
+        <source>%1 done in %2 s with %3 jobs; wrote %4</source>
+        <translation>%1 以 %3 個工作在 %2 s 內完成；已寫出 %4</translation>
+    </message>
+</context>
+<context>
+    <name>Experiments</name>
+    <message>
+        <source>multi-waypoint replays of hall-rectangle, hallway-l28, hallway-l35-similar</source>
+        <translation>在 hall-rectangle、hallway-l28、hallway-l35-similar 中的多航點重播</translation>
+    </message>
+    <message>
+        <source>single-waypoint homing in homing-arena: mvh, evh, mvh-disp (30 trials)</source>
+        <translation>在 homing-arena 中的單航點歸航：mvh、evh、mvh-disp（30 次試驗）</translation>
+    </message>
+    <message>
+        <source>office-u at 4-100 cm/s: mvh against qvn (3 trials per cell)</source>
+        <translation>office-u 於 4-100 cm/s：mvh 對比 qvn（每格 3 次試驗）</translation>
+    </message>
+    <message>
+        <source>the mean |v - v&apos;| field around a waypoint (pure geometry)</source>
+        <translation>航點周圍的平均 |v - v&apos;| 場（純幾何）</translation>
+    </message>
+</context>
+<context>
+    <name>Fig6</name>
+    <message>
+        <source>Pure geometry: the paper&apos;s camera (320×240, fx = %1 px, 0.45 m above the floor), %2 random landmarks inside the waypoint&apos;s field of view 6–12 m ahead, %3 landmark set(s), the robot with the waypoint&apos;s heading at every point of a 10 m × 10 m grid in 10 cm steps.</source>
+        <translation>純幾何：論文中的相機（320×240，fx = %1 px，離地 0.45 m），在航點視野中前方 6–12 m 處隨機放置 %2 個地標，共 %3 組地標；機器人以航點的航向位於 10 m × 10 m 網格（間距 10 cm）的每一點。</translation>
+    </message>
+    <message>
+        <source>Files: fig6.csv (the field), fig6-field.png (heat map), fig6-cuts.png (the cuts, the 4 px arrival threshold dashed).</source>
+        <translation>檔案：fig6.csv（場）、fig6-field.png（熱圖）、fig6-cuts.png（剖面，虛線為 4 px 抵達門檻）。</translation>
+    </message>
+</context>
+<context>
     <name>FileSystem</name>
     <message>
         <source>it already exists</source>
@@ -1088,6 +1181,13 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>Plot</name>
+    <message>
+        <source>%1: cannot encode PNG</source>
+        <translation>%1：無法編碼 PNG</translation>
+    </message>
+</context>
+<context>
     <name>PortsCommand</name>
     <message>
         <source>List the serial ports a robot can be plugged into.</source>
@@ -1100,6 +1200,52 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>no serial ports found (pseudo-terminals from `retrace emulate` are not listed; use their /dev/pts/N path)</source>
         <translation>找不到序列埠（不會列出 `retrace emulate` 的虛擬終端機；請使用其 /dev/pts/N 路徑）</translation>
+    </message>
+</context>
+<context>
+    <name>QvnMilestones</name>
+    <message>
+        <source>teaching.qvn_segments: %1</source>
+        <translation>teaching.qvn_segments：%1</translation>
+    </message>
+    <message>
+        <source>not a JSON object (%1)</source>
+        <translation>不是 JSON 物件（%1）</translation>
+    </message>
+    <message>
+        <source>&apos;segments&apos; must be an array</source>
+        <translation>&apos;segments&apos; 必須是陣列</translation>
+    </message>
+    <message>
+        <source>segment %1: expected curvature_per_m, duration_s and features</source>
+        <translation>區段 %1：應有 curvature_per_m、duration_s 與 features</translation>
+    </message>
+    <message>
+        <source>segment %1: a feature must be [u0, v0, u1, v1]</source>
+        <translation>區段 %1：特徵必須為 [u0, v0, u1, v1]</translation>
+    </message>
+</context>
+<context>
+    <name>QvnTeach</name>
+    <message>
+        <source>%1: the world has no route to teach</source>
+        <translation>%1：世界中沒有可教導的路線</translation>
+    </message>
+    <message>
+        <source>the camera did not open: %1</source>
+        <translation>相機無法開啟：%1</translation>
+    </message>
+    <message>
+        <source>the camera gave no frame</source>
+        <translation>相機沒有提供影格</translation>
+    </message>
+    <message>
+        <source>teaching stopped: %1</source>
+        <translation>教導已停止：%1</translation>
+    </message>
+    <message>
+        <source>teaching did not finish within %1 s of simulated time</source>
+        <translation>教導未在模擬時間 %1 s 內完成</translation>
     </message>
 </context>
 <context>
@@ -1200,16 +1346,8 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>路線</translation>
     </message>
     <message>
-        <source>mvh (default) or mvh-disp.</source>
-        <translation>mvh（預設）或 mvh-disp。</translation>
-    </message>
-    <message>
         <source>method</source>
         <translation>方法</translation>
-    </message>
-    <message>
-        <source>Maximal replay speed (default 0.5).</source>
-        <translation>最大重播速度（預設 0.5）。</translation>
     </message>
     <message>
         <source>m/s</source>
@@ -1240,20 +1378,12 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>資料夾</translation>
     </message>
     <message>
-        <source>Set an MVH parameter, e.g. arrival_dv_px=4 (repeatable).</source>
-        <translation>設定一個 MVH 參數，例如 arrival_dv_px=4（可重複）。</translation>
-    </message>
-    <message>
         <source>name=value</source>
         <translation>名稱=值</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
         <translation>非預期的引數「%1」</translation>
-    </message>
-    <message>
-        <source>--method: expected mvh or mvh-disp, got &apos;%1&apos;</source>
-        <translation>--method：應為 mvh 或 mvh-disp，得到「%1」</translation>
     </message>
     <message>
         <source>--param: %1</source>
@@ -1314,6 +1444,65 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>warning: the recording stopped: %1</source>
         <translation>警告：錄製已停止：%1</translation>
+    </message>
+    <message>
+        <source>mvh (default), mvh-disp, evh or qvn (qvn needs a route taught with --method qvn).</source>
+        <translation>mvh（預設）、mvh-disp、evh 或 qvn（qvn 需要以 --method qvn 教導的路線）。</translation>
+    </message>
+    <message>
+        <source>Maximal replay speed of mvh, mvh-disp and evh (default 0.5, 0.5, 0.3); the fixed speed of qvn (default 0.1).</source>
+        <translation>mvh、mvh-disp 與 evh 的最大重播速度（預設 0.5、0.5、0.3）；qvn 的固定速度（預設 0.1）。</translation>
+    </message>
+    <message>
+        <source>Set a parameter of the method, e.g. arrival_dv_px=4 (repeatable).</source>
+        <translation>設定方法的一個參數，例如 arrival_dv_px=4（可重複）。</translation>
+    </message>
+    <message>
+        <source>--method: expected one of %1, got &apos;%2&apos;</source>
+        <translation>--method：應為 %1 之一，得到「%2」</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>ReplayMethod</name>
+    <message>
+        <source>MVH: multi-waypoint visual homing (the paper)</source>
+        <translation>MVH：多航點視覺歸航（本論文）</translation>
+    </message>
+    <message>
+        <source>MVH with arrival by mean sqrt(du²+dv²) (the paper&apos;s ablation)</source>
+        <translation>以 sqrt(du²+dv²) 平均值判定抵達的 MVH（論文的消融實驗）</translation>
+    </message>
+    <message>
+        <source>EVH: epipole-based visual homing (baseline)</source>
+        <translation>EVH：基於對極點的視覺歸航（基準方法）</translation>
+    </message>
+    <message>
+        <source>QVN: qualitative visual navigation, funnel lanes (baseline; needs a QVN route)</source>
+        <translation>QVN：定性視覺導航，漏斗車道（基準方法；需要 QVN 路線）</translation>
+    </message>
+    <message>
+        <source>%1: the route was taught for QVN; teach it for MVH</source>
+        <translation>%1：此路線是為 QVN 教導的；請為 MVH 教導</translation>
+    </message>
+    <message>
+        <source>evh: the route was taught for QVN; teach it for MVH</source>
+        <translation>evh：此路線是為 QVN 教導的；請為 MVH 教導</translation>
+    </message>
+    <message>
+        <source>qvn: the route has no QVN milestones; teach it with &apos;retrace teach --method qvn&apos;</source>
+        <translation>qvn：路線沒有 QVN 里程碑；請以「retrace teach --method qvn」教導</translation>
+    </message>
+    <message>
+        <source>qvn: %1 milestone segments for %2 milestones</source>
+        <translation>qvn：%2 個里程碑有 %1 個里程碑區段</translation>
+    </message>
+    <message>
+        <source>unknown method &apos;%1&apos; (known: %2)</source>
+        <translation>未知的方法「%1」（已知：%2）</translation>
     </message>
 </context>
 <context>
@@ -1943,6 +2132,43 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>Table1</name>
+    <message>
+        <source>MVH, taught by the scripted operator at 10 cm/s and 4°/s, replayed from the teaching start at up to 0.5 m/s; %1 trial(s) per route, seed %2. Largest waypoint error: the largest |lateral| or |forward| error over all waypoints.</source>
+        <translation>MVH，由腳本操作員以 10 cm/s 與 4°/s 教導，從教導起點以最高 0.5 m/s 重播；每條路線 %1 次試驗，種子 %2。最大航點誤差：所有航點中最大的 |橫向| 或 |前向| 誤差。</translation>
+    </message>
+</context>
+<context>
+    <name>Table2</name>
+    <message>
+        <source>the taught route has no waypoint</source>
+        <translation>教導的路線沒有航點</translation>
+    </message>
+    <message>
+        <source>%1 trials, seed %2. Start: lateral offset within ±0.5 m, forward 1.0–2.0 m behind the waypoint, heading within ±15°, a new scene seed per trial. Success: the replay finished and the final position is within 17 cm. Means of |error| over the successful trials.</source>
+        <translation>%1 次試驗，種子 %2。起點：橫向偏移 ±0.5 m 以內，位於航點後方 1.0–2.0 m，航向 ±15° 以內，每次試驗使用新的場景種子。成功：重播完成且最終位置在 17 cm 以內。成功試驗的 |誤差| 平均值。</translation>
+    </message>
+    <message>
+        <source>Per-trial results are in table2.json; the plot is table2-errors.png.</source>
+        <translation>各次試驗的結果在 table2.json；圖表為 table2-errors.png。</translation>
+    </message>
+</context>
+<context>
+    <name>Table3</name>
+    <message>
+        <source>teaching failed: %1</source>
+        <translation>教導失敗：%1</translation>
+    </message>
+    <message>
+        <source>MVH route %1 m (%2 waypoints), QVN route %3 m (%4 milestones, corners rounded on %5 m). %6 trials per cell, seed %7, start offsets within ±5 cm and ±2°. MVH takes the speed as its maximum, QVN as its fixed speed. Errors at the final waypoint, in its frame; failures: the replay did not finish or ended more than 17 cm away.</source>
+        <translation>MVH 路線 %1 m（%2 個航點），QVN 路線 %3 m（%4 個里程碑，轉角以 %5 m 圓化）。每格 %6 次試驗，種子 %7，起點偏移在 ±5 cm 與 ±2° 以內。MVH 將速度視為上限，QVN 視為固定速度。誤差為最終航點處、在其座標系中的誤差；失敗：重播未完成，或結束時相距超過 17 cm。</translation>
+    </message>
+    <message>
+        <source>Per-trial results and failure reasons are in table3.json.</source>
+        <translation>各次試驗的結果與失敗原因在 table3.json。</translation>
+    </message>
+</context>
+<context>
     <name>TeachCommand</name>
     <message>
         <source>Teach a simulated world&apos;s route with the scripted operator and save it.</source>
@@ -2016,6 +2242,18 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>saved %1</source>
         <translation>已儲存 %1</translation>
     </message>
+    <message>
+        <source>mvh (default: waypoints for mvh, mvh-disp and evh) or qvn (milestones every 0.8 s with KLT corners, corners rounded).</source>
+        <translation>mvh（預設：供 mvh、mvh-disp 與 evh 使用的航點）或 qvn（每 0.8 s 一個里程碑，使用 KLT 角點，轉角圓化）。</translation>
+    </message>
+    <message>
+        <source>method</source>
+        <translation>方法</translation>
+    </message>
+    <message>
+        <source>--method: expected mvh or qvn, got &apos;%1&apos;</source>
+        <translation>--method：應為 mvh 或 qvn，得到「%1」</translation>
+    </message>
 </context>
 <context>
     <name>TelemetryCsv</name>
@@ -2045,6 +2283,21 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>%1: cannot read the image</source>
         <translation>%1：無法讀取影像</translation>
+    </message>
+</context>
+<context>
+    <name>TrialPool</name>
+    <message>
+        <source>elapsed %1</source>
+        <translation>已用時間 %1</translation>
+    </message>
+    <message>
+        <source>ETA %1</source>
+        <translation>預估剩餘 %1</translation>
+    </message>
+    <message>
+        <source>%1: %2/%3 trials done, %4 elapsed</source>
+        <translation>%1：已完成 %2/%3 次試驗，已用時間 %4</translation>
     </message>
 </context>
 <context>

@@ -14,18 +14,22 @@ QStringList experimentNames() {
 }
 
 QString experimentDescription(const QString& name) {
-  const auto tr = [](const char* s) { return QCoreApplication::translate("Experiments", s); };
   if (name == QLatin1String("table1")) {
-    return tr("multi-waypoint replays of hall-rectangle, hallway-l28, hallway-l35-similar");
+    return QCoreApplication::translate(
+        "Experiments",
+        "multi-waypoint replays of hall-rectangle, hallway-l28, hallway-l35-similar");
   }
   if (name == QLatin1String("table2")) {
-    return tr("single-waypoint homing in homing-arena: mvh, evh, mvh-disp (30 trials)");
+    return QCoreApplication::translate(
+        "Experiments", "single-waypoint homing in homing-arena: mvh, evh, mvh-disp (30 trials)");
   }
   if (name == QLatin1String("table3")) {
-    return tr("office-u at 4-100 cm/s: mvh against qvn (3 trials per cell)");
+    return QCoreApplication::translate(
+        "Experiments", "office-u at 4-100 cm/s: mvh against qvn (3 trials per cell)");
   }
   if (name == QLatin1String("fig6")) {
-    return tr("the mean |v - v'| field around a waypoint (pure geometry)");
+    return QCoreApplication::translate("Experiments",
+                                       "the mean |v - v'| field around a waypoint (pure geometry)");
   }
   return {};
 }

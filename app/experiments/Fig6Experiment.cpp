@@ -17,7 +17,10 @@
 namespace retrace::app {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("Fig6", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(Fig6)
+};
 
 struct Landmark {
   double x, y, z;  ///< world: x right, y up from the floor, z forward of the waypoint
@@ -177,10 +180,11 @@ ExperimentResult runFig6(const ExperimentOptions& options) {
   QString md;
   QTextStream m(&md);
   m << "# Fig. 6: the mean |v − v'| field around a waypoint\n\n"
-    << tr("Pure geometry: the paper's camera (320×240, fx = %1 px, 0.45 m above the floor), %2 "
-          "random landmarks inside the waypoint's field of view 6–12 m ahead, %3 landmark "
-          "set(s), the robot with the waypoint's heading at every point of a 10 m × 10 m grid in "
-          "10 cm steps.")
+    << Tr::tr(
+           "Pure geometry: the paper's camera (320×240, fx = %1 px, 0.45 m above the floor), %2 "
+           "random landmarks inside the waypoint's field of view 6–12 m ahead, %3 landmark "
+           "set(s), the robot with the waypoint's heading at every point of a 10 m × 10 m grid in "
+           "10 cm steps.")
            .arg(camera.fx_px, 0, 'f', 1)
            .arg(kLandmarks)
            .arg(sets)
@@ -192,8 +196,9 @@ ExperimentResult runFig6(const ExperimentOptions& options) {
     << " px | small: Δv grows slowly sideways |\n"
     << "| 1 m ahead | " << QString::number(forwardAt1m, 'f', 2)
     << " px | larger: Δv grows with the forward offset |\n\n"
-    << tr("Files: fig6.csv (the field), fig6-field.png (heat map), fig6-cuts.png (the cuts, "
-          "the 4 px arrival threshold dashed).")
+    << Tr::tr(
+           "Files: fig6.csv (the field), fig6-field.png (heat map), fig6-cuts.png (the cuts, "
+           "the 4 px arrival threshold dashed).")
     << "\n";
   const QString jsonPath = dir.filePath("fig6.json"), mdPath = dir.filePath("fig6.md"),
                 csvPath = dir.filePath("fig6.csv"), heatPath = dir.filePath("fig6-field.png"),

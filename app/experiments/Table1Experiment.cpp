@@ -16,7 +16,10 @@
 namespace retrace::app {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("Table1", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(Table1)
+};
 
 struct Table1World {
   const char* world;
@@ -81,9 +84,10 @@ ExperimentResult runTable1(const ExperimentOptions& options) {
   QString md;
   QTextStream m(&md);
   m << "# Table I: multi-waypoint replays\n\n"
-    << tr("MVH, taught by the scripted operator at 10 cm/s and 4°/s, replayed from the teaching "
-          "start at up to 0.5 m/s; %1 trial(s) per route, seed %2. Largest waypoint error: the "
-          "largest |lateral| or |forward| error over all waypoints.")
+    << Tr::tr(
+           "MVH, taught by the scripted operator at 10 cm/s and 4°/s, replayed from the teaching "
+           "start at up to 0.5 m/s; %1 trial(s) per route, seed %2. Largest waypoint error: the "
+           "largest |lateral| or |forward| error over all waypoints.")
            .arg(perWorld)
            .arg(options.seed)
     << "\n\n| world | shape | length (m) | waypoints | runtime (s) | largest waypoint error (cm) "

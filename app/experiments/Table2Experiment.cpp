@@ -14,7 +14,10 @@
 namespace retrace::app {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("Table2", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(Table2)
+};
 
 const QStringList kMethods = {"mvh", "evh", "mvh-disp"};
 
@@ -64,7 +67,7 @@ ExperimentResult runTable2(const ExperimentOptions& options) {
     teach.timing = paperPlatformTiming("mvh");
     const auto route = sim::runSimTeach(world, teach, QStringLiteral("arena"), &run.teachError);
     if (!route || route->waypoints.empty() || !route->waypoints.back().groundTruth) {
-      if (run.teachError.isEmpty()) run.teachError = tr("the taught route has no waypoint");
+      if (run.teachError.isEmpty()) run.teachError = Tr::tr("the taught route has no waypoint");
       return;
     }
     run.taught = true;
@@ -85,10 +88,11 @@ ExperimentResult runTable2(const ExperimentOptions& options) {
   QString md;
   QTextStream m(&md);
   m << "# Table II: single-waypoint homing (homing-arena)\n\n"
-    << tr("%1 trials, seed %2. Start: lateral offset within ±0.5 m, forward 1.0–2.0 m behind the "
-          "waypoint, heading within ±15°, a new scene seed per trial. Success: the replay "
-          "finished and the final position is within 17 cm. Means of |error| over the "
-          "successful trials.")
+    << Tr::tr(
+           "%1 trials, seed %2. Start: lateral offset within ±0.5 m, forward 1.0–2.0 m behind the "
+           "waypoint, heading within ±15°, a new scene seed per trial. Success: the replay "
+           "finished and the final position is within 17 cm. Means of |error| over the "
+           "successful trials.")
            .arg(trials)
            .arg(options.seed)
     << "\n\n| method | trials | success rate | mean lateral error (cm) | mean forward error (cm) | "
@@ -174,7 +178,8 @@ ExperimentResult runTable2(const ExperimentOptions& options) {
                          {"rows", rows},
                          {"trials", trialRows},
                          {"paper", paperTable2()}};
-  m << "\n" << tr("Per-trial results are in table2.json; the plot is table2-errors.png.") << "\n";
+  m << "\n"
+    << Tr::tr("Per-trial results are in table2.json; the plot is table2-errors.png.") << "\n";
 
   const QDir dir(options.outDir);
   const QString jsonPath = dir.filePath("table2.json"), mdPath = dir.filePath("table2.md"),

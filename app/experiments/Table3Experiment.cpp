@@ -16,7 +16,10 @@
 namespace retrace::app {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("Table3", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(Table3)
+};
 
 struct PaperCell {
   const char* method;
@@ -101,7 +104,7 @@ ExperimentResult runTable3(const ExperimentOptions& options) {
       qvnRoute = sim::runQvnTeach(*world, qvnTeach, QStringLiteral("office-qvn"), &qvnError);
   });
   if (!mvhRoute || !qvnRoute) {
-    result.error = tr("teaching failed: %1").arg(!mvhRoute ? mvhError : qvnError);
+    result.error = Tr::tr("teaching failed: %1").arg(!mvhRoute ? mvhError : qvnError);
     return result;
   }
 
@@ -135,10 +138,11 @@ ExperimentResult runTable3(const ExperimentOptions& options) {
   QString md;
   QTextStream m(&md);
   m << "# Table III: MVH against QVN in office-u\n\n"
-    << tr("MVH route %1 m (%2 waypoints), QVN route %3 m (%4 milestones, corners rounded on "
-          "%5 m). %6 trials per cell, seed %7, start offsets within ±5 cm and ±2°. MVH takes the "
-          "speed as its maximum, QVN as its fixed speed. Errors at the final waypoint, in its "
-          "frame; failures: the replay did not finish or ended more than 17 cm away.")
+    << Tr::tr(
+           "MVH route %1 m (%2 waypoints), QVN route %3 m (%4 milestones, corners rounded on "
+           "%5 m). %6 trials per cell, seed %7, start offsets within ±5 cm and ±2°. MVH takes the "
+           "speed as its maximum, QVN as its fixed speed. Errors at the final waypoint, in its "
+           "frame; failures: the replay did not finish or ended more than 17 cm away.")
            .arg(mvhRoute->taughtLength_m(), 0, 'f', 2)
            .arg(mvhRoute->waypoints.size())
            .arg(qvnRoute->taughtLength_m(), 0, 'f', 2)
@@ -216,7 +220,7 @@ ExperimentResult runTable3(const ExperimentOptions& options) {
                          {"rows", rows},
                          {"trials", trialRows},
                          {"paper", paperTable3()}};
-  m << "\n" << tr("Per-trial results and failure reasons are in table3.json.") << "\n";
+  m << "\n" << Tr::tr("Per-trial results and failure reasons are in table3.json.") << "\n";
   const QDir dir(options.outDir);
   const QString jsonPath = dir.filePath("table3.json"), mdPath = dir.filePath("table3.md"),
                 pngPath = dir.filePath("table3-runtime.png");

@@ -12,7 +12,10 @@
 namespace retrace::app {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("TrialPool", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(TrialPool)
+};
 
 QString duration(double s) {
   const int total = int(s + 0.5);
@@ -66,18 +69,18 @@ void TrialPool::run(const QString& title, int count, const std::function<void(in
       const int filled = width * done / count;
       progress_ << '\r' << title << " [" << QString(filled, QLatin1Char('#'))
                 << QString(width - filled, QLatin1Char('.')) << "] " << done << '/' << count << "  "
-                << tr("elapsed %1").arg(duration(elapsed));
-      if (done > 0 && done < count) progress_ << "  " << tr("ETA %1").arg(duration(eta));
+                << Tr::tr("elapsed %1").arg(duration(elapsed));
+      if (done > 0 && done < count) progress_ << "  " << Tr::tr("ETA %1").arg(duration(eta));
       progress_ << "   ";
       if (done == count) progress_ << '\n';
       progress_.flush();
     } else if (done != reported) {
-      progress_ << tr("%1: %2/%3 trials done, %4 elapsed")
+      progress_ << Tr::tr("%1: %2/%3 trials done, %4 elapsed")
                        .arg(title)
                        .arg(done)
                        .arg(count)
                        .arg(duration(elapsed));
-      if (done > 0 && done < count) progress_ << ", " << tr("ETA %1").arg(duration(eta));
+      if (done > 0 && done < count) progress_ << ", " << Tr::tr("ETA %1").arg(duration(eta));
       progress_ << Qt::endl;
       reported = done;
     }

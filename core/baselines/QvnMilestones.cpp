@@ -9,7 +9,10 @@
 namespace retrace::baselines {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("QvnMilestones", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(QvnMilestones)
+};
 double rounded(double v) { return std::round(v * 100.0) / 100.0; }
 }  // namespace
 
@@ -31,21 +34,22 @@ QString QvnMilestones::toJsonText() const {
 
 std::optional<QvnMilestones> QvnMilestones::fromJsonText(const QString& text, QString* error) {
   const auto fail = [&](const QString& why) -> std::optional<QvnMilestones> {
-    if (error) *error = tr("teaching.qvn_segments: %1").arg(why);
+    if (error) *error = Tr::tr("teaching.qvn_segments: %1").arg(why);
     return std::nullopt;
   };
   QJsonParseError parseError;
   const QJsonDocument doc = QJsonDocument::fromJson(text.toUtf8(), &parseError);
-  if (!doc.isObject()) return fail(tr("not a JSON object (%1)").arg(parseError.errorString()));
+  if (!doc.isObject()) return fail(Tr::tr("not a JSON object (%1)").arg(parseError.errorString()));
   const QJsonValue segments = doc.object().value("segments");
-  if (!segments.isArray()) return fail(tr("'segments' must be an array"));
+  if (!segments.isArray()) return fail(Tr::tr("'segments' must be an array"));
   QvnMilestones m;
   int index = 0;
   for (const QJsonValue& v : segments.toArray()) {
     const QJsonObject o = v.toObject();
     if (!v.isObject() || !o.value("features").isArray() || !o.value("curvature_per_m").isDouble() ||
         !o.value("duration_s").isDouble()) {
-      return fail(tr("segment %1: expected curvature_per_m, duration_s and features").arg(index));
+      return fail(
+          Tr::tr("segment %1: expected curvature_per_m, duration_s and features").arg(index));
     }
     QvnSegment s;
     s.curvature_per_m = o.value("curvature_per_m").toDouble();
@@ -53,7 +57,7 @@ std::optional<QvnMilestones> QvnMilestones::fromJsonText(const QString& text, QS
     for (const QJsonValue& f : o.value("features").toArray()) {
       const QJsonArray a = f.toArray();
       if (a.size() != 4)
-        return fail(tr("segment %1: a feature must be [u0, v0, u1, v1]").arg(index));
+        return fail(Tr::tr("segment %1: a feature must be [u0, v0, u1, v1]").arg(index));
       s.start_px.emplace_back(float(a[0].toDouble()), float(a[1].toDouble()));
       s.end_px.emplace_back(float(a[2].toDouble()), float(a[3].toDouble()));
     }

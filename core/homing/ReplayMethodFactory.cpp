@@ -10,7 +10,10 @@
 namespace retrace::homing {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("ReplayMethod", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(ReplayMethod)
+};
 }  // namespace
 
 QStringList replayMethodNames() {
@@ -19,13 +22,13 @@ QStringList replayMethodNames() {
 }
 
 QString replayMethodDescription(const QString& name) {
-  if (name == QLatin1String("mvh")) return tr("MVH: multi-waypoint visual homing (the paper)");
+  if (name == QLatin1String("mvh")) return Tr::tr("MVH: multi-waypoint visual homing (the paper)");
   if (name == QLatin1String("mvh-disp")) {
-    return tr("MVH with arrival by mean sqrt(du²+dv²) (the paper's ablation)");
+    return Tr::tr("MVH with arrival by mean sqrt(du²+dv²) (the paper's ablation)");
   }
-  if (name == QLatin1String("evh")) return tr("EVH: epipole-based visual homing (baseline)");
+  if (name == QLatin1String("evh")) return Tr::tr("EVH: epipole-based visual homing (baseline)");
   if (name == QLatin1String("qvn")) {
-    return tr("QVN: qualitative visual navigation, funnel lanes (baseline; needs a QVN route)");
+    return Tr::tr("QVN: qualitative visual navigation, funnel lanes (baseline; needs a QVN route)");
   }
   return {};
 }
@@ -41,7 +44,8 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
   };
   const bool qvnRoute = route.teaching.value("method").toString() == QLatin1String("qvn");
   if (name == QLatin1String("mvh") || name == QLatin1String("mvh-disp")) {
-    if (qvnRoute) return fail(tr("%1: the route was taught for QVN; teach it for MVH").arg(name));
+    if (qvnRoute)
+      return fail(Tr::tr("%1: the route was taught for QVN; teach it for MVH").arg(name));
     HomingEngineSettings engine = settings.engine;
     if (name == QLatin1String("mvh-disp")) engine.mvh.arrival_signal = ArrivalSignal::MeanAbsDuv;
     if (settings.speed_mps > 0) engine.mvh.max_speed_mps = settings.speed_mps;
@@ -54,7 +58,7 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
     return std::make_unique<MvhReplayMethod>(name, route, std::move(engine), settings.references);
   }
   if (name == QLatin1String("evh")) {
-    if (qvnRoute) return fail(tr("evh: the route was taught for QVN; teach it for MVH"));
+    if (qvnRoute) return fail(Tr::tr("evh: the route was taught for QVN; teach it for MVH"));
     baselines::EvhParameters p = settings.evh;
     if (settings.speed_mps > 0) p.max_speed_mps = settings.speed_mps;
     return std::make_unique<baselines::EvhReplayMethod>(route, p, settings.engine.vision);
@@ -62,15 +66,15 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
   if (name == QLatin1String("qvn")) {
     if (!qvnRoute || !route.teaching.contains("qvn_segments")) {
       return fail(
-          tr("qvn: the route has no QVN milestones; teach it with "
-             "'retrace teach --method qvn'"));
+          Tr::tr("qvn: the route has no QVN milestones; teach it with "
+                 "'retrace teach --method qvn'"));
     }
     QString why;
     auto milestones = baselines::QvnMilestones::fromJsonText(
         route.teaching.value("qvn_segments").toString(), &why);
     if (!milestones) return fail(why);
     if (milestones->segments.size() + 1 != route.waypoints.size()) {
-      return fail(tr("qvn: %1 milestone segments for %2 milestones")
+      return fail(Tr::tr("qvn: %1 milestone segments for %2 milestones")
                       .arg(milestones->segments.size())
                       .arg(route.waypoints.size()));
     }
@@ -78,7 +82,7 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
     if (settings.speed_mps > 0) p.speed_mps = settings.speed_mps;
     return std::make_unique<baselines::QvnReplayMethod>(route, std::move(*milestones), p);
   }
-  return fail(tr("unknown method '%1' (known: %2)")
+  return fail(Tr::tr("unknown method '%1' (known: %2)")
                   .arg(name, replayMethodNames().join(QStringLiteral(", "))));
 }
 

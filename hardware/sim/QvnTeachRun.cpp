@@ -15,7 +15,10 @@ namespace retrace::sim {
 namespace {
 constexpr double kRad = std::numbers::pi / 180.0;
 
-QString tr(const char* text) { return QCoreApplication::translate("QvnTeach", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(QvnTeach)
+};
 
 double bearingDeg(const Vec2& from, const Vec2& to) {
   return std::atan2(to.x - from.x, to.z - from.z) / kRad;  // heading 0 faces +z, > 0 right
@@ -89,7 +92,7 @@ std::optional<route::Route> runQvnTeach(const World& world, const QvnTeachSettin
     return std::nullopt;
   };
   if (!world.route || world.route->waypoints.empty()) {
-    return fail(tr("%1: the world has no route to teach").arg(world.sourcePath));
+    return fail(Tr::tr("%1: the world has no route to teach").arg(world.sourcePath));
   }
   SimRobotSettings robotSettings;
   robotSettings.odometry_seed = settings.seed;
@@ -101,7 +104,8 @@ std::optional<route::Route> runQvnTeach(const World& world, const QvnTeachSettin
                                             [&robot] { return robot.groundTruth(); }));
   hw::Camera& camera = *sim.camera();
   QString cameraError;
-  if (!camera.open(&cameraError)) return fail(tr("the camera did not open: %1").arg(cameraError));
+  if (!camera.open(&cameraError))
+    return fail(Tr::tr("the camera did not open: %1").arg(cameraError));
 
   baselines::QvnTeacher teacher(settings.qvn, camera.model(), routeName);
   ArcOperator person(*world.route, settings.qvn);
@@ -113,7 +117,7 @@ std::optional<route::Route> runQvnTeach(const World& world, const QvnTeachSettin
   while (sim.time_s() < timeout_s) {
     const double t = sim.time_s();
     const auto frame = camera.grab();
-    if (!frame) return fail(tr("the camera gave no frame"));
+    if (!frame) return fail(Tr::tr("the camera gave no frame"));
     const Pose2D truth = robot.groundTruth();
     const Pose2D odometry = robot.odometry().pose;
     double v = 0, w = 0;
@@ -129,14 +133,14 @@ std::optional<route::Route> runQvnTeach(const World& world, const QvnTeachSettin
       teacher.onFrame(frame->image, t, odometry, truth);
     }
     if (robot.status().fault != hw::RobotFault::None) {
-      return fail(tr("teaching stopped: %1").arg(robot.status().faultMessage));
+      return fail(Tr::tr("teaching stopped: %1").arg(robot.status().faultMessage));
     }
     robot.command(v, w);
     sim.runUntil(t + period);
   }
   route::Route route = teacher.route();
   if (route.waypoints.empty() || route.waypoints.back().kind != route::WaypointKind::Final) {
-    return fail(tr("teaching did not finish within %1 s of simulated time").arg(timeout_s));
+    return fail(Tr::tr("teaching did not finish within %1 s of simulated time").arg(timeout_s));
   }
   route.world = world.sourcePath;
   route.teaching.insert("speed_mps", settings.qvn.teach_speed_mps);
