@@ -12,7 +12,7 @@ packages=(
   libeigen3-dev
   libsdl2-dev
   clang-format
-  fonts-dejavu-core
+  fonts-dejavu-core fonts-wqy-microhei
 )
 
 missing=()
