@@ -241,6 +241,45 @@
     </message>
 </context>
 <context>
+    <name>CalibrationLauncher</name>
+    <message>
+        <source>Calibrate a camera</source>
+        <translation>Eine Kamera kalibrieren</translation>
+    </message>
+    <message>
+        <source>device:0, file:clip.avi or images:DIR</source>
+        <translation>device:0, file:clip.avi oder images:DIR</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Camera:</source>
+        <translation>Kamera:</translation>
+    </message>
+    <message>
+        <source>Inner corners per row:</source>
+        <translation>Innere Ecken pro Zeile:</translation>
+    </message>
+    <message>
+        <source>Inner corners per column:</source>
+        <translation>Innere Ecken pro Spalte:</translation>
+    </message>
+    <message>
+        <source>Square size:</source>
+        <translation>Feldgröße:</translation>
+    </message>
+    <message>
+        <source>Choose a real camera: the simulator&apos;s camera is ideal already.</source>
+        <translation>Eine echte Kamera wählen: die Kamera des Simulators ist bereits ideal.</translation>
+    </message>
+    <message>
+        <source>The camera could not be opened: %1</source>
+        <translation>Die Kamera ließ sich nicht öffnen: %1</translation>
+    </message>
+</context>
+<context>
     <name>CameraFactory</name>
     <message>
         <source>%1: &apos;%2&apos; must be a positive number</source>
@@ -1465,6 +1504,13 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message numerus="yes">
+        <source>extracted the features of %n reference image(s) into the route&apos;s feature cache</source>
+        <translation>
+            <numerusform>Merkmale von %n Referenzbild in den Merkmalscache der Route extrahiert</numerusform>
+            <numerusform>Merkmale von %n Referenzbildern in den Merkmalscache der Route extrahiert</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ReplayMethod</name>
@@ -1503,6 +1549,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>unknown method &apos;%1&apos; (known: %2)</source>
         <translation>unbekannte Methode &apos;%1&apos; (bekannt: %2)</translation>
+    </message>
+    <message>
+        <source>%1: %2 reference feature sets for %3 waypoints</source>
+        <translation>%1: %2 Referenz-Merkmalssätze für %3 Wegpunkte</translation>
     </message>
 </context>
 <context>
@@ -3109,6 +3159,18 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     <message>
         <source>Save the route as</source>
         <translation>Route speichern unter</translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>E&amp;xtras</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate camera…</source>
+        <translation>Kamera &amp;kalibrieren…</translation>
+    </message>
+    <message>
+        <source>Camera calibrated: %1</source>
+        <translation>Kamera kalibriert: %1</translation>
     </message>
 </context>
 <context>

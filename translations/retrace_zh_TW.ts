@@ -241,6 +241,45 @@
     </message>
 </context>
 <context>
+    <name>CalibrationLauncher</name>
+    <message>
+        <source>Calibrate a camera</source>
+        <translation>校正相機</translation>
+    </message>
+    <message>
+        <source>device:0, file:clip.avi or images:DIR</source>
+        <translation>device:0、file:clip.avi 或 images:DIR</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Camera:</source>
+        <translation>相機：</translation>
+    </message>
+    <message>
+        <source>Inner corners per row:</source>
+        <translation>每列內角點數：</translation>
+    </message>
+    <message>
+        <source>Inner corners per column:</source>
+        <translation>每欄內角點數：</translation>
+    </message>
+    <message>
+        <source>Square size:</source>
+        <translation>方格大小：</translation>
+    </message>
+    <message>
+        <source>Choose a real camera: the simulator&apos;s camera is ideal already.</source>
+        <translation>請選擇實體相機：模擬器的相機本來就是理想的。</translation>
+    </message>
+    <message>
+        <source>The camera could not be opened: %1</source>
+        <translation>無法開啟相機：%1</translation>
+    </message>
+</context>
+<context>
     <name>CameraFactory</name>
     <message>
         <source>%1: &apos;%2&apos; must be a positive number</source>
@@ -1465,6 +1504,12 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
+    <message numerus="yes">
+        <source>extracted the features of %n reference image(s) into the route&apos;s feature cache</source>
+        <translation>
+            <numerusform>已將 %n 張參考影像的特徵擷取到路線的特徵快取</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ReplayMethod</name>
@@ -1503,6 +1548,10 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>unknown method &apos;%1&apos; (known: %2)</source>
         <translation>未知的方法「%1」（已知：%2）</translation>
+    </message>
+    <message>
+        <source>%1: %2 reference feature sets for %3 waypoints</source>
+        <translation>%1：%3 個航點有 %2 組參考特徵</translation>
     </message>
 </context>
 <context>
@@ -3104,6 +3153,18 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     <message>
         <source>Save the route as</source>
         <translation>路線另存為</translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>工具(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate camera…</source>
+        <translation>校正相機(&amp;C)…</translation>
+    </message>
+    <message>
+        <source>Camera calibrated: %1</source>
+        <translation>相機已校正：%1</translation>
     </message>
 </context>
 <context>

@@ -50,7 +50,7 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
     if (name == QLatin1String("mvh-disp")) engine.mvh.arrival_signal = ArrivalSignal::MeanAbsDuv;
     if (settings.speed_mps > 0) engine.mvh.max_speed_mps = settings.speed_mps;
     if (!settings.references.empty() && settings.references.size() != route.waypoints.size()) {
-      return fail(tr("%1: %2 reference feature sets for %3 waypoints")
+      return fail(Tr::tr("%1: %2 reference feature sets for %3 waypoints")
                       .arg(name)
                       .arg(settings.references.size())
                       .arg(route.waypoints.size()));

@@ -18,16 +18,19 @@
 namespace retrace::ui {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("CalibrationLauncher", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(CalibrationLauncher)
+};
 }  // namespace
 
 QString runCalibrationWizard(QWidget* parent, const QString& cameraUri) {
   QDialog ask(parent);
-  ask.setWindowTitle(tr("Calibrate a camera"));
+  ask.setWindowTitle(Tr::tr("Calibrate a camera"));
   auto* form = new QFormLayout(&ask);
   auto* uri = new QLineEdit(cameraUri.startsWith(QLatin1String("sim:")) ? QString() : cameraUri);
   uri->setObjectName(QStringLiteral("calibrationCameraUri"));
-  uri->setPlaceholderText(tr("device:0, file:clip.avi or images:DIR"));
+  uri->setPlaceholderText(Tr::tr("device:0, file:clip.avi or images:DIR"));
   auto* columns = new QSpinBox;
   columns->setRange(2, 50);
   columns->setValue(9);
@@ -38,11 +41,11 @@ QString runCalibrationWizard(QWidget* parent, const QString& cameraUri) {
   square->setRange(1.0, 500.0);
   square->setDecimals(1);
   square->setValue(25.0);
-  square->setSuffix(tr(" mm"));
-  form->addRow(tr("Camera:"), uri);
-  form->addRow(tr("Inner corners per row:"), columns);
-  form->addRow(tr("Inner corners per column:"), rows);
-  form->addRow(tr("Square size:"), square);
+  square->setSuffix(Tr::tr(" mm"));
+  form->addRow(Tr::tr("Camera:"), uri);
+  form->addRow(Tr::tr("Inner corners per row:"), columns);
+  form->addRow(Tr::tr("Inner corners per column:"), rows);
+  form->addRow(Tr::tr("Square size:"), square);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
   form->addRow(buttons);
   QObject::connect(buttons, &QDialogButtonBox::accepted, &ask, &QDialog::accept);
@@ -51,8 +54,8 @@ QString runCalibrationWizard(QWidget* parent, const QString& cameraUri) {
 
   const QString chosen = uri->text().trimmed();
   if (chosen.isEmpty() || chosen.startsWith(QLatin1String("sim:"))) {
-    QMessageBox::warning(parent, tr("Calibrate a camera"),
-                         tr("Choose a real camera: the simulator's camera is ideal already."));
+    QMessageBox::warning(parent, Tr::tr("Calibrate a camera"),
+                         Tr::tr("Choose a real camera: the simulator's camera is ideal already."));
     return {};
   }
   WallClock clock;
@@ -61,8 +64,8 @@ QString runCalibrationWizard(QWidget* parent, const QString& cameraUri) {
   QString error;
   std::unique_ptr<hw::Camera> camera = hw::makeCamera(chosen, context, &error);
   if (!camera || !camera->open(&error)) {
-    QMessageBox::warning(parent, tr("Calibrate a camera"),
-                         tr("The camera could not be opened: %1").arg(error));
+    QMessageBox::warning(parent, Tr::tr("Calibrate a camera"),
+                         Tr::tr("The camera could not be opened: %1").arg(error));
     return {};
   }
   calibration::ChessboardSettings board;
