@@ -2,191 +2,455 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de">
 <context>
+    <name>ArduinoRobot</name>
+    <message>
+        <source>arduino: v=%1 m/s, w=%2 deg/s needs a wheel faster than max_wheel_mps=%3; both wheels scaled down</source>
+        <translation>arduino: v=%1 m/s, w=%2 Grad/s erfordert ein Rad schneller als max_wheel_mps=%3; beide Räder herunterskaliert</translation>
+    </message>
+    <message>
+        <source>no reply within %1 ms</source>
+        <translation>keine Antwort innerhalb von %1 ms</translation>
+    </message>
+    <message>
+        <source>unexpected reply &apos;%1&apos;</source>
+        <translation>unerwartete Antwort &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the firmware answered &apos;Invalid Command&apos; (is it ros_arduino_bridge?)</source>
+        <translation>die Firmware antwortete &apos;Invalid Command&apos; (ist es ros_arduino_bridge?)</translation>
+    </message>
+    <message>
+        <source>implausible encoder jump %1 %2</source>
+        <translation>unplausibler Encodersprung %1 %2</translation>
+    </message>
+</context>
+<context>
     <name>Arguments</name>
     <message>
         <source>--%1: expected a number from %2 to %3, got &apos;%4&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--%1: erwartet wird eine Zahl von %2 bis %3, erhalten: &apos;%4&apos;</translation>
     </message>
     <message>
         <source>--%1 is required</source>
-        <translation type="unfinished"></translation>
+        <translation>--%1 ist erforderlich</translation>
+    </message>
+</context>
+<context>
+    <name>AtomicFile</name>
+    <message>
+        <source>%1: cannot be written: %2</source>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
     </message>
 </context>
 <context>
     <name>BenchCommand</name>
     <message>
         <source>ms per rendered camera frame at 320x240 and 640x480 along the route</source>
-        <translation type="unfinished"></translation>
+        <translation>ms pro gerendertem Kamerabild bei 320x240 und 640x480 entlang der Route</translation>
     </message>
     <message>
         <source>Time a part of Retrace on one thread (median and spread).</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Teil von Retrace auf einem Thread messen (Median und Streuung).</translation>
     </message>
     <message>
         <source>The world file or builtin:NAME (default: the benchmark&apos;s).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Weltdatei oder builtin:NAME (Vorgabe: die des Benchmarks).</translation>
     </message>
     <message>
         <source>Number of timed samples per configuration (default 200).</source>
-        <translation type="unfinished"></translation>
+        <translation>Anzahl gemessener Stichproben je Konfiguration (Vorgabe 200).</translation>
     </message>
     <message>
         <source>give one benchmark: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>einen Benchmark angeben: %1</translation>
     </message>
     <message>
         <source>unknown benchmark &apos;%1&apos;; the benchmarks are: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Benchmark &apos;%1&apos;; verfügbar sind: %2</translation>
     </message>
     <message>
         <source>--frames: expected a whole number, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--frames: erwartet wird eine ganze Zahl, erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--world: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--world: %1</translation>
     </message>
     <message>
         <source>benchmark %1, world %2, one thread</source>
-        <translation type="unfinished"></translation>
+        <translation>Benchmark %1, Welt %2, ein Thread</translation>
     </message>
     <message>
         <source>configuration</source>
-        <translation type="unfinished"></translation>
+        <translation>Konfiguration</translation>
     </message>
     <message>
         <source>samples</source>
-        <translation type="unfinished"></translation>
+        <translation>Proben</translation>
     </message>
     <message>
         <source>median_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>median_ms</translation>
     </message>
     <message>
         <source>p10_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>p10_ms</translation>
     </message>
     <message>
         <source>p90_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>p90_ms</translation>
     </message>
     <message>
         <source>mad_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>mad_ms</translation>
     </message>
     <message>
         <source>max_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>max_ms</translation>
     </message>
     <message>
         <source>cpu_median_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>cpu_median_ms</translation>
     </message>
     <message>
         <source>setup_ms</source>
-        <translation type="unfinished"></translation>
+        <translation>setup_ms</translation>
+    </message>
+    <message>
+        <source>ms per homing step (features, matching, geometry, decision) with SIFT and ORB at 320x240 and 640x480 along the route</source>
+        <translation>ms pro Homing-Schritt (Merkmale, Matching, Geometrie, Entscheidung) mit SIFT und ORB bei 320x240 und 640x480 entlang der Route</translation>
+    </message>
+    <message>
+        <source>--world: %1 has nothing to measure for benchmark %2 (it needs a route with a leg longer than 0.75 m)</source>
+        <translation>--world: %1 bietet für Benchmark %2 nichts zu messen (er braucht eine Route mit einem Abschnitt länger als 0,75 m)</translation>
+    </message>
+    <message>
+        <source>medians per sample:</source>
+        <translation>Mediane pro Probe:</translation>
+    </message>
+    <message>
+        <source>matches</source>
+        <translation>Matches</translation>
+    </message>
+    <message>
+        <source>inliers</source>
+        <translation>Inlier</translation>
+    </message>
+    <message>
+        <source>extract_cpu_ms</source>
+        <translation>extract_cpu_ms</translation>
+    </message>
+    <message>
+        <source>match_cpu_ms</source>
+        <translation>match_cpu_ms</translation>
+    </message>
+    <message>
+        <source>geometry_cpu_ms</source>
+        <translation>geometry_cpu_ms</translation>
+    </message>
+    <message>
+        <source>decide_cpu_ms</source>
+        <translation>decide_cpu_ms</translation>
     </message>
 </context>
 <context>
     <name>CalibrateCommand</name>
     <message>
         <source>Calibrate a camera from chessboard images and write an OpenCV calibration file.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Kamera anhand von Schachbrettbildern kalibrieren und eine OpenCV-Kalibrierdatei schreiben.</translation>
     </message>
     <message>
         <source>The chessboard images: a pattern such as &apos;DIR/left*.jpg&apos; (quote it) or a folder.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Schachbrettbilder: ein Muster wie &apos;DIR/left*.jpg&apos; (in Anführungszeichen) oder ein Ordner.</translation>
     </message>
     <message>
         <source>pattern</source>
-        <translation type="unfinished"></translation>
+        <translation>Muster</translation>
     </message>
     <message>
         <source>Inner corners of the board, COLUMNSxROWS (default 9x6).</source>
-        <translation type="unfinished"></translation>
+        <translation>Innere Ecken des Bretts, SPALTENxZEILEN (Vorgabe 9x6).</translation>
     </message>
     <message>
         <source>WxH</source>
-        <translation type="unfinished"></translation>
+        <translation>BxH</translation>
     </message>
     <message>
         <source>Side of one square in metres (default 0.025).</source>
-        <translation type="unfinished"></translation>
+        <translation>Seitenlänge eines Feldes in Metern (Vorgabe 0,025).</translation>
     </message>
     <message>
         <source>metres</source>
-        <translation type="unfinished"></translation>
+        <translation>Meter</translation>
     </message>
     <message>
         <source>Keep fx = fy (OpenCV&apos;s CALIB_FIX_ASPECT_RATIO).</source>
-        <translation type="unfinished"></translation>
+        <translation>fx = fy festhalten (CALIB_FIX_ASPECT_RATIO von OpenCV).</translation>
     </message>
     <message>
         <source>The calibration file to write (YAML).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die zu schreibende Kalibrierdatei (YAML).</translation>
     </message>
     <message>
         <source>file</source>
-        <translation type="unfinished"></translation>
+        <translation>Datei</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--board: expected inner corners as COLUMNSxROWS (e.g. 9x6), got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--board: erwartet werden innere Ecken als SPALTENxZEILEN (z. B. 9x6), erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--images: no image matches &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--images: kein Bild passt zu &apos;%1&apos;</translation>
     </message>
     <message>
         <source>board found in %1 of %2 images</source>
-        <translation type="unfinished"></translation>
+        <translation>Brett in %1 von %2 Bildern gefunden</translation>
     </message>
     <message>
         <source>  %1: no board</source>
-        <translation type="unfinished"></translation>
+        <translation>  %1: kein Brett</translation>
     </message>
     <message>
         <source>  %1: %2 px%3</source>
-        <translation type="unfinished"></translation>
+        <translation>  %1: %2 px%3</translation>
     </message>
     <message>
         <source>  (bad view: much worse than the others)</source>
-        <translation type="unfinished"></translation>
+        <translation>  (schlechte Ansicht: deutlich schlechter als die anderen)</translation>
     </message>
     <message>
         <source>image %1×%2, fx %3 px, fy %4 px, cx %5 px, cy %6 px</source>
-        <translation type="unfinished"></translation>
+        <translation>Bild %1×%2, fx %3 px, fy %4 px, cx %5 px, cy %6 px</translation>
     </message>
     <message>
         <source>distortion %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Verzeichnung %1</translation>
     </message>
     <message>
         <source>RMS reprojection error %1 px</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS-Rückprojektionsfehler %1 px</translation>
     </message>
     <message>
         <source>wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben</translation>
+    </message>
+</context>
+<context>
+    <name>CalibrationLauncher</name>
+    <message>
+        <source>Calibrate a camera</source>
+        <translation>Eine Kamera kalibrieren</translation>
+    </message>
+    <message>
+        <source>device:0, file:clip.avi or images:DIR</source>
+        <translation>device:0, file:clip.avi oder images:DIR</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Camera:</source>
+        <translation>Kamera:</translation>
+    </message>
+    <message>
+        <source>Inner corners per row:</source>
+        <translation>Innere Ecken pro Zeile:</translation>
+    </message>
+    <message>
+        <source>Inner corners per column:</source>
+        <translation>Innere Ecken pro Spalte:</translation>
+    </message>
+    <message>
+        <source>Square size:</source>
+        <translation>Feldgröße:</translation>
+    </message>
+    <message>
+        <source>Choose a real camera: the simulator&apos;s camera is ideal already.</source>
+        <translation>Eine echte Kamera wählen: die Kamera des Simulators ist bereits ideal.</translation>
+    </message>
+    <message>
+        <source>The camera could not be opened: %1</source>
+        <translation>Die Kamera ließ sich nicht öffnen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>CameraFactory</name>
+    <message>
+        <source>%1: &apos;%2&apos; must be a positive number</source>
+        <translation>%1: &apos;%2&apos; muss eine positive Zahl sein</translation>
+    </message>
+    <message>
+        <source>%1: not a camera URI (expected %2:...)</source>
+        <translation>%1: keine Kamera-URI (erwartet: %2:...)</translation>
+    </message>
+    <message>
+        <source>%1: unknown option &apos;%2&apos;</source>
+        <translation>%1: unbekannte Option &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>%1: the simulated camera needs a simulation</source>
+        <translation>%1: die simulierte Kamera braucht eine Simulation</translation>
+    </message>
+    <message>
+        <source>%1: names no %2</source>
+        <translation>%1: %2 fehlt</translation>
+    </message>
+    <message>
+        <source>device</source>
+        <translation>Gerät</translation>
+    </message>
+    <message>
+        <source>file or folder</source>
+        <translation>Datei oder Ordner</translation>
+    </message>
+    <message>
+        <source>%1: a device camera needs a clock</source>
+        <translation>%1: eine Gerätekamera braucht eine Uhr</translation>
+    </message>
+    <message>
+        <source>%1: unknown camera scheme &apos;%2&apos; (known: %3)</source>
+        <translation>%1: unbekanntes Kameraschema &apos;%2&apos; (bekannt: %3)</translation>
+    </message>
+</context>
+<context>
+    <name>CameraFile</name>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: keine solche Datei</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read</source>
+        <translation>%1: kann nicht gelesen werden</translation>
+    </message>
+    <message>
+        <source>%1: not an OpenCV calibration file (YAML, XML or JSON)</source>
+        <translation>%1: keine OpenCV-Kalibrierdatei (YAML, XML oder JSON)</translation>
+    </message>
+    <message>
+        <source>%1: not an OpenCV calibration file: %2</source>
+        <translation>%1: keine OpenCV-Kalibrierdatei: %2</translation>
+    </message>
+    <message>
+        <source>%1: the key &apos;camera_matrix&apos; is missing</source>
+        <translation>%1: der Schlüssel &apos;camera_matrix&apos; fehlt</translation>
+    </message>
+    <message>
+        <source>%1: &apos;camera_matrix&apos; must be a 3×3 matrix</source>
+        <translation>%1: &apos;camera_matrix&apos; muss eine 3×3-Matrix sein</translation>
+    </message>
+    <message>
+        <source>%1: &apos;camera_matrix&apos; must have positive focal lengths fx and fy</source>
+        <translation>%1: &apos;camera_matrix&apos; muss positive Brennweiten fx und fy haben</translation>
+    </message>
+    <message>
+        <source>%1: &apos;image_width&apos; is missing or not a positive integer</source>
+        <translation>%1: &apos;image_width&apos; fehlt oder ist keine positive ganze Zahl</translation>
+    </message>
+    <message>
+        <source>%1: &apos;image_height&apos; is missing or not a positive integer</source>
+        <translation>%1: &apos;image_height&apos; fehlt oder ist keine positive ganze Zahl</translation>
+    </message>
+    <message>
+        <source>%1: &apos;distortion_coefficients&apos; must hold 4, 5, 8, 12 or 14 values</source>
+        <translation>%1: &apos;distortion_coefficients&apos; muss 4, 5, 8, 12 oder 14 Werte enthalten</translation>
+    </message>
+    <message>
+        <source>%1: &apos;distortion_coefficients&apos; are not finite</source>
+        <translation>%1: &apos;distortion_coefficients&apos; sind nicht endlich</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>CameraMatch</name>
+    <message>
+        <source>the camera reports no image size</source>
+        <translation>die Kamera meldet keine Bildgröße</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5: the aspect ratios differ, so the images cannot be rescaled</source>
+        <translation>die Bilder der Kamera sind %1×%2, die Route &apos;%3&apos; wurde mit %4×%5 eingelernt: die Seitenverhältnisse unterscheiden sich, daher lassen sich die Bilder nicht umskalieren</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5; use a camera at the route&apos;s resolution or allow rescaling</source>
+        <translation>die Bilder der Kamera sind %1×%2, die Route &apos;%3&apos; wurde mit %4×%5 eingelernt; eine Kamera mit der Auflösung der Route verwenden oder Umskalieren erlauben</translation>
+    </message>
+    <message>
+        <source>the camera&apos;s calibration (%1) differs from the route &apos;%2&apos; (%3); use the camera the route was taught with or allow rescaling</source>
+        <translation>die Kalibrierung der Kamera (%1) weicht von der Route &apos;%2&apos; ab (%3); die Kamera verwenden, mit der die Route eingelernt wurde, oder Umskalieren erlauben</translation>
+    </message>
+</context>
+<context>
+    <name>CameraWatchdog</name>
+    <message>
+        <source>%1: reopened</source>
+        <translation>%1: wieder geöffnet</translation>
+    </message>
+    <message>
+        <source>%1: reopening failed: %2</source>
+        <translation>%1: erneutes Öffnen fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <source>camera %1 delivers again</source>
+        <translation>Kamera %1 liefert wieder</translation>
+    </message>
+    <message>
+        <source>camera %1 stopped delivering frames %2 s ago; reopening it</source>
+        <translation>Kamera %1 liefert seit %2 s keine Bilder mehr; sie wird neu geöffnet</translation>
+    </message>
+</context>
+<context>
+    <name>ChessboardCalibration</name>
+    <message>
+        <source>%1: not an 8-bit grey or colour image</source>
+        <translation>%1: kein 8-Bit-Grau- oder Farbbild</translation>
+    </message>
+    <message>
+        <source>%1: %2×%3 pixels, but the first view has %4×%5</source>
+        <translation>%1: %2×%3 Pixel, die erste Ansicht hat aber %4×%5</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read as an image</source>
+        <translation>%1: kann nicht als Bild gelesen werden</translation>
+    </message>
+    <message>
+        <source>the board was found in %1 of %2 views; at least 3 are needed</source>
+        <translation>das Brett wurde in %1 von %2 Ansichten gefunden; mindestens 3 sind nötig</translation>
+    </message>
+    <message>
+        <source>the calibration failed: %1</source>
+        <translation>die Kalibrierung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>the calibration failed: the solution is not finite</source>
+        <translation>die Kalibrierung ist fehlgeschlagen: die Lösung ist nicht endlich</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
     <name>Collision</name>
     <message>
         <source>wall %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Wand %1</translation>
     </message>
     <message>
         <source>door %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Tür %1</translation>
     </message>
     <message>
         <source>box %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Kiste %1</translation>
     </message>
 </context>
 <context>
@@ -255,655 +519,1319 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>Create2Robot</name>
+    <message>
+        <source>create2: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
+        <translation>create2: v=%1 m/s, w=%2 Grad/s erfordert ein Rad schneller als %3 mm/s; beide Räder herunterskaliert</translation>
+    </message>
+    <message>
+        <source>create2: both wheels dropped</source>
+        <translation>create2: beide Räder abgesenkt</translation>
+    </message>
+    <message>
+        <source>create2: left wheel dropped</source>
+        <translation>create2: linkes Rad abgesenkt</translation>
+    </message>
+    <message>
+        <source>create2: right wheel dropped</source>
+        <translation>create2: rechtes Rad abgesenkt</translation>
+    </message>
+    <message>
+        <source>create2: front bumper pressed</source>
+        <translation>create2: vorderer Stoßfänger gedrückt</translation>
+    </message>
+    <message>
+        <source>create2: left bumper pressed</source>
+        <translation>create2: linker Stoßfänger gedrückt</translation>
+    </message>
+    <message>
+        <source>create2: right bumper pressed</source>
+        <translation>create2: rechter Stoßfänger gedrückt</translation>
+    </message>
+    <message>
+        <source>create2: the robot left Safe mode (OI mode %1: cliff, wheel drop or charger)</source>
+        <translation>create2: der Roboter hat den Safe-Modus verlassen (OI-Modus %1: Absturzkante, Radabsenkung oder Ladestation)</translation>
+    </message>
+    <message>
+        <source>create2: the robot does not enter Safe mode (OI mode %1)</source>
+        <translation>create2: der Roboter wechselt nicht in den Safe-Modus (OI-Modus %1)</translation>
+    </message>
+</context>
+<context>
+    <name>Dataset</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1:1: the header must be &apos;%2&apos;</source>
+        <translation>%1:1: die Kopfzeile muss &apos;%2&apos; lauten</translation>
+    </message>
+    <message>
+        <source>%1:%2: %3</source>
+        <translation>%1:%2: %3</translation>
+    </message>
+    <message>
+        <source>expected %1 values, got %2</source>
+        <translation>erwartet werden %1 Werte, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>value %1 &apos;%2&apos; is not a number</source>
+        <translation>Wert %1 &apos;%2&apos; ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>the time goes backwards</source>
+        <translation>die Zeit läuft rückwärts</translation>
+    </message>
+    <message>
+        <source>%1: no frame %2</source>
+        <translation>%1: kein Bild %2</translation>
+    </message>
+    <message>
+        <source>%1: missing or not a readable image</source>
+        <translation>%1: fehlt oder ist kein lesbares Bild</translation>
+    </message>
+    <message>
+        <source>%1: no such folder</source>
+        <translation>%1: kein solcher Ordner</translation>
+    </message>
+    <message>
+        <source>expected seq,t_s,file</source>
+        <translation>erwartet wird seq,t_s,file</translation>
+    </message>
+    <message>
+        <source>seq and t_s must be numbers</source>
+        <translation>seq und t_s müssen Zahlen sein</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a file name in images/</source>
+        <translation>&apos;%1&apos; ist kein Dateiname in images/</translation>
+    </message>
+    <message>
+        <source>frames must be in order of time and sequence number</source>
+        <translation>Bilder müssen nach Zeit und Sequenznummer geordnet sein</translation>
+    </message>
+</context>
+<context>
+    <name>DatasetJson</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>not JSON: %1 at byte %2</source>
+        <translation>kein JSON: %1 bei Byte %2</translation>
+    </message>
+    <message>
+        <source>&apos;format&apos; must be &quot;%1&quot;</source>
+        <translation>&apos;format&apos; muss &quot;%1&quot; sein</translation>
+    </message>
+    <message>
+        <source>&apos;version&apos; %1 is not supported (expected %2)</source>
+        <translation>&apos;version&apos; %1 wird nicht unterstützt (erwartet: %2)</translation>
+    </message>
+    <message>
+        <source>&apos;camera.%1&apos; is missing or not a number</source>
+        <translation>&apos;camera.%1&apos; fehlt oder ist keine Zahl</translation>
+    </message>
+    <message>
+        <source>&apos;camera&apos; must have a positive size</source>
+        <translation>&apos;camera&apos; muss eine positive Größe haben</translation>
+    </message>
+</context>
+<context>
+    <name>DatasetRecorder</name>
+    <message>
+        <source>%1: the recorder is already recording</source>
+        <translation>%1: der Rekorder zeichnet bereits auf</translation>
+    </message>
+    <message>
+        <source>%1: already holds a dataset; choose an empty folder</source>
+        <translation>%1: enthält bereits einen Datensatz; einen leeren Ordner wählen</translation>
+    </message>
+    <message>
+        <source>%1: cannot create the folder</source>
+        <translation>%1: der Ordner kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>%1: cannot be written: %2</source>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>%1: writing failed (%2); the recording stopped</source>
+        <translation>%1: Schreiben fehlgeschlagen (%2); die Aufzeichnung wurde beendet</translation>
+    </message>
+    <message>
+        <source>%1: the recording reached its limit of %2 bytes (as on a full disk); it stopped after %3 frames</source>
+        <translation>%1: die Aufzeichnung hat ihre Grenze von %2 Byte erreicht (wie bei voller Festplatte); sie endete nach %3 Bildern</translation>
+    </message>
+    <message>
+        <source>%1: writing failed (%2); the recording stopped after %3 frames</source>
+        <translation>%1: Schreiben fehlgeschlagen (%2); die Aufzeichnung endete nach %3 Bildern</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 cannot be encoded: %3</source>
+        <translation>%1: Bild %2 kann nicht kodiert werden: %3</translation>
+    </message>
+    <message>
+        <source>%1: cannot be written (%2); the recording stopped</source>
+        <translation>%1: kann nicht geschrieben werden (%2); die Aufzeichnung wurde beendet</translation>
+    </message>
+    <message>
+        <source>%1; the recording stopped</source>
+        <translation>%1; die Aufzeichnung wurde beendet</translation>
+    </message>
+    <message>
+        <source>%1: writing failed (%2)</source>
+        <translation>%1: Schreiben fehlgeschlagen (%2)</translation>
+    </message>
+    <message>
+        <source>%1; the recording is incomplete</source>
+        <translation>%1; die Aufzeichnung ist unvollständig</translation>
+    </message>
+</context>
+<context>
+    <name>DeviceCamera</name>
+    <message>
+        <source>camera %1: %2</source>
+        <translation>Kamera %1: %2</translation>
+    </message>
+    <message>
+        <source>camera %1: cannot be opened (no such V4L2 device, or busy)</source>
+        <translation>Kamera %1: kann nicht geöffnet werden (kein solches V4L2-Gerät oder belegt)</translation>
+    </message>
+    <message>
+        <source>camera %1: asked %2×%3 at %4 fps, granted %5×%6 at %7 fps</source>
+        <translation>Kamera %1: angefragt %2×%3 bei %4 fps, erhalten %5×%6 bei %7 fps</translation>
+    </message>
+</context>
+<context>
     <name>DriveCommand</name>
     <message>
         <source>none</source>
-        <translation type="unfinished"></translation>
+        <translation>keine</translation>
     </message>
     <message>
         <source>collision</source>
-        <translation type="unfinished"></translation>
+        <translation>Kollision</translation>
     </message>
     <message>
         <source>wheel drop</source>
-        <translation type="unfinished"></translation>
+        <translation>Rad abgesenkt</translation>
     </message>
     <message>
         <source>stall</source>
-        <translation type="unfinished"></translation>
+        <translation>blockiert</translation>
     </message>
     <message>
         <source>link lost</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung verloren</translation>
     </message>
     <message>
         <source>mode lost</source>
-        <translation type="unfinished"></translation>
+        <translation>Modus verloren</translation>
     </message>
     <message>
         <source>Drive a robot at a constant speed for a few seconds and print its odometry (a smoke test of the link).</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Roboter einige Sekunden mit konstanter Geschwindigkeit fahren und seine Odometrie ausgeben (ein Schnelltest der Verbindung).</translation>
     </message>
     <message>
         <source>The robot URI, e.g. create2:/dev/ttyUSB0, kobuki:/dev/ttyUSB0 or arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Roboter-URI, z. B. create2:/dev/ttyUSB0, kobuki:/dev/ttyUSB0 oder arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3.</translation>
     </message>
     <message>
         <source>Forward speed, m/s (default 0.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Vorwärtsgeschwindigkeit, m/s (Vorgabe 0,1).</translation>
     </message>
     <message>
         <source>Turn rate, degrees/s, &gt; 0 turns right (default 0).</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehrate, Grad/s, &gt; 0 dreht nach rechts (Vorgabe 0).</translation>
     </message>
     <message>
         <source>How long to drive, s (default 2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Fahrdauer, s (Vorgabe 2).</translation>
     </message>
     <message>
         <source>fault: %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehler: %1: %2</translation>
     </message>
     <message>
         <source>limit: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Begrenzung: %1</translation>
     </message>
     <message>
         <source>the robot on %1 does not answer</source>
-        <translation type="unfinished"></translation>
+        <translation>der Roboter an %1 antwortet nicht</translation>
     </message>
     <message>
         <source>interrupted: stopping</source>
-        <translation type="unfinished"></translation>
+        <translation>unterbrochen: wird angehalten</translation>
     </message>
     <message>
         <source>stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>angehalten</translation>
     </message>
     <message>
         <source>t=%1 s x=%2 m z=%3 m heading=%4 deg v=%5 m/s w=%6 deg/s</source>
-        <translation type="unfinished"></translation>
+        <translation>t=%1 s x=%2 m z=%3 m Richtung=%4 Grad v=%5 m/s w=%6 Grad/s</translation>
     </message>
 </context>
 <context>
     <name>EmulateCommand</name>
     <message>
         <source>Run a robot&apos;s firmware emulator on a pseudo-terminal and print its path.</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Firmware-Emulator eines Roboters auf einem Pseudoterminal starten und dessen Pfad ausgeben.</translation>
     </message>
     <message>
         <source>create2, kobuki or arduino.</source>
-        <translation type="unfinished"></translation>
+        <translation>create2, kobuki oder arduino.</translation>
     </message>
     <message>
         <source>Start at this world&apos;s route start (FILE or builtin:NAME).</source>
-        <translation type="unfinished"></translation>
+        <translation>Am Routenstart dieser Welt beginnen (DATEI oder builtin:NAME).</translation>
     </message>
     <message>
         <source>Also make this symlink to the pty, a path that stays the same.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zusätzlich diesen symbolischen Link auf das Pty anlegen, ein gleichbleibender Pfad.</translation>
     </message>
     <message>
         <source>Start with faults switched on: a comma-separated list of silence, garbage, bad-checksum, bump, wheel-drop.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit eingeschalteten Fehlern starten: eine durch Kommas getrennte Liste aus silence, garbage, bad-checksum, bump, wheel-drop.</translation>
     </message>
     <message>
         <source>give one protocol: create2, kobuki or arduino</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Protokoll angeben: create2, kobuki oder arduino</translation>
     </message>
     <message>
         <source>unknown protocol &apos;%1&apos; (known: create2, kobuki, arduino)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekanntes Protokoll &apos;%1&apos; (bekannt: create2, kobuki, arduino)</translation>
     </message>
     <message>
         <source>--fault: unknown fault &apos;%1&apos; (known: silence, garbage, bad-checksum, bump, wheel-drop)</source>
-        <translation type="unfinished"></translation>
+        <translation>--fault: unbekannter Fehler &apos;%1&apos; (bekannt: silence, garbage, bad-checksum, bump, wheel-drop)</translation>
     </message>
     <message>
         <source>try: retrace drive --robot %1:%2</source>
-        <translation type="unfinished"></translation>
+        <translation>Versuch: retrace drive --robot %1:%2</translation>
     </message>
     <message>
         <source>truth: x=%1 m z=%2 m heading=%3 deg</source>
-        <translation type="unfinished"></translation>
+        <translation>Ground Truth: x=%1 m z=%2 m Richtung=%3 Grad</translation>
+    </message>
+</context>
+<context>
+    <name>ExperimentCommand</name>
+    <message>
+        <source>Rerun one of the paper&apos;s experiments (table1, table2, table3, fig6) in the simulator.</source>
+        <translation>Eines der Experimente des Artikels (table1, table2, table3, fig6) im Simulator wiederholen.</translation>
+    </message>
+    <message>
+        <source>table1, table2, table3 or fig6.</source>
+        <translation>table1, table2, table3 oder fig6.</translation>
+    </message>
+    <message>
+        <source>Folder for NAME.json, NAME.md and the plots.</source>
+        <translation>Ordner für NAME.json, NAME.md und die Diagramme.</translation>
+    </message>
+    <message>
+        <source>dir</source>
+        <translation>ordner</translation>
+    </message>
+    <message>
+        <source>Trials (table2: 30, table3: 3 per cell, table1: 1 per world, fig6: landmark sets, 1).</source>
+        <translation>Durchläufe (table2: 30, table3: 3 pro Zelle, table1: 1 pro Welt, fig6: Landmarkensätze, 1).</translation>
+    </message>
+    <message>
+        <source>n</source>
+        <translation>n</translation>
+    </message>
+    <message>
+        <source>Seed of the whole run (default 1).</source>
+        <translation>Startwert des gesamten Laufs (Vorgabe 1).</translation>
+    </message>
+    <message>
+        <source>Trials run in parallel (default: all cores).</source>
+        <translation>Parallel laufende Durchläufe (Vorgabe: alle Kerne).</translation>
+    </message>
+    <message>
+        <source>table3: comma-separated replay speeds in m/s (default 0.04,0.08,0.1,0.2,0.5,1).</source>
+        <translation>table3: durch Kommas getrennte Wiedergabegeschwindigkeiten in m/s (Vorgabe 0.04,0.08,0.1,0.2,0.5,1).</translation>
+    </message>
+    <message>
+        <source>list</source>
+        <translation>list</translation>
+    </message>
+    <message>
+        <source>expected one experiment name (%1)</source>
+        <translation>erwartet wird ein Experimentname (%1)</translation>
+    </message>
+    <message>
+        <source>unknown experiment &apos;%1&apos; (known: %2)</source>
+        <translation>unbekanntes Experiment &apos;%1&apos; (bekannt: %2)</translation>
+    </message>
+    <message>
+        <source>--speeds: expected speeds from 0.01 to 1.2 m/s separated by commas, got &apos;%1&apos;</source>
+        <translation>--speeds: erwartet werden durch Kommas getrennte Geschwindigkeiten von 0.01 bis 1.2 m/s, erhalten: &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>--out: cannot create the folder %1</source>
+        <translation>--out: der Ordner %1 kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>%1 done in %2 s with %3 jobs; wrote %4</source>
+        <translation>%1 fertig in %2 s mit %3 Jobs; %4 geschrieben</translation>
+    </message>
+</context>
+<context>
+    <name>Experiments</name>
+    <message>
+        <source>multi-waypoint replays of hall-rectangle, hallway-l28, hallway-l35-similar</source>
+        <translation>Wiedergaben über mehrere Wegpunkte in hall-rectangle, hallway-l28, hallway-l35-similar</translation>
+    </message>
+    <message>
+        <source>single-waypoint homing in homing-arena: mvh, evh, mvh-disp (30 trials)</source>
+        <translation>Homing zu einem Wegpunkt in homing-arena: mvh, evh, mvh-disp (30 Durchläufe)</translation>
+    </message>
+    <message>
+        <source>office-u at 4-100 cm/s: mvh against qvn (3 trials per cell)</source>
+        <translation>office-u bei 4–100 cm/s: mvh gegen qvn (3 Durchläufe pro Zelle)</translation>
+    </message>
+    <message>
+        <source>the mean |v - v&apos;| field around a waypoint (pure geometry)</source>
+        <translation>das Feld des mittleren |v - v&apos;| um einen Wegpunkt (reine Geometrie)</translation>
+    </message>
+</context>
+<context>
+    <name>Fig6</name>
+    <message>
+        <source>Pure geometry: the paper&apos;s camera (320×240, fx = %1 px, 0.45 m above the floor), %2 random landmarks inside the waypoint&apos;s field of view 6–12 m ahead, %3 landmark set(s), the robot with the waypoint&apos;s heading at every point of a 10 m × 10 m grid in 10 cm steps.</source>
+        <translation>Reine Geometrie: die Kamera des Artikels (320×240, fx = %1 px, 0,45 m über dem Boden), %2 zufällige Landmarken im Sichtfeld des Wegpunkts 6–12 m voraus, %3 Landmarkensatz/-sätze, der Roboter mit der Richtung des Wegpunkts an jedem Punkt eines Rasters von 10 m × 10 m in Schritten von 10 cm.</translation>
+    </message>
+    <message>
+        <source>Files: fig6.csv (the field), fig6-field.png (heat map), fig6-cuts.png (the cuts, the 4 px arrival threshold dashed).</source>
+        <translation>Dateien: fig6.csv (das Feld), fig6-field.png (Heatmap), fig6-cuts.png (die Schnitte, die Ankunftsschwelle von 4 px gestrichelt).</translation>
+    </message>
+</context>
+<context>
+    <name>FileSystem</name>
+    <message>
+        <source>it already exists</source>
+        <translation>existiert bereits</translation>
+    </message>
+    <message>
+        <source>the destination already exists</source>
+        <translation>das Ziel existiert bereits</translation>
     </message>
 </context>
 <context>
     <name>FirmwareEmulator</name>
     <message>
         <source>openpty failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>openpty fehlgeschlagen: %1</translation>
     </message>
     <message>
         <source>cannot make the link %1 to %2</source>
-        <translation type="unfinished"></translation>
+        <translation>der Link %1 auf %2 kann nicht angelegt werden</translation>
+    </message>
+</context>
+<context>
+    <name>GuiCommand</name>
+    <message>
+        <source>Open the operator&apos;s application (the default without a subcommand).</source>
+        <translation>Die Bedieneranwendung öffnen (Vorgabe ohne Unterbefehl).</translation>
+    </message>
+    <message>
+        <source>Simulated world: builtin:NAME or a world file.</source>
+        <translation>Simulierte Welt: builtin:NAME oder eine Weltdatei.</translation>
+    </message>
+    <message>
+        <source>world</source>
+        <translation>Welt</translation>
+    </message>
+    <message>
+        <source>Route folder to open (NAME.retrace).</source>
+        <translation>Zu öffnender Routenordner (NAME.retrace).</translation>
+    </message>
+    <message>
+        <source>folder</source>
+        <translation>ordner</translation>
+    </message>
+    <message>
+        <source>Robot URI (default sim:).</source>
+        <translation>Roboter-URI (Vorgabe sim:).</translation>
+    </message>
+    <message>
+        <source>uri</source>
+        <translation>uri</translation>
+    </message>
+    <message>
+        <source>Camera URI (default sim:).</source>
+        <translation>Kamera-URI (Vorgabe sim:).</translation>
+    </message>
+    <message>
+        <source>Save each mode as PNG into this folder (teach, route, replay, map), then exit.</source>
+        <translation>Jeden Modus als PNG in diesem Ordner speichern (teach, route, replay, map) und dann beenden.</translation>
+    </message>
+    <message>
+        <source>Start the replay at once, print its summary and the GUI&apos;s worst event-loop stall when it ends, then exit (1 if it failed).</source>
+        <translation>Die Wiedergabe sofort starten, an ihrem Ende die Zusammenfassung und den längsten Stillstand der GUI-Ereignisschleife ausgeben, dann beenden (1, wenn sie fehlschlug).</translation>
+    </message>
+    <message>
+        <source>With --replay-and-quit: press Stop after this many wall-clock seconds (0: never).</source>
+        <translation>Mit --replay-and-quit: nach so vielen Sekunden Echtzeit Stopp drücken (0: nie).</translation>
+    </message>
+    <message>
+        <source>seconds</source>
+        <translation>sekunden</translation>
+    </message>
+    <message>
+        <source>Simulated seconds per wall second (default 1; 0: as fast as possible).</source>
+        <translation>Simulierte Sekunden pro Echtzeitsekunde (Vorgabe 1; 0: so schnell wie möglich).</translation>
+    </message>
+    <message>
+        <source>rate</source>
+        <translation>rate</translation>
+    </message>
+    <message>
+        <source>unexpected argument &apos;%1&apos;</source>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>success</source>
+        <translation>Erfolg</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>duration %1 s, distance %2 m</source>
+        <translation>Dauer %1 s, Strecke %2 m</translation>
+    </message>
+    <message>
+        <source>worst GUI event-loop stall: %1 ms (%2 over 50 ms in %3 ticks)</source>
+        <translation>längster Stillstand der GUI-Ereignisschleife: %1 ms (%2 über 50 ms in %3 Takten)</translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation>%1 geschrieben</translation>
+    </message>
+</context>
+<context>
+    <name>ImageFile</name>
+    <message>
+        <source>%1: the image could not be encoded as PNG</source>
+        <translation>%1: das Bild konnte nicht als PNG kodiert werden</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: keine solche Datei</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read</source>
+        <translation>%1: kann nicht gelesen werden</translation>
+    </message>
+    <message>
+        <source>%1: not a readable image</source>
+        <translation>%1: kein lesbares Bild</translation>
+    </message>
+</context>
+<context>
+    <name>ImageSequenceCamera</name>
+    <message>
+        <source>%1: no such folder</source>
+        <translation>%1: kein solcher Ordner</translation>
+    </message>
+    <message>
+        <source>%1: the folder holds no images</source>
+        <translation>%1: der Ordner enthält keine Bilder</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1:%2: expected &apos;NAME T_S&apos; or &apos;T_S&apos;</source>
+        <translation>%1:%2: erwartet wird &apos;NAME T_S&apos; oder &apos;T_S&apos;</translation>
+    </message>
+    <message>
+        <source>%1:%2: more times than the %3 images</source>
+        <translation>%1:%2: mehr Zeiten als die %3 Bilder</translation>
+    </message>
+    <message>
+        <source>%1:%2: names &apos;%3&apos;, but image %4 is &apos;%5&apos;</source>
+        <translation>%1:%2: nennt &apos;%3&apos;, aber Bild %4 ist &apos;%5&apos;</translation>
+    </message>
+    <message>
+        <source>%1:%2: the time %3 s does not increase</source>
+        <translation>%1:%2: die Zeit %3 s nimmt nicht zu</translation>
+    </message>
+    <message>
+        <source>%1: %2 times for %3 images</source>
+        <translation>%1: %2 Zeiten für %3 Bilder</translation>
+    </message>
+    <message>
+        <source>%1: not a readable 8-bit grey or colour image; skipped</source>
+        <translation>%1: kein lesbares 8-Bit-Grau- oder Farbbild; übersprungen</translation>
+    </message>
+</context>
+<context>
+    <name>KobukiRobot</name>
+    <message>
+        <source>kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
+        <translation>kobuki: v=%1 m/s, w=%2 Grad/s erfordert ein Rad schneller als %3 mm/s; beide Räder herunterskaliert</translation>
+    </message>
+    <message>
+        <source>kobuki: left wheel dropped</source>
+        <translation>kobuki: linkes Rad abgesenkt</translation>
+    </message>
+    <message>
+        <source>kobuki: right wheel dropped</source>
+        <translation>kobuki: rechtes Rad abgesenkt</translation>
+    </message>
+    <message>
+        <source>kobuki: centre bumper pressed</source>
+        <translation>kobuki: mittlerer Stoßfänger gedrückt</translation>
+    </message>
+    <message>
+        <source>kobuki: left bumper pressed</source>
+        <translation>kobuki: linker Stoßfänger gedrückt</translation>
+    </message>
+    <message>
+        <source>kobuki: right bumper pressed</source>
+        <translation>kobuki: rechter Stoßfänger gedrückt</translation>
+    </message>
+</context>
+<context>
+    <name>MatchCommand</name>
+    <message>
+        <source>Match two images: matches, inliers, direction φ, yaw, mean |Δu| and |Δv|.</source>
+        <translation>Zwei Bilder abgleichen: Matches, Inlier, Richtung φ, Gierwinkel, mittleres |Δu| und |Δv|.</translation>
+    </message>
+    <message>
+        <source>The current view (camera 1), an image file.</source>
+        <translation>Die aktuelle Ansicht (Kamera 1), eine Bilddatei.</translation>
+    </message>
+    <message>
+        <source>The reference view (camera 2), the same size. φ &gt; 0: B was taken to the right of A.</source>
+        <translation>Die Referenzansicht (Kamera 2), gleich groß. φ &gt; 0: B wurde rechts von A aufgenommen.</translation>
+    </message>
+    <message>
+        <source>OpenCV calibration file (camera_matrix, distortion_coefficients, image_width, image_height). Without it a nominal camera is assumed: 62.2° horizontal field of view, square pixels, centred.</source>
+        <translation>OpenCV-Kalibrierdatei (camera_matrix, distortion_coefficients, image_width, image_height). Ohne sie wird eine Nennkamera angenommen: 62,2° horizontales Sichtfeld, quadratische Pixel, zentriert.</translation>
+    </message>
+    <message>
+        <source>file</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <source>Feature type: sift (default), orb or akaze.</source>
+        <translation>Merkmalstyp: sift (Vorgabe), orb oder akaze.</translation>
+    </message>
+    <message>
+        <source>type</source>
+        <translation>typ</translation>
+    </message>
+    <message>
+        <source>Write both images side by side with the matches drawn (inliers green, outliers red) to this PNG file.</source>
+        <translation>Beide Bilder nebeneinander mit eingezeichneten Matches (Inlier grün, Ausreißer rot) in diese PNG-Datei schreiben.</translation>
+    </message>
+    <message>
+        <source>Print a JSON object instead of text.</source>
+        <translation>Ein JSON-Objekt statt Text ausgeben.</translation>
+    </message>
+    <message>
+        <source>expects two image files, A and B (got %1)</source>
+        <translation>erwartet werden zwei Bilddateien, A und B (erhalten: %1)</translation>
+    </message>
+    <message>
+        <source>--features: unknown feature type &apos;%1&apos; (use sift, orb or akaze)</source>
+        <translation>--features: unbekannter Merkmalstyp &apos;%1&apos; (sift, orb oder akaze verwenden)</translation>
+    </message>
+    <message>
+        <source>%1 is %2×%3 but %4 is %5×%6: the two images must have the same size</source>
+        <translation>%1 ist %2×%3, aber %4 ist %5×%6: beide Bilder müssen gleich groß sein</translation>
+    </message>
+    <message>
+        <source>--camera: %1</source>
+        <translation>--camera: %1</translation>
+    </message>
+    <message>
+        <source>--camera: %1 is calibrated for %2×%3 images but the images are %4×%5</source>
+        <translation>--camera: %1 ist für Bilder mit %2×%3 kalibriert, die Bilder sind aber %4×%5</translation>
+    </message>
+    <message>
+        <source>--out: %1</source>
+        <translation>--out: %1</translation>
+    </message>
+    <message>
+        <source>unknown</source>
+        <translation>unbekannt</translation>
+    </message>
+    <message>
+        <source>%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)</source>
+        <translation>%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)</translation>
+    </message>
+    <message>
+        <source>nominal, assumed because no --camera was given: %1° horizontal field of view across %2 px (fx = fy = %3 px, centred); φ and yaw are approximate</source>
+        <translation>nominell, angenommen, weil kein --camera angegeben wurde: %1° horizontales Sichtfeld über %2 px (fx = fy = %3 px, zentriert); φ und Gierwinkel sind Näherungen</translation>
+    </message>
+    <message>
+        <source>valid</source>
+        <translation>gültig</translation>
     </message>
 </context>
 <context>
     <name>MotionEstimator</name>
     <message>
         <source>too few matches for the epipolar geometry</source>
-        <translation type="unfinished"></translation>
+        <translation>zu wenige Matches für die Epipolargeometrie</translation>
     </message>
     <message>
         <source>too few matches agree with one epipolar geometry</source>
-        <translation type="unfinished"></translation>
+        <translation>zu wenige Matches stimmen mit einer Epipolargeometrie überein</translation>
     </message>
     <message>
         <source>the epipolar geometry could not be estimated</source>
-        <translation type="unfinished"></translation>
+        <translation>die Epipolargeometrie konnte nicht geschätzt werden</translation>
     </message>
     <message>
         <source>the baseline is too short for a direction (the views differ by a rotation only)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Basislinie ist für eine Richtung zu kurz (die Ansichten unterscheiden sich nur durch eine Drehung)</translation>
     </message>
     <message>
         <source>the images (or the camera) differ in size</source>
-        <translation type="unfinished"></translation>
+        <translation>die Bilder (oder die Kameras) unterscheiden sich in der Größe</translation>
     </message>
     <message>
         <source>the feature sets are of different types</source>
-        <translation type="unfinished"></translation>
+        <translation>die Merkmalsmengen sind von unterschiedlichem Typ</translation>
     </message>
 </context>
 <context>
     <name>MvhParameters</name>
     <message>
         <source>%1: expected a number, got &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: erwartet wird eine Zahl, erhalten: &apos;%2&apos;</translation>
     </message>
     <message>
         <source>unknown parameter &apos;%1&apos; (known: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Parameter &apos;%1&apos; (bekannt: %2)</translation>
+    </message>
+</context>
+<context>
+    <name>Plot</name>
+    <message>
+        <source>%1: cannot encode PNG</source>
+        <translation>%1: PNG kann nicht kodiert werden</translation>
     </message>
 </context>
 <context>
     <name>PortsCommand</name>
     <message>
         <source>List the serial ports a robot can be plugged into.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die seriellen Schnittstellen auflisten, an die ein Roboter angeschlossen werden kann.</translation>
     </message>
     <message>
         <source>ports takes no argument</source>
-        <translation type="unfinished"></translation>
+        <translation>ports nimmt kein Argument</translation>
     </message>
     <message>
         <source>no serial ports found (pseudo-terminals from `retrace emulate` are not listed; use their /dev/pts/N path)</source>
-        <translation type="unfinished"></translation>
+        <translation>keine seriellen Schnittstellen gefunden (Pseudoterminals von `retrace emulate` werden nicht aufgeführt; ihren Pfad /dev/pts/N verwenden)</translation>
+    </message>
+</context>
+<context>
+    <name>QvnMilestones</name>
+    <message>
+        <source>teaching.qvn_segments: %1</source>
+        <translation>teaching.qvn_segments: %1</translation>
+    </message>
+    <message>
+        <source>not a JSON object (%1)</source>
+        <translation>kein JSON-Objekt (%1)</translation>
+    </message>
+    <message>
+        <source>&apos;segments&apos; must be an array</source>
+        <translation>&apos;segments&apos; muss ein Array sein</translation>
+    </message>
+    <message>
+        <source>segment %1: expected curvature_per_m, duration_s and features</source>
+        <translation>Segment %1: erwartet werden curvature_per_m, duration_s und features</translation>
+    </message>
+    <message>
+        <source>segment %1: a feature must be [u0, v0, u1, v1]</source>
+        <translation>Segment %1: ein Merkmal muss [u0, v0, u1, v1] sein</translation>
+    </message>
+</context>
+<context>
+    <name>QvnTeach</name>
+    <message>
+        <source>%1: the world has no route to teach</source>
+        <translation>%1: die Welt hat keine Route zum Einlernen</translation>
+    </message>
+    <message>
+        <source>the camera did not open: %1</source>
+        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
+    </message>
+    <message>
+        <source>the camera gave no frame</source>
+        <translation>die Kamera lieferte kein Bild</translation>
+    </message>
+    <message>
+        <source>teaching stopped: %1</source>
+        <translation>Einlernen abgebrochen: %1</translation>
+    </message>
+    <message>
+        <source>teaching did not finish within %1 s of simulated time</source>
+        <translation>das Einlernen wurde nicht innerhalb von %1 s simulierter Zeit fertig</translation>
     </message>
 </context>
 <context>
     <name>RenderCommand</name>
     <message>
         <source>Render what the simulated camera sees at a pose.</source>
-        <translation type="unfinished"></translation>
+        <translation>Rendern, was die simulierte Kamera an einer Pose sieht.</translation>
     </message>
     <message>
         <source>The world file or builtin:NAME (required).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Weltdatei oder builtin:NAME (erforderlich).</translation>
     </message>
     <message>
         <source>The camera pose X,Z,HEADING in metres and degrees (heading 0 looks along +z, 90 along +x; required).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Kamerapose X,Z,RICHTUNG in Metern und Grad (Richtung 0 blickt entlang +z, 90 entlang +x; erforderlich).</translation>
     </message>
     <message>
         <source>Simulated time in seconds: moves people, opens doors, sets the exposure gain and the noise (default 0).</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulierte Zeit in Sekunden: bewegt Personen, öffnet Türen, setzt Belichtungsverstärkung und Rauschen (Vorgabe 0).</translation>
     </message>
     <message>
         <source>Image width in pixels (default: the world camera&apos;s; give --height too).</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildbreite in Pixeln (Vorgabe: die der Weltkamera; auch --height angeben).</translation>
     </message>
     <message>
         <source>Image height in pixels (with --width).</source>
-        <translation type="unfinished"></translation>
+        <translation>Bildhöhe in Pixeln (mit --width).</translation>
     </message>
     <message>
         <source>Render without sensor noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ohne Sensorrauschen rendern.</translation>
     </message>
     <message>
         <source>Write a colour image (default: the world camera&apos;s setting).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Farbbild schreiben (Vorgabe: Einstellung der Weltkamera).</translation>
     </message>
     <message>
         <source>The image file to write (.png, .jpg, .pgm; required).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die zu schreibende Bilddatei (.png, .jpg, .pgm; erforderlich).</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--pose: expected X,Z,HEADING (three numbers), got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--pose: erwartet wird X,Z,RICHTUNG (drei Zahlen), erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--width and --height go together</source>
-        <translation type="unfinished"></translation>
+        <translation>--width und --height gehören zusammen</translation>
     </message>
     <message>
         <source>--width and --height must be whole numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>--width und --height müssen ganze Zahlen sein</translation>
     </message>
     <message>
         <source>--out: cannot write images of type &apos;%1&apos; (use .png, .jpg or .pgm)</source>
-        <translation type="unfinished"></translation>
+        <translation>--out: Bilder vom Typ &apos;%1&apos; können nicht geschrieben werden (.png, .jpg oder .pgm verwenden)</translation>
     </message>
     <message>
         <source>--world: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--world: %1</translation>
     </message>
     <message>
         <source>cannot encode the image as %1</source>
-        <translation type="unfinished"></translation>
+        <translation>das Bild kann nicht als %1 kodiert werden</translation>
     </message>
     <message>
         <source>cannot write %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
         <source>%1: %2x%3 at (%4 m, %5 m, %6°), t = %7 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2x%3 bei (%4 m, %5 m, %6°), t = %7 s</translation>
     </message>
 </context>
 <context>
     <name>ReplayCommand</name>
     <message>
         <source>Replay a taught route in the simulator and report the waypoint errors.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine eingelernte Route im Simulator abfahren und die Wegpunktfehler ausgeben.</translation>
     </message>
     <message>
         <source>World file or builtin:NAME (default: the route&apos;s world).</source>
-        <translation type="unfinished"></translation>
+        <translation>Weltdatei oder builtin:NAME (Vorgabe: die Welt der Route).</translation>
     </message>
     <message>
         <source>world</source>
-        <translation type="unfinished"></translation>
+        <translation>Welt</translation>
     </message>
     <message>
         <source>Route folder (NAME.retrace).</source>
-        <translation type="unfinished"></translation>
+        <translation>Routenordner (NAME.retrace).</translation>
     </message>
     <message>
         <source>route</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>mvh (default) or mvh-disp.</source>
-        <translation type="unfinished"></translation>
+        <translation>Route</translation>
     </message>
     <message>
         <source>method</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Maximal replay speed (default 0.5).</source>
-        <translation type="unfinished"></translation>
+        <translation>Methode</translation>
     </message>
     <message>
         <source>m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>m/s</translation>
     </message>
     <message>
         <source>Start pose (default: where the route was taught from).</source>
-        <translation type="unfinished"></translation>
+        <translation>Startpose (Vorgabe: der Ausgangspunkt beim Einlernen der Route).</translation>
     </message>
     <message>
         <source>x,z,heading</source>
-        <translation type="unfinished"></translation>
+        <translation>x,z,richtung</translation>
     </message>
     <message>
         <source>Seed of the odometry and sensor noise (default 1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Startwert des Odometrie- und Sensorrauschens (Vorgabe 1).</translation>
     </message>
     <message>
         <source>n</source>
-        <translation type="unfinished"></translation>
+        <translation>n</translation>
     </message>
     <message>
         <source>Folder for report.json and telemetry.csv.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ordner für report.json und telemetry.csv.</translation>
     </message>
     <message>
         <source>dir</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Set an MVH parameter, e.g. arrival_dv_px=4 (repeatable).</source>
-        <translation type="unfinished"></translation>
+        <translation>ordner</translation>
     </message>
     <message>
         <source>name=value</source>
-        <translation type="unfinished"></translation>
+        <translation>name=wert</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>--method: expected mvh or mvh-disp, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--param: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--param: %1</translation>
     </message>
     <message>
         <source>--start: expected X,Z,HEADING in metres and degrees, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--start: erwartet wird X,Z,RICHTUNG in Metern und Grad, erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--world is required: the route names no world</source>
-        <translation type="unfinished"></translation>
+        <translation>--world ist erforderlich: die Route nennt keine Welt</translation>
     </message>
     <message>
         <source>--out: cannot create the folder %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>--out: der Ordner %1 kann nicht angelegt werden</translation>
     </message>
     <message>
         <source>success</source>
-        <translation type="unfinished"></translation>
+        <translation>Erfolg</translation>
     </message>
     <message>
         <source>failed: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>fehlgeschlagen: %1</translation>
     </message>
     <message>
         <source>duration %1 s, distance %2 m, collisions %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer %1 s, Strecke %2 m, Kollisionen %3</translation>
     </message>
     <message>
         <source>waypoint %1 (%2): not reached</source>
-        <translation type="unfinished"></translation>
+        <translation>Wegpunkt %1 (%2): nicht erreicht</translation>
     </message>
     <message>
         <source>waypoint %1 (%2): lateral %3 cm, forward %4 cm, heading %5 deg, at %6 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Wegpunkt %1 (%2): seitlich %3 cm, vorwärts %4 cm, Richtung %5 Grad, bei %6 s</translation>
     </message>
     <message>
         <source>waypoint %1 (%2): reached at %3 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Wegpunkt %1 (%2): erreicht bei %3 s</translation>
     </message>
     <message>
         <source>wrote %1 and %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 und %2 geschrieben</translation>
+    </message>
+    <message>
+        <source>Also record the run as a dataset in this new folder (docs/dataset-format.md), for replay-offline.</source>
+        <translation>Die Fahrt zusätzlich als Datensatz in diesem neuen Ordner aufzeichnen (docs/dataset-format.md), für replay-offline.</translation>
+    </message>
+    <message>
+        <source>--record: %1</source>
+        <translation>--record: %1</translation>
+    </message>
+    <message>
+        <source>recorded %1 frames (%2 dropped) in %3</source>
+        <translation>%1 Bilder aufgezeichnet (%2 verworfen) in %3</translation>
+    </message>
+    <message>
+        <source>warning: the recording stopped: %1</source>
+        <translation>Warnung: die Aufzeichnung wurde beendet: %1</translation>
+    </message>
+    <message>
+        <source>mvh (default), mvh-disp, evh or qvn (qvn needs a route taught with --method qvn).</source>
+        <translation>mvh (Vorgabe), mvh-disp, evh oder qvn (qvn braucht eine mit --method qvn eingelernte Route).</translation>
+    </message>
+    <message>
+        <source>Maximal replay speed of mvh, mvh-disp and evh (default 0.5, 0.5, 0.3); the fixed speed of qvn (default 0.1).</source>
+        <translation>Maximale Wiedergabegeschwindigkeit von mvh, mvh-disp und evh (Vorgabe 0,5, 0,5, 0,3); die feste Geschwindigkeit von qvn (Vorgabe 0,1).</translation>
+    </message>
+    <message>
+        <source>Set a parameter of the method, e.g. arrival_dv_px=4 (repeatable).</source>
+        <translation>Einen Parameter der Methode setzen, z. B. arrival_dv_px=4 (wiederholbar).</translation>
+    </message>
+    <message>
+        <source>--method: expected one of %1, got &apos;%2&apos;</source>
+        <translation>--method: erwartet wird eines von %1, erhalten: &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>extracted the features of %n reference image(s) into the route&apos;s feature cache</source>
+        <translation>
+            <numerusform>Merkmale von %n Referenzbild in den Merkmalscache der Route extrahiert</numerusform>
+            <numerusform>Merkmale von %n Referenzbildern in den Merkmalscache der Route extrahiert</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ReplayMethod</name>
+    <message>
+        <source>MVH: multi-waypoint visual homing (the paper)</source>
+        <translation>MVH: visuelles Homing über mehrere Wegpunkte (der Artikel)</translation>
+    </message>
+    <message>
+        <source>MVH with arrival by mean sqrt(du²+dv²) (the paper&apos;s ablation)</source>
+        <translation>MVH mit Ankunft über den Mittelwert von sqrt(du²+dv²) (die Ablation des Artikels)</translation>
+    </message>
+    <message>
+        <source>EVH: epipole-based visual homing (baseline)</source>
+        <translation>EVH: epipolbasiertes visuelles Homing (Vergleichsverfahren)</translation>
+    </message>
+    <message>
+        <source>QVN: qualitative visual navigation, funnel lanes (baseline; needs a QVN route)</source>
+        <translation>QVN: qualitative visuelle Navigation, Trichterspuren (Vergleichsverfahren; braucht eine QVN-Route)</translation>
+    </message>
+    <message>
+        <source>%1: the route was taught for QVN; teach it for MVH</source>
+        <translation>%1: die Route wurde für QVN eingelernt; für MVH einlernen</translation>
+    </message>
+    <message>
+        <source>evh: the route was taught for QVN; teach it for MVH</source>
+        <translation>evh: die Route wurde für QVN eingelernt; für MVH einlernen</translation>
+    </message>
+    <message>
+        <source>qvn: the route has no QVN milestones; teach it with &apos;retrace teach --method qvn&apos;</source>
+        <translation>qvn: die Route hat keine QVN-Meilensteine; mit &apos;retrace teach --method qvn&apos; einlernen</translation>
+    </message>
+    <message>
+        <source>qvn: %1 milestone segments for %2 milestones</source>
+        <translation>qvn: %1 Meilensteinsegmente für %2 Meilensteine</translation>
+    </message>
+    <message>
+        <source>unknown method &apos;%1&apos; (known: %2)</source>
+        <translation>unbekannte Methode &apos;%1&apos; (bekannt: %2)</translation>
+    </message>
+    <message>
+        <source>%1: %2 reference feature sets for %3 waypoints</source>
+        <translation>%1: %2 Referenz-Merkmalssätze für %3 Wegpunkte</translation>
     </message>
 </context>
 <context>
     <name>ReplayOfflineCommand</name>
     <message>
         <source>Run the homing core over a recorded dataset without driving; write its telemetry.</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Homing-Kern ohne Fahren über einen aufgezeichneten Datensatz laufen lassen; seine Telemetrie schreiben.</translation>
     </message>
     <message>
         <source>Recorded dataset folder (docs/dataset-format.md).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ordner des aufgezeichneten Datensatzes (docs/dataset-format.md).</translation>
     </message>
     <message>
         <source>dir</source>
-        <translation type="unfinished"></translation>
+        <translation>ordner</translation>
     </message>
     <message>
         <source>Route folder (NAME.retrace).</source>
-        <translation type="unfinished"></translation>
+        <translation>Routenordner (NAME.retrace).</translation>
     </message>
     <message>
         <source>route</source>
-        <translation type="unfinished"></translation>
+        <translation>Route</translation>
     </message>
     <message>
         <source>mvh (default) or mvh-disp.</source>
-        <translation type="unfinished"></translation>
+        <translation>mvh (Vorgabe) oder mvh-disp.</translation>
     </message>
     <message>
         <source>method</source>
-        <translation type="unfinished"></translation>
+        <translation>Methode</translation>
     </message>
     <message>
         <source>Accept a dataset camera of another resolution or calibration.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Folder for telemetry.csv and arrivals.csv.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Datensatzkamera mit anderer Auflösung oder Kalibrierung akzeptieren.</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--method: expected mvh or mvh-disp, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--method: erwartet wird mvh oder mvh-disp, erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>%1: the dataset holds no frames</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: der Datensatz enthält keine Bilder</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>--out: cannot create the folder %1</source>
-        <translation type="unfinished"></translation>
+        <translation>--out: der Ordner %1 kann nicht angelegt werden</translation>
     </message>
     <message>
         <source>arrived at waypoint %1 at frame %2 (%3 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Wegpunkt %1 bei Bild %2 erreicht (%3 s)</translation>
     </message>
     <message>
         <source>%1 of %2 frames processed, final state %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 von %2 Bildern verarbeitet, Endzustand %3</translation>
     </message>
     <message>
-        <source>wrote %1 and %2</source>
-        <translation type="unfinished"></translation>
+        <source>Folder for telemetry.csv, arrivals.csv and the trajectories in TUM format (odometry.tum, ground_truth.tum).</source>
+        <translation>Ordner für telemetry.csv, arrivals.csv und die Trajektorien im TUM-Format (odometry.tum, ground_truth.tum).</translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation>%1 geschrieben</translation>
+    </message>
+</context>
+<context>
+    <name>ReplayReport</name>
+    <message>
+        <source>%1: missing</source>
+        <translation>%1: fehlt</translation>
     </message>
 </context>
 <context>
     <name>RobotFactory</name>
     <message>
         <source>sim: takes no path, got &apos;%1&apos; in &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>sim: nimmt keinen Pfad, erhalten: &apos;%1&apos; in &apos;%2&apos;</translation>
     </message>
     <message>
         <source>&apos;%1&apos; needs a simulated world, and none is loaded</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; braucht eine simulierte Welt, und keine ist geladen</translation>
     </message>
     <message>
         <source>&apos;%1&apos; names no serial port (e.g. %2:/dev/ttyUSB0)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; nennt keine serielle Schnittstelle (z. B. %2:/dev/ttyUSB0)</translation>
     </message>
     <message>
         <source>&apos;%1&apos; needs %2 (e.g. arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; braucht %2 (z. B. arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3)</translation>
     </message>
     <message>
         <source>bad value &apos;%1&apos; for %2 in &apos;%3&apos; (expected a number)</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiger Wert &apos;%1&apos; für %2 in &apos;%3&apos; (erwartet wird eine Zahl)</translation>
     </message>
     <message>
         <source>%1=%2 is out of range in &apos;%3&apos; (expected %4 to %5)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1=%2 liegt außerhalb des Bereichs in &apos;%3&apos; (erwartet: %4 bis %5)</translation>
     </message>
     <message>
         <source>bad value &apos;%1&apos; for %2 in &apos;%3&apos; (expected a whole number)</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiger Wert &apos;%1&apos; für %2 in &apos;%3&apos; (erwartet wird eine ganze Zahl)</translation>
     </message>
     <message>
         <source>unknown key &apos;%1&apos; for %2: (known: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Schlüssel &apos;%1&apos; für %2: (bekannt: %3)</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a robot URI (expected scheme:path?key=value, e.g. sim: or create2:/dev/ttyUSB0)</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; ist keine Roboter-URI (erwartet: schema:pfad?schlüssel=wert, z. B. sim: oder create2:/dev/ttyUSB0)</translation>
     </message>
     <message>
         <source>bad robot scheme &apos;%1&apos; in &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiges Roboterschema &apos;%1&apos; in &apos;%2&apos;</translation>
     </message>
     <message>
         <source>bad query item &apos;%1&apos; in &apos;%2&apos; (expected key=value)</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiger Abfrageteil &apos;%1&apos; in &apos;%2&apos; (erwartet: schlüssel=wert)</translation>
     </message>
     <message>
         <source>key &apos;%1&apos; given twice in &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>Schlüssel &apos;%1&apos; zweimal angegeben in &apos;%2&apos;</translation>
     </message>
     <message>
         <source>unknown robot scheme &apos;%1&apos; (known: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekanntes Roboterschema &apos;%1&apos; (bekannt: %2)</translation>
     </message>
 </context>
 <context>
     <name>RouteCommand</name>
     <message>
         <source>Check a route folder (route check R) or list its waypoints (route info R).</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Routenordner prüfen (route check R) oder seine Wegpunkte auflisten (route info R).</translation>
     </message>
     <message>
         <source>check: validate the route and print a summary; info: list the waypoints.</source>
-        <translation type="unfinished"></translation>
+        <translation>check: die Route prüfen und eine Zusammenfassung ausgeben; info: die Wegpunkte auflisten.</translation>
     </message>
     <message>
         <source>The route folder (NAME.retrace).</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Routenordner (NAME.retrace).</translation>
     </message>
     <message numerus="yes">
         <source>expected &apos;check ROUTE&apos; or &apos;info ROUTE&apos;, got %n argument(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>erwartet wird &apos;check ROUTE&apos; oder &apos;info ROUTE&apos;, erhalten: %n Argument</numerusform>
+            <numerusform>erwartet wird &apos;check ROUTE&apos; oder &apos;info ROUTE&apos;, erhalten: %n Argumente</numerusform>
         </translation>
     </message>
     <message>
         <source>unknown action &apos;%1&apos;; expected check or info</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte Aktion &apos;%1&apos;; erwartet wird check oder info</translation>
     </message>
     <message>
         <source>note: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Hinweis: %1</translation>
     </message>
     <message>
         <source>route:         %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Route:         %1 (%2)</translation>
     </message>
     <message>
         <source>created:       %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erstellt:      %1</translation>
     </message>
     <message>
         <source>camera:        %1x%2 px, fx %3 px, fy %4 px, cx %5 px, cy %6 px, k1 %7, k2 %8</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera:        %1x%2 px, fx %3 px, fy %4 px, cx %5 px, cy %6 px, k1 %7, k2 %8</translation>
     </message>
     <message>
         <source>features:      %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Merkmale:      %1</translation>
     </message>
     <message>
         <source>world:         %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Welt:          %1</translation>
     </message>
     <message>
         <source>teaching:      %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Einlernen:     %1</translation>
     </message>
     <message>
         <source>waypoints:     %1 (%2 intermediate, %3 stop, %4 final)</source>
-        <translation type="unfinished"></translation>
+        <translation>Wegpunkte:     %1 (%2 Zwischenpunkte, %3 Halt, %4 Ziel)</translation>
     </message>
     <message>
         <source>taught length: %1 m (odometry), over %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Lernstrecke:   %1 m (Odometrie), in %2 s</translation>
     </message>
     <message>
         <source>feature cache: empty (%1; built on first use)</source>
-        <translation type="unfinished"></translation>
+        <translation>Merkmalscache: leer (%1; wird bei der ersten Nutzung angelegt)</translation>
     </message>
     <message>
         <source>feature cache: %1 of %2 images (%3; parameters: %4)</source>
-        <translation type="unfinished"></translation>
+        <translation>Merkmalscache: %1 von %2 Bildern (%3; Parameter: %4)</translation>
     </message>
     <message>
         <source>notes:         %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Notizen:       %1</translation>
     </message>
     <message>
         <source>warning: the route has no final waypoint; a replay will not align the heading at its end</source>
-        <translation type="unfinished"></translation>
+        <translation>Warnung: die Route hat keinen Zielwegpunkt; eine Wiedergabe richtet an ihrem Ende die Richtung nicht aus</translation>
     </message>
     <message numerus="yes">
         <source>%1: %n waypoint(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1: %n Wegpunkt</numerusform>
+            <numerusform>%1: %n Wegpunkte</numerusform>
         </translation>
     </message>
     <message>
         <source>odometry %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Odometrie %1</translation>
     </message>
     <message>
         <source>truth %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Ground Truth %1</translation>
     </message>
     <message>
         <source>t %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>t %1 s</translation>
     </message>
     <message>
         <source>poses are (x_m, z_m, heading_deg)</source>
-        <translation type="unfinished"></translation>
+        <translation>Posen sind (x_m, z_m, heading_deg)</translation>
     </message>
 </context>
 <context>
     <name>RouteJournal</name>
     <message>
         <source>the journal is already open</source>
-        <translation type="unfinished"></translation>
+        <translation>das Journal ist bereits geöffnet</translation>
     </message>
     <message>
         <source>already exists; recover or discard it first</source>
-        <translation type="unfinished"></translation>
+        <translation>existiert bereits; zuerst wiederherstellen oder verwerfen</translation>
     </message>
     <message>
         <source>cannot create: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht angelegt werden: %1</translation>
     </message>
     <message>
         <source>the journal is not open</source>
-        <translation type="unfinished"></translation>
+        <translation>das Journal ist nicht geöffnet</translation>
     </message>
     <message>
         <source>the image cannot be encoded as PNG</source>
-        <translation type="unfinished"></translation>
+        <translation>das Bild kann nicht als PNG kodiert werden</translation>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht geschrieben werden: %1</translation>
     </message>
     <message>
         <source>no such waypoint</source>
-        <translation type="unfinished"></translation>
+        <translation>kein solcher Wegpunkt</translation>
     </message>
     <message>
         <source>cannot remove %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht entfernt werden: %2</translation>
     </message>
     <message>
         <source>cannot remove: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht entfernt werden: %1</translation>
     </message>
     <message numerus="yes">
         <source>recovered %n waypoint(s) from the autosave %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Wegpunkt aus der automatischen Sicherung %1 wiederhergestellt</numerusform>
+            <numerusform>%n Wegpunkte aus der automatischen Sicherung %1 wiederhergestellt</numerusform>
         </translation>
     </message>
 </context>
@@ -911,1355 +1839,1760 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <name>RouteJson</name>
     <message>
         <source>null</source>
-        <translation type="unfinished"></translation>
+        <translation>null</translation>
     </message>
     <message>
         <source>a boolean (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Wahrheitswert (%1)</translation>
     </message>
     <message>
         <source>a number (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Zahl (%1)</translation>
     </message>
     <message>
         <source>a string (&quot;%1&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Zeichenkette (&quot;%1&quot;)</translation>
     </message>
     <message>
         <source>an array</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Array</translation>
     </message>
     <message>
         <source>an object</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Objekt</translation>
     </message>
     <message>
         <source>nothing</source>
-        <translation type="unfinished"></translation>
+        <translation>nichts</translation>
     </message>
     <message>
         <source>unknown key (allowed here: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Schlüssel (hier erlaubt: %1)</translation>
     </message>
     <message>
         <source>required key is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>erforderlicher Schlüssel fehlt</translation>
     </message>
     <message>
         <source>expected a number, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine Zahl, erhalten: %1</translation>
     </message>
     <message>
         <source>expected an integer, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine ganze Zahl, erhalten: %1</translation>
     </message>
     <message>
         <source>expected a string, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine Zeichenkette, erhalten: %1</translation>
     </message>
     <message>
         <source>expected an object, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein Objekt, erhalten: %1</translation>
     </message>
     <message>
         <source>expected %1, got %2: waypoints must be listed in order with indices 0, 1, 2, ...</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird %1, erhalten: %2: Wegpunkte müssen der Reihe nach mit den Indizes 0, 1, 2, ... aufgeführt sein</translation>
     </message>
     <message>
         <source>expected &quot;intermediate&quot;, &quot;stop&quot; or &quot;final&quot;, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird &quot;intermediate&quot;, &quot;stop&quot; oder &quot;final&quot;, erhalten: &quot;%1&quot;</translation>
     </message>
     <message>
         <source>expected a relative path inside the route folder, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein relativer Pfad innerhalb des Routenordners, erhalten: &quot;%1&quot;</translation>
     </message>
     <message>
         <source>must be a finite number</source>
-        <translation type="unfinished"></translation>
+        <translation>muss eine endliche Zahl sein</translation>
     </message>
     <message>
         <source>the image is empty</source>
-        <translation type="unfinished"></translation>
+        <translation>das Bild ist leer</translation>
     </message>
     <message>
         <source>expected an 8-bit grey or BGR image, got %1 channel(s) of %2 bits</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein 8-Bit-Grau- oder BGR-Bild, erhalten: %1 Kanal/Kanäle mit %2 Bit</translation>
     </message>
     <message>
         <source>the image is %1x%2 but the camera is %3x%4</source>
-        <translation type="unfinished"></translation>
+        <translation>das Bild ist %1x%2, die Kamera aber %3x%4</translation>
     </message>
     <message>
         <source>not valid JSON at line %1, column %2 (byte %3 of %4): %5</source>
-        <translation type="unfinished"></translation>
+        <translation>kein gültiges JSON in Zeile %1, Spalte %2 (Byte %3 von %4): %5</translation>
     </message>
     <message>
         <source>expected a JSON object</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein JSON-Objekt</translation>
     </message>
     <message>
         <source>expected &quot;%1&quot;, got &quot;%2&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird &quot;%1&quot;, erhalten: &quot;%2&quot;</translation>
     </message>
     <message>
         <source>version %1 is not supported; this build reads version %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Version %1 wird nicht unterstützt; dieser Build liest Version %2</translation>
     </message>
     <message>
         <source>expected an ISO 8601 date and time such as &quot;2024-05-01T12:00:00Z&quot;, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet werden Datum und Uhrzeit nach ISO 8601, etwa &quot;2024-05-01T12:00:00Z&quot;, erhalten: &quot;%1&quot;</translation>
     </message>
     <message>
         <source>expected &quot;sift&quot;, &quot;orb&quot; or &quot;akaze&quot;, got &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird &quot;sift&quot;, &quot;orb&quot; oder &quot;akaze&quot;, erhalten: &quot;%1&quot;</translation>
     </message>
     <message>
         <source>expected an array, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein Array, erhalten: %1</translation>
     </message>
     <message>
         <source>the route has no name</source>
-        <translation type="unfinished"></translation>
+        <translation>die Route hat keinen Namen</translation>
     </message>
     <message>
         <source>not a valid date and time</source>
-        <translation type="unfinished"></translation>
+        <translation>kein gültiges Datum mit Uhrzeit</translation>
     </message>
     <message>
         <source>the resolution %1x%2 is not positive</source>
-        <translation type="unfinished"></translation>
+        <translation>die Auflösung %1x%2 ist nicht positiv</translation>
     </message>
     <message>
         <source>must be positive, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>muss positiv sein, erhalten: %1</translation>
     </message>
     <message>
         <source>expected a number, string or boolean, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine Zahl, eine Zeichenkette oder ein Wahrheitswert, erhalten: %1</translation>
     </message>
     <message>
         <source>the route has no waypoints</source>
-        <translation type="unfinished"></translation>
+        <translation>die Route hat keine Wegpunkte</translation>
     </message>
     <message>
         <source>only the last waypoint (%1) may be &quot;final&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>nur der letzte Wegpunkt (%1) darf &quot;final&quot; sein</translation>
     </message>
     <message>
         <source>expected a time of 0 s or later, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine Zeit ab 0 s, erhalten: %1</translation>
     </message>
     <message>
         <source>%1 s is earlier than the %2 s of waypoint %3; timestamps must not decrease</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s liegt vor den %2 s von Wegpunkt %3; Zeitstempel dürfen nicht abnehmen</translation>
     </message>
 </context>
 <context>
     <name>RouteStorage</name>
     <message>
         <source>the route is missing and its backup %1 from an interrupted save cannot be moved back: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>die Route fehlt, und ihre Sicherung %1 aus einem unterbrochenen Speichervorgang kann nicht zurückverschoben werden: %2</translation>
     </message>
     <message>
         <source>%1: recovered the last good copy from the backup of an interrupted save</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: die letzte gute Kopie aus der Sicherung eines unterbrochenen Speichervorgangs wiederhergestellt</translation>
     </message>
     <message>
         <source>the route folder does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>der Routenordner existiert nicht</translation>
     </message>
     <message>
         <source> (a backup exists: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation> (eine Sicherung existiert: %1)</translation>
     </message>
     <message>
         <source> (an unfinished save left %1, which is not a complete route)</source>
-        <translation type="unfinished"></translation>
+        <translation> (ein unvollständiger Speichervorgang hinterließ %1, das keine vollständige Route ist)</translation>
     </message>
     <message>
         <source>not a folder; a route is a NAME.retrace folder with route.json and images/</source>
-        <translation type="unfinished"></translation>
+        <translation>kein Ordner; eine Route ist ein Ordner NAME.retrace mit route.json und images/</translation>
     </message>
     <message>
         <source>%1: ignored %2, left by an interrupted save; the next save removes it</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 ignoriert, von einem unterbrochenen Speichervorgang hinterlassen; das nächste Speichern entfernt es</translation>
     </message>
     <message>
         <source>the file does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>die Datei existiert nicht</translation>
     </message>
     <message>
         <source>cannot be read: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht gelesen werden: %1</translation>
     </message>
     <message>
         <source>the image file &quot;%1&quot; does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>die Bilddatei &quot;%1&quot; existiert nicht</translation>
     </message>
     <message>
         <source>not a readable image (%1 bytes; expected a PNG file)</source>
-        <translation type="unfinished"></translation>
+        <translation>kein lesbares Bild (%1 Byte; erwartet wird eine PNG-Datei)</translation>
     </message>
     <message>
         <source>cannot save: the folder %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>Speichern nicht möglich: der Ordner %1 existiert nicht</translation>
     </message>
     <message>
         <source>cannot save: a file of that name is in the way</source>
-        <translation type="unfinished"></translation>
+        <translation>Speichern nicht möglich: eine Datei gleichen Namens steht im Weg</translation>
     </message>
     <message>
         <source>cannot remove %1, left by an interrupted save: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, von einem unterbrochenen Speichervorgang hinterlassen, kann nicht entfernt werden: %2</translation>
     </message>
     <message>
         <source>cannot remove %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht entfernt werden: %2</translation>
     </message>
     <message>
         <source>; the previous copy is unchanged</source>
-        <translation type="unfinished"></translation>
+        <translation>; die vorherige Kopie ist unverändert</translation>
     </message>
     <message>
         <source>cannot create the temporary folder: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>der temporäre Ordner kann nicht angelegt werden: %1</translation>
     </message>
     <message>
         <source>cannot find a free temporary folder name</source>
-        <translation type="unfinished"></translation>
+        <translation>kein freier Name für einen temporären Ordner gefunden</translation>
     </message>
     <message>
         <source>cannot create: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht angelegt werden: %1</translation>
     </message>
     <message>
         <source>cannot link or copy %1 here: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann hier nicht verlinkt oder kopiert werden: %2</translation>
     </message>
     <message>
         <source>the image cannot be encoded as PNG</source>
-        <translation type="unfinished"></translation>
+        <translation>das Bild kann nicht als PNG kodiert werden</translation>
     </message>
     <message>
         <source>cannot write: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht geschrieben werden: %1</translation>
     </message>
     <message>
         <source>cannot move the previous copy aside to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>die vorherige Kopie kann nicht nach %1 beiseitegelegt werden: %2</translation>
     </message>
     <message>
         <source>cannot move the new copy %1 into place: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>die neue Kopie %1 kann nicht an ihren Platz verschoben werden: %2</translation>
     </message>
     <message>
         <source>; the previous copy is in %1 (%2) and the next load moves it back</source>
-        <translation type="unfinished"></translation>
+        <translation>; die vorherige Kopie liegt in %1 (%2), und das nächste Laden verschiebt sie zurück</translation>
     </message>
     <message>
         <source>cannot remove the previous copy %1: %2; the next save removes it</source>
-        <translation type="unfinished"></translation>
+        <translation>die vorherige Kopie %1 kann nicht entfernt werden: %2; das nächste Speichern entfernt sie</translation>
+    </message>
+</context>
+<context>
+    <name>SerialDialect</name>
+    <message>
+        <source>%1 bad checksums, %2 bytes skipped so far</source>
+        <translation>bisher %1 fehlerhafte Prüfsummen, %2 Byte übersprungen</translation>
+    </message>
+</context>
+<context>
+    <name>SerialRobot</name>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation>%1 kann nicht geöffnet werden: %2</translation>
+    </message>
+    <message>
+        <source>no valid data from the robot on %1 for %2 ms</source>
+        <translation>seit %2 ms keine gültigen Daten vom Roboter an %1</translation>
+    </message>
+    <message>
+        <source>the serial link on %1 is gone: %2</source>
+        <translation>die serielle Verbindung an %1 ist weg: %2</translation>
+    </message>
+    <message>
+        <source>the robot on %1 answers again; stopped until the operator resumes</source>
+        <translation>der Roboter an %1 antwortet wieder; angehalten, bis der Bediener fortsetzt</translation>
+    </message>
+    <message>
+        <source>bad data from the robot on %1 (%2); skipped, reported once per connection</source>
+        <translation>fehlerhafte Daten vom Roboter an %1 (%2); übersprungen, einmal pro Verbindung gemeldet</translation>
+    </message>
+</context>
+<context>
+    <name>SimReplay</name>
+    <message>
+        <source>the camera did not open: %1</source>
+        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
+    </message>
+    <message>
+        <source>the camera gave no frame</source>
+        <translation>die Kamera lieferte kein Bild</translation>
+    </message>
+    <message>
+        <source>lost at waypoint %1: %2</source>
+        <translation>verloren bei Wegpunkt %1: %2</translation>
+    </message>
+    <message>
+        <source>collision: %1</source>
+        <translation>Kollision: %1</translation>
+    </message>
+    <message>
+        <source>timed out after %1 s at waypoint %2</source>
+        <translation>Zeitüberschreitung nach %1 s bei Wegpunkt %2</translation>
+    </message>
+</context>
+<context>
+    <name>SimRig</name>
+    <message>
+        <source>robot: %1</source>
+        <translation>Roboter: %1</translation>
+    </message>
+    <message>
+        <source>robot %1: the application drives simulated robots (sim:) so far; use &apos;retrace drive&apos; for serial robots</source>
+        <translation>Roboter %1: die Anwendung steuert bisher nur simulierte Roboter (sim:); für serielle Roboter &apos;retrace drive&apos; verwenden</translation>
+    </message>
+    <message>
+        <source>camera %1: the application shows simulated cameras (sim:) so far</source>
+        <translation>Kamera %1: die Anwendung zeigt bisher nur simulierte Kameras (sim:)</translation>
+    </message>
+    <message>
+        <source>the camera did not open: %1</source>
+        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
     </message>
 </context>
 <context>
     <name>SimTeach</name>
     <message>
         <source>%1: the world has no route to teach</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: die Welt hat keine Route zum Einlernen</translation>
     </message>
     <message>
         <source>the camera did not open: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
     </message>
     <message>
         <source>the camera gave no frame</source>
-        <translation type="unfinished"></translation>
+        <translation>die Kamera lieferte kein Bild</translation>
     </message>
     <message>
         <source>teaching stopped: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Einlernen abgebrochen: %1</translation>
     </message>
     <message>
         <source>teaching did not finish within %1 s of simulated time</source>
-        <translation type="unfinished"></translation>
+        <translation>das Einlernen wurde nicht innerhalb von %1 s simulierter Zeit fertig</translation>
+    </message>
+</context>
+<context>
+    <name>Table1</name>
+    <message>
+        <source>MVH, taught by the scripted operator at 10 cm/s and 4°/s, replayed from the teaching start at up to 0.5 m/s; %1 trial(s) per route, seed %2. Largest waypoint error: the largest |lateral| or |forward| error over all waypoints.</source>
+        <translation>MVH, vom geskripteten Bediener mit 10 cm/s und 4°/s eingelernt, vom Lernstart aus mit bis zu 0,5 m/s wiedergegeben; %1 Durchlauf/Durchläufe pro Route, Startwert %2. Größter Wegpunktfehler: der größte Betrag des seitlichen oder des Vorwärtsfehlers über alle Wegpunkte.</translation>
+    </message>
+</context>
+<context>
+    <name>Table2</name>
+    <message>
+        <source>the taught route has no waypoint</source>
+        <translation>die eingelernte Route hat keinen Wegpunkt</translation>
+    </message>
+    <message>
+        <source>%1 trials, seed %2. Start: lateral offset within ±0.5 m, forward 1.0–2.0 m behind the waypoint, heading within ±15°, a new scene seed per trial. Success: the replay finished and the final position is within 17 cm. Means of |error| over the successful trials.</source>
+        <translation>%1 Durchläufe, Startwert %2. Start: seitlicher Versatz innerhalb ±0,5 m, 1,0–2,0 m hinter dem Wegpunkt, Richtung innerhalb ±15°, ein neuer Szenen-Startwert pro Durchlauf. Erfolg: die Wiedergabe endete und die Endposition liegt innerhalb von 17 cm. Mittelwerte von |Fehler| über die erfolgreichen Durchläufe.</translation>
+    </message>
+    <message>
+        <source>Per-trial results are in table2.json; the plot is table2-errors.png.</source>
+        <translation>Die Ergebnisse je Durchlauf stehen in table2.json; das Diagramm ist table2-errors.png.</translation>
+    </message>
+</context>
+<context>
+    <name>Table3</name>
+    <message>
+        <source>teaching failed: %1</source>
+        <translation>Einlernen fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>MVH route %1 m (%2 waypoints), QVN route %3 m (%4 milestones, corners rounded on %5 m). %6 trials per cell, seed %7, start offsets within ±5 cm and ±2°. MVH takes the speed as its maximum, QVN as its fixed speed. Errors at the final waypoint, in its frame; failures: the replay did not finish or ended more than 17 cm away.</source>
+        <translation>MVH-Route %1 m (%2 Wegpunkte), QVN-Route %3 m (%4 Meilensteine, Ecken auf %5 m abgerundet). %6 Durchläufe pro Zelle, Startwert %7, Startversatz innerhalb ±5 cm und ±2°. MVH nimmt die Geschwindigkeit als Höchstwert, QVN als feste Geschwindigkeit. Fehler am letzten Wegpunkt, in dessen Bezugssystem; Fehlschläge: die Wiedergabe endete nicht oder mehr als 17 cm entfernt.</translation>
+    </message>
+    <message>
+        <source>Per-trial results and failure reasons are in table3.json.</source>
+        <translation>Die Ergebnisse je Durchlauf und die Gründe der Fehlschläge stehen in table3.json.</translation>
     </message>
 </context>
 <context>
     <name>TeachCommand</name>
     <message>
         <source>Teach a simulated world&apos;s route with the scripted operator and save it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Route einer simulierten Welt mit dem geskripteten Bediener einlernen und speichern.</translation>
     </message>
     <message>
         <source>World file or builtin:NAME.</source>
-        <translation type="unfinished"></translation>
+        <translation>Weltdatei oder builtin:NAME.</translation>
     </message>
     <message>
         <source>world</source>
-        <translation type="unfinished"></translation>
+        <translation>Welt</translation>
     </message>
     <message>
         <source>Route folder to write (NAME.retrace).</source>
-        <translation type="unfinished"></translation>
+        <translation>Zu schreibender Routenordner (NAME.retrace).</translation>
     </message>
     <message>
         <source>route</source>
-        <translation type="unfinished"></translation>
+        <translation>Route</translation>
     </message>
     <message>
         <source>Teaching speed (default 0.1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Geschwindigkeit beim Einlernen (Vorgabe 0,1).</translation>
     </message>
     <message>
         <source>m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>m/s</translation>
     </message>
     <message>
         <source>Teaching turn rate (default 4).</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehrate beim Einlernen (Vorgabe 4).</translation>
     </message>
     <message>
         <source>deg/s</source>
-        <translation type="unfinished"></translation>
+        <translation>Grad/s</translation>
     </message>
     <message>
         <source>sift (default), orb or akaze.</source>
-        <translation type="unfinished"></translation>
+        <translation>sift (Vorgabe), orb oder akaze.</translation>
     </message>
     <message>
         <source>type</source>
-        <translation type="unfinished"></translation>
+        <translation>typ</translation>
     </message>
     <message>
         <source>Seed of the odometry noise (default 1).</source>
-        <translation type="unfinished"></translation>
+        <translation>Startwert des Odometrierauschens (Vorgabe 1).</translation>
     </message>
     <message>
         <source>n</source>
-        <translation type="unfinished"></translation>
+        <translation>n</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--features: expected sift, orb or akaze, got &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>--features: erwartet wird sift, orb oder akaze, erhalten: &apos;%1&apos;</translation>
     </message>
     <message>
         <source>--out: the folder %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>--out: der Ordner %1 existiert nicht</translation>
     </message>
     <message>
         <source>taught %1 waypoints (%2 intermediate, %3 stop, %4 final), %5 m, in %6 s of simulated time</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Wegpunkte eingelernt (%2 Zwischenpunkte, %3 Halt, %4 Ziel), %5 m, in %6 s simulierter Zeit</translation>
     </message>
     <message>
         <source>saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>mvh (default: waypoints for mvh, mvh-disp and evh) or qvn (milestones every 0.8 s with KLT corners, corners rounded).</source>
+        <translation>mvh (Vorgabe: Wegpunkte für mvh, mvh-disp und evh) oder qvn (Meilensteine alle 0,8 s mit KLT-Ecken, Ecken abgerundet).</translation>
+    </message>
+    <message>
+        <source>method</source>
+        <translation>Methode</translation>
+    </message>
+    <message>
+        <source>--method: expected mvh or qvn, got &apos;%1&apos;</source>
+        <translation>--method: erwartet wird mvh oder qvn, erhalten: &apos;%1&apos;</translation>
+    </message>
+</context>
+<context>
+    <name>TelemetryCsv</name>
+    <message>
+        <source>%1: line 1: not a Retrace telemetry header</source>
+        <translation>%1: Zeile 1: keine Kopfzeile einer Retrace-Telemetrie</translation>
+    </message>
+    <message>
+        <source>%1: line %2: %3</source>
+        <translation>%1: Zeile %2: %3</translation>
+    </message>
+    <message>
+        <source>expected %1 columns, got %2</source>
+        <translation>erwartet werden %1 Spalten, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>state: unknown state &apos;%1&apos;</source>
+        <translation>state: unbekannter Zustand &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>a number could not be read</source>
+        <translation>eine Zahl konnte nicht gelesen werden</translation>
     </message>
 </context>
 <context>
     <name>TextureGenerator</name>
     <message>
         <source>%1: cannot read the image</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: das Bild kann nicht gelesen werden</translation>
+    </message>
+</context>
+<context>
+    <name>TrialPool</name>
+    <message>
+        <source>elapsed %1</source>
+        <translation>vergangen %1</translation>
+    </message>
+    <message>
+        <source>ETA %1</source>
+        <translation>Restzeit %1</translation>
+    </message>
+    <message>
+        <source>%1: %2/%3 trials done, %4 elapsed</source>
+        <translation>%1: %2/%3 Durchläufe fertig, %4 vergangen</translation>
+    </message>
+</context>
+<context>
+    <name>VideoFileCamera</name>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: keine solche Datei</translation>
+    </message>
+    <message>
+        <source>%1: not a readable video: %2</source>
+        <translation>%1: kein lesbares Video: %2</translation>
+    </message>
+    <message>
+        <source>%1: not a readable video file</source>
+        <translation>%1: keine lesbare Videodatei</translation>
+    </message>
+    <message>
+        <source>%1: frame %2 cannot be decoded: %3</source>
+        <translation>%1: Bild %2 kann nicht dekodiert werden: %3</translation>
+    </message>
+    <message>
+        <source>%1: truncated or corrupt: the video ended after %2 of its %3 frames</source>
+        <translation>%1: abgeschnitten oder beschädigt: das Video endete nach %2 von %3 Bildern</translation>
     </message>
 </context>
 <context>
     <name>WorldCommand</name>
     <message>
         <source>Check a world file, list the built-in worlds or draw a map of a world.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Weltdatei prüfen, die eingebauten Welten auflisten oder eine Karte einer Welt zeichnen.</translation>
     </message>
     <message>
         <source>check FILE|builtin:NAME: validate and summarise a world; list: the built-in worlds; map: draw a top-down map.</source>
-        <translation type="unfinished"></translation>
+        <translation>check DATEI|builtin:NAME: eine Welt prüfen und zusammenfassen; list: die eingebauten Welten; map: eine Draufsicht-Karte zeichnen.</translation>
     </message>
     <message>
         <source>The world file or builtin:NAME (check).</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Weltdatei oder builtin:NAME (check).</translation>
     </message>
     <message>
         <source>give an action: check, list or map</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Aktion angeben: check, list oder map</translation>
     </message>
     <message>
         <source>list takes no argument</source>
-        <translation type="unfinished"></translation>
+        <translation>list nimmt kein Argument</translation>
     </message>
     <message>
         <source>unknown action &apos;%1&apos; (expected check, list or map)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte Aktion &apos;%1&apos; (erwartet: check, list oder map)</translation>
     </message>
     <message>
         <source>unexpected argument &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unerwartetes Argument &apos;%1&apos;</translation>
     </message>
     <message>
         <source>give the world once, as argument or with --world</source>
-        <translation type="unfinished"></translation>
+        <translation>die Welt nur einmal angeben, als Argument oder mit --world</translation>
     </message>
     <message>
         <source>%1 needs a world: FILE or builtin:NAME</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 braucht eine Welt: DATEI oder builtin:NAME</translation>
     </message>
     <message>
         <source>world: %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Welt: %1 (%2)</translation>
     </message>
     <message>
         <source>walls: %1, boxes: %2, actors: %3, doors: %4, markers: %5, lighting keys: %6</source>
-        <translation type="unfinished"></translation>
+        <translation>Wände: %1, Kisten: %2, Akteure: %3, Türen: %4, Marker: %5, Lichtstützpunkte: %6</translation>
     </message>
     <message>
         <source>route: %1 m, waypoints: %2, start (%3, %4) heading %5 deg</source>
-        <translation type="unfinished"></translation>
+        <translation>Route: %1 m, Wegpunkte: %2, Start (%3, %4) Richtung %5 Grad</translation>
     </message>
     <message>
         <source>route: none</source>
-        <translation type="unfinished"></translation>
+        <translation>Route: keine</translation>
     </message>
     <message>
         <source>bounding box: x %1 .. %2 m, z %3 .. %4 m (%5 x %6 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Begrenzungsrahmen: x %1 .. %2 m, z %3 .. %4 m (%5 x %6 m)</translation>
     </message>
     <message>
         <source>camera: %1x%2 px, %3 x %4 deg; ceiling %5 m</source>
-        <translation type="unfinished"></translation>
+        <translation>Kamera: %1x%2 px, %3 x %4 Grad; Decke %5 m</translation>
     </message>
     <message>
         <source> (route %1 m, waypoints: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation> (Route %1 m, Wegpunkte: %2)</translation>
     </message>
     <message>
         <source>map needs --out FILE.png</source>
-        <translation type="unfinished"></translation>
+        <translation>map braucht --out DATEI.png</translation>
     </message>
     <message>
         <source>%1: the map is written as PNG; name it *.png</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: die Karte wird als PNG geschrieben; bitte *.png benennen</translation>
     </message>
     <message>
         <source>--scale-px-per-m: expected a number from %1 to %2 (got &apos;%3&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>--scale-px-per-m: erwartet wird eine Zahl von %1 bis %2 (erhalten: &apos;%3&apos;)</translation>
     </message>
     <message>
         <source>the map would be %1x%2 px (at most %3 on a side); lower --scale-px-per-m</source>
-        <translation type="unfinished"></translation>
+        <translation>die Karte wäre %1x%2 px groß (höchstens %3 je Seite); --scale-px-per-m verringern</translation>
     </message>
     <message>
         <source>could not encode the map as PNG</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot write: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>die Karte konnte nicht als PNG kodiert werden</translation>
     </message>
     <message>
         <source>wrote %1 (%2x%3 px)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben (%2x%3 px)</translation>
     </message>
     <message>
         <source>The world: FILE or builtin:NAME.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Welt: DATEI oder builtin:NAME.</translation>
     </message>
     <message>
         <source>world</source>
-        <translation type="unfinished"></translation>
+        <translation>Welt</translation>
     </message>
     <message>
         <source>Where to write the map (PNG).</source>
-        <translation type="unfinished"></translation>
+        <translation>Wohin die Karte geschrieben wird (PNG).</translation>
     </message>
     <message>
         <source>file</source>
-        <translation type="unfinished"></translation>
+        <translation>Datei</translation>
     </message>
     <message>
         <source>Pixels per metre of the map (default 40).</source>
-        <translation type="unfinished"></translation>
+        <translation>Pixel pro Meter der Karte (Vorgabe 40).</translation>
     </message>
     <message>
         <source>N</source>
-        <translation type="unfinished"></translation>
+        <translation>N</translation>
     </message>
 </context>
 <context>
     <name>WorldLoader</name>
     <message>
         <source>null</source>
-        <translation type="unfinished"></translation>
+        <translation>null</translation>
     </message>
     <message>
         <source>true or false</source>
-        <translation type="unfinished"></translation>
+        <translation>true oder false</translation>
     </message>
     <message>
         <source>a number</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Zahl</translation>
     </message>
     <message>
         <source>a string</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Zeichenkette</translation>
     </message>
     <message>
         <source>an array</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Array</translation>
     </message>
     <message>
         <source>an object</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Objekt</translation>
     </message>
     <message>
         <source>nothing</source>
-        <translation type="unfinished"></translation>
+        <translation>nichts</translation>
     </message>
     <message>
         <source>expected a number, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine Zahl, erhalten: %1</translation>
     </message>
     <message>
         <source>expected a finite number</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine endliche Zahl</translation>
     </message>
     <message>
         <source>must be positive (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>muss positiv sein (erhalten: %1)</translation>
     </message>
     <message>
         <source>must be at most %1 (got %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>darf höchstens %1 sein (erhalten: %2)</translation>
     </message>
     <message>
         <source>must not be negative (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>darf nicht negativ sein (erhalten: %1)</translation>
     </message>
     <message>
         <source>must be between %1 and %2 (got %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>muss zwischen %1 und %2 liegen (erhalten: %3)</translation>
     </message>
     <message>
         <source>must be greater than %1 and less than %2 (got %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>muss größer als %1 und kleiner als %2 sein (erhalten: %3)</translation>
     </message>
     <message>
         <source>expected a whole number, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine ganze Zahl, erhalten: %1</translation>
     </message>
     <message>
         <source>expected a whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine ganze Zahl (erhalten: %1)</translation>
     </message>
     <message>
         <source>expected a string, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird eine Zeichenkette, erhalten: %1</translation>
     </message>
     <message>
         <source>expected true or false, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird true oder false, erhalten: %1</translation>
     </message>
     <message>
         <source>expected an array of %1 numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein Array aus %1 Zahlen</translation>
     </message>
     <message>
         <source>expected an array, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein Array, erhalten: %1</translation>
     </message>
     <message>
         <source>expected an object, got %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein Objekt, erhalten: %1</translation>
     </message>
     <message>
         <source>unknown key (expected one of: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Schlüssel (erwartet wird einer von: %1)</translation>
     </message>
     <message>
         <source>required key is missing</source>
-        <translation type="unfinished"></translation>
+        <translation>erforderlicher Schlüssel fehlt</translation>
     </message>
     <message>
         <source>must not be empty</source>
-        <translation type="unfinished"></translation>
+        <translation>darf nicht leer sein</translation>
     </message>
     <message>
         <source>required key is missing; a world file starts with &quot;format&quot;: &quot;retrace-world&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>erforderlicher Schlüssel fehlt; eine Weltdatei beginnt mit &quot;format&quot;: &quot;retrace-world&quot;</translation>
     </message>
     <message>
         <source>expected &quot;retrace-world&quot; (got &quot;%1&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird &quot;retrace-world&quot; (erhalten: &quot;%1&quot;)</translation>
     </message>
     <message>
         <source>version %1 is not supported (this Retrace reads version %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Version %1 wird nicht unterstützt (dieses Retrace liest Version %2)</translation>
     </message>
     <message>
         <source>repeat_of is allowed on a wall&apos;s texture only</source>
-        <translation type="unfinished"></translation>
+        <translation>repeat_of ist nur bei der Textur einer Wand erlaubt</translation>
     </message>
     <message>
         <source>a texture with repeat_of takes no other key (it is a copy of the other wall&apos;s texture)</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Textur mit repeat_of nimmt keinen weiteren Schlüssel (sie ist eine Kopie der Textur der anderen Wand)</translation>
     </message>
     <message>
         <source>unknown texture kind &quot;%1&quot; (expected one of: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte Texturart &quot;%1&quot; (erwartet wird eine von: %2)</translation>
     </message>
     <message>
         <source>path is only for textures of kind &quot;image&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>path gibt es nur für Texturen der Art &quot;image&quot;</translation>
     </message>
     <message>
         <source>image file %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilddatei %1 existiert nicht</translation>
     </message>
     <message>
         <source>image file %1 is not a readable file</source>
-        <translation type="unfinished"></translation>
+        <translation>Bilddatei %1 ist keine lesbare Datei</translation>
     </message>
     <message>
         <source>%1 is not an image file that can be read</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ist keine lesbare Bilddatei</translation>
     </message>
     <message>
         <source>%1 m is not below the ceiling (%2 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m liegt nicht unter der Decke (%2 m)</translation>
     </message>
     <message>
         <source>%1 m is above the ceiling (%2 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m liegt über der Decke (%2 m)</translation>
     </message>
     <message>
         <source>the wall has no length (to equals from)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Wand hat keine Länge (to gleich from)</translation>
     </message>
     <message>
         <source>wall %1 does not exist (the world has %2 walls)</source>
-        <translation type="unfinished"></translation>
+        <translation>Wand %1 existiert nicht (die Welt hat %2 Wände)</translation>
     </message>
     <message>
         <source>a wall cannot repeat its own texture</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Wand kann nicht ihre eigene Textur wiederholen</translation>
     </message>
     <message>
         <source>wall %1 itself repeats wall %2; name wall %2 here (no chains of repeat_of)</source>
-        <translation type="unfinished"></translation>
+        <translation>Wand %1 wiederholt selbst Wand %2; hier Wand %2 angeben (keine Ketten von repeat_of)</translation>
     </message>
     <message>
         <source>unknown actor kind &quot;%1&quot; (expected: person)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte Akteurart &quot;%1&quot; (erwartet: person)</translation>
     </message>
     <message>
         <source>expected at least one point</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird mindestens ein Punkt</translation>
     </message>
     <message>
         <source>the door (from %1 m to %2 m along the wall) does not fit in wall %3, which is %4 m long</source>
-        <translation type="unfinished"></translation>
+        <translation>die Tür (von %1 m bis %2 m entlang der Wand) passt nicht in Wand %3, die %4 m lang ist</translation>
     </message>
     <message>
         <source>%1 m is higher than wall %2 (%3 m)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m ist höher als Wand %2 (%3 m)</translation>
     </message>
     <message>
         <source>the door overlaps doors[%1] on wall %2</source>
-        <translation type="unfinished"></translation>
+        <translation>die Tür überlappt doors[%1] an Wand %2</translation>
     </message>
     <message>
         <source>times must increase: %1 s is not after the previous key&apos;s %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeiten müssen zunehmen: %1 s liegt nicht nach den %2 s des vorherigen Stützpunkts</translation>
     </message>
     <message>
         <source>the first waypoint is the start position</source>
-        <translation type="unfinished"></translation>
+        <translation>der erste Wegpunkt ist die Startposition</translation>
     </message>
     <message>
         <source>repeats the previous waypoint</source>
-        <translation type="unfinished"></translation>
+        <translation>wiederholt den vorherigen Wegpunkt</translation>
     </message>
     <message>
         <source>expected at least one waypoint</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird mindestens ein Wegpunkt</translation>
     </message>
     <message>
         <source>invalid JSON at offset %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiges JSON an Position %1: %2</translation>
     </message>
     <message>
         <source>expected a JSON object at the top level</source>
-        <translation type="unfinished"></translation>
+        <translation>erwartet wird ein JSON-Objekt auf oberster Ebene</translation>
     </message>
     <message>
         <source>no built-in world of this name (there are: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>keine eingebaute Welt dieses Namens (vorhanden sind: %1)</translation>
     </message>
     <message>
         <source>no such file</source>
-        <translation type="unfinished"></translation>
+        <translation>keine solche Datei</translation>
     </message>
     <message>
         <source>not a file</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Datei</translation>
     </message>
     <message>
         <source>the file is too large for a world (%1 bytes; at most %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Datei ist für eine Welt zu groß (%1 Byte; höchstens %2)</translation>
     </message>
     <message>
         <source>cannot read: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>cv</name>
-    <message>
-        <source>%1: no such file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot be read</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: not a readable image</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>homing</name>
-    <message>
-        <source>the camera did not open: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the camera gave no frame</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>lost at waypoint %1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>collision: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>timed out after %1 s at waypoint %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::app::MatchCommand</name>
-    <message>
-        <source>Match two images: matches, inliers, direction φ, yaw, mean |Δu| and |Δv|.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The current view (camera 1), an image file.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>The reference view (camera 2), the same size. φ &gt; 0: B was taken to the right of A.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>OpenCV calibration file (camera_matrix, distortion_coefficients, image_width, image_height). Without it a nominal camera is assumed: 62.2° horizontal field of view, square pixels, centred.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Feature type: sift (default), orb or akaze.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>type</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Write both images side by side with the matches drawn (inliers green, outliers red) to this PNG file.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Print a JSON object instead of text.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>expects two image files, A and B (got %1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>--features: unknown feature type &apos;%1&apos; (use sift, orb or akaze)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 is %2×%3 but %4 is %5×%6: the two images must have the same size</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>--camera: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>--camera: %1 is calibrated for %2×%3 images but the images are %4×%5</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>--out: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unknown</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 (fx %2 px, fy %3 px, cx %4 px, cy %5 px)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>nominal, assumed because no --camera was given: %1° horizontal field of view across %2 px (fx = fy = %3 px, centred); φ and yaw are approximate</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>valid</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::calibration</name>
-    <message>
-        <source>%1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::calibration::ChessboardCalibrator</name>
-    <message>
-        <source>%1: not an 8-bit grey or colour image</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: %2×%3 pixels, but the first view has %4×%5</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot be read as an image</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the board was found in %1 of %2 views; at least 3 are needed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the calibration failed: %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the calibration failed: the solution is not finite</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::dataset</name>
-    <message>
-        <source>%1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1:1: the header must be &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1:%2: %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>expected %1 values, got %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>value %1 &apos;%2&apos; is not a number</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the time goes backwards</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: no such folder</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>expected seq,t_s,file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>seq and t_s must be numbers</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&apos;%1&apos; is not a file name in images/</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>frames must be in order of time and sequence number</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>not JSON: %1 at byte %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&apos;format&apos; must be &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&apos;version&apos; %1 is not supported (expected %2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&apos;camera.%1&apos; is missing or not a number</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&apos;camera&apos; must have a positive size</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::dataset::Dataset</name>
-    <message>
-        <source>%1: no frame %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: missing or not a readable image</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::dataset::DatasetRecorder</name>
-    <message>
-        <source>%1: the recorder is already recording</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: already holds a dataset; choose an empty folder</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot create the folder</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: writing failed (%2); the recording stopped</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: the recording reached its limit of %2 bytes (as on a full disk); it stopped after %3 frames</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: writing failed (%2); the recording stopped after %3 frames</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: frame %2 cannot be encoded: %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: cannot be written (%2); the recording stopped</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1; the recording stopped</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: writing failed (%2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1; the recording is incomplete</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw</name>
-    <message>
-        <source>%1: &apos;%2&apos; must be a positive number</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: not a camera URI (expected %2:...)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: unknown option &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: the simulated camera needs a simulation</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: names no %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>device</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>file or folder</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: a device camera needs a clock</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: unknown camera scheme &apos;%2&apos; (known: %3)</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::CameraWatchdog</name>
-    <message>
-        <source>%1: reopened</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: reopening failed: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>camera %1 delivers again</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>camera %1 stopped delivering frames %2 s ago; reopening it</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::DeviceCamera</name>
-    <message>
-        <source>camera %1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>camera %1: cannot be opened (no such V4L2 device, or busy)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>camera %1: asked %2×%3 at %4 fps, granted %5×%6 at %7 fps</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::ImageSequenceCamera</name>
-    <message>
-        <source>%1: no such folder</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: the folder holds no images</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1:%2: expected &apos;NAME T_S&apos; or &apos;T_S&apos;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1:%2: more times than the %3 images</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1:%2: names &apos;%3&apos;, but image %4 is &apos;%5&apos;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1:%2: the time %3 s does not increase</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: %2 times for %3 images</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: not a readable 8-bit grey or colour image; skipped</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::VideoFileCamera</name>
-    <message>
-        <source>%1: no such file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: not a readable video: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: not a readable video file</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: frame %2 cannot be decoded: %3</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1: truncated or corrupt: the video ended after %2 of its %3 frames</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::serial::ArduinoDialect</name>
-    <message>
-        <source>arduino: v=%1 m/s, w=%2 deg/s needs a wheel faster than max_wheel_mps=%3; both wheels scaled down</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>no reply within %1 ms</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>unexpected reply &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the firmware answered &apos;Invalid Command&apos; (is it ros_arduino_bridge?)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>implausible encoder jump %1 %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::serial::Create2Dialect</name>
-    <message>
-        <source>create2: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 bad checksums, %2 bytes skipped so far</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>create2: both wheels dropped</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>create2: left wheel dropped</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>create2: right wheel dropped</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>create2: front bumper pressed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>create2: left bumper pressed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>create2: right bumper pressed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>create2: the robot left Safe mode (OI mode %1: cliff, wheel drop or charger)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>create2: the robot does not enter Safe mode (OI mode %1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::serial::KobukiDialect</name>
-    <message>
-        <source>kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>%1 bad checksums, %2 bytes skipped so far</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>kobuki: left wheel dropped</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>kobuki: right wheel dropped</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>kobuki: centre bumper pressed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>kobuki: left bumper pressed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>kobuki: right bumper pressed</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::hw::serial::SerialRobot</name>
-    <message>
-        <source>cannot open %1: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>no valid data from the robot on %1 for %2 ms</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the serial link on %1 is gone: %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the robot on %1 answers again; stopped until the operator resumes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>bad data from the robot on %1 (%2); skipped, reported once per connection</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::route</name>
-    <message>
-        <source>the camera reports no image size</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5: the aspect ratios differ, so the images cannot be rescaled</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5; use a camera at the route&apos;s resolution or allow rescaling</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the camera&apos;s calibration (%1) differs from the route &apos;%2&apos; (%3); use the camera the route was taught with or allow rescaling</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>retrace::route::LocalFileSystem</name>
-    <message>
-        <source>it already exists</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the destination already exists</source>
-        <translation type="unfinished"></translation>
+        <translation>kann nicht gelesen werden: %1</translation>
     </message>
 </context>
 <context>
     <name>retrace::sim::SimRobot</name>
     <message>
         <source>collision with %1 at (%2, %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kollision mit %1 bei (%2, %3)</translation>
     </message>
     <message>
         <source>link to the simulated robot lost</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung zum simulierten Roboter verloren</translation>
     </message>
 </context>
 <context>
     <name>retrace::sim::SimRobotLink</name>
     <message>
         <source>the simulation behind %1 is gone</source>
-        <translation type="unfinished"></translation>
+        <translation>die Simulation hinter %1 ist nicht mehr vorhanden</translation>
     </message>
 </context>
 <context>
-    <name>retrace::vision</name>
+    <name>retrace::ui::CalibrationCapturePage</name>
     <message>
-        <source>%1: no such file</source>
-        <translation type="unfinished"></translation>
+        <source>Capture views of the board</source>
+        <translation>Ansichten des Bretts aufnehmen</translation>
     </message>
     <message>
-        <source>%1: cannot be read</source>
-        <translation type="unfinished"></translation>
+        <source>Show the whole chessboard at different places, distances and tilts; capture a view whenever its corners are drawn. Fill the coverage map.</source>
+        <translation>Das ganze Schachbrett an verschiedenen Stellen, in verschiedenen Abständen und Neigungen zeigen; eine Ansicht aufnehmen, sobald ihre Ecken eingezeichnet sind. Die Abdeckungskarte füllen.</translation>
     </message>
     <message>
-        <source>%1: not an OpenCV calibration file (YAML, XML or JSON)</source>
-        <translation type="unfinished"></translation>
+        <source>Waiting for the camera…</source>
+        <translation>Warte auf die Kamera…</translation>
     </message>
     <message>
-        <source>%1: not an OpenCV calibration file: %2</source>
-        <translation type="unfinished"></translation>
+        <source>&amp;Capture view</source>
+        <translation>Ansicht &amp;aufnehmen</translation>
     </message>
     <message>
-        <source>%1: the key &apos;camera_matrix&apos; is missing</source>
-        <translation type="unfinished"></translation>
+        <source>Coverage</source>
+        <translation>Abdeckung</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::CalibrationResultPage</name>
+    <message>
+        <source>Calibration result</source>
+        <translation>Kalibrierergebnis</translation>
     </message>
     <message>
-        <source>%1: &apos;camera_matrix&apos; must be a 3×3 matrix</source>
-        <translation type="unfinished"></translation>
+        <source>A good calibration has an RMS reprojection error below 0.5 px. Views flagged bad are much worse than the others: go back and capture better ones.</source>
+        <translation>Eine gute Kalibrierung hat einen RMS-Rückprojektionsfehler unter 0,5 px. Als schlecht markierte Ansichten sind deutlich schlechter als die anderen: zurückgehen und bessere aufnehmen.</translation>
     </message>
     <message>
-        <source>%1: &apos;camera_matrix&apos; must have positive focal lengths fx and fy</source>
-        <translation type="unfinished"></translation>
+        <source>View</source>
+        <translation>Ansicht</translation>
     </message>
     <message>
-        <source>%1: &apos;image_width&apos; is missing or not a positive integer</source>
-        <translation type="unfinished"></translation>
+        <source>Error (px)</source>
+        <translation>Fehler (px)</translation>
     </message>
     <message>
-        <source>%1: &apos;image_height&apos; is missing or not a positive integer</source>
-        <translation type="unfinished"></translation>
+        <source>&amp;Save and attach to the camera</source>
+        <translation>&amp;Speichern und der Kamera zuordnen</translation>
     </message>
     <message>
-        <source>%1: &apos;distortion_coefficients&apos; must hold 4, 5, 8, 12 or 14 values</source>
-        <translation type="unfinished"></translation>
+        <source>Calibration file:</source>
+        <translation>Kalibrierdatei:</translation>
     </message>
     <message>
-        <source>%1: &apos;distortion_coefficients&apos; are not finite</source>
-        <translation type="unfinished"></translation>
+        <source>The calibration failed: %1</source>
+        <translation>Die Kalibrierung ist fehlgeschlagen: %1</translation>
     </message>
     <message>
-        <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <source>RMS reprojection error %1 px over %2 views (%3×%4)
+fx %5 px, fy %6 px, cx %7 px, cy %8 px</source>
+        <translation>RMS-Rückprojektionsfehler %1 px über %2 Ansichten (%3×%4)
+fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     </message>
     <message>
-        <source>%1: cannot be written: %2</source>
-        <translation type="unfinished"></translation>
+        <source>bad view</source>
+        <translation>schlechte Ansicht</translation>
     </message>
     <message>
-        <source>%1: the image could not be encoded as PNG</source>
-        <translation type="unfinished"></translation>
+        <source>Saved. The camera is now %1</source>
+        <translation>Gespeichert. Die Kamera ist jetzt %1</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::CalibrationWizard</name>
+    <message>
+        <source>Calibrate the camera</source>
+        <translation>Kamera kalibrieren</translation>
+    </message>
+    <message>
+        <source>Hold the %1×%2 board in front of the camera.</source>
+        <translation>Das %1×%2-Brett vor die Kamera halten.</translation>
+    </message>
+    <message>
+        <source>Board found: capture this view.</source>
+        <translation>Brett gefunden: diese Ansicht aufnehmen.</translation>
+    </message>
+    <message>
+        <source>No board in view. Show the whole board, tilted a little.</source>
+        <translation>Kein Brett im Bild. Das ganze Brett zeigen, leicht geneigt.</translation>
+    </message>
+    <message>
+        <source>The board is not in view: nothing captured.</source>
+        <translation>Das Brett ist nicht im Bild: nichts aufgenommen.</translation>
+    </message>
+    <message>
+        <source>view %1</source>
+        <translation>Ansicht %1</translation>
+    </message>
+    <message>
+        <source>The board was lost in this frame: nothing captured.</source>
+        <translation>Das Brett ging in diesem Bild verloren: nichts aufgenommen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) captured; %1% of the image covered.</source>
+        <translation>
+            <numerusform>%n Ansicht aufgenommen; %1 % des Bildes abgedeckt.</numerusform>
+            <numerusform>%n Ansichten aufgenommen; %1 % des Bildes abgedeckt.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>There is no calibration to save yet.</source>
+        <translation>Es gibt noch keine Kalibrierung zum Speichern.</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::ConnectionDialog</name>
+    <message>
+        <source>Connect</source>
+        <translation>Verbinden</translation>
+    </message>
+    <message>
+        <source>World file…</source>
+        <translation>Weltdatei…</translation>
+    </message>
+    <message>
+        <source>Known schemes: %1</source>
+        <translation>Bekannte Schemata: %1</translation>
+    </message>
+    <message>
+        <source>The application drives the simulator (sim:) today. Serial robots (%1) work on the command line: retrace ports, retrace drive.</source>
+        <translation>Die Anwendung steuert heute den Simulator (sim:). Serielle Roboter (%1) funktionieren auf der Kommandozeile: retrace ports, retrace drive.</translation>
+    </message>
+    <message>
+        <source>Simulated world:</source>
+        <translation>Simulierte Welt:</translation>
+    </message>
+    <message>
+        <source>Robot:</source>
+        <translation>Roboter:</translation>
+    </message>
+    <message>
+        <source>Camera:</source>
+        <translation>Kamera:</translation>
+    </message>
+    <message>
+        <source>World file</source>
+        <translation>Weltdatei</translation>
+    </message>
+    <message>
+        <source>Worlds (*.json);;All files (*)</source>
+        <translation>Welten (*.json);;Alle Dateien (*)</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::CoverageMapView</name>
+    <message>
+        <source>Where the board&apos;s corners have been captured: cover the whole image, edges and corners included.</source>
+        <translation>Wo die Ecken des Bretts aufgenommen wurden: das ganze Bild abdecken, Ränder und Ecken eingeschlossen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1% covered, %n view(s)</source>
+        <translation>
+            <numerusform>%1 % abgedeckt, %n Ansicht</numerusform>
+            <numerusform>%1 % abgedeckt, %n Ansichten</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::JoystickPad</name>
+    <message>
+        <source>Drag to drive; let go to stop.</source>
+        <translation>Ziehen zum Fahren; loslassen zum Anhalten.</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::MainWindow</name>
+    <message>
+        <source>Retrace</source>
+        <translation>Retrace</translation>
+    </message>
+    <message>
+        <source>Teach</source>
+        <translation>Einlernen</translation>
+    </message>
+    <message>
+        <source>Route</source>
+        <translation>Route</translation>
+    </message>
+    <message>
+        <source>Replay</source>
+        <translation>Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Release stop</source>
+        <translation>Not-Halt lösen</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (Space / Esc)</source>
+        <translation>NOT-HALT (Leertaste / Esc)</translation>
+    </message>
+    <message>
+        <source>Route saved: %1 waypoints in %2</source>
+        <translation>Route gespeichert: %1 Wegpunkte in %2</translation>
+    </message>
+    <message>
+        <source>Replay ended; worst GUI stall %1 ms</source>
+        <translation>Wiedergabe beendet; längster GUI-Stillstand %1 ms</translation>
+    </message>
+    <message>
+        <source>The demo route could not be taught: %1</source>
+        <translation>Die Demo-Route konnte nicht eingelernt werden: %1</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;Connect…</source>
+        <translation>&amp;Verbinden…</translation>
+    </message>
+    <message>
+        <source>Ctrl+K</source>
+        <translation>Ctrl+K</translation>
+    </message>
+    <message>
+        <source>&amp;Open route…</source>
+        <translation>Route ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Speichern</translation>
+    </message>
+    <message>
+        <source>Save &amp;as…</source>
+        <translation>Speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>&amp;Recent routes</source>
+        <translation>&amp;Zuletzt geöffnete Routen</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederherstellen</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Ansicht</translation>
+    </message>
+    <message>
+        <source>&amp;Teach</source>
+        <translation>&amp;Einlernen</translation>
+    </message>
+    <message>
+        <source>Ctrl+1</source>
+        <translation>Ctrl+1</translation>
+    </message>
+    <message>
+        <source>&amp;Route</source>
+        <translation>&amp;Route</translation>
+    </message>
+    <message>
+        <source>Ctrl+2</source>
+        <translation>Ctrl+2</translation>
+    </message>
+    <message>
+        <source>Re&amp;play</source>
+        <translation>&amp;Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Ctrl+3</source>
+        <translation>Ctrl+3</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <source>System default</source>
+        <translation>Systemvorgabe</translation>
+    </message>
+    <message>
+        <source>The language changes when Retrace starts again.</source>
+        <translation>Die Sprache wechselt beim nächsten Start von Retrace.</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;About Retrace</source>
+        <translation>Über &amp;Retrace</translation>
+    </message>
+    <message>
+        <source>About Retrace</source>
+        <translation>Über Retrace</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Retrace %1&lt;/b&gt;&lt;p&gt;Visual teach-and-replay navigation for mobile robots by multi-waypoint visual homing.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;Retrace %1&lt;/b&gt;&lt;p&gt;Visuelle Teach-and-Replay-Navigation für mobile Roboter durch visuelles Homing über mehrere Wegpunkte.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Robot: not connected</source>
+        <translation>Roboter: nicht verbunden</translation>
+    </message>
+    <message>
+        <source>Camera: –</source>
+        <translation>Kamera: –</translation>
+    </message>
+    <message>
+        <source>Homing loop: –</source>
+        <translation>Homing-Schleife: –</translation>
+    </message>
+    <message>
+        <source>Robot: %1 connected</source>
+        <translation>Roboter: %1 verbunden</translation>
+    </message>
+    <message>
+        <source>Robot: link lost</source>
+        <translation>Roboter: Verbindung verloren</translation>
+    </message>
+    <message>
+        <source>, battery %1 %</source>
+        <translation>, Akku %1 %</translation>
+    </message>
+    <message>
+        <source>, EMERGENCY STOP</source>
+        <translation>, NOT-HALT</translation>
+    </message>
+    <message>
+        <source>Camera: %1×%2 at %3 fps</source>
+        <translation>Kamera: %1×%2 bei %3 fps</translation>
+    </message>
+    <message>
+        <source>Homing loop: %1 Hz</source>
+        <translation>Homing-Schleife: %1 Hz</translation>
+    </message>
+    <message>
+        <source>Sim %1 s · %2</source>
+        <translation>Sim %1 s · %2</translation>
+    </message>
+    <message>
+        <source>Teaching the demo route of %1 with the scripted operator (once; it is kept for the next start)…</source>
+        <translation>Die Demo-Route von %1 wird mit dem geskripteten Bediener eingelernt (einmalig; sie bleibt für den nächsten Start erhalten)…</translation>
+    </message>
+    <message>
+        <source>Cannot open the route: %1</source>
+        <translation>Die Route kann nicht geöffnet werden: %1</translation>
+    </message>
+    <message>
+        <source>Retrace – %1</source>
+        <translation>Retrace – %1</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the robot is stopped.</source>
+        <translation>Not-Halt: der Roboter steht.</translation>
+    </message>
+    <message>
+        <source>Stop released: the robot may move again (Resume continues a replay).</source>
+        <translation>Not-Halt gelöst: der Roboter darf sich wieder bewegen (Fortsetzen setzt eine Wiedergabe fort).</translation>
+    </message>
+    <message>
+        <source>Save the taught route</source>
+        <translation>Die eingelernte Route speichern</translation>
+    </message>
+    <message>
+        <source>Routes (*.retrace)</source>
+        <translation>Routen (*.retrace)</translation>
+    </message>
+    <message>
+        <source>Recover the route?</source>
+        <translation>Route wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>Teaching a route was interrupted. Recover the waypoints taught so far?</source>
+        <translation>Das Einlernen einer Route wurde unterbrochen. Die bisher eingelernten Wegpunkte wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>Save the recovered route</source>
+        <translation>Die wiederhergestellte Route speichern</translation>
+    </message>
+    <message>
+        <source>Not recovered</source>
+        <translation>Nicht wiederhergestellt</translation>
+    </message>
+    <message>
+        <source>Cannot connect</source>
+        <translation>Verbindung nicht möglich</translation>
+    </message>
+    <message>
+        <source>No such world: %1</source>
+        <translation>Keine solche Welt: %1</translation>
+    </message>
+    <message>
+        <source>Connected to %1</source>
+        <translation>Verbunden mit %1</translation>
+    </message>
+    <message>
+        <source>Open a route folder (NAME.retrace)</source>
+        <translation>Einen Routenordner öffnen (NAME.retrace)</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Save the route as</source>
+        <translation>Route speichern unter</translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>E&amp;xtras</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate camera…</source>
+        <translation>Kamera &amp;kalibrieren…</translation>
+    </message>
+    <message>
+        <source>Camera calibrated: %1</source>
+        <translation>Kamera kalibriert: %1</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::ReplayModeWidget</name>
+    <message>
+        <source>No route</source>
+        <translation>Keine Route</translation>
+    </message>
+    <message>
+        <source>Open route…</source>
+        <translation>Route öffnen…</translation>
+    </message>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stopp</translation>
+    </message>
+    <message>
+        <source>Route:</source>
+        <translation>Route:</translation>
+    </message>
+    <message>
+        <source>Method:</source>
+        <translation>Methode:</translation>
+    </message>
+    <message>
+        <source>Max speed:</source>
+        <translation>Höchstgeschwindigkeit:</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>Bereit</translation>
+    </message>
+    <message>
+        <source>%v of %m waypoints</source>
+        <translation>%v von %m Wegpunkten</translation>
+    </message>
+    <message>
+        <source>The camera view beside the target reference appears here.</source>
+        <translation>Hier erscheint das Kamerabild neben dem Referenzbild des Ziels.</translation>
+    </message>
+    <message>
+        <source>Cannot replay: %1</source>
+        <translation>Wiedergabe nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>%1 (%2 waypoints)</source>
+        <translation>%1 (%2 Wegpunkte)</translation>
+    </message>
+    <message>
+        <source>Ready to replay</source>
+        <translation>Bereit zur Wiedergabe</translation>
+    </message>
+    <message>
+        <source>Starting…</source>
+        <translation>Startet…</translation>
+    </message>
+    <message>
+        <source>Arrived at waypoint %1 of %2</source>
+        <translation>Wegpunkt %1 von %2 erreicht</translation>
+    </message>
+    <message>
+        <source>Searching for waypoint %1 of %2</source>
+        <translation>Suche Wegpunkt %1 von %2</translation>
+    </message>
+    <message>
+        <source>Approaching waypoint %1 of %2</source>
+        <translation>Nähere mich Wegpunkt %1 von %2</translation>
+    </message>
+    <message>
+        <source>Aligning heading at waypoint %1 of %2</source>
+        <translation>Richte die Richtung an Wegpunkt %1 von %2 aus</translation>
+    </message>
+    <message>
+        <source>Arrived: route finished</source>
+        <translation>Angekommen: Route beendet</translation>
+    </message>
+    <message>
+        <source>Lost at waypoint %1</source>
+        <translation>Verloren bei Wegpunkt %1</translation>
+    </message>
+    <message>
+        <source>Stopped</source>
+        <translation>Angehalten</translation>
+    </message>
+    <message>
+        <source>Paused: the robot is stopped</source>
+        <translation>Pausiert: der Roboter steht</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the robot is stopped (Resume continues)</source>
+        <translation>Not-Halt: der Roboter steht (Fortsetzen setzt fort)</translation>
+    </message>
+    <message>
+        <source>Route finished</source>
+        <translation>Route beendet</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Route finished.&lt;/b&gt; </source>
+        <translation>&lt;b&gt;Route beendet.&lt;/b&gt; </translation>
+    </message>
+    <message>
+        <source>Lost (%1)</source>
+        <translation>Verloren (%1)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The replay did not finish:&lt;/b&gt; %1. </source>
+        <translation>&lt;b&gt;Die Wiedergabe wurde nicht beendet:&lt;/b&gt; %1. </translation>
+    </message>
+    <message>
+        <source>Duration %1 s, distance %2 m, %3 of %4 waypoints reached.</source>
+        <translation>Dauer %1 s, Strecke %2 m, %3 von %4 Wegpunkten erreicht.</translation>
+    </message>
+    <message>
+        <source>%1: %2/%3 cm</source>
+        <translation>%1: %2/%3 cm</translation>
+    </message>
+    <message>
+        <source>Errors (lateral/forward): %1</source>
+        <translation>Fehler (seitlich/vorwärts): %1</translation>
+    </message>
+    <message>
+        <source>Saved in %1</source>
+        <translation>Gespeichert in %1</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Fortsetzen</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::ReplayWorker</name>
+    <message>
+        <source>unknown replay method &apos;%1&apos;</source>
+        <translation>unbekannte Wiedergabemethode &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the route has no waypoints</source>
+        <translation>die Route hat keine Wegpunkte</translation>
+    </message>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>vom Bediener angehalten</translation>
+    </message>
+    <message>
+        <source>the application quit during the replay</source>
+        <translation>die Anwendung wurde während der Wiedergabe beendet</translation>
+    </message>
+    <message>
+        <source>the camera gave no frame</source>
+        <translation>die Kamera lieferte kein Bild</translation>
+    </message>
+    <message>
+        <source>lost at waypoint %1: %2</source>
+        <translation>verloren bei Wegpunkt %1: %2</translation>
+    </message>
+    <message>
+        <source>collision: %1</source>
+        <translation>Kollision: %1</translation>
+    </message>
+    <message>
+        <source>timed out after %1 s at waypoint %2</source>
+        <translation>Zeitüberschreitung nach %1 s bei Wegpunkt %2</translation>
+    </message>
+    <message>
+        <source>not every waypoint was reached</source>
+        <translation>nicht jeder Wegpunkt wurde erreicht</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::RouteModeWidget</name>
+    <message>
+        <source>No route open. Teach one, or open one with File &gt; Open.</source>
+        <translation>Keine Route geöffnet. Eine einlernen oder mit Datei &gt; Öffnen öffnen.</translation>
+    </message>
+    <message>
+        <source>Select a waypoint to see its image and features.</source>
+        <translation>Einen Wegpunkt wählen, um sein Bild und seine Merkmale zu sehen.</translation>
+    </message>
+    <message>
+        <source>%1: %2 waypoints (%3 stop), %4 m taught, %5</source>
+        <translation>%1: %2 Wegpunkte (%3 Halt), %4 m eingelernt, %5</translation>
+    </message>
+    <message>
+        <source>%1  %2
+x %3 m, z %4 m, %5°</source>
+        <translation>%1  %2
+x %3 m, z %4 m, %5°</translation>
+    </message>
+    <message>
+        <source>Waypoint %1 (%2), taught at %3 s; odometry x %4 m, z %5 m, heading %6°.</source>
+        <translation>Wegpunkt %1 (%2), eingelernt bei %3 s; Odometrie x %4 m, z %5 m, Richtung %6°.</translation>
+    </message>
+    <message>
+        <source>Notes: %1</source>
+        <translation>Notizen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::ScreenshotTour</name>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>der Ordner %1 kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>a route to replay</source>
+        <translation>eine Route zur Wiedergabe</translation>
+    </message>
+    <message>
+        <source>gave up waiting for %1</source>
+        <translation>Warten auf %1 aufgegeben</translation>
+    </message>
+    <message>
+        <source>the live camera</source>
+        <translation>das Live-Kamerabild</translation>
+    </message>
+    <message>
+        <source>a captured reference</source>
+        <translation>eine aufgenommene Referenz</translation>
+    </message>
+    <message>
+        <source>cannot save teach.png</source>
+        <translation>teach.png kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>the end of teaching</source>
+        <translation>das Ende des Einlernens</translation>
+    </message>
+    <message>
+        <source>cannot save route.png</source>
+        <translation>route.png kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>replay telemetry</source>
+        <translation>Wiedergabe-Telemetrie</translation>
+    </message>
+    <message>
+        <source>wrote %1</source>
+        <translation>%1 geschrieben</translation>
+    </message>
+    <message>
+        <source>cannot save the replay screenshots</source>
+        <translation>die Bildschirmfotos der Wiedergabe können nicht gespeichert werden</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::SimMapView</name>
+    <message>
+        <source>green: ground truth and trail · grey: odometry · blue: taught route</source>
+        <translation>grün: Ground Truth und Spur · grau: Odometrie · blau: eingelernte Route</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::TeachModeWidget</name>
+    <message>
+        <source>Connecting to the camera…</source>
+        <translation>Verbinde mit der Kamera…</translation>
+    </message>
+    <message>
+        <source>The current reference appears when teaching starts.</source>
+        <translation>Die aktuelle Referenz erscheint, wenn das Einlernen beginnt.</translation>
+    </message>
+    <message>
+        <source>Matches with the reference: –</source>
+        <translation>Matches mit der Referenz: –</translation>
+    </message>
+    <message>
+        <source>Drive to the start of the route, then press Start teaching.</source>
+        <translation>Zum Start der Route fahren, dann Einlernen starten drücken.</translation>
+    </message>
+    <message>
+        <source>Speed limit: %1 m/s</source>
+        <translation>Geschwindigkeitsgrenze: %1 m/s</translation>
+    </message>
+    <message>
+        <source>Turn limit: %1 deg/s</source>
+        <translation>Drehgrenze: %1 Grad/s</translation>
+    </message>
+    <message>
+        <source>Start teaching</source>
+        <translation>Einlernen starten</translation>
+    </message>
+    <message>
+        <source>Mark waypoint</source>
+        <translation>Wegpunkt setzen</translation>
+    </message>
+    <message>
+        <source>The robot stops here; its view becomes a stop waypoint (turn after it).</source>
+        <translation>Der Roboter hält hier; seine Ansicht wird ein Halte-Wegpunkt (danach drehen).</translation>
+    </message>
+    <message>
+        <source>Finish</source>
+        <translation>Fertig</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>Drive (joystick, arrows or WASD, Shift: fast)</source>
+        <translation>Fahren (Joystick, Pfeiltasten oder WASD, Umschalt: schnell)</translation>
+    </message>
+    <message>
+        <source>Live camera</source>
+        <translation>Live-Kamera</translation>
+    </message>
+    <message>
+        <source>Current reference</source>
+        <translation>Aktuelle Referenz</translation>
+    </message>
+    <message>
+        <source>Captured references</source>
+        <translation>Aufgenommene Referenzen</translation>
+    </message>
+    <message>
+        <source>Matches with the reference: %1</source>
+        <translation>Matches mit der Referenz: %1</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <source>Waypoint %1 captured (%2).</source>
+        <translation>Wegpunkt %1 aufgenommen (%2).</translation>
+    </message>
+    <message>
+        <source>Teaching: drive the route; Mark waypoint where the robot must stop and turn; Finish at its end.</source>
+        <translation>Einlernen: die Route abfahren; Wegpunkt setzen, wo der Roboter anhalten und drehen muss; am Ende Fertig.</translation>
+    </message>
+    <message>
+        <source>Saved %1 waypoints to %2.</source>
+        <translation>%1 Wegpunkte in %2 gespeichert.</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>No camera: %1</source>
+        <translation>Keine Kamera: %1</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::TeachWorker</name>
+    <message>
+        <source>nothing taught yet: drive the robot first</source>
+        <translation>noch nichts eingelernt: zuerst den Roboter fahren</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::TelemetryPlots</name>
+    <message>
+        <source>Matches and inliers</source>
+        <translation>Matches und Inlier</translation>
+    </message>
+    <message>
+        <source>count</source>
+        <translation>Anzahl</translation>
+    </message>
+    <message>
+        <source>Mean |Δv|</source>
+        <translation>Mittleres |Δv|</translation>
+    </message>
+    <message>
+        <source>px</source>
+        <translation>px</translation>
+    </message>
+    <message>
+        <source>φ, speed and turn rate</source>
+        <translation>φ, Geschwindigkeit und Drehrate</translation>
+    </message>
+    <message>
+        <source>deg, cm/s, deg/s</source>
+        <translation>Grad, cm/s, Grad/s</translation>
+    </message>
+    <message>
+        <source>matches</source>
+        <translation>Matches</translation>
+    </message>
+    <message>
+        <source>inliers</source>
+        <translation>Inlier</translation>
+    </message>
+    <message>
+        <source>mean |Δv|</source>
+        <translation>mittleres |Δv|</translation>
+    </message>
+    <message>
+        <source>arrival threshold</source>
+        <translation>Ankunftsschwelle</translation>
+    </message>
+    <message>
+        <source>arrival</source>
+        <translation>Ankunft</translation>
+    </message>
+    <message>
+        <source>φ (deg)</source>
+        <translation>φ (Grad)</translation>
+    </message>
+    <message>
+        <source>speed (cm/s)</source>
+        <translation>Geschwindigkeit (cm/s)</translation>
+    </message>
+    <message>
+        <source>turn rate (deg/s)</source>
+        <translation>Drehrate (Grad/s)</translation>
+    </message>
+    <message>
+        <source>t (s)</source>
+        <translation>t (s)</translation>
     </message>
 </context>
 </TS>
