@@ -12,12 +12,12 @@
         <translation>keine Antwort innerhalb von %1 ms</translation>
     </message>
     <message>
-        <source>unexpected reply &apos;%1&apos;</source>
-        <translation>unerwartete Antwort &apos;%1&apos;</translation>
+        <source>unexpected reply '%1'</source>
+        <translation>unerwartete Antwort '%1'</translation>
     </message>
     <message>
-        <source>the firmware answered &apos;Invalid Command&apos; (is it ros_arduino_bridge?)</source>
-        <translation>die Firmware antwortete &apos;Invalid Command&apos; (ist es ros_arduino_bridge?)</translation>
+        <source>the firmware answered 'Invalid Command' (is it ros_arduino_bridge?)</source>
+        <translation>die Firmware antwortete 'Invalid Command' (ist es ros_arduino_bridge?)</translation>
     </message>
     <message>
         <source>implausible encoder jump %1 %2</source>
@@ -27,8 +27,8 @@
 <context>
     <name>Arguments</name>
     <message>
-        <source>--%1: expected a number from %2 to %3, got &apos;%4&apos;</source>
-        <translation>--%1: erwartet wird eine Zahl von %2 bis %3, erhalten: &apos;%4&apos;</translation>
+        <source>--%1: expected a number from %2 to %3, got '%4'</source>
+        <translation>--%1: erwartet wird eine Zahl von %2 bis %3, erhalten: '%4'</translation>
     </message>
     <message>
         <source>--%1 is required</source>
@@ -53,7 +53,7 @@
         <translation>Einen Teil von Retrace auf einem Thread messen (Median und Streuung).</translation>
     </message>
     <message>
-        <source>The world file or builtin:NAME (default: the benchmark&apos;s).</source>
+        <source>The world file or builtin:NAME (default: the benchmark's).</source>
         <translation>Die Weltdatei oder builtin:NAME (Vorgabe: die des Benchmarks).</translation>
     </message>
     <message>
@@ -65,12 +65,12 @@
         <translation>einen Benchmark angeben: %1</translation>
     </message>
     <message>
-        <source>unknown benchmark &apos;%1&apos;; the benchmarks are: %2</source>
-        <translation>unbekannter Benchmark &apos;%1&apos;; verfügbar sind: %2</translation>
+        <source>unknown benchmark '%1'; the benchmarks are: %2</source>
+        <translation>unbekannter Benchmark '%1'; verfügbar sind: %2</translation>
     </message>
     <message>
-        <source>--frames: expected a whole number, got &apos;%1&apos;</source>
-        <translation>--frames: erwartet wird eine ganze Zahl, erhalten: &apos;%1&apos;</translation>
+        <source>--frames: expected a whole number, got '%1'</source>
+        <translation>--frames: erwartet wird eine ganze Zahl, erhalten: '%1'</translation>
     </message>
     <message>
         <source>--world: %1</source>
@@ -160,8 +160,8 @@
         <translation>Eine Kamera anhand von Schachbrettbildern kalibrieren und eine OpenCV-Kalibrierdatei schreiben.</translation>
     </message>
     <message>
-        <source>The chessboard images: a pattern such as &apos;DIR/left*.jpg&apos; (quote it) or a folder.</source>
-        <translation>Die Schachbrettbilder: ein Muster wie &apos;DIR/left*.jpg&apos; (in Anführungszeichen) oder ein Ordner.</translation>
+        <source>The chessboard images: a pattern such as 'DIR/left*.jpg' (quote it) or a folder.</source>
+        <translation>Die Schachbrettbilder: ein Muster wie 'DIR/left*.jpg' (in Anführungszeichen) oder ein Ordner.</translation>
     </message>
     <message>
         <source>pattern</source>
@@ -184,7 +184,7 @@
         <translation>Meter</translation>
     </message>
     <message>
-        <source>Keep fx = fy (OpenCV&apos;s CALIB_FIX_ASPECT_RATIO).</source>
+        <source>Keep fx = fy (OpenCV's CALIB_FIX_ASPECT_RATIO).</source>
         <translation>fx = fy festhalten (CALIB_FIX_ASPECT_RATIO von OpenCV).</translation>
     </message>
     <message>
@@ -196,16 +196,16 @@
         <translation>Datei</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
-        <translation>unerwartetes Argument &apos;%1&apos;</translation>
+        <source>unexpected argument '%1'</source>
+        <translation>unerwartetes Argument '%1'</translation>
     </message>
     <message>
-        <source>--board: expected inner corners as COLUMNSxROWS (e.g. 9x6), got &apos;%1&apos;</source>
-        <translation>--board: erwartet werden innere Ecken als SPALTENxZEILEN (z. B. 9x6), erhalten: &apos;%1&apos;</translation>
+        <source>--board: expected inner corners as COLUMNSxROWS (e.g. 9x6), got '%1'</source>
+        <translation>--board: erwartet werden innere Ecken als SPALTENxZEILEN (z. B. 9x6), erhalten: '%1'</translation>
     </message>
     <message>
-        <source>--images: no image matches &apos;%1&apos;</source>
-        <translation>--images: kein Bild passt zu &apos;%1&apos;</translation>
+        <source>--images: no image matches '%1'</source>
+        <translation>--images: kein Bild passt zu '%1'</translation>
     </message>
     <message>
         <source>board found in %1 of %2 images</source>
@@ -271,7 +271,7 @@
         <translation>Feldgröße:</translation>
     </message>
     <message>
-        <source>Choose a real camera: the simulator&apos;s camera is ideal already.</source>
+        <source>Choose a real camera: the simulator's camera is ideal already.</source>
         <translation>Eine echte Kamera wählen: die Kamera des Simulators ist bereits ideal.</translation>
     </message>
     <message>
@@ -282,16 +282,16 @@
 <context>
     <name>CameraFactory</name>
     <message>
-        <source>%1: &apos;%2&apos; must be a positive number</source>
-        <translation>%1: &apos;%2&apos; muss eine positive Zahl sein</translation>
+        <source>%1: '%2' must be a positive number</source>
+        <translation>%1: '%2' muss eine positive Zahl sein</translation>
     </message>
     <message>
         <source>%1: not a camera URI (expected %2:...)</source>
         <translation>%1: keine Kamera-URI (erwartet: %2:...)</translation>
     </message>
     <message>
-        <source>%1: unknown option &apos;%2&apos;</source>
-        <translation>%1: unbekannte Option &apos;%2&apos;</translation>
+        <source>%1: unknown option '%2'</source>
+        <translation>%1: unbekannte Option '%2'</translation>
     </message>
     <message>
         <source>%1: the simulated camera needs a simulation</source>
@@ -314,8 +314,8 @@
         <translation>%1: eine Gerätekamera braucht eine Uhr</translation>
     </message>
     <message>
-        <source>%1: unknown camera scheme &apos;%2&apos; (known: %3)</source>
-        <translation>%1: unbekanntes Kameraschema &apos;%2&apos; (bekannt: %3)</translation>
+        <source>%1: unknown camera scheme '%2' (known: %3)</source>
+        <translation>%1: unbekanntes Kameraschema '%2' (bekannt: %3)</translation>
     </message>
 </context>
 <context>
@@ -337,32 +337,32 @@
         <translation>%1: keine OpenCV-Kalibrierdatei: %2</translation>
     </message>
     <message>
-        <source>%1: the key &apos;camera_matrix&apos; is missing</source>
-        <translation>%1: der Schlüssel &apos;camera_matrix&apos; fehlt</translation>
+        <source>%1: the key 'camera_matrix' is missing</source>
+        <translation>%1: der Schlüssel 'camera_matrix' fehlt</translation>
     </message>
     <message>
-        <source>%1: &apos;camera_matrix&apos; must be a 3×3 matrix</source>
-        <translation>%1: &apos;camera_matrix&apos; muss eine 3×3-Matrix sein</translation>
+        <source>%1: 'camera_matrix' must be a 3×3 matrix</source>
+        <translation>%1: 'camera_matrix' muss eine 3×3-Matrix sein</translation>
     </message>
     <message>
-        <source>%1: &apos;camera_matrix&apos; must have positive focal lengths fx and fy</source>
-        <translation>%1: &apos;camera_matrix&apos; muss positive Brennweiten fx und fy haben</translation>
+        <source>%1: 'camera_matrix' must have positive focal lengths fx and fy</source>
+        <translation>%1: 'camera_matrix' muss positive Brennweiten fx und fy haben</translation>
     </message>
     <message>
-        <source>%1: &apos;image_width&apos; is missing or not a positive integer</source>
-        <translation>%1: &apos;image_width&apos; fehlt oder ist keine positive ganze Zahl</translation>
+        <source>%1: 'image_width' is missing or not a positive integer</source>
+        <translation>%1: 'image_width' fehlt oder ist keine positive ganze Zahl</translation>
     </message>
     <message>
-        <source>%1: &apos;image_height&apos; is missing or not a positive integer</source>
-        <translation>%1: &apos;image_height&apos; fehlt oder ist keine positive ganze Zahl</translation>
+        <source>%1: 'image_height' is missing or not a positive integer</source>
+        <translation>%1: 'image_height' fehlt oder ist keine positive ganze Zahl</translation>
     </message>
     <message>
-        <source>%1: &apos;distortion_coefficients&apos; must hold 4, 5, 8, 12 or 14 values</source>
-        <translation>%1: &apos;distortion_coefficients&apos; muss 4, 5, 8, 12 oder 14 Werte enthalten</translation>
+        <source>%1: 'distortion_coefficients' must hold 4, 5, 8, 12 or 14 values</source>
+        <translation>%1: 'distortion_coefficients' muss 4, 5, 8, 12 oder 14 Werte enthalten</translation>
     </message>
     <message>
-        <source>%1: &apos;distortion_coefficients&apos; are not finite</source>
-        <translation>%1: &apos;distortion_coefficients&apos; sind nicht endlich</translation>
+        <source>%1: 'distortion_coefficients' are not finite</source>
+        <translation>%1: 'distortion_coefficients' sind nicht endlich</translation>
     </message>
     <message>
         <source>%1: %2</source>
@@ -376,16 +376,16 @@
         <translation>die Kamera meldet keine Bildgröße</translation>
     </message>
     <message>
-        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5: the aspect ratios differ, so the images cannot be rescaled</source>
-        <translation>die Bilder der Kamera sind %1×%2, die Route &apos;%3&apos; wurde mit %4×%5 eingelernt: die Seitenverhältnisse unterscheiden sich, daher lassen sich die Bilder nicht umskalieren</translation>
+        <source>the camera's images are %1×%2, the route '%3' was taught at %4×%5: the aspect ratios differ, so the images cannot be rescaled</source>
+        <translation>die Bilder der Kamera sind %1×%2, die Route '%3' wurde mit %4×%5 eingelernt: die Seitenverhältnisse unterscheiden sich, daher lassen sich die Bilder nicht umskalieren</translation>
     </message>
     <message>
-        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5; use a camera at the route&apos;s resolution or allow rescaling</source>
-        <translation>die Bilder der Kamera sind %1×%2, die Route &apos;%3&apos; wurde mit %4×%5 eingelernt; eine Kamera mit der Auflösung der Route verwenden oder Umskalieren erlauben</translation>
+        <source>the camera's images are %1×%2, the route '%3' was taught at %4×%5; use a camera at the route's resolution or allow rescaling</source>
+        <translation>die Bilder der Kamera sind %1×%2, die Route '%3' wurde mit %4×%5 eingelernt; eine Kamera mit der Auflösung der Route verwenden oder Umskalieren erlauben</translation>
     </message>
     <message>
-        <source>the camera&apos;s calibration (%1) differs from the route &apos;%2&apos; (%3); use the camera the route was taught with or allow rescaling</source>
-        <translation>die Kalibrierung der Kamera (%1) weicht von der Route &apos;%2&apos; ab (%3); die Kamera verwenden, mit der die Route eingelernt wurde, oder Umskalieren erlauben</translation>
+        <source>the camera's calibration (%1) differs from the route '%2' (%3); use the camera the route was taught with or allow rescaling</source>
+        <translation>die Kalibrierung der Kamera (%1) weicht von der Route '%2' ab (%3); die Kamera verwenden, mit der die Route eingelernt wurde, oder Umskalieren erlauben</translation>
     </message>
 </context>
 <context>
@@ -472,7 +472,7 @@
         <translation>Nur Fehler ausgeben, keinen Fortschritt und keine Warnungen.</translation>
     </message>
     <message>
-        <source>Language of messages: en, de or zh_TW (default: the system&apos;s).</source>
+        <source>Language of messages: en, de or zh_TW (default: the system's).</source>
         <translation>Sprache der Meldungen: en, de oder zh_TW (Vorgabe: die des Systems).</translation>
     </message>
     <message>
@@ -500,8 +500,8 @@
         <translation>Die Hilfe eines Unterbefehls anzeigen.</translation>
     </message>
     <message>
-        <source>Run &apos;retrace help SUBCOMMAND&apos; for the options of one.</source>
-        <translation>&apos;retrace help UNTERBEFEHL&apos; zeigt dessen Optionen.</translation>
+        <source>Run 'retrace help SUBCOMMAND' for the options of one.</source>
+        <translation>'retrace help UNTERBEFEHL' zeigt dessen Optionen.</translation>
     </message>
     <message>
         <source>Retrace: visual teach-and-replay navigation for mobile robots.
@@ -514,8 +514,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Der auszuführende Unterbefehl (siehe unten).</translation>
     </message>
     <message>
-        <source>unknown subcommand &apos;%1&apos;; run &apos;retrace --help&apos; for the list</source>
-        <translation>unbekannter Unterbefehl &apos;%1&apos;; &apos;retrace --help&apos; zeigt die Liste</translation>
+        <source>unknown subcommand '%1'; run 'retrace --help' for the list</source>
+        <translation>unbekannter Unterbefehl '%1'; 'retrace --help' zeigt die Liste</translation>
     </message>
 </context>
 <context>
@@ -564,8 +564,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <source>%1:1: the header must be &apos;%2&apos;</source>
-        <translation>%1:1: die Kopfzeile muss &apos;%2&apos; lauten</translation>
+        <source>%1:1: the header must be '%2'</source>
+        <translation>%1:1: die Kopfzeile muss '%2' lauten</translation>
     </message>
     <message>
         <source>%1:%2: %3</source>
@@ -576,8 +576,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>erwartet werden %1 Werte, erhalten: %2</translation>
     </message>
     <message>
-        <source>value %1 &apos;%2&apos; is not a number</source>
-        <translation>Wert %1 &apos;%2&apos; ist keine Zahl</translation>
+        <source>value %1 '%2' is not a number</source>
+        <translation>Wert %1 '%2' ist keine Zahl</translation>
     </message>
     <message>
         <source>the time goes backwards</source>
@@ -604,8 +604,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>seq und t_s müssen Zahlen sein</translation>
     </message>
     <message>
-        <source>&apos;%1&apos; is not a file name in images/</source>
-        <translation>&apos;%1&apos; ist kein Dateiname in images/</translation>
+        <source>'%1' is not a file name in images/</source>
+        <translation>'%1' ist kein Dateiname in images/</translation>
     </message>
     <message>
         <source>frames must be in order of time and sequence number</source>
@@ -623,20 +623,20 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>kein JSON: %1 bei Byte %2</translation>
     </message>
     <message>
-        <source>&apos;format&apos; must be &quot;%1&quot;</source>
-        <translation>&apos;format&apos; muss &quot;%1&quot; sein</translation>
+        <source>'format' must be "%1"</source>
+        <translation>'format' muss "%1" sein</translation>
     </message>
     <message>
-        <source>&apos;version&apos; %1 is not supported (expected %2)</source>
-        <translation>&apos;version&apos; %1 wird nicht unterstützt (erwartet: %2)</translation>
+        <source>'version' %1 is not supported (expected %2)</source>
+        <translation>'version' %1 wird nicht unterstützt (erwartet: %2)</translation>
     </message>
     <message>
-        <source>&apos;camera.%1&apos; is missing or not a number</source>
-        <translation>&apos;camera.%1&apos; fehlt oder ist keine Zahl</translation>
+        <source>'camera.%1' is missing or not a number</source>
+        <translation>'camera.%1' fehlt oder ist keine Zahl</translation>
     </message>
     <message>
-        <source>&apos;camera&apos; must have a positive size</source>
-        <translation>&apos;camera&apos; muss eine positive Größe haben</translation>
+        <source>'camera' must have a positive size</source>
+        <translation>'camera' muss eine positive Größe haben</translation>
     </message>
 </context>
 <context>
@@ -779,7 +779,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
 <context>
     <name>EmulateCommand</name>
     <message>
-        <source>Run a robot&apos;s firmware emulator on a pseudo-terminal and print its path.</source>
+        <source>Run a robot's firmware emulator on a pseudo-terminal and print its path.</source>
         <translation>Den Firmware-Emulator eines Roboters auf einem Pseudoterminal starten und dessen Pfad ausgeben.</translation>
     </message>
     <message>
@@ -787,7 +787,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>create2, kobuki oder arduino.</translation>
     </message>
     <message>
-        <source>Start at this world&apos;s route start (FILE or builtin:NAME).</source>
+        <source>Start at this world's route start (FILE or builtin:NAME).</source>
         <translation>Am Routenstart dieser Welt beginnen (DATEI oder builtin:NAME).</translation>
     </message>
     <message>
@@ -803,12 +803,12 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>ein Protokoll angeben: create2, kobuki oder arduino</translation>
     </message>
     <message>
-        <source>unknown protocol &apos;%1&apos; (known: create2, kobuki, arduino)</source>
-        <translation>unbekanntes Protokoll &apos;%1&apos; (bekannt: create2, kobuki, arduino)</translation>
+        <source>unknown protocol '%1' (known: create2, kobuki, arduino)</source>
+        <translation>unbekanntes Protokoll '%1' (bekannt: create2, kobuki, arduino)</translation>
     </message>
     <message>
-        <source>--fault: unknown fault &apos;%1&apos; (known: silence, garbage, bad-checksum, bump, wheel-drop)</source>
-        <translation>--fault: unbekannter Fehler &apos;%1&apos; (bekannt: silence, garbage, bad-checksum, bump, wheel-drop)</translation>
+        <source>--fault: unknown fault '%1' (known: silence, garbage, bad-checksum, bump, wheel-drop)</source>
+        <translation>--fault: unbekannter Fehler '%1' (bekannt: silence, garbage, bad-checksum, bump, wheel-drop)</translation>
     </message>
     <message>
         <source>try: retrace drive --robot %1:%2</source>
@@ -822,7 +822,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
 <context>
     <name>ExperimentCommand</name>
     <message>
-        <source>Rerun one of the paper&apos;s experiments (table1, table2, table3, fig6) in the simulator.</source>
+        <source>Rerun one of the paper's experiments (table1, table2, table3, fig6) in the simulator.</source>
         <translation>Eines der Experimente des Artikels (table1, table2, table3, fig6) im Simulator wiederholen.</translation>
     </message>
     <message>
@@ -866,12 +866,12 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>erwartet wird ein Experimentname (%1)</translation>
     </message>
     <message>
-        <source>unknown experiment &apos;%1&apos; (known: %2)</source>
-        <translation>unbekanntes Experiment &apos;%1&apos; (bekannt: %2)</translation>
+        <source>unknown experiment '%1' (known: %2)</source>
+        <translation>unbekanntes Experiment '%1' (bekannt: %2)</translation>
     </message>
     <message>
-        <source>--speeds: expected speeds from 0.01 to 1.2 m/s separated by commas, got &apos;%1&apos;</source>
-        <translation>--speeds: erwartet werden durch Kommas getrennte Geschwindigkeiten von 0.01 bis 1.2 m/s, erhalten: &apos;%1&apos;</translation>
+        <source>--speeds: expected speeds from 0.01 to 1.2 m/s separated by commas, got '%1'</source>
+        <translation>--speeds: erwartet werden durch Kommas getrennte Geschwindigkeiten von 0.01 bis 1.2 m/s, erhalten: '%1'</translation>
     </message>
     <message>
         <source>--out: cannot create the folder %1</source>
@@ -897,14 +897,14 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>office-u bei 4–100 cm/s: mvh gegen qvn (3 Durchläufe pro Zelle)</translation>
     </message>
     <message>
-        <source>the mean |v - v&apos;| field around a waypoint (pure geometry)</source>
-        <translation>das Feld des mittleren |v - v&apos;| um einen Wegpunkt (reine Geometrie)</translation>
+        <source>the mean |v - v'| field around a waypoint (pure geometry)</source>
+        <translation>das Feld des mittleren |v - v'| um einen Wegpunkt (reine Geometrie)</translation>
     </message>
 </context>
 <context>
     <name>Fig6</name>
     <message>
-        <source>Pure geometry: the paper&apos;s camera (320×240, fx = %1 px, 0.45 m above the floor), %2 random landmarks inside the waypoint&apos;s field of view 6–12 m ahead, %3 landmark set(s), the robot with the waypoint&apos;s heading at every point of a 10 m × 10 m grid in 10 cm steps.</source>
+        <source>Pure geometry: the paper's camera (320×240, fx = %1 px, 0.45 m above the floor), %2 random landmarks inside the waypoint's field of view 6–12 m ahead, %3 landmark set(s), the robot with the waypoint's heading at every point of a 10 m × 10 m grid in 10 cm steps.</source>
         <translation>Reine Geometrie: die Kamera des Artikels (320×240, fx = %1 px, 0,45 m über dem Boden), %2 zufällige Landmarken im Sichtfeld des Wegpunkts 6–12 m voraus, %3 Landmarkensatz/-sätze, der Roboter mit der Richtung des Wegpunkts an jedem Punkt eines Rasters von 10 m × 10 m in Schritten von 10 cm.</translation>
     </message>
     <message>
@@ -937,7 +937,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
 <context>
     <name>GuiCommand</name>
     <message>
-        <source>Open the operator&apos;s application (the default without a subcommand).</source>
+        <source>Open the operator's application (the default without a subcommand).</source>
         <translation>Die Bedieneranwendung öffnen (Vorgabe ohne Unterbefehl).</translation>
     </message>
     <message>
@@ -973,7 +973,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Jeden Modus als PNG in diesem Ordner speichern (teach, route, replay, map) und dann beenden.</translation>
     </message>
     <message>
-        <source>Start the replay at once, print its summary and the GUI&apos;s worst event-loop stall when it ends, then exit (1 if it failed).</source>
+        <source>Start the replay at once, print its summary and the GUI's worst event-loop stall when it ends, then exit (1 if it failed).</source>
         <translation>Die Wiedergabe sofort starten, an ihrem Ende die Zusammenfassung und den längsten Stillstand der GUI-Ereignisschleife ausgeben, dann beenden (1, wenn sie fehlschlug).</translation>
     </message>
     <message>
@@ -993,8 +993,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>rate</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
-        <translation>unerwartetes Argument &apos;%1&apos;</translation>
+        <source>unexpected argument '%1'</source>
+        <translation>unerwartetes Argument '%1'</translation>
     </message>
     <message>
         <source>success</source>
@@ -1051,16 +1051,16 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <source>%1:%2: expected &apos;NAME T_S&apos; or &apos;T_S&apos;</source>
-        <translation>%1:%2: erwartet wird &apos;NAME T_S&apos; oder &apos;T_S&apos;</translation>
+        <source>%1:%2: expected 'NAME T_S' or 'T_S'</source>
+        <translation>%1:%2: erwartet wird 'NAME T_S' oder 'T_S'</translation>
     </message>
     <message>
         <source>%1:%2: more times than the %3 images</source>
         <translation>%1:%2: mehr Zeiten als die %3 Bilder</translation>
     </message>
     <message>
-        <source>%1:%2: names &apos;%3&apos;, but image %4 is &apos;%5&apos;</source>
-        <translation>%1:%2: nennt &apos;%3&apos;, aber Bild %4 ist &apos;%5&apos;</translation>
+        <source>%1:%2: names '%3', but image %4 is '%5'</source>
+        <translation>%1:%2: nennt '%3', aber Bild %4 ist '%5'</translation>
     </message>
     <message>
         <source>%1:%2: the time %3 s does not increase</source>
@@ -1145,8 +1145,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>erwartet werden zwei Bilddateien, A und B (erhalten: %1)</translation>
     </message>
     <message>
-        <source>--features: unknown feature type &apos;%1&apos; (use sift, orb or akaze)</source>
-        <translation>--features: unbekannter Merkmalstyp &apos;%1&apos; (sift, orb oder akaze verwenden)</translation>
+        <source>--features: unknown feature type '%1' (use sift, orb or akaze)</source>
+        <translation>--features: unbekannter Merkmalstyp '%1' (sift, orb oder akaze verwenden)</translation>
     </message>
     <message>
         <source>%1 is %2×%3 but %4 is %5×%6: the two images must have the same size</source>
@@ -1211,12 +1211,12 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
 <context>
     <name>MvhParameters</name>
     <message>
-        <source>%1: expected a number, got &apos;%2&apos;</source>
-        <translation>%1: erwartet wird eine Zahl, erhalten: &apos;%2&apos;</translation>
+        <source>%1: expected a number, got '%2'</source>
+        <translation>%1: erwartet wird eine Zahl, erhalten: '%2'</translation>
     </message>
     <message>
-        <source>unknown parameter &apos;%1&apos; (known: %2)</source>
-        <translation>unbekannter Parameter &apos;%1&apos; (bekannt: %2)</translation>
+        <source>unknown parameter '%1' (known: %2)</source>
+        <translation>unbekannter Parameter '%1' (bekannt: %2)</translation>
     </message>
 </context>
 <context>
@@ -1252,8 +1252,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>kein JSON-Objekt (%1)</translation>
     </message>
     <message>
-        <source>&apos;segments&apos; must be an array</source>
-        <translation>&apos;segments&apos; muss ein Array sein</translation>
+        <source>'segments' must be an array</source>
+        <translation>'segments' muss ein Array sein</translation>
     </message>
     <message>
         <source>segment %1: expected curvature_per_m, duration_s and features</source>
@@ -1306,7 +1306,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Simulierte Zeit in Sekunden: bewegt Personen, öffnet Türen, setzt Belichtungsverstärkung und Rauschen (Vorgabe 0).</translation>
     </message>
     <message>
-        <source>Image width in pixels (default: the world camera&apos;s; give --height too).</source>
+        <source>Image width in pixels (default: the world camera's; give --height too).</source>
         <translation>Bildbreite in Pixeln (Vorgabe: die der Weltkamera; auch --height angeben).</translation>
     </message>
     <message>
@@ -1318,7 +1318,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Ohne Sensorrauschen rendern.</translation>
     </message>
     <message>
-        <source>Write a colour image (default: the world camera&apos;s setting).</source>
+        <source>Write a colour image (default: the world camera's setting).</source>
         <translation>Ein Farbbild schreiben (Vorgabe: Einstellung der Weltkamera).</translation>
     </message>
     <message>
@@ -1326,12 +1326,12 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Die zu schreibende Bilddatei (.png, .jpg, .pgm; erforderlich).</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
-        <translation>unerwartetes Argument &apos;%1&apos;</translation>
+        <source>unexpected argument '%1'</source>
+        <translation>unerwartetes Argument '%1'</translation>
     </message>
     <message>
-        <source>--pose: expected X,Z,HEADING (three numbers), got &apos;%1&apos;</source>
-        <translation>--pose: erwartet wird X,Z,RICHTUNG (drei Zahlen), erhalten: &apos;%1&apos;</translation>
+        <source>--pose: expected X,Z,HEADING (three numbers), got '%1'</source>
+        <translation>--pose: erwartet wird X,Z,RICHTUNG (drei Zahlen), erhalten: '%1'</translation>
     </message>
     <message>
         <source>--width and --height go together</source>
@@ -1342,8 +1342,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>--width und --height müssen ganze Zahlen sein</translation>
     </message>
     <message>
-        <source>--out: cannot write images of type &apos;%1&apos; (use .png, .jpg or .pgm)</source>
-        <translation>--out: Bilder vom Typ &apos;%1&apos; können nicht geschrieben werden (.png, .jpg oder .pgm verwenden)</translation>
+        <source>--out: cannot write images of type '%1' (use .png, .jpg or .pgm)</source>
+        <translation>--out: Bilder vom Typ '%1' können nicht geschrieben werden (.png, .jpg oder .pgm verwenden)</translation>
     </message>
     <message>
         <source>--world: %1</source>
@@ -1369,7 +1369,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Eine eingelernte Route im Simulator abfahren und die Wegpunktfehler ausgeben.</translation>
     </message>
     <message>
-        <source>World file or builtin:NAME (default: the route&apos;s world).</source>
+        <source>World file or builtin:NAME (default: the route's world).</source>
         <translation>Weltdatei oder builtin:NAME (Vorgabe: die Welt der Route).</translation>
     </message>
     <message>
@@ -1421,16 +1421,16 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>name=wert</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
-        <translation>unerwartetes Argument &apos;%1&apos;</translation>
+        <source>unexpected argument '%1'</source>
+        <translation>unerwartetes Argument '%1'</translation>
     </message>
     <message>
         <source>--param: %1</source>
         <translation>--param: %1</translation>
     </message>
     <message>
-        <source>--start: expected X,Z,HEADING in metres and degrees, got &apos;%1&apos;</source>
-        <translation>--start: erwartet wird X,Z,RICHTUNG in Metern und Grad, erhalten: &apos;%1&apos;</translation>
+        <source>--start: expected X,Z,HEADING in metres and degrees, got '%1'</source>
+        <translation>--start: erwartet wird X,Z,RICHTUNG in Metern und Grad, erhalten: '%1'</translation>
     </message>
     <message>
         <source>--world is required: the route names no world</source>
@@ -1497,19 +1497,23 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Einen Parameter der Methode setzen, z. B. arrival_dv_px=4 (wiederholbar).</translation>
     </message>
     <message>
-        <source>--method: expected one of %1, got &apos;%2&apos;</source>
-        <translation>--method: erwartet wird eines von %1, erhalten: &apos;%2&apos;</translation>
+        <source>--method: expected one of %1, got '%2'</source>
+        <translation>--method: erwartet wird eines von %1, erhalten: '%2'</translation>
     </message>
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
     <message numerus="yes">
-        <source>extracted the features of %n reference image(s) into the route&apos;s feature cache</source>
+        <source>extracted the features of %n reference image(s) into the route's feature cache</source>
         <translation>
             <numerusform>Merkmale von %n Referenzbild in den Merkmalscache der Route extrahiert</numerusform>
             <numerusform>Merkmale von %n Referenzbildern in den Merkmalscache der Route extrahiert</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>%1: the world's camera does not suit the route: %2</source>
+        <translation>%1: Die Kamera der Welt passt nicht zur Route: %2</translation>
     </message>
 </context>
 <context>
@@ -1519,7 +1523,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>MVH: visuelles Homing über mehrere Wegpunkte (der Artikel)</translation>
     </message>
     <message>
-        <source>MVH with arrival by mean sqrt(du²+dv²) (the paper&apos;s ablation)</source>
+        <source>MVH with arrival by mean sqrt(du²+dv²) (the paper's ablation)</source>
         <translation>MVH mit Ankunft über den Mittelwert von sqrt(du²+dv²) (die Ablation des Artikels)</translation>
     </message>
     <message>
@@ -1539,16 +1543,16 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>evh: die Route wurde für QVN eingelernt; für MVH einlernen</translation>
     </message>
     <message>
-        <source>qvn: the route has no QVN milestones; teach it with &apos;retrace teach --method qvn&apos;</source>
-        <translation>qvn: die Route hat keine QVN-Meilensteine; mit &apos;retrace teach --method qvn&apos; einlernen</translation>
+        <source>qvn: the route has no QVN milestones; teach it with 'retrace teach --method qvn'</source>
+        <translation>qvn: die Route hat keine QVN-Meilensteine; mit 'retrace teach --method qvn' einlernen</translation>
     </message>
     <message>
         <source>qvn: %1 milestone segments for %2 milestones</source>
         <translation>qvn: %1 Meilensteinsegmente für %2 Meilensteine</translation>
     </message>
     <message>
-        <source>unknown method &apos;%1&apos; (known: %2)</source>
-        <translation>unbekannte Methode &apos;%1&apos; (bekannt: %2)</translation>
+        <source>unknown method '%1' (known: %2)</source>
+        <translation>unbekannte Methode '%1' (bekannt: %2)</translation>
     </message>
     <message>
         <source>%1: %2 reference feature sets for %3 waypoints</source>
@@ -1590,12 +1594,12 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Eine Datensatzkamera mit anderer Auflösung oder Kalibrierung akzeptieren.</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
-        <translation>unerwartetes Argument &apos;%1&apos;</translation>
+        <source>unexpected argument '%1'</source>
+        <translation>unerwartetes Argument '%1'</translation>
     </message>
     <message>
-        <source>--method: expected mvh or mvh-disp, got &apos;%1&apos;</source>
-        <translation>--method: erwartet wird mvh oder mvh-disp, erhalten: &apos;%1&apos;</translation>
+        <source>--method: expected mvh or mvh-disp, got '%1'</source>
+        <translation>--method: erwartet wird mvh oder mvh-disp, erhalten: '%1'</translation>
     </message>
     <message>
         <source>%1: the dataset holds no frames</source>
@@ -1636,56 +1640,56 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
 <context>
     <name>RobotFactory</name>
     <message>
-        <source>sim: takes no path, got &apos;%1&apos; in &apos;%2&apos;</source>
-        <translation>sim: nimmt keinen Pfad, erhalten: &apos;%1&apos; in &apos;%2&apos;</translation>
+        <source>sim: takes no path, got '%1' in '%2'</source>
+        <translation>sim: nimmt keinen Pfad, erhalten: '%1' in '%2'</translation>
     </message>
     <message>
-        <source>&apos;%1&apos; needs a simulated world, and none is loaded</source>
-        <translation>&apos;%1&apos; braucht eine simulierte Welt, und keine ist geladen</translation>
+        <source>'%1' needs a simulated world, and none is loaded</source>
+        <translation>'%1' braucht eine simulierte Welt, und keine ist geladen</translation>
     </message>
     <message>
-        <source>&apos;%1&apos; names no serial port (e.g. %2:/dev/ttyUSB0)</source>
-        <translation>&apos;%1&apos; nennt keine serielle Schnittstelle (z. B. %2:/dev/ttyUSB0)</translation>
+        <source>'%1' names no serial port (e.g. %2:/dev/ttyUSB0)</source>
+        <translation>'%1' nennt keine serielle Schnittstelle (z. B. %2:/dev/ttyUSB0)</translation>
     </message>
     <message>
-        <source>&apos;%1&apos; needs %2 (e.g. arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3)</source>
-        <translation>&apos;%1&apos; braucht %2 (z. B. arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3)</translation>
+        <source>'%1' needs %2 (e.g. arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3)</source>
+        <translation>'%1' braucht %2 (z. B. arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3)</translation>
     </message>
     <message>
-        <source>bad value &apos;%1&apos; for %2 in &apos;%3&apos; (expected a number)</source>
-        <translation>ungültiger Wert &apos;%1&apos; für %2 in &apos;%3&apos; (erwartet wird eine Zahl)</translation>
+        <source>bad value '%1' for %2 in '%3' (expected a number)</source>
+        <translation>ungültiger Wert '%1' für %2 in '%3' (erwartet wird eine Zahl)</translation>
     </message>
     <message>
-        <source>%1=%2 is out of range in &apos;%3&apos; (expected %4 to %5)</source>
-        <translation>%1=%2 liegt außerhalb des Bereichs in &apos;%3&apos; (erwartet: %4 bis %5)</translation>
+        <source>%1=%2 is out of range in '%3' (expected %4 to %5)</source>
+        <translation>%1=%2 liegt außerhalb des Bereichs in '%3' (erwartet: %4 bis %5)</translation>
     </message>
     <message>
-        <source>bad value &apos;%1&apos; for %2 in &apos;%3&apos; (expected a whole number)</source>
-        <translation>ungültiger Wert &apos;%1&apos; für %2 in &apos;%3&apos; (erwartet wird eine ganze Zahl)</translation>
+        <source>bad value '%1' for %2 in '%3' (expected a whole number)</source>
+        <translation>ungültiger Wert '%1' für %2 in '%3' (erwartet wird eine ganze Zahl)</translation>
     </message>
     <message>
-        <source>unknown key &apos;%1&apos; for %2: (known: %3)</source>
-        <translation>unbekannter Schlüssel &apos;%1&apos; für %2: (bekannt: %3)</translation>
+        <source>unknown key '%1' for %2: (known: %3)</source>
+        <translation>unbekannter Schlüssel '%1' für %2: (bekannt: %3)</translation>
     </message>
     <message>
-        <source>&apos;%1&apos; is not a robot URI (expected scheme:path?key=value, e.g. sim: or create2:/dev/ttyUSB0)</source>
-        <translation>&apos;%1&apos; ist keine Roboter-URI (erwartet: schema:pfad?schlüssel=wert, z. B. sim: oder create2:/dev/ttyUSB0)</translation>
+        <source>'%1' is not a robot URI (expected scheme:path?key=value, e.g. sim: or create2:/dev/ttyUSB0)</source>
+        <translation>'%1' ist keine Roboter-URI (erwartet: schema:pfad?schlüssel=wert, z. B. sim: oder create2:/dev/ttyUSB0)</translation>
     </message>
     <message>
-        <source>bad robot scheme &apos;%1&apos; in &apos;%2&apos;</source>
-        <translation>ungültiges Roboterschema &apos;%1&apos; in &apos;%2&apos;</translation>
+        <source>bad robot scheme '%1' in '%2'</source>
+        <translation>ungültiges Roboterschema '%1' in '%2'</translation>
     </message>
     <message>
-        <source>bad query item &apos;%1&apos; in &apos;%2&apos; (expected key=value)</source>
-        <translation>ungültiger Abfrageteil &apos;%1&apos; in &apos;%2&apos; (erwartet: schlüssel=wert)</translation>
+        <source>bad query item '%1' in '%2' (expected key=value)</source>
+        <translation>ungültiger Abfrageteil '%1' in '%2' (erwartet: schlüssel=wert)</translation>
     </message>
     <message>
-        <source>key &apos;%1&apos; given twice in &apos;%2&apos;</source>
-        <translation>Schlüssel &apos;%1&apos; zweimal angegeben in &apos;%2&apos;</translation>
+        <source>key '%1' given twice in '%2'</source>
+        <translation>Schlüssel '%1' zweimal angegeben in '%2'</translation>
     </message>
     <message>
-        <source>unknown robot scheme &apos;%1&apos; (known: %2)</source>
-        <translation>unbekanntes Roboterschema &apos;%1&apos; (bekannt: %2)</translation>
+        <source>unknown robot scheme '%1' (known: %2)</source>
+        <translation>unbekanntes Roboterschema '%1' (bekannt: %2)</translation>
     </message>
 </context>
 <context>
@@ -1703,15 +1707,15 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Der Routenordner (NAME.retrace).</translation>
     </message>
     <message numerus="yes">
-        <source>expected &apos;check ROUTE&apos; or &apos;info ROUTE&apos;, got %n argument(s)</source>
+        <source>expected 'check ROUTE' or 'info ROUTE', got %n argument(s)</source>
         <translation>
-            <numerusform>erwartet wird &apos;check ROUTE&apos; oder &apos;info ROUTE&apos;, erhalten: %n Argument</numerusform>
-            <numerusform>erwartet wird &apos;check ROUTE&apos; oder &apos;info ROUTE&apos;, erhalten: %n Argumente</numerusform>
+            <numerusform>erwartet wird 'check ROUTE' oder 'info ROUTE', erhalten: %n Argument</numerusform>
+            <numerusform>erwartet wird 'check ROUTE' oder 'info ROUTE', erhalten: %n Argumente</numerusform>
         </translation>
     </message>
     <message>
-        <source>unknown action &apos;%1&apos;; expected check or info</source>
-        <translation>unbekannte Aktion &apos;%1&apos;; erwartet wird check oder info</translation>
+        <source>unknown action '%1'; expected check or info</source>
+        <translation>unbekannte Aktion '%1'; erwartet wird check oder info</translation>
     </message>
     <message>
         <source>note: %1</source>
@@ -1850,8 +1854,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>eine Zahl (%1)</translation>
     </message>
     <message>
-        <source>a string (&quot;%1&quot;)</source>
-        <translation>eine Zeichenkette (&quot;%1&quot;)</translation>
+        <source>a string ("%1")</source>
+        <translation>eine Zeichenkette ("%1")</translation>
     </message>
     <message>
         <source>an array</source>
@@ -1894,12 +1898,12 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>erwartet wird %1, erhalten: %2: Wegpunkte müssen der Reihe nach mit den Indizes 0, 1, 2, ... aufgeführt sein</translation>
     </message>
     <message>
-        <source>expected &quot;intermediate&quot;, &quot;stop&quot; or &quot;final&quot;, got &quot;%1&quot;</source>
-        <translation>erwartet wird &quot;intermediate&quot;, &quot;stop&quot; oder &quot;final&quot;, erhalten: &quot;%1&quot;</translation>
+        <source>expected "intermediate", "stop" or "final", got "%1"</source>
+        <translation>erwartet wird "intermediate", "stop" oder "final", erhalten: "%1"</translation>
     </message>
     <message>
-        <source>expected a relative path inside the route folder, got &quot;%1&quot;</source>
-        <translation>erwartet wird ein relativer Pfad innerhalb des Routenordners, erhalten: &quot;%1&quot;</translation>
+        <source>expected a relative path inside the route folder, got "%1"</source>
+        <translation>erwartet wird ein relativer Pfad innerhalb des Routenordners, erhalten: "%1"</translation>
     </message>
     <message>
         <source>must be a finite number</source>
@@ -1926,20 +1930,20 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>erwartet wird ein JSON-Objekt</translation>
     </message>
     <message>
-        <source>expected &quot;%1&quot;, got &quot;%2&quot;</source>
-        <translation>erwartet wird &quot;%1&quot;, erhalten: &quot;%2&quot;</translation>
+        <source>expected "%1", got "%2"</source>
+        <translation>erwartet wird "%1", erhalten: "%2"</translation>
     </message>
     <message>
         <source>version %1 is not supported; this build reads version %2</source>
         <translation>Version %1 wird nicht unterstützt; dieser Build liest Version %2</translation>
     </message>
     <message>
-        <source>expected an ISO 8601 date and time such as &quot;2024-05-01T12:00:00Z&quot;, got &quot;%1&quot;</source>
-        <translation>erwartet werden Datum und Uhrzeit nach ISO 8601, etwa &quot;2024-05-01T12:00:00Z&quot;, erhalten: &quot;%1&quot;</translation>
+        <source>expected an ISO 8601 date and time such as "2024-05-01T12:00:00Z", got "%1"</source>
+        <translation>erwartet werden Datum und Uhrzeit nach ISO 8601, etwa "2024-05-01T12:00:00Z", erhalten: "%1"</translation>
     </message>
     <message>
-        <source>expected &quot;sift&quot;, &quot;orb&quot; or &quot;akaze&quot;, got &quot;%1&quot;</source>
-        <translation>erwartet wird &quot;sift&quot;, &quot;orb&quot; oder &quot;akaze&quot;, erhalten: &quot;%1&quot;</translation>
+        <source>expected "sift", "orb" or "akaze", got "%1"</source>
+        <translation>erwartet wird "sift", "orb" oder "akaze", erhalten: "%1"</translation>
     </message>
     <message>
         <source>expected an array, got %1</source>
@@ -1970,8 +1974,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>die Route hat keine Wegpunkte</translation>
     </message>
     <message>
-        <source>only the last waypoint (%1) may be &quot;final&quot;</source>
-        <translation>nur der letzte Wegpunkt (%1) darf &quot;final&quot; sein</translation>
+        <source>only the last waypoint (%1) may be "final"</source>
+        <translation>nur der letzte Wegpunkt (%1) darf "final" sein</translation>
     </message>
     <message>
         <source>expected a time of 0 s or later, got %1</source>
@@ -2021,8 +2025,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>kann nicht gelesen werden: %1</translation>
     </message>
     <message>
-        <source>the image file &quot;%1&quot; does not exist</source>
-        <translation>die Bilddatei &quot;%1&quot; existiert nicht</translation>
+        <source>the image file "%1" does not exist</source>
+        <translation>die Bilddatei "%1" existiert nicht</translation>
     </message>
     <message>
         <source>not a readable image (%1 bytes; expected a PNG file)</source>
@@ -2149,8 +2153,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Roboter: %1</translation>
     </message>
     <message>
-        <source>robot %1: the application drives simulated robots (sim:) so far; use &apos;retrace drive&apos; for serial robots</source>
-        <translation>Roboter %1: die Anwendung steuert bisher nur simulierte Roboter (sim:); für serielle Roboter &apos;retrace drive&apos; verwenden</translation>
+        <source>robot %1: the application drives simulated robots (sim:) so far; use 'retrace drive' for serial robots</source>
+        <translation>Roboter %1: die Anwendung steuert bisher nur simulierte Roboter (sim:); für serielle Roboter 'retrace drive' verwenden</translation>
     </message>
     <message>
         <source>camera %1: the application shows simulated cameras (sim:) so far</source>
@@ -2224,7 +2228,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
 <context>
     <name>TeachCommand</name>
     <message>
-        <source>Teach a simulated world&apos;s route with the scripted operator and save it.</source>
+        <source>Teach a simulated world's route with the scripted operator and save it.</source>
         <translation>Die Route einer simulierten Welt mit dem geskripteten Bediener einlernen und speichern.</translation>
     </message>
     <message>
@@ -2276,12 +2280,12 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>n</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
-        <translation>unerwartetes Argument &apos;%1&apos;</translation>
+        <source>unexpected argument '%1'</source>
+        <translation>unerwartetes Argument '%1'</translation>
     </message>
     <message>
-        <source>--features: expected sift, orb or akaze, got &apos;%1&apos;</source>
-        <translation>--features: erwartet wird sift, orb oder akaze, erhalten: &apos;%1&apos;</translation>
+        <source>--features: expected sift, orb or akaze, got '%1'</source>
+        <translation>--features: erwartet wird sift, orb oder akaze, erhalten: '%1'</translation>
     </message>
     <message>
         <source>--out: the folder %1 does not exist</source>
@@ -2304,8 +2308,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Methode</translation>
     </message>
     <message>
-        <source>--method: expected mvh or qvn, got &apos;%1&apos;</source>
-        <translation>--method: erwartet wird mvh oder qvn, erhalten: &apos;%1&apos;</translation>
+        <source>--method: expected mvh or qvn, got '%1'</source>
+        <translation>--method: erwartet wird mvh oder qvn, erhalten: '%1'</translation>
     </message>
 </context>
 <context>
@@ -2323,8 +2327,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>erwartet werden %1 Spalten, erhalten: %2</translation>
     </message>
     <message>
-        <source>state: unknown state &apos;%1&apos;</source>
-        <translation>state: unbekannter Zustand &apos;%1&apos;</translation>
+        <source>state: unknown state '%1'</source>
+        <translation>state: unbekannter Zustand '%1'</translation>
     </message>
     <message>
         <source>a number could not be read</source>
@@ -2399,12 +2403,12 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>list nimmt kein Argument</translation>
     </message>
     <message>
-        <source>unknown action &apos;%1&apos; (expected check, list or map)</source>
-        <translation>unbekannte Aktion &apos;%1&apos; (erwartet: check, list oder map)</translation>
+        <source>unknown action '%1' (expected check, list or map)</source>
+        <translation>unbekannte Aktion '%1' (erwartet: check, list oder map)</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
-        <translation>unerwartetes Argument &apos;%1&apos;</translation>
+        <source>unexpected argument '%1'</source>
+        <translation>unerwartetes Argument '%1'</translation>
     </message>
     <message>
         <source>give the world once, as argument or with --world</source>
@@ -2451,8 +2455,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>%1: die Karte wird als PNG geschrieben; bitte *.png benennen</translation>
     </message>
     <message>
-        <source>--scale-px-per-m: expected a number from %1 to %2 (got &apos;%3&apos;)</source>
-        <translation>--scale-px-per-m: erwartet wird eine Zahl von %1 bis %2 (erhalten: &apos;%3&apos;)</translation>
+        <source>--scale-px-per-m: expected a number from %1 to %2 (got '%3')</source>
+        <translation>--scale-px-per-m: erwartet wird eine Zahl von %1 bis %2 (erhalten: '%3')</translation>
     </message>
     <message>
         <source>the map would be %1x%2 px (at most %3 on a side); lower --scale-px-per-m</source>
@@ -2590,32 +2594,32 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>darf nicht leer sein</translation>
     </message>
     <message>
-        <source>required key is missing; a world file starts with &quot;format&quot;: &quot;retrace-world&quot;</source>
-        <translation>erforderlicher Schlüssel fehlt; eine Weltdatei beginnt mit &quot;format&quot;: &quot;retrace-world&quot;</translation>
+        <source>required key is missing; a world file starts with "format": "retrace-world"</source>
+        <translation>erforderlicher Schlüssel fehlt; eine Weltdatei beginnt mit "format": "retrace-world"</translation>
     </message>
     <message>
-        <source>expected &quot;retrace-world&quot; (got &quot;%1&quot;)</source>
-        <translation>erwartet wird &quot;retrace-world&quot; (erhalten: &quot;%1&quot;)</translation>
+        <source>expected "retrace-world" (got "%1")</source>
+        <translation>erwartet wird "retrace-world" (erhalten: "%1")</translation>
     </message>
     <message>
         <source>version %1 is not supported (this Retrace reads version %2)</source>
         <translation>Version %1 wird nicht unterstützt (dieses Retrace liest Version %2)</translation>
     </message>
     <message>
-        <source>repeat_of is allowed on a wall&apos;s texture only</source>
+        <source>repeat_of is allowed on a wall's texture only</source>
         <translation>repeat_of ist nur bei der Textur einer Wand erlaubt</translation>
     </message>
     <message>
-        <source>a texture with repeat_of takes no other key (it is a copy of the other wall&apos;s texture)</source>
+        <source>a texture with repeat_of takes no other key (it is a copy of the other wall's texture)</source>
         <translation>eine Textur mit repeat_of nimmt keinen weiteren Schlüssel (sie ist eine Kopie der Textur der anderen Wand)</translation>
     </message>
     <message>
-        <source>unknown texture kind &quot;%1&quot; (expected one of: %2)</source>
-        <translation>unbekannte Texturart &quot;%1&quot; (erwartet wird eine von: %2)</translation>
+        <source>unknown texture kind "%1" (expected one of: %2)</source>
+        <translation>unbekannte Texturart "%1" (erwartet wird eine von: %2)</translation>
     </message>
     <message>
-        <source>path is only for textures of kind &quot;image&quot;</source>
-        <translation>path gibt es nur für Texturen der Art &quot;image&quot;</translation>
+        <source>path is only for textures of kind "image"</source>
+        <translation>path gibt es nur für Texturen der Art "image"</translation>
     </message>
     <message>
         <source>image file %1 does not exist</source>
@@ -2654,8 +2658,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Wand %1 wiederholt selbst Wand %2; hier Wand %2 angeben (keine Ketten von repeat_of)</translation>
     </message>
     <message>
-        <source>unknown actor kind &quot;%1&quot; (expected: person)</source>
-        <translation>unbekannte Akteurart &quot;%1&quot; (erwartet: person)</translation>
+        <source>unknown actor kind "%1" (expected: person)</source>
+        <translation>unbekannte Akteurart "%1" (erwartet: person)</translation>
     </message>
     <message>
         <source>expected at least one point</source>
@@ -2674,7 +2678,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>die Tür überlappt doors[%1] an Wand %2</translation>
     </message>
     <message>
-        <source>times must increase: %1 s is not after the previous key&apos;s %2 s</source>
+        <source>times must increase: %1 s is not after the previous key's %2 s</source>
         <translation>Zeiten müssen zunehmen: %1 s liegt nicht nach den %2 s des vorherigen Stützpunkts</translation>
     </message>
     <message>
@@ -2892,7 +2896,7 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
 <context>
     <name>retrace::ui::CoverageMapView</name>
     <message>
-        <source>Where the board&apos;s corners have been captured: cover the whole image, edges and corners included.</source>
+        <source>Where the board's corners have been captured: cover the whole image, edges and corners included.</source>
         <translation>Wo die Ecken des Bretts aufgenommen wurden: das ganze Bild abdecken, Ränder und Ecken eingeschlossen.</translation>
     </message>
     <message numerus="yes">
@@ -3315,8 +3319,8 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
 <context>
     <name>retrace::ui::ReplayWorker</name>
     <message>
-        <source>unknown replay method &apos;%1&apos;</source>
-        <translation>unbekannte Wiedergabemethode &apos;%1&apos;</translation>
+        <source>unknown replay method '%1'</source>
+        <translation>unbekannte Wiedergabemethode '%1'</translation>
     </message>
     <message>
         <source>the route has no waypoints</source>

@@ -12,11 +12,11 @@
         <translation>%1 ms 內沒有回應</translation>
     </message>
     <message>
-        <source>unexpected reply &apos;%1&apos;</source>
+        <source>unexpected reply '%1'</source>
         <translation>非預期的回應「%1」</translation>
     </message>
     <message>
-        <source>the firmware answered &apos;Invalid Command&apos; (is it ros_arduino_bridge?)</source>
+        <source>the firmware answered 'Invalid Command' (is it ros_arduino_bridge?)</source>
         <translation>韌體回應「Invalid Command」（是 ros_arduino_bridge 嗎？）</translation>
     </message>
     <message>
@@ -27,7 +27,7 @@
 <context>
     <name>Arguments</name>
     <message>
-        <source>--%1: expected a number from %2 to %3, got &apos;%4&apos;</source>
+        <source>--%1: expected a number from %2 to %3, got '%4'</source>
         <translation>--%1：應為 %2 到 %3 之間的數字，得到「%4」</translation>
     </message>
     <message>
@@ -53,7 +53,7 @@
         <translation>在單一執行緒上測量 Retrace 的某個部分（中位數與離散程度）。</translation>
     </message>
     <message>
-        <source>The world file or builtin:NAME (default: the benchmark&apos;s).</source>
+        <source>The world file or builtin:NAME (default: the benchmark's).</source>
         <translation>世界檔案或 builtin:NAME（預設：該基準測試的世界）。</translation>
     </message>
     <message>
@@ -65,11 +65,11 @@
         <translation>請指定一個基準測試：%1</translation>
     </message>
     <message>
-        <source>unknown benchmark &apos;%1&apos;; the benchmarks are: %2</source>
+        <source>unknown benchmark '%1'; the benchmarks are: %2</source>
         <translation>未知的基準測試「%1」；可用的基準測試：%2</translation>
     </message>
     <message>
-        <source>--frames: expected a whole number, got &apos;%1&apos;</source>
+        <source>--frames: expected a whole number, got '%1'</source>
         <translation>--frames：應為整數，得到「%1」</translation>
     </message>
     <message>
@@ -160,7 +160,7 @@
         <translation>以棋盤格影像校正相機，並寫出 OpenCV 校正檔。</translation>
     </message>
     <message>
-        <source>The chessboard images: a pattern such as &apos;DIR/left*.jpg&apos; (quote it) or a folder.</source>
+        <source>The chessboard images: a pattern such as 'DIR/left*.jpg' (quote it) or a folder.</source>
         <translation>棋盤格影像：如「DIR/left*.jpg」的樣式（請加引號）或一個資料夾。</translation>
     </message>
     <message>
@@ -184,7 +184,7 @@
         <translation>公尺</translation>
     </message>
     <message>
-        <source>Keep fx = fy (OpenCV&apos;s CALIB_FIX_ASPECT_RATIO).</source>
+        <source>Keep fx = fy (OpenCV's CALIB_FIX_ASPECT_RATIO).</source>
         <translation>固定 fx = fy（OpenCV 的 CALIB_FIX_ASPECT_RATIO）。</translation>
     </message>
     <message>
@@ -196,15 +196,15 @@
         <translation>檔案</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
+        <source>unexpected argument '%1'</source>
         <translation>非預期的引數「%1」</translation>
     </message>
     <message>
-        <source>--board: expected inner corners as COLUMNSxROWS (e.g. 9x6), got &apos;%1&apos;</source>
+        <source>--board: expected inner corners as COLUMNSxROWS (e.g. 9x6), got '%1'</source>
         <translation>--board：內角點應為 欄數x列數（例如 9x6），得到「%1」</translation>
     </message>
     <message>
-        <source>--images: no image matches &apos;%1&apos;</source>
+        <source>--images: no image matches '%1'</source>
         <translation>--images：沒有符合「%1」的影像</translation>
     </message>
     <message>
@@ -271,7 +271,7 @@
         <translation>方格大小：</translation>
     </message>
     <message>
-        <source>Choose a real camera: the simulator&apos;s camera is ideal already.</source>
+        <source>Choose a real camera: the simulator's camera is ideal already.</source>
         <translation>請選擇實體相機：模擬器的相機本來就是理想的。</translation>
     </message>
     <message>
@@ -282,7 +282,7 @@
 <context>
     <name>CameraFactory</name>
     <message>
-        <source>%1: &apos;%2&apos; must be a positive number</source>
+        <source>%1: '%2' must be a positive number</source>
         <translation>%1：「%2」必須是正數</translation>
     </message>
     <message>
@@ -290,7 +290,7 @@
         <translation>%1：不是相機 URI（應為 %2:...）</translation>
     </message>
     <message>
-        <source>%1: unknown option &apos;%2&apos;</source>
+        <source>%1: unknown option '%2'</source>
         <translation>%1：未知的選項「%2」</translation>
     </message>
     <message>
@@ -314,7 +314,7 @@
         <translation>%1：裝置相機需要時鐘</translation>
     </message>
     <message>
-        <source>%1: unknown camera scheme &apos;%2&apos; (known: %3)</source>
+        <source>%1: unknown camera scheme '%2' (known: %3)</source>
         <translation>%1：未知的相機 scheme「%2」（已知：%3）</translation>
     </message>
 </context>
@@ -337,32 +337,32 @@
         <translation>%1：不是 OpenCV 校正檔：%2</translation>
     </message>
     <message>
-        <source>%1: the key &apos;camera_matrix&apos; is missing</source>
-        <translation>%1：缺少鍵 &apos;camera_matrix&apos;</translation>
+        <source>%1: the key 'camera_matrix' is missing</source>
+        <translation>%1：缺少鍵 'camera_matrix'</translation>
     </message>
     <message>
-        <source>%1: &apos;camera_matrix&apos; must be a 3×3 matrix</source>
-        <translation>%1：&apos;camera_matrix&apos; 必須是 3×3 矩陣</translation>
+        <source>%1: 'camera_matrix' must be a 3×3 matrix</source>
+        <translation>%1：'camera_matrix' 必須是 3×3 矩陣</translation>
     </message>
     <message>
-        <source>%1: &apos;camera_matrix&apos; must have positive focal lengths fx and fy</source>
-        <translation>%1：&apos;camera_matrix&apos; 的焦距 fx 與 fy 必須為正</translation>
+        <source>%1: 'camera_matrix' must have positive focal lengths fx and fy</source>
+        <translation>%1：'camera_matrix' 的焦距 fx 與 fy 必須為正</translation>
     </message>
     <message>
-        <source>%1: &apos;image_width&apos; is missing or not a positive integer</source>
-        <translation>%1：&apos;image_width&apos; 缺少或不是正整數</translation>
+        <source>%1: 'image_width' is missing or not a positive integer</source>
+        <translation>%1：'image_width' 缺少或不是正整數</translation>
     </message>
     <message>
-        <source>%1: &apos;image_height&apos; is missing or not a positive integer</source>
-        <translation>%1：&apos;image_height&apos; 缺少或不是正整數</translation>
+        <source>%1: 'image_height' is missing or not a positive integer</source>
+        <translation>%1：'image_height' 缺少或不是正整數</translation>
     </message>
     <message>
-        <source>%1: &apos;distortion_coefficients&apos; must hold 4, 5, 8, 12 or 14 values</source>
-        <translation>%1：&apos;distortion_coefficients&apos; 必須有 4、5、8、12 或 14 個值</translation>
+        <source>%1: 'distortion_coefficients' must hold 4, 5, 8, 12 or 14 values</source>
+        <translation>%1：'distortion_coefficients' 必須有 4、5、8、12 或 14 個值</translation>
     </message>
     <message>
-        <source>%1: &apos;distortion_coefficients&apos; are not finite</source>
-        <translation>%1：&apos;distortion_coefficients&apos; 不是有限值</translation>
+        <source>%1: 'distortion_coefficients' are not finite</source>
+        <translation>%1：'distortion_coefficients' 不是有限值</translation>
     </message>
     <message>
         <source>%1: %2</source>
@@ -376,15 +376,15 @@
         <translation>相機沒有回報影像尺寸</translation>
     </message>
     <message>
-        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5: the aspect ratios differ, so the images cannot be rescaled</source>
+        <source>the camera's images are %1×%2, the route '%3' was taught at %4×%5: the aspect ratios differ, so the images cannot be rescaled</source>
         <translation>相機影像為 %1×%2，路線「%3」是以 %4×%5 教導的：長寬比不同，無法縮放影像</translation>
     </message>
     <message>
-        <source>the camera&apos;s images are %1×%2, the route &apos;%3&apos; was taught at %4×%5; use a camera at the route&apos;s resolution or allow rescaling</source>
+        <source>the camera's images are %1×%2, the route '%3' was taught at %4×%5; use a camera at the route's resolution or allow rescaling</source>
         <translation>相機影像為 %1×%2，路線「%3」是以 %4×%5 教導的；請使用與路線解析度相同的相機，或允許縮放</translation>
     </message>
     <message>
-        <source>the camera&apos;s calibration (%1) differs from the route &apos;%2&apos; (%3); use the camera the route was taught with or allow rescaling</source>
+        <source>the camera's calibration (%1) differs from the route '%2' (%3); use the camera the route was taught with or allow rescaling</source>
         <translation>相機的校正（%1）與路線「%2」（%3）不同；請使用教導路線時的相機，或允許縮放</translation>
     </message>
 </context>
@@ -472,7 +472,7 @@
         <translation>只輸出錯誤，不輸出進度或警告。</translation>
     </message>
     <message>
-        <source>Language of messages: en, de or zh_TW (default: the system&apos;s).</source>
+        <source>Language of messages: en, de or zh_TW (default: the system's).</source>
         <translation>訊息語言：en、de 或 zh_TW（預設：系統語言）。</translation>
     </message>
     <message>
@@ -500,7 +500,7 @@
         <translation>顯示子命令的說明。</translation>
     </message>
     <message>
-        <source>Run &apos;retrace help SUBCOMMAND&apos; for the options of one.</source>
+        <source>Run 'retrace help SUBCOMMAND' for the options of one.</source>
         <translation>執行「retrace help 子命令」查看其選項。</translation>
     </message>
     <message>
@@ -514,7 +514,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>要執行的子命令（見下文）。</translation>
     </message>
     <message>
-        <source>unknown subcommand &apos;%1&apos;; run &apos;retrace --help&apos; for the list</source>
+        <source>unknown subcommand '%1'; run 'retrace --help' for the list</source>
         <translation>未知的子命令「%1」；執行「retrace --help」查看清單</translation>
     </message>
 </context>
@@ -564,7 +564,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <source>%1:1: the header must be &apos;%2&apos;</source>
+        <source>%1:1: the header must be '%2'</source>
         <translation>%1:1：標頭必須是「%2」</translation>
     </message>
     <message>
@@ -576,7 +576,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>應有 %1 個值，得到 %2 個</translation>
     </message>
     <message>
-        <source>value %1 &apos;%2&apos; is not a number</source>
+        <source>value %1 '%2' is not a number</source>
         <translation>第 %1 個值「%2」不是數字</translation>
     </message>
     <message>
@@ -604,7 +604,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>seq 與 t_s 必須是數字</translation>
     </message>
     <message>
-        <source>&apos;%1&apos; is not a file name in images/</source>
+        <source>'%1' is not a file name in images/</source>
         <translation>「%1」不是 images/ 中的檔案名稱</translation>
     </message>
     <message>
@@ -623,20 +623,20 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>不是 JSON：%1，位於第 %2 位元組</translation>
     </message>
     <message>
-        <source>&apos;format&apos; must be &quot;%1&quot;</source>
-        <translation>&apos;format&apos; 必須是 &quot;%1&quot;</translation>
+        <source>'format' must be "%1"</source>
+        <translation>'format' 必須是 "%1"</translation>
     </message>
     <message>
-        <source>&apos;version&apos; %1 is not supported (expected %2)</source>
-        <translation>不支援 &apos;version&apos; %1（應為 %2）</translation>
+        <source>'version' %1 is not supported (expected %2)</source>
+        <translation>不支援 'version' %1（應為 %2）</translation>
     </message>
     <message>
-        <source>&apos;camera.%1&apos; is missing or not a number</source>
-        <translation>&apos;camera.%1&apos; 缺少或不是數字</translation>
+        <source>'camera.%1' is missing or not a number</source>
+        <translation>'camera.%1' 缺少或不是數字</translation>
     </message>
     <message>
-        <source>&apos;camera&apos; must have a positive size</source>
-        <translation>&apos;camera&apos; 的尺寸必須為正</translation>
+        <source>'camera' must have a positive size</source>
+        <translation>'camera' 的尺寸必須為正</translation>
     </message>
 </context>
 <context>
@@ -779,7 +779,7 @@ Without a subcommand, retrace opens the graphical application.</source>
 <context>
     <name>EmulateCommand</name>
     <message>
-        <source>Run a robot&apos;s firmware emulator on a pseudo-terminal and print its path.</source>
+        <source>Run a robot's firmware emulator on a pseudo-terminal and print its path.</source>
         <translation>在虛擬終端機上執行機器人的韌體模擬器，並輸出其路徑。</translation>
     </message>
     <message>
@@ -787,7 +787,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>create2、kobuki 或 arduino。</translation>
     </message>
     <message>
-        <source>Start at this world&apos;s route start (FILE or builtin:NAME).</source>
+        <source>Start at this world's route start (FILE or builtin:NAME).</source>
         <translation>從此世界的路線起點開始（FILE 或 builtin:NAME）。</translation>
     </message>
     <message>
@@ -803,11 +803,11 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>請指定一個協定：create2、kobuki 或 arduino</translation>
     </message>
     <message>
-        <source>unknown protocol &apos;%1&apos; (known: create2, kobuki, arduino)</source>
+        <source>unknown protocol '%1' (known: create2, kobuki, arduino)</source>
         <translation>未知的協定「%1」（已知：create2、kobuki、arduino）</translation>
     </message>
     <message>
-        <source>--fault: unknown fault &apos;%1&apos; (known: silence, garbage, bad-checksum, bump, wheel-drop)</source>
+        <source>--fault: unknown fault '%1' (known: silence, garbage, bad-checksum, bump, wheel-drop)</source>
         <translation>--fault：未知的故障「%1」（已知：silence、garbage、bad-checksum、bump、wheel-drop）</translation>
     </message>
     <message>
@@ -822,7 +822,7 @@ Without a subcommand, retrace opens the graphical application.</source>
 <context>
     <name>ExperimentCommand</name>
     <message>
-        <source>Rerun one of the paper&apos;s experiments (table1, table2, table3, fig6) in the simulator.</source>
+        <source>Rerun one of the paper's experiments (table1, table2, table3, fig6) in the simulator.</source>
         <translation>在模擬器中重跑論文的某個實驗（table1、table2、table3、fig6）。</translation>
     </message>
     <message>
@@ -866,11 +866,11 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>應指定一個實驗名稱（%1）</translation>
     </message>
     <message>
-        <source>unknown experiment &apos;%1&apos; (known: %2)</source>
+        <source>unknown experiment '%1' (known: %2)</source>
         <translation>未知的實驗「%1」（已知：%2）</translation>
     </message>
     <message>
-        <source>--speeds: expected speeds from 0.01 to 1.2 m/s separated by commas, got &apos;%1&apos;</source>
+        <source>--speeds: expected speeds from 0.01 to 1.2 m/s separated by commas, got '%1'</source>
         <translation>--speeds：應為以逗號分隔、介於 0.01 到 1.2 m/s 的速度，得到「%1」</translation>
     </message>
     <message>
@@ -897,14 +897,14 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>office-u 於 4-100 cm/s：mvh 對比 qvn（每格 3 次試驗）</translation>
     </message>
     <message>
-        <source>the mean |v - v&apos;| field around a waypoint (pure geometry)</source>
-        <translation>航點周圍的平均 |v - v&apos;| 場（純幾何）</translation>
+        <source>the mean |v - v'| field around a waypoint (pure geometry)</source>
+        <translation>航點周圍的平均 |v - v'| 場（純幾何）</translation>
     </message>
 </context>
 <context>
     <name>Fig6</name>
     <message>
-        <source>Pure geometry: the paper&apos;s camera (320×240, fx = %1 px, 0.45 m above the floor), %2 random landmarks inside the waypoint&apos;s field of view 6–12 m ahead, %3 landmark set(s), the robot with the waypoint&apos;s heading at every point of a 10 m × 10 m grid in 10 cm steps.</source>
+        <source>Pure geometry: the paper's camera (320×240, fx = %1 px, 0.45 m above the floor), %2 random landmarks inside the waypoint's field of view 6–12 m ahead, %3 landmark set(s), the robot with the waypoint's heading at every point of a 10 m × 10 m grid in 10 cm steps.</source>
         <translation>純幾何：論文中的相機（320×240，fx = %1 px，離地 0.45 m），在航點視野中前方 6–12 m 處隨機放置 %2 個地標，共 %3 組地標；機器人以航點的航向位於 10 m × 10 m 網格（間距 10 cm）的每一點。</translation>
     </message>
     <message>
@@ -937,7 +937,7 @@ Without a subcommand, retrace opens the graphical application.</source>
 <context>
     <name>GuiCommand</name>
     <message>
-        <source>Open the operator&apos;s application (the default without a subcommand).</source>
+        <source>Open the operator's application (the default without a subcommand).</source>
         <translation>開啟操作員應用程式（不帶子命令時的預設）。</translation>
     </message>
     <message>
@@ -973,7 +973,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>將每個模式（teach、route、replay、map）以 PNG 儲存到此資料夾，然後結束。</translation>
     </message>
     <message>
-        <source>Start the replay at once, print its summary and the GUI&apos;s worst event-loop stall when it ends, then exit (1 if it failed).</source>
+        <source>Start the replay at once, print its summary and the GUI's worst event-loop stall when it ends, then exit (1 if it failed).</source>
         <translation>立即開始重播，結束時輸出摘要與 GUI 事件迴圈最長的停頓，然後結束（失敗時為 1）。</translation>
     </message>
     <message>
@@ -993,7 +993,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>速率</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
+        <source>unexpected argument '%1'</source>
         <translation>非預期的引數「%1」</translation>
     </message>
     <message>
@@ -1051,7 +1051,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <source>%1:%2: expected &apos;NAME T_S&apos; or &apos;T_S&apos;</source>
+        <source>%1:%2: expected 'NAME T_S' or 'T_S'</source>
         <translation>%1:%2：應為「NAME T_S」或「T_S」</translation>
     </message>
     <message>
@@ -1059,7 +1059,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>%1:%2：時間數多於 %3 張影像</translation>
     </message>
     <message>
-        <source>%1:%2: names &apos;%3&apos;, but image %4 is &apos;%5&apos;</source>
+        <source>%1:%2: names '%3', but image %4 is '%5'</source>
         <translation>%1:%2：指定為「%3」，但第 %4 張影像為「%5」</translation>
     </message>
     <message>
@@ -1145,7 +1145,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>需要兩個影像檔 A 與 B（得到 %1 個）</translation>
     </message>
     <message>
-        <source>--features: unknown feature type &apos;%1&apos; (use sift, orb or akaze)</source>
+        <source>--features: unknown feature type '%1' (use sift, orb or akaze)</source>
         <translation>--features：未知的特徵類型「%1」（請使用 sift、orb 或 akaze）</translation>
     </message>
     <message>
@@ -1211,11 +1211,11 @@ Without a subcommand, retrace opens the graphical application.</source>
 <context>
     <name>MvhParameters</name>
     <message>
-        <source>%1: expected a number, got &apos;%2&apos;</source>
+        <source>%1: expected a number, got '%2'</source>
         <translation>%1：應為數字，得到「%2」</translation>
     </message>
     <message>
-        <source>unknown parameter &apos;%1&apos; (known: %2)</source>
+        <source>unknown parameter '%1' (known: %2)</source>
         <translation>未知的參數「%1」（已知：%2）</translation>
     </message>
 </context>
@@ -1252,8 +1252,8 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>不是 JSON 物件（%1）</translation>
     </message>
     <message>
-        <source>&apos;segments&apos; must be an array</source>
-        <translation>&apos;segments&apos; 必須是陣列</translation>
+        <source>'segments' must be an array</source>
+        <translation>'segments' 必須是陣列</translation>
     </message>
     <message>
         <source>segment %1: expected curvature_per_m, duration_s and features</source>
@@ -1306,7 +1306,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>模擬時間，單位秒：會移動行人、開門，並設定曝光增益與雜訊（預設 0）。</translation>
     </message>
     <message>
-        <source>Image width in pixels (default: the world camera&apos;s; give --height too).</source>
+        <source>Image width in pixels (default: the world camera's; give --height too).</source>
         <translation>影像寬度，單位像素（預設：世界相機的設定；須同時指定 --height）。</translation>
     </message>
     <message>
@@ -1318,7 +1318,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>不加感測器雜訊進行繪製。</translation>
     </message>
     <message>
-        <source>Write a colour image (default: the world camera&apos;s setting).</source>
+        <source>Write a colour image (default: the world camera's setting).</source>
         <translation>寫出彩色影像（預設：世界相機的設定）。</translation>
     </message>
     <message>
@@ -1326,11 +1326,11 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>要寫出的影像檔（.png、.jpg、.pgm；必填）。</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
+        <source>unexpected argument '%1'</source>
         <translation>非預期的引數「%1」</translation>
     </message>
     <message>
-        <source>--pose: expected X,Z,HEADING (three numbers), got &apos;%1&apos;</source>
+        <source>--pose: expected X,Z,HEADING (three numbers), got '%1'</source>
         <translation>--pose：應為 X,Z,HEADING（三個數字），得到「%1」</translation>
     </message>
     <message>
@@ -1342,7 +1342,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>--width 與 --height 必須是整數</translation>
     </message>
     <message>
-        <source>--out: cannot write images of type &apos;%1&apos; (use .png, .jpg or .pgm)</source>
+        <source>--out: cannot write images of type '%1' (use .png, .jpg or .pgm)</source>
         <translation>--out：無法寫出「%1」類型的影像（請使用 .png、.jpg 或 .pgm）</translation>
     </message>
     <message>
@@ -1369,7 +1369,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>在模擬器中重播已教導的路線，並回報各航點的誤差。</translation>
     </message>
     <message>
-        <source>World file or builtin:NAME (default: the route&apos;s world).</source>
+        <source>World file or builtin:NAME (default: the route's world).</source>
         <translation>世界檔案或 builtin:NAME（預設：路線所屬的世界）。</translation>
     </message>
     <message>
@@ -1421,7 +1421,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>名稱=值</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
+        <source>unexpected argument '%1'</source>
         <translation>非預期的引數「%1」</translation>
     </message>
     <message>
@@ -1429,7 +1429,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>--param：%1</translation>
     </message>
     <message>
-        <source>--start: expected X,Z,HEADING in metres and degrees, got &apos;%1&apos;</source>
+        <source>--start: expected X,Z,HEADING in metres and degrees, got '%1'</source>
         <translation>--start：應為以公尺與度表示的 X,Z,HEADING，得到「%1」</translation>
     </message>
     <message>
@@ -1497,7 +1497,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>設定方法的一個參數，例如 arrival_dv_px=4（可重複）。</translation>
     </message>
     <message>
-        <source>--method: expected one of %1, got &apos;%2&apos;</source>
+        <source>--method: expected one of %1, got '%2'</source>
         <translation>--method：應為 %1 之一，得到「%2」</translation>
     </message>
     <message>
@@ -1505,10 +1505,14 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>%1：%2</translation>
     </message>
     <message numerus="yes">
-        <source>extracted the features of %n reference image(s) into the route&apos;s feature cache</source>
+        <source>extracted the features of %n reference image(s) into the route's feature cache</source>
         <translation>
             <numerusform>已將 %n 張參考影像的特徵擷取到路線的特徵快取</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>%1: the world's camera does not suit the route: %2</source>
+        <translation>%1：世界的相機不符合此路線：%2</translation>
     </message>
 </context>
 <context>
@@ -1518,7 +1522,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>MVH：多航點視覺歸航（本論文）</translation>
     </message>
     <message>
-        <source>MVH with arrival by mean sqrt(du²+dv²) (the paper&apos;s ablation)</source>
+        <source>MVH with arrival by mean sqrt(du²+dv²) (the paper's ablation)</source>
         <translation>以 sqrt(du²+dv²) 平均值判定抵達的 MVH（論文的消融實驗）</translation>
     </message>
     <message>
@@ -1538,7 +1542,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>evh：此路線是為 QVN 教導的；請為 MVH 教導</translation>
     </message>
     <message>
-        <source>qvn: the route has no QVN milestones; teach it with &apos;retrace teach --method qvn&apos;</source>
+        <source>qvn: the route has no QVN milestones; teach it with 'retrace teach --method qvn'</source>
         <translation>qvn：路線沒有 QVN 里程碑；請以「retrace teach --method qvn」教導</translation>
     </message>
     <message>
@@ -1546,7 +1550,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>qvn：%2 個里程碑有 %1 個里程碑區段</translation>
     </message>
     <message>
-        <source>unknown method &apos;%1&apos; (known: %2)</source>
+        <source>unknown method '%1' (known: %2)</source>
         <translation>未知的方法「%1」（已知：%2）</translation>
     </message>
     <message>
@@ -1589,11 +1593,11 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>接受解析度或校正不同的資料集相機。</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
+        <source>unexpected argument '%1'</source>
         <translation>非預期的引數「%1」</translation>
     </message>
     <message>
-        <source>--method: expected mvh or mvh-disp, got &apos;%1&apos;</source>
+        <source>--method: expected mvh or mvh-disp, got '%1'</source>
         <translation>--method：應為 mvh 或 mvh-disp，得到「%1」</translation>
     </message>
     <message>
@@ -1635,55 +1639,55 @@ Without a subcommand, retrace opens the graphical application.</source>
 <context>
     <name>RobotFactory</name>
     <message>
-        <source>sim: takes no path, got &apos;%1&apos; in &apos;%2&apos;</source>
+        <source>sim: takes no path, got '%1' in '%2'</source>
         <translation>sim: 不接受路徑，在「%2」中得到「%1」</translation>
     </message>
     <message>
-        <source>&apos;%1&apos; needs a simulated world, and none is loaded</source>
+        <source>'%1' needs a simulated world, and none is loaded</source>
         <translation>「%1」需要模擬世界，但尚未載入任何世界</translation>
     </message>
     <message>
-        <source>&apos;%1&apos; names no serial port (e.g. %2:/dev/ttyUSB0)</source>
+        <source>'%1' names no serial port (e.g. %2:/dev/ttyUSB0)</source>
         <translation>「%1」未指定序列埠（例如 %2:/dev/ttyUSB0）</translation>
     </message>
     <message>
-        <source>&apos;%1&apos; needs %2 (e.g. arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3)</source>
+        <source>'%1' needs %2 (e.g. arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3)</source>
         <translation>「%1」需要 %2（例如 arduino:/dev/ttyACM0?ticks_per_m=1000&amp;base_m=0.3）</translation>
     </message>
     <message>
-        <source>bad value &apos;%1&apos; for %2 in &apos;%3&apos; (expected a number)</source>
+        <source>bad value '%1' for %2 in '%3' (expected a number)</source>
         <translation>「%3」中 %2 的值「%1」無效（應為數字）</translation>
     </message>
     <message>
-        <source>%1=%2 is out of range in &apos;%3&apos; (expected %4 to %5)</source>
+        <source>%1=%2 is out of range in '%3' (expected %4 to %5)</source>
         <translation>「%3」中的 %1=%2 超出範圍（應為 %4 到 %5）</translation>
     </message>
     <message>
-        <source>bad value &apos;%1&apos; for %2 in &apos;%3&apos; (expected a whole number)</source>
+        <source>bad value '%1' for %2 in '%3' (expected a whole number)</source>
         <translation>「%3」中 %2 的值「%1」無效（應為整數）</translation>
     </message>
     <message>
-        <source>unknown key &apos;%1&apos; for %2: (known: %3)</source>
+        <source>unknown key '%1' for %2: (known: %3)</source>
         <translation>%2 的未知鍵「%1」：（已知：%3）</translation>
     </message>
     <message>
-        <source>&apos;%1&apos; is not a robot URI (expected scheme:path?key=value, e.g. sim: or create2:/dev/ttyUSB0)</source>
+        <source>'%1' is not a robot URI (expected scheme:path?key=value, e.g. sim: or create2:/dev/ttyUSB0)</source>
         <translation>「%1」不是機器人 URI（應為 scheme:path?key=value，例如 sim: 或 create2:/dev/ttyUSB0）</translation>
     </message>
     <message>
-        <source>bad robot scheme &apos;%1&apos; in &apos;%2&apos;</source>
+        <source>bad robot scheme '%1' in '%2'</source>
         <translation>「%2」中的機器人 scheme「%1」無效</translation>
     </message>
     <message>
-        <source>bad query item &apos;%1&apos; in &apos;%2&apos; (expected key=value)</source>
+        <source>bad query item '%1' in '%2' (expected key=value)</source>
         <translation>「%2」中的查詢項目「%1」無效（應為 key=value）</translation>
     </message>
     <message>
-        <source>key &apos;%1&apos; given twice in &apos;%2&apos;</source>
+        <source>key '%1' given twice in '%2'</source>
         <translation>「%2」中的鍵「%1」重複指定</translation>
     </message>
     <message>
-        <source>unknown robot scheme &apos;%1&apos; (known: %2)</source>
+        <source>unknown robot scheme '%1' (known: %2)</source>
         <translation>未知的機器人 scheme「%1」（已知：%2）</translation>
     </message>
 </context>
@@ -1702,13 +1706,13 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>路線資料夾（NAME.retrace）。</translation>
     </message>
     <message numerus="yes">
-        <source>expected &apos;check ROUTE&apos; or &apos;info ROUTE&apos;, got %n argument(s)</source>
+        <source>expected 'check ROUTE' or 'info ROUTE', got %n argument(s)</source>
         <translation>
             <numerusform>應為「check ROUTE」或「info ROUTE」，得到 %n 個引數</numerusform>
         </translation>
     </message>
     <message>
-        <source>unknown action &apos;%1&apos;; expected check or info</source>
+        <source>unknown action '%1'; expected check or info</source>
         <translation>未知的動作「%1」；應為 check 或 info</translation>
     </message>
     <message>
@@ -1846,8 +1850,8 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>數字（%1）</translation>
     </message>
     <message>
-        <source>a string (&quot;%1&quot;)</source>
-        <translation>字串（&quot;%1&quot;）</translation>
+        <source>a string ("%1")</source>
+        <translation>字串（"%1"）</translation>
     </message>
     <message>
         <source>an array</source>
@@ -1890,12 +1894,12 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>應為 %1，得到 %2：航點必須依序列出，索引為 0、1、2……</translation>
     </message>
     <message>
-        <source>expected &quot;intermediate&quot;, &quot;stop&quot; or &quot;final&quot;, got &quot;%1&quot;</source>
-        <translation>應為 &quot;intermediate&quot;、&quot;stop&quot; 或 &quot;final&quot;，得到 &quot;%1&quot;</translation>
+        <source>expected "intermediate", "stop" or "final", got "%1"</source>
+        <translation>應為 "intermediate"、"stop" 或 "final"，得到 "%1"</translation>
     </message>
     <message>
-        <source>expected a relative path inside the route folder, got &quot;%1&quot;</source>
-        <translation>應為路線資料夾內的相對路徑，得到 &quot;%1&quot;</translation>
+        <source>expected a relative path inside the route folder, got "%1"</source>
+        <translation>應為路線資料夾內的相對路徑，得到 "%1"</translation>
     </message>
     <message>
         <source>must be a finite number</source>
@@ -1922,20 +1926,20 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>應為 JSON 物件</translation>
     </message>
     <message>
-        <source>expected &quot;%1&quot;, got &quot;%2&quot;</source>
-        <translation>應為 &quot;%1&quot;，得到 &quot;%2&quot;</translation>
+        <source>expected "%1", got "%2"</source>
+        <translation>應為 "%1"，得到 "%2"</translation>
     </message>
     <message>
         <source>version %1 is not supported; this build reads version %2</source>
         <translation>不支援版本 %1；此版本只讀取版本 %2</translation>
     </message>
     <message>
-        <source>expected an ISO 8601 date and time such as &quot;2024-05-01T12:00:00Z&quot;, got &quot;%1&quot;</source>
-        <translation>應為 ISO 8601 日期時間，如 &quot;2024-05-01T12:00:00Z&quot;，得到 &quot;%1&quot;</translation>
+        <source>expected an ISO 8601 date and time such as "2024-05-01T12:00:00Z", got "%1"</source>
+        <translation>應為 ISO 8601 日期時間，如 "2024-05-01T12:00:00Z"，得到 "%1"</translation>
     </message>
     <message>
-        <source>expected &quot;sift&quot;, &quot;orb&quot; or &quot;akaze&quot;, got &quot;%1&quot;</source>
-        <translation>應為 &quot;sift&quot;、&quot;orb&quot; 或 &quot;akaze&quot;，得到 &quot;%1&quot;</translation>
+        <source>expected "sift", "orb" or "akaze", got "%1"</source>
+        <translation>應為 "sift"、"orb" 或 "akaze"，得到 "%1"</translation>
     </message>
     <message>
         <source>expected an array, got %1</source>
@@ -1966,8 +1970,8 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>路線沒有航點</translation>
     </message>
     <message>
-        <source>only the last waypoint (%1) may be &quot;final&quot;</source>
-        <translation>只有最後一個航點（%1）可以是 &quot;final&quot;</translation>
+        <source>only the last waypoint (%1) may be "final"</source>
+        <translation>只有最後一個航點（%1）可以是 "final"</translation>
     </message>
     <message>
         <source>expected a time of 0 s or later, got %1</source>
@@ -2017,7 +2021,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>無法讀取：%1</translation>
     </message>
     <message>
-        <source>the image file &quot;%1&quot; does not exist</source>
+        <source>the image file "%1" does not exist</source>
         <translation>影像檔「%1」不存在</translation>
     </message>
     <message>
@@ -2145,7 +2149,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>機器人：%1</translation>
     </message>
     <message>
-        <source>robot %1: the application drives simulated robots (sim:) so far; use &apos;retrace drive&apos; for serial robots</source>
+        <source>robot %1: the application drives simulated robots (sim:) so far; use 'retrace drive' for serial robots</source>
         <translation>機器人 %1：本應用程式目前只驅動模擬機器人（sim:）；序列埠機器人請使用「retrace drive」</translation>
     </message>
     <message>
@@ -2220,7 +2224,7 @@ Without a subcommand, retrace opens the graphical application.</source>
 <context>
     <name>TeachCommand</name>
     <message>
-        <source>Teach a simulated world&apos;s route with the scripted operator and save it.</source>
+        <source>Teach a simulated world's route with the scripted operator and save it.</source>
         <translation>以腳本操作員教導模擬世界的路線並儲存。</translation>
     </message>
     <message>
@@ -2272,11 +2276,11 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>n</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
+        <source>unexpected argument '%1'</source>
         <translation>非預期的引數「%1」</translation>
     </message>
     <message>
-        <source>--features: expected sift, orb or akaze, got &apos;%1&apos;</source>
+        <source>--features: expected sift, orb or akaze, got '%1'</source>
         <translation>--features：應為 sift、orb 或 akaze，得到「%1」</translation>
     </message>
     <message>
@@ -2300,7 +2304,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>方法</translation>
     </message>
     <message>
-        <source>--method: expected mvh or qvn, got &apos;%1&apos;</source>
+        <source>--method: expected mvh or qvn, got '%1'</source>
         <translation>--method：應為 mvh 或 qvn，得到「%1」</translation>
     </message>
 </context>
@@ -2319,7 +2323,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>應有 %1 欄，得到 %2 欄</translation>
     </message>
     <message>
-        <source>state: unknown state &apos;%1&apos;</source>
+        <source>state: unknown state '%1'</source>
         <translation>state：未知的狀態「%1」</translation>
     </message>
     <message>
@@ -2395,11 +2399,11 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>list 不接受引數</translation>
     </message>
     <message>
-        <source>unknown action &apos;%1&apos; (expected check, list or map)</source>
+        <source>unknown action '%1' (expected check, list or map)</source>
         <translation>未知的動作「%1」（應為 check、list 或 map）</translation>
     </message>
     <message>
-        <source>unexpected argument &apos;%1&apos;</source>
+        <source>unexpected argument '%1'</source>
         <translation>非預期的引數「%1」</translation>
     </message>
     <message>
@@ -2447,7 +2451,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>%1：地圖以 PNG 寫出；請命名為 *.png</translation>
     </message>
     <message>
-        <source>--scale-px-per-m: expected a number from %1 to %2 (got &apos;%3&apos;)</source>
+        <source>--scale-px-per-m: expected a number from %1 to %2 (got '%3')</source>
         <translation>--scale-px-per-m：應為 %1 到 %2 之間的數字（得到「%3」）</translation>
     </message>
     <message>
@@ -2586,32 +2590,32 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>不可為空</translation>
     </message>
     <message>
-        <source>required key is missing; a world file starts with &quot;format&quot;: &quot;retrace-world&quot;</source>
-        <translation>缺少必要的鍵；世界檔案以 &quot;format&quot;: &quot;retrace-world&quot; 開頭</translation>
+        <source>required key is missing; a world file starts with "format": "retrace-world"</source>
+        <translation>缺少必要的鍵；世界檔案以 "format": "retrace-world" 開頭</translation>
     </message>
     <message>
-        <source>expected &quot;retrace-world&quot; (got &quot;%1&quot;)</source>
-        <translation>應為 &quot;retrace-world&quot;（得到 &quot;%1&quot;）</translation>
+        <source>expected "retrace-world" (got "%1")</source>
+        <translation>應為 "retrace-world"（得到 "%1"）</translation>
     </message>
     <message>
         <source>version %1 is not supported (this Retrace reads version %2)</source>
         <translation>不支援版本 %1（此 Retrace 只讀取版本 %2）</translation>
     </message>
     <message>
-        <source>repeat_of is allowed on a wall&apos;s texture only</source>
+        <source>repeat_of is allowed on a wall's texture only</source>
         <translation>只有牆的材質可使用 repeat_of</translation>
     </message>
     <message>
-        <source>a texture with repeat_of takes no other key (it is a copy of the other wall&apos;s texture)</source>
+        <source>a texture with repeat_of takes no other key (it is a copy of the other wall's texture)</source>
         <translation>含 repeat_of 的材質不接受其他鍵（它是另一面牆材質的副本）</translation>
     </message>
     <message>
-        <source>unknown texture kind &quot;%1&quot; (expected one of: %2)</source>
-        <translation>未知的材質種類 &quot;%1&quot;（應為下列之一：%2）</translation>
+        <source>unknown texture kind "%1" (expected one of: %2)</source>
+        <translation>未知的材質種類 "%1"（應為下列之一：%2）</translation>
     </message>
     <message>
-        <source>path is only for textures of kind &quot;image&quot;</source>
-        <translation>path 只適用於種類為 &quot;image&quot; 的材質</translation>
+        <source>path is only for textures of kind "image"</source>
+        <translation>path 只適用於種類為 "image" 的材質</translation>
     </message>
     <message>
         <source>image file %1 does not exist</source>
@@ -2650,8 +2654,8 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>牆 %1 本身重複了牆 %2；請在此指定牆 %2（repeat_of 不可串接）</translation>
     </message>
     <message>
-        <source>unknown actor kind &quot;%1&quot; (expected: person)</source>
-        <translation>未知的人物種類 &quot;%1&quot;（應為：person）</translation>
+        <source>unknown actor kind "%1" (expected: person)</source>
+        <translation>未知的人物種類 "%1"（應為：person）</translation>
     </message>
     <message>
         <source>expected at least one point</source>
@@ -2670,7 +2674,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>此門與牆 %2 上的 doors[%1] 重疊</translation>
     </message>
     <message>
-        <source>times must increase: %1 s is not after the previous key&apos;s %2 s</source>
+        <source>times must increase: %1 s is not after the previous key's %2 s</source>
         <translation>時間必須遞增：%1 s 不晚於前一個關鍵點的 %2 s</translation>
     </message>
     <message>
@@ -2887,7 +2891,7 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
 <context>
     <name>retrace::ui::CoverageMapView</name>
     <message>
-        <source>Where the board&apos;s corners have been captured: cover the whole image, edges and corners included.</source>
+        <source>Where the board's corners have been captured: cover the whole image, edges and corners included.</source>
         <translation>已擷取棋盤角點的位置：請覆蓋整個影像，包括邊緣與角落。</translation>
     </message>
     <message numerus="yes">
@@ -3309,7 +3313,7 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
 <context>
     <name>retrace::ui::ReplayWorker</name>
     <message>
-        <source>unknown replay method &apos;%1&apos;</source>
+        <source>unknown replay method '%1'</source>
         <translation>未知的重播方法「%1」</translation>
     </message>
     <message>
