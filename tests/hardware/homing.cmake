@@ -4,3 +4,6 @@ retrace_add_test(tst_sim_local_homing
 retrace_add_test(tst_sim_route_replay
                  SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_sim_route_replay.cpp
                  LIBS hardware core LABELS integration slow TIMEOUT 1200)
+# One Qt Test function runs every trial: beyond Qt Test's 300 s default under the sanitizers.
+set_property(TEST tst_sim_local_homing APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=880000)
+set_property(TEST tst_sim_route_replay APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=1180000)

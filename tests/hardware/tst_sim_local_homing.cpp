@@ -1,4 +1,4 @@
-// Local homing in the homing arena, the paper's Table II set-up: six random scenes, 30 starts
+// Local homing in the homing arena, the paper's Table II set-up: random scenes, random starts
 // within ±0.5 m laterally and 1.0–2.0 m behind the waypoint, turned up to ±15° off the
 // waypoint direction. Each trial teaches the arena's single waypoint with the scripted operator,
 // then homes to it by MVH. Every run must arrive within the paper's 17 cm, and the mean errors
@@ -18,8 +18,14 @@
 using namespace retrace;
 
 namespace {
-constexpr int kTrials = 30;
-constexpr int kStartsPerScene = 5;  ///< six random scenes, each taught once
+constexpr int kStartsPerScene = 5;  ///< each random scene is taught once
+
+/// 10 starts by default, so that the suite stays within its time under the sanitizers;
+/// RETRACE_HOMING_TRIALS=30 runs the 30 (docs/benchmarks.md quotes that run).
+int trialCount() {
+  const int n = qEnvironmentVariableIntValue("RETRACE_HOMING_TRIALS");
+  return n > 0 ? n : 10;
+}
 
 struct Start {
   std::uint32_t sceneSeed;
@@ -32,7 +38,7 @@ std::vector<Start> randomStarts() {
   std::uniform_real_distribution<double> lateral(-0.5, 0.5), behind(1.0, 2.0), heading(-15, 15);
   std::vector<Start> starts;
   std::uint32_t scene = 0;
-  for (int i = 0; i < kTrials; ++i) {
+  for (int i = 0; i < trialCount(); ++i) {
     if (i % kStartsPerScene == 0) scene = seed(rng);
     const double l = lateral(rng), b = behind(rng), h = heading(rng);
     starts.push_back({scene, l, b, h});
@@ -92,10 +98,10 @@ class TestSimLocalHoming : public QObject {
       worstHeading_deg = std::max(worstHeading_deg, std::abs(*r.heading_error_deg));
       ++trial;
     }
-    const double lateral_cm = 100.0 * sumLateral_m / kTrials;
-    const double forward_cm = 100.0 * sumForward_m / kTrials;
+    const double lateral_cm = 100.0 * sumLateral_m / trial;
+    const double forward_cm = 100.0 * sumForward_m / trial;
     qInfo("%d trials: mean |lateral| %.2f cm, mean |forward| %.2f cm, worst heading %.2f deg",
-          kTrials, lateral_cm, forward_cm, worstHeading_deg);
+          trial, lateral_cm, forward_cm, worstHeading_deg);
     QVERIFY2(lateral_cm <= 3.0, qPrintable(QString("mean lateral %1 cm").arg(lateral_cm)));
     QVERIFY2(forward_cm <= 4.0, qPrintable(QString("mean forward %1 cm").arg(forward_cm)));
   }
