@@ -3,7 +3,8 @@ retrace_add_test(tst_sim_local_homing
                  LIBS hardware core LABELS integration slow TIMEOUT 900)
 retrace_add_test(tst_sim_route_replay
                  SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_sim_route_replay.cpp
-                 LIBS hardware core LABELS integration slow TIMEOUT 1200)
-# One Qt Test function runs every trial: beyond Qt Test's 300 s default under the sanitizers.
+                 LIBS hardware core LABELS integration slow TIMEOUT 2400)
+# One Qt Test function runs every trial (a whole route): beyond Qt Test's 300 s default under the
+# sanitizers, where a replay of hallway-l35-similar alone takes several minutes.
 set_property(TEST tst_sim_local_homing APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=880000)
-set_property(TEST tst_sim_route_replay APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=1180000)
+set_property(TEST tst_sim_route_replay APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=2390000)
