@@ -1,4 +1,5 @@
 #include "hardware/sim/QvnTeachRun.h"
+#include "hardware/Camera.h"
 
 #include <QCoreApplication>
 #include <algorithm>
@@ -7,7 +8,6 @@
 
 #include "core/baselines/QvnTeacher.h"
 #include "hardware/Logging.h"
-#include "hardware/sim/SimCamera.h"
 #include "hardware/sim/Simulation.h"
 
 namespace retrace::sim {
@@ -98,14 +98,10 @@ std::optional<route::Route> runQvnTeach(const World& world, const QvnTeachSettin
   robotSettings.odometry_seed = settings.seed;
   Simulation sim(world, robotSettings);
   SimRobot& robot = sim.robot();
-  robot.setPose(world.route->start);
-  robot.resetOdometry(world.route->start);
-  sim.setCamera(std::make_unique<SimCamera>(sim.world(), sim.clock(),
-                                            [&robot] { return robot.groundTruth(); }));
-  hw::Camera& camera = *sim.camera();
   QString cameraError;
-  if (!camera.open(&cameraError))
-    return fail(Tr::tr("the camera did not open: %1").arg(cameraError));
+  hw::Camera* mounted = sim.startAt(world.route->start, &cameraError);
+  if (!mounted) return fail(Tr::tr("the camera did not open: %1").arg(cameraError));
+  hw::Camera& camera = *mounted;
 
   baselines::QvnTeacher teacher(settings.qvn, camera.model(), routeName);
   ArcOperator person(*world.route, settings.qvn);

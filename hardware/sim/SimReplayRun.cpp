@@ -1,4 +1,5 @@
 #include "hardware/sim/SimReplayRun.h"
+#include "hardware/Camera.h"
 
 #include <QCoreApplication>
 #include <cmath>
@@ -6,7 +7,6 @@
 #include "core/dataset/DatasetRecorder.h"
 #include "core/route/Route.h"
 #include "hardware/Logging.h"
-#include "hardware/sim/SimCamera.h"
 #include "hardware/sim/Simulation.h"
 
 namespace retrace::sim {
@@ -64,16 +64,13 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
   Simulation sim(world, robotSettings);
   SimRobot& robot = sim.robot();
   const Pose2D start = settings.start.value_or(defaultReplayStart(world, route));
-  robot.setPose(start);
-  robot.resetOdometry(start);
-  sim.setCamera(std::make_unique<SimCamera>(sim.world(), sim.clock(),
-                                            [&robot] { return robot.groundTruth(); }));
-  hw::Camera& camera = *sim.camera();
   QString cameraError;
-  if (!camera.open(&cameraError)) {
+  hw::Camera* mounted = sim.startAt(start, &cameraError);
+  if (!mounted) {
     report.failure = SimReplay::tr("the camera did not open: %1").arg(cameraError);
     return report;
   }
+  hw::Camera& camera = *mounted;
   QString methodError;
   const std::unique_ptr<homing::ReplayMethod> method =
       homing::makeReplayMethod(settings.method, route, settings, &methodError);

@@ -1,10 +1,10 @@
 #include "hardware/sim/SimTeachRun.h"
+#include "hardware/Camera.h"
 
 #include <QCoreApplication>
 #include <cmath>
 
 #include "hardware/Logging.h"
-#include "hardware/sim/SimCamera.h"
 #include "hardware/sim/Simulation.h"
 
 namespace retrace::sim {
@@ -36,16 +36,13 @@ std::optional<route::Route> runSimTeach(const World& world, const SimTeachSettin
   robotSettings.odometry_seed = settings.seed;
   Simulation sim(world, robotSettings);
   SimRobot& robot = sim.robot();
-  robot.setPose(world.route->start);
-  robot.resetOdometry(world.route->start);
-  sim.setCamera(std::make_unique<SimCamera>(sim.world(), sim.clock(),
-                                            [&robot] { return robot.groundTruth(); }));
-  hw::Camera& camera = *sim.camera();
   QString cameraError;
-  if (!camera.open(&cameraError)) {
+  hw::Camera* mounted = sim.startAt(world.route->start, &cameraError);
+  if (!mounted) {
     return fail(
         QCoreApplication::translate("SimTeach", "the camera did not open: %1").arg(cameraError));
   }
+  hw::Camera& camera = *mounted;
 
   teach::TeachSession session(camera.model(), settings.session, routeName);
   ScriptedOperator person(*world.route, settings.driving);

@@ -4,6 +4,7 @@
 
 #include "hardware/Camera.h"
 #include "hardware/Logging.h"
+#include "hardware/sim/SimCamera.h"
 
 namespace retrace::sim {
 
@@ -34,5 +35,13 @@ void Simulation::runUntil(double t_s, double max_step_s) {
 }
 
 void Simulation::setCamera(std::unique_ptr<hw::Camera> camera) { camera_ = std::move(camera); }
+
+hw::Camera* Simulation::startAt(const Pose2D& start, QString* error) {
+  robot_->setPose(start);
+  robot_->resetOdometry(start);
+  SimRobot* robot = robot_.get();
+  setCamera(std::make_unique<SimCamera>(world_, clock_, [robot] { return robot->groundTruth(); }));
+  return camera_->open(error) ? camera_.get() : nullptr;
+}
 
 }  // namespace retrace::sim

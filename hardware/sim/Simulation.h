@@ -38,6 +38,10 @@ class Simulation {
   /// robot(), which outlive it.
   void setCamera(std::unique_ptr<hw::Camera> camera);
   hw::Camera* camera() const { return camera_.get(); }
+  /// What every simulated run does first: puts the robot at `start` (odometry too), mounts the
+  /// world's camera on it and opens it. The camera on success; nothing with *error (the
+  /// camera's reason) when it did not open.
+  hw::Camera* startAt(const Pose2D& start, QString* error);
 
  private:
   World world_;
