@@ -71,19 +71,46 @@ class SerialRobot::Worker final : public QObject {
   bool start(QString* error) {
     startedAt_s_ = now_s(settings_);
     if (!openPort(error)) return false;
-    timer_->start(settings_.repeat_period_ms);
+    if (!settings_.clock) timer_->start(settings_.repeat_period_ms);
     return true;
+  }
+
+  void tick() {
+    const double now = now_s(settings_);
+    if (!port_->isOpen()) {
+      if (now - lastAttempt_s_ >= settings_.reconnect_period_ms / 1000.0) {
+        lastAttempt_s_ = now;
+        if (openPort(nullptr)) ++counters_.reconnects;
+      }
+      publish(false);
+      return;
+    }
+    std::vector<SerialEvent> events;
+    dialect_->checkTimeouts(now, &events);
+    process(events, now);
+    if (!port_->isOpen()) return;
+    if (now - lastValidData_s_ > settings_.link_timeout_ms / 1000.0) {
+      linkLost(Tr::tr("no valid data from the robot on %1 for %2 ms")
+                   .arg(settings_.portName)
+                   .arg(settings_.link_timeout_ms));
+      return;
+    }
+    sendMotion(now);
+    write(dialect_->pollCommand(now));
+    publish(false);
   }
 
   void shutdown() {
     timer_->stop();
     if (port_->isOpen()) {
-      port_->write(dialect_->stopCommand());
-      port_->write(dialect_->shutdownSequence());
+      countWrite(port_->write(dialect_->stopCommand()));
+      countWrite(port_->write(dialect_->shutdownSequence()));
       port_->waitForBytesWritten(200);
+      discardUnwritten();
       port_->close();
     }
     status_.connected = false;
+    counters_.portOpen = false;
     publish(false);
   }
 
@@ -113,8 +140,9 @@ class SerialRobot::Worker final : public QObject {
     if (e->type() != kEmergencyStopEvent) return QObject::event(e);
     status_.emergencyStopped = true;
     if (port_->isOpen()) {
+      discardUnwritten();
       port_->clear(QSerialPort::Output);
-      port_->write(dialect_->stopCommand());
+      countWrite(port_->write(dialect_->stopCommand()));
       port_->flush();
       ++counters_.commandsSent;
     }
@@ -137,6 +165,10 @@ class SerialRobot::Worker final : public QObject {
       return false;
     }
     dialect_->reset();
+    counters_.portOpen = true;
+    ++counters_.opens;
+    counters_.bytesWrittenAtOpen = counters_.bytesWritten;
+    counters_.bytesReadAtOpen = counters_.bytesRead;
     linkUp_ = false;
     badDataReported_ = false;
     clampReported_ = false;
@@ -155,7 +187,7 @@ class SerialRobot::Worker final : public QObject {
       ++counters_.droppedWrites;
       return;
     }
-    port_->write(bytes);
+    countWrite(port_->write(bytes));
     ++counters_.commandsSent;
   }
 
@@ -189,38 +221,15 @@ class SerialRobot::Worker final : public QObject {
     }
   }
 
-  void tick() {
-    const double now = now_s(settings_);
-    if (!port_->isOpen()) {
-      if (now - lastAttempt_s_ >= settings_.reconnect_period_ms / 1000.0) {
-        lastAttempt_s_ = now;
-        if (openPort(nullptr)) ++counters_.reconnects;
-      }
-      publish(false);
-      return;
-    }
-    std::vector<SerialEvent> events;
-    dialect_->checkTimeouts(now, &events);
-    process(events, now);
-    if (!port_->isOpen()) return;
-    if (now - lastValidData_s_ > settings_.link_timeout_ms / 1000.0) {
-      linkLost(Tr::tr("no valid data from the robot on %1 for %2 ms")
-                   .arg(settings_.portName)
-                   .arg(settings_.link_timeout_ms));
-      return;
-    }
-    sendMotion(now);
-    write(dialect_->pollCommand(now));
-    publish(false);
-  }
-
   void onReadyRead() {
     const QByteArray bytes = port_->readAll();
     if (bytes.isEmpty()) return;
+    counters_.bytesRead += bytes.size();
     const double now = now_s(settings_);
     std::vector<SerialEvent> events;
     dialect_->consume(bytes, now, &events);
     process(events, now);
+    publishCounters();
   }
 
   void onError(QSerialPort::SerialPortError e) {
@@ -240,7 +249,9 @@ class SerialRobot::Worker final : public QObject {
 
   void linkLost(const QString& message) {
     port_->clearError();
+    discardUnwritten();
     port_->close();
+    counters_.portOpen = false;
     linkUp_ = false;
     status_.connected = false;
     held_ = true;
@@ -258,6 +269,7 @@ class SerialRobot::Worker final : public QObject {
     status_.faultMessage = message;
     held_ = true;
     if (port_->isOpen()) {
+      discardUnwritten();
       port_->clear(QSerialPort::Output);
       write(dialect_->stopCommand());
     }
@@ -322,6 +334,29 @@ class SerialRobot::Worker final : public QObject {
       }
     }
     if (!events.empty()) publish(moved);
+  }
+
+  /// Bytes the port took to write out (they leave as the port can send them).
+  void countWrite(qint64 accepted) {
+    if (accepted > 0) counters_.bytesWritten += accepted;
+    publishCounters();
+  }
+
+  /// The port's unsent bytes are about to be dropped (clear or close): they never go out.
+  void discardUnwritten() {
+    counters_.bytesWritten -= port_->bytesToWrite();
+    publishCounters();
+  }
+
+  void publishCounters() {
+    {
+      QMutexLocker lock(&shared_->mutex);
+      shared_->counters = counters_;
+    }
+    if (settings_.clock) {
+      QMetaObject::invokeMethod(
+          robot_, [r = robot_] { emit r->bytesExchanged(); }, Qt::QueuedConnection);
+    }
   }
 
   void publish(bool moved) {
@@ -423,6 +458,12 @@ void SerialRobot::command(double v_mps, double w_dps) {
     QMetaObject::invokeMethod(
         worker_, [w = worker_] { w->sendMotionNow(); }, Qt::QueuedConnection);
   }
+}
+
+void SerialRobot::step() {
+  if (!open_) return;
+  QMetaObject::invokeMethod(
+      worker_, [w = worker_] { w->tick(); }, Qt::BlockingQueuedConnection);
 }
 
 void SerialRobot::emergencyStop() {

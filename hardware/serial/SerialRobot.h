@@ -29,9 +29,10 @@ struct SerialRobotSettings {
   int reconnect_period_ms = 500;  ///< after a loss, reopen the port at this period
   int max_backlog_bytes = 256;    ///< writes beyond this backlog are dropped (bounded queue)
   /// The time the watchdog, the link timeout, reconnects and odometry are measured on; null: the
-  /// steady wall clock. A simulated clock lets a test step the whole serial path in simulated
-  /// time (the repeat timer still polls, but nothing times out while the clock stands still). It
-  /// is read from the driver's thread, so it must be safe to read from there, and outlive it.
+  /// steady wall clock and a repeat timer. With a simulated clock no timer runs: the owner moves
+  /// the clock and calls SerialRobot::step(), so that a test steps the whole serial path in
+  /// simulated time. It is read from the driver's thread, so it must be safe to read from there,
+  /// and outlive it.
   const Clock* clock = nullptr;
 };
 
@@ -42,6 +43,12 @@ struct SerialCounters {
   int commandsSent = 0;
   int droppedWrites = 0;
   int reconnects = 0;
+  long long bytesWritten = 0;        ///< bytes the port actually wrote out, over every connection
+  long long bytesRead = 0;           ///< bytes read from the port, over every connection
+  int opens = 0;                     ///< times the port was opened (the first open and reconnects)
+  long long bytesWrittenAtOpen = 0;  ///< bytesWritten when the port was last opened
+  long long bytesReadAtOpen = 0;     ///< bytesRead when the port was last opened
+  bool portOpen = false;  ///< the port is open (it closes on a lost link until it returns)
 };
 
 /// A robot behind a serial port. The port lives on a worker thread, which repeats the last
@@ -72,11 +79,19 @@ class SerialRobot : public Robot {
   OdometrySample odometry() const override;
   RobotStatus status() const override;
   SerialCounters counters() const;
+  /// With SerialRobotSettings::clock: runs one period of the driver at the clock's time (repeat
+  /// the command, watchdog, link timeout, reconnect, poll) and returns when it is done. Without
+  /// a clock the repeat timer does this and step() is not needed.
+  void step();
   const SerialRobotSettings& settings() const { return settings_; }
 
  signals:
   /// A command was beyond the robot's limits and was clamped; once per connection.
   void limitApplied(const QString& message);
+  /// With SerialRobotSettings::clock only: bytes were written to or read from the port (see
+  /// counters()). An owner stepping the driver in simulated time waits for this event instead
+  /// of the wall clock.
+  void bytesExchanged();
 
  public:
   struct Shared;

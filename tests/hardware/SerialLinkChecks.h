@@ -1,14 +1,17 @@
 #pragma once
-// Checks shared by the pty tests of each serial protocol: a driver (SerialRobot with short
-// periods) against that protocol's firmware emulator on a pseudo-terminal. Waiting is for
-// events (QTRY_*, QSignalSpy::wait) with generous timeouts; commands are paced by qWait.
+// Checks shared by the pty tests of each serial protocol: a driver (SerialRobot) against that
+// protocol's firmware emulator on a pseudo-terminal, both in simulated time. The test moves one
+// stepped clock 20 ms at a time; each step integrates the emulated base and sends its stream,
+// runs one period of the driver, then pumps the event loop until every byte either side wrote
+// has been read by the other. Waiting is for events only: nothing sleeps on the wall clock, and
+// every duration below (watchdog, timeouts, stop times) is simulated time.
 
-#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "hardware/serial/ArduinoDialect.h"
 #include "hardware/serial/Create2Dialect.h"
@@ -17,16 +20,98 @@
 #include "hardware/serial/emulators/ArduinoEmulator.h"
 #include "hardware/serial/emulators/Create2Emulator.h"
 #include "hardware/serial/emulators/KobukiEmulator.h"
+#include "tests/support/EventPump.h"
 
 namespace retrace::test {
 
 using namespace retrace::hw;
 using namespace retrace::hw::serial;
 
+/// The emulator and the driver on one stepped clock. Members are destroyed in reverse order: the
+/// driver closes before the emulator goes, and the clock outlives both.
 struct SerialRig {
+  static constexpr double kStep_s = 0.02;
+
   QTemporaryDir dir;
+  SteppedClock clock;
+  double t_s = 0.0;
   std::unique_ptr<FirmwareEmulator> emulator;
   std::unique_ptr<SerialRobot> robot;
+  /// Set by plugIn(): the driver's open count and the emulator's byte counts at the new pty's
+  /// start. Bytes written into the old pty after the unplug are lost, as on a pulled cable.
+  struct Replug {
+    int driverOpens = 0;
+    long long emulatorSent = 0;
+    long long emulatorReceived = 0;
+  };
+  std::optional<Replug> replug;
+
+  /// Every byte written on either side has been read by the other, or a side is closed (an
+  /// unplugged pty, a port the driver closed after a lost link, a driver still on the old pty).
+  bool exchanged() const {
+    if (!emulator->pluggedIn()) return true;
+    const SerialCounters c = robot->counters();
+    if (!c.portOpen) return true;
+    long long driverWrote = c.bytesWritten, driverRead = c.bytesRead;
+    long long emulatorSent = emulator->bytesSent(), emulatorReceived = emulator->bytesReceived();
+    if (replug) {
+      if (c.opens == replug->driverOpens) return true;
+      driverWrote -= c.bytesWrittenAtOpen;
+      driverRead -= c.bytesReadAtOpen;
+      emulatorSent -= replug->emulatorSent;
+      emulatorReceived -= replug->emulatorReceived;
+    }
+    return emulatorReceived == driverWrote && driverRead == emulatorSent;
+  }
+
+  /// Puts the cable back: a new pty behind the same link path.
+  bool plugIn(QString* error) {
+    replug = Replug{robot->counters().opens, emulator->bytesSent(), emulator->bytesReceived()};
+    return emulator->plugIn(error);
+  }
+
+  /// Pumps events until the bytes in flight have crossed the pty, then delivers the driver's
+  /// queued signals (faults, status).
+  bool settle() const {
+    if (!pumpUntil([this] { return exchanged(); })) {
+      const SerialCounters c = robot->counters();
+      qWarning(
+          "bytes still in flight: the driver wrote %lld, the emulator read %lld; the "
+          "emulator wrote %lld, the driver read %lld",
+          c.bytesWritten, emulator->bytesReceived(), emulator->bytesSent(), c.bytesRead);
+      return false;
+    }
+    QCoreApplication::processEvents();
+    return true;
+  }
+
+  /// One step of simulated time: the base moves and streams, the driver runs one period.
+  bool step() {
+    t_s += kStep_s;
+    clock.set(t_s);
+    emulator->step();
+    robot->step();
+    return settle();
+  }
+
+  /// Steps until `done()` holds; false when it does not within max_s of simulated time.
+  template <class Condition>
+  bool stepUntil(Condition done, double max_s) {
+    const double until_s = t_s + max_s;
+    while (!done()) {
+      if (t_s >= until_s || !step()) return false;
+    }
+    return true;
+  }
+
+  /// Steps for `seconds` of simulated time.
+  bool runFor(double seconds) {
+    const double until_s = t_s + seconds - 1e-9;
+    while (t_s < until_s) {
+      if (!step()) return false;
+    }
+    return true;
+  }
 };
 
 inline std::unique_ptr<SerialDialect> dialectFor(const QString& protocol) {
@@ -38,14 +123,14 @@ inline std::unique_ptr<SerialDialect> dialectFor(const QString& protocol) {
   return std::make_unique<ArduinoDialect>(base);
 }
 
-inline SerialRobotSettings fastSettings(const QString& port) {
+inline SerialRobotSettings fastSettings(const QString& port, const Clock* clock) {
   SerialRobotSettings s;
   s.uri = "test:" + port;
   s.portName = port;
-  s.repeat_period_ms = 20;
   s.watchdog_ms = 150;
   s.link_timeout_ms = 400;
   s.reconnect_period_ms = 50;
+  s.clock = clock;
   return s;
 }
 
@@ -56,46 +141,46 @@ inline bool startRig(SerialRig& rig, const QString& protocol) {
   rig.emulator = makeFirmwareEmulator(protocol, {});
   if (!rig.emulator) return false;
   rig.emulator->setLinkPath(rig.dir.filePath("robot"));
+  rig.emulator->setClock(&rig.clock);
   QString error;
   if (!rig.emulator->start(&error)) {
     qWarning() << error;
     return false;
   }
-  rig.robot =
-      std::make_unique<SerialRobot>(dialectFor(protocol), fastSettings(rig.emulator->linkPath()));
+  rig.robot = std::make_unique<SerialRobot>(dialectFor(protocol),
+                                            fastSettings(rig.emulator->linkPath(), &rig.clock));
   if (!rig.robot->open(&error)) {
     qWarning() << error;
     return false;
   }
-  QElapsedTimer t;
-  t.start();
-  while (!rig.robot->status().connected && t.elapsed() < 10000) QTest::qWait(10);
-  return rig.robot->status().connected;
+  return rig.stepUntil([&rig] { return rig.robot->status().connected; }, 10.0);
 }
 
-/// Milliseconds from construction until the emulator's wheels are set to zero.
+/// Simulated milliseconds from construction until the emulator's wheels are set to zero.
 struct StopTimer {
-  QElapsedTimer clock;
-  qint64 stopped_ms = -1;
+  const SteppedClock& clock;
+  double start_s;
+  double stopped_ms = -1;
   QMetaObject::Connection connection;
-  explicit StopTimer(FirmwareEmulator& e) {
-    clock.start();
-    connection =
-        QObject::connect(&e, &FirmwareEmulator::wheelSpeedsChanged, [this](double l, double r) {
-          if (l == 0.0 && r == 0.0 && stopped_ms < 0) stopped_ms = clock.elapsed();
-        });
+  explicit StopTimer(SerialRig& rig) : StopTimer(rig, rig.clock.now_s()) {}
+  StopTimer(SerialRig& rig, double from_s) : clock(rig.clock), start_s(from_s) {
+    connection = QObject::connect(rig.emulator.get(), &FirmwareEmulator::wheelSpeedsChanged,
+                                  [this](double l, double r) {
+                                    if (l == 0.0 && r == 0.0 && stopped_ms < 0)
+                                      stopped_ms = (clock.now_s() - start_s) * 1000.0;
+                                  });
   }
   ~StopTimer() { QObject::disconnect(connection); }
 };
 
-/// Sends (v, w) every 20 ms for `ms`.
-inline void driveFor(SerialRobot& robot, double v_mps, double w_dps, int ms) {
-  QElapsedTimer t;
-  t.start();
-  while (t.elapsed() < ms) {
-    robot.command(v_mps, w_dps);
-    QTest::qWait(20);
+/// Sends (v, w) every step for `ms` of simulated time.
+inline bool driveFor(SerialRig& rig, double v_mps, double w_dps, int ms) {
+  const double until_s = rig.t_s + ms / 1000.0 - 1e-9;
+  while (rig.t_s < until_s) {
+    rig.robot->command(v_mps, w_dps);
+    if (!rig.settle() || !rig.step()) return false;
   }
+  return true;
 }
 
 inline bool wheelsStopped(const FirmwareEmulator& e) {
@@ -107,15 +192,15 @@ inline void checkOdometryMatchesTruth(const QString& protocol) {
   QVERIFY(startRig(rig, protocol));
   const Pose2D truth0 = rig.emulator->truth();
   const Pose2D odom0 = rig.robot->odometry().pose;
-  driveFor(*rig.robot, 0.2, 0.0, 1000);
-  driveFor(*rig.robot, 0.15, 40.0, 1200);
-  driveFor(*rig.robot, 0.1, -25.0, 800);
+  QVERIFY(driveFor(rig, 0.2, 0.0, 1000));
+  QVERIFY(driveFor(rig, 0.15, 40.0, 1200));
+  QVERIFY(driveFor(rig, 0.1, -25.0, 800));
   rig.robot->stop();
-  QTRY_VERIFY_WITH_TIMEOUT(wheelsStopped(*rig.emulator), 5000);
+  QVERIFY(rig.stepUntil([&] { return wheelsStopped(*rig.emulator); }, 5.0));
   // Let the last frames after the stop arrive.
-  QTest::qWait(200);
+  QVERIFY(rig.runFor(0.2));
   rig.robot->stop();
-  QTest::qWait(100);
+  QVERIFY(rig.runFor(0.1));
   const Pose2D truth = rig.emulator->truth();
   const Pose2D odom = rig.robot->odometry().pose;
   const double path_m = (rig.emulator->leftTravel_m() + rig.emulator->rightTravel_m()) / 2.0;
@@ -136,13 +221,16 @@ inline void checkOdometryMatchesTruth(const QString& protocol) {
 inline void checkWatchdogStops(const QString& protocol) {
   SerialRig rig;
   QVERIFY(startRig(rig, protocol));
-  driveFor(*rig.robot, 0.2, 0.0, 300);
+  QVERIFY(driveFor(rig, 0.2, 0.0, 300));
   QVERIFY(!wheelsStopped(*rig.emulator));
-  StopTimer sinceLast(*rig.emulator);  // the application goes silent now
-  QTRY_VERIFY_WITH_TIMEOUT(wheelsStopped(*rig.emulator), 3000);
-  const qint64 stoppedAfter_ms = sinceLast.stopped_ms;
-  qInfo("%s: stopped %lld ms after the last command", qPrintable(protocol), stoppedAfter_ms);
-  QVERIFY2(stoppedAfter_ms < 300, qPrintable(QString::number(stoppedAfter_ms)));
+  // The application goes silent now; its last command went out one step ago.
+  StopTimer sinceLast(rig, rig.t_s - SerialRig::kStep_s);
+  QVERIFY(rig.stepUntil([&] { return wheelsStopped(*rig.emulator); }, 3.0));
+  const double stoppedAfter_ms = sinceLast.stopped_ms;
+  qInfo("%s: stopped %.0f ms (simulated) after the last command", qPrintable(protocol),
+        stoppedAfter_ms);
+  QVERIFY2(stoppedAfter_ms > 0 && stoppedAfter_ms < 300,
+           qPrintable(QString::number(stoppedAfter_ms)));
   // The firmware's own 2 s timeout did not do it: the driver did.
   QVERIFY(rig.robot->counters().commandsSent > 0);
 }
@@ -151,21 +239,21 @@ inline void checkBumpStops(const QString& protocol) {
   SerialRig rig;
   QVERIFY(startRig(rig, protocol));
   QSignalSpy faults(rig.robot.get(), &Robot::faultRaised);
-  driveFor(*rig.robot, 0.2, 0.0, 300);
+  QVERIFY(driveFor(rig, 0.2, 0.0, 300));
   QVERIFY(!wheelsStopped(*rig.emulator));
   rig.emulator->setFault(EmulatorFault::Bump, true);
-  QTRY_VERIFY_WITH_TIMEOUT(faults.size() >= 1, 5000);
+  QVERIFY(rig.stepUntil([&] { return faults.size() >= 1; }, 5.0));
   QCOMPARE(faults.first().at(0).value<RobotFault>(), RobotFault::Collision);
-  QTRY_VERIFY_WITH_TIMEOUT(wheelsStopped(*rig.emulator), 2000);
+  QVERIFY(rig.stepUntil([&] { return wheelsStopped(*rig.emulator); }, 2.0));
   // Still commanded forward: the fault holds the robot until the operator clears it.
-  driveFor(*rig.robot, 0.2, 0.0, 300);
+  QVERIFY(driveFor(rig, 0.2, 0.0, 300));
   QVERIFY(wheelsStopped(*rig.emulator));
   QCOMPARE(rig.robot->status().fault, RobotFault::Collision);
   QCOMPARE(faults.size(), 1);  // once, not once per frame
   rig.emulator->setFault(EmulatorFault::Bump, false);
   rig.robot->clearFault();
-  QTRY_VERIFY_WITH_TIMEOUT(rig.robot->status().fault == RobotFault::None, 2000);
-  driveFor(*rig.robot, 0.2, 0.0, 200);
+  QVERIFY(rig.stepUntil([&] { return rig.robot->status().fault == RobotFault::None; }, 2.0));
+  QVERIFY(driveFor(rig, 0.2, 0.0, 200));
   QVERIFY(!wheelsStopped(*rig.emulator));
   rig.robot->close();
 }
@@ -174,25 +262,25 @@ inline void checkUnplugAndReconnect(const QString& protocol) {
   SerialRig rig;
   QVERIFY(startRig(rig, protocol));
   QSignalSpy faults(rig.robot.get(), &Robot::faultRaised);
-  driveFor(*rig.robot, 0.2, 0.0, 200);
+  QVERIFY(driveFor(rig, 0.2, 0.0, 200));
   rig.emulator->unplug();
   QVERIFY(wheelsStopped(*rig.emulator));
-  QTRY_VERIFY_WITH_TIMEOUT(faults.size() >= 1, 5000);
+  QVERIFY(rig.stepUntil([&] { return faults.size() >= 1; }, 5.0));
   QCOMPARE(faults.first().at(0).value<RobotFault>(), RobotFault::LinkLost);
-  QTRY_VERIFY_WITH_TIMEOUT(!rig.robot->status().connected, 2000);
+  QVERIFY(rig.stepUntil([&] { return !rig.robot->status().connected; }, 2.0));
   // Unplugged for a while: reopen attempts fail quietly, the loss is reported once.
-  driveFor(*rig.robot, 0.2, 0.0, 300);
+  QVERIFY(driveFor(rig, 0.2, 0.0, 300));
   QString error;
-  QVERIFY(rig.emulator->plugIn(&error));
-  QTRY_VERIFY_WITH_TIMEOUT(rig.robot->status().connected, 5000);
+  QVERIFY(rig.plugIn(&error));
+  QVERIFY(rig.stepUntil([&] { return rig.robot->status().connected; }, 5.0));
   QCOMPARE(faults.size(), 1);
   // Back, but waiting for the operator: commands do not move it.
-  driveFor(*rig.robot, 0.2, 0.0, 300);
+  QVERIFY(driveFor(rig, 0.2, 0.0, 300));
   QVERIFY(wheelsStopped(*rig.emulator));
   QCOMPARE(rig.robot->status().fault, RobotFault::LinkLost);
   rig.robot->clearEmergencyStop();
-  QTRY_VERIFY_WITH_TIMEOUT(rig.robot->status().fault == RobotFault::None, 2000);
-  driveFor(*rig.robot, 0.2, 0.0, 200);
+  QVERIFY(rig.stepUntil([&] { return rig.robot->status().fault == RobotFault::None; }, 2.0));
+  QVERIFY(driveFor(rig, 0.2, 0.0, 200));
   QVERIFY(!wheelsStopped(*rig.emulator));
   QVERIFY(rig.robot->counters().reconnects >= 1);
 }
@@ -205,11 +293,11 @@ inline void checkGarbage(const QString& protocol) {
   const Pose2D truth0 = rig.emulator->truth();
   // Garbage mixed into the stream, and bad checksums: resynchronised, never moves.
   rig.emulator->setFault(EmulatorFault::Garbage, true);
-  QTest::qWait(600);
+  QVERIFY(rig.runFor(0.6));
   rig.emulator->setFault(EmulatorFault::BadChecksum, true);
-  QTest::qWait(200);
+  QVERIFY(rig.runFor(0.2));
   rig.emulator->setFault(EmulatorFault::BadChecksum, false);
-  QTest::qWait(200);
+  QVERIFY(rig.runFor(0.2));
   for (const auto& w : wheels) QCOMPARE(w.at(0).toDouble(), 0.0);
   QCOMPARE(rig.emulator->truth(), truth0);
   QVERIFY(std::abs(rig.robot->odometry().pose.x_m) < 1e-9);
@@ -217,38 +305,42 @@ inline void checkGarbage(const QString& protocol) {
   QVERIFY(rig.robot->counters().badData > 0);
   // Only garbage for longer than the link timeout: the link is lost, reported once.
   rig.emulator->setFault(EmulatorFault::Silence, true);
-  QTRY_VERIFY_WITH_TIMEOUT(faults.size() >= 1, 5000);
-  QTest::qWait(400);
+  QVERIFY(rig.stepUntil([&] { return faults.size() >= 1; }, 5.0));
+  QVERIFY(rig.runFor(0.4));
   QCOMPARE(faults.size(), 1);
   QCOMPARE(faults.first().at(0).value<RobotFault>(), RobotFault::LinkLost);
   rig.emulator->setFault(EmulatorFault::Silence, false);
-  QTRY_VERIFY_WITH_TIMEOUT(rig.robot->status().connected, 5000);
+  QVERIFY(rig.stepUntil([&] { return rig.robot->status().connected; }, 5.0));
   // With garbage still on, driving works and odometry follows.
   rig.robot->clearEmergencyStop();
-  QTRY_VERIFY_WITH_TIMEOUT(rig.robot->status().fault == RobotFault::None, 2000);
-  driveFor(*rig.robot, 0.2, 0.0, 500);
+  QVERIFY(rig.stepUntil([&] { return rig.robot->status().fault == RobotFault::None; }, 2.0));
+  QVERIFY(driveFor(rig, 0.2, 0.0, 500));
   QVERIFY(!wheelsStopped(*rig.emulator));
-  QTRY_VERIFY_WITH_TIMEOUT(rig.robot->odometry().pose.z_m > 0.03, 2000);
+  QVERIFY(rig.stepUntil([&] { return rig.robot->odometry().pose.z_m > 0.03; }, 2.0));
 }
 
 inline void checkEmergencyStop(const QString& protocol) {
   SerialRig rig;
   QVERIFY(startRig(rig, protocol));
-  driveFor(*rig.robot, 0.2, 0.0, 300);
+  QVERIFY(driveFor(rig, 0.2, 0.0, 300));
   QVERIFY(!wheelsStopped(*rig.emulator));
-  rig.robot->command(0.2, 0.0);
-  StopTimer t(*rig.emulator);
+  // Moving, and nothing in flight (a command written but unread when the stop clears the port's
+  // output would be dropped by the flush, and then the byte counts could not settle).
+  QVERIFY(rig.settle());
+  StopTimer t(rig);
   rig.robot->emergencyStop();
-  QTRY_VERIFY_WITH_TIMEOUT(wheelsStopped(*rig.emulator), 2000);
-  const qint64 ms = t.stopped_ms;
-  qInfo("%s: emergency stop took %lld ms", qPrintable(protocol), ms);
-  QVERIFY2(ms < 100, qPrintable(QString::number(ms)));
-  driveFor(*rig.robot, 0.2, 0.0, 200);
+  // No step runs in between: the stop goes out at once, not at the driver's next period.
+  QVERIFY(pumpUntil([&] { return wheelsStopped(*rig.emulator); }));
+  QVERIFY(rig.settle());
+  const double ms = t.stopped_ms;
+  qInfo("%s: emergency stop took %.0f ms (simulated)", qPrintable(protocol), ms);
+  QVERIFY2(ms >= 0 && ms < SerialRig::kStep_s * 1000.0, qPrintable(QString::number(ms)));
+  QVERIFY(driveFor(rig, 0.2, 0.0, 200));
   QVERIFY(wheelsStopped(*rig.emulator));
   QVERIFY(rig.robot->status().emergencyStopped);
   rig.robot->clearEmergencyStop();
-  QTRY_VERIFY_WITH_TIMEOUT(!rig.robot->status().emergencyStopped, 2000);
-  driveFor(*rig.robot, 0.2, 0.0, 200);
+  QVERIFY(rig.stepUntil([&] { return !rig.robot->status().emergencyStopped; }, 2.0));
+  QVERIFY(driveFor(rig, 0.2, 0.0, 200));
   QVERIFY(!wheelsStopped(*rig.emulator));
 }
 

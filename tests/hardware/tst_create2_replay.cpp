@@ -4,10 +4,7 @@
 // emulator and the driver read one stepped clock, and each control step pumps the Qt event loop
 // (bounded) until its bytes have been exchanged. Nothing sleeps on the wall clock.
 #include <QCoreApplication>
-#include <QDeadlineTimer>
 #include <QTest>
-#include <QTimer>
-#include <atomic>
 #include <cmath>
 #include <numbers>
 
@@ -24,36 +21,14 @@
 #include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/SimTiming.h"
 #include "hardware/sim/WorldLoader.h"
+#include "tests/support/EventPump.h"
 
 using namespace retrace;
 using namespace retrace::hw::serial;
+using retrace::test::pumpUntil;
+using retrace::test::SteppedClock;
 
 namespace {
-
-/// Simulated time that the driver's thread may read while the test moves it.
-class SteppedClock final : public Clock {
- public:
-  double now_s() const override { return t_s_.load(); }
-  void set(double t_s) { t_s_.store(t_s); }
-
- private:
-  std::atomic<double> t_s_{0.0};
-};
-
-/// Runs the Qt event loop until `done()` holds, waking on events only (pty bytes, the driver's
-/// queued signals); false when it does not within timeout_ms.
-template <class Condition>
-bool pumpUntil(Condition done, int timeout_ms = 10000) {
-  const QDeadlineTimer deadline(timeout_ms);
-  QTimer guard;  // wakes the loop at the deadline
-  guard.setSingleShot(true);
-  guard.start(timeout_ms);
-  while (!done()) {
-    if (deadline.hasExpired()) return false;
-    QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents);
-  }
-  return true;
-}
 
 struct WheelSpeeds {
   double left_mps = 0.0;
@@ -163,6 +138,7 @@ class TestCreate2Replay : public QObject {
       t += timing.control_period_s;
       clock.set(t);
       emulator.step();
+      robot.step();  // the driver's period: repeat, watchdog, link timeout
       path_m += std::hypot(emulator.truth().x_m - before.x_m, emulator.truth().z_m - before.z_m);
       const double expected_s = t;
       QVERIFY2(pumpUntil([&] { return robot.odometry().t_s + 1e-9 >= expected_s; }),

@@ -102,7 +102,7 @@ void FirmwareEmulator::send(const QByteArray& bytes) {
   out.append(bytes);
   // A full pty buffer (nobody reading) drops bytes, as a UART without flow control does.
   const ssize_t written = ::write(master_, out.constData(), size_t(out.size()));
-  (void)written;
+  if (written > 0) sent_ += written;
 }
 
 void FirmwareEmulator::setWheelSpeeds(double left_mps, double right_mps) {

@@ -78,6 +78,8 @@ class FirmwareEmulator : public QObject {
   double time_s() const { return t_s_; }
   /// Bytes received from the driver since start.
   long long bytesReceived() const { return received_; }
+  /// Bytes written to the driver since start (garbage included; what a full pty dropped not).
+  long long bytesSent() const { return sent_; }
   /// Brings the integration up to now (also done every tick).
   void advance();
 
@@ -120,6 +122,7 @@ class FirmwareEmulator : public QObject {
   double leftTravel_m_ = 0.0;
   double rightTravel_m_ = 0.0;
   long long received_ = 0;
+  long long sent_ = 0;
   std::mt19937_64 random_;
 };
 
