@@ -96,9 +96,8 @@ class TestExperiments : public QObject {
   void table3OneSpeedPerMethodHasCompleteOutput_data() {
     QTest::addColumn<QString>("method");
     QTest::addColumn<bool>("mustArrive");
-    // MVH on current main loses office-u at waypoint 10 (reported to the lead): its output must
-    // be complete all the same. QVN at its teaching speed must arrive.
-    QTest::newRow("mvh") << "mvh" << false;
+    // Both must arrive at 10 cm/s (Table III: 0 failures in 3 trials for each).
+    QTest::newRow("mvh") << "mvh" << true;
     QTest::newRow("qvn") << "qvn" << true;
   }
 

@@ -1,6 +1,10 @@
 // Multi-waypoint visual homing end to end: the scripted operator teaches a built-in world's
 // route, then MVH replays it from the taught start, people and doors moving as they do. Every
 // waypoint must be reached within the paper's 17 cm, and the final heading within 3°.
+// By default it runs hall-rectangle (13 waypoints, about 4 minutes under the sanitizers); with
+// RETRACE_ROUTE_REPLAY_WORLDS=all it also runs the two L-shaped hallways, which would take the
+// suite past its time budget (`retrace experiment table1` replays all three in about a minute in
+// a Release build).
 #include <QTest>
 #include <algorithm>
 #include <cmath>
@@ -19,7 +23,10 @@ class TestSimRouteReplay : public QObject {
   void replaysTheTaughtRoute_data() {
     QTest::addColumn<QString>("world");
     QTest::newRow("hall-rectangle") << "builtin:hall-rectangle";
-    QTest::newRow("hallway-l35-similar") << "builtin:hallway-l35-similar";
+    if (qEnvironmentVariable("RETRACE_ROUTE_REPLAY_WORLDS") == QLatin1String("all")) {
+      QTest::newRow("hallway-l35-similar") << "builtin:hallway-l35-similar";
+      QTest::newRow("hallway-l28") << "builtin:hallway-l28";
+    }
   }
 
   void replaysTheTaughtRoute() {
