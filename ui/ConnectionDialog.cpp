@@ -6,10 +6,11 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QLineEdit>
 #include <QPushButton>
 
 #include "hardware/RobotFactory.h"
+#include "hardware/camera/CameraFactory.h"
+#include "hardware/serial/SerialPorts.h"
 #include "hardware/sim/WorldLoader.h"
 
 namespace retrace::ui {
@@ -29,16 +30,33 @@ ConnectionDialog::ConnectionDialog(const RigSettings& current, QWidget* parent)
   auto* worldRow = new QHBoxLayout;
   worldRow->addWidget(world_, 1);
   worldRow->addWidget(browse);
-  robot_ = new QLineEdit(current.robotUri);
+  robot_ = new QComboBox;
   robot_->setObjectName(QStringLiteral("connectionRobot"));
+  robot_->setEditable(true);
+  robot_->addItem(QStringLiteral("sim:"));
+  // Each serial port the system knows, with each protocol (the Arduino base needs its geometry).
+  for (const hw::serial::SerialPortEntry& port : hw::serial::availableSerialPorts()) {
+    robot_->addItem(QStringLiteral("create2:") + port.systemLocation);
+    robot_->addItem(QStringLiteral("kobuki:") + port.systemLocation);
+    robot_->addItem(QStringLiteral("arduino:") + port.systemLocation +
+                    QStringLiteral("?ticks_per_m=…&base_m=…"));
+  }
+  robot_->setCurrentText(current.robotUri);
   robot_->setToolTip(
       tr("Known schemes: %1").arg(hw::knownRobotSchemes().join(QStringLiteral(", "))));
-  camera_ = new QLineEdit(current.cameraUri);
+  camera_ = new QComboBox;
   camera_->setObjectName(QStringLiteral("connectionCamera"));
-  auto* note = new QLabel(tr("The application drives the simulator (sim:) today. Serial robots "
-                             "(%1) work on the command line: retrace ports, retrace drive.")
-                              .arg(hw::knownRobotSchemes().join(QStringLiteral(", "))));
-  note->setWordWrap(true);
+  camera_->setEditable(true);
+  camera_->addItems({QStringLiteral("sim:"), QStringLiteral("device:0"),
+                     QStringLiteral("device:0?width=640&height=480&fps=30")});
+  camera_->setCurrentText(current.cameraUri);
+  camera_->setToolTip(
+      tr("Known schemes: %1").arg(hw::knownCameraSchemes().join(QStringLiteral(", "))));
+  auto* note = new QLabel(
+      tr("Use sim: for both to drive the simulated world. A real robot (%1) needs a real camera "
+         "(device:, file:, images:); docs/hardware.md explains the URIs and the wiring. The "
+         "connection is checked when the rig starts.")
+          .arg(hw::knownRobotSchemes().join(QStringLiteral(", "))));
   auto* form = new QFormLayout(this);
   form->addRow(tr("Simulated world:"), worldRow);
   form->addRow(tr("Robot:"), robot_);
@@ -62,8 +80,8 @@ RigSettings ConnectionDialog::settings() const {
   QString world = world_->currentText().trimmed();
   if (world.startsWith(QLatin1String("sim:"))) world = world.mid(4);  // sim:FILE
   s.world = world;
-  s.robotUri = robot_->text().trimmed();
-  s.cameraUri = camera_->text().trimmed();
+  s.robotUri = robot_->currentText().trimmed();
+  s.cameraUri = camera_->currentText().trimmed();
   return s;
 }
 

@@ -5,13 +5,13 @@
 #include "ui/controllers/RigTypes.h"
 
 class QComboBox;
-class QLineEdit;
 
 namespace retrace::ui {
 
 /// Chooses the robot and the camera: a simulated world from the built-in list or a world file
-/// (sim:FILE), and the robot and camera URIs (sim: today; the serial robots of
-/// hardware/RobotFactory, e.g. create2:/dev/ttyUSB0, and device cameras come next).
+/// (sim:FILE), and the robot and camera URIs: sim: for both, or a serial robot of
+/// hardware/RobotFactory (offered for each serial port found, e.g. create2:/dev/ttyUSB0) with a
+/// camera of hardware/camera/CameraFactory (device:0, file:, images:).
 class ConnectionDialog : public QDialog {
   Q_OBJECT
 
@@ -25,8 +25,8 @@ class ConnectionDialog : public QDialog {
 
   RigSettings base_;
   QComboBox* world_;
-  QLineEdit* robot_;
-  QLineEdit* camera_;
+  QComboBox* robot_;
+  QComboBox* camera_;
 };
 
 }  // namespace retrace::ui

@@ -23,6 +23,10 @@ void RigWorker::initialize() {
     emit failed(error);
     return;
   }
+  if (!rig_->simulated()) {  // real hardware runs in real time, paced by the timer
+    settings_.rate = 1.0;
+    settings_.manualStepping = false;
+  }
   timer_ = new QTimer(this);
   timer_->setTimerType(Qt::PreciseTimer);
   connect(timer_, &QTimer::timeout, this, &RigWorker::onTick);
@@ -39,6 +43,7 @@ void RigWorker::advance(int steps) {
 }
 
 void RigWorker::setRate(double rate) {
+  if (rig_ && !rig_->simulated()) return;  // the wall clock sets the pace
   settings_.rate = rate;
   updateTimer();
 }

@@ -3,7 +3,10 @@
 #include <QCoreApplication>
 #include <cmath>
 
+#include "core/Clock.h"
+#include "hardware/Robot.h"
 #include "hardware/RobotFactory.h"
+#include "hardware/camera/CameraFactory.h"
 #include "hardware/sim/SimCamera.h"
 #include "hardware/sim/Simulation.h"
 #include "hardware/sim/WorldLoader.h"
@@ -17,7 +20,13 @@ struct Tr {
 };
 }  // namespace
 
-SimRig::~SimRig() = default;
+SimRig::~SimRig() {
+  if (hwRobot_) {
+    hwRobot_->emergencyStop();  // a real robot stops before its link goes away
+    hwRobot_->close();
+  }
+  if (hwCamera_) hwCamera_->close();
+}
 
 std::unique_ptr<SimRig> SimRig::create(const RigSettings& settings, QString* error) {
   const auto fail = [&](const QString& why) -> std::unique_ptr<SimRig> {
@@ -27,15 +36,14 @@ std::unique_ptr<SimRig> SimRig::create(const RigSettings& settings, QString* err
   QString uriError;
   const auto uri = hw::parseRobotUri(settings.robotUri, &uriError);
   if (!uri) return fail(Tr::tr("robot: %1").arg(uriError));
-  if (uri->scheme != QLatin1String("sim")) {
-    return fail(Tr::tr("robot %1: the application drives simulated robots (sim:) so far; use "
-                       "'retrace drive' for serial robots")
-                    .arg(settings.robotUri));
+  const bool simRobot = uri->scheme == QLatin1String("sim");
+  const bool simCamera = settings.cameraUri.startsWith(QLatin1String("sim:"));
+  if (simRobot != simCamera) {
+    return fail(Tr::tr("robot %1 with camera %2: the simulator's camera only sees the simulated "
+                       "robot; use sim: for both, or a real robot with a real camera")
+                    .arg(settings.robotUri, settings.cameraUri));
   }
-  if (!settings.cameraUri.startsWith(QLatin1String("sim:"))) {
-    return fail(Tr::tr("camera %1: the application shows simulated cameras (sim:) so far")
-                    .arg(settings.cameraUri));
-  }
+  if (!simRobot) return createHardware(settings, error);
   sim::WorldError worldError;
   auto world = sim::loadWorld(settings.world, &worldError);
   if (!world) return fail(worldError.message());
@@ -56,14 +64,50 @@ std::unique_ptr<SimRig> SimRig::create(const RigSettings& settings, QString* err
   return rig;
 }
 
-hw::Robot& SimRig::robot() { return sim_->robot(); }
+std::unique_ptr<SimRig> SimRig::createHardware(const RigSettings& settings, QString* error) {
+  const auto fail = [&](const QString& why) -> std::unique_ptr<SimRig> {
+    if (error) *error = why;
+    return nullptr;
+  };
+  std::unique_ptr<SimRig> rig(new SimRig);
+  rig->settings_ = settings;
+  rig->settings_.rate = 1.0;  // real hardware runs in real time
+  rig->settings_.manualStepping = false;
+  rig->wallClock_ = std::make_unique<WallClock>();
+  QString why;
+  rig->hwRobot_ = hw::makeRobot(settings.robotUri, hw::RobotContext{}, &why);
+  if (!rig->hwRobot_) return fail(Tr::tr("robot %1: %2").arg(settings.robotUri, why));
+  hw::CameraContext cameraContext;
+  cameraContext.clock = rig->wallClock_.get();
+  rig->hwCamera_ = hw::makeCamera(settings.cameraUri, cameraContext, &why);
+  if (!rig->hwCamera_) return fail(Tr::tr("camera %1: %2").arg(settings.cameraUri, why));
+  if (!rig->hwRobot_->open(&why)) {
+    return fail(Tr::tr("robot %1 did not open: %2").arg(settings.robotUri, why));
+  }
+  if (!rig->hwCamera_->open(&why)) {
+    rig->hwRobot_->close();
+    return fail(Tr::tr("camera %1 did not open: %2").arg(settings.cameraUri, why));
+  }
+  return rig;
+}
+
+hw::Robot& SimRig::robot() { return sim_ ? static_cast<hw::Robot&>(sim_->robot()) : *hwRobot_; }
 sim::SimRobot& SimRig::simRobot() { return sim_->robot(); }
-hw::Camera& SimRig::camera() { return *sim_->camera(); }
-double SimRig::time_s() const { return sim_->time_s(); }
+hw::Camera& SimRig::camera() { return sim_ ? *sim_->camera() : *hwCamera_; }
+double SimRig::time_s() const { return sim_ ? sim_->time_s() : wallClock_->now_s(); }
+
+std::optional<Pose2D> SimRig::groundTruth() const {
+  if (!sim_) return std::nullopt;
+  return sim_->robot().groundTruth();
+}
+
+QString SimRig::worldPath() const { return sim_ ? sim_->world().sourcePath : QString(); }
+
+int SimRig::collisionCount() const { return sim_ ? sim_->robot().collisionCount() : 0; }
 
 CameraInfo SimRig::cameraInfo() const {
   CameraInfo info;
-  const CameraModel model = sim_->camera()->model();
+  const CameraModel model = sim_ ? sim_->camera()->model() : hwCamera_->model();
   info.uri = settings_.cameraUri;
   info.width_px = model.width;
   info.height_px = model.height;
@@ -72,19 +116,25 @@ CameraInfo SimRig::cameraInfo() const {
 }
 
 void SimRig::placeRobot(const Pose2D& pose) {
-  sim_->robot().setPose(pose);
-  sim_->robot().resetOdometry(pose);
+  if (sim_) {
+    sim_->robot().setPose(pose);
+    sim_->robot().resetOdometry(pose);
+  }
   commanded_ = {};
 }
 
-std::optional<hw::Frame> SimRig::grab() { return sim_->camera()->grab(); }
+std::optional<hw::Frame> SimRig::grab() { return camera().grab(); }
 
 void SimRig::command(double v_mps, double w_dps) {
   commanded_ = {v_mps, w_dps};
-  sim_->robot().command(v_mps, w_dps);
+  robot().command(v_mps, w_dps);
 }
 
 void SimRig::finishStep(double t0_s, std::optional<sim::Twist> next) {
+  if (!sim_) {
+    if (next) command(next->v_mps, next->w_dps);
+    return;
+  }
   const double period = settings_.timing.control_period_s;
   const double latency = std::min(settings_.timing.processing_latency_s, period);
   if (next) {
@@ -95,23 +145,40 @@ void SimRig::finishStep(double t0_s, std::optional<sim::Twist> next) {
 }
 
 bool SimRig::atRest() const {
-  const sim::Twist twist = sim_->robot().actualTwist();
-  return std::abs(twist.v_mps) < 1e-4 && std::abs(twist.w_dps) < 1e-3;
+  double v_mps = 0.0, w_dps = 0.0;
+  if (sim_) {
+    const sim::Twist twist = sim_->robot().actualTwist();
+    v_mps = twist.v_mps;
+    w_dps = twist.w_dps;
+  } else {
+    const hw::OdometrySample odometry = hwRobot_->odometry();  // the wheels' measured speeds
+    v_mps = odometry.v_mps;
+    w_dps = odometry.w_dps;
+  }
+  return std::abs(v_mps) < 1e-4 && std::abs(w_dps) < 1e-3;
 }
 
 RobotSnapshot SimRig::snapshot(int step) const {
-  const sim::SimRobot& robot = sim_->robot();
+  const hw::Robot& robot = sim_ ? static_cast<const hw::Robot&>(sim_->robot()) : *hwRobot_;
   RobotSnapshot s;
   s.step = step;
-  s.t_s = sim_->time_s();
-  s.groundTruth = robot.groundTruth();
-  s.hasGroundTruth = true;
-  s.odometry = robot.odometry().pose;
+  s.t_s = time_s();
+  if (const auto truth = groundTruth()) {
+    s.groundTruth = *truth;
+    s.hasGroundTruth = true;
+  }
+  const hw::OdometrySample odometry = robot.odometry();
+  s.odometry = odometry.pose;
   s.commanded_v_mps = commanded_.v_mps;
   s.commanded_w_dps = commanded_.w_dps;
-  const sim::Twist actual = robot.actualTwist();
-  s.actual_v_mps = actual.v_mps;
-  s.actual_w_dps = actual.w_dps;
+  if (sim_) {
+    const sim::Twist actual = sim_->robot().actualTwist();
+    s.actual_v_mps = actual.v_mps;
+    s.actual_w_dps = actual.w_dps;
+  } else {
+    s.actual_v_mps = odometry.v_mps;
+    s.actual_w_dps = odometry.w_dps;
+  }
   const hw::RobotStatus status = robot.status();
   s.emergencyStopped = status.emergencyStopped;
   s.connected = status.connected;

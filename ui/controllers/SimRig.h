@@ -8,6 +8,9 @@
 #include "hardware/sim/Kinematics.h"
 #include "ui/controllers/RigTypes.h"
 
+namespace retrace {
+class Clock;
+}
 namespace retrace::sim {
 class Simulation;
 class SimRobot;
@@ -18,10 +21,12 @@ class Robot;
 
 namespace retrace::ui {
 
-/// The robot and camera a worker drives, with the simulated time they live in. Built and used on
-/// the worker's thread only. Today only the simulator (`sim:` robot and camera) is wired; the
-/// serial robots of hardware/RobotFactory plug in here (create() refuses them with a clear
-/// message until then).
+/// The robot and camera a worker drives, with the time they live in. Built and used on the
+/// worker's thread only. Either the simulator (`sim:` robot and camera, simulated time, ground
+/// truth), or real hardware: a robot from hardware/RobotFactory (`create2:`, `kobuki:`,
+/// `arduino:`) with a camera from hardware/camera/CameraFactory (`device:`, `file:`, `images:`),
+/// on the wall clock, without ground truth. The two cannot be mixed: the simulator's camera
+/// renders the simulated robot's pose.
 class SimRig {
  public:
   ~SimRig();
@@ -29,21 +34,32 @@ class SimRig {
   static std::unique_ptr<SimRig> create(const RigSettings& settings, QString* error);
 
   hw::Robot& robot();
-  sim::SimRobot& simRobot();
   hw::Camera& camera();
+  /// True for the simulator; false for real hardware.
+  bool simulated() const { return sim_ != nullptr; }
+  /// The simulation and its robot (simulated() only).
   const sim::Simulation& simulation() const { return *sim_; }
+  sim::SimRobot& simRobot();
+  /// The robot's true pose where it is known (the simulator).
+  std::optional<Pose2D> groundTruth() const;
+  /// The world file of the simulation; empty on real hardware.
+  QString worldPath() const;
+  /// Collisions with the world so far (0 on real hardware: its bumper is a fault).
+  int collisionCount() const;
   const RigSettings& settings() const { return settings_; }
   CameraInfo cameraInfo() const;
   double time_s() const;
 
-  /// Moves the robot (ground truth and odometry) to `pose`, at rest.
+  /// Moves the robot (ground truth and odometry) to `pose`, at rest. Real hardware stays where it
+  /// is: the command is cleared only.
   void placeRobot(const Pose2D& pose);
   /// The frame at the present simulated time.
   std::optional<hw::Frame> grab();
   /// Sends a command now (remembered for the snapshot).
   void command(double v_mps, double w_dps);
   /// Completes the control step that began at t0_s: waits the processing latency, sends `command`
-  /// when given, and runs to the end of the period.
+  /// when given, and runs to the end of the period. On real hardware the command goes out at
+  /// once; the worker's timer paces the periods.
   void finishStep(double t0_s, std::optional<sim::Twist> command);
   /// True when the base is not moving.
   bool atRest() const;
@@ -51,8 +67,13 @@ class SimRig {
 
  private:
   SimRig() = default;
+  static std::unique_ptr<SimRig> createHardware(const RigSettings& settings, QString* error);
   RigSettings settings_;
   std::unique_ptr<sim::Simulation> sim_;
+  // Real hardware (sim_ null): the camera's frames are stamped on this clock.
+  std::unique_ptr<Clock> wallClock_;
+  std::unique_ptr<hw::Robot> hwRobot_;
+  std::unique_ptr<hw::Camera> hwCamera_;
   sim::Twist commanded_;
 };
 

@@ -46,7 +46,7 @@ void TeachWorker::startTeaching(const QString& routeName, const QString& journal
     if (QDir(journalFolder).exists()) QDir(journalFolder).removeRecursively();
     journal_ = std::make_unique<route::RouteJournal>(journalFolder);
     route::Route header = session_->route();
-    header.world = rig().simulation().world().sourcePath;
+    header.world = rig().worldPath();
     if (const auto error = journal_->begin(header)) {
       qCWarning(lcUi) << "no autosave while teaching:" << error->toString();
       journal_.reset();
@@ -92,7 +92,7 @@ void TeachWorker::controlStep() {
   }
   const cv::Mat& image = grabbed->image;
   const Pose2D odometry = r.robot().odometry().pose;
-  const Pose2D truth = r.simRobot().groundTruth();
+  const std::optional<Pose2D> truth = r.groundTruth();
   if (session_) {
     if (pending_ != Pending::None && r.atRest()) {
       if (pending_ == Pending::Stop) {
@@ -134,10 +134,10 @@ void TeachWorker::syncJournal() {
 }
 
 void TeachWorker::completeFinish(const cv::Mat& image, double t_s) {
-  session_->finish(image, t_s, rig().robot().odometry().pose, rig().simRobot().groundTruth());
+  session_->finish(image, t_s, rig().robot().odometry().pose, rig().groundTruth());
   pending_ = Pending::None;
   route::Route route = session_->route();
-  route.world = rig().simulation().world().sourcePath;
+  route.world = rig().worldPath();
   route.teaching = QJsonObject{{"method", "gui"}, {"duration_s", t_s}};
   const route::SaveResult result = route::RouteStorage::save(route, destination_);
   if (!result.ok()) {

@@ -1,0 +1,2 @@
+# The controllers' rig on real hardware (a serial robot emulated on a pty, an image-folder camera).
+retrace_add_test(tst_hardware_rig SOURCES tst_hardware_rig.cpp LIBS ui LABELS integration)
