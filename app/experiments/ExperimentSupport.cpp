@@ -1,4 +1,5 @@
 #include <QCoreApplication>
+#include <QDir>
 #include <QJsonDocument>
 #include <QSaveFile>
 #include <cmath>
@@ -90,6 +91,22 @@ bool writeTextFile(const QString& path, const QString& text, QString* error) {
     if (error) *error = QStringLiteral("%1: %2").arg(path, file.errorString());
     return false;
   }
+  return true;
+}
+
+bool finishExperiment(const ExperimentOptions& options, const QString& name,
+                      const QJsonObject& json, const QString& md, const QStringList& written,
+                      ExperimentResult* result) {
+  const QDir dir(options.outDir);
+  const QString jsonPath = dir.filePath(name + QStringLiteral(".json"));
+  const QString mdPath = dir.filePath(name + QStringLiteral(".md"));
+  if (!writeJsonFile(jsonPath, json, &result->error) ||
+      !writeTextFile(mdPath, md, &result->error)) {
+    return false;
+  }
+  result->files = QStringList{jsonPath, mdPath} + written;
+  *options.out << md;
+  result->ok = true;
   return true;
 }
 

@@ -70,6 +70,12 @@ TrialOutcome outcomeOf(const homing::ReplayReport& report);
 /// Writes JSON (indented) or text atomically; false with *error.
 bool writeJsonFile(const QString& path, const QJsonObject& json, QString* error);
 bool writeTextFile(const QString& path, const QString& text, QString* error);
+/// Ends an experiment that has saved its other files (`written`, plots and CSVs): writes NAME.json
+/// and NAME.md into options.outDir, lists every file in result->files (the JSON and the table
+/// first), prints the table and sets result->ok. False with result->error when a write fails.
+bool finishExperiment(const ExperimentOptions& options, const QString& name,
+                      const QJsonObject& json, const QString& md, const QStringList& written,
+                      ExperimentResult* result);
 /// Loads a built-in world; nothing with *error.
 std::optional<sim::World> loadExperimentWorld(const QString& name, QString* error);
 

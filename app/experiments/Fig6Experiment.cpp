@@ -200,17 +200,12 @@ ExperimentResult runFig6(const ExperimentOptions& options) {
            "Files: fig6.csv (the field), fig6-field.png (heat map), fig6-cuts.png (the cuts, "
            "the 4 px arrival threshold dashed).")
     << "\n";
-  const QString jsonPath = dir.filePath("fig6.json"), mdPath = dir.filePath("fig6.md"),
-                csvPath = dir.filePath("fig6.csv"), heatPath = dir.filePath("fig6-field.png"),
+  const QString csvPath = dir.filePath("fig6.csv"), heatPath = dir.filePath("fig6-field.png"),
                 cutsPath = dir.filePath("fig6-cuts.png");
-  if (!writeJsonFile(jsonPath, json, &result.error) || !writeTextFile(mdPath, md, &result.error) ||
-      !writeTextFile(csvPath, csv, &result.error) || !heat.save(heatPath, &result.error) ||
-      !cuts.save(cutsPath, &result.error)) {
-    return result;
+  if (writeTextFile(csvPath, csv, &result.error) && heat.save(heatPath, &result.error) &&
+      cuts.save(cutsPath, &result.error)) {
+    finishExperiment(options, "fig6", json, md, {csvPath, heatPath, cutsPath}, &result);
   }
-  result.files = {jsonPath, mdPath, csvPath, heatPath, cutsPath};
-  *options.out << md;
-  result.ok = true;
   return result;
 }
 

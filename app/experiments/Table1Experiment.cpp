@@ -163,14 +163,7 @@ ExperimentResult runTable1(const ExperimentOptions& options) {
                          {"rows", rows},
                          {"trials", trialRows},
                          {"paper", paper}};
-  const QString jsonPath = dir.filePath("table1.json"), mdPath = dir.filePath("table1.md");
-  if (!writeJsonFile(jsonPath, json, &result.error) || !writeTextFile(mdPath, md, &result.error)) {
-    return result;
-  }
-  result.files.prepend(mdPath);
-  result.files.prepend(jsonPath);
-  *options.out << md;
-  result.ok = true;
+  finishExperiment(options, "table1", json, md, result.files, &result);
   return result;
 }
 

@@ -181,16 +181,10 @@ ExperimentResult runTable2(const ExperimentOptions& options) {
   m << "\n"
     << Tr::tr("Per-trial results are in table2.json; the plot is table2-errors.png.") << "\n";
 
-  const QDir dir(options.outDir);
-  const QString jsonPath = dir.filePath("table2.json"), mdPath = dir.filePath("table2.md"),
-                pngPath = dir.filePath("table2-errors.png");
-  if (!writeJsonFile(jsonPath, json, &result.error) || !writeTextFile(mdPath, md, &result.error) ||
-      !plot.save(pngPath, &result.error)) {
-    return result;
+  const QString pngPath = QDir(options.outDir).filePath("table2-errors.png");
+  if (plot.save(pngPath, &result.error)) {
+    finishExperiment(options, "table2", json, md, {pngPath}, &result);
   }
-  result.files = {jsonPath, mdPath, pngPath};
-  *options.out << md;
-  result.ok = true;
   return result;
 }
 

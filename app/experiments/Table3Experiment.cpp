@@ -112,7 +112,7 @@ ExperimentResult runTable3(const ExperimentOptions& options) {
                                          ? std::vector<double>{0.04, 0.08, 0.10, 0.20, 0.50, 1.00}
                                          : options.speeds_mps;
   std::vector<Cell> cells;
-  for (const QString method : {QStringLiteral("mvh"), QStringLiteral("qvn")}) {
+  for (const QString& method : {QStringLiteral("mvh"), QStringLiteral("qvn")}) {
     for (double v : speeds) cells.push_back({method, v});
   }
   const int total = int(cells.size()) * perCell;
@@ -221,16 +221,10 @@ ExperimentResult runTable3(const ExperimentOptions& options) {
                          {"trials", trialRows},
                          {"paper", paperTable3()}};
   m << "\n" << Tr::tr("Per-trial results and failure reasons are in table3.json.") << "\n";
-  const QDir dir(options.outDir);
-  const QString jsonPath = dir.filePath("table3.json"), mdPath = dir.filePath("table3.md"),
-                pngPath = dir.filePath("table3-runtime.png");
-  if (!writeJsonFile(jsonPath, json, &result.error) || !writeTextFile(mdPath, md, &result.error) ||
-      !plot.save(pngPath, &result.error)) {
-    return result;
+  const QString pngPath = QDir(options.outDir).filePath("table3-runtime.png");
+  if (plot.save(pngPath, &result.error)) {
+    finishExperiment(options, "table3", json, md, {pngPath}, &result);
   }
-  result.files = {jsonPath, mdPath, pngPath};
-  *options.out << md;
-  result.ok = true;
   return result;
 }
 

@@ -63,21 +63,7 @@ bool QvnReplayMethod::acquire(const cv::Mat& grey) {
 }
 
 void QvnReplayMethod::track(const cv::Mat& grey) {
-  if (previous_.empty() || current_.empty()) return;
-  std::vector<cv::Point2f> next;
-  std::vector<unsigned char> status;
-  std::vector<float> err;
-  cv::calcOpticalFlowPyrLK(previous_, grey, current_, next, status, err,
-                           cv::Size(p_.klt_window_px, p_.klt_window_px), p_.klt_levels);
-  std::vector<cv::Point2f> kept, keptDestination;
-  const cv::Rect frame(0, 0, grey.cols, grey.rows);
-  for (size_t i = 0; i < next.size(); ++i) {
-    if (!status[i] || !frame.contains(cv::Point(int(next[i].x), int(next[i].y)))) continue;
-    kept.push_back(next[i]);
-    keptDestination.push_back(destination_[i]);
-  }
-  current_ = std::move(kept);
-  destination_ = std::move(keptDestination);
+  qvnTrack(previous_, grey, p_, &current_, &destination_);
 }
 
 homing::ReplayMethodStep QvnReplayMethod::step(const cv::Mat& frame, double t_s) {

@@ -22,23 +22,27 @@ QvnTeacher::QvnTeacher(const QvnParameters& parameters, const CameraModel& camer
   route_.camera = camera;
 }
 
-void QvnTeacher::track(const cv::Mat& grey) {
-  if (previous_.empty() || current_.empty()) return;
+void qvnTrack(const cv::Mat& previous, const cv::Mat& grey, const QvnParameters& parameters,
+              std::vector<cv::Point2f>* points, std::vector<cv::Point2f>* companion) {
+  if (previous.empty() || points->empty()) return;
   std::vector<cv::Point2f> next;
   std::vector<unsigned char> status;
   std::vector<float> err;
-  cv::calcOpticalFlowPyrLK(previous_, grey, current_, next, status, err,
-                           cv::Size(p_.klt_window_px, p_.klt_window_px), p_.klt_levels);
-  std::vector<cv::Point2f> keptStart, keptNext;
+  cv::calcOpticalFlowPyrLK(previous, grey, *points, next, status, err,
+                           cv::Size(parameters.klt_window_px, parameters.klt_window_px),
+                           parameters.klt_levels);
+  std::vector<cv::Point2f> kept, keptCompanion;
   const cv::Rect frame(0, 0, grey.cols, grey.rows);
   for (size_t i = 0; i < next.size(); ++i) {
     if (!status[i] || !frame.contains(cv::Point(int(next[i].x), int(next[i].y)))) continue;
-    keptStart.push_back(start_[i]);
-    keptNext.push_back(next[i]);
+    kept.push_back(next[i]);
+    keptCompanion.push_back((*companion)[i]);
   }
-  start_ = std::move(keptStart);
-  current_ = std::move(keptNext);
+  *points = std::move(kept);
+  *companion = std::move(keptCompanion);
 }
+
+void QvnTeacher::track(const cv::Mat& grey) { qvnTrack(previous_, grey, p_, &current_, &start_); }
 
 void QvnTeacher::capture(const cv::Mat& grey, const cv::Mat& image, double t_s,
                          const Pose2D& odometry, const std::optional<Pose2D>& truth,

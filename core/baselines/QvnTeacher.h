@@ -50,4 +50,10 @@ class QvnTeacher {
 /// A grey copy of a BGR or grey 8-bit image.
 cv::Mat qvnGrey(const cv::Mat& image);
 
+/// Tracks *points from `previous` into `grey` by pyramidal KLT (QVN's window and levels), and
+/// keeps those found inside the frame, with the entries of *companion at the same indices (a
+/// point's start or destination).
+void qvnTrack(const cv::Mat& previous, const cv::Mat& grey, const QvnParameters& parameters,
+              std::vector<cv::Point2f>* points, std::vector<cv::Point2f>* companion);
+
 }  // namespace retrace::baselines
