@@ -34,6 +34,7 @@
 #include "ui/controllers/ReplayController.h"
 #include "ui/controllers/TeachController.h"
 #include "ui/route/RouteModeWidget.h"
+#include "ui/widgets/PastReplayDialog.h"
 #include "ui/widgets/ReplayModeWidget.h"
 #include "ui/widgets/TeachModeWidget.h"
 
@@ -154,6 +155,8 @@ void MainWindow::buildMenus() {
   file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
   file->addAction(tr("Save &as…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
   recentMenu_ = file->addMenu(tr("&Recent routes"));
+  file->addAction(tr("Open past &replay…"), this,
+                  [this] { PastReplayDialog::chooseAndShow(this, routePath_); });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));

@@ -30,6 +30,7 @@ class TelemetryPlots : public QWidget {
   void setArrivalThreshold(double threshold_px);
   void setWindow(double window_s);
   std::size_t sampleCount() const { return samples_.size(); }
+  std::size_t capacity() const { return samples_.capacity(); }
   /// Redraws now (otherwise at the next timer tick when anything changed).
   void refresh();
 
