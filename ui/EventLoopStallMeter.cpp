@@ -3,6 +3,8 @@
 #include <QTimer>
 #include <algorithm>
 
+#include "ui/Logging.h"
+
 namespace retrace::ui {
 
 EventLoopStallMeter::EventLoopStallMeter(int interval_ms, QObject* parent)
@@ -14,7 +16,11 @@ EventLoopStallMeter::EventLoopStallMeter(int interval_ms, QObject* parent)
     const double gap_ms = double(now - last_ns_) / 1e6;
     last_ns_ = now;
     worst_ms_ = std::max(worst_ms_, gap_ms - interval_ms_);
-    if (gap_ms - interval_ms_ > 50.0) ++longStalls_;
+    if (gap_ms - interval_ms_ > 50.0) {
+      ++longStalls_;
+      qCInfo(lcUi, "the GUI event loop stalled %.1f ms (%.1f s after the start)",
+             gap_ms - interval_ms_, double(now) / 1e9);
+    }
     ++ticks_;
   });
 }

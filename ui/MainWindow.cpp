@@ -29,6 +29,7 @@
 #include "ui/ConnectionDialog.h"
 #include "ui/EventLoopStallMeter.h"
 #include "ui/Logging.h"
+#include "ui/StatusPanel.h"
 #include "ui/calibration/CalibrationLauncher.h"
 #include "ui/controllers/DemoRouteBuilder.h"
 #include "ui/controllers/ReplayController.h"
@@ -203,41 +204,12 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::buildStatusBar() {
-  robotStatus_ = new QLabel(tr("Robot: not connected"));
-  robotStatus_->setObjectName(QStringLiteral("statusRobot"));
-  cameraStatus_ = new QLabel(tr("Camera: –"));
-  cameraStatus_->setObjectName(QStringLiteral("statusCamera"));
-  loopStatus_ = new QLabel(tr("Homing loop: –"));
-  loopStatus_->setObjectName(QStringLiteral("statusLoopRate"));
-  clockStatus_ = new QLabel;
-  clockStatus_->setObjectName(QStringLiteral("statusClock"));
-  for (QLabel* l : {robotStatus_, cameraStatus_, loopStatus_, clockStatus_}) {
-    statusBar()->addPermanentWidget(l);
-  }
-  const auto onSnapshot = [this](const RobotSnapshot& s) {
-    simTime_s_ = s.t_s;
-    QString text = s.connected ? tr("Robot: %1 connected").arg(s.protocol) : tr("Robot: link lost");
-    if (s.battery_pct >= 0) text += tr(", battery %1 %").arg(s.battery_pct, 0, 'f', 0);
-    if (s.emergencyStopped) text += tr(", EMERGENCY STOP");
-    robotStatus_->setText(text);
-  };
-  const auto onCamera = [this](const CameraInfo& c) {
-    cameraStatus_->setText(
-        tr("Camera: %1×%2 at %3 fps").arg(c.width_px).arg(c.height_px).arg(c.fps, 0, 'f', 0));
-  };
-  connect(teach_, &TeachController::snapshot, this, onSnapshot);
-  connect(replay_, &ReplayController::snapshot, this, onSnapshot);
-  connect(teach_, &TeachController::ready, this, onCamera);
-  connect(replay_, &ReplayController::ready, this, onCamera);
-  connect(replayMode_, &ReplayModeWidget::loopRateChanged, this,
-          [this](double hz) { loopStatus_->setText(tr("Homing loop: %1 Hz").arg(hz, 0, 'f', 1)); });
-  auto* clock = new QTimer(this);
-  connect(clock, &QTimer::timeout, this, [this] {
-    clockStatus_->setText(tr("Sim %1 s · %2")
-                              .arg(simTime_s_, 0, 'f', 1)
-                              .arg(QTime::currentTime().toString(QStringLiteral("HH:mm:ss"))));
-  });
-  clock->start(500);
+  status_ = new StatusPanel(statusBar(), this);
+  connect(teach_, &TeachController::snapshot, status_, &StatusPanel::showSnapshot);
+  connect(replay_, &ReplayController::snapshot, status_, &StatusPanel::showSnapshot);
+  connect(teach_, &TeachController::ready, status_, &StatusPanel::showCamera);
+  connect(replay_, &ReplayController::ready, status_, &StatusPanel::showCamera);
+  connect(replayMode_, &ReplayModeWidget::loopRateChanged, status_, &StatusPanel::showLoopRate);
 }
 
 void MainWindow::loadSettings(const MainWindowOptions& options) {

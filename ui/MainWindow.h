@@ -17,6 +17,7 @@ namespace retrace::ui {
 
 class DemoRouteBuilder;
 class EventLoopStallMeter;
+class StatusPanel;
 class ReplayController;
 class ReplayModeWidget;
 class RouteModeWidget;
@@ -108,8 +109,7 @@ class MainWindow : public QMainWindow {
   QPushButton* estop_;
   QPushButton* release_;
   QMenu* recentMenu_ = nullptr;
-  QLabel *robotStatus_, *cameraStatus_, *loopStatus_, *clockStatus_;
-  double simTime_s_ = 0.0;
+  StatusPanel* status_ = nullptr;
 };
 
 }  // namespace retrace::ui
