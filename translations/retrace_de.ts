@@ -1638,6 +1638,29 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>ReplaySummary</name>
+    <message>
+        <source>&lt;b&gt;Route finished.&lt;/b&gt; </source>
+        <translation>&lt;b&gt;Route beendet.&lt;/b&gt; </translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The replay did not finish:&lt;/b&gt; %1. </source>
+        <translation>&lt;b&gt;Die Wiedergabe wurde nicht beendet:&lt;/b&gt; %1. </translation>
+    </message>
+    <message>
+        <source>Duration %1 s, distance %2 m, %3 of %4 waypoints reached.</source>
+        <translation>Dauer %1 s, Strecke %2 m, %3 von %4 Wegpunkten erreicht.</translation>
+    </message>
+    <message>
+        <source>%1: %2/%3 cm</source>
+        <translation>%1: %2/%3 cm</translation>
+    </message>
+    <message>
+        <source>Errors (lateral/forward): %1</source>
+        <translation>Fehler (seitlich/vorwärts): %1</translation>
+    </message>
+</context>
+<context>
     <name>RobotFactory</name>
     <message>
         <source>sim: takes no path, got '%1' in '%2'</source>
@@ -2153,16 +2176,28 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Roboter: %1</translation>
     </message>
     <message>
-        <source>robot %1: the application drives simulated robots (sim:) so far; use 'retrace drive' for serial robots</source>
-        <translation>Roboter %1: die Anwendung steuert bisher nur simulierte Roboter (sim:); für serielle Roboter 'retrace drive' verwenden</translation>
-    </message>
-    <message>
-        <source>camera %1: the application shows simulated cameras (sim:) so far</source>
-        <translation>Kamera %1: die Anwendung zeigt bisher nur simulierte Kameras (sim:)</translation>
-    </message>
-    <message>
         <source>the camera did not open: %1</source>
         <translation>die Kamera ließ sich nicht öffnen: %1</translation>
+    </message>
+    <message>
+        <source>robot %1 with camera %2: the simulator's camera only sees the simulated robot; use sim: for both, or a real robot with a real camera</source>
+        <translation>Roboter %1 mit Kamera %2: Die Kamera des Simulators sieht nur den simulierten Roboter; verwenden Sie sim: für beide oder einen echten Roboter mit einer echten Kamera</translation>
+    </message>
+    <message>
+        <source>robot %1: %2</source>
+        <translation>Roboter %1: %2</translation>
+    </message>
+    <message>
+        <source>camera %1: %2</source>
+        <translation>Kamera %1: %2</translation>
+    </message>
+    <message>
+        <source>robot %1 did not open: %2</source>
+        <translation>Roboter %1 ließ sich nicht öffnen: %2</translation>
+    </message>
+    <message>
+        <source>camera %1 did not open: %2</source>
+        <translation>Kamera %1 ließ sich nicht öffnen: %2</translation>
     </message>
 </context>
 <context>
@@ -2869,10 +2904,6 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <translation>Bekannte Schemata: %1</translation>
     </message>
     <message>
-        <source>The application drives the simulator (sim:) today. Serial robots (%1) work on the command line: retrace ports, retrace drive.</source>
-        <translation>Die Anwendung steuert heute den Simulator (sim:). Serielle Roboter (%1) funktionieren auf der Kommandozeile: retrace ports, retrace drive.</translation>
-    </message>
-    <message>
         <source>Simulated world:</source>
         <translation>Simulierte Welt:</translation>
     </message>
@@ -2891,6 +2922,10 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     <message>
         <source>Worlds (*.json);;All files (*)</source>
         <translation>Welten (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Use sim: for both to drive the simulated world. A real robot (%1) needs a real camera (device:, file:, images:); docs/hardware.md explains the URIs and the wiring. The connection is checked when the rig starts.</source>
+        <translation>Verwenden Sie sim: für beide, um die simulierte Welt zu fahren. Ein echter Roboter (%1) braucht eine echte Kamera (device:, file:, images:); docs/hardware.md erklärt die URIs und die Verkabelung. Die Verbindung wird beim Start geprüft.</translation>
     </message>
 </context>
 <context>
@@ -3053,46 +3088,6 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <translation>&lt;b&gt;Retrace %1&lt;/b&gt;&lt;p&gt;Visuelle Teach-and-Replay-Navigation für mobile Roboter durch visuelles Homing über mehrere Wegpunkte.&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Robot: not connected</source>
-        <translation>Roboter: nicht verbunden</translation>
-    </message>
-    <message>
-        <source>Camera: –</source>
-        <translation>Kamera: –</translation>
-    </message>
-    <message>
-        <source>Homing loop: –</source>
-        <translation>Homing-Schleife: –</translation>
-    </message>
-    <message>
-        <source>Robot: %1 connected</source>
-        <translation>Roboter: %1 verbunden</translation>
-    </message>
-    <message>
-        <source>Robot: link lost</source>
-        <translation>Roboter: Verbindung verloren</translation>
-    </message>
-    <message>
-        <source>, battery %1 %</source>
-        <translation>, Akku %1 %</translation>
-    </message>
-    <message>
-        <source>, EMERGENCY STOP</source>
-        <translation>, NOT-HALT</translation>
-    </message>
-    <message>
-        <source>Camera: %1×%2 at %3 fps</source>
-        <translation>Kamera: %1×%2 bei %3 fps</translation>
-    </message>
-    <message>
-        <source>Homing loop: %1 Hz</source>
-        <translation>Homing-Schleife: %1 Hz</translation>
-    </message>
-    <message>
-        <source>Sim %1 s · %2</source>
-        <translation>Sim %1 s · %2</translation>
-    </message>
-    <message>
         <source>Teaching the demo route of %1 with the scripted operator (once; it is kept for the next start)…</source>
         <translation>Die Demo-Route von %1 wird mit dem geskripteten Bediener eingelernt (einmalig; sie bleibt für den nächsten Start erhalten)…</translation>
     </message>
@@ -3175,6 +3170,37 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     <message>
         <source>Camera calibrated: %1</source>
         <translation>Kamera kalibriert: %1</translation>
+    </message>
+    <message>
+        <source>Open past &amp;replay…</source>
+        <translation>Frühere &amp;Wiedergabe öffnen…</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::PastReplayDialog</name>
+    <message>
+        <source>%1: cannot read it: %2</source>
+        <translation>%1: nicht lesbar: %2</translation>
+    </message>
+    <message>
+        <source>%1: not a JSON object (%2)</source>
+        <translation>%1: kein JSON-Objekt (%2)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Replay of %1 (%2), %3</source>
+        <translation>Wiedergabe von %1 (%2), %3</translation>
+    </message>
+    <message>
+        <source>Open a past replay (the folder with report.json and telemetry.csv)</source>
+        <translation>Frühere Wiedergabe öffnen (der Ordner mit report.json und telemetry.csv)</translation>
+    </message>
+    <message>
+        <source>Cannot open the replay</source>
+        <translation>Die Wiedergabe kann nicht geöffnet werden</translation>
     </message>
 </context>
 <context>
@@ -3436,6 +3462,53 @@ x %3 m, z %4 m, %5°</translation>
     <message>
         <source>green: ground truth and trail · grey: odometry · blue: taught route</source>
         <translation>grün: Ground Truth und Spur · grau: Odometrie · blau: eingelernte Route</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::StatusPanel</name>
+    <message>
+        <source>Robot: not connected</source>
+        <translation>Roboter: nicht verbunden</translation>
+    </message>
+    <message>
+        <source>Camera: –</source>
+        <translation>Kamera: –</translation>
+    </message>
+    <message>
+        <source>Homing loop: –</source>
+        <translation>Homing-Schleife: –</translation>
+    </message>
+    <message>
+        <source>Robot: %1 connected</source>
+        <translation>Roboter: %1 verbunden</translation>
+    </message>
+    <message>
+        <source>Robot: link lost</source>
+        <translation>Roboter: Verbindung verloren</translation>
+    </message>
+    <message>
+        <source>, battery %1 %</source>
+        <translation>, Akku %1 %</translation>
+    </message>
+    <message>
+        <source>, EMERGENCY STOP</source>
+        <translation>, NOT-HALT</translation>
+    </message>
+    <message>
+        <source>Camera: %1×%2 at %3 fps</source>
+        <translation>Kamera: %1×%2 bei %3 fps</translation>
+    </message>
+    <message>
+        <source>Homing loop: %1 Hz</source>
+        <translation>Homing-Schleife: %1 Hz</translation>
+    </message>
+    <message>
+        <source>Sim %1 s · %2</source>
+        <translation>Sim %1 s · %2</translation>
+    </message>
+    <message>
+        <source>Connected %1 s · %2</source>
+        <translation>Verbunden %1 s · %2</translation>
     </message>
 </context>
 <context>

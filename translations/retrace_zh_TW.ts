@@ -1637,6 +1637,29 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>ReplaySummary</name>
+    <message>
+        <source>&lt;b&gt;Route finished.&lt;/b&gt; </source>
+        <translation>&lt;b&gt;路線完成。&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;The replay did not finish:&lt;/b&gt; %1. </source>
+        <translation>&lt;b&gt;重播未完成：&lt;/b&gt;%1。</translation>
+    </message>
+    <message>
+        <source>Duration %1 s, distance %2 m, %3 of %4 waypoints reached.</source>
+        <translation>耗時 %1 s，距離 %2 m，抵達 %4 個航點中的 %3 個。</translation>
+    </message>
+    <message>
+        <source>%1: %2/%3 cm</source>
+        <translation>%1：%2/%3 cm</translation>
+    </message>
+    <message>
+        <source>Errors (lateral/forward): %1</source>
+        <translation>誤差（橫向/前向）：%1</translation>
+    </message>
+</context>
+<context>
     <name>RobotFactory</name>
     <message>
         <source>sim: takes no path, got '%1' in '%2'</source>
@@ -2149,16 +2172,28 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>機器人：%1</translation>
     </message>
     <message>
-        <source>robot %1: the application drives simulated robots (sim:) so far; use 'retrace drive' for serial robots</source>
-        <translation>機器人 %1：本應用程式目前只驅動模擬機器人（sim:）；序列埠機器人請使用「retrace drive」</translation>
-    </message>
-    <message>
-        <source>camera %1: the application shows simulated cameras (sim:) so far</source>
-        <translation>相機 %1：本應用程式目前只顯示模擬相機（sim:）</translation>
-    </message>
-    <message>
         <source>the camera did not open: %1</source>
         <translation>相機無法開啟：%1</translation>
+    </message>
+    <message>
+        <source>robot %1 with camera %2: the simulator's camera only sees the simulated robot; use sim: for both, or a real robot with a real camera</source>
+        <translation>機器人 %1 搭配相機 %2：模擬器的相機只看得到模擬的機器人；請兩者都用 sim:，或以真實機器人搭配真實相機</translation>
+    </message>
+    <message>
+        <source>robot %1: %2</source>
+        <translation>機器人 %1：%2</translation>
+    </message>
+    <message>
+        <source>camera %1: %2</source>
+        <translation>相機 %1：%2</translation>
+    </message>
+    <message>
+        <source>robot %1 did not open: %2</source>
+        <translation>無法開啟機器人 %1：%2</translation>
+    </message>
+    <message>
+        <source>camera %1 did not open: %2</source>
+        <translation>無法開啟相機 %1：%2</translation>
     </message>
 </context>
 <context>
@@ -2864,10 +2899,6 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>已知的 scheme：%1</translation>
     </message>
     <message>
-        <source>The application drives the simulator (sim:) today. Serial robots (%1) work on the command line: retrace ports, retrace drive.</source>
-        <translation>本應用程式目前驅動模擬器（sim:）。序列埠機器人（%1）可在命令列使用：retrace ports、retrace drive。</translation>
-    </message>
-    <message>
         <source>Simulated world:</source>
         <translation>模擬世界：</translation>
     </message>
@@ -2886,6 +2917,10 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     <message>
         <source>Worlds (*.json);;All files (*)</source>
         <translation>世界 (*.json);;所有檔案 (*)</translation>
+    </message>
+    <message>
+        <source>Use sim: for both to drive the simulated world. A real robot (%1) needs a real camera (device:, file:, images:); docs/hardware.md explains the URIs and the wiring. The connection is checked when the rig starts.</source>
+        <translation>兩者都用 sim: 即可駕駛模擬世界。真實機器人（%1）需要真實相機（device:、file:、images:）；docs/hardware.md 說明 URI 與接線。連線會在裝置啟動時檢查。</translation>
     </message>
 </context>
 <context>
@@ -3047,46 +3082,6 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>&lt;b&gt;Retrace %1&lt;/b&gt;&lt;p&gt;以多航點視覺歸航實現的行動機器人視覺教導與重播導航。&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Robot: not connected</source>
-        <translation>機器人：未連線</translation>
-    </message>
-    <message>
-        <source>Camera: –</source>
-        <translation>相機：–</translation>
-    </message>
-    <message>
-        <source>Homing loop: –</source>
-        <translation>歸航迴圈：–</translation>
-    </message>
-    <message>
-        <source>Robot: %1 connected</source>
-        <translation>機器人：%1 已連線</translation>
-    </message>
-    <message>
-        <source>Robot: link lost</source>
-        <translation>機器人：連線中斷</translation>
-    </message>
-    <message>
-        <source>, battery %1 %</source>
-        <translation>，電量 %1%</translation>
-    </message>
-    <message>
-        <source>, EMERGENCY STOP</source>
-        <translation>，緊急停止</translation>
-    </message>
-    <message>
-        <source>Camera: %1×%2 at %3 fps</source>
-        <translation>相機：%1×%2，%3 fps</translation>
-    </message>
-    <message>
-        <source>Homing loop: %1 Hz</source>
-        <translation>歸航迴圈：%1 Hz</translation>
-    </message>
-    <message>
-        <source>Sim %1 s · %2</source>
-        <translation>模擬 %1 s · %2</translation>
-    </message>
-    <message>
         <source>Teaching the demo route of %1 with the scripted operator (once; it is kept for the next start)…</source>
         <translation>正在以腳本操作員教導 %1 的示範路線（僅此一次；會保留供下次啟動使用）…</translation>
     </message>
@@ -3169,6 +3164,37 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     <message>
         <source>Camera calibrated: %1</source>
         <translation>相機已校正：%1</translation>
+    </message>
+    <message>
+        <source>Open past &amp;replay…</source>
+        <translation>開啟過去的重播(&amp;R)…</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::PastReplayDialog</name>
+    <message>
+        <source>%1: cannot read it: %2</source>
+        <translation>%1：無法讀取：%2</translation>
+    </message>
+    <message>
+        <source>%1: not a JSON object (%2)</source>
+        <translation>%1：不是 JSON 物件（%2）</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>Replay of %1 (%2), %3</source>
+        <translation>%1 的重播（%2），%3</translation>
+    </message>
+    <message>
+        <source>Open a past replay (the folder with report.json and telemetry.csv)</source>
+        <translation>開啟過去的重播（含 report.json 與 telemetry.csv 的資料夾）</translation>
+    </message>
+    <message>
+        <source>Cannot open the replay</source>
+        <translation>無法開啟重播</translation>
     </message>
 </context>
 <context>
@@ -3430,6 +3456,53 @@ x %3 m，z %4 m，%5°</translation>
     <message>
         <source>green: ground truth and trail · grey: odometry · blue: taught route</source>
         <translation>綠色：真值與軌跡 · 灰色：里程計 · 藍色：已教導的路線</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::StatusPanel</name>
+    <message>
+        <source>Robot: not connected</source>
+        <translation>機器人：未連線</translation>
+    </message>
+    <message>
+        <source>Camera: –</source>
+        <translation>相機：–</translation>
+    </message>
+    <message>
+        <source>Homing loop: –</source>
+        <translation>歸航迴圈：–</translation>
+    </message>
+    <message>
+        <source>Robot: %1 connected</source>
+        <translation>機器人：%1 已連線</translation>
+    </message>
+    <message>
+        <source>Robot: link lost</source>
+        <translation>機器人：連線中斷</translation>
+    </message>
+    <message>
+        <source>, battery %1 %</source>
+        <translation>，電量 %1%</translation>
+    </message>
+    <message>
+        <source>, EMERGENCY STOP</source>
+        <translation>，緊急停止</translation>
+    </message>
+    <message>
+        <source>Camera: %1×%2 at %3 fps</source>
+        <translation>相機：%1×%2，%3 fps</translation>
+    </message>
+    <message>
+        <source>Homing loop: %1 Hz</source>
+        <translation>歸航迴圈：%1 Hz</translation>
+    </message>
+    <message>
+        <source>Sim %1 s · %2</source>
+        <translation>模擬 %1 s · %2</translation>
+    </message>
+    <message>
+        <source>Connected %1 s · %2</source>
+        <translation>已連線 %1 s · %2</translation>
     </message>
 </context>
 <context>
