@@ -24,7 +24,6 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
-#include "core/route/RouteStorage.h"
 #include "hardware/sim/WorldLoader.h"
 #include "ui/ConnectionDialog.h"
 #include "ui/EventLoopStallMeter.h"
@@ -34,7 +33,10 @@
 #include "ui/controllers/DemoRouteBuilder.h"
 #include "ui/controllers/ReplayController.h"
 #include "ui/controllers/TeachController.h"
+#include "ui/route/RetakeSource.h"
+#include "ui/route/RouteDocument.h"
 #include "ui/route/RouteModeWidget.h"
+#include "ui/route/RoutePrompts.h"
 #include "ui/widgets/PastReplayDialog.h"
 #include "ui/widgets/ReplayModeWidget.h"
 #include "ui/widgets/TeachModeWidget.h"
@@ -54,12 +56,16 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
       replay_(new ReplayController(this)),
       demo_(new DemoRouteBuilder(this)),
       stallMeter_(new EventLoopStallMeter(5, this)),
-      undo_(new QUndoStack(this)) {
+      document_(new RouteDocument(this)),
+      retake_(new RetakeSource(this)) {
   setObjectName(QStringLiteral("mainWindow"));
   setWindowTitle(tr("Retrace"));
 
   teachMode_ = new TeachModeWidget(teach_);
   routeMode_ = new RouteModeWidget;
+  routeMode_->setDocument(document_);
+  retake_->follow(teach_);
+  routeMode_->setRetakeSource(retake_);
   replayMode_ = new ReplayModeWidget(replay_);
   stack_ = new QStackedWidget;
   stack_->setObjectName(QStringLiteral("modeStack"));
@@ -118,6 +124,9 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     showMessage(tr("Route saved: %1 waypoints in %2").arg(n).arg(path));
     openRoute(path);
   });
+  connect(document_, &RouteDocument::opened, this, &MainWindow::onRouteOpened);
+  connect(document_, &RouteDocument::modifiedChanged, this, &QWidget::setWindowModified);
+  connect(routeMode_, &RouteModeWidget::message, this, &MainWindow::showMessage);
   connect(replayMode_, &ReplayModeWidget::openRouteRequested, this, &MainWindow::openDialog);
   connect(replayMode_, &ReplayModeWidget::replayStarted, stallMeter_, &EventLoopStallMeter::start);
   connect(replayMode_, &ReplayModeWidget::replayFinished, this, [this] {
@@ -157,14 +166,14 @@ void MainWindow::buildMenus() {
   file->addAction(tr("Save &as…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
   recentMenu_ = file->addMenu(tr("&Recent routes"));
   file->addAction(tr("Open past &replay…"), this,
-                  [this] { PastReplayDialog::chooseAndShow(this, routePath_); });
+                  [this] { PastReplayDialog::chooseAndShow(this, routePath()); });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+  QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
-  redo->setShortcut(QKeySequence::Redo);
+  QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence(tr("Ctrl+Shift+Z")));
   edit->addAction(undo);
   edit->addAction(redo);
   QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -240,7 +249,7 @@ void MainWindow::saveSettings() const {
   s.setValue(QStringLiteral("teach/speed_mps"), teachMode_->maxSpeed_mps());
   s.setValue(QStringLiteral("teach/turn_dps"), teachMode_->maxTurn_dps());
   s.setValue(QStringLiteral("replay/max_speed_mps"), replayMode_->maxSpeed_mps());
-  if (hasRoute()) s.setValue(QStringLiteral("route/last"), routePath_);
+  if (hasRoute()) s.setValue(QStringLiteral("route/last"), routePath());
 }
 
 void MainWindow::prepareRoute(const MainWindowOptions& options) {
@@ -268,34 +277,43 @@ void MainWindow::useDemoRoute() {
   demo_->build(rig_.world, path);
 }
 
+bool MainWindow::hasRoute() const { return document_->isOpen(); }
+const QString& MainWindow::routePath() const { return document_->path(); }
+
 bool MainWindow::openRoute(const QString& path, QString* error) {
-  const route::LoadResult loaded = route::RouteStorage::load(path);
-  if (!loaded.ok()) {
-    const QString why = loaded.error->toString();
+  QString why = tr("the open route has unsaved changes");
+  if (!settleUnsavedChanges(this, *document_) || !document_->load(path, &why)) {
     if (error) *error = why;
     showMessage(tr("Cannot open the route: %1").arg(why));
     return false;
   }
-  routePath_ = QFileInfo(path).absoluteFilePath();
-  route_ = *loaded.route;
-  if (!route_.world.isEmpty() && route_.world != rig_.world) {
+  return true;  // onRouteOpened() did the rest
+}
+
+void MainWindow::onRouteOpened(const QString& path) {
+  const route::Route& route = document_->route();
+  if (!route.world.isEmpty() && route.world != rig_.world) {
     RigSettings rig = rig_;
-    rig.world = route_.world;
+    rig.world = route.world;
     applyRig(rig);
   }
-  routeMode_->setRoute(routePath_, route_);
-  replayMode_->setRoute(routePath_, route_);
+  handRouteToReplay();
   QSettings s;
   QStringList recent = s.value(QStringLiteral("route/recent")).toStringList();
-  recent.removeAll(routePath_);
-  recent.prepend(routePath_);
+  recent.removeAll(path);
+  recent.prepend(path);
   while (recent.size() > kMaxRecent) recent.removeLast();
   s.setValue(QStringLiteral("route/recent"), recent);
-  s.setValue(QStringLiteral("route/last"), routePath_);
+  s.setValue(QStringLiteral("route/last"), path);
   rebuildRecentMenu();
-  setWindowTitle(tr("Retrace – %1").arg(QFileInfo(routePath_).fileName()));
-  emit routeOpened(routePath_);
-  return true;
+  setWindowTitle(tr("Retrace – %1[*]").arg(document_->displayName()));
+  emit routeOpened(path);
+}
+
+void MainWindow::handRouteToReplay() {
+  if (replayRevision_ == document_->revision()) return;
+  replayRevision_ = document_->revision();
+  replayMode_->setRoute(document_->path(), document_->route());
 }
 
 void MainWindow::rebuildRecentMenu() {
@@ -329,6 +347,7 @@ void MainWindow::setMode(Mode mode) {
 MainWindow::Mode MainWindow::mode() const { return Mode(stack_->currentIndex()); }
 
 void MainWindow::onModeChanged(int index) {
+  if (Mode(index) == Mode::Replay) handRouteToReplay();  // with the edits made since
   if (Mode(index) == Mode::Teach) {
     if (!teach_->isConnected()) teach_->connectRig(rig_);
     teachMode_->setFocus();
@@ -412,30 +431,26 @@ void MainWindow::connectDialog() {
 
 void MainWindow::openDialog() {
   const QString path = QFileDialog::getExistingDirectory(
-      this, tr("Open a route folder (NAME.retrace)"), QFileInfo(routePath_).absolutePath());
+      this, tr("Open a route folder (NAME.retrace)"), QFileInfo(routePath()).absolutePath());
   if (!path.isEmpty()) openRoute(path);
 }
 
 void MainWindow::save() {
+  QString error;
   if (!hasRoute()) return;
-  const route::SaveResult saved = route::RouteStorage::save(route_, routePath_);
-  showMessage(saved.ok() ? tr("Saved %1").arg(routePath_)
-                         : tr("Not saved: %1").arg(saved.error->toString()));
-  if (saved.ok()) undo_->setClean();
+  showMessage(document_->save(&error) ? tr("Saved %1").arg(routePath())
+                                      : tr("Not saved: %1").arg(error));
 }
 
 void MainWindow::saveAs() {
   if (!hasRoute()) return;
-  QString path = QFileDialog::getSaveFileName(this, tr("Save the route as"), routePath_,
+  QString path = QFileDialog::getSaveFileName(this, tr("Save the route as"), routePath(),
                                               tr("Routes (*.retrace)"));
   if (path.isEmpty()) return;
   if (!path.endsWith(QLatin1String(".retrace"))) path += QStringLiteral(".retrace");
-  const route::SaveResult saved = route::RouteStorage::save(route_, path);
-  if (!saved.ok()) {
-    showMessage(tr("Not saved: %1").arg(saved.error->toString()));
-    return;
-  }
-  openRoute(path);
+  QString error;
+  showMessage(document_->saveAs(path, &error) ? tr("Saved %1").arg(routePath())
+                                              : tr("Not saved: %1").arg(error));
 }
 
 void MainWindow::showMessage(const QString& text) {
@@ -444,6 +459,10 @@ void MainWindow::showMessage(const QString& text) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!settleUnsavedChanges(this, *document_)) {
+    event->ignore();
+    return;
+  }
   saveSettings();
   replay_->shutdown();  // the worker stops the robot before anything else
   teach_->shutdown();

@@ -11,7 +11,6 @@ class QLabel;
 class QMenu;
 class QPushButton;
 class QStackedWidget;
-class QUndoStack;
 
 namespace retrace::ui {
 
@@ -20,6 +19,8 @@ class EventLoopStallMeter;
 class StatusPanel;
 class ReplayController;
 class ReplayModeWidget;
+class RetakeSource;
+class RouteDocument;
 class RouteModeWidget;
 class TeachController;
 class TeachModeWidget;
@@ -48,10 +49,12 @@ class MainWindow : public QMainWindow {
 
   void setMode(Mode mode);
   Mode mode() const;
-  /// Opens a route folder in the Route and Replay modes; false with *error when it does not load.
+  /// Opens a route folder in the Route and Replay modes; false with *error when it does not load
+  /// (or the operator cancelled closing a route with unsaved changes).
   bool openRoute(const QString& path, QString* error = nullptr);
-  bool hasRoute() const { return !routePath_.isEmpty(); }
-  const QString& routePath() const { return routePath_; }
+  bool hasRoute() const;
+  const QString& routePath() const;
+  RouteDocument* routeDocument() const { return document_; }
   /// Simulated seconds per wall second for the next connections (<= 0: as fast as possible).
   void setSimulationRate(double rate);
   const RigSettings& rig() const { return rig_; }
@@ -91,16 +94,18 @@ class MainWindow : public QMainWindow {
   void offerRecovery();
   void applyRig(const RigSettings& rig);
   void onModeChanged(int index);
+  void onRouteOpened(const QString& path);
+  void handRouteToReplay();
   void showMessage(const QString& text);
 
   RigSettings rig_;
-  QString routePath_;
-  route::Route route_;
   TeachController* teach_;
   ReplayController* replay_;
   DemoRouteBuilder* demo_;
   EventLoopStallMeter* stallMeter_;
-  QUndoStack* undo_;
+  RouteDocument* document_;
+  RetakeSource* retake_;
+  int replayRevision_ = -1;  ///< the document revision the Replay mode has
   QStackedWidget* stack_;
   QButtonGroup* modes_;
   TeachModeWidget* teachMode_;

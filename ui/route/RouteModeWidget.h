@@ -1,38 +1,90 @@
 #pragma once
 
 #include <QWidget>
+#include <vector>
 
 #include "core/route/Route.h"
+#include "ui/route/RouteChecks.h"
 
+class QAction;
+class QComboBox;
 class QLabel;
+class QLineEdit;
 class QListWidget;
 
 namespace retrace::ui {
 
 class ImageView;
+class RetakeSource;
+class RouteDocument;
+class WaypointList;
 
-/// The Route mode: the waypoints as a list (thumbnail, index, kind, taught pose, notes); the
-/// selected one's image large with its features. Read-only for now: route editing (a document
-/// with a QUndoStack) plugs in here, behind setRoute() and the main window's Edit menu.
+/// The Route mode: the waypoints of the route document as a list (thumbnail, index, kind, taught
+/// pose, notes); the selected one's image large with its features; the edits (insert a retake,
+/// delete, move up and down or by dragging, change the kind, the notes, rename the route) as
+/// buttons, a context menu and the Delete key, each one command on the document's undo stack;
+/// and the route checks (checkRoute()) in a warnings panel, run again after every change.
 class RouteModeWidget : public QWidget {
   Q_OBJECT
 
  public:
   explicit RouteModeWidget(QWidget* parent = nullptr);
 
-  void setRoute(const QString& path, const route::Route& route);
-  const route::Route& route() const { return route_; }
+  /// The document shown and edited (not owned).
+  void setDocument(RouteDocument* document);
+  RouteDocument* document() const { return document_; }
+  /// Where "Insert (retake here)" takes its image and pose (not owned); without one, the action
+  /// stays disabled.
+  void setRetakeSource(RetakeSource* source);
+
   int selectedWaypoint() const;
   void selectWaypoint(int index);
+  /// The warnings of the last check.
+  const std::vector<RouteWarning>& warnings() const { return warnings_; }
+  /// Runs the route checks now (they also run after each change while the mode is shown).
+  void runChecks();
+
+  void insertRetake();
+  void deleteSelected();
+  void moveSelected(int by);
+  void setSelectedKind(route::WaypointKind kind);
+
+ signals:
+  /// Something the operator should read (an edit refused, a retake not possible).
+  void message(const QString& text);
+
+ protected:
+  void showEvent(QShowEvent* event) override;
 
  private:
+  QAction* addEditAction(const QString& text, const QString& objectName);
+  void rebuild(int focus);
   void showWaypoint(int index);
+  void updateActions();
+  void scheduleChecks();
+  void commitNotes();
+  void commitName();
+  void report(bool ok, const QString& error);
 
-  route::Route route_;
+  RouteDocument* document_ = nullptr;
+  RetakeSource* retake_ = nullptr;
+  RouteCheckSettings checkSettings_;
+  RouteCheckMemo memo_;
+  std::vector<RouteWarning> warnings_;
+  bool checksStale_ = true;
+  int shownWaypoint_ = -1;
+
+  QLineEdit* name_;
   QLabel* header_;
-  QListWidget* list_;
+  QLabel* problem_;
+  WaypointList* list_;
   ImageView* image_;
   QLabel* details_;
+  QComboBox* kind_;
+  QLineEdit* notes_;
+  QListWidget* warningList_;
+  QAction *insert_, *delete_, *up_, *down_;
+  QAction* kindActions_[3];
 };
 
 }  // namespace retrace::ui

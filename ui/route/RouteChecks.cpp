@@ -1,0 +1,112 @@
+#include "ui/route/RouteChecks.h"
+
+#include <QCoreApplication>
+#include <cmath>
+#include <optional>
+
+namespace retrace::ui {
+
+namespace {
+QString tr(const char* text) { return QCoreApplication::translate("RouteChecks", text); }
+
+bool usableIntrinsics(const CameraModel& c) {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  const auto inside = [](double v, int size) { return std::isfinite(v) && v > 0.0 && v < size; };
+  return positive(c.fx_px) && positive(c.fy_px) && inside(c.cx_px, c.width) &&
+         inside(c.cy_px, c.height);
+}
+
+class FeatureSource {
+ public:
+  FeatureSource(const RouteCheckSettings& settings, vision::FeatureType type, RouteCheckMemo* memo)
+      : params_(settings.features), matcher_(settings.matching), memo_(memo ? memo : &own_) {
+    params_.type = type;
+    typeTag_ = QByteArray::number(int(type)) + ':';
+  }
+
+  int matches(const cv::Mat& a, const cv::Mat& b) {
+    const QByteArray ha = key(a);
+    const QByteArray hb = key(b);
+    const QByteArray key = ha + hb;
+    if (const auto known = memo_->matches.constFind(key); known != memo_->matches.cend()) {
+      return *known;
+    }
+    const int n = int(matcher_.match(features(ha, a), features(hb, b)).size());
+    memo_->matches.insert(key, n);
+    return n;
+  }
+
+  const vision::FeatureSet& features(const QByteArray& hash, const cv::Mat& image) {
+    auto found = memo_->features.find(hash);
+    if (found == memo_->features.end()) {
+      if (!extractor_) extractor_.emplace(params_);
+      found = memo_->features.insert(hash, extractor_->extract(image));
+    }
+    return *found;
+  }
+
+  QByteArray key(const cv::Mat& image) const { return typeTag_ + route::imageContentHash(image); }
+
+ private:
+  vision::FeatureExtractorParams params_;
+  std::optional<vision::FeatureExtractor> extractor_;
+  vision::FeatureMatcher matcher_;
+  RouteCheckMemo own_;
+  RouteCheckMemo* memo_;
+  QByteArray typeTag_;
+};
+}  // namespace
+
+vision::FeatureSet checkedFeatures(const cv::Mat& image, vision::FeatureType type,
+                                   const RouteCheckSettings& settings, RouteCheckMemo& memo) {
+  FeatureSource source(settings, type, &memo);
+  return source.features(source.key(image), image);
+}
+
+std::vector<RouteWarning> checkRoute(const route::Route& route, const RouteCheckSettings& settings,
+                                     RouteCheckMemo* memo,
+                                     std::vector<ConsecutiveMatches>* counted) {
+  std::vector<RouteWarning> warnings;
+  const int n = int(route.waypoints.size());
+  if (counted) counted->clear();
+  if (!usableIntrinsics(route.camera)) {
+    const CameraModel& c = route.camera;
+    warnings.push_back(
+        {RouteWarning::Kind::MissingIntrinsics, -1,
+         tr("The camera intrinsics are missing or unusable (fx %1 px, fy %2 px, cx %3 px, cy %4 px "
+            "for %5x%6): the replay cannot recover the direction to a waypoint. Calibrate the "
+            "camera (Tools > Calibrate camera) and teach again.")
+             .arg(c.fx_px)
+             .arg(c.fy_px)
+             .arg(c.cx_px)
+             .arg(c.cy_px)
+             .arg(c.width)
+             .arg(c.height)});
+  }
+  if (route.count(route::WaypointKind::Final) == 0) {
+    warnings.push_back({RouteWarning::Kind::NoFinalWaypoint, n - 1,
+                        n == 0 ? tr("The route has no waypoints.")
+                               : tr("The route has no final waypoint: the replay will not align "
+                                    "the heading at the end. Make waypoint %1 final.")
+                                     .arg(n)});
+  }
+  FeatureSource source(settings, route.features, memo);
+  for (int i = 0; i + 1 < n; ++i) {
+    const int matches =
+        source.matches(route.waypoints[size_t(i)].image, route.waypoints[size_t(i + 1)].image);
+    if (counted) counted->push_back({i, matches});
+    if (matches < settings.minMatches) {
+      warnings.push_back({RouteWarning::Kind::FewMatches, i + 1,
+                          tr("Waypoints %1 and %2 share only %3 feature matches (MVH needs %4 to "
+                             "find the next waypoint): the robot will likely get lost here. "
+                             "Insert a waypoint between them, or retake one.")
+                              .arg(i + 1)
+                              .arg(i + 2)
+                              .arg(matches)
+                              .arg(settings.minMatches)});
+    }
+  }
+  return warnings;
+}
+
+}  // namespace retrace::ui

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <QByteArray>
+#include <QHash>
+#include <QString>
+#include <vector>
+
+#include "core/homing/MvhParameters.h"
+#include "core/route/Route.h"
+#include "core/vision/FeatureExtractor.h"
+#include "core/vision/FeatureMatcher.h"
+
+namespace retrace::ui {
+
+/// Something about a route that will likely make its replay fail, found before the replay.
+struct RouteWarning {
+  enum class Kind {
+    NoFinalWaypoint,    ///< nothing to align the heading at; the replay never "finishes"
+    FewMatches,         ///< two consecutive images share too few features: the robot gets lost
+    MissingIntrinsics,  ///< no usable focal length or principal point: no geometry
+  };
+  Kind kind;
+  int waypoint = -1;  ///< the waypoint concerned (0-based); -1 for the route as a whole
+  QString message;    ///< one translated line
+};
+
+/// How the checks match images: as MVH does (HomingEngine's defaults, route's feature type).
+struct RouteCheckSettings {
+  vision::FeatureExtractorParams features;
+  vision::MatchParams matching;
+  /// Fewest matches between waypoint i's image and waypoint i + 1's. MVH accepts a view of the
+  /// next waypoint only with MvhParameters::search_min_matches matches (the paper's "at least 20
+  /// matched SIFT features"); the robot arrives at waypoint i seeing about image i, so fewer than
+  /// that between the two references means its search for i + 1 will likely not succeed.
+  int minMatches = homing::MvhParameters{}.search_min_matches;
+};
+
+/// What the checks computed, keyed by image content (imageContentHash()), so that checking again
+/// after an edit extracts and matches only the new pairs. Keep one per route view.
+struct RouteCheckMemo {
+  QHash<QByteArray, vision::FeatureSet> features;  ///< by pixel hash (and feature type)
+  QHash<QByteArray, int> matches;                  ///< by the two hashes, concatenated
+};
+
+/// The features of `image` as the checks extract them (the type given, the settings' extractor),
+/// from the memo when it has them; added to it otherwise. The Route mode draws these.
+vision::FeatureSet checkedFeatures(const cv::Mat& image, vision::FeatureType type,
+                                   const RouteCheckSettings& settings, RouteCheckMemo& memo);
+
+/// The matches counted between consecutive waypoints (first: i, second: i + 1).
+struct ConsecutiveMatches {
+  int waypoint = 0;  ///< i
+  int matches = 0;
+};
+
+/// Checks `route` for what will likely make its replay fail: no final waypoint, two consecutive
+/// images with fewer than settings.minMatches matches between them, missing camera intrinsics.
+/// A pure function of the route (the memo only saves work); an empty list means nothing found.
+/// `counted` (optional) receives the match count of every consecutive pair.
+std::vector<RouteWarning> checkRoute(const route::Route& route,
+                                     const RouteCheckSettings& settings = {},
+                                     RouteCheckMemo* memo = nullptr,
+                                     std::vector<ConsecutiveMatches>* counted = nullptr);
+
+}  // namespace retrace::ui
