@@ -1,0 +1,2 @@
+# The Route mode: the route document with undo, the route checks, and the mode's widget.
+retrace_add_test(tst_route_document SOURCES tst_route_document.cpp LIBS ui LABELS unit)
