@@ -91,10 +91,20 @@ std::vector<RouteWarning> checkRoute(const route::Route& route, const RouteCheck
                                      .arg(n)});
   }
   FeatureSource source(settings, route.features, memo);
+  const double hfov_deg =
+      usableIntrinsics(route.camera)
+          ? 2.0 * std::atan(route.camera.width / (2.0 * route.camera.fx_px)) * 180.0 / M_PI
+          : 60.0;
   for (int i = 0; i + 1 < n; ++i) {
-    const int matches =
-        source.matches(route.waypoints[size_t(i)].image, route.waypoints[size_t(i + 1)].image);
-    if (counted) counted->push_back({i, matches});
+    const route::Waypoint& a = route.waypoints[size_t(i)];
+    const route::Waypoint& b = route.waypoints[size_t(i + 1)];
+    const double turn_deg = std::remainder(b.odometry.heading_deg - a.odometry.heading_deg, 360.0);
+    if (std::abs(turn_deg) >= settings.maxTurnFraction * hfov_deg) {
+      if (counted) counted->push_back({i, -1, turn_deg});
+      continue;
+    }
+    const int matches = source.matches(a.image, b.image);
+    if (counted) counted->push_back({i, matches, turn_deg});
     if (matches < settings.minMatches) {
       warnings.push_back({RouteWarning::Kind::FewMatches, i + 1,
                           tr("Waypoints %1 and %2 share only %3 feature matches (MVH needs %4 to "

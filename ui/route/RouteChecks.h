@@ -33,6 +33,11 @@ struct RouteCheckSettings {
   /// matched SIFT features"); the robot arrives at waypoint i seeing about image i, so fewer than
   /// that between the two references means its search for i + 1 will likely not succeed.
   int minMatches = homing::MvhParameters{}.search_min_matches;
+  /// Only images whose taught headings differ by less than this fraction of the camera's
+  /// horizontal field of view are compared. Across a wider turn (at a stop waypoint) the two
+  /// views do not overlap by design: the replay turns on the spot and searches for the next
+  /// image, which two reference images alone cannot predict.
+  double maxTurnFraction = 0.5;
 };
 
 /// What the checks computed, keyed by image content (imageContentHash()), so that checking again
@@ -47,14 +52,16 @@ struct RouteCheckMemo {
 vision::FeatureSet checkedFeatures(const cv::Mat& image, vision::FeatureType type,
                                    const RouteCheckSettings& settings, RouteCheckMemo& memo);
 
-/// The matches counted between consecutive waypoints (first: i, second: i + 1).
+/// What the checks found between consecutive waypoints i and i + 1.
 struct ConsecutiveMatches {
-  int waypoint = 0;  ///< i
-  int matches = 0;
+  int waypoint = 0;     ///< i
+  int matches = -1;     ///< -1: not compared, the taught turn between them is too wide
+  double turn_deg = 0;  ///< taught heading change from i to i + 1
 };
 
 /// Checks `route` for what will likely make its replay fail: no final waypoint, two consecutive
-/// images with fewer than settings.minMatches matches between them, missing camera intrinsics.
+/// images with fewer than settings.minMatches matches between them (pairs across a wide turn are
+/// not compared; see maxTurnFraction), missing camera intrinsics.
 /// A pure function of the route (the memo only saves work); an empty list means nothing found.
 /// `counted` (optional) receives the match count of every consecutive pair.
 std::vector<RouteWarning> checkRoute(const route::Route& route,
