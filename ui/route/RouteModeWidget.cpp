@@ -69,6 +69,8 @@ RouteModeWidget::RouteModeWidget(QWidget* parent) : QWidget(parent) {
   list_->addAction(separator);
   for (int i = 0; i < 3; ++i) {
     kindActions_[i] = new QAction(tr("Make %1").arg(waypointKindLabel(kKinds[i])), this);
+    kindActions_[i]->setObjectName(QStringLiteral("routeMake") +
+                                   route::waypointKindName(kKinds[i]));
     list_->addAction(kindActions_[i]);
     const route::WaypointKind kind = kKinds[i];
     connect(kindActions_[i], &QAction::triggered, this, [this, kind] { setSelectedKind(kind); });

@@ -1,0 +1,193 @@
+// The Route mode's widget driven like an operator would, without clicking pixels: the Delete key,
+// a drag in the list, the context-menu kinds, the notes and name editors, the retake (disabled
+// with a reason until the robot gives a frame) all become one command each on the document; a
+// refused edit says why; the warnings panel shows the checks.
+#include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QTest>
+#include <QUndoStack>
+
+#include "tests/core/RouteTestSupport.h"
+#include "ui/route/RetakeSource.h"
+#include "ui/route/RouteDocument.h"
+#include "ui/route/RouteModeWidget.h"
+
+using namespace retrace;
+
+class TestRouteModeWidget : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void init();
+  void cleanup();
+  void listShowsTheDocument();
+  void deleteKeyDeletesTheSelectedWaypoint();
+  void dragInTheListIsOneMoveCommand();
+  void kindNotesAndNameEditsAreCommands();
+  void refusedEditSaysWhy();
+  void retakeIsDisabledWithAReasonUntilAFrameArrives();
+  void warningsPanelShowsTheChecks();
+
+ private:
+  template <class T>
+  T* child(const char* name) {
+    T* found = widget_->findChild<T*>(QLatin1String(name));
+    if (!found) qWarning("no child %s", name);
+    return found;
+  }
+  ui::RouteDocument* doc_ = nullptr;
+  ui::RouteModeWidget* widget_ = nullptr;
+  QListWidget* list_ = nullptr;
+};
+
+void TestRouteModeWidget::init() {
+  doc_ = new ui::RouteDocument;
+  doc_->reset(QStringLiteral("/nonexistent/widget.retrace"), test::syntheticRoute(5));
+  widget_ = new ui::RouteModeWidget;
+  widget_->setDocument(doc_);
+  widget_->resize(1000, 700);
+  widget_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(widget_));
+  list_ = child<QListWidget>("waypointList");
+  QVERIFY(list_);
+}
+
+void TestRouteModeWidget::cleanup() {
+  delete widget_;
+  delete doc_;
+}
+
+void TestRouteModeWidget::listShowsTheDocument() {
+  QCOMPARE(list_->count(), 5);
+  QVERIFY(list_->item(1)->text().contains(QStringLiteral("door on the left")));
+  QCOMPARE(child<QLineEdit>("routeName")->text(), QStringLiteral("synthetic"));
+  widget_->selectWaypoint(2);
+  QVERIFY(child<QLabel>("waypointDetails")->text().contains(QStringLiteral("Waypoint 3")));
+  QCOMPARE(child<QComboBox>("waypointKind")->currentIndex(), int(route::WaypointKind::Stop));
+}
+
+void TestRouteModeWidget::deleteKeyDeletesTheSelectedWaypoint() {
+  const route::Waypoint third = doc_->route().waypoints[2];
+  widget_->selectWaypoint(2);
+  list_->setFocus();
+  QTest::keyClick(list_, Qt::Key_Delete);
+  QCOMPARE(int(doc_->route().waypoints.size()), 4);
+  QCOMPARE(list_->count(), 4);
+  QCOMPARE(doc_->undoStack()->count(), 1);
+  QVERIFY(!(doc_->route().waypoints[2] == third));
+  doc_->undoStack()->undo();
+  QCOMPARE(list_->count(), 5);
+  QVERIFY(doc_->route().waypoints[2] == third);
+  QCOMPARE(widget_->selectedWaypoint(), 2);  // the undone waypoint is selected again
+}
+
+void TestRouteModeWidget::dragInTheListIsOneMoveCommand() {
+  const route::Route before = doc_->route();
+  // What a drop of item 0 below item 2 does to the list's model.
+  QVERIFY(list_->model()->moveRow(QModelIndex(), 0, QModelIndex(), 3));
+  QCoreApplication::processEvents();  // the list asks the document after the drop
+  QCOMPARE(doc_->undoStack()->count(), 1);
+  QCOMPARE(doc_->route().waypoints[2].image.data, before.waypoints[0].image.data);
+  QCOMPARE(widget_->selectedWaypoint(), 2);
+  doc_->undoStack()->undo();
+  QVERIFY(doc_->route() == before);
+  QVERIFY(list_->item(1)->text().contains(QStringLiteral("door on the left")));
+}
+
+void TestRouteModeWidget::kindNotesAndNameEditsAreCommands() {
+  widget_->selectWaypoint(1);
+  QAction* makeStop = widget_->findChild<QAction*>(QStringLiteral("routeMakestop"));
+  QVERIFY(makeStop && makeStop->isEnabled());
+  makeStop->trigger();
+  QCOMPARE(doc_->route().waypoints[1].kind, route::WaypointKind::Stop);
+
+  auto* notes = child<QLineEdit>("waypointNotes");
+  QCOMPARE(notes->text(), QStringLiteral("door on the left"));
+  notes->setFocus();
+  notes->selectAll();
+  QTest::keyClicks(notes, QStringLiteral("door on the right"));
+  QTest::keyClick(notes, Qt::Key_Return);
+  QCOMPARE(doc_->route().waypoints[1].notes, QStringLiteral("door on the right"));
+
+  auto* name = child<QLineEdit>("routeName");
+  name->setFocus();
+  name->selectAll();
+  QTest::keyClicks(name, QStringLiteral("hall B"));
+  QTest::keyClick(name, Qt::Key_Return);
+  QCOMPARE(doc_->route().name, QStringLiteral("hall B"));
+  QCOMPARE(doc_->undoStack()->count(), 3);
+  for (int i = 0; i < 3; ++i) doc_->undoStack()->undo();
+  QVERIFY(doc_->route() == test::syntheticRoute(5));
+  QCOMPARE(name->text(), QStringLiteral("synthetic"));
+  QCOMPARE(notes->text(), QStringLiteral("door on the left"));
+}
+
+void TestRouteModeWidget::refusedEditSaysWhy() {
+  QSignalSpy message(widget_, &ui::RouteModeWidget::message);
+  widget_->selectWaypoint(1);
+  widget_->setSelectedKind(route::WaypointKind::Final);
+  QCOMPARE(doc_->undoStack()->count(), 0);
+  QCOMPARE(message.count(), 1);
+  QVERIFY(child<QLabel>("routeEditProblem")->text().contains(QStringLiteral("final")));
+  QCOMPARE(child<QComboBox>("waypointKind")->currentIndex(),
+           int(route::WaypointKind::Intermediate));
+}
+
+void TestRouteModeWidget::retakeIsDisabledWithAReasonUntilAFrameArrives() {
+  ui::RetakeSource retake;
+  widget_->setRetakeSource(&retake);
+  QAction* insert = widget_->findChild<QAction*>(QStringLiteral("routeInsert"));
+  QVERIFY(insert);
+  QVERIFY(!insert->isEnabled());
+  QVERIFY(insert->toolTip().contains(QStringLiteral("Teach mode")));
+  const cv::Mat pixels = test::patternImage(64, 48, 77);
+  retake.setFrame(
+      QImage(pixels.data, pixels.cols, pixels.rows, int(pixels.step), QImage::Format_Grayscale8)
+          .copy());
+  QVERIFY(!insert->isEnabled());  // no pose yet
+  ui::RobotSnapshot snapshot;
+  snapshot.odometry = Pose2D{1.5, 2.5, -30.0};
+  retake.setSnapshot(snapshot);
+  QVERIFY(insert->isEnabled());
+  widget_->selectWaypoint(1);
+  insert->trigger();
+  QCOMPARE(int(doc_->route().waypoints.size()), 6);
+  const route::Waypoint& added = doc_->route().waypoints[2];  // after the selected one
+  QVERIFY(route::sameImage(added.image, pixels));
+  QCOMPARE(added.odometry, snapshot.odometry);
+  QCOMPARE(added.kind, route::WaypointKind::Intermediate);
+  QCOMPARE(widget_->selectedWaypoint(), 2);
+  // After the final waypoint nothing may follow: a retake there goes before it.
+  widget_->selectWaypoint(5);
+  insert->trigger();
+  QCOMPARE(int(doc_->route().waypoints.size()), 7);
+  QCOMPARE(doc_->route().waypoints.back().kind, route::WaypointKind::Final);
+  retake.clear(QStringLiteral("camera unplugged"));
+  QVERIFY(!insert->isEnabled());
+  QCOMPARE(insert->toolTip(), QStringLiteral("camera unplugged"));
+}
+
+void TestRouteModeWidget::warningsPanelShowsTheChecks() {
+  QVERIFY(doc_->setWaypointKind(4, route::WaypointKind::Stop));
+  widget_->runChecks();
+  auto* panel = child<QListWidget>("routeWarnings");
+  QVERIFY(!widget_->warnings().empty());
+  QCOMPARE(panel->count(), int(widget_->warnings().size()));
+  bool noFinal = false;
+  for (const auto& w : widget_->warnings()) {
+    noFinal |= w.kind == ui::RouteWarning::Kind::NoFinalWaypoint;
+  }
+  QVERIFY(noFinal);
+  doc_->undoStack()->undo();
+  QCoreApplication::processEvents();  // the checks run again after a change
+  for (const auto& w : widget_->warnings()) {
+    QVERIFY(w.kind != ui::RouteWarning::Kind::NoFinalWaypoint);
+  }
+}
+
+QTEST_MAIN(TestRouteModeWidget)
+#include "tst_route_mode_widget.moc"
