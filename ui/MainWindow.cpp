@@ -126,6 +126,9 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   });
   connect(document_, &RouteDocument::opened, this, &MainWindow::onRouteOpened);
   connect(document_, &RouteDocument::modifiedChanged, this, &QWidget::setWindowModified);
+  connect(document_, &RouteDocument::changed, this, [this] {
+    setWindowTitle(tr("Retrace – %1[*]").arg(document_->displayName()));
+  });
   connect(routeMode_, &RouteModeWidget::message, this, &MainWindow::showMessage);
   connect(replayMode_, &ReplayModeWidget::openRouteRequested, this, &MainWindow::openDialog);
   connect(replayMode_, &ReplayModeWidget::replayStarted, stallMeter_, &EventLoopStallMeter::start);
@@ -297,6 +300,7 @@ void MainWindow::onRouteOpened(const QString& path) {
     rig.world = route.world;
     applyRig(rig);
   }
+  replayRevision_ = -1;  // a new path, even when the route is the same (Save As)
   handRouteToReplay();
   QSettings s;
   QStringList recent = s.value(QStringLiteral("route/recent")).toStringList();
@@ -306,7 +310,6 @@ void MainWindow::onRouteOpened(const QString& path) {
   s.setValue(QStringLiteral("route/recent"), recent);
   s.setValue(QStringLiteral("route/last"), path);
   rebuildRecentMenu();
-  setWindowTitle(tr("Retrace – %1[*]").arg(document_->displayName()));
   emit routeOpened(path);
 }
 

@@ -2,19 +2,25 @@
 // a drag in the list, the context-menu kinds, the notes and name editors, the retake (disabled
 // with a reason until the robot gives a frame) all become one command each on the document; a
 // refused edit says why; the warnings panel shows the checks.
+#include <QAbstractButton>
 #include <QAction>
+#include <QApplication>
 #include <QComboBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QSignalSpy>
+#include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 
 #include "tests/core/RouteTestSupport.h"
 #include "ui/route/RetakeSource.h"
 #include "ui/route/RouteDocument.h"
 #include "ui/route/RouteModeWidget.h"
+#include "ui/route/RoutePrompts.h"
 
 using namespace retrace;
 
@@ -31,6 +37,9 @@ class TestRouteModeWidget : public QObject {
   void refusedEditSaysWhy();
   void retakeIsDisabledWithAReasonUntilAFrameArrives();
   void warningsPanelShowsTheChecks();
+  void unsavedChangesAskSaveDiscardOrCancel_data();
+  void unsavedChangesAskSaveDiscardOrCancel();
+  void replayWithWarningsAsksFirst();
 
  private:
   template <class T>
@@ -187,6 +196,61 @@ void TestRouteModeWidget::warningsPanelShowsTheChecks() {
   for (const auto& w : widget_->warnings()) {
     QVERIFY(w.kind != ui::RouteWarning::Kind::NoFinalWaypoint);
   }
+}
+
+namespace {
+/// Answers the next message box named `name` with `button`, once it is shown (from its own
+/// event loop); records whether one was shown.
+void answerNextBox(const QString& name, QMessageBox::StandardButton button, bool* shown) {
+  *shown = false;
+  QTimer::singleShot(0, [name, button, shown] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box || box->objectName() != name) return;
+    *shown = true;
+    box->button(button)->click();
+  });
+}
+}  // namespace
+
+void TestRouteModeWidget::unsavedChangesAskSaveDiscardOrCancel_data() {
+  QTest::addColumn<int>("button");
+  QTest::addColumn<bool>("goOn");
+  QTest::addColumn<bool>("modifiedAfter");
+  QTest::newRow("save") << int(QMessageBox::Save) << true << false;
+  QTest::newRow("discard") << int(QMessageBox::Discard) << true << true;
+  QTest::newRow("cancel") << int(QMessageBox::Cancel) << false << true;
+}
+
+void TestRouteModeWidget::unsavedChangesAskSaveDiscardOrCancel() {
+  QFETCH(int, button);
+  QFETCH(bool, goOn);
+  QFETCH(bool, modifiedAfter);
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("ask.retrace"));
+  doc_->reset(path, test::syntheticRoute(5));
+  bool shown = false;
+  answerNextBox(QStringLiteral("unsavedChangesBox"), QMessageBox::Cancel, &shown);
+  QVERIFY(ui::settleUnsavedChanges(widget_, *doc_));  // nothing to save: no question
+  QCoreApplication::processEvents();                  // the answer finds no box
+  QVERIFY(!shown);
+  QVERIFY(doc_->rename(QStringLiteral("changed")));
+  answerNextBox(QStringLiteral("unsavedChangesBox"), QMessageBox::StandardButton(button), &shown);
+  QCOMPARE(ui::settleUnsavedChanges(widget_, *doc_), goOn);
+  QVERIFY(shown);
+  QCOMPARE(doc_->isModified(), modifiedAfter);
+  QCOMPARE(QFileInfo::exists(path + QStringLiteral("/route.json")), !modifiedAfter);
+}
+
+void TestRouteModeWidget::replayWithWarningsAsksFirst() {
+  route::Route route = test::syntheticRoute(5);
+  route.waypoints.back().kind = route::WaypointKind::Stop;  // no final waypoint
+  bool shown = false;
+  answerNextBox(QStringLiteral("replayWarningsBox"), QMessageBox::Cancel, &shown);
+  QVERIFY(!ui::confirmReplayDespiteWarnings(widget_, route));
+  QVERIFY(shown);
+  answerNextBox(QStringLiteral("replayWarningsBox"), QMessageBox::Yes, &shown);
+  QVERIFY(ui::confirmReplayDespiteWarnings(widget_, route));
+  QVERIFY(shown);
 }
 
 QTEST_MAIN(TestRouteModeWidget)

@@ -47,6 +47,7 @@ RouteModeWidget::RouteModeWidget(QWidget* parent) : QWidget(parent) {
   name_->setObjectName(QStringLiteral("routeName"));
   name_->setPlaceholderText(tr("Route name"));
   name_->setEnabled(false);
+  name_->setMinimumWidth(260);
   header_ = new QLabel(tr("No route open. Teach one, or open one with File > Open."));
   header_->setObjectName(QStringLiteral("routeHeader"));
   auto* top = new QHBoxLayout;
