@@ -126,9 +126,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   });
   connect(document_, &RouteDocument::opened, this, &MainWindow::onRouteOpened);
   connect(document_, &RouteDocument::modifiedChanged, this, &QWidget::setWindowModified);
-  connect(document_, &RouteDocument::changed, this, [this] {
-    setWindowTitle(tr("Retrace – %1[*]").arg(document_->displayName()));
-  });
+  connect(document_, &RouteDocument::changed, this,
+          [this] { setWindowTitle(tr("Retrace – %1[*]").arg(document_->displayName())); });
   connect(routeMode_, &RouteModeWidget::message, this, &MainWindow::showMessage);
   connect(replayMode_, &ReplayModeWidget::openRouteRequested, this, &MainWindow::openDialog);
   connect(replayMode_, &ReplayModeWidget::replayStarted, stallMeter_, &EventLoopStallMeter::start);
