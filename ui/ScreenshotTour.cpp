@@ -9,6 +9,7 @@
 #include "ui/MainWindow.h"
 #include "ui/controllers/ReplayController.h"
 #include "ui/controllers/TeachController.h"
+#include "ui/route/RouteModeWidget.h"
 #include "ui/widgets/ImageView.h"
 #include "ui/widgets/ReplayModeWidget.h"
 #include "ui/widgets/SimMapView.h"
@@ -108,6 +109,7 @@ void ScreenshotTour::teach() {
 void ScreenshotTour::route() {
   window_->setMode(MainWindow::Mode::Route);
   QTimer::singleShot(300, this, [this] {
+    window_->routeMode()->waitForChecks();  // the warnings panel filled
     if (!save(window_, QStringLiteral("route.png"))) {
       emit done(false, tr("cannot save route.png"));
       return;

@@ -4,8 +4,11 @@
 // intrinsics) gives its warning, naming the waypoint, and only that one.
 #include <QTest>
 
+#include <QSignalSpy>
 #include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
+
+#include "ui/route/RouteCheckRunner.h"
 #include "ui/route/RouteChecks.h"
 
 using namespace retrace;
@@ -36,6 +39,7 @@ class TestRouteChecks : public QObject {
   void missingIntrinsicsWarn_data();
   void missingIntrinsicsWarn();
   void theMemoSavesWorkAcrossChecks();
+  void backgroundChecksKeepTheLatestRequest();
 
  private:
   route::Route good_;
@@ -161,6 +165,33 @@ void TestRouteChecks::theMemoSavesWorkAcrossChecks() {
   ui::checkRoute(r, {}, nullptr, &fresh);
   QCOMPARE(counted.size(), fresh.size());
   for (size_t i = 0; i < fresh.size(); ++i) QCOMPARE(counted[i].matches, fresh[i].matches);
+}
+
+void TestRouteChecks::backgroundChecksKeepTheLatestRequest() {
+  route::Route broken = good_;
+  broken.waypoints.back().kind = route::WaypointKind::Stop;
+  ui::RouteCheckRunner runner;
+  QSignalSpy checked(&runner, &ui::RouteCheckRunner::checked);
+  runner.request(good_, 1);
+  runner.request(good_, 2);   // waits for the first
+  runner.request(broken, 3);  // replaces the waiting one
+  QVERIFY(runner.isBusy());
+  runner.waitForIdle();
+  QVERIFY(!runner.isBusy());
+  // Revisions 1 and 3; 2 only if 1 was done before 2 was asked for (hundreds of ms of work).
+  const int results = int(checked.count());
+  QVERIFY2(results == 2 || results == 3, QByteArray::number(results));
+  QCOMPARE(runner.revision(), 3);
+  const auto expected = ui::checkRoute(broken);
+  QCOMPARE(runner.warnings().size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    QCOMPARE(runner.warnings()[i].kind, expected[i].kind);
+    QCOMPARE(runner.warnings()[i].message, expected[i].message);
+  }
+  // What the background checks extracted is there for the next one (and for drawing).
+  QVERIFY(runner.memo().features.size() >= 2);
+  QCoreApplication::processEvents();  // the watcher's late signal adds nothing
+  QCOMPARE(int(checked.count()), results);
 }
 
 QTEST_MAIN(TestRouteChecks)

@@ -192,7 +192,9 @@ void TestRouteModeWidget::warningsPanelShowsTheChecks() {
   }
   QVERIFY(noFinal);
   doc_->undoStack()->undo();
-  QCoreApplication::processEvents();  // the checks run again after a change
+  widget_->waitForChecks();  // the checks ran again, in the background, after the change
+  QCOMPARE(panel->count(), std::max(1, int(widget_->warnings().size())));
+  QVERIFY(!panel->item(0)->text().contains(QStringLiteral("Checking")));
   for (const auto& w : widget_->warnings()) {
     QVERIFY(w.kind != ui::RouteWarning::Kind::NoFinalWaypoint);
   }

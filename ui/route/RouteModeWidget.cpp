@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QElapsedTimer>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -15,7 +16,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "ui/ImageConversion.h"
+#include "ui/Logging.h"
 #include "ui/route/RetakeSource.h"
+#include "ui/route/RouteCheckRunner.h"
 #include "ui/route/RouteDocument.h"
 #include "ui/route/WaypointList.h"
 #include "ui/widgets/ImageView.h"
@@ -41,13 +44,15 @@ QImage withFeatures(const cv::Mat& image, const vision::FeatureSet& features) {
 }
 }  // namespace
 
-RouteModeWidget::RouteModeWidget(QWidget* parent) : QWidget(parent) {
+RouteModeWidget::RouteModeWidget(QWidget* parent)
+    : QWidget(parent), checks_(new RouteCheckRunner(this)) {
   setObjectName(QStringLiteral("routeMode"));
   name_ = new QLineEdit;
   name_->setObjectName(QStringLiteral("routeName"));
   name_->setPlaceholderText(tr("Route name"));
   name_->setEnabled(false);
   name_->setMinimumWidth(260);
+  name_->setFocusPolicy(Qt::ClickFocus);  // the list has the keyboard when the mode opens
   header_ = new QLabel(tr("No route open. Teach one, or open one with File > Open."));
   header_->setObjectName(QStringLiteral("routeHeader"));
   auto* top = new QHBoxLayout;
@@ -152,6 +157,7 @@ RouteModeWidget::RouteModeWidget(QWidget* parent) : QWidget(parent) {
     const int waypoint = item->data(Qt::UserRole).toInt();
     if (waypoint >= 0) selectWaypoint(waypoint);
   });
+  connect(checks_, &RouteCheckRunner::checked, this, &RouteModeWidget::showWarnings);
   updateActions();
 }
 
@@ -167,7 +173,7 @@ void RouteModeWidget::setDocument(RouteDocument* document) {
   document_ = document;
   if (document_) {
     connect(document_, &RouteDocument::changed, this, &RouteModeWidget::rebuild);
-    connect(document_, &RouteDocument::opened, this, [this] { memo_ = {}; });
+    connect(document_, &RouteDocument::opened, this, [this] { checks_->clearMemo(); });
   }
   rebuild(0);
 }
@@ -195,11 +201,11 @@ void RouteModeWidget::rebuild(int focus) {
   const route::Route& route = document_->route();
   name_->setEnabled(true);
   if (name_->text() != route.name) name_->setText(route.name);
-  header_->setText(tr("%1 waypoints (%2 stop), %3 m taught, %4")
+  header_->setText(tr("%1 waypoints (%2 stop), %3 m taught")
                        .arg(route.waypoints.size())
                        .arg(route.count(route::WaypointKind::Stop))
-                       .arg(route.taughtLength_m(), 0, 'f', 1)
-                       .arg(document_->path()));
+                       .arg(route.taughtLength_m(), 0, 'f', 1));
+  header_->setToolTip(document_->path());
   shownWaypoint_ = -1;  // the list's new selection shows it again
   list_->showRoute(route, focus < 0 ? std::max(0, list_->currentRow()) : focus);
   if (list_->currentRow() >= 0) showWaypoint(list_->currentRow());
@@ -219,8 +225,8 @@ void RouteModeWidget::showWaypoint(int index) {
   }
   const route::Waypoint& w = route->waypoints[size_t(index)];
   if (shownWaypoint_ != index || image_->image().isNull()) {
-    image_->setImage(
-        withFeatures(w.image, checkedFeatures(w.image, route->features, checkSettings_, memo_)));
+    image_->setImage(withFeatures(
+        w.image, checkedFeatures(w.image, route->features, checks_->settings(), checks_->memo())));
   }
   shownWaypoint_ = index;
   QString text = tr("Waypoint %1 (%2), taught at %3 s; odometry x %4 m, z %5 m, heading %6°.")
@@ -316,12 +322,19 @@ void RouteModeWidget::commitName() {
   report(ok, error);
 }
 
+const std::vector<RouteWarning>& RouteModeWidget::warnings() const { return checks_->warnings(); }
+
 void RouteModeWidget::scheduleChecks() {
   checksStale_ = true;
-  if (isVisible())
-    QTimer::singleShot(0, this, [this] {
-      if (checksStale_) runChecks();
-    });
+  if (!isVisible() || !document_ || !document_->isOpen()) return;
+  checksStale_ = false;
+  if (checks_->revision() != document_->revision()) {
+    checks_->request(document_->route(), document_->revision());
+    warningList_->clear();
+    auto* item = new QListWidgetItem(tr("Checking the route…"));
+    item->setData(Qt::UserRole, -1);
+    warningList_->addItem(item);
+  }
 }
 
 void RouteModeWidget::showEvent(QShowEvent* event) {
@@ -330,18 +343,25 @@ void RouteModeWidget::showEvent(QShowEvent* event) {
 }
 
 void RouteModeWidget::runChecks() {
-  checksStale_ = false;
-  warningList_->clear();
-  warnings_.clear();
   if (!document_ || !document_->isOpen()) return;
-  warnings_ = checkRoute(document_->route(), checkSettings_, &memo_);
-  for (const RouteWarning& w : warnings_) {
+  QElapsedTimer clock;
+  clock.start();
+  checks_->runNow(document_->route(), document_->revision());
+  qCDebug(lcUi) << "route checks:" << warnings().size() << "warnings in" << clock.elapsed() << "ms";
+}
+
+void RouteModeWidget::waitForChecks() { checks_->waitForIdle(); }
+
+void RouteModeWidget::showWarnings() {
+  warningList_->clear();
+  if (!document_ || !document_->isOpen()) return;
+  for (const RouteWarning& w : checks_->warnings()) {
     auto* item = new QListWidgetItem(w.message);
     item->setData(Qt::UserRole, w.waypoint);
     item->setForeground(QColor(0xb7, 0x1c, 0x1c));
     warningList_->addItem(item);
   }
-  if (warnings_.empty()) {
+  if (checks_->warnings().empty()) {
     auto* item = new QListWidgetItem(tr("No problems found."));
     item->setData(Qt::UserRole, -1);
     warningList_->addItem(item);

@@ -16,6 +16,7 @@ namespace retrace::ui {
 
 class ImageView;
 class RetakeSource;
+class RouteCheckRunner;
 class RouteDocument;
 class WaypointList;
 
@@ -40,9 +41,11 @@ class RouteModeWidget : public QWidget {
   int selectedWaypoint() const;
   void selectWaypoint(int index);
   /// The warnings of the last check.
-  const std::vector<RouteWarning>& warnings() const { return warnings_; }
-  /// Runs the route checks now (they also run after each change while the mode is shown).
+  const std::vector<RouteWarning>& warnings() const;
+  /// Runs the route checks now, on this thread. They also run in the background after each
+  /// change while the mode is shown; waitForChecks() waits for those.
   void runChecks();
+  void waitForChecks();
 
   void insertRetake();
   void deleteSelected();
@@ -62,15 +65,14 @@ class RouteModeWidget : public QWidget {
   void showWaypoint(int index);
   void updateActions();
   void scheduleChecks();
+  void showWarnings();
   void commitNotes();
   void commitName();
   void report(bool ok, const QString& error);
 
   RouteDocument* document_ = nullptr;
   RetakeSource* retake_ = nullptr;
-  RouteCheckSettings checkSettings_;
-  RouteCheckMemo memo_;
-  std::vector<RouteWarning> warnings_;
+  RouteCheckRunner* checks_;
   bool checksStale_ = true;
   int shownWaypoint_ = -1;
 
