@@ -12,7 +12,7 @@ RouteCheckRunner::RouteCheckRunner(QObject* parent) : QObject(parent) {
 
 void RouteCheckRunner::request(const route::Route& route, int revision) {
   onFinished();  // a finished job whose signal is still on its way: adopt it first
-  if (watcher_.isRunning()) {
+  if (!handled_) {
     queued_.emplace(route, revision);
     return;
   }

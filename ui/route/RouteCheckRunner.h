@@ -29,7 +29,8 @@ class RouteCheckRunner : public QObject {
   void runNow(const route::Route& route, int revision);
   /// Waits until no check runs or waits, delivering each result (tests; closing).
   void waitForIdle();
-  bool isBusy() const { return watcher_.isRunning() || queued_.has_value(); }
+  /// A check runs, or has ended without its result adopted yet, or waits.
+  bool isBusy() const { return !handled_ || queued_.has_value(); }
 
   const std::vector<RouteWarning>& warnings() const { return warnings_; }
   /// The document revision the warnings are of (-1: none yet).
