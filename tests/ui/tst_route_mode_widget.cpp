@@ -34,6 +34,7 @@ class TestRouteModeWidget : public QObject {
   void deleteKeyDeletesTheSelectedWaypoint();
   void dragInTheListIsOneMoveCommand();
   void kindNotesAndNameEditsAreCommands();
+  void typedNotesAreKeptBeforeTheNextEdit();
   void refusedEditSaysWhy();
   void retakeIsDisabledWithAReasonUntilAFrameArrives();
   void warningsPanelShowsTheChecks();
@@ -133,6 +134,18 @@ void TestRouteModeWidget::kindNotesAndNameEditsAreCommands() {
   QVERIFY(doc_->route() == test::syntheticRoute(5));
   QCOMPARE(name->text(), QStringLiteral("synthetic"));
   QCOMPARE(notes->text(), QStringLiteral("door on the left"));
+}
+
+void TestRouteModeWidget::typedNotesAreKeptBeforeTheNextEdit() {
+  widget_->selectWaypoint(1);
+  auto* notes = child<QLineEdit>("waypointNotes");
+  notes->setText(QStringLiteral("typed, not yet confirmed"));  // no Enter, focus elsewhere
+  QAction* down = widget_->findChild<QAction*>(QStringLiteral("routeMoveDown"));
+  QVERIFY(down && down->isEnabled());
+  down->trigger();
+  QCOMPARE(doc_->undoStack()->count(), 2);  // the notes, then the move
+  QCOMPARE(doc_->route().waypoints[2].notes, QStringLiteral("typed, not yet confirmed"));
+  QCOMPARE(widget_->selectedWaypoint(), 2);
 }
 
 void TestRouteModeWidget::refusedEditSaysWhy() {

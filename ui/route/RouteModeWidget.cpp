@@ -272,6 +272,7 @@ void RouteModeWidget::report(bool ok, const QString& error) {
 }
 
 void RouteModeWidget::insertRetake() {
+  commitNotes();  // typed notes are kept before another edit changes the selection
   if (!document_ || !document_->isOpen()) return;
   QString error;
   if (!retake_) return report(false, tr("No robot to retake the image with."));
@@ -286,12 +287,14 @@ void RouteModeWidget::insertRetake() {
 }
 
 void RouteModeWidget::deleteSelected() {
+  commitNotes();  // typed notes are kept before another edit changes the selection
   if (!document_) return;
   QString error;
   report(document_->deleteWaypoint(selectedWaypoint(), &error), error);
 }
 
 void RouteModeWidget::moveSelected(int by) {
+  commitNotes();  // typed notes are kept before another edit changes the selection
   if (!document_) return;
   QString error;
   const int from = selectedWaypoint();
@@ -299,6 +302,7 @@ void RouteModeWidget::moveSelected(int by) {
 }
 
 void RouteModeWidget::setSelectedKind(route::WaypointKind kind) {
+  commitNotes();  // typed notes are kept before another edit changes the selection
   if (!document_) return;
   QString error;
   const bool ok = document_->setWaypointKind(selectedWaypoint(), kind, &error);
