@@ -57,6 +57,14 @@ class FeatureSource {
 };
 }  // namespace
 
+std::optional<vision::FeatureSet> memoizedFeatures(const cv::Mat& image, vision::FeatureType type,
+                                                   const RouteCheckMemo& memo) {
+  const QByteArray key = QByteArray::number(int(type)) + ':' + route::imageContentHash(image);
+  const auto found = memo.features.constFind(key);
+  if (found == memo.features.cend()) return std::nullopt;
+  return *found;
+}
+
 vision::FeatureSet checkedFeatures(const cv::Mat& image, vision::FeatureType type,
                                    const RouteCheckSettings& settings, RouteCheckMemo& memo) {
   FeatureSource source(settings, type, &memo);

@@ -3,6 +3,7 @@
 #include <QByteArray>
 #include <QHash>
 #include <QString>
+#include <optional>
 #include <vector>
 
 #include "core/homing/MvhParameters.h"
@@ -51,6 +52,11 @@ struct RouteCheckMemo {
 /// from the memo when it has them; added to it otherwise. The Route mode draws these.
 vision::FeatureSet checkedFeatures(const cv::Mat& image, vision::FeatureType type,
                                    const RouteCheckSettings& settings, RouteCheckMemo& memo);
+
+/// The features of `image` when the memo has them already; nothing otherwise (nothing is
+/// extracted, so that the GUI thread can ask without stalling).
+std::optional<vision::FeatureSet> memoizedFeatures(const cv::Mat& image, vision::FeatureType type,
+                                                   const RouteCheckMemo& memo);
 
 /// What the checks found between consecutive waypoints i and i + 1.
 struct ConsecutiveMatches {

@@ -224,9 +224,16 @@ void RouteModeWidget::showWaypoint(int index) {
     return;
   }
   const route::Waypoint& w = route->waypoints[size_t(index)];
-  if (shownWaypoint_ != index || image_->image().isNull()) {
-    image_->setImage(withFeatures(
-        w.image, checkedFeatures(w.image, route->features, checks_->settings(), checks_->memo())));
+  if (shownWaypoint_ != index || image_->image().isNull() || featuresPending_) {
+    // While a check runs it extracts these features anyway: the image goes up plain now and is
+    // drawn again with its features when the check ends, rather than extracting them here, on
+    // the GUI thread (SIFT on a large image stalled the window by ~100 ms).
+    auto features = memoizedFeatures(w.image, route->features, checks_->memo());
+    featuresPending_ = !features && checks_->isBusy();
+    if (!features && !featuresPending_) {
+      features = checkedFeatures(w.image, route->features, checks_->settings(), checks_->memo());
+    }
+    image_->setImage(features ? withFeatures(w.image, *features) : matToQImage(w.image));
   }
   shownWaypoint_ = index;
   QString text = tr("Waypoint %1 (%2), taught at %3 s; odometry x %4 m, z %5 m, heading %6°.")
@@ -357,6 +364,7 @@ void RouteModeWidget::runChecks() {
 void RouteModeWidget::waitForChecks() { checks_->waitForIdle(); }
 
 void RouteModeWidget::showWarnings() {
+  if (featuresPending_ && shownWaypoint_ >= 0) showWaypoint(shownWaypoint_);
   warningList_->clear();
   if (!document_ || !document_->isOpen()) return;
   for (const RouteWarning& w : checks_->warnings()) {

@@ -75,6 +75,7 @@ class RouteModeWidget : public QWidget {
   RouteCheckRunner* checks_;
   bool checksStale_ = true;
   int shownWaypoint_ = -1;
+  bool featuresPending_ = false;  ///< the shown image waits for the running check's features
 
   QLineEdit* name_;
   QLabel* header_;
