@@ -47,44 +47,52 @@ Pose2D defaultReplayStart(const World& world, const route::Route& route) {
   return {};
 }
 
-homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
-                                  const SimReplaySettings& settings, const TelemetrySink& sink) {
-  homing::ReplayReport report;
-  report.world = world.sourcePath;
+SimReplaySetUp setUpSimReplay(Simulation& sim, const route::Route& route, const QString& methodName,
+                              const homing::ReplayMethodSettings& settings,
+                              const std::optional<Pose2D>& start, double timeout_s) {
+  SimReplaySetUp s;
+  homing::ReplayReport& report = s.report;
+  report.world = sim.world().sourcePath;
   report.route = route.name;
+  report.method = methodName;
   for (size_t i = 0; i < route.waypoints.size(); ++i) {
     homing::WaypointResult w;
     w.index = int(i);
     w.kind = route::waypointKindName(route.waypoints[i].kind);
     report.waypoints.push_back(w);
   }
+  s.timeout_s = timeout_s > 0
+                    ? timeout_s
+                    : 120.0 + 60.0 * double(route.waypoints.size()) + 20.0 * route.taughtLength_m();
+  s.start = start.value_or(defaultReplayStart(sim.world(), route));
+  QString cameraError;
+  s.camera = sim.startAt(s.start, &cameraError);
+  if (!s.camera) {
+    report.failure = SimReplay::tr("the camera did not open: %1").arg(cameraError);
+    return s;
+  }
+  QString methodError;
+  s.method = homing::makeReplayMethod(methodName, route, settings, &methodError);
+  if (!s.method) report.failure = methodError;
+  return s;
+}
 
+homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
+                                  const SimReplaySettings& settings, const TelemetrySink& sink) {
   SimRobotSettings robotSettings;
   robotSettings.odometry_seed = settings.seed;
   Simulation sim(world, robotSettings);
   SimRobot& robot = sim.robot();
-  const Pose2D start = settings.start.value_or(defaultReplayStart(world, route));
-  QString cameraError;
-  hw::Camera* mounted = sim.startAt(start, &cameraError);
-  if (!mounted) {
-    report.failure = SimReplay::tr("the camera did not open: %1").arg(cameraError);
-    return report;
-  }
-  hw::Camera& camera = *mounted;
-  QString methodError;
-  const std::unique_ptr<homing::ReplayMethod> method =
-      homing::makeReplayMethod(settings.method, route, settings, &methodError);
-  report.method = settings.method;
-  if (!method) {
-    report.failure = methodError;
-    return report;
-  }
+  SimReplaySetUp setUp =
+      setUpSimReplay(sim, route, settings.method, settings, settings.start, settings.timeout_s);
+  homing::ReplayReport& report = setUp.report;
+  if (!setUp.method) return report;
+  hw::Camera& camera = *setUp.camera;
+  const std::unique_ptr<homing::ReplayMethod>& method = setUp.method;
 
   const double period = settings.timing.control_period_s;
   const double latency = std::min(settings.timing.processing_latency_s, period);
-  const double timeout_s = settings.timeout_s > 0 ? settings.timeout_s
-                                                  : 120.0 + 60.0 * double(route.waypoints.size()) +
-                                                        20.0 * route.taughtLength_m();
+  const double timeout_s = setUp.timeout_s;
 
   int measurePending = -1;  // waypoint whose error is measured once the robot is at rest
   bool finished = false;

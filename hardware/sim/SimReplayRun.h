@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 
 #include "core/Pose.h"
@@ -17,6 +18,9 @@ struct Route;
 }
 namespace retrace::dataset {
 class DatasetRecorder;
+}
+namespace retrace::hw {
+class Camera;
 }
 
 namespace retrace::sim {
@@ -38,6 +42,27 @@ using TelemetrySink = std::function<void(const homing::TelemetryRow&)>;
 /// Where a replay of `route` starts by default: the teaching start stored in the route, else the
 /// world's route start, else the first waypoint's taught pose.
 Pose2D defaultReplayStart(const World& world, const route::Route& route);
+
+class Simulation;
+
+/// A simulated replay, set up: the report's skeleton (world, route, method, one result per
+/// waypoint), the camera mounted on the robot at its start, and the method built. `method` is
+/// null, with report.failure saying why, when the camera did not open or the method refused the
+/// route.
+struct SimReplaySetUp {
+  homing::ReplayReport report;
+  hw::Camera* camera = nullptr;
+  std::unique_ptr<homing::ReplayMethod> method;
+  Pose2D start;
+  double timeout_s = 0.0;  ///< the given one, else from the route's length
+};
+
+/// What every simulated replay does first (runSimReplay and the application's replay worker):
+/// puts the robot at `start` (default: defaultReplayStart()) with Simulation::startAt and builds
+/// the method `methodName` for `route` from `settings`.
+SimReplaySetUp setUpSimReplay(Simulation& sim, const route::Route& route, const QString& methodName,
+                              const homing::ReplayMethodSettings& settings,
+                              const std::optional<Pose2D>& start, double timeout_s = 0.0);
 
 /// Replays `route` in `world` by `settings.method` in simulated time; every step goes to `sink`.
 /// The report's errors are measured by ground truth in each waypoint's taught frame, with the robot

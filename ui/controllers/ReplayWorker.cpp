@@ -6,7 +6,9 @@
 #include <QSaveFile>
 #include <cmath>
 
+#include "core/homing/CachedReferences.h"
 #include "core/homing/TelemetryCsv.h"
+#include "core/vision/FeatureExtractor.h"
 #include "core/vision/MatchDrawing.h"
 #include "core/vision/MotionEstimator.h"
 #include "hardware/Robot.h"
@@ -19,19 +21,46 @@
 
 namespace retrace::ui {
 
-QStringList replayMethods() { return {QStringLiteral("mvh"), QStringLiteral("mvh-disp")}; }
+QStringList replayMethods() { return homing::replayMethodNames(); }
 
-bool homingSettingsFor(const QString& method, double max_speed_mps,
-                       homing::HomingEngineSettings* settings) {
-  homing::HomingEngineSettings s;
-  s.mvh.max_speed_mps = max_speed_mps;
-  if (method == QLatin1String("mvh-disp")) {
-    s.mvh.arrival_signal = homing::ArrivalSignal::MeanAbsDuv;
-  } else if (method != QLatin1String("mvh")) {
-    return false;
+QString replayRouteProblem(const QString& method, const route::Route& route,
+                           const QString& routeName) {
+  if (!replayMethods().contains(method)) {
+    return QCoreApplication::translate("ReplayWorker", "unknown replay method '%1'").arg(method);
   }
-  *settings = s;
-  return true;
+  if (route.waypoints.empty()) {
+    return QCoreApplication::translate("ReplayWorker", "The route %1 has no waypoints.")
+        .arg(routeName);
+  }
+  const bool qvnRoute = route.teaching.value("method").toString() == QLatin1String("qvn");
+  if (homing::replayMethodNeedsQvnRoute(method)) {
+    if (!qvnRoute || !route.teaching.contains("qvn_segments")) {
+      return QCoreApplication::translate(
+                 "ReplayWorker",
+                 "The route %1 has no QVN milestones, which %2 needs. Teach a route for QVN with "
+                 "'retrace teach --method qvn', or choose mvh, mvh-disp or evh.")
+          .arg(routeName, method);
+    }
+  } else if (qvnRoute) {
+    return QCoreApplication::translate(
+               "ReplayWorker",
+               "The route %1 was taught for QVN (milestones, no waypoints to home to), which %2 "
+               "cannot replay. Choose qvn, or teach a route in Teach mode or with 'retrace teach'.")
+        .arg(routeName, method);
+  }
+  return {};
+}
+
+TelemetryFields telemetryFieldsOf(const QString& method) {
+  TelemetryFields f;
+  if (method == QLatin1String("qvn")) {
+    f.inliers = false;
+    f.phi = false;
+    f.arrivalThreshold = false;
+  } else if (method == QLatin1String("evh")) {
+    f.arrivalThreshold = false;  // EVH arrives on mean |Δu,Δv|, not on mean |Δv|
+  }
+  return f;
 }
 
 ReplayWorker::ReplayWorker(RigSettings settings, route::Route route, ReplayOptions options,
@@ -43,23 +72,39 @@ ReplayWorker::ReplayWorker(RigSettings settings, route::Route route, ReplayOptio
 ReplayWorker::~ReplayWorker() = default;
 
 bool ReplayWorker::setUp(QString* error) {
-  homing::HomingEngineSettings engineSettings;
-  if (!homingSettingsFor(options_.method, options_.max_speed_mps, &engineSettings)) {
-    *error = tr("unknown replay method '%1'").arg(options_.method);
+  const QString problem = replayRouteProblem(options_.method, route_, route_.name);
+  if (!problem.isEmpty()) {
+    *error = problem;
     return false;
   }
-  if (route_.waypoints.empty()) {
-    *error = tr("the route has no waypoints");
+  homing::ReplayMethodSettings settings;
+  settings.speed_mps = options_.max_speed_mps;
+  vision::FeatureExtractorParams features = settings.engine.vision.features;
+  if (!options_.routeFolder.isEmpty()) {
+    references_ = homing::cachedReferences(options_.routeFolder, route_, features);
+  } else {
+    features.type = route_.features;
+    vision::FeatureExtractor extractor(features);
+    for (const route::Waypoint& w : route_.waypoints) {
+      references_.push_back(vision::ReferenceFeatures::fromImage(w.image, extractor));
+    }
+  }
+  if (!homing::replayMethodNeedsQvnRoute(options_.method) && options_.method != "evh") {
+    settings.references = references_;  // MVH's: extracted once, shared with the pictures
+  }
+  sim::SimReplaySetUp s =
+      sim::setUpSimReplay(rig().simulation(), route_, options_.method, settings, options_.start);
+  if (!s.method) {
+    *error = s.report.failure;
     return false;
   }
-  engine_ = std::make_unique<homing::HomingEngine>(route_, engineSettings);
-  vision::MotionEstimatorSettings vision = engineSettings.vision;
+  method_ = std::move(s.method);
+  report_ = std::move(s.report);
+  timeout_s_ = s.timeout_s;
+  last_ = s.start;
+  vision::MotionEstimatorSettings vision = settings.engine.vision;
   vision.features.type = route_.features;
   drawEstimator_ = std::make_unique<vision::MotionEstimator>(route_.camera, vision);
-  const Pose2D start =
-      options_.start.value_or(sim::defaultReplayStart(rig().simulation().world(), route_));
-  rig().placeRobot(start);
-  last_ = start;
   return true;
 }
 
@@ -71,16 +116,6 @@ void ReplayWorker::setState(RunState state) {
 
 void ReplayWorker::start() {
   if (!hasRig() || state_ != RunState::Idle) return;
-  report_ = {};
-  report_.method = options_.method;
-  report_.world = rig().simulation().world().sourcePath;
-  report_.route = route_.name;
-  for (size_t i = 0; i < route_.waypoints.size(); ++i) {
-    homing::WaypointResult w;
-    w.index = int(i);
-    w.kind = route::waypointKindName(route_.waypoints[i].kind);
-    report_.waypoints.push_back(w);
-  }
   if (!options_.outputFolder.isEmpty()) {
     QString error;
     csv_ = std::make_unique<homing::TelemetryCsvWriter>();
@@ -92,7 +127,6 @@ void ReplayWorker::start() {
     }
   }
   start_s_ = rig().time_s();
-  timeout_s_ = 120.0 + 60.0 * double(route_.waypoints.size()) + 20.0 * route_.taughtLength_m();
   setState(RunState::Running);
   resumeStepping();
 }
@@ -118,7 +152,7 @@ void ReplayWorker::resume() {
 
 void ReplayWorker::stop() {
   if (state_ == RunState::Idle || state_ == RunState::Finished || !hasRig()) return;
-  engine_->stop();
+  method_->stop();
   complete(tr("stopped by the operator"));
 }
 
@@ -168,8 +202,8 @@ void ReplayWorker::controlStep() {
     return;
   }
 
-  const int target = engine_->target();
-  const homing::HomingStep step = engine_->step(frame->image, t);
+  const int target = method_->target();
+  const homing::ReplayMethodStep step = method_->step(frame->image, t);
   homing::TelemetryRow row;
   row.record = step.record;
   row.groundTruth = r.simRobot().groundTruth();
@@ -204,13 +238,13 @@ void ReplayWorker::controlStep() {
   if (r.robot().status().fault == hw::RobotFault::Collision) {
     complete(tr("collision: %1").arg(r.robot().status().faultMessage));
   } else if (r.time_s() - start_s_ > timeout_s_) {
-    complete(tr("timed out after %1 s at waypoint %2").arg(timeout_s_).arg(engine_->target() + 1));
+    complete(tr("timed out after %1 s at waypoint %2").arg(timeout_s_).arg(method_->target() + 1));
   }
 }
 
 void ReplayWorker::emitMatchPicture(const cv::Mat& frame, int target) {
-  if (target < 0 || target >= engine_->waypointCount()) return;
-  const vision::ReferenceFeatures& reference = engine_->reference(target);
+  if (target < 0 || target >= int(references_.size())) return;
+  const vision::ReferenceFeatures& reference = references_[size_t(target)];
   const vision::FeatureSet current = drawEstimator_->extract(frame);
   const vision::MotionResult m = drawEstimator_->estimate(current, frame.size(), reference);
   std::vector<cv::Point2f> a, b;

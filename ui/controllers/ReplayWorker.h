@@ -6,8 +6,10 @@
 #include <optional>
 
 #include "core/Pose.h"
-#include "core/homing/HomingEngine.h"
+#include "core/homing/ReplayMethod.h"
+#include "core/homing/ReplayReport.h"
 #include "core/route/Route.h"
+#include "core/vision/ReferenceFeatures.h"
 #include "ui/controllers/RigWorker.h"
 
 namespace retrace::homing {
@@ -22,23 +24,36 @@ namespace retrace::ui {
 /// How a replay runs.
 struct ReplayOptions {
   QString method = QStringLiteral("mvh");  ///< a name replayMethods() lists
-  double max_speed_mps = 0.5;
+  double max_speed_mps = 0.5;              ///< MVH's and EVH's maximal speed, QVN's fixed speed
+  /// The route's folder on disk: its feature cache gives the reference features (written back
+  /// where missing). Empty: the features are extracted from the route's images.
+  QString routeFolder;
   /// Where telemetry.csv and report.json go; empty: nowhere.
   QString outputFolder;
   std::optional<Pose2D> start;  ///< default: where the route was taught from
   int drawEvery = 3;            ///< a match picture every this many steps (0: none)
 };
 
-/// The replay methods the application knows, default first.
+/// The replay methods the application knows (homing::replayMethodNames()), default first.
 QStringList replayMethods();
-/// The homing settings of a method; false for an unknown name.
-bool homingSettingsFor(const QString& method, double max_speed_mps,
-                       homing::HomingEngineSettings* settings);
+/// Why `route` (called `routeName` in the message) cannot be replayed by `method`, translated and
+/// saying how to make a route that suits it; empty when it can.
+QString replayRouteProblem(const QString& method, const route::Route& route,
+                           const QString& routeName);
 
-/// Replays a route by visual homing on the worker thread: per step it grabs a frame, runs the
-/// HomingEngine, commands the robot, and emits the telemetry (a value type). Pause commands zero
-/// at once and keeps the target; the emergency stop stops the robot at once. Every replay writes
-/// telemetry.csv and report.json to ReplayOptions::outputFolder.
+/// Which telemetry fields a method fills; the plots leave the others empty.
+struct TelemetryFields {
+  bool inliers = true;           ///< geometric inliers (QVN tracks features, it has no inliers)
+  bool phi = true;               ///< a heading of motion φ (QVN has none)
+  bool arrivalThreshold = true;  ///< arrival at a local minimum of mean |Δv| below a threshold
+};
+TelemetryFields telemetryFieldsOf(const QString& method);
+
+/// Replays a route on the worker thread by any homing::ReplayMethod (MVH, mvh-disp, EVH, QVN):
+/// per step it grabs a frame, runs the method, commands the robot, and emits the telemetry (a
+/// value type). Pause commands zero at once and keeps the target; the emergency stop stops the
+/// robot at once. Every replay writes telemetry.csv and report.json to
+/// ReplayOptions::outputFolder. The set-up is sim::setUpSimReplay(), as in the headless replay.
 class ReplayWorker : public RigWorker {
   Q_OBJECT
 
@@ -75,7 +90,8 @@ class ReplayWorker : public RigWorker {
 
   route::Route route_;
   ReplayOptions options_;
-  std::unique_ptr<homing::HomingEngine> engine_;
+  std::unique_ptr<homing::ReplayMethod> method_;
+  std::vector<vision::ReferenceFeatures> references_;  ///< for the match pictures
   std::unique_ptr<vision::MotionEstimator> drawEstimator_;
   std::unique_ptr<homing::TelemetryCsvWriter> csv_;
   homing::ReplayReport report_;

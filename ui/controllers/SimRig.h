@@ -39,6 +39,7 @@ class SimRig {
   bool simulated() const { return sim_ != nullptr; }
   /// The simulation and its robot (simulated() only).
   const sim::Simulation& simulation() const { return *sim_; }
+  sim::Simulation& simulation() { return *sim_; }
   sim::SimRobot& simRobot();
   /// The robot's true pose where it is known (the simulator).
   std::optional<Pose2D> groundTruth() const;

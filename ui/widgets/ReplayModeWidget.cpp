@@ -12,6 +12,7 @@
 #include <QSplitter>
 #include <QVBoxLayout>
 
+#include "core/homing/ReplayMethod.h"
 #include "core/homing/TelemetryCsv.h"
 #include "hardware/sim/WorldLoader.h"
 #include "ui/controllers/ReplayController.h"
@@ -30,7 +31,12 @@ ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent
   openButton_ = new QPushButton(tr("Open route…"));
   methodBox_ = new QComboBox;
   methodBox_->setObjectName(QStringLiteral("replayMethod"));
-  methodBox_->addItems(replayMethods());
+  for (const QString& name : replayMethods()) {
+    methodBox_->addItem(name, name);
+    methodBox_->setItemData(methodBox_->count() - 1, homing::replayMethodDescription(name),
+                            Qt::ToolTipRole);
+  }
+  methodBox_->setCurrentIndex(0);  // mvh
   speedBox_ = new QDoubleSpinBox;
   speedBox_->setObjectName(QStringLiteral("replayMaxSpeed"));
   speedBox_->setRange(0.05, 1.0);
@@ -133,7 +139,14 @@ void ReplayModeWidget::setRoute(const QString& path, const route::Route& route) 
 
 double ReplayModeWidget::maxSpeed_mps() const { return speedBox_->value(); }
 void ReplayModeWidget::setMaxSpeed_mps(double v) { speedBox_->setValue(v); }
-QString ReplayModeWidget::method() const { return methodBox_->currentText(); }
+QString ReplayModeWidget::method() const { return methodBox_->currentData().toString(); }
+
+bool ReplayModeWidget::setMethod(const QString& name) {
+  const int i = methodBox_->findData(name);
+  if (i < 0) return false;
+  methodBox_->setCurrentIndex(i);
+  return true;
+}
 
 void ReplayModeWidget::setNotice(const QString& text, bool good) {
   notice_->setText(text);
@@ -154,12 +167,22 @@ QString ReplayModeWidget::outputFolderFor(const QString& routePath) {
 
 void ReplayModeWidget::startReplay() {
   if (!hasRoute() || state_ == RunState::Running) return;
+  const QString problem = replayRouteProblem(method(), route_, QFileInfo(routePath_).fileName());
+  if (!problem.isEmpty()) {
+    stateLabel_->setText(tr("Cannot start"));
+    setNotice(tr("Cannot replay: %1").arg(problem), false);
+    return;
+  }
   ReplayOptions options;
   options.method = method();
+  runningMethod_ = options.method;
   options.max_speed_mps = maxSpeed_mps();
+  options.routeFolder = routePath_;
   options.outputFolder = outputFolderFor(routePath_);
   controller_->load(rig_, route_, options);
   controller_->start();
+  const TelemetryFields fields = telemetryFieldsOf(options.method);
+  plots_->setShownFields(fields.inliers, fields.phi, fields.arrivalThreshold);
   plots_->clear();
   map_->clearTrail();
   map_->setRoute(route_);
@@ -185,6 +208,13 @@ void ReplayModeWidget::stopReplay() { controller_->stop(); }
 QString ReplayModeWidget::stateText(const homing::TelemetryRow& row) const {
   const int n = int(route_.waypoints.size());
   const int w = row.record.waypoint + 1;
+  if (homing::replayMethodNeedsQvnRoute(runningMethod_)) {
+    // QVN follows milestones along funnel lanes: no search, approach or alignment states.
+    if (row.record.state == homing::HomingState::Finished) return tr("Arrived: route finished");
+    if (row.record.state == homing::HomingState::Lost) return tr("Lost at milestone %1").arg(w);
+    if (row.record.state == homing::HomingState::Stopped) return tr("Stopped");
+    return tr("Following the funnel lane to milestone %1 of %2").arg(w).arg(n);
+  }
   if (row.record.arrived) return tr("Arrived at waypoint %1 of %2").arg(w).arg(n);
   switch (row.record.state) {
     case homing::HomingState::Search:

@@ -25,10 +25,10 @@ class ReplayController;
 class SimMapView;
 class TelemetryPlots;
 
-/// The Replay mode: route, method and maximum speed; Start, Pause, Resume, Stop; the state in
-/// words and the progress along the route; live plots, the camera beside the target reference,
-/// the top-down map; a notice with the summary when the replay ends. Every replay writes
-/// telemetry.csv and report.json into NAME.replays/TIME/ beside the route.
+/// The Replay mode: route, method (mvh, mvh-disp, evh, qvn) and maximum speed; Start, Pause,
+/// Resume, Stop; the state in words and the progress along the route; live plots, the camera beside
+/// the target reference, the top-down map; a notice with the summary when the replay ends. Every
+/// replay writes telemetry.csv and report.json into NAME.replays/TIME/ beside the route.
 class ReplayModeWidget : public QWidget {
   Q_OBJECT
 
@@ -42,6 +42,8 @@ class ReplayModeWidget : public QWidget {
   double maxSpeed_mps() const;
   void setMaxSpeed_mps(double v);
   QString method() const;
+  /// Chooses a method of replayMethods(); false for an unknown name.
+  bool setMethod(const QString& name);
   /// Shows a notice above the plots (empty: none).
   void setNotice(const QString& text, bool good = true);
   TelemetryPlots* plots() const { return plots_; }
@@ -83,6 +85,7 @@ class ReplayModeWidget : public QWidget {
   ImageView* camera_;
   SimMapView* map_;
   RunState state_ = RunState::Idle;
+  QString runningMethod_;
   QElapsedTimer rateClock_;
   int rateSteps_ = 0;
   int reached_ = 0;

@@ -102,26 +102,33 @@ void TelemetryPlots::setWindow(double window_s) {
   dirty_ = true;
 }
 
+void TelemetryPlots::setShownFields(bool inliers, bool phi, bool arrivalThreshold) {
+  showInliers_ = inliers;
+  showPhi_ = phi;
+  showThreshold_ = arrivalThreshold;
+  dirty_ = true;
+}
+
 void TelemetryPlots::refresh() {
   dirty_ = false;
   const double tEnd = samples_.empty() ? window_s_ : std::max(window_s_, samples_.back().t_s);
   const double tStart = tEnd - window_s_;
   QList<QPointF> matches, inliers, dv, phi, speed, turn, arrivals;
-  double maxCount = 10, maxDv = threshold_px_ * 2, maxMotion = 10;
+  double maxCount = 10, maxDv = showThreshold_ ? threshold_px_ * 2 : 10.0, maxMotion = 10;
   for (std::size_t i = 0; i < samples_.size(); ++i) {
     const homing::TelemetryRecord& r = samples_.at(i);
     if (r.t_s < tStart) continue;
     matches << QPointF(r.t_s, r.matches);
-    inliers << QPointF(r.t_s, r.inliers);
+    if (showInliers_) inliers << QPointF(r.t_s, r.inliers);
     dv << QPointF(r.t_s, r.mean_dv_px);
-    phi << QPointF(r.t_s, r.phi_deg);
+    if (showPhi_) phi << QPointF(r.t_s, r.phi_deg);
     speed << QPointF(r.t_s, r.v_mps * 100.0);
     turn << QPointF(r.t_s, r.w_dps);
     if (r.arrived) arrivals << QPointF(r.t_s, r.mean_dv_px);
     maxCount = std::max(maxCount, double(r.matches));
     maxDv = std::max(maxDv, r.mean_dv_px);
-    maxMotion =
-        std::max({maxMotion, std::abs(r.phi_deg), std::abs(r.v_mps * 100.0), std::abs(r.w_dps)});
+    maxMotion = std::max({maxMotion, showPhi_ ? std::abs(r.phi_deg) : 0.0,
+                          std::abs(r.v_mps * 100.0), std::abs(r.w_dps)});
   }
   matchSeries_->replace(matches);
   inlierSeries_->replace(inliers);
@@ -130,7 +137,11 @@ void TelemetryPlots::refresh() {
   speedSeries_->replace(speed);
   turnSeries_->replace(turn);
   arrivalSeries_->replace(arrivals);
-  thresholdSeries_->replace({QPointF(tStart, threshold_px_), QPointF(tEnd, threshold_px_)});
+  if (showThreshold_) {
+    thresholdSeries_->replace({QPointF(tStart, threshold_px_), QPointF(tEnd, threshold_px_)});
+  } else {
+    thresholdSeries_->clear();
+  }
   for (Chart* c : {&matches_, &dv_, &motion_}) c->x->setRange(tStart, tEnd);
   matches_.y->setRange(0, std::ceil(maxCount * 1.1));
   dv_.y->setRange(0, std::min(60.0, maxDv * 1.1));

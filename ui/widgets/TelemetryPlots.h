@@ -29,6 +29,8 @@ class TelemetryPlots : public QWidget {
   void clear();
   void setArrivalThreshold(double threshold_px);
   void setWindow(double window_s);
+  /// Which series the replay method fills; the others stay empty (not drawn as zero).
+  void setShownFields(bool inliers, bool phi, bool arrivalThreshold);
   std::size_t sampleCount() const { return samples_.size(); }
   std::size_t capacity() const { return samples_.capacity(); }
   /// Redraws now (otherwise at the next timer tick when anything changed).
@@ -48,6 +50,7 @@ class TelemetryPlots : public QWidget {
   double window_s_ = 60.0;
   double threshold_px_ = 4.0;
   bool dirty_ = false;
+  bool showInliers_ = true, showPhi_ = true, showThreshold_ = true;
   QTimer* timer_;
   Chart matches_, dv_, motion_;
   QLineSeries *matchSeries_, *inlierSeries_, *dvSeries_, *thresholdSeries_, *phiSeries_,
