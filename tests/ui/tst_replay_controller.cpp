@@ -1,6 +1,8 @@
 // Replays through ReplayController in the simulator (homing-arena, taught headlessly first):
 // every waypoint is reached, the files are written beside the route, and pause, resume and the
-// emergency stop act on the robot within one control step.
+// emergency stop act on the robot within one control step. The baselines EVH and QVN (on a route
+// taught for QVN) replay through the controller as the headless replay does, and a route that
+// does not suit the method is refused with a message saying how to make one.
 #include <QDir>
 #include <QFile>
 #include <QSignalSpy>
@@ -10,6 +12,7 @@
 
 #include "ControllerTestSupport.h"
 #include "core/homing/TelemetryCsv.h"
+#include "hardware/sim/QvnTeachRun.h"
 #include "hardware/sim/SimReplayRun.h"
 #include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
@@ -32,11 +35,16 @@ class TestReplayController : public QObject {
   void pauseStopsTheRobotAndResumeKeepsTheTarget();
   void emergencyStopActsWithinOneStep();
   void quitDuringAReplayStopsTheRobotAndSavesTheReport();
+  void replayByBaseline_data();
+  void replayByBaseline();
+  void routeThatDoesNotSuitTheMethodIsRefused();
 
  private:
   bool loadAndWait(ui::ReplayController& replay, ui::RigSettings rig, QString outputFolder = {});
   bool stepUntilMoving(ui::ReplayController& replay);
   route::Route route_;
+  route::Route oneWaypoint_;  ///< the arena's own route (one leg), taught for MVH
+  route::Route qvnRoute_;     ///< the same, taught for QVN (milestones)
 };
 
 void TestReplayController::initTestCase() {
@@ -49,6 +57,16 @@ void TestReplayController::initTestCase() {
   QVERIFY2(route, qPrintable(error));
   route_ = *route;
   QVERIFY(route_.waypoints.size() >= 2);
+
+  const auto arena = sim::loadWorld(QStringLiteral("builtin:homing-arena"));
+  QVERIFY(arena);
+  const auto one = sim::runSimTeach(*arena, {}, QStringLiteral("arena-one"), &error);
+  QVERIFY2(one, qPrintable(error));
+  oneWaypoint_ = *one;
+  const auto qvn = sim::runQvnTeach(*arena, {}, QStringLiteral("arena-qvn"), &error);
+  QVERIFY2(qvn, qPrintable(error));
+  qvnRoute_ = *qvn;
+  QVERIFY(qvnRoute_.teaching.contains("qvn_segments"));
 }
 
 bool TestReplayController::loadAndWait(ui::ReplayController& replay, ui::RigSettings rig,
@@ -178,6 +196,94 @@ void TestReplayController::quitDuringAReplayStopsTheRobotAndSavesTheReport() {
   QVERIFY(report.failure.contains(QStringLiteral("quit")));
   QVERIFY(QFile::exists(QDir(out).filePath("report.json")));
   QVERIFY(QFile::exists(QDir(out).filePath("telemetry.csv")));
+}
+
+void TestReplayController::replayByBaseline_data() {
+  QTest::addColumn<QString>("method");
+  QTest::newRow("evh") << QStringLiteral("evh");
+  QTest::newRow("qvn") << QStringLiteral("qvn");
+}
+
+void TestReplayController::replayByBaseline() {
+  QFETCH(QString, method);
+  const route::Route& route = method == QLatin1String("qvn") ? qvnRoute_ : oneWaypoint_;
+  QTemporaryDir dir;
+  const QString out = dir.filePath(QStringLiteral("arena.replays/") + method);
+  ui::ReplayController replay;
+  ui::RigSettings rig;
+  rig.world = QStringLiteral("builtin:homing-arena");
+  rig.rate = 0.0;
+  QSignalSpy ready(&replay, &ui::ReplayController::ready);
+  QSignalSpy failed(&replay, &ui::ReplayController::failed);
+  ui::ReplayOptions options;
+  options.method = method;
+  options.outputFolder = out;
+  options.drawEvery = 5;
+  replay.load(rig, route, options);
+  QVERIFY2(ready.wait(60000),
+           failed.isEmpty() ? "no ready()" : qPrintable(failed.first().at(0).toString()));
+  QSignalSpy finished(&replay, &ui::ReplayController::finished);
+  QSignalSpy telemetry(&replay, &ui::ReplayController::telemetry);
+  QSignalSpy pictures(&replay, &ui::ReplayController::matchPicture);
+  replay.start();
+  QVERIFY(finished.wait(240000));
+  const auto report = finished.first().at(0).value<homing::ReplayReport>();
+  QVERIFY2(report.success, qPrintable(report.failure));
+  QCOMPARE(report.method, method);
+  QCOMPARE(report.waypoints.size(), route.waypoints.size());
+  QVERIFY(report.waypoints.back().reached);
+
+  // The same replay headless: the controller's set-up is the headless one.
+  sim::SimReplaySettings headlessSettings;
+  headlessSettings.method = method;
+  // The controller's 0.5 m/s cap leaves each method's own default speed, as headless.
+  const homing::ReplayReport headless = sim::runSimReplay(
+      *sim::loadWorld(QStringLiteral("builtin:homing-arena")), route, headlessSettings);
+  QVERIFY2(headless.success, qPrintable(headless.failure));
+  const auto& a = report.waypoints.back();
+  const auto& b = headless.waypoints.back();
+  qInfo("%s final waypoint: lateral %.3f / %.3f m, forward %.3f / %.3f m, %d steps",
+        qPrintable(method), a.lateral_error_m.value_or(-9), b.lateral_error_m.value_or(-9),
+        a.forward_error_m.value_or(-9), b.forward_error_m.value_or(-9), int(telemetry.size()));
+  QVERIFY(std::abs(a.lateral_error_m.value_or(9) - b.lateral_error_m.value_or(-9)) < 0.02);
+  QVERIFY(std::abs(a.forward_error_m.value_or(9) - b.forward_error_m.value_or(-9)) < 0.02);
+  QVERIFY(report.maxPositionError_m().value_or(1.0) < 0.5);
+
+  QVERIFY(telemetry.size() > 10);
+  const auto last = telemetry.last().at(0).value<homing::TelemetryRow>();
+  QCOMPARE(last.record.state, homing::HomingState::Finished);
+  QVERIFY(!pictures.isEmpty());
+  QString error;
+  const auto rows = homing::readTelemetryCsv(QDir(out).filePath("telemetry.csv"), &error);
+  QVERIFY2(rows, qPrintable(error));
+  QCOMPARE(int(rows->size()), int(telemetry.size()));
+  QFile reportFile(QDir(out).filePath("report.json"));
+  QVERIFY(reportFile.open(QIODevice::ReadOnly));
+  QVERIFY(reportFile.readAll().contains(QByteArray("\"") + method.toUtf8() + "\""));
+}
+
+void TestReplayController::routeThatDoesNotSuitTheMethodIsRefused() {
+  // The widget's check, before anything starts.
+  const QString noMilestones = ui::replayRouteProblem("qvn", oneWaypoint_, "arena.retrace");
+  QVERIFY(noMilestones.contains("arena.retrace"));
+  QVERIFY(noMilestones.contains("retrace teach --method qvn"));
+  QVERIFY(ui::replayRouteProblem("mvh", qvnRoute_, "q.retrace").contains("q.retrace"));
+  QVERIFY(ui::replayRouteProblem("evh", qvnRoute_, "q.retrace").contains("QVN"));
+  for (const QString& m : {"mvh", "mvh-disp", "evh"})
+    QVERIFY(ui::replayRouteProblem(m, oneWaypoint_, "a").isEmpty());
+  QVERIFY(ui::replayRouteProblem("qvn", qvnRoute_, "q").isEmpty());
+  QVERIFY(!ui::replayRouteProblem("nonsense", oneWaypoint_, "a").isEmpty());
+
+  // The worker refuses it too: failed(), and the robot never moves.
+  ui::ReplayController replay;
+  QSignalSpy ready(&replay, &ui::ReplayController::ready);
+  QSignalSpy failed(&replay, &ui::ReplayController::failed);
+  ui::ReplayOptions options;
+  options.method = QStringLiteral("qvn");
+  replay.load(test::manualRig(QStringLiteral("builtin:homing-arena")), oneWaypoint_, options);
+  QVERIFY(failed.wait(60000));
+  QVERIFY(ready.isEmpty());
+  QVERIFY(failed.first().at(0).toString().contains("retrace teach --method qvn"));
 }
 
 QTEST_GUILESS_MAIN(TestReplayController)

@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QJsonDocument>
 #include <QSaveFile>
+#include <algorithm>
 #include <cmath>
 
 #include "core/homing/CachedReferences.h"
@@ -78,7 +79,12 @@ bool ReplayWorker::setUp(QString* error) {
     return false;
   }
   homing::ReplayMethodSettings settings;
-  settings.speed_mps = options_.max_speed_mps;
+  // The maximum speed caps each method's own speed: MVH's and EVH's maximum, QVN's fixed speed
+  // (which must stay near the teaching speed, its milestones are taken in time).
+  const double cap = options_.max_speed_mps;
+  settings.engine.mvh.max_speed_mps = std::min(settings.engine.mvh.max_speed_mps, cap);
+  settings.evh.max_speed_mps = std::min(settings.evh.max_speed_mps, cap);
+  settings.qvn.speed_mps = std::min(settings.qvn.speed_mps, cap);
   vision::FeatureExtractorParams features = settings.engine.vision.features;
   if (!options_.routeFolder.isEmpty()) {
     references_ = homing::cachedReferences(options_.routeFolder, route_, features);
