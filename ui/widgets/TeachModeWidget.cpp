@@ -7,10 +7,13 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QSettings>
 #include <QSlider>
 #include <QVBoxLayout>
 
 #include "ui/controllers/TeachController.h"
+#include "ui/input/Gamepad.h"
+#include "ui/input/GamepadSettingsDialog.h"
 #include "ui/widgets/ImageView.h"
 #include "ui/widgets/JoystickPad.h"
 
@@ -67,18 +70,30 @@ TeachModeWidget::TeachModeWidget(TeachController* controller, QWidget* parent)
   finish_->setObjectName(QStringLiteral("teachFinish"));
   discard_ = new QPushButton(tr("Discard"));
   discard_->setObjectName(QStringLiteral("teachDiscard"));
-  for (QWidget* w :
-       std::initializer_list<QWidget*>{start_, mark_, finish_, discard_, speed_, turn_}) {
+  gamepad_ = new Gamepad(this);
+  gamepad_->setMapping(GamepadMapping::load(QSettings()));
+  gamepadStatus_ = new QLabel;
+  gamepadStatus_->setObjectName(QStringLiteral("teachGamepad"));
+  gamepadStatus_->setWordWrap(true);
+  auto* gamepadButton = new QPushButton(tr("Gamepad…"));
+  gamepadButton->setObjectName(QStringLiteral("teachGamepadSettings"));
+  gamepadButton->setToolTip(tr("Deadzone and axis mapping of the gamepad"));
+  for (QWidget* w : std::initializer_list<QWidget*>{start_, mark_, finish_, discard_, speed_, turn_,
+                                                    gamepadButton}) {
     w->setFocusPolicy(Qt::NoFocus);
   }
 
-  auto* drive = new QGroupBox(tr("Drive (joystick, arrows or WASD, Shift: fast)"));
+  auto* drive = new QGroupBox(tr("Drive (joystick, gamepad, arrows or WASD, Shift: fast)"));
   auto* driveLayout = new QVBoxLayout(drive);
   driveLayout->addWidget(pad_, 1);
   driveLayout->addWidget(speedLabel);
   driveLayout->addWidget(speed_);
   driveLayout->addWidget(turnLabel);
   driveLayout->addWidget(turn_);
+  auto* gamepadRow = new QHBoxLayout;
+  gamepadRow->addWidget(gamepadStatus_, 1);
+  gamepadRow->addWidget(gamepadButton);
+  driveLayout->addLayout(gamepadRow);
   auto* buttons = new QGridLayout;
   buttons->addWidget(start_, 0, 0);
   buttons->addWidget(mark_, 0, 1);
@@ -103,6 +118,10 @@ TeachModeWidget::TeachModeWidget(TeachController* controller, QWidget* parent)
   layout->addWidget(drive, 1);
 
   connect(pad_, &JoystickPad::moved, this, [this](double x, double y) { sendDrive(y, x); });
+  connect(gamepad_, &Gamepad::driveChanged, this, &TeachModeWidget::onGamepadDrive);
+  connect(gamepad_, &Gamepad::connectionChanged, this,
+          [this] { gamepadStatus_->setText(gamepad_->statusText()); });
+  connect(gamepadButton, &QPushButton::clicked, this, &TeachModeWidget::editGamepadSettings);
   connect(start_, &QPushButton::clicked, this, &TeachModeWidget::startRequested);
   connect(mark_, &QPushButton::clicked, controller_, &TeachController::markWaypoint);
   connect(finish_, &QPushButton::clicked, this, &TeachModeWidget::finishRequested);
@@ -146,6 +165,8 @@ TeachModeWidget::TeachModeWidget(TeachController* controller, QWidget* parent)
     live_->setPlaceholder(tr("No camera: %1").arg(message));
   });
   updateButtons();
+  gamepad_->start();  // without SDL or a gamepad it stays inactive: not an error
+  gamepadStatus_->setText(gamepad_->statusText());
 }
 
 double TeachModeWidget::maxSpeed_mps() const { return speed_->value() / 100.0; }
@@ -158,7 +179,25 @@ void TeachModeWidget::setLimits(double speed_mps, double turn_dps) {
 
 void TeachModeWidget::letGo() {
   keys_.clear();
+  gamepadDriving_ = false;
   sendDrive(0.0, 0.0);
+}
+
+void TeachModeWidget::onGamepadDrive(double forward, double turn) {
+  const bool moving = forward != 0.0 || turn != 0.0;
+  // The gamepad drives in Teach mode only; letting go (or unplugging) always stops it.
+  if (moving && !isVisible()) return;
+  if (!moving && !gamepadDriving_) return;  // the keyboard or the pad may be driving
+  gamepadDriving_ = moving;
+  sendDrive(forward, turn);
+}
+
+void TeachModeWidget::editGamepadSettings() {
+  GamepadSettingsDialog dialog(gamepad_->mapping(), gamepad_, this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  QSettings settings;
+  dialog.mapping().save(settings);
+  gamepad_->setMapping(dialog.mapping());
 }
 
 void TeachModeWidget::sendDrive(double forward, double turn) {

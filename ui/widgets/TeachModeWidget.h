@@ -10,13 +10,16 @@ class QSlider;
 
 namespace retrace::ui {
 
+class Gamepad;
 class ImageView;
 class JoystickPad;
 class TeachController;
 
 /// The Teach mode: the live camera view, driving (on-screen joystick, arrows or WASD with Shift
-/// for fast, speed and turn sliders; letting go stops), Start teaching, Mark waypoint, Finish and
-/// Discard, the current reference with the live match count, and a strip of captured references.
+/// for fast, an SDL2 gamepad with its mapping in QSettings, speed and turn sliders for all of
+/// them; letting go stops, so does unplugging the gamepad), Start teaching, Mark waypoint, Finish
+/// and Discard, the current reference with the live match count, and a strip of captured
+/// references.
 class TeachModeWidget : public QWidget {
   Q_OBJECT
 
@@ -28,6 +31,9 @@ class TeachModeWidget : public QWidget {
   void setLimits(double speed_mps, double turn_dps);
   /// Stops driving (e.g. when the mode is left or the emergency stop is pressed).
   void letGo();
+  Gamepad* gamepad() const { return gamepad_; }
+  /// Opens the gamepad's settings; an accepted mapping is stored in QSettings and used at once.
+  void editGamepadSettings();
 
  signals:
   /// The operator wants to finish: the main window asks where to save.
@@ -43,6 +49,7 @@ class TeachModeWidget : public QWidget {
   void sendDrive(double forward, double turn);
   void updateKeyboardDrive(bool shift);
   void updateButtons();
+  void onGamepadDrive(double forward, double turn);
 
   TeachController* controller_;
   ImageView* live_;
@@ -55,6 +62,9 @@ class TeachModeWidget : public QWidget {
   QSlider* turn_;
   QPushButton *start_, *mark_, *finish_, *discard_;
   QSet<int> keys_;
+  Gamepad* gamepad_;
+  QLabel* gamepadStatus_;
+  bool gamepadDriving_ = false;
 };
 
 }  // namespace retrace::ui
