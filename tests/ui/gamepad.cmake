@@ -3,3 +3,5 @@
 retrace_add_test(tst_gamepad_mapping SOURCES tst_gamepad_mapping.cpp LIBS ui LABELS unit)
 retrace_add_test(tst_gamepad_none SOURCES tst_gamepad_none.cpp LIBS ui LABELS unit)
 retrace_add_test(tst_gamepad_hotplug SOURCES tst_gamepad_hotplug.cpp LIBS ui SDL2::SDL2 LABELS unit)
+retrace_add_test(tst_gamepad_settings_dialog SOURCES tst_gamepad_settings_dialog.cpp LIBS ui
+                 LABELS gui)

@@ -22,29 +22,33 @@
 
 namespace retrace::ui {
 
+namespace {
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(ReplayRoute)
+};
+}  // namespace
+
 QStringList replayMethods() { return homing::replayMethodNames(); }
 
 QString replayRouteProblem(const QString& method, const route::Route& route,
                            const QString& routeName) {
   if (!replayMethods().contains(method)) {
-    return QCoreApplication::translate("ReplayWorker", "unknown replay method '%1'").arg(method);
+    return Tr::tr("unknown replay method '%1'").arg(method);
   }
   if (route.waypoints.empty()) {
-    return QCoreApplication::translate("ReplayWorker", "The route %1 has no waypoints.")
-        .arg(routeName);
+    return Tr::tr("The route %1 has no waypoints.").arg(routeName);
   }
   const bool qvnRoute = route.teaching.value("method").toString() == QLatin1String("qvn");
   if (homing::replayMethodNeedsQvnRoute(method)) {
     if (!qvnRoute || !route.teaching.contains("qvn_segments")) {
-      return QCoreApplication::translate(
-                 "ReplayWorker",
+      return Tr::tr(
                  "The route %1 has no QVN milestones, which %2 needs. Teach a route for QVN with "
                  "'retrace teach --method qvn', or choose mvh, mvh-disp or evh.")
           .arg(routeName, method);
     }
   } else if (qvnRoute) {
-    return QCoreApplication::translate(
-               "ReplayWorker",
+    return Tr::tr(
                "The route %1 was taught for QVN (milestones, no waypoints to home to), which %2 "
                "cannot replay. Choose qvn, or teach a route in Teach mode or with 'retrace teach'.")
         .arg(routeName, method);
