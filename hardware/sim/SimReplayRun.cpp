@@ -77,6 +77,19 @@ SimReplaySetUp setUpSimReplay(Simulation& sim, const route::Route& route, const 
   return s;
 }
 
+void noteReplayStep(homing::ReplayReport& report, const route::Route& route,
+                    const homing::ReplayMethodStep& step, const Pose2D& groundTruth,
+                    double elapsed_s) {
+  if (!step.decision.arrived) return;
+  const int i = step.decision.arrivedWaypoint;
+  if (i < 0 || i >= int(report.waypoints.size()) || i >= int(route.waypoints.size())) return;
+  homing::WaypointResult& w = report.waypoints[size_t(i)];
+  w.reached = true;
+  w.arrival_time_s = elapsed_s;
+  const route::Waypoint& taught = route.waypoints[size_t(i)];
+  if (taught.groundTruth) homing::measureWaypointError(w, groundTruth, *taught.groundTruth);
+}
+
 homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
                                   const SimReplaySettings& settings, const TelemetrySink& sink) {
   SimRobotSettings robotSettings;
@@ -127,14 +140,7 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
     if (sink) sink(row);
     if (settings.recorder) record(*settings.recorder, t, *frame, row, step.decision.command);
 
-    if (step.decision.arrived) {
-      homing::WaypointResult& w = report.waypoints[step.decision.arrivedWaypoint];
-      w.reached = true;
-      w.arrival_time_s = t;
-      const route::Waypoint& taught = route.waypoints[w.index];
-      if (taught.groundTruth)
-        homing::measureWaypointError(w, *row.groundTruth, *taught.groundTruth);
-    }
+    noteReplayStep(report, route, step, *row.groundTruth, t);
     if (step.decision.state == homing::HomingState::Finished) {
       // Aligned: measure the final waypoint again, heading included, once at rest.
       finished = true;

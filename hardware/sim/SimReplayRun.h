@@ -64,6 +64,13 @@ SimReplaySetUp setUpSimReplay(Simulation& sim, const route::Route& route, const 
                               const homing::ReplayMethodSettings& settings,
                               const std::optional<Pose2D>& start, double timeout_s = 0.0);
 
+/// What one step means for the replay's report (runSimReplay and the replay worker): an arrival
+/// marks its waypoint reached at `elapsed_s`, with the error of `groundTruth` in the waypoint's
+/// taught frame when the route has ground truth.
+void noteReplayStep(homing::ReplayReport& report, const route::Route& route,
+                    const homing::ReplayMethodStep& step, const Pose2D& groundTruth,
+                    double elapsed_s);
+
 /// Replays `route` in `world` by `settings.method` in simulated time; every step goes to `sink`.
 /// The report's errors are measured by ground truth in each waypoint's taught frame, with the robot
 /// at rest.

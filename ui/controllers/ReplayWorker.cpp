@@ -225,13 +225,7 @@ void ReplayWorker::controlStep() {
     emitMatchPicture(frame->image, target);
   }
 
-  if (step.decision.arrived) {
-    homing::WaypointResult& w = report_.waypoints[step.decision.arrivedWaypoint];
-    w.reached = true;
-    w.arrival_time_s = t - start_s_;
-    const route::Waypoint& taught = route_.waypoints[w.index];
-    if (taught.groundTruth) homing::measureWaypointError(w, *row.groundTruth, *taught.groundTruth);
-  }
+  sim::noteReplayStep(report_, route_, step, *row.groundTruth, t - start_s_);
   if (step.decision.state == homing::HomingState::Finished) {
     homingFinished_ = true;
     measurePending_ = int(route_.waypoints.size()) - 1;
