@@ -47,12 +47,12 @@ Pose2D defaultReplayStart(const World& world, const route::Route& route) {
   return {};
 }
 
-SimReplaySetUp setUpSimReplay(Simulation& sim, const route::Route& route, const QString& methodName,
-                              const homing::ReplayMethodSettings& settings,
-                              const std::optional<Pose2D>& start, double timeout_s) {
+SimReplaySetUp setUpReplay(const QString& worldPath, const route::Route& route,
+                           const QString& methodName, const homing::ReplayMethodSettings& settings,
+                           double timeout_s) {
   SimReplaySetUp s;
   homing::ReplayReport& report = s.report;
-  report.world = sim.world().sourcePath;
+  report.world = worldPath;
   report.route = route.name;
   report.method = methodName;
   for (size_t i = 0; i < route.waypoints.size(); ++i) {
@@ -64,21 +64,29 @@ SimReplaySetUp setUpSimReplay(Simulation& sim, const route::Route& route, const 
   s.timeout_s = timeout_s > 0
                     ? timeout_s
                     : 120.0 + 60.0 * double(route.waypoints.size()) + 20.0 * route.taughtLength_m();
-  s.start = start.value_or(defaultReplayStart(sim.world(), route));
-  QString cameraError;
-  s.camera = sim.startAt(s.start, &cameraError);
-  if (!s.camera) {
-    report.failure = SimReplay::tr("the camera did not open: %1").arg(cameraError);
-    return s;
-  }
   QString methodError;
   s.method = homing::makeReplayMethod(methodName, route, settings, &methodError);
   if (!s.method) report.failure = methodError;
   return s;
 }
 
+SimReplaySetUp setUpSimReplay(Simulation& sim, const route::Route& route, const QString& methodName,
+                              const homing::ReplayMethodSettings& settings,
+                              const std::optional<Pose2D>& start, double timeout_s) {
+  SimReplaySetUp s = setUpReplay(sim.world().sourcePath, route, methodName, settings, timeout_s);
+  if (!s.method) return s;
+  s.start = start.value_or(defaultReplayStart(sim.world(), route));
+  QString cameraError;
+  s.camera = sim.startAt(s.start, &cameraError);
+  if (!s.camera) {
+    s.method.reset();
+    s.report.failure = SimReplay::tr("the camera did not open: %1").arg(cameraError);
+  }
+  return s;
+}
+
 void noteReplayStep(homing::ReplayReport& report, const route::Route& route,
-                    const homing::ReplayMethodStep& step, const Pose2D& groundTruth,
+                    const homing::ReplayMethodStep& step, const std::optional<Pose2D>& groundTruth,
                     double elapsed_s) {
   if (!step.decision.arrived) return;
   const int i = step.decision.arrivedWaypoint;
@@ -87,7 +95,9 @@ void noteReplayStep(homing::ReplayReport& report, const route::Route& route,
   w.reached = true;
   w.arrival_time_s = elapsed_s;
   const route::Waypoint& taught = route.waypoints[size_t(i)];
-  if (taught.groundTruth) homing::measureWaypointError(w, groundTruth, *taught.groundTruth);
+  if (taught.groundTruth && groundTruth) {
+    homing::measureWaypointError(w, *groundTruth, *taught.groundTruth);
+  }
 }
 
 homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
@@ -140,7 +150,7 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
     if (sink) sink(row);
     if (settings.recorder) record(*settings.recorder, t, *frame, row, step.decision.command);
 
-    noteReplayStep(report, route, step, *row.groundTruth, t);
+    noteReplayStep(report, route, step, row.groundTruth, t);
     if (step.decision.state == homing::HomingState::Finished) {
       // Aligned: measure the final waypoint again, heading included, once at rest.
       finished = true;

@@ -45,10 +45,10 @@ Pose2D defaultReplayStart(const World& world, const route::Route& route);
 
 class Simulation;
 
-/// A simulated replay, set up: the report's skeleton (world, route, method, one result per
-/// waypoint), the camera mounted on the robot at its start, and the method built. `method` is
-/// null, with report.failure saying why, when the camera did not open or the method refused the
-/// route.
+/// A replay, set up: the report's skeleton (world, route, method, one result per waypoint), the
+/// method built and, in the simulator, the camera mounted on the robot at its start. `method` is
+/// null, with report.failure saying why, when the method refused the route or the camera did not
+/// open.
 struct SimReplaySetUp {
   homing::ReplayReport report;
   hw::Camera* camera = nullptr;
@@ -57,9 +57,16 @@ struct SimReplaySetUp {
   double timeout_s = 0.0;  ///< the given one, else from the route's length
 };
 
+/// The part of the set-up every replay shares, in the simulator or on a real robot (the
+/// application's replay worker): the report's skeleton, the timeout and the method. No camera,
+/// no start pose.
+SimReplaySetUp setUpReplay(const QString& worldPath, const route::Route& route,
+                           const QString& methodName, const homing::ReplayMethodSettings& settings,
+                           double timeout_s = 0.0);
+
 /// What every simulated replay does first (runSimReplay and the application's replay worker):
 /// puts the robot at `start` (default: defaultReplayStart()) with Simulation::startAt and builds
-/// the method `methodName` for `route` from `settings`.
+/// the method `methodName` for `route` from `settings` (setUpReplay()).
 SimReplaySetUp setUpSimReplay(Simulation& sim, const route::Route& route, const QString& methodName,
                               const homing::ReplayMethodSettings& settings,
                               const std::optional<Pose2D>& start, double timeout_s = 0.0);
@@ -68,7 +75,7 @@ SimReplaySetUp setUpSimReplay(Simulation& sim, const route::Route& route, const 
 /// marks its waypoint reached at `elapsed_s`, with the error of `groundTruth` in the waypoint's
 /// taught frame when the route has ground truth.
 void noteReplayStep(homing::ReplayReport& report, const route::Route& route,
-                    const homing::ReplayMethodStep& step, const Pose2D& groundTruth,
+                    const homing::ReplayMethodStep& step, const std::optional<Pose2D>& groundTruth,
                     double elapsed_s);
 
 /// Replays `route` in `world` by `settings.method` in simulated time; every step goes to `sink`.

@@ -102,8 +102,11 @@ bool ReplayWorker::setUp(QString* error) {
   if (!homing::replayMethodNeedsQvnRoute(options_.method) && options_.method != "evh") {
     settings.references = references_;  // MVH's: extracted once, shared with the pictures
   }
-  sim::SimReplaySetUp s =
-      sim::setUpSimReplay(rig().simulation(), route_, options_.method, settings, options_.start);
+  // In the simulator the robot is put at the replay's start; a real robot starts where it stands.
+  sim::SimReplaySetUp s = rig().simulated()
+                              ? sim::setUpSimReplay(rig().simulation(), route_, options_.method,
+                                                    settings, options_.start)
+                              : sim::setUpReplay(QString(), route_, options_.method, settings);
   if (!s.method) {
     *error = s.report.failure;
     return false;
@@ -111,7 +114,7 @@ bool ReplayWorker::setUp(QString* error) {
   method_ = std::move(s.method);
   report_ = std::move(s.report);
   timeout_s_ = s.timeout_s;
-  last_ = s.start;
+  last_ = rig().groundTruth().value_or(rig().robot().odometry().pose);
   vision::MotionEstimatorSettings vision = settings.engine.vision;
   vision.features.type = route_.features;
   drawEstimator_ = std::make_unique<vision::MotionEstimator>(route_.camera, vision);
@@ -197,8 +200,8 @@ void ReplayWorker::controlStep() {
   }
   if (measurePending_ >= 0 && r.atRest()) {
     const route::Waypoint& w = route_.waypoints[measurePending_];
-    if (w.groundTruth) {
-      homing::measureWaypointError(report_.waypoints[measurePending_], r.simRobot().groundTruth(),
+    if (w.groundTruth && r.groundTruth()) {
+      homing::measureWaypointError(report_.waypoints[measurePending_], *r.groundTruth(),
                                    *w.groundTruth);
     }
     measurePending_ = -1;
@@ -216,7 +219,7 @@ void ReplayWorker::controlStep() {
   const homing::ReplayMethodStep step = method_->step(frame->image, t);
   homing::TelemetryRow row;
   row.record = step.record;
-  row.groundTruth = r.simRobot().groundTruth();
+  row.groundTruth = r.groundTruth();
   row.odometry = r.robot().odometry().pose;
   if (csv_) csv_->write(row);
   emit telemetry(row);
@@ -225,7 +228,7 @@ void ReplayWorker::controlStep() {
     emitMatchPicture(frame->image, target);
   }
 
-  sim::noteReplayStep(report_, route_, step, *row.groundTruth, t - start_s_);
+  sim::noteReplayStep(report_, route_, step, row.groundTruth, t - start_s_);
   if (step.decision.state == homing::HomingState::Finished) {
     homingFinished_ = true;
     measurePending_ = int(route_.waypoints.size()) - 1;
@@ -236,7 +239,7 @@ void ReplayWorker::controlStep() {
     return;
   }
   r.finishStep(t, sim::Twist{step.decision.command.v_mps, step.decision.command.w_dps});
-  const Pose2D now = r.simRobot().groundTruth();
+  const Pose2D now = r.groundTruth().value_or(r.robot().odometry().pose);
   report_.distance_m += std::hypot(now.x_m - last_.x_m, now.z_m - last_.z_m);
   last_ = now;
   if (r.robot().status().fault == hw::RobotFault::Collision) {
@@ -275,7 +278,7 @@ void ReplayWorker::complete(const QString& failure) {
   r.robot().stop();
   report_.failure = failure;
   report_.duration_s = r.time_s() - start_s_;
-  report_.collisions = r.simRobot().collisionCount();
+  report_.collisions = r.collisionCount();
   bool all = true;
   for (const auto& w : report_.waypoints) all = all && w.reached;
   report_.success = failure.isEmpty() && homingFinished_ && all;
