@@ -2,3 +2,4 @@
 # the method, and a QVN replay through the widget with its plots.
 retrace_add_test(tst_replay_mode_methods SOURCES tst_replay_mode_methods.cpp LIBS ui Qt6::Charts
                  LABELS gui integration TIMEOUT 300)
+retrace_add_test(tst_replay_hardware SOURCES tst_replay_hardware.cpp LIBS ui LABELS integration)
