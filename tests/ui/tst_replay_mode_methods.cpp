@@ -2,11 +2,15 @@
 // the chosen method with a message naming the route and how to make one, and replays a QVN route
 // through the widget: the state in words, the summary notice, and plots that leave the fields QVN
 // does not have (inliers, φ, the |Δv| arrival threshold) empty rather than zero.
+#include <QApplication>
 #include <QComboBox>
 #include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
@@ -40,6 +44,7 @@ class TestReplayModeMethods : public QObject {
   void listsEveryMethodWithMvhFirst();
   void routeThatDoesNotSuitTheMethodIsRefusedAtStart();
   void qvnReplayThroughTheWidget();
+  void startButtonAsksBeforeReplayingARouteThatWarns();
 
  private:
   QString save(const route::Route& route, const QString& name);
@@ -168,6 +173,50 @@ void TestReplayModeMethods::qvnReplayThroughTheWidget() {
   QVERIFY(series(plots, QStringLiteral("inliers"))->count() > 0);
   QVERIFY(series(plots, QStringLiteral("φ (deg)"))->count() > 0);
   QCOMPARE(series(plots, QStringLiteral("arrival threshold"))->count(), 2);
+}
+
+void TestReplayModeMethods::startButtonAsksBeforeReplayingARouteThatWarns() {
+  ui::ReplayController controller;
+  ui::ReplayModeWidget widget(&controller);
+  ui::RigSettings rig;
+  rig.world = QStringLiteral("builtin:homing-arena");
+  rig.manualStepping = true;  // nothing runs unless stepped
+  widget.setRig(rig);
+  auto* start = widget.findChild<QPushButton*>(QStringLiteral("replayStart"));
+  QVERIFY(start);
+  QSignalSpy started(&widget, &ui::ReplayModeWidget::replayStarted);
+
+  // No final waypoint: the check warns, and Cancel keeps the replay from starting.
+  route::Route noFinal = mvhRoute_;
+  noFinal.waypoints.back().kind = route::WaypointKind::Stop;
+  widget.setRoute(mvhPath_, noFinal);
+  QString asked;
+  QTimer::singleShot(0, [&asked] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box) return;
+    asked = box->objectName() + QLatin1Char('|') + box->detailedText();
+    box->button(QMessageBox::Cancel)->click();
+  });
+  start->click();
+  QVERIFY2(asked.startsWith(QStringLiteral("replayWarningsBox|")), qPrintable(asked));
+  QVERIFY2(asked.contains(QStringLiteral("final")), qPrintable(asked));
+  QVERIFY(started.isEmpty());
+  QVERIFY(!controller.isLoaded());
+
+  // The taught route warns of nothing: Start starts at once, without a question.
+  widget.setRoute(mvhPath_, mvhRoute_);
+  bool anyBox = false;
+  QTimer::singleShot(0, [&anyBox] {
+    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+      anyBox = true;
+      box->button(QMessageBox::Cancel)->click();
+    }
+  });
+  start->click();
+  QVERIFY(!anyBox);
+  QCOMPARE(started.size(), 1);
+  controller.stop();
+  QVERIFY(controller.shutdown());
 }
 
 QTEST_MAIN(TestReplayModeMethods)

@@ -16,6 +16,7 @@
 #include "core/homing/TelemetryCsv.h"
 #include "hardware/sim/WorldLoader.h"
 #include "ui/controllers/ReplayController.h"
+#include "ui/route/RoutePrompts.h"
 #include "ui/widgets/ImageView.h"
 #include "ui/widgets/SimMapView.h"
 #include "ui/widgets/TelemetryPlots.h"
@@ -101,7 +102,12 @@ ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent
   layout->addWidget(split, 1);
 
   connect(openButton_, &QPushButton::clicked, this, &ReplayModeWidget::openRouteRequested);
-  connect(startButton_, &QPushButton::clicked, this, &ReplayModeWidget::startReplay);
+  // The operator's Start checks the route first (a missing final waypoint, images too far
+  // apart, no intrinsics) and asks before replaying a route that warns; startReplay() itself,
+  // which scripts and tests call, does not ask.
+  connect(startButton_, &QPushButton::clicked, this, [this] {
+    if (hasRoute() && confirmReplayDespiteWarnings(this, route_)) startReplay();
+  });
   connect(pauseButton_, &QPushButton::clicked, this, &ReplayModeWidget::pauseOrResume);
   connect(stopButton_, &QPushButton::clicked, this, &ReplayModeWidget::stopReplay);
   connect(controller_, &ReplayController::telemetry, this, &ReplayModeWidget::onTelemetry);
