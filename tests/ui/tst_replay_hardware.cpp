@@ -82,6 +82,64 @@ class TestReplayHardware : public QObject {
     QVERIFY(pumpUntil([&] { return emulator.leftWheel_mps() == 0.0; }));
     QCOMPARE(emulator.rightWheel_mps(), 0.0);
   }
+
+  /// A pulled cable pauses the replay with a message naming the port; the driver reconnects
+  /// when the port returns, and the replay waits for the operator's Resume, then goes on.
+  void anUnpluggedCablePausesAndResumeGoesOn() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const auto world = sim::loadWorld(QStringLiteral("builtin:homing-arena"));
+    QVERIFY(world);
+    QString error;
+    const auto route = sim::runSimTeach(*world, {}, QStringLiteral("arena"), &error);
+    QVERIFY2(route, qPrintable(error));
+    QDir(dir.path()).mkpath("frames");
+    for (int i = 0; i < 300; ++i) {  // 30 s at 10 frames/s: the folder plays once
+      const QString name = QString("frames/img%1.png").arg(i, 3, 10, QChar('0'));
+      QVERIFY(cv::imwrite(dir.filePath(name).toStdString(), route->waypoints.front().image));
+    }
+    hw::serial::Create2Emulator emulator(Pose2D{});
+    emulator.setLinkPath(dir.filePath("robot"));  // the port's name survives the replug
+    QVERIFY2(emulator.start(&error), qPrintable(error));
+    ui::RigSettings rig;
+    rig.robotUri = "create2:" + emulator.linkPath();
+    rig.cameraUri = "images:" + dir.filePath("frames");
+    ui::ReplayController replay;
+    QSignalSpy ready(&replay, &ui::ReplayController::ready);
+    QSignalSpy failed(&replay, &ui::ReplayController::failed);
+    QSignalSpy telemetry(&replay, &ui::ReplayController::telemetry);
+    QSignalSpy finished(&replay, &ui::ReplayController::finished);
+    QSignalSpy paused(&replay, &ui::ReplayController::pausedByFault);
+    QSignalSpy states(&replay, &ui::ReplayController::stateChanged);
+    replay.load(rig, *route, {});
+    QVERIFY(pumpUntil([&] { return !ready.isEmpty() || !failed.isEmpty(); }, 30000));
+    QVERIFY2(failed.isEmpty(), qPrintable(failed.value(0).value(0).toString()));
+    replay.start();
+    QVERIFY(pumpUntil([&] { return telemetry.size() >= 3 || !finished.isEmpty(); }, 30000));
+    QVERIFY(finished.isEmpty());
+
+    emulator.unplug();
+    QVERIFY2(pumpUntil([&] { return !paused.isEmpty() || !finished.isEmpty(); }, 30000),
+             "the replay did not pause");
+    QVERIFY(finished.isEmpty());
+    const QString message = paused.first().at(0).toString();
+    QVERIFY2(message.contains(emulator.linkPath()), qPrintable(message));
+    QCOMPARE(states.last().at(0).value<ui::RunState>(), ui::RunState::Paused);
+
+    // The port returns: the driver reconnects, and the replay still waits for the operator.
+    QVERIFY2(emulator.plugIn(&error), qPrintable(error));
+    QVERIFY(pumpUntil([&] { return replay.lastSnapshot().connected; }, 30000));
+    const qsizetype rowsWhilePaused = telemetry.size();
+    QCOMPARE(states.last().at(0).value<ui::RunState>(), ui::RunState::Paused);
+    replay.resume();
+    QVERIFY2(pumpUntil([&] { return telemetry.size() >= rowsWhilePaused + 3; }, 30000),
+             "the replay did not go on after Resume");
+    QCOMPARE(states.last().at(0).value<ui::RunState>(), ui::RunState::Running);
+    QVERIFY(finished.isEmpty());
+    replay.stop();
+    QVERIFY(pumpUntil([&] { return !finished.isEmpty(); }, 30000));
+    QVERIFY(replay.shutdown(10000));
+  }
 };
 
 QTEST_GUILESS_MAIN(TestReplayHardware)

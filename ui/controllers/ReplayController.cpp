@@ -40,6 +40,7 @@ void ReplayController::load(const RigSettings& rig, const route::Route& route,
     emit telemetry(row);
   });
   connect(worker_, &ReplayWorker::matchPicture, this, &ReplayController::matchPicture);
+  connect(worker_, &ReplayWorker::pausedByFault, this, &ReplayController::pausedByFault);
   connect(worker_, &ReplayWorker::finished, this, &ReplayController::finished);
   thread_->start(std::move(worker));
 }

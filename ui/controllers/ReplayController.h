@@ -49,6 +49,8 @@ class ReplayController : public QObject {
   void telemetry(const retrace::homing::TelemetryRow& row);
   void snapshot(const retrace::ui::RobotSnapshot& snapshot);
   void matchPicture(const QImage& picture, int target);
+  /// The replay paused on a robot fault (see ReplayWorker::pausedByFault).
+  void pausedByFault(const QString& message);
   void finished(const retrace::homing::ReplayReport& report, const QString& outputFolder);
 
  private:

@@ -157,7 +157,10 @@ void ReplayWorker::pause() {
 
 void ReplayWorker::resume() {
   if (!hasRig()) return;
-  if (state_ == RunState::EmergencyStopped) clearEmergencyStop();
+  // Also clears a latched fault (a lost link once the robot answers again); a fault that
+  // persists pauses the replay again at the next step.
+  if (state_ == RunState::EmergencyStopped || rig().robot().status().fault != hw::RobotFault::None)
+    clearEmergencyStop();
   if (state_ == RunState::Paused || state_ == RunState::EmergencyStopped) {
     setState(RunState::Running);
   }
@@ -191,6 +194,15 @@ void ReplayWorker::controlStep() {
   }
   if (state_ == RunState::Paused) {
     r.finishStep(t, sim::Twist{});
+    return;
+  }
+  const hw::RobotStatus status = r.robot().status();
+  if (status.fault != hw::RobotFault::None && status.fault != hw::RobotFault::Collision) {
+    // A pulled cable or a dropped wheel: stop and wait for the operator, on the same target.
+    r.command(0.0, 0.0);
+    setState(RunState::Paused);
+    emit pausedByFault(status.faultMessage);
+    r.finishStep(t, std::nullopt);
     return;
   }
   const auto frame = r.grab();

@@ -75,6 +75,9 @@ class ReplayWorker : public RigWorker {
   /// The current frame beside the target reference, with inlier and outlier match lines.
   void matchPicture(const QImage& picture, int target);
   void finished(const retrace::homing::ReplayReport& report, const QString& outputFolder);
+  /// The robot reported a fault (a lost link, a wheel drop...): the replay paused and the robot
+  /// is stopped; resume() clears the fault once the robot answers again and goes on.
+  void pausedByFault(const QString& message);
 
  protected:
   bool setUp(QString* error) override;

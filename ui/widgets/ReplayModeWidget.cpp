@@ -112,6 +112,13 @@ ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent
   connect(stopButton_, &QPushButton::clicked, this, &ReplayModeWidget::stopReplay);
   connect(controller_, &ReplayController::telemetry, this, &ReplayModeWidget::onTelemetry);
   connect(controller_, &ReplayController::stateChanged, this, &ReplayModeWidget::onState);
+  connect(controller_, &ReplayController::pausedByFault, this, [this](const QString& message) {
+    stateLabel_->setText(tr("Paused: %1").arg(message));
+    setNotice(tr("<b>Paused:</b> %1. The robot is stopped. Resume goes on towards the same "
+                 "waypoint once the robot answers again.")
+                  .arg(message.toHtmlEscaped()),
+              false);
+  });
   connect(controller_, &ReplayController::finished, this, &ReplayModeWidget::onFinished);
   connect(controller_, &ReplayController::matchPicture, this,
           [this](const QImage& picture, int) { camera_->setImage(picture); });
