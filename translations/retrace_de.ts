@@ -935,6 +935,33 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>GamepadMapping</name>
+    <message>
+        <source>Left stick, left/right</source>
+        <translation>Linker Stick, links/rechts</translation>
+    </message>
+    <message>
+        <source>Left stick, up/down</source>
+        <translation>Linker Stick, hoch/runter</translation>
+    </message>
+    <message>
+        <source>Right stick, left/right</source>
+        <translation>Rechter Stick, links/rechts</translation>
+    </message>
+    <message>
+        <source>Right stick, up/down</source>
+        <translation>Rechter Stick, hoch/runter</translation>
+    </message>
+    <message>
+        <source>Left trigger</source>
+        <translation>Linker Trigger</translation>
+    </message>
+    <message>
+        <source>Right trigger</source>
+        <translation>Rechter Trigger</translation>
+    </message>
+</context>
+<context>
     <name>GuiCommand</name>
     <message>
         <source>Open the operator's application (the default without a subcommand).</source>
@@ -1638,6 +1665,25 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>ReplayRoute</name>
+    <message>
+        <source>unknown replay method '%1'</source>
+        <translation>unbekannte Wiedergabemethode '%1'</translation>
+    </message>
+    <message>
+        <source>The route %1 has no waypoints.</source>
+        <translation>Die Route %1 hat keine Wegpunkte.</translation>
+    </message>
+    <message>
+        <source>The route %1 has no QVN milestones, which %2 needs. Teach a route for QVN with 'retrace teach --method qvn', or choose mvh, mvh-disp or evh.</source>
+        <translation>Die Route %1 hat keine QVN-Meilensteine, die %2 braucht. Lernen Sie eine Route für QVN mit 'retrace teach --method qvn' ein, oder wählen Sie mvh, mvh-disp oder evh.</translation>
+    </message>
+    <message>
+        <source>The route %1 was taught for QVN (milestones, no waypoints to home to), which %2 cannot replay. Choose qvn, or teach a route in Teach mode or with 'retrace teach'.</source>
+        <translation>Die Route %1 wurde für QVN eingelernt (Meilensteine, keine Wegpunkte zum Anfahren), die %2 nicht wiedergeben kann. Wählen Sie qvn, oder lernen Sie eine Route im Einlernmodus oder mit 'retrace teach' ein.</translation>
+    </message>
+</context>
+<context>
     <name>ReplaySummary</name>
     <message>
         <source>&lt;b&gt;Route finished.&lt;/b&gt; </source>
@@ -1713,6 +1759,25 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>unknown robot scheme '%1' (known: %2)</source>
         <translation>unbekanntes Roboterschema '%1' (bekannt: %2)</translation>
+    </message>
+</context>
+<context>
+    <name>RouteChecks</name>
+    <message>
+        <source>The camera intrinsics are missing or unusable (fx %1 px, fy %2 px, cx %3 px, cy %4 px for %5x%6): the replay cannot recover the direction to a waypoint. Calibrate the camera (Tools &gt; Calibrate camera) and teach again.</source>
+        <translation>Die inneren Kameraparameter fehlen oder sind unbrauchbar (fx %1 px, fy %2 px, cx %3 px, cy %4 px bei %5x%6): Die Wiedergabe kann die Richtung zu einem Wegpunkt nicht bestimmen. Kalibrieren Sie die Kamera (Werkzeuge &gt; Kamera kalibrieren) und lernen Sie neu ein.</translation>
+    </message>
+    <message>
+        <source>The route has no waypoints.</source>
+        <translation>Die Route hat keine Wegpunkte.</translation>
+    </message>
+    <message>
+        <source>The route has no final waypoint: the replay will not align the heading at the end. Make waypoint %1 final.</source>
+        <translation>Die Route hat keinen Zielwegpunkt: Die Wiedergabe richtet die Ausrichtung am Ende nicht aus. Machen Sie Wegpunkt %1 zum Ziel.</translation>
+    </message>
+    <message>
+        <source>Waypoints %1 and %2 share only %3 feature matches (MVH needs %4 to find the next waypoint): the robot will likely get lost here. Insert a waypoint between them, or retake one.</source>
+        <translation>Die Wegpunkte %1 und %2 haben nur %3 gemeinsame Merkmalszuordnungen (MVH braucht %4, um den nächsten Wegpunkt zu finden): Der Roboter verirrt sich hier wahrscheinlich. Fügen Sie einen Wegpunkt dazwischen ein oder nehmen Sie einen neu auf.</translation>
     </message>
 </context>
 <context>
@@ -2007,6 +2072,40 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>%1 s is earlier than the %2 s of waypoint %3; timestamps must not decrease</source>
         <translation>%1 s liegt vor den %2 s von Wegpunkt %3; Zeitstempel dürfen nicht abnehmen</translation>
+    </message>
+</context>
+<context>
+    <name>RoutePrompts</name>
+    <message numerus="yes">
+        <source>The route checks found %n problem(s) that may make the replay fail.</source>
+        <translation>
+            <numerusform>Die Routenprüfung hat %n Problem gefunden, an dem die Wiedergabe scheitern kann.</numerusform>
+            <numerusform>Die Routenprüfung hat %n Probleme gefunden, an denen die Wiedergabe scheitern kann.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>The route "%1" has unsaved changes.</source>
+        <translation>Die Route "%1" hat ungespeicherte Änderungen.</translation>
+    </message>
+    <message>
+        <source>Save them before going on?</source>
+        <translation>Vor dem Fortfahren speichern?</translation>
+    </message>
+    <message>
+        <source>Not saved</source>
+        <translation>Nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>Replay this route?</source>
+        <translation>Diese Route wiedergeben?</translation>
+    </message>
+    <message>
+        <source>Replay anyway?</source>
+        <translation>Trotzdem wiedergeben?</translation>
     </message>
 </context>
 <context>
@@ -2943,6 +3042,85 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     </message>
 </context>
 <context>
+    <name>retrace::ui::DeleteWaypointCommand</name>
+    <message>
+        <source>Delete waypoint %1</source>
+        <translation>Wegpunkt %1 löschen</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::EditWaypointCommand</name>
+    <message>
+        <source>Make waypoint %1 %2</source>
+        <translation>Wegpunkt %1 zu %2 machen</translation>
+    </message>
+    <message>
+        <source>Edit the notes of waypoint %1</source>
+        <translation>Notizen von Wegpunkt %1 bearbeiten</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::Gamepad</name>
+    <message>
+        <source>No gamepad (SDL: %1)</source>
+        <translation>Kein Gamepad (SDL: %1)</translation>
+    </message>
+    <message>
+        <source>No gamepad</source>
+        <translation>Kein Gamepad</translation>
+    </message>
+    <message>
+        <source>Gamepad: %1</source>
+        <translation>Gamepad: %1</translation>
+    </message>
+    <message>
+        <source>unnamed gamepad</source>
+        <translation>unbenanntes Gamepad</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::GamepadSettingsDialog</name>
+    <message>
+        <source>Gamepad</source>
+        <translation>Gamepad</translation>
+    </message>
+    <message>
+        <source>Deflections below this fraction of the full range count as centred (stop).</source>
+        <translation>Ausschläge unter diesem Anteil des vollen Bereichs gelten als Mitte (Halt).</translation>
+    </message>
+    <message>
+        <source>Invert</source>
+        <translation>Umkehren</translation>
+    </message>
+    <message>
+        <source>Deadzone:</source>
+        <translation>Totzone:</translation>
+    </message>
+    <message>
+        <source>Forward speed:</source>
+        <translation>Vorwärtsgeschwindigkeit:</translation>
+    </message>
+    <message>
+        <source>Turn:</source>
+        <translation>Drehung:</translation>
+    </message>
+    <message>
+        <source>No gamepad</source>
+        <translation>Kein Gamepad</translation>
+    </message>
+    <message>
+        <source>%1: forward %2, turn %3 (with the saved mapping)</source>
+        <translation>%1: vorwärts %2, Drehung %3 (mit der gespeicherten Belegung)</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::InsertWaypointCommand</name>
+    <message>
+        <source>Insert waypoint %1</source>
+        <translation>Wegpunkt %1 einfügen</translation>
+    </message>
+</context>
+<context>
     <name>retrace::ui::JoystickPad</name>
     <message>
         <source>Drag to drive; let go to stop.</source>
@@ -3096,10 +3274,6 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <translation>Die Route kann nicht geöffnet werden: %1</translation>
     </message>
     <message>
-        <source>Retrace – %1</source>
-        <translation>Retrace – %1</translation>
-    </message>
-    <message>
         <source>Emergency stop: the robot is stopped.</source>
         <translation>Not-Halt: der Roboter steht.</translation>
     </message>
@@ -3175,6 +3349,25 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <source>Open past &amp;replay…</source>
         <translation>Frühere &amp;Wiedergabe öffnen…</translation>
     </message>
+    <message>
+        <source>Retrace – %1[*]</source>
+        <translation>Retrace – %1[*]</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+Z</source>
+        <translation>Ctrl+Shift+Z</translation>
+    </message>
+    <message>
+        <source>the open route has unsaved changes</source>
+        <translation>die geöffnete Route hat ungespeicherte Änderungen</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::MoveWaypointCommand</name>
+    <message>
+        <source>Move waypoint %1 to %2</source>
+        <translation>Wegpunkt %1 nach %2 verschieben</translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::PastReplayDialog</name>
@@ -3201,6 +3394,13 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     <message>
         <source>Cannot open the replay</source>
         <translation>Die Wiedergabe kann nicht geöffnet werden</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::RenameRouteCommand</name>
+    <message>
+        <source>Rename the route to %1</source>
+        <translation>Route in %1 umbenennen</translation>
     </message>
 </context>
 <context>
@@ -3341,17 +3541,29 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <source>Resume</source>
         <translation>Fortsetzen</translation>
     </message>
+    <message>
+        <source>Paused: %1</source>
+        <translation>Angehalten: %1</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Paused:&lt;/b&gt; %1. The robot is stopped. Resume goes on towards the same waypoint once the robot answers again.</source>
+        <translation>&lt;b&gt;Angehalten:&lt;/b&gt; %1. Der Roboter steht. Fortsetzen fährt zum selben Wegpunkt weiter, sobald der Roboter wieder antwortet.</translation>
+    </message>
+    <message>
+        <source>Cannot start</source>
+        <translation>Start nicht möglich</translation>
+    </message>
+    <message>
+        <source>Lost at milestone %1</source>
+        <translation>Verloren bei Meilenstein %1</translation>
+    </message>
+    <message>
+        <source>Following the funnel lane to milestone %1 of %2</source>
+        <translation>Folge der Trichterspur zu Meilenstein %1 von %2</translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::ReplayWorker</name>
-    <message>
-        <source>unknown replay method '%1'</source>
-        <translation>unbekannte Wiedergabemethode '%1'</translation>
-    </message>
-    <message>
-        <source>the route has no waypoints</source>
-        <translation>die Route hat keine Wegpunkte</translation>
-    </message>
     <message>
         <source>stopped by the operator</source>
         <translation>vom Bediener angehalten</translation>
@@ -3382,6 +3594,40 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     </message>
 </context>
 <context>
+    <name>retrace::ui::RetakeSource</name>
+    <message>
+        <source>No camera frame from the robot yet: connect it in the Teach mode first.</source>
+        <translation>Noch kein Kamerabild vom Roboter: Verbinden Sie ihn zuerst im Einlernmodus.</translation>
+    </message>
+    <message>
+        <source>The robot's camera failed: %1</source>
+        <translation>Die Kamera des Roboters ist ausgefallen: %1</translation>
+    </message>
+    <message>
+        <source>No robot pose yet: connect the robot in the Teach mode first.</source>
+        <translation>Noch keine Roboterpose: Verbinden Sie den Roboter zuerst im Einlernmodus.</translation>
+    </message>
+    <message>
+        <source>The robot's camera gives %1x%2 images, but the route was taught at %3x%4.</source>
+        <translation>Die Kamera des Roboters liefert %1x%2-Bilder, die Route wurde aber mit %3x%4 eingelernt.</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::RouteDocument</name>
+    <message>
+        <source>there is no waypoint %1</source>
+        <translation>es gibt keinen Wegpunkt %1</translation>
+    </message>
+    <message>
+        <source>%1 is not possible: %2</source>
+        <translation>%1 ist nicht möglich: %2</translation>
+    </message>
+    <message>
+        <source>no route is open</source>
+        <translation>keine Route geöffnet</translation>
+    </message>
+</context>
+<context>
     <name>retrace::ui::RouteModeWidget</name>
     <message>
         <source>No route open. Teach one, or open one with File &gt; Open.</source>
@@ -3392,22 +3638,88 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <translation>Einen Wegpunkt wählen, um sein Bild und seine Merkmale zu sehen.</translation>
     </message>
     <message>
-        <source>%1: %2 waypoints (%3 stop), %4 m taught, %5</source>
-        <translation>%1: %2 Wegpunkte (%3 Halt), %4 m eingelernt, %5</translation>
-    </message>
-    <message>
-        <source>%1  %2
-x %3 m, z %4 m, %5°</source>
-        <translation>%1  %2
-x %3 m, z %4 m, %5°</translation>
-    </message>
-    <message>
         <source>Waypoint %1 (%2), taught at %3 s; odometry x %4 m, z %5 m, heading %6°.</source>
         <translation>Wegpunkt %1 (%2), eingelernt bei %3 s; Odometrie x %4 m, z %5 m, Richtung %6°.</translation>
     </message>
     <message>
-        <source>Notes: %1</source>
-        <translation>Notizen: %1</translation>
+        <source>Route name</source>
+        <translation>Routenname</translation>
+    </message>
+    <message>
+        <source>Route:</source>
+        <translation>Route:</translation>
+    </message>
+    <message>
+        <source>Insert (retake here)</source>
+        <translation>Einfügen (hier neu aufnehmen)</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Move up</source>
+        <translation>Nach oben</translation>
+    </message>
+    <message>
+        <source>Ctrl+Up</source>
+        <translation>Ctrl+Up</translation>
+    </message>
+    <message>
+        <source>Move down</source>
+        <translation>Nach unten</translation>
+    </message>
+    <message>
+        <source>Ctrl+Down</source>
+        <translation>Ctrl+Down</translation>
+    </message>
+    <message>
+        <source>Make %1</source>
+        <translation>Zu %1 machen</translation>
+    </message>
+    <message>
+        <source>Notes about this waypoint (Enter to keep)</source>
+        <translation>Notizen zu diesem Wegpunkt (Eingabe zum Übernehmen)</translation>
+    </message>
+    <message>
+        <source>Kind:</source>
+        <translation>Art:</translation>
+    </message>
+    <message>
+        <source>Notes:</source>
+        <translation>Notizen:</translation>
+    </message>
+    <message>
+        <source>Checks before a replay:</source>
+        <translation>Prüfungen vor einer Wiedergabe:</translation>
+    </message>
+    <message>
+        <source>%1 waypoints (%2 stop), %3 m taught</source>
+        <translation>%1 Wegpunkte (%2 Halt), %3 m eingelernt</translation>
+    </message>
+    <message>
+        <source>True pose x %1 m, z %2 m.</source>
+        <translation>Wahre Pose x %1 m, z %2 m.</translation>
+    </message>
+    <message>
+        <source>Insert the robot's current view after the selected waypoint</source>
+        <translation>Die aktuelle Sicht des Roboters nach dem ausgewählten Wegpunkt einfügen</translation>
+    </message>
+    <message>
+        <source>No route is open.</source>
+        <translation>Keine Route geöffnet.</translation>
+    </message>
+    <message>
+        <source>No robot to retake the image with.</source>
+        <translation>Kein Roboter, mit dem das Bild neu aufgenommen werden kann.</translation>
+    </message>
+    <message>
+        <source>Checking the route…</source>
+        <translation>Route wird geprüft…</translation>
+    </message>
+    <message>
+        <source>No problems found.</source>
+        <translation>Keine Probleme gefunden.</translation>
     </message>
 </context>
 <context>
@@ -3558,10 +3870,6 @@ x %3 m, z %4 m, %5°</translation>
         <translation>Verwerfen</translation>
     </message>
     <message>
-        <source>Drive (joystick, arrows or WASD, Shift: fast)</source>
-        <translation>Fahren (Joystick, Pfeiltasten oder WASD, Umschalt: schnell)</translation>
-    </message>
-    <message>
         <source>Live camera</source>
         <translation>Live-Kamera</translation>
     </message>
@@ -3600,6 +3908,18 @@ x %3 m, z %4 m, %5°</translation>
     <message>
         <source>No camera: %1</source>
         <translation>Keine Kamera: %1</translation>
+    </message>
+    <message>
+        <source>Gamepad…</source>
+        <translation>Gamepad…</translation>
+    </message>
+    <message>
+        <source>Deadzone and axis mapping of the gamepad</source>
+        <translation>Totzone und Achsenbelegung des Gamepads</translation>
+    </message>
+    <message>
+        <source>Drive (joystick, gamepad, arrows or WASD, Shift: fast)</source>
+        <translation>Fahren (Joystick, Gamepad, Pfeile oder WASD, Umschalt: schnell)</translation>
     </message>
 </context>
 <context>
@@ -3670,6 +3990,27 @@ x %3 m, z %4 m, %5°</translation>
     <message>
         <source>t (s)</source>
         <translation>t (s)</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::WaypointList</name>
+    <message>
+        <source>Intermediate</source>
+        <translation>Zwischenpunkt</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Halt</translation>
+    </message>
+    <message>
+        <source>Final</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <source>%1  %2
+x %3 m, z %4 m, %5°</source>
+        <translation>%1  %2
+x %3 m, z %4 m, %5°</translation>
     </message>
 </context>
 </TS>

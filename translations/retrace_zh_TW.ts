@@ -935,6 +935,33 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>GamepadMapping</name>
+    <message>
+        <source>Left stick, left/right</source>
+        <translation>左搖桿，左右</translation>
+    </message>
+    <message>
+        <source>Left stick, up/down</source>
+        <translation>左搖桿，上下</translation>
+    </message>
+    <message>
+        <source>Right stick, left/right</source>
+        <translation>右搖桿，左右</translation>
+    </message>
+    <message>
+        <source>Right stick, up/down</source>
+        <translation>右搖桿，上下</translation>
+    </message>
+    <message>
+        <source>Left trigger</source>
+        <translation>左扳機</translation>
+    </message>
+    <message>
+        <source>Right trigger</source>
+        <translation>右扳機</translation>
+    </message>
+</context>
+<context>
     <name>GuiCommand</name>
     <message>
         <source>Open the operator's application (the default without a subcommand).</source>
@@ -1637,6 +1664,25 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>ReplayRoute</name>
+    <message>
+        <source>unknown replay method '%1'</source>
+        <translation>未知的重播方法「%1」</translation>
+    </message>
+    <message>
+        <source>The route %1 has no waypoints.</source>
+        <translation>路線 %1 沒有航點。</translation>
+    </message>
+    <message>
+        <source>The route %1 has no QVN milestones, which %2 needs. Teach a route for QVN with 'retrace teach --method qvn', or choose mvh, mvh-disp or evh.</source>
+        <translation>路線 %1 沒有 %2 所需的 QVN 里程碑。請用「retrace teach --method qvn」教導 QVN 路線，或改選 mvh、mvh-disp 或 evh。</translation>
+    </message>
+    <message>
+        <source>The route %1 was taught for QVN (milestones, no waypoints to home to), which %2 cannot replay. Choose qvn, or teach a route in Teach mode or with 'retrace teach'.</source>
+        <translation>路線 %1 是為 QVN 教導的（只有里程碑，沒有可歸航的航點），%2 無法重播。請選 qvn，或在教導模式或用「retrace teach」教導路線。</translation>
+    </message>
+</context>
+<context>
     <name>ReplaySummary</name>
     <message>
         <source>&lt;b&gt;Route finished.&lt;/b&gt; </source>
@@ -1712,6 +1758,25 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>unknown robot scheme '%1' (known: %2)</source>
         <translation>未知的機器人 scheme「%1」（已知：%2）</translation>
+    </message>
+</context>
+<context>
+    <name>RouteChecks</name>
+    <message>
+        <source>The camera intrinsics are missing or unusable (fx %1 px, fy %2 px, cx %3 px, cy %4 px for %5x%6): the replay cannot recover the direction to a waypoint. Calibrate the camera (Tools &gt; Calibrate camera) and teach again.</source>
+        <translation>相機內參缺少或無法使用（fx %1 px、fy %2 px、cx %3 px、cy %4 px，影像 %5x%6）：重播無法求出前往航點的方向。請校正相機（工具 &gt; 校正相機）後重新教導。</translation>
+    </message>
+    <message>
+        <source>The route has no waypoints.</source>
+        <translation>路線沒有航點。</translation>
+    </message>
+    <message>
+        <source>The route has no final waypoint: the replay will not align the heading at the end. Make waypoint %1 final.</source>
+        <translation>路線沒有終點航點：重播結束時不會對齊朝向。請把航點 %1 設為終點。</translation>
+    </message>
+    <message>
+        <source>Waypoints %1 and %2 share only %3 feature matches (MVH needs %4 to find the next waypoint): the robot will likely get lost here. Insert a waypoint between them, or retake one.</source>
+        <translation>航點 %1 與 %2 之間只有 %3 個特徵匹配（MVH 需要 %4 個才能找到下一個航點）：機器人很可能在此迷路。請在兩者之間插入航點，或重拍其中一個。</translation>
     </message>
 </context>
 <context>
@@ -2003,6 +2068,39 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>%1 s is earlier than the %2 s of waypoint %3; timestamps must not decrease</source>
         <translation>%1 s 早於航點 %3 的 %2 s；時間戳記不可遞減</translation>
+    </message>
+</context>
+<context>
+    <name>RoutePrompts</name>
+    <message numerus="yes">
+        <source>The route checks found %n problem(s) that may make the replay fail.</source>
+        <translation>
+            <numerusform>路線檢查發現 %n 個可能導致重播失敗的問題。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>未儲存的變更</translation>
+    </message>
+    <message>
+        <source>The route "%1" has unsaved changes.</source>
+        <translation>路線「%1」有未儲存的變更。</translation>
+    </message>
+    <message>
+        <source>Save them before going on?</source>
+        <translation>繼續之前要儲存嗎？</translation>
+    </message>
+    <message>
+        <source>Not saved</source>
+        <translation>未儲存</translation>
+    </message>
+    <message>
+        <source>Replay this route?</source>
+        <translation>要重播這條路線嗎？</translation>
+    </message>
+    <message>
+        <source>Replay anyway?</source>
+        <translation>仍要重播嗎？</translation>
     </message>
 </context>
 <context>
@@ -2937,6 +3035,85 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     </message>
 </context>
 <context>
+    <name>retrace::ui::DeleteWaypointCommand</name>
+    <message>
+        <source>Delete waypoint %1</source>
+        <translation>刪除航點 %1</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::EditWaypointCommand</name>
+    <message>
+        <source>Make waypoint %1 %2</source>
+        <translation>將航點 %1 設為 %2</translation>
+    </message>
+    <message>
+        <source>Edit the notes of waypoint %1</source>
+        <translation>編輯航點 %1 的備註</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::Gamepad</name>
+    <message>
+        <source>No gamepad (SDL: %1)</source>
+        <translation>沒有遊戲手把（SDL：%1）</translation>
+    </message>
+    <message>
+        <source>No gamepad</source>
+        <translation>沒有遊戲手把</translation>
+    </message>
+    <message>
+        <source>Gamepad: %1</source>
+        <translation>遊戲手把：%1</translation>
+    </message>
+    <message>
+        <source>unnamed gamepad</source>
+        <translation>未命名的遊戲手把</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::GamepadSettingsDialog</name>
+    <message>
+        <source>Gamepad</source>
+        <translation>遊戲手把</translation>
+    </message>
+    <message>
+        <source>Deflections below this fraction of the full range count as centred (stop).</source>
+        <translation>低於全行程此比例的偏移視為回中（停止）。</translation>
+    </message>
+    <message>
+        <source>Invert</source>
+        <translation>反向</translation>
+    </message>
+    <message>
+        <source>Deadzone:</source>
+        <translation>死區：</translation>
+    </message>
+    <message>
+        <source>Forward speed:</source>
+        <translation>前進速度：</translation>
+    </message>
+    <message>
+        <source>Turn:</source>
+        <translation>轉向：</translation>
+    </message>
+    <message>
+        <source>No gamepad</source>
+        <translation>沒有遊戲手把</translation>
+    </message>
+    <message>
+        <source>%1: forward %2, turn %3 (with the saved mapping)</source>
+        <translation>%1：前進 %2，轉向 %3（依已儲存的對應）</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::InsertWaypointCommand</name>
+    <message>
+        <source>Insert waypoint %1</source>
+        <translation>插入航點 %1</translation>
+    </message>
+</context>
+<context>
     <name>retrace::ui::JoystickPad</name>
     <message>
         <source>Drag to drive; let go to stop.</source>
@@ -3090,10 +3267,6 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>無法開啟路線：%1</translation>
     </message>
     <message>
-        <source>Retrace – %1</source>
-        <translation>Retrace – %1</translation>
-    </message>
-    <message>
         <source>Emergency stop: the robot is stopped.</source>
         <translation>緊急停止：機器人已停止。</translation>
     </message>
@@ -3169,6 +3342,25 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <source>Open past &amp;replay…</source>
         <translation>開啟過去的重播(&amp;R)…</translation>
     </message>
+    <message>
+        <source>Retrace – %1[*]</source>
+        <translation>Retrace – %1[*]</translation>
+    </message>
+    <message>
+        <source>Ctrl+Shift+Z</source>
+        <translation>Ctrl+Shift+Z</translation>
+    </message>
+    <message>
+        <source>the open route has unsaved changes</source>
+        <translation>開啟中的路線有未儲存的變更</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::MoveWaypointCommand</name>
+    <message>
+        <source>Move waypoint %1 to %2</source>
+        <translation>將航點 %1 移到 %2</translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::PastReplayDialog</name>
@@ -3195,6 +3387,13 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     <message>
         <source>Cannot open the replay</source>
         <translation>無法開啟重播</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::RenameRouteCommand</name>
+    <message>
+        <source>Rename the route to %1</source>
+        <translation>將路線重新命名為 %1</translation>
     </message>
 </context>
 <context>
@@ -3335,17 +3534,29 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <source>Resume</source>
         <translation>繼續</translation>
     </message>
+    <message>
+        <source>Paused: %1</source>
+        <translation>已暫停：%1</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Paused:&lt;/b&gt; %1. The robot is stopped. Resume goes on towards the same waypoint once the robot answers again.</source>
+        <translation>&lt;b&gt;已暫停：&lt;/b&gt;%1。機器人已停止。機器人再次回應後，繼續會朝同一個航點前進。</translation>
+    </message>
+    <message>
+        <source>Cannot start</source>
+        <translation>無法開始</translation>
+    </message>
+    <message>
+        <source>Lost at milestone %1</source>
+        <translation>在里程碑 %1 迷失</translation>
+    </message>
+    <message>
+        <source>Following the funnel lane to milestone %1 of %2</source>
+        <translation>沿漏斗通道前往第 %1 個里程碑（共 %2 個）</translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::ReplayWorker</name>
-    <message>
-        <source>unknown replay method '%1'</source>
-        <translation>未知的重播方法「%1」</translation>
-    </message>
-    <message>
-        <source>the route has no waypoints</source>
-        <translation>路線沒有航點</translation>
-    </message>
     <message>
         <source>stopped by the operator</source>
         <translation>已由操作員停止</translation>
@@ -3376,6 +3587,40 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     </message>
 </context>
 <context>
+    <name>retrace::ui::RetakeSource</name>
+    <message>
+        <source>No camera frame from the robot yet: connect it in the Teach mode first.</source>
+        <translation>尚未收到機器人的相機影像：請先在教導模式連線。</translation>
+    </message>
+    <message>
+        <source>The robot's camera failed: %1</source>
+        <translation>機器人的相機故障：%1</translation>
+    </message>
+    <message>
+        <source>No robot pose yet: connect the robot in the Teach mode first.</source>
+        <translation>尚無機器人位姿：請先在教導模式連接機器人。</translation>
+    </message>
+    <message>
+        <source>The robot's camera gives %1x%2 images, but the route was taught at %3x%4.</source>
+        <translation>機器人的相機提供 %1x%2 影像，但路線是以 %3x%4 教導的。</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::RouteDocument</name>
+    <message>
+        <source>there is no waypoint %1</source>
+        <translation>沒有航點 %1</translation>
+    </message>
+    <message>
+        <source>%1 is not possible: %2</source>
+        <translation>無法%1：%2</translation>
+    </message>
+    <message>
+        <source>no route is open</source>
+        <translation>沒有開啟的路線</translation>
+    </message>
+</context>
+<context>
     <name>retrace::ui::RouteModeWidget</name>
     <message>
         <source>No route open. Teach one, or open one with File &gt; Open.</source>
@@ -3386,22 +3631,88 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>選取一個航點以查看其影像與特徵。</translation>
     </message>
     <message>
-        <source>%1: %2 waypoints (%3 stop), %4 m taught, %5</source>
-        <translation>%1：%2 個航點（%3 個停靠），已教導 %4 m，%5</translation>
-    </message>
-    <message>
-        <source>%1  %2
-x %3 m, z %4 m, %5°</source>
-        <translation>%1  %2
-x %3 m，z %4 m，%5°</translation>
-    </message>
-    <message>
         <source>Waypoint %1 (%2), taught at %3 s; odometry x %4 m, z %5 m, heading %6°.</source>
         <translation>航點 %1（%2），於 %3 s 教導；里程計 x %4 m，z %5 m，航向 %6°。</translation>
     </message>
     <message>
-        <source>Notes: %1</source>
-        <translation>備註：%1</translation>
+        <source>Route name</source>
+        <translation>路線名稱</translation>
+    </message>
+    <message>
+        <source>Route:</source>
+        <translation>路線：</translation>
+    </message>
+    <message>
+        <source>Insert (retake here)</source>
+        <translation>插入（在此重拍）</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>刪除</translation>
+    </message>
+    <message>
+        <source>Move up</source>
+        <translation>上移</translation>
+    </message>
+    <message>
+        <source>Ctrl+Up</source>
+        <translation>Ctrl+Up</translation>
+    </message>
+    <message>
+        <source>Move down</source>
+        <translation>下移</translation>
+    </message>
+    <message>
+        <source>Ctrl+Down</source>
+        <translation>Ctrl+Down</translation>
+    </message>
+    <message>
+        <source>Make %1</source>
+        <translation>設為%1</translation>
+    </message>
+    <message>
+        <source>Notes about this waypoint (Enter to keep)</source>
+        <translation>此航點的備註（按 Enter 保留）</translation>
+    </message>
+    <message>
+        <source>Kind:</source>
+        <translation>類型：</translation>
+    </message>
+    <message>
+        <source>Notes:</source>
+        <translation>備註：</translation>
+    </message>
+    <message>
+        <source>Checks before a replay:</source>
+        <translation>重播前檢查：</translation>
+    </message>
+    <message>
+        <source>%1 waypoints (%2 stop), %3 m taught</source>
+        <translation>%1 個航點（%2 個停止點），教導 %3 m</translation>
+    </message>
+    <message>
+        <source>True pose x %1 m, z %2 m.</source>
+        <translation>真實位姿 x %1 m，z %2 m。</translation>
+    </message>
+    <message>
+        <source>Insert the robot's current view after the selected waypoint</source>
+        <translation>在所選航點之後插入機器人目前的視野</translation>
+    </message>
+    <message>
+        <source>No route is open.</source>
+        <translation>沒有開啟的路線。</translation>
+    </message>
+    <message>
+        <source>No robot to retake the image with.</source>
+        <translation>沒有可用來重拍影像的機器人。</translation>
+    </message>
+    <message>
+        <source>Checking the route…</source>
+        <translation>正在檢查路線…</translation>
+    </message>
+    <message>
+        <source>No problems found.</source>
+        <translation>未發現問題。</translation>
     </message>
 </context>
 <context>
@@ -3552,10 +3863,6 @@ x %3 m，z %4 m，%5°</translation>
         <translation>捨棄</translation>
     </message>
     <message>
-        <source>Drive (joystick, arrows or WASD, Shift: fast)</source>
-        <translation>行駛（搖桿、方向鍵或 WASD，Shift：快速）</translation>
-    </message>
-    <message>
         <source>Live camera</source>
         <translation>即時相機</translation>
     </message>
@@ -3594,6 +3901,18 @@ x %3 m，z %4 m，%5°</translation>
     <message>
         <source>No camera: %1</source>
         <translation>沒有相機：%1</translation>
+    </message>
+    <message>
+        <source>Gamepad…</source>
+        <translation>遊戲手把…</translation>
+    </message>
+    <message>
+        <source>Deadzone and axis mapping of the gamepad</source>
+        <translation>遊戲手把的死區與軸向對應</translation>
+    </message>
+    <message>
+        <source>Drive (joystick, gamepad, arrows or WASD, Shift: fast)</source>
+        <translation>駕駛（搖桿、遊戲手把、方向鍵或 WASD，Shift：快速）</translation>
     </message>
 </context>
 <context>
@@ -3664,6 +3983,27 @@ x %3 m，z %4 m，%5°</translation>
     <message>
         <source>t (s)</source>
         <translation>t（s）</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::WaypointList</name>
+    <message>
+        <source>Intermediate</source>
+        <translation>中間點</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止點</translation>
+    </message>
+    <message>
+        <source>Final</source>
+        <translation>終點</translation>
+    </message>
+    <message>
+        <source>%1  %2
+x %3 m, z %4 m, %5°</source>
+        <translation>%1  %2
+x %3 m，z %4 m，%5°</translation>
     </message>
 </context>
 </TS>

@@ -7,7 +7,10 @@
 namespace retrace::ui {
 
 namespace {
-QString tr(const char* text) { return QCoreApplication::translate("RouteChecks", text); }
+// lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(RouteChecks)
+};
 
 bool usableIntrinsics(const CameraModel& c) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
@@ -81,9 +84,10 @@ std::vector<RouteWarning> checkRoute(const route::Route& route, const RouteCheck
     const CameraModel& c = route.camera;
     warnings.push_back(
         {RouteWarning::Kind::MissingIntrinsics, -1,
-         tr("The camera intrinsics are missing or unusable (fx %1 px, fy %2 px, cx %3 px, cy %4 px "
-            "for %5x%6): the replay cannot recover the direction to a waypoint. Calibrate the "
-            "camera (Tools > Calibrate camera) and teach again.")
+         Tr::tr("The camera intrinsics are missing or unusable (fx %1 px, fy %2 px, cx %3 px, cy "
+                "%4 px "
+                "for %5x%6): the replay cannot recover the direction to a waypoint. Calibrate the "
+                "camera (Tools > Calibrate camera) and teach again.")
              .arg(c.fx_px)
              .arg(c.fy_px)
              .arg(c.cx_px)
@@ -93,10 +97,11 @@ std::vector<RouteWarning> checkRoute(const route::Route& route, const RouteCheck
   }
   if (route.count(route::WaypointKind::Final) == 0) {
     warnings.push_back({RouteWarning::Kind::NoFinalWaypoint, n - 1,
-                        n == 0 ? tr("The route has no waypoints.")
-                               : tr("The route has no final waypoint: the replay will not align "
-                                    "the heading at the end. Make waypoint %1 final.")
-                                     .arg(n)});
+                        n == 0
+                            ? Tr::tr("The route has no waypoints.")
+                            : Tr::tr("The route has no final waypoint: the replay will not align "
+                                     "the heading at the end. Make waypoint %1 final.")
+                                  .arg(n)});
   }
   FeatureSource source(settings, route.features, memo);
   const double hfov_deg =
@@ -114,14 +119,15 @@ std::vector<RouteWarning> checkRoute(const route::Route& route, const RouteCheck
     const int matches = source.matches(a.image, b.image);
     if (counted) counted->push_back({i, matches, turn_deg});
     if (matches < settings.minMatches) {
-      warnings.push_back({RouteWarning::Kind::FewMatches, i + 1,
-                          tr("Waypoints %1 and %2 share only %3 feature matches (MVH needs %4 to "
-                             "find the next waypoint): the robot will likely get lost here. "
-                             "Insert a waypoint between them, or retake one.")
-                              .arg(i + 1)
-                              .arg(i + 2)
-                              .arg(matches)
-                              .arg(settings.minMatches)});
+      warnings.push_back(
+          {RouteWarning::Kind::FewMatches, i + 1,
+           Tr::tr("Waypoints %1 and %2 share only %3 feature matches (MVH needs %4 to "
+                  "find the next waypoint): the robot will likely get lost here. "
+                  "Insert a waypoint between them, or retake one.")
+               .arg(i + 1)
+               .arg(i + 2)
+               .arg(matches)
+               .arg(settings.minMatches)});
     }
   }
   return warnings;
