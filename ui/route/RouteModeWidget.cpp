@@ -44,6 +44,8 @@ QImage withFeatures(const cv::Mat& image, const vision::FeatureSet& features) {
 }
 }  // namespace
 
+RouteModeWidget::~RouteModeWidget() { QObject::disconnect(nullptr, nullptr, this, nullptr); }
+
 RouteModeWidget::RouteModeWidget(QWidget* parent)
     : QWidget(parent), checks_(new RouteCheckRunner(this)) {
   setObjectName(QStringLiteral("routeMode"));

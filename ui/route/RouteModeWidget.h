@@ -30,6 +30,9 @@ class RouteModeWidget : public QWidget {
 
  public:
   explicit RouteModeWidget(QWidget* parent = nullptr);
+  /// Disconnects the children's signals first: a line edit losing focus while QWidget destroys
+  /// it emits editingFinished, whose slot would run on a half-destroyed RouteModeWidget.
+  ~RouteModeWidget() override;
 
   /// The document shown and edited (not owned).
   void setDocument(RouteDocument* document);
