@@ -20,11 +20,11 @@ using namespace retrace;
 namespace {
 constexpr int kStartsPerScene = 5;  ///< each random scene is taught once
 
-/// 10 starts by default, so that the suite stays within its time under the sanitizers;
+/// 6 starts by default, so that the suite stays within its time under the sanitizers;
 /// RETRACE_HOMING_TRIALS=30 runs the 30 (docs/benchmarks.md quotes that run).
 int trialCount() {
   const int n = qEnvironmentVariableIntValue("RETRACE_HOMING_TRIALS");
-  return n > 0 ? n : 10;
+  return n > 0 ? n : 6;
 }
 
 struct Start {
