@@ -44,7 +44,10 @@ QImage withFeatures(const cv::Mat& image, const vision::FeatureSet& features) {
 }
 }  // namespace
 
-RouteModeWidget::~RouteModeWidget() { QObject::disconnect(nullptr, nullptr, this, nullptr); }
+RouteModeWidget::~RouteModeWidget() {
+  for (QObject* child : findChildren<QObject*>()) child->disconnect(this);
+  if (document_) document_->disconnect(this);
+}
 
 RouteModeWidget::RouteModeWidget(QWidget* parent)
     : QWidget(parent), checks_(new RouteCheckRunner(this)) {
