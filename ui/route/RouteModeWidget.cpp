@@ -45,8 +45,8 @@ QImage withFeatures(const cv::Mat& image, const vision::FeatureSet& features) {
 }  // namespace
 
 RouteModeWidget::~RouteModeWidget() {
+  // Only the children: the document may be gone already (the main window owns it).
   for (QObject* child : findChildren<QObject*>()) child->disconnect(this);
-  if (document_) document_->disconnect(this);
 }
 
 RouteModeWidget::RouteModeWidget(QWidget* parent)
