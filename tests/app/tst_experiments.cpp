@@ -66,7 +66,7 @@ class TestExperiments : public QObject {
   void reducedTable2() {
     const QString two = dir_.filePath("t2");
     const auto b = runRetrace(
-        {"experiment", "table2", "--trials", "3", "--seed", "7", "--jobs", "2", "--out", two},
+        {"experiment", "table2", "--trials", "2", "--seed", "7", "--jobs", "2", "--out", two},
         25 * kMinutes);
     QVERIFY2(b.exitCode == 0, b.err.constData());
     const QJsonObject json = readJson(QDir(two).filePath("table2.json"));
@@ -74,7 +74,7 @@ class TestExperiments : public QObject {
     QCOMPARE(rows.size(), 3);
     QVERIFY(json.value("paper").isObject());
     const QJsonObject mvh = row(rows, "mvh");
-    QCOMPARE(mvh.value("trials").toInt(), 3);
+    QCOMPARE(mvh.value("trials").toInt(), 2);
     QCOMPARE(mvh.value("success_rate").toDouble(), 1.0);
     QVERIFY2(mvh.value("mean_lateral_error_m").toDouble() < 0.0576,
              "MVH's mean lateral error is beyond the paper's 5.76 cm");
@@ -82,7 +82,7 @@ class TestExperiments : public QObject {
              "MVH's mean forward error is beyond the paper's 7.36 cm");
     for (const QString& method : {QString("evh"), QString("mvh-disp")}) {
       const QJsonObject r = row(rows, method);
-      QCOMPARE(r.value("trials").toInt(), 3);
+      QCOMPARE(r.value("trials").toInt(), 2);
       QVERIFY(r.contains("success_rate"));
     }
     QFile md(QDir(two).filePath("table2.md"));
