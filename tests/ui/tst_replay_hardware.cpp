@@ -9,6 +9,7 @@
 #include <QTest>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/route/Route.h"
 #include "hardware/serial/emulators/Create2Emulator.h"
 #include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
@@ -22,6 +23,16 @@ class TestReplayHardware : public QObject {
   Q_OBJECT
 
  private slots:
+  /// One route of the homing arena, taught once for every test.
+  void initTestCase() {
+    const auto world = sim::loadWorld(QStringLiteral("builtin:homing-arena"));
+    QVERIFY(world);
+    QString error;
+    const auto route = sim::runSimTeach(*world, {}, QStringLiteral("arena"), &error);
+    QVERIFY2(route, qPrintable(error));
+    route_ = *route;
+  }
+
   void replaysOnASerialRobotWithARealCamera_data() {
     QTest::addColumn<QString>("method");
     QTest::newRow("mvh") << QStringLiteral("mvh");
@@ -32,16 +43,9 @@ class TestReplayHardware : public QObject {
     QFETCH(QString, method);
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
-    const auto world = sim::loadWorld(QStringLiteral("builtin:homing-arena"));
-    QVERIFY(world);
+    QVERIFY(writeFrames(dir, 60));  // the folder plays once: enough frames for the test
+    const route::Route* route = &route_;
     QString error;
-    const auto route = sim::runSimTeach(*world, {}, QStringLiteral("arena"), &error);
-    QVERIFY2(route, qPrintable(error));
-    QDir(dir.path()).mkpath("frames");
-    for (int i = 0; i < 60; ++i) {  // the folder plays once: enough frames for the test
-      const QString name = QString("frames/img%1.png").arg(i, 3, 10, QChar('0'));
-      QVERIFY(cv::imwrite(dir.filePath(name).toStdString(), route->waypoints.front().image));
-    }
     hw::serial::Create2Emulator emulator(Pose2D{});
     QVERIFY2(emulator.start(&error), qPrintable(error));
     ui::RigSettings rig;
@@ -88,16 +92,9 @@ class TestReplayHardware : public QObject {
   void anUnpluggedCablePausesAndResumeGoesOn() {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
-    const auto world = sim::loadWorld(QStringLiteral("builtin:homing-arena"));
-    QVERIFY(world);
+    QVERIFY(writeFrames(dir, 300));  // 30 s at 10 frames/s: the folder plays once
+    const route::Route* route = &route_;
     QString error;
-    const auto route = sim::runSimTeach(*world, {}, QStringLiteral("arena"), &error);
-    QVERIFY2(route, qPrintable(error));
-    QDir(dir.path()).mkpath("frames");
-    for (int i = 0; i < 300; ++i) {  // 30 s at 10 frames/s: the folder plays once
-      const QString name = QString("frames/img%1.png").arg(i, 3, 10, QChar('0'));
-      QVERIFY(cv::imwrite(dir.filePath(name).toStdString(), route->waypoints.front().image));
-    }
     hw::serial::Create2Emulator emulator(Pose2D{});
     emulator.setLinkPath(dir.filePath("robot"));  // the port's name survives the replug
     QVERIFY2(emulator.start(&error), qPrintable(error));
@@ -140,6 +137,20 @@ class TestReplayHardware : public QObject {
     QVERIFY(pumpUntil([&] { return !finished.isEmpty(); }, 30000));
     QVERIFY(replay.shutdown(10000));
   }
+
+ private:
+  /// The camera's folder: `count` copies of the route's first reference image.
+  bool writeFrames(const QTemporaryDir& dir, int count) const {
+    if (!QDir(dir.path()).mkpath("frames")) return false;
+    for (int i = 0; i < count; ++i) {
+      const QString name = QString("frames/img%1.png").arg(i, 3, 10, QChar('0'));
+      if (!cv::imwrite(dir.filePath(name).toStdString(), route_.waypoints.front().image))
+        return false;
+    }
+    return true;
+  }
+
+  route::Route route_;
 };
 
 QTEST_GUILESS_MAIN(TestReplayHardware)
