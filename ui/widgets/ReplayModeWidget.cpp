@@ -18,6 +18,7 @@
 #include "ui/controllers/ReplayController.h"
 #include "ui/route/RoutePrompts.h"
 #include "ui/widgets/ImageView.h"
+#include "ui/widgets/ReplaySummary.h"
 #include "ui/widgets/SimMapView.h"
 #include "ui/widgets/TelemetryPlots.h"
 
@@ -269,32 +270,8 @@ void ReplayModeWidget::onState(RunState state) {
 
 void ReplayModeWidget::onFinished(const homing::ReplayReport& report, const QString& folder) {
   progress_->setValue(reached_);
-  QString text;
-  if (report.success) {
-    stateLabel_->setText(tr("Route finished"));
-    text = tr("<b>Route finished.</b> ");
-  } else {
-    stateLabel_->setText(tr("Lost (%1)").arg(report.failure));
-    text = tr("<b>The replay did not finish:</b> %1. ").arg(report.failure.toHtmlEscaped());
-  }
-  text += tr("Duration %1 s, distance %2 m, %3 of %4 waypoints reached.")
-              .arg(report.duration_s, 0, 'f', 1)
-              .arg(report.distance_m, 0, 'f', 2)
-              .arg(reached_)
-              .arg(report.waypoints.size());
-  QStringList errors;
-  for (const homing::WaypointResult& w : report.waypoints) {
-    if (w.reached && w.lateral_error_m && w.forward_error_m) {
-      errors << tr("%1: %2/%3 cm")
-                    .arg(w.index + 1)
-                    .arg(*w.lateral_error_m * 100, 0, 'f', 1)
-                    .arg(*w.forward_error_m * 100, 0, 'f', 1);
-    }
-  }
-  if (!errors.isEmpty()) {
-    text += QStringLiteral("<br>") +
-            tr("Errors (lateral/forward): %1").arg(errors.join(QStringLiteral(", ")));
-  }
+  stateLabel_->setText(report.success ? tr("Route finished") : tr("Lost (%1)").arg(report.failure));
+  QString text = replaySummaryHtml(report);
   if (!folder.isEmpty())
     text += QStringLiteral("<br>") + tr("Saved in %1").arg(folder.toHtmlEscaped());
   setNotice(text, report.success);
