@@ -15,7 +15,6 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
-#include <QShortcut>
 #include <QStackedWidget>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -28,6 +27,8 @@
 #include "ui/ConnectionDialog.h"
 #include "ui/EventLoopStallMeter.h"
 #include "ui/Logging.h"
+#include "ui/RefusalBox.h"
+#include "ui/SafetySupervisor.h"
 #include "ui/StatusPanel.h"
 #include "ui/calibration/CalibrationLauncher.h"
 #include "ui/controllers/DemoRouteBuilder.h"
@@ -45,10 +46,11 @@ namespace retrace::ui {
 
 namespace {
 constexpr int kMaxRecent = 8;
-QString dataFolder(const QString& sub) {
+}  // namespace
+
+QString MainWindow::dataFolder(const QString& sub) {
   return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(sub);
 }
-}  // namespace
 
 MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     : QMainWindow(parent),
@@ -56,17 +58,20 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
       replay_(new ReplayController(this)),
       demo_(new DemoRouteBuilder(this)),
       stallMeter_(new EventLoopStallMeter(5, this)),
+      safety_(new SafetySupervisor(this)),
       document_(new RouteDocument(this)),
       retake_(new RetakeSource(this)) {
   setObjectName(QStringLiteral("mainWindow"));
   setWindowTitle(tr("Retrace"));
 
   teachMode_ = new TeachModeWidget(teach_);
+  teachMode_->setSafety(safety_);
   routeMode_ = new RouteModeWidget;
   routeMode_->setDocument(document_);
   retake_->follow(teach_);
   routeMode_->setRetakeSource(retake_);
   replayMode_ = new ReplayModeWidget(replay_);
+  replayMode_->setSafety(safety_);
   stack_ = new QStackedWidget;
   stack_->setObjectName(QStringLiteral("modeStack"));
   stack_->addWidget(teachMode_);
@@ -109,20 +114,17 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   layout->addWidget(stack_, 1);
   setCentralWidget(central);
 
-  for (const QKeySequence& key : {QKeySequence(Qt::Key_Space), QKeySequence(Qt::Key_Escape)}) {
-    auto* shortcut = new QShortcut(key, this);
-    shortcut->setContext(Qt::ApplicationShortcut);
-    connect(shortcut, &QShortcut::activated, this, &MainWindow::emergencyStop);
-  }
-  connect(estop_, &QPushButton::clicked, this, &MainWindow::emergencyStop);
-  connect(release_, &QPushButton::clicked, this, &MainWindow::releaseEmergencyStop);
+  wireSafety();
   connect(modes_, &QButtonGroup::idClicked, this, [this](int id) { setMode(Mode(id)); });
 
   connect(teachMode_, &TeachModeWidget::startRequested, this, &MainWindow::startTeaching);
   connect(teachMode_, &TeachModeWidget::finishRequested, this, &MainWindow::finishTeaching);
   connect(teach_, &TeachController::saved, this, [this](const QString& path, int n) {
     showMessage(tr("Route saved: %1 waypoints in %2").arg(n).arg(path));
-    openRoute(path);
+    openRouteOrRefuse(path);
+  });
+  connect(teach_, &TeachController::saveFailed, this, [this](const QString& why) {
+    showRefusal(this, tr("Not saved"), tr("The taught route was not saved: %1").arg(why));
   });
   connect(document_, &RouteDocument::opened, this, &MainWindow::onRouteOpened);
   connect(document_, &RouteDocument::modifiedChanged, this, &QWidget::setWindowModified);
@@ -135,14 +137,21 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     stallMeter_->stop();
     qCInfo(lcUi).noquote() << QStringLiteral("worst GUI event-loop stall during the replay: %1 ms")
                                   .arg(stallMeter_->worstStall_ms(), 0, 'f', 1);
-    showMessage(
-        tr("Replay ended; worst GUI stall %1 ms").arg(stallMeter_->worstStall_ms(), 0, 'f', 1));
+    status_->showLoopRate(-1.0);  // no loop runs now
+    showMessage(tr("Replay ended."));
+    if (mode() == Mode::Teach) connectTeachRig();  // the robot is free for teaching again
+  });
+  connect(demo_, &DemoRouteBuilder::progress, this, [this](int done, int total) {
+    replayMode_->showPreparing(
+        tr("Teaching the demo route: %1 of %2 waypoints driven").arg(done).arg(total), done, total);
   });
   connect(demo_, &DemoRouteBuilder::finished, this, [this](const QString& path) {
     replayMode_->setNotice({});
+    replayMode_->showPreparing({}, 0, 0);
     openRoute(path);
   });
   connect(demo_, &DemoRouteBuilder::failed, this, [this](const QString& why) {
+    replayMode_->showPreparing({}, 0, 0);
     replayMode_->setNotice(tr("The demo route could not be taught: %1").arg(why), false);
   });
 
@@ -156,102 +165,58 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
 }
 
 MainWindow::~MainWindow() {
+  safety_->detach();  // the widgets its probe reads go away now
   replay_->shutdown();
   teach_->shutdown();
 }
 
-void MainWindow::buildMenus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(tr("&Connect…"), QKeySequence(tr("Ctrl+K")), this, &MainWindow::connectDialog);
-  file->addAction(tr("&Open route…"), QKeySequence::Open, this, &MainWindow::openDialog);
-  file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
-  file->addAction(tr("Save &as…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
-  recentMenu_ = file->addMenu(tr("&Recent routes"));
-  file->addAction(tr("Open past &replay…"), this,
-                  [this] { PastReplayDialog::chooseAndShow(this, routePath()); });
-  file->addSeparator();
-  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
-  undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
-  redo->setShortcut(QKeySequence(tr("Ctrl+Shift+Z")));
-  edit->addAction(undo);
-  edit->addAction(redo);
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->addAction(tr("&Teach"), QKeySequence(tr("Ctrl+1")), this, [this] { setMode(Mode::Teach); });
-  view->addAction(tr("&Route"), QKeySequence(tr("Ctrl+2")), this, [this] { setMode(Mode::Route); });
-  view->addAction(tr("Re&play"), QKeySequence(tr("Ctrl+3")), this,
-                  [this] { setMode(Mode::Replay); });
-  QMenu* language = view->addMenu(tr("&Language"));
-  const QString current = QSettings().value(QStringLiteral("language")).toString();
-  for (const auto& [code, name] : {std::pair{QStringLiteral(""), tr("System default")},
-                                   {QStringLiteral("en"), QStringLiteral("English")},
-                                   {QStringLiteral("de"), QStringLiteral("Deutsch")},
-                                   {QStringLiteral("zh_TW"), QStringLiteral("繁體中文")}}) {
-    const QString chosen = code;
-    QAction* action = language->addAction(name, this, [this, chosen] {
-      QSettings().setValue(QStringLiteral("language"), chosen);
-      showMessage(tr("The language changes when Retrace starts again."));
-    });
-    action->setCheckable(true);
-    action->setChecked(code == current);
+void MainWindow::wireSafety() {
+  safety_->installKeyFilter();
+  safety_->setMotionProbe([this] {
+    const RunState s = replay_->state();
+    const bool replayMoving =
+        replayMode_->isActive() && s != RunState::Paused && s != RunState::EmergencyStopped;
+    return replayMoving || teach_->isDriving();
+  });
+  connect(estop_, &QPushButton::clicked, this,
+          [this] { safety_->engage(QStringLiteral("the emergency stop button")); });
+  connect(release_, &QPushButton::clicked, safety_, &SafetySupervisor::release);
+  connect(safety_, &SafetySupervisor::engaged, this, [this] {
+    teachMode_->letGo();
+    teach_->emergencyStop();
+    replay_->emergencyStop();
+    release_->setEnabled(true);
+    showMessage(
+        tr("Emergency stop: the robot is stopped. Press Release stop before it may move "
+           "again."));
+  });
+  connect(safety_, &SafetySupervisor::released, this, [this] {
+    teach_->clearEmergencyStop();
+    release_->setEnabled(false);
+    showMessage(tr("Stop released: the robot may move again (Resume continues a replay)."));
+  });
+  connect(safety_, &SafetySupervisor::refused, this,
+          [this](const QString& why) { showRefusal(this, tr("Refused"), why); });
+  connect(safety_, &SafetySupervisor::spaceIsTypedChanged, this, [this](bool typed) {
+    estop_->setText(typed ? tr("EMERGENCY STOP (Esc; Space types while the robot is still)")
+                          : tr("EMERGENCY STOP (Space / Esc)"));
+  });
+  connect(teach_, &TeachController::teachingChanged, this, [this](bool teaching) {
+    if (!teaching) safety_->relinquish(RobotDriver::Teaching);
+  });
+}
+
+void MainWindow::connectTeachRig() {
+  if (safety_->driver() == RobotDriver::Replay) {
+    teachMode_->showStatus(
+        tr("A replay is commanding the robot: stop it in the Replay mode to "
+           "drive or teach."));
+    return;
   }
-  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
-  tools->addAction(tr("&Calibrate camera…"), this, [this] {
-    const QString attached = runCalibrationWizard(this, rig_.cameraUri);
-    if (attached.isEmpty()) return;
-    rig_.cameraUri = attached;  // used from the next connection on, and kept in the settings
-    QSettings().setValue(QStringLiteral("rig/camera"), attached);
-    showMessage(tr("Camera calibrated: %1").arg(attached));
-  });
-  QMenu* help = menuBar()->addMenu(tr("&Help"));
-  help->addAction(tr("&About Retrace"), this, [this] {
-    QMessageBox::about(this, tr("About Retrace"),
-                       tr("<b>Retrace %1</b><p>Visual teach-and-replay navigation for mobile "
-                          "robots by multi-waypoint visual homing.</p>")
-                           .arg(QCoreApplication::applicationVersion()));
-  });
-}
-
-void MainWindow::buildStatusBar() {
-  status_ = new StatusPanel(statusBar(), this);
-  connect(teach_, &TeachController::snapshot, status_, &StatusPanel::showSnapshot);
-  connect(replay_, &ReplayController::snapshot, status_, &StatusPanel::showSnapshot);
-  connect(teach_, &TeachController::ready, status_, &StatusPanel::showCamera);
-  connect(replay_, &ReplayController::ready, status_, &StatusPanel::showCamera);
-  connect(replayMode_, &ReplayModeWidget::loopRateChanged, status_, &StatusPanel::showLoopRate);
-}
-
-void MainWindow::loadSettings(const MainWindowOptions& options) {
-  QSettings s;
-  restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
-  restoreState(s.value(QStringLiteral("window/state")).toByteArray());
-  if (!s.contains(QStringLiteral("window/geometry"))) resize(1360, 860);
-  rig_.world = s.value(QStringLiteral("rig/world"), QStringLiteral("builtin:hallway-l35-similar"))
-                   .toString();
-  rig_.robotUri = s.value(QStringLiteral("rig/robot"), rig_.robotUri).toString();
-  rig_.cameraUri = s.value(QStringLiteral("rig/camera"), rig_.cameraUri).toString();
-  if (!options.world.isEmpty()) rig_.world = options.world;
-  if (!options.robotUri.isEmpty()) rig_.robotUri = options.robotUri;
-  if (!options.cameraUri.isEmpty()) rig_.cameraUri = options.cameraUri;
-  teachMode_->setLimits(s.value(QStringLiteral("teach/speed_mps"), 0.2).toDouble(),
-                        s.value(QStringLiteral("teach/turn_dps"), 20.0).toDouble());
-  replayMode_->setMaxSpeed_mps(s.value(QStringLiteral("replay/max_speed_mps"), 0.5).toDouble());
-  rebuildRecentMenu();
-}
-
-void MainWindow::saveSettings() const {
-  QSettings s;
-  s.setValue(QStringLiteral("window/geometry"), saveGeometry());
-  s.setValue(QStringLiteral("window/state"), saveState());
-  s.setValue(QStringLiteral("rig/world"), rig_.world);
-  s.setValue(QStringLiteral("rig/robot"), rig_.robotUri);
-  s.setValue(QStringLiteral("rig/camera"), rig_.cameraUri);
-  s.setValue(QStringLiteral("teach/speed_mps"), teachMode_->maxSpeed_mps());
-  s.setValue(QStringLiteral("teach/turn_dps"), teachMode_->maxTurn_dps());
-  s.setValue(QStringLiteral("replay/max_speed_mps"), replayMode_->maxSpeed_mps());
-  if (hasRoute()) s.setValue(QStringLiteral("route/last"), routePath());
+  if (!replayMode_->isActive()) replay_->shutdown();  // one rig at a time holds the robot
+  if (teach_->isConnected()) return;
+  teach_->connectRig(rig_);
+  if (safety_->isLatched()) teach_->emergencyStop();  // a new link is stopped as well
 }
 
 void MainWindow::prepareRoute(const MainWindowOptions& options) {
@@ -318,25 +283,23 @@ void MainWindow::handRouteToReplay() {
   replayMode_->setRoute(document_->path(), document_->route());
 }
 
-void MainWindow::rebuildRecentMenu() {
-  if (!recentMenu_) return;
-  recentMenu_->clear();
-  const QStringList recent = QSettings().value(QStringLiteral("route/recent")).toStringList();
-  for (const QString& path : recent) {
-    recentMenu_->addAction(path, this, [this, path] { openRoute(path); });
-  }
-  recentMenu_->setEnabled(!recent.isEmpty());
-}
-
 void MainWindow::applyRig(const RigSettings& rig) {
   const bool teachWasConnected = teach_->isConnected();
   rig_ = rig;
   replayMode_->setRig(rig_);
-  if (teachWasConnected) teach_->connectRig(rig_);
+  if (teachWasConnected) {
+    teach_->shutdown();
+    connectTeachRig();
+  }
 }
 
 void MainWindow::setSimulationRate(double rate) {
   rig_.rate = rate;
+  applyRig(rig_);
+}
+
+void MainWindow::setManualStepping(bool manual) {
+  rig_.manualStepping = manual;
   applyRig(rig_);
 }
 
@@ -351,7 +314,7 @@ MainWindow::Mode MainWindow::mode() const { return Mode(stack_->currentIndex());
 void MainWindow::onModeChanged(int index) {
   if (Mode(index) == Mode::Replay) handRouteToReplay();  // with the edits made since
   if (Mode(index) == Mode::Teach) {
-    if (!teach_->isConnected()) teach_->connectRig(rig_);
+    connectTeachRig();
     teachMode_->setFocus();
   } else {
     teachMode_->letGo();
@@ -359,62 +322,24 @@ void MainWindow::onModeChanged(int index) {
   }
 }
 
-void MainWindow::emergencyStop() {
-  teachMode_->letGo();
-  teach_->emergencyStop();
-  replay_->emergencyStop();
-  release_->setEnabled(true);
-  showMessage(tr("Emergency stop: the robot is stopped."));
-}
+void MainWindow::emergencyStop() { safety_->engage(QStringLiteral("the window")); }
 
-void MainWindow::releaseEmergencyStop() {
-  teach_->clearEmergencyStop();
-  release_->setEnabled(false);
-  showMessage(tr("Stop released: the robot may move again (Resume continues a replay)."));
-}
+void MainWindow::releaseEmergencyStop() { safety_->release(); }
 
 void MainWindow::startTeaching() {
+  if (!safety_->claim(RobotDriver::Teaching, tr("Start teaching"))) return;  // says why
+  if (!teach_->isConnected()) {
+    safety_->relinquish(RobotDriver::Teaching);
+    showRefusal(this, tr("Cannot teach"),
+                tr("No robot is connected for teaching (robot %1, camera %2).")
+                    .arg(rig_.robotUri, rig_.cameraUri));
+    return;
+  }
   if (teach_->hasRecoverableRoute()) offerRecovery();
   const QString name =
       QStringLiteral("route-%1")
           .arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss")));
   teach_->startTeaching(name);
-}
-
-void MainWindow::finishTeaching() {
-  const QString folder = dataFolder(QStringLiteral("routes"));
-  QDir().mkpath(folder);
-  QString path = QFileDialog::getSaveFileName(
-      this, tr("Save the taught route"), QDir(folder).filePath(QStringLiteral("route.retrace")),
-      tr("Routes (*.retrace)"));
-  if (path.isEmpty()) return;
-  if (!path.endsWith(QLatin1String(".retrace"))) path += QStringLiteral(".retrace");
-  teach_->finish(path);
-}
-
-void MainWindow::offerRecovery() {
-  if (!teach_->hasRecoverableRoute()) return;
-  const auto answer = QMessageBox::question(
-      this, tr("Recover the route?"),
-      tr("Teaching a route was interrupted. Recover the waypoints taught so far?"),
-      QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes);
-  if (answer != QMessageBox::Yes) {
-    teach_->dropRecoverableRoute();
-    return;
-  }
-  const QString folder = dataFolder(QStringLiteral("routes"));
-  QDir().mkpath(folder);
-  QString path = QFileDialog::getSaveFileName(
-      this, tr("Save the recovered route"),
-      QDir(folder).filePath(QStringLiteral("recovered.retrace")), tr("Routes (*.retrace)"));
-  if (path.isEmpty()) return;
-  if (!path.endsWith(QLatin1String(".retrace"))) path += QStringLiteral(".retrace");
-  QString error;
-  if (teach_->recoverRoute(path, &error)) {
-    openRoute(path);
-  } else {
-    QMessageBox::warning(this, tr("Not recovered"), error);
-  }
 }
 
 void MainWindow::connectDialog() {
@@ -431,30 +356,6 @@ void MainWindow::connectDialog() {
   showMessage(tr("Connected to %1").arg(chosen.world));
 }
 
-void MainWindow::openDialog() {
-  const QString path = QFileDialog::getExistingDirectory(
-      this, tr("Open a route folder (NAME.retrace)"), QFileInfo(routePath()).absolutePath());
-  if (!path.isEmpty()) openRoute(path);
-}
-
-void MainWindow::save() {
-  QString error;
-  if (!hasRoute()) return;
-  showMessage(document_->save(&error) ? tr("Saved %1").arg(routePath())
-                                      : tr("Not saved: %1").arg(error));
-}
-
-void MainWindow::saveAs() {
-  if (!hasRoute()) return;
-  QString path = QFileDialog::getSaveFileName(this, tr("Save the route as"), routePath(),
-                                              tr("Routes (*.retrace)"));
-  if (path.isEmpty()) return;
-  if (!path.endsWith(QLatin1String(".retrace"))) path += QStringLiteral(".retrace");
-  QString error;
-  showMessage(document_->saveAs(path, &error) ? tr("Saved %1").arg(routePath())
-                                              : tr("Not saved: %1").arg(error));
-}
-
 void MainWindow::showMessage(const QString& text) {
   statusBar()->showMessage(text, 8000);
   emit message(text);
@@ -466,6 +367,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     return;
   }
   saveSettings();
+  safety_->note(QStringLiteral("the window closed: the robot is stopped"));
   replay_->shutdown();  // the worker stops the robot before anything else
   teach_->shutdown();
   event->accept();

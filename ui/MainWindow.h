@@ -22,6 +22,7 @@ class ReplayModeWidget;
 class RetakeSource;
 class RouteDocument;
 class RouteModeWidget;
+class SafetySupervisor;
 class TeachController;
 class TeachModeWidget;
 
@@ -35,9 +36,10 @@ struct MainWindowOptions {
 };
 
 /// The operator's window: Teach, Route and Replay one click apart, an always-visible emergency
-/// stop (also Space and Esc, application-wide), the status bar (robot link, camera, homing loop
-/// rate, clock), menus, the connection dialog, and the settings kept in QSettings. The modes'
-/// work runs in TeachController and ReplayController; this class only wires and draws.
+/// stop (also Space and Esc from every widget and dialog; the rules are SafetySupervisor's), the
+/// status bar (robot link, camera, homing loop rate, clock), menus, the connection dialog, and the
+/// settings kept in QSettings. The modes' work runs in TeachController and ReplayController; this
+/// class only wires and draws.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -52,11 +54,16 @@ class MainWindow : public QMainWindow {
   /// Opens a route folder in the Route and Replay modes; false with *error when it does not load
   /// (or the operator cancelled closing a route with unsaved changes).
   bool openRoute(const QString& path, QString* error = nullptr);
+  /// As openRoute(), for the operator's File > Open and Recent routes: a route that does not
+  /// load is refused in a dialog naming the folder and the problem.
+  bool openRouteOrRefuse(const QString& path);
   bool hasRoute() const;
   const QString& routePath() const;
   RouteDocument* routeDocument() const { return document_; }
   /// Simulated seconds per wall second for the next connections (<= 0: as fast as possible).
   void setSimulationRate(double rate);
+  /// Steps the simulator only when the controllers' advance() asks (tests step it themselves).
+  void setManualStepping(bool manual);
   const RigSettings& rig() const { return rig_; }
 
   TeachController* teachController() const { return teach_; }
@@ -65,6 +72,7 @@ class MainWindow : public QMainWindow {
   RouteModeWidget* routeMode() const { return routeMode_; }
   ReplayModeWidget* replayMode() const { return replayMode_; }
   EventLoopStallMeter* stallMeter() const { return stallMeter_; }
+  SafetySupervisor* safety() const { return safety_; }
 
  public slots:
   void emergencyStop();
@@ -78,6 +86,8 @@ class MainWindow : public QMainWindow {
   void closeEvent(QCloseEvent* event) override;
 
  private:
+  /// A folder under the application's data folder (routes, the teaching journal).
+  static QString dataFolder(const QString& sub);
   void buildMenus();
   void buildStatusBar();
   void loadSettings(const MainWindowOptions& options);
@@ -96,6 +106,8 @@ class MainWindow : public QMainWindow {
   void onModeChanged(int index);
   void onRouteOpened(const QString& path);
   void handRouteToReplay();
+  void connectTeachRig();
+  void wireSafety();
   void showMessage(const QString& text);
 
   RigSettings rig_;
@@ -103,6 +115,7 @@ class MainWindow : public QMainWindow {
   ReplayController* replay_;
   DemoRouteBuilder* demo_;
   EventLoopStallMeter* stallMeter_;
+  SafetySupervisor* safety_;
   RouteDocument* document_;
   RetakeSource* retake_;
   int replayRevision_ = -1;  ///< the document revision the Replay mode has

@@ -38,7 +38,7 @@ void StatusPanel::showCamera(const CameraInfo& c) {
 }
 
 void StatusPanel::showLoopRate(double hz) {
-  loop_->setText(tr("Homing loop: %1 Hz").arg(hz, 0, 'f', 1));
+  loop_->setText(hz < 0 ? tr("Homing loop: –") : tr("Homing loop: %1 Hz").arg(hz, 0, 'f', 1));
 }
 
 void StatusPanel::updateClock() {

@@ -20,6 +20,7 @@ class StatusPanel : public QObject {
 
   void showSnapshot(const RobotSnapshot& snapshot);
   void showCamera(const CameraInfo& camera);
+  /// The homing loop's rate; < 0: no loop runs.
   void showLoopRate(double hz);
 
  private:

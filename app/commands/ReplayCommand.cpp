@@ -175,10 +175,10 @@ class ReplayCommand : public Command {
       << '\n';
     for (const homing::WaypointResult& w : report.waypoints) {
       if (!w.reached) {
-        o << tr("waypoint %1 (%2): not reached").arg(w.index).arg(w.kind) << '\n';
+        o << tr("waypoint %1 (%2): not reached").arg(w.index + 1).arg(w.kind) << '\n';
       } else if (w.lateral_error_m) {
         o << tr("waypoint %1 (%2): lateral %3 cm, forward %4 cm, heading %5 deg, at %6 s")
-                 .arg(w.index)
+                 .arg(w.index + 1)
                  .arg(w.kind)
                  .arg(*w.lateral_error_m * 100, 0, 'f', 1)
                  .arg(*w.forward_error_m * 100, 0, 'f', 1)
@@ -186,7 +186,10 @@ class ReplayCommand : public Command {
                  .arg(w.arrival_time_s, 0, 'f', 1)
           << '\n';
       } else {
-        o << tr("waypoint %1 (%2): reached at %3 s").arg(w.index).arg(w.kind).arg(w.arrival_time_s)
+        o << tr("waypoint %1 (%2): reached at %3 s")
+                 .arg(w.index + 1)
+                 .arg(w.kind)
+                 .arg(w.arrival_time_s)
           << '\n';
       }
     }

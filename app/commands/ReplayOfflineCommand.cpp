@@ -110,7 +110,7 @@ class ReplayOfflineCommand : public Command {
                         .arg(f.t_s, 0, 'g', 17)
                         .toUtf8();
         o << tr("arrived at waypoint %1 at frame %2 (%3 s)")
-                 .arg(step.decision.arrivedWaypoint)
+                 .arg(step.decision.arrivedWaypoint + 1)
                  .arg(f.seq)
                  .arg(f.t_s, 0, 'f', 2)
           << '\n';

@@ -5,6 +5,7 @@
 #include <QStringList>
 #include <memory>
 #include <opencv2/core/mat.hpp>
+#include <optional>
 
 #include "core/baselines/EvhParameters.h"
 #include "core/baselines/QvnParameters.h"
@@ -66,6 +67,17 @@ QString replayMethodDescription(const QString& name);
 /// True when the method replays routes taught by `retrace teach --method qvn` (milestones),
 /// false for routes taught for MVH.
 bool replayMethodNeedsQvnRoute(const QString& name);
+
+/// The speeds a method can be replayed at, m/s: MVH and EVH take a maximal speed, QVN a fixed one.
+/// The range ends at the method's own speed (a larger cap would not change what it does) and
+/// starts at the slowest speed at which it still moves.
+struct ReplayMethodSpeed {
+  double min_mps = 0.0;
+  double max_mps = 0.0;
+  bool fixed = false;  ///< QVN: the speed it drives at, not a cap
+};
+/// Nothing for an unknown name.
+std::optional<ReplayMethodSpeed> replayMethodSpeed(const QString& name);
 
 /// Builds the method `name` for `route`; nothing with *error when the name is unknown or the
 /// route does not suit the method (e.g. a QVN replay of a route without QVN milestones).

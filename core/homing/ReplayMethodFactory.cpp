@@ -35,6 +35,21 @@ QString replayMethodDescription(const QString& name) {
 
 bool replayMethodNeedsQvnRoute(const QString& name) { return name == QLatin1String("qvn"); }
 
+std::optional<ReplayMethodSpeed> replayMethodSpeed(const QString& name) {
+  const MvhParameters mvh;
+  if (name == QLatin1String("mvh") || name == QLatin1String("mvh-disp")) {
+    return ReplayMethodSpeed{mvh.min_speed_mps, mvh.max_speed_mps, false};
+  }
+  if (name == QLatin1String("evh")) {
+    return ReplayMethodSpeed{mvh.min_speed_mps, baselines::EvhParameters{}.max_speed_mps, false};
+  }
+  if (name == QLatin1String("qvn")) {
+    // QVN drives at a fixed speed, by default the teaching speed; the floor is MVH's.
+    return ReplayMethodSpeed{mvh.min_speed_mps, baselines::QvnParameters{}.speed_mps, true};
+  }
+  return std::nullopt;
+}
+
 std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route::Route& route,
                                                const ReplayMethodSettings& settings,
                                                QString* error) {

@@ -29,6 +29,12 @@ std::optional<RouteError> RouteJournal::begin(const Route& header) {
         QCoreApplication::translate("RouteJournal", "already exists; recover or discard it first")};
   }
   QString reason;
+  // The folder it lives in may not exist yet (the application's data folder on a first run).
+  const QString parent = QFileInfo(folder_).absolutePath();
+  if (!QDir().mkpath(parent)) {
+    return RouteError{parent, QString(),
+                      QCoreApplication::translate("RouteJournal", "cannot create the folder")};
+  }
   for (const QString& dir : {folder_, folder_ + QStringLiteral("/images")}) {
     if (!fs_->makeDirectory(dir, &reason)) {
       return RouteError{

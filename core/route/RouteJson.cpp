@@ -458,10 +458,10 @@ std::optional<RouteError> validateRoute(const Route& route, const QString& file,
   for (qsizetype i = 0; i <= last; ++i) {
     const Waypoint& w = route.waypoints[size_t(i)];
     if (w.kind == WaypointKind::Final && i != last) {
-      return problem(
-          waypointField(i, "kind"),
-          QCoreApplication::translate("RouteJson", "only the last waypoint (%1) may be \"final\"")
-              .arg(last));
+      return problem(waypointField(i, "kind"),
+                     QCoreApplication::translate(
+                         "RouteJson", "only the last waypoint (waypoint %1) may be \"final\"")
+                         .arg(last + 1));
     }
     if (!std::isfinite(w.t_s) || w.t_s < 0.0) {
       return problem(
@@ -476,7 +476,7 @@ std::optional<RouteError> validateRoute(const Route& route, const QString& file,
                                                  "timestamps must not decrease")
                          .arg(w.t_s)
                          .arg(route.waypoints[size_t(i - 1)].t_s)
-                         .arg(i - 1));
+                         .arg(i));  // the previous waypoint, numbered from 1 as in the window
     }
     if (auto error = checkPose(w.odometry, file, waypointField(i, "odometry"))) return error;
     if (w.groundTruth) {

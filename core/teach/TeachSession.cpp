@@ -80,7 +80,7 @@ TeachEvent TeachSession::onFrame(const cv::Mat& frame, double t_s, TeachMotion m
 bool TeachSession::dropCloseIntermediate(const Pose2D& odometry) {
   // An intermediate waypoint just before a stop or the end adds nothing but a leg too short to
   // home on: the stop (or final) waypoint replaces it.
-  if (route_.waypoints.empty() ||
+  if (!settings_.drop_close_intermediate || route_.waypoints.empty() ||
       route_.waypoints.back().kind != route::WaypointKind::Intermediate) {
     return false;
   }

@@ -19,6 +19,10 @@ struct TeachSessionSettings {
   /// A waypoint image with fewer features than this is hard to find again on replay (MVH's
   /// search needs 20 matches): its capture is logged as a warning.
   int warn_below_features = 40;
+  /// An intermediate waypoint closer than selection.min_spacing_m to the stop or final waypoint
+  /// that follows is dropped (the scripted operator's runs). Off where a person teaches and has
+  /// seen the waypoint captured: no captured waypoint is lost without the operator deleting it.
+  bool drop_close_intermediate = true;
 };
 
 /// What one teaching step did.

@@ -157,7 +157,7 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
       measurePending = int(route.waypoints.size()) - 1;
     } else if (step.decision.state == homing::HomingState::Lost) {
       report.failure = SimReplay::tr("lost at waypoint %1: %2")
-                           .arg(step.decision.waypoint)
+                           .arg(step.decision.waypoint + 1)
                            .arg(QString::fromUtf8(step.decision.reason));
       break;
     }
@@ -177,8 +177,9 @@ homing::ReplayReport runSimReplay(const World& world, const route::Route& route,
   report.duration_s = sim.time_s();
   report.collisions = robot.collisionCount();
   if (report.failure.isEmpty() && !finished) {
-    report.failure =
-        SimReplay::tr("timed out after %1 s at waypoint %2").arg(timeout_s).arg(method->target());
+    report.failure = SimReplay::tr("timed out after %1 s at waypoint %2")
+                         .arg(timeout_s)
+                         .arg(method->target() + 1);
   }
   bool all = true;
   for (const auto& w : report.waypoints) all = all && w.reached;

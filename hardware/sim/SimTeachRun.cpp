@@ -50,6 +50,7 @@ std::optional<route::Route> runSimTeach(const World& world, const SimTeachSettin
   const double timeout_s =
       settings.timeout_s > 0 ? settings.timeout_s : defaultTimeout(world, settings);
   const double period = settings.timing.control_period_s;
+  int reported = 0;
 
   while (sim.time_s() < timeout_s) {
     const double t = sim.time_s();
@@ -58,6 +59,10 @@ std::optional<route::Route> runSimTeach(const World& world, const SimTeachSettin
     const Pose2D truth = robot.groundTruth();
     const Pose2D odometry = robot.odometry().pose;
     const OperatorAction action = person.step(truth, t);
+    if (settings.progress && person.nextWaypoint() != reported) {
+      reported = person.nextWaypoint();
+      settings.progress(reported, int(world.route->waypoints.size()));
+    }
 
     if (pending != Pending::None && atRest(robot)) {
       if (pending == Pending::Stop) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QString>
+#include <functional>
 #include <optional>
 
 #include "core/route/Route.h"
@@ -17,6 +18,9 @@ struct SimTeachSettings {
   SimTiming timing;
   std::uint64_t seed = 1;  ///< odometry noise
   double timeout_s = 0.0;  ///< 0: from the route's length and turns
+  /// Called (on the teaching thread) each time the operator reaches a waypoint of the route:
+  /// how many of how many.
+  std::function<void(int reached, int total)> progress;
 };
 
 /// Teaches the world's `route` headlessly: the scripted operator drives it in the simulator and a

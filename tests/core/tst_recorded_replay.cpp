@@ -111,7 +111,7 @@ class TestRecordedReplay : public QObject {
     const auto o = test::runRetrace(
         {"replay-offline", "--dataset", datasetPath, "--route", routePath_, "--out", out}, 600000);
     QVERIFY2(o.exitCode == 0, o.err.constData());
-    QVERIFY(o.out.contains("arrived at waypoint 0"));
+    QVERIFY(o.out.contains("arrived at waypoint 1"));
     QFile file(QDir(out).filePath("arrivals.csv"));
     QVERIFY(file.open(QIODevice::ReadOnly | QIODevice::Text));
     QCOMPARE(file.readLine().trimmed(), QByteArray("waypoint,frame_seq,t_s"));

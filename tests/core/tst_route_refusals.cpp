@@ -173,9 +173,10 @@ class TestRouteRefusals : public QObject {
         << ": waypoints[2].image: the image is 32x24 but the camera is 64x48";
     QTest::newRow("waypoints out of order")
         << "out of order" << json << ": waypoints[1].index: expected 1, got 2";
-    QTest::newRow("final not last") << "final not last" << json
-                                    << ": waypoints[0].kind: only the last waypoint (4) may be "
-                                       "\"final\"";
+    QTest::newRow("final not last")
+        << "final not last" << json
+        << ": waypoints[0].kind: only the last waypoint (waypoint 5) may be "
+           "\"final\"";
     QTest::newRow("unknown kind")
         << "unknown kind" << json
         << ": waypoints[3].kind: expected \"intermediate\", \"stop\" or \"final\", got \"foo\"";
@@ -196,7 +197,7 @@ class TestRouteRefusals : public QObject {
         << "negative timestamp" << json << ": waypoints[0].t_s: expected a time of 0 s or later";
     QTest::newRow("decreasing timestamp")
         << "decreasing timestamp" << json
-        << ": waypoints[2].t_s: 0.5 s is earlier than the 2.6 s of waypoint 1";
+        << ": waypoints[2].t_s: 0.5 s is earlier than the 2.6 s of waypoint 2";
     QTest::newRow("image outside the folder")
         << "image outside the folder" << json
         << ": waypoints[1].image: expected a relative path inside the route folder";

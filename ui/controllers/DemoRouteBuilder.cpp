@@ -46,8 +46,18 @@ void DemoRouteBuilder::build(const QString& world, const QString& destination) {
     if (!loaded) {
       error = worldError.message();
     } else {
-      route = sim::runSimTeach(*loaded, sim::SimTeachSettings{},
-                               QFileInfo(destination).completeBaseName(), &error);
+      sim::SimTeachSettings settings;
+      settings.progress = [self](int done, int total) {
+        if (!self) return;
+        QMetaObject::invokeMethod(
+            self.data(),
+            [self, done, total] {
+              if (self) emit self->progress(done, total);
+            },
+            Qt::QueuedConnection);
+      };
+      route =
+          sim::runSimTeach(*loaded, settings, QFileInfo(destination).completeBaseName(), &error);
     }
     if (route) {
       QDir().mkpath(QFileInfo(destination).absolutePath());

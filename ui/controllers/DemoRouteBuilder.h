@@ -24,6 +24,8 @@ class DemoRouteBuilder : public QObject {
   bool isBuilding() const;
 
  signals:
+  /// The scripted operator has driven `done` of the route's `total` waypoints.
+  void progress(int done, int total);
   void finished(const QString& destination);
   void failed(const QString& message);
 

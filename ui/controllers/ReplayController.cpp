@@ -23,6 +23,7 @@ void ReplayController::load(const RigSettings& rig, const route::Route& route,
   options_ = options;
   state_ = RunState::Idle;
   lastTarget_ = 0;
+  lastSnapshot_ = {};  // the new worker counts its steps from 0
   auto worker = std::make_unique<ReplayWorker>(rig, route, options);
   worker_ = worker.get();
   connect(worker_, &RigWorker::ready, this, &ReplayController::ready);

@@ -76,6 +76,8 @@ ReplayWorker::ReplayWorker(RigSettings settings, route::Route route, ReplayOptio
 
 ReplayWorker::~ReplayWorker() = default;
 
+QString ReplayWorker::operatorStopText() { return tr("stopped by the operator"); }
+
 bool ReplayWorker::setUp(QString* error) {
   const QString problem = replayRouteProblem(options_.method, route_, route_.name);
   if (!problem.isEmpty()) {
@@ -169,7 +171,7 @@ void ReplayWorker::resume() {
 void ReplayWorker::stop() {
   if (state_ == RunState::Idle || state_ == RunState::Finished || !hasRig()) return;
   method_->stop();
-  complete(tr("stopped by the operator"));
+  complete(operatorStopText());
 }
 
 void ReplayWorker::onEmergencyStop() {

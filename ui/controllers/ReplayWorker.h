@@ -62,6 +62,9 @@ class ReplayWorker : public RigWorker {
                QObject* parent = nullptr);
   ~ReplayWorker() override;
 
+  /// The report's failure when the operator pressed Stop (translated).
+  static QString operatorStopText();
+
  public slots:
   void start();
   void pause();

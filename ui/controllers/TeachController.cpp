@@ -1,6 +1,7 @@
 #include "ui/controllers/TeachController.h"
 
 #include <QDir>
+#include <cmath>
 
 #include "core/route/RouteJournal.h"
 #include "core/route/RouteStorage.h"
@@ -47,7 +48,16 @@ void TeachController::connectRig(const RigSettings& rig) {
 
 bool TeachController::isConnected() const { return worker_ != nullptr; }
 
+bool TeachController::isDriving() const {
+  if (!worker_) return false;
+  const RobotSnapshot& s = lastSnapshot_;
+  return drive_v_mps_ != 0.0 || drive_w_dps_ != 0.0 || std::abs(s.actual_v_mps) > 1e-3 ||
+         std::abs(s.actual_w_dps) > 0.1;
+}
+
 void TeachController::setDrive(double v_mps, double w_dps) {
+  drive_v_mps_ = v_mps;
+  drive_w_dps_ = w_dps;
   if (!worker_) return;
   QMetaObject::invokeMethod(
       worker_, [w = worker_, v_mps, w_dps] { w->setDrive(v_mps, w_dps); }, Qt::QueuedConnection);
@@ -75,6 +85,8 @@ void TeachController::discard() {
 }
 
 void TeachController::emergencyStop() {
+  drive_v_mps_ = 0.0;
+  drive_w_dps_ = 0.0;
   if (!worker_) return;
   QMetaObject::invokeMethod(
       worker_,

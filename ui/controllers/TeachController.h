@@ -32,6 +32,8 @@ class TeachController : public QObject {
   int waypointCount() const { return waypoints_; }
 
   void setDrive(double v_mps, double w_dps);
+  /// True while the operator's last command moves the robot, or the robot still moves.
+  bool isDriving() const;
   void startTeaching(const QString& routeName);
   void markWaypoint();
   void finish(const QString& destination);
@@ -66,6 +68,8 @@ class TeachController : public QObject {
   bool teaching_ = false;
   int waypoints_ = 0;
   RobotSnapshot lastSnapshot_;
+  double drive_v_mps_ = 0.0;
+  double drive_w_dps_ = 0.0;
 };
 
 }  // namespace retrace::ui

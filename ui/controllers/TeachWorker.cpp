@@ -37,8 +37,9 @@ void TeachWorker::setDrive(double v_mps, double w_dps) {
 
 void TeachWorker::startTeaching(const QString& routeName, const QString& journalFolder) {
   if (!hasRig() || session_) return;
-  session_ = std::make_unique<teach::TeachSession>(rig().camera().model(),
-                                                   teach::TeachSessionSettings{}, routeName);
+  teach::TeachSessionSettings settings;
+  settings.drop_close_intermediate = false;  // the operator saw every capture in the strip
+  session_ = std::make_unique<teach::TeachSession>(rig().camera().model(), settings, routeName);
   journaled_ = 0;
   pending_ = Pending::None;
   lastReferenceKey_.clear();

@@ -1,6 +1,7 @@
 #include "ui/route/RouteDocument.h"
 
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QUndoStack>
 #include <algorithm>
 
@@ -44,6 +45,15 @@ QString RouteDocument::displayName() const {
 
 bool RouteDocument::isModified() const { return !undo_->isClean(); }
 
+QString RouteDocument::operatorField(const QString& field) {
+  // "waypoints[2].kind" addresses route.json; the operator reads the list, numbered from 1.
+  static const QRegularExpression indexed(QStringLiteral(R"(^waypoints\[(\d+)\]\.?(.*)$)"));
+  const QRegularExpressionMatch m = indexed.match(field);
+  if (!m.hasMatch()) return field;
+  const QString waypoint = tr("waypoint %1").arg(m.captured(1).toInt() + 1);
+  return m.captured(2).isEmpty() ? waypoint : waypoint + QStringLiteral(", ") + m.captured(2);
+}
+
 bool RouteDocument::validIndex(int index, QString* error) const {
   if (index >= 0 && index < int(route_.waypoints.size())) return true;
   if (error) *error = tr("there is no waypoint %1").arg(index + 1);
@@ -56,11 +66,11 @@ bool RouteDocument::push(std::unique_ptr<RouteEditCommand> command, QString* err
   if (trial == route_) return true;  // no change, nothing to undo
   if (const auto broken = route::validateRoute(trial, displayName())) {
     if (error) {
-      *error =
-          tr("%1 is not possible: %2")
-              .arg(command->text(), broken->field.isEmpty()
-                                        ? broken->problem
-                                        : broken->field + QStringLiteral(": ") + broken->problem);
+      const QString field = operatorField(broken->field);
+      *error = tr("%1 is not possible: %2")
+                   .arg(command->text(), field.isEmpty()
+                                             ? broken->problem
+                                             : field + QStringLiteral(": ") + broken->problem);
     }
     return false;
   }

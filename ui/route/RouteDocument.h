@@ -42,6 +42,9 @@ class RouteDocument : public QObject {
   QString displayName() const;
   QUndoStack* undoStack() const { return undo_; }
   bool isModified() const;
+  /// A route.json field ("waypoints[2].kind") as the operator reads it ("waypoint 3, kind"):
+  /// waypoints are numbered from 1, as in the list.
+  static QString operatorField(const QString& field);
   /// Grows by one with every change of the route (edit, undo, redo, load).
   int revision() const { return revision_; }
 

@@ -3,7 +3,6 @@
 #include <QComboBox>
 #include <QDateTime>
 #include <QDir>
-#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -15,11 +14,14 @@
 #include "core/homing/ReplayMethod.h"
 #include "core/homing/TelemetryCsv.h"
 #include "hardware/sim/WorldLoader.h"
+#include "ui/RefusalBox.h"
+#include "ui/SafetySupervisor.h"
 #include "ui/controllers/ReplayController.h"
 #include "ui/route/RoutePrompts.h"
 #include "ui/widgets/ImageView.h"
 #include "ui/widgets/ReplaySummary.h"
 #include "ui/widgets/SimMapView.h"
+#include "ui/widgets/SpeedSpinBox.h"
 #include "ui/widgets/TelemetryPlots.h"
 
 namespace retrace::ui {
@@ -39,12 +41,12 @@ ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent
                             Qt::ToolTipRole);
   }
   methodBox_->setCurrentIndex(0);  // mvh
-  speedBox_ = new QDoubleSpinBox;
+  speedBox_ = new SpeedSpinBox;
   speedBox_->setObjectName(QStringLiteral("replayMaxSpeed"));
-  speedBox_->setRange(0.05, 1.0);
-  speedBox_->setSingleStep(0.05);
-  speedBox_->setValue(0.5);
-  speedBox_->setSuffix(tr(" m/s"));
+  speedHint_ = new QLabel;
+  speedHint_->setObjectName(QStringLiteral("replaySpeedHint"));
+  speedHint_->setWordWrap(true);
+  speedHint_->hide();
   startButton_ = new QPushButton(tr("Start"));
   startButton_->setObjectName(QStringLiteral("replayStart"));
   pauseButton_ = new QPushButton(tr("Pause"));
@@ -99,6 +101,7 @@ ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent
   stateRow->addWidget(stateLabel_, 1);
   stateRow->addWidget(progress_, 1);
   layout->addLayout(stateRow);
+  layout->addWidget(speedHint_);
   layout->addWidget(notice_);
   layout->addWidget(split, 1);
 
@@ -106,14 +109,22 @@ ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent
   // The operator's Start checks the route first (a missing final waypoint, images too far
   // apart, no intrinsics) and asks before replaying a route that warns; startReplay() itself,
   // which scripts and tests call, does not ask.
-  connect(startButton_, &QPushButton::clicked, this, [this] {
-    if (hasRoute() && confirmReplayDespiteWarnings(this, route_)) startReplay();
+  connect(startButton_, &QPushButton::clicked, this, &ReplayModeWidget::requestStart);
+  connect(methodBox_, &QComboBox::currentIndexChanged, this, &ReplayModeWidget::onMethodChanged);
+  connect(speedBox_, &SpeedSpinBox::refused, this, [this](const QString& why) {
+    speedHint_->setText(why);
+    speedHint_->show();
+  });
+  connect(speedBox_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+    speeds_[method()] = v;
+    speedHint_->hide();
   });
   connect(pauseButton_, &QPushButton::clicked, this, &ReplayModeWidget::pauseOrResume);
   connect(stopButton_, &QPushButton::clicked, this, &ReplayModeWidget::stopReplay);
   connect(controller_, &ReplayController::telemetry, this, &ReplayModeWidget::onTelemetry);
   connect(controller_, &ReplayController::stateChanged, this, &ReplayModeWidget::onState);
   connect(controller_, &ReplayController::pausedByFault, this, [this](const QString& message) {
+    if (safety_) safety_->note(QStringLiteral("replay paused on a robot fault: %1").arg(message));
     stateLabel_->setText(tr("Paused: %1").arg(message));
     setNotice(tr("<b>Paused:</b> %1. The robot is stopped. Resume goes on towards the same "
                  "waypoint once the robot answers again.")
@@ -127,8 +138,12 @@ ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent
     map_->setRobot(s.groundTruth, s.hasGroundTruth, s.odometry);
   });
   connect(controller_, &ReplayController::failed, this, [this](const QString& message) {
+    stateLabel_->setText(tr("Cannot start"));
     setNotice(tr("Cannot replay: %1").arg(message), false);
+    showRefusal(this, tr("Cannot replay"), tr("Cannot replay %1: %2").arg(routePath_, message));
+    if (starting_ || state_ != RunState::Finished) endRun(QStringLiteral("replay failed to start"));
   });
+  onMethodChanged();
   updateButtons();
 }
 
@@ -153,6 +168,57 @@ void ReplayModeWidget::setRoute(const QString& path, const route::Route& route) 
 
 double ReplayModeWidget::maxSpeed_mps() const { return speedBox_->value(); }
 void ReplayModeWidget::setMaxSpeed_mps(double v) { speedBox_->setValue(v); }
+
+void ReplayModeWidget::onMethodChanged() {
+  const auto speed = homing::replayMethodSpeed(method());
+  if (!speed) return;
+  const double chosen = speeds_.value(method(), speed->max_mps);
+  speedBox_->setRange(speed->min_mps, speed->max_mps);
+  speedBox_->setMeaning(speed->fixed ? tr("%1's fixed speed").arg(method())
+                                     : tr("%1's maximal speed").arg(method()));
+  speedBox_->setToolTip(speed->fixed ? tr("The speed %1 drives at, %2 to %3 m/s")
+                                           .arg(method())
+                                           .arg(speed->min_mps, 0, 'f', 2)
+                                           .arg(speed->max_mps, 0, 'f', 2)
+                                     : tr("The most %1 may drive at, %2 to %3 m/s")
+                                           .arg(method())
+                                           .arg(speed->min_mps, 0, 'f', 2)
+                                           .arg(speed->max_mps, 0, 'f', 2));
+  speedBox_->setValue(chosen);
+  speeds_[method()] = speedBox_->value();
+  speedHint_->hide();
+}
+
+void ReplayModeWidget::showPreparing(const QString& text, int done, int total) {
+  if (total <= 0) {
+    progress_->setFormat(tr("%v of %m waypoints"));
+    progress_->setRange(0, int(route_.waypoints.size()));
+    progress_->setValue(0);
+    updateButtons();
+    return;
+  }
+  stateLabel_->setText(text);
+  progress_->setFormat(tr("taught %v of %m"));
+  progress_->setRange(0, total);
+  progress_->setValue(done);
+  updateButtons();
+}
+
+bool ReplayModeWidget::isActive() const {
+  return starting_ || state_ == RunState::Running || state_ == RunState::Paused ||
+         state_ == RunState::EmergencyStopped;
+}
+
+void ReplayModeWidget::requestStart() {
+  // One click, one run: the button stays disabled from the first click until the run ends.
+  if (confirming_ || isActive() || !hasRoute()) return;
+  confirming_ = true;
+  updateButtons();
+  const bool go = confirmReplayDespiteWarnings(this, route_);
+  confirming_ = false;
+  if (go) startReplay();
+  updateButtons();
+}
 QString ReplayModeWidget::method() const { return methodBox_->currentData().toString(); }
 
 bool ReplayModeWidget::setMethod(const QString& name) {
@@ -173,18 +239,29 @@ QString ReplayModeWidget::outputFolderFor(const QString& routePath) {
   const QFileInfo info(routePath);
   QString base = info.fileName();
   if (base.endsWith(QLatin1String(".retrace"))) base.chop(8);
-  return QDir(info.absolutePath())
-      .filePath(
-          QStringLiteral("%1.replays/%2")
-              .arg(base, QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
+  const QString stem = QDir(info.absolutePath())
+                           .filePath(QStringLiteral("%1.replays/%2")
+                                         .arg(base, QDateTime::currentDateTime().toString(
+                                                        QStringLiteral("yyyyMMdd-HHmmss"))));
+  // Two replays in one second get folders of their own.
+  QString folder = stem;
+  for (int n = 2; QFileInfo::exists(folder); ++n) folder = QStringLiteral("%1-%2").arg(stem).arg(n);
+  return folder;
 }
 
 void ReplayModeWidget::startReplay() {
-  if (!hasRoute() || state_ == RunState::Running) return;
+  if (!hasRoute() || isActive()) return;
   const QString problem = replayRouteProblem(method(), route_, QFileInfo(routePath_).fileName());
   if (!problem.isEmpty()) {
     stateLabel_->setText(tr("Cannot start"));
     setNotice(tr("Cannot replay: %1").arg(problem), false);
+    showRefusal(this, tr("Cannot replay"), problem);
+    return;
+  }
+  QString refusal;
+  if (safety_ && !safety_->claim(RobotDriver::Replay, tr("Start"), &refusal)) {
+    stateLabel_->setText(tr("Cannot start"));
+    setNotice(refusal, false);
     return;
   }
   ReplayOptions options;
@@ -193,6 +270,14 @@ void ReplayModeWidget::startReplay() {
   options.max_speed_mps = maxSpeed_mps();
   options.routeFolder = routePath_;
   options.outputFolder = outputFolderFor(routePath_);
+  starting_ = true;
+  if (safety_) {
+    safety_->beginRunLog(options.outputFolder);
+    safety_->note(QStringLiteral("replay started: %1 by %2 at up to %3 m/s, files in %4")
+                      .arg(routePath_, options.method)
+                      .arg(options.max_speed_mps)
+                      .arg(options.outputFolder));
+  }
   controller_->load(rig_, route_, options);
   controller_->start();
   const TelemetryFields fields = telemetryFieldsOf(options.method);
@@ -206,18 +291,39 @@ void ReplayModeWidget::startReplay() {
   rateClock_.start();
   rateSteps_ = 0;
   stateLabel_->setText(tr("Starting…"));
+  updateButtons();
   emit replayStarted();
 }
 
 void ReplayModeWidget::pauseOrResume() {
   if (state_ == RunState::Running) {
+    if (safety_) safety_->note(QStringLiteral("replay paused by the operator"));
     controller_->pause();
   } else if (state_ == RunState::Paused || state_ == RunState::EmergencyStopped) {
+    QString refusal;
+    if (safety_ && !safety_->permitMotion(RobotDriver::Replay, tr("Resume"), false, &refusal)) {
+      setNotice(refusal, false);
+      return;
+    }
+    if (safety_) safety_->note(QStringLiteral("replay resumed by the operator"));
     controller_->resume();
   }
 }
 
-void ReplayModeWidget::stopReplay() { controller_->stop(); }
+void ReplayModeWidget::stopReplay() {
+  if (safety_ && isActive()) safety_->note(QStringLiteral("replay stopped by the operator"));
+  controller_->stop();
+}
+
+void ReplayModeWidget::endRun(const QString& event) {
+  starting_ = false;
+  if (safety_) {
+    safety_->note(event);
+    safety_->endRunLog();
+    safety_->relinquish(RobotDriver::Replay);
+  }
+  updateButtons();
+}
 
 QString ReplayModeWidget::stateText(const homing::TelemetryRow& row) const {
   const int n = int(route_.waypoints.size());
@@ -261,6 +367,7 @@ void ReplayModeWidget::onTelemetry(const homing::TelemetryRow& row) {
 
 void ReplayModeWidget::onState(RunState state) {
   state_ = state;
+  if (state != RunState::Idle) starting_ = false;
   if (state == RunState::Paused) stateLabel_->setText(tr("Paused: the robot is stopped"));
   if (state == RunState::EmergencyStopped) {
     stateLabel_->setText(tr("Emergency stop: the robot is stopped (Resume continues)"));
@@ -270,22 +377,29 @@ void ReplayModeWidget::onState(RunState state) {
 
 void ReplayModeWidget::onFinished(const homing::ReplayReport& report, const QString& folder) {
   progress_->setValue(reached_);
-  stateLabel_->setText(report.success ? tr("Route finished") : tr("Lost (%1)").arg(report.failure));
+  if (report.success) {
+    stateLabel_->setText(tr("Route finished"));
+  } else if (report.failure == ReplayWorker::operatorStopText()) {
+    stateLabel_->setText(tr("Stopped by the operator"));
+  } else {
+    stateLabel_->setText(tr("Lost (%1)").arg(report.failure));
+  }
   QString text = replaySummaryHtml(report);
   if (!folder.isEmpty())
     text += QStringLiteral("<br>") + tr("Saved in %1").arg(folder.toHtmlEscaped());
   setNotice(text, report.success);
+  endRun(report.success ? QStringLiteral("replay finished: route done")
+                        : QStringLiteral("replay ended: %1").arg(report.failure));
   emit replayFinished(report, folder);
 }
 
 void ReplayModeWidget::updateButtons() {
-  const bool active = state_ == RunState::Running || state_ == RunState::Paused ||
-                      state_ == RunState::EmergencyStopped;
-  startButton_->setEnabled(hasRoute() && !active);
+  const bool active = isActive();
+  startButton_->setEnabled(hasRoute() && !active && !confirming_);
   openButton_->setEnabled(!active);
   methodBox_->setEnabled(!active);
   speedBox_->setEnabled(!active);
-  pauseButton_->setEnabled(active);
+  pauseButton_->setEnabled(active && !starting_);
   pauseButton_->setText(state_ == RunState::Running ? tr("Pause") : tr("Resume"));
   stopButton_->setEnabled(active);
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QElapsedTimer>
+#include <QHash>
 #include <QString>
 #include <QWidget>
 
@@ -9,7 +10,6 @@
 #include "ui/controllers/RigTypes.h"
 
 class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -22,7 +22,9 @@ namespace retrace::ui {
 
 class ImageView;
 class ReplayController;
+class SafetySupervisor;
 class SimMapView;
+class SpeedSpinBox;
 class TelemetryPlots;
 
 /// The Replay mode: route, method (mvh, mvh-disp, evh, qvn) and maximum speed; Start, Pause,
@@ -35,6 +37,9 @@ class ReplayModeWidget : public QWidget {
  public:
   explicit ReplayModeWidget(ReplayController* controller, QWidget* parent = nullptr);
 
+  /// Start and Resume ask `safety` first (a latched stop, teaching in progress); it logs the
+  /// replay's safety events into the replay's folder. Null: nothing is asked.
+  void setSafety(SafetySupervisor* safety) { safety_ = safety; }
   void setRig(const RigSettings& rig);
   void setRoute(const QString& path, const route::Route& route);
   bool hasRoute() const { return !routePath_.isEmpty(); }
@@ -46,6 +51,11 @@ class ReplayModeWidget : public QWidget {
   bool setMethod(const QString& name);
   /// Shows a notice above the plots (empty: none).
   void setNotice(const QString& text, bool good = true);
+  /// While a route is being made for this mode (the demo's scripted teaching): says so, with the
+  /// progress, instead of "Ready"; total <= 0 clears it.
+  void showPreparing(const QString& text, int done, int total);
+  /// From the first click on Start until the replay ends (starting, running, paused, stopped).
+  bool isActive() const;
   TelemetryPlots* plots() const { return plots_; }
   SimMapView* map() const { return map_; }
 
@@ -64,6 +74,9 @@ class ReplayModeWidget : public QWidget {
   void replayFinished(const retrace::homing::ReplayReport& report, const QString& folder);
 
  private:
+  void requestStart();
+  void onMethodChanged();
+  void endRun(const QString& event);
   void onTelemetry(const homing::TelemetryRow& row);
   void onState(RunState state);
   void onFinished(const homing::ReplayReport& report, const QString& folder);
@@ -76,7 +89,8 @@ class ReplayModeWidget : public QWidget {
   route::Route route_;
   QLabel* routeLabel_;
   QComboBox* methodBox_;
-  QDoubleSpinBox* speedBox_;
+  SpeedSpinBox* speedBox_;
+  QLabel* speedHint_;
   QPushButton *openButton_, *startButton_, *pauseButton_, *stopButton_;
   QLabel* stateLabel_;
   QProgressBar* progress_;
@@ -84,7 +98,11 @@ class ReplayModeWidget : public QWidget {
   TelemetryPlots* plots_;
   ImageView* camera_;
   SimMapView* map_;
+  SafetySupervisor* safety_ = nullptr;
   RunState state_ = RunState::Idle;
+  bool starting_ = false;          ///< Start was accepted; the worker has not said Running yet
+  bool confirming_ = false;        ///< the Start button is asking about the route's warnings
+  QHash<QString, double> speeds_;  ///< the speed chosen for each method
   QString runningMethod_;
   QElapsedTimer rateClock_;
   int rateSteps_ = 0;

@@ -6,11 +6,13 @@
 #include <QKeyEvent>
 #include <QLabel>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
 #include <QSlider>
 #include <QVBoxLayout>
 
+#include "ui/SafetySupervisor.h"
 #include "ui/controllers/TeachController.h"
 #include "ui/input/Gamepad.h"
 #include "ui/input/GamepadSettingsDialog.h"
@@ -32,6 +34,9 @@ TeachModeWidget::TeachModeWidget(TeachController* controller, QWidget* parent)
   status_ = new QLabel(tr("Drive to the start of the route, then press Start teaching."));
   status_->setObjectName(QStringLiteral("teachStatus"));
   status_->setWordWrap(true);
+  // A fixed height: the buttons above do not move when the text changes length.
+  status_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  status_->setFixedHeight(status_->fontMetrics().lineSpacing() * 5 + 4);
   strip_ = new QListWidget;
   strip_->setObjectName(QStringLiteral("thumbnailStrip"));
   strip_->setViewMode(QListView::IconMode);
@@ -125,7 +130,7 @@ TeachModeWidget::TeachModeWidget(TeachController* controller, QWidget* parent)
   connect(start_, &QPushButton::clicked, this, &TeachModeWidget::startRequested);
   connect(mark_, &QPushButton::clicked, controller_, &TeachController::markWaypoint);
   connect(finish_, &QPushButton::clicked, this, &TeachModeWidget::finishRequested);
-  connect(discard_, &QPushButton::clicked, controller_, &TeachController::discard);
+  connect(discard_, &QPushButton::clicked, this, &TeachModeWidget::confirmDiscard);
   connect(controller_, &TeachController::frame, this, [this](const QImage& image, int matches) {
     live_->setImage(image);
     if (controller_->isTeaching()) {
@@ -200,7 +205,29 @@ void TeachModeWidget::editGamepadSettings() {
   gamepad_->setMapping(dialog.mapping());
 }
 
+void TeachModeWidget::showStatus(const QString& text) { status_->setText(text); }
+
+void TeachModeWidget::confirmDiscard() {
+  if (!controller_->isTeaching()) return;
+  QMessageBox box(QMessageBox::Question, tr("Discard the route?"),
+                  tr("Discard the route being taught? Its %n waypoint(s) will be lost.", nullptr,
+                     controller_->waypointCount()),
+                  QMessageBox::Discard | QMessageBox::Cancel, this);
+  box.setObjectName(QStringLiteral("discardTeachingBox"));
+  box.setDefaultButton(QMessageBox::Cancel);
+  if (box.exec() != QMessageBox::Discard) return;
+  controller_->discard();
+  status_->setText(tr("The route was discarded. Press Start teaching to begin again."));
+}
+
 void TeachModeWidget::sendDrive(double forward, double turn) {
+  QString refusal;
+  if ((forward != 0.0 || turn != 0.0) && safety_ &&
+      !safety_->permitMotion(RobotDriver::Teaching, tr("Driving"), true, &refusal)) {
+    controller_->setDrive(0.0, 0.0);
+    status_->setText(refusal);
+    return;
+  }
   controller_->setDrive(forward * maxSpeed_mps(), turn * maxTurn_dps());
 }
 

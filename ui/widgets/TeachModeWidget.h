@@ -13,6 +13,7 @@ namespace retrace::ui {
 class Gamepad;
 class ImageView;
 class JoystickPad;
+class SafetySupervisor;
 class TeachController;
 
 /// The Teach mode: the live camera view, driving (on-screen joystick, arrows or WASD with Shift
@@ -31,6 +32,10 @@ class TeachModeWidget : public QWidget {
   void setLimits(double speed_mps, double turn_dps);
   /// Stops driving (e.g. when the mode is left or the emergency stop is pressed).
   void letGo();
+  /// Driving asks `safety` first (refused while the stop is latched or a replay drives).
+  void setSafety(SafetySupervisor* safety) { safety_ = safety; }
+  /// Shows `text` where the operator reads the teaching's state.
+  void showStatus(const QString& text);
   Gamepad* gamepad() const { return gamepad_; }
   /// Opens the gamepad's settings; an accepted mapping is stored in QSettings and used at once.
   void editGamepadSettings();
@@ -50,8 +55,10 @@ class TeachModeWidget : public QWidget {
   void updateKeyboardDrive(bool shift);
   void updateButtons();
   void onGamepadDrive(double forward, double turn);
+  void confirmDiscard();
 
   TeachController* controller_;
+  SafetySupervisor* safety_ = nullptr;
   ImageView* live_;
   ImageView* reference_;
   QLabel* matches_;
