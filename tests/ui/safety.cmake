@@ -5,3 +5,7 @@ retrace_add_test(tst_safety_stop SOURCES tst_safety_stop.cpp SafetyTestSupport.h
                  LIBS ui LABELS gui integration TIMEOUT 600)
 retrace_add_test(tst_safety_start SOURCES tst_safety_start.cpp SafetyTestSupport.h
                  LIBS ui LABELS gui integration TIMEOUT 600)
+retrace_add_test(tst_safety_teach SOURCES tst_safety_teach.cpp SafetyTestSupport.h
+                 LIBS ui LABELS gui integration TIMEOUT 600)
+retrace_add_test(tst_safety_messages SOURCES tst_safety_messages.cpp SafetyTestSupport.h
+                 LIBS ui LABELS gui integration TIMEOUT 300)
