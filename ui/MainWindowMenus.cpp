@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoStack>
@@ -86,7 +87,14 @@ void MainWindow::loadSettings(const MainWindowOptions& options) {
   QSettings s;
   restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
   restoreState(s.value(QStringLiteral("window/state")).toByteArray());
-  if (!s.contains(QStringLiteral("window/geometry"))) resize(1360, 860);
+  if (!s.contains(QStringLiteral("window/geometry"))) {
+    // Fits the screen (the status bar stays visible on 1366×768).
+    QSize size(1360, 860);
+    if (const QScreen* screen = this->screen()) {
+      size = size.boundedTo(screen->availableGeometry().size() - QSize(16, 48));
+    }
+    resize(size);
+  }
   rig_.world = s.value(QStringLiteral("rig/world"), QStringLiteral("builtin:hallway-l35-similar"))
                    .toString();
   rig_.robotUri = s.value(QStringLiteral("rig/robot"), rig_.robotUri).toString();

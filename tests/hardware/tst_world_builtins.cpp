@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "hardware/sim/WorldLoader.h"
+#include "hardware/sim/WorldTitle.h"
 
 using namespace retrace::sim;
 
@@ -101,6 +102,16 @@ class TestWorldBuiltins : public QObject {
   void theFiveSitesAreShipped() {
     QCOMPARE(builtinWorldNames(), (QStringList{"hall-rectangle", "hallway-l28",
                                                "hallway-l35-similar", "homing-arena", "office-u"}));
+  }
+
+  void everyBuiltinNameIsTranslatable() {
+    // Their names live in JSON files, which lupdate does not read: WorldTitle.cpp lists them.
+    const QStringList listed = translatableBuiltinWorldNames();
+    for (const QString& name : builtinWorldNames()) {
+      const World world = load(name);
+      QVERIFY2(listed.contains(world.name), qPrintable(name + QStringLiteral(": ") + world.name));
+      QCOMPARE(worldTitle(world), world.name);  // no translator installed: English
+    }
   }
 
   void routeMatchesThePaper_data() {

@@ -6,6 +6,7 @@
 
 #include "core/route/Route.h"
 #include "hardware/sim/World.h"
+#include "hardware/sim/WorldTitle.h"
 
 namespace retrace::ui {
 
@@ -19,7 +20,7 @@ SimMapView::~SimMapView() = default;
 void SimMapView::setWorld(const sim::World& world) {
   walls_.clear();
   boxes_.clear();
-  title_ = world.name;
+  title_ = sim::worldTitle(world);
   bool first = true;
   const auto grow = [&](double x, double z) {
     if (first) {
