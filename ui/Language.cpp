@@ -13,6 +13,10 @@ QStringList availableLanguages() { return {QStringLiteral("de"), QStringLiteral(
 
 QString installTranslations(QCoreApplication& app, const QString& language) {
   const QLocale locale = language.isEmpty() ? QLocale::system() : QLocale(language);
+  // One decimal separator in everything the operator reads: the messages format their numbers
+  // with QString::arg (a point, whatever the language), so the widgets' numbers (spin boxes,
+  // sliders' labels) use the same C number format; texts are translated all the same.
+  QLocale::setDefault(QLocale::c());
   if (locale.language() == QLocale::English || locale.language() == QLocale::C) {
     return QStringLiteral("en");
   }
@@ -32,7 +36,6 @@ QString installTranslations(QCoreApplication& app, const QString& language) {
   } else {
     delete qt;
   }
-  QLocale::setDefault(locale);
   const QString file = own->filePath();
   const qsizetype start = file.lastIndexOf(QLatin1String("retrace_")) + 8;
   return file.mid(start, file.size() - start - 3);

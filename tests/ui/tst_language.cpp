@@ -75,6 +75,13 @@ class TestLanguage : public QObject {
     QVERIFY2(error.contains(cameraError), qPrintable(error));
   }
 
+  void numbersHaveOneDecimalSeparator() {
+    // German writes 0,5; the messages (QString::arg) write 0.5: the widgets must agree with them.
+    QCOMPARE(retrace::ui::installTranslations(*QCoreApplication::instance(), "de"),
+             QStringLiteral("de"));
+    QCOMPARE(QLocale().toString(0.5, 'f', 2), QString::number(0.5, 'f', 2));
+  }
+
   void everyShippedLanguageLoads() {
     for (const QString& language : retrace::ui::availableLanguages()) {
       QCOMPARE(retrace::ui::installTranslations(*QCoreApplication::instance(), language), language);
