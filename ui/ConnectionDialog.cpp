@@ -1,5 +1,6 @@
 #include "ui/ConnectionDialog.h"
 
+#include <QApplication>
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFileDialog>
@@ -12,6 +13,7 @@
 #include "hardware/camera/CameraFactory.h"
 #include "hardware/serial/SerialPorts.h"
 #include "hardware/sim/WorldLoader.h"
+#include "ui/controllers/SimRig.h"
 
 namespace retrace::ui {
 
@@ -54,14 +56,22 @@ ConnectionDialog::ConnectionDialog(const RigSettings& current, QWidget* parent)
       tr("Known schemes: %1").arg(hw::knownCameraSchemes().join(QStringLiteral(", "))));
   auto* note = new QLabel(
       tr("Use sim: for both to drive the simulated world. A real robot (%1) needs a real camera "
-         "(device:, file:, images:); docs/hardware.md explains the URIs and the wiring. The "
-         "connection is checked when the rig starts.")
+         "(device:, file:, images:); docs/hardware.md explains the URIs and the wiring. OK "
+         "opens the robot and the camera once to check them.")
           .arg(hw::knownRobotSchemes().join(QStringLiteral(", "))));
+  note->setWordWrap(true);
+  refusal_ = new QLabel;
+  refusal_->setObjectName(QStringLiteral("connectionRefusal"));
+  refusal_->setWordWrap(true);
+  refusal_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  refusal_->setStyleSheet(QStringLiteral("QLabel { color: #b71c1c; }"));
+  refusal_->hide();
   auto* form = new QFormLayout(this);
   form->addRow(tr("Simulated world:"), worldRow);
   form->addRow(tr("Robot:"), robot_);
   form->addRow(tr("Camera:"), camera_);
   form->addRow(note);
+  form->addRow(refusal_);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
   form->addRow(buttons);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
@@ -74,6 +84,25 @@ void ConnectionDialog::browseWorld() {
                                                     tr("Worlds (*.json);;All files (*)"));
   if (!file.isEmpty()) world_->setCurrentText(file);
 }
+
+void ConnectionDialog::accept() {
+  const RigSettings chosen = settings();
+  QString why;
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  const bool ok = SimRig::probe(chosen, base_, &why);
+  QApplication::restoreOverrideCursor();
+  if (!ok) {
+    refusal_->setText(tr("Not connected: robot %1 with camera %2 cannot work: %3")
+                          .arg(chosen.robotUri, chosen.cameraUri, why));
+    refusal_->show();
+    return;  // the dialog stays open; nothing is applied or saved
+  }
+  refusal_->clear();
+  refusal_->hide();
+  QDialog::accept();
+}
+
+QString ConnectionDialog::refusal() const { return refusal_->text(); }
 
 RigSettings ConnectionDialog::settings() const {
   RigSettings s = base_;

@@ -220,6 +220,8 @@ void MainWindow::buildStatusBar() {
   connect(replay_, &ReplayController::snapshot, status_, &StatusPanel::showSnapshot);
   connect(teach_, &TeachController::ready, status_, &StatusPanel::showCamera);
   connect(replay_, &ReplayController::ready, status_, &StatusPanel::showCamera);
+  connect(teach_, &TeachController::failed, status_, &StatusPanel::showConnectionFailed);
+  connect(replay_, &ReplayController::failed, status_, &StatusPanel::showConnectionFailed);
   connect(replayMode_, &ReplayModeWidget::loopRateChanged, status_, &StatusPanel::showLoopRate);
 }
 

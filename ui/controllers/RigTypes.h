@@ -25,7 +25,8 @@ struct RigSettings {
   bool manualStepping = false;
 };
 
-/// The robot's state after one control step (a small value type for queued signals).
+/// The robot's state after one control step, with what the camera delivered (a small value type
+/// for queued signals).
 struct RobotSnapshot {
   int step = 0;
   double t_s = 0.0;  ///< simulated time
@@ -40,6 +41,13 @@ struct RobotSnapshot {
   bool connected = false;
   QString protocol;
   double battery_pct = -1.0;
+  QString robotUri;   ///< the robot as connected
+  QString cameraUri;  ///< the camera as connected
+  /// On the rig's clock (t_s): the last time a frame was asked for and the last time a new one
+  /// came (both the connection's time until then); frames delivered since the connection.
+  double lastGrab_t_s = 0.0;
+  double lastFrame_t_s = 0.0;
+  std::uint64_t frames = 0;
 };
 
 /// The camera as the status bar shows it.

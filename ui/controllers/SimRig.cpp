@@ -43,7 +43,7 @@ std::unique_ptr<SimRig> SimRig::create(const RigSettings& settings, QString* err
                        "robot; use sim: for both, or a real robot with a real camera")
                     .arg(settings.robotUri, settings.cameraUri));
   }
-  if (!simRobot) return createHardware(settings, error);
+  if (!simRobot) return createHardware(settings, Opening{}, error);
   sim::WorldError worldError;
   auto world = sim::loadWorld(settings.world, &worldError);
   if (!world) return fail(worldError.message());
@@ -59,12 +59,34 @@ std::unique_ptr<SimRig> SimRig::create(const RigSettings& settings, QString* err
                                                         [&robot] { return robot.groundTruth(); }));
   QString cameraError;
   if (!rig->sim_->camera()->open(&cameraError)) {
-    return fail(Tr::tr("the camera did not open: %1").arg(cameraError));
+    return fail(Tr::tr("camera %1 did not open: %2").arg(settings.cameraUri, cameraError));
   }
+  rig->startCounting();
   return rig;
 }
 
-std::unique_ptr<SimRig> SimRig::createHardware(const RigSettings& settings, QString* error) {
+bool SimRig::probe(const RigSettings& chosen, const RigSettings& inUse, QString* error) {
+  const auto uri = hw::parseRobotUri(chosen.robotUri, nullptr);
+  if (uri && uri->scheme != QLatin1String("sim") &&
+      !chosen.cameraUri.startsWith(QLatin1String("sim:"))) {
+    // Real hardware: what the running connection holds stays closed (a port opens only once).
+    const bool hardwareInUse = !inUse.robotUri.startsWith(QLatin1String("sim:"));
+    Opening opening;
+    opening.robot = !(hardwareInUse && chosen.robotUri == inUse.robotUri);
+    opening.camera = !(hardwareInUse && chosen.cameraUri == inUse.cameraUri);
+    return createHardware(chosen, opening, error) != nullptr;
+  }
+  return create(chosen, error) != nullptr;  // the pairing, the world and the simulator's camera
+}
+
+void SimRig::startCounting() {
+  lastGrab_s_ = lastFrame_s_ = time_s();
+  frames_ = 0;
+  lastSeq_.reset();
+}
+
+std::unique_ptr<SimRig> SimRig::createHardware(const RigSettings& settings, Opening opening,
+                                               QString* error) {
   const auto fail = [&](const QString& why) -> std::unique_ptr<SimRig> {
     if (error) *error = why;
     return nullptr;
@@ -81,13 +103,14 @@ std::unique_ptr<SimRig> SimRig::createHardware(const RigSettings& settings, QStr
   cameraContext.clock = rig->wallClock_.get();
   rig->hwCamera_ = hw::makeCamera(settings.cameraUri, cameraContext, &why);
   if (!rig->hwCamera_) return fail(Tr::tr("camera %1: %2").arg(settings.cameraUri, why));
-  if (!rig->hwRobot_->open(&why)) {
+  if (opening.robot && !rig->hwRobot_->open(&why)) {
     return fail(Tr::tr("robot %1 did not open: %2").arg(settings.robotUri, why));
   }
-  if (!rig->hwCamera_->open(&why)) {
+  if (opening.camera && !rig->hwCamera_->open(&why)) {
     rig->hwRobot_->close();
     return fail(Tr::tr("camera %1 did not open: %2").arg(settings.cameraUri, why));
   }
+  rig->startCounting();
   return rig;
 }
 
@@ -123,7 +146,21 @@ void SimRig::placeRobot(const Pose2D& pose) {
   commanded_ = {};
 }
 
-std::optional<hw::Frame> SimRig::grab() { return camera().grab(); }
+std::optional<hw::Frame> SimRig::grab() {
+  lastGrab_s_ = time_s();
+  std::optional<hw::Frame> frame = camera().grab();
+  // A frozen camera hands out its last frame again: that is no new frame.
+  if (frame && lastSeq_ && *lastSeq_ == frame->seq && lastFrameStamp_s_ == frame->t_s) {
+    return frame;
+  }
+  if (frame) {
+    lastSeq_ = frame->seq;
+    lastFrameStamp_s_ = frame->t_s;
+    lastFrame_s_ = lastGrab_s_;
+    ++frames_;
+  }
+  return frame;
+}
 
 void SimRig::command(double v_mps, double w_dps) {
   commanded_ = {v_mps, w_dps};
@@ -184,6 +221,11 @@ RobotSnapshot SimRig::snapshot(int step) const {
   s.connected = status.connected;
   s.protocol = status.protocol;
   s.battery_pct = status.battery_pct;
+  s.robotUri = settings_.robotUri;
+  s.cameraUri = settings_.cameraUri;
+  s.lastGrab_t_s = lastGrab_s_;
+  s.lastFrame_t_s = lastFrame_s_;
+  s.frames = frames_;
   return s;
 }
 

@@ -32,6 +32,12 @@ class SimRig {
   ~SimRig();
   /// Loads the world and opens the robot and camera; null with *error on failure.
   static std::unique_ptr<SimRig> create(const RigSettings& settings, QString* error);
+  /// Whether create(`chosen`) can work, checked as create() does it and released again: the URIs
+  /// parse and pair (sim: with sim:), the world loads, the robot and the camera open. A hardware
+  /// robot or camera whose URI is the one `inUse` already holds is built but not opened again (the
+  /// application keeps it busy; the status bar tells how it does). False with *error naming the
+  /// robot or camera and why.
+  static bool probe(const RigSettings& chosen, const RigSettings& inUse, QString* error);
 
   hw::Robot& robot();
   hw::Camera& camera();
@@ -54,7 +60,8 @@ class SimRig {
   /// Moves the robot (ground truth and odometry) to `pose`, at rest. Real hardware stays where it
   /// is: the command is cleared only.
   void placeRobot(const Pose2D& pose);
-  /// The frame at the present simulated time.
+  /// The frame at the present simulated time (nothing when the camera has no new one); the
+  /// snapshot tells when a new frame last came.
   std::optional<hw::Frame> grab();
   /// Sends a command now (remembered for the snapshot).
   void command(double v_mps, double w_dps);
@@ -68,7 +75,15 @@ class SimRig {
 
  private:
   SimRig() = default;
-  static std::unique_ptr<SimRig> createHardware(const RigSettings& settings, QString* error);
+  /// Which parts createHardware() opens.
+  struct Opening {
+    bool robot = true;
+    bool camera = true;
+  };
+  static std::unique_ptr<SimRig> createHardware(const RigSettings& settings, Opening opening,
+                                                QString* error);
+  /// The connection's time, from which the camera's delivery is counted.
+  void startCounting();
   RigSettings settings_;
   std::unique_ptr<sim::Simulation> sim_;
   // Real hardware (sim_ null): the camera's frames are stamped on this clock.
@@ -76,6 +91,12 @@ class SimRig {
   std::unique_ptr<hw::Robot> hwRobot_;
   std::unique_ptr<hw::Camera> hwCamera_;
   sim::Twist commanded_;
+  // The camera's delivery, on the rig's clock.
+  double lastGrab_s_ = 0.0;
+  double lastFrame_s_ = 0.0;
+  std::uint64_t frames_ = 0;
+  std::optional<std::uint64_t> lastSeq_;
+  double lastFrameStamp_s_ = 0.0;
 };
 
 }  // namespace retrace::ui
