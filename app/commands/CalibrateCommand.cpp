@@ -103,6 +103,9 @@ class CalibrateCommand : public Command {
     for (double d : result->calibration.distortion) distortion << QString::number(d, 'g', 5);
     o << tr("distortion %1").arg(distortion.join(QLatin1Char(' '))) << '\n';
     o << tr("RMS reprojection error %1 px").arg(result->rms_px, 0, 'f', 3) << '\n';
+    for (const QString& warning : calibration::calibrationWarnings(result->quality)) {
+      o << tr("warning: %1").arg(warning) << '\n';
+    }
     if (!calibration::writeCalibrationFile(*out, *result, &error)) {
       return console.fail(kExitTaskFailed, error);
     }

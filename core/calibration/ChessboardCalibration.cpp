@@ -126,6 +126,7 @@ std::optional<CalibrationResult> ChessboardCalibrator::calibrate(QString* error)
 
   result.views = views_;
   result.usedViews = int(data_->corners.size());
+  result.quality = assessCalibrationViews(data_->corners, rvecs, data_->imageSize);
   std::vector<double> errors;
   for (size_t i = 0; i < data_->corners.size(); ++i) {
     std::vector<cv::Point2f> projected;

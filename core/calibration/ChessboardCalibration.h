@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/calibration/CalibrationQuality.h"
 #include "core/vision/CameraFile.h"
 
 namespace cv {
@@ -40,6 +41,8 @@ struct CalibrationResult {
   std::vector<CalibrationView> views;  ///< every offered view, in order
   int usedViews = 0;
   ChessboardSettings settings;
+  /// Whether the views are enough to trust the result (calibrationWarnings() says why not).
+  CalibrationQuality quality;
 };
 
 /// Chessboard calibration as OpenCV's calibration sample does it: corners found with adaptive

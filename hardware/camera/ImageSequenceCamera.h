@@ -22,6 +22,7 @@ class ImageSequenceCamera final : public StreamCamera {
   void close() override;
   std::optional<Frame> grab() override;
   CameraModel model() const override;
+  bool isRecording() const override { return true; }
 
   int frameCount() const { return int(files_.size()); }
 

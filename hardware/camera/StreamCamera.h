@@ -34,6 +34,10 @@ class StreamCamera : public Camera {
   QString lastError() const { return lastError_; }
   /// True when a file or folder has no more frames (a device never ends).
   bool atEnd() const { return atEnd_; }
+  /// True for a recording (a video file, an image folder): every grab() hands out the next
+  /// recorded frame however fast it is called, so a viewer steps through it on demand instead of
+  /// polling it on a timer. False for a live device.
+  virtual bool isRecording() const { return false; }
   /// The size and rate delivered (a device: what the driver granted).
   CameraFormat format() const { return format_; }
   /// Use these intrinsics (from a calibration file) instead of the nominal camera; they must be

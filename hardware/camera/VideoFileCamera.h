@@ -25,6 +25,7 @@ class VideoFileCamera final : public StreamCamera {
   void close() override;
   std::optional<Frame> grab() override;
   CameraModel model() const override;
+  bool isRecording() const override { return true; }
 
   /// The frame count in the file's header (0 when unknown).
   int declaredFrameCount() const { return declaredFrames_; }

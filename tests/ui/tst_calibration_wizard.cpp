@@ -1,12 +1,14 @@
 // The calibration wizard, driven offscreen with an `images:` camera over OpenCV's real webcam
-// views of a 9×6 board (opencv-doc's left01…left14.jpg): live detection, the coverage map, the
-// captures, a result that matches OpenCV's reference, and the YAML saved and attached.
+// views of a 9×6 board (opencv-doc's left01…left14.jpg): detection, the folder stepped through
+// image by image, the coverage map, the captures, a result that matches OpenCV's reference, and the
+// YAML saved and attached.
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSet>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -53,14 +55,19 @@ class TestCalibrationWizard : public QObject {
     QVERIFY(capture);
     QVERIFY(!capture->isEnabled());
     QVERIFY(!wizard.button(QWizard::NextButton)->isEnabled());
-    int frames = 0;
-    while (wizard.pollCamera()) {
-      ++frames;
+    // The folder is stepped through: its first image is shown, Capture takes the image shown and
+    // moves on, Next image skips one.
+    auto* next = wizard.findChild<QPushButton*>("nextImage");
+    QVERIFY(next);
+    QSet<std::uint64_t> frames;
+    while (!wizard.recordingEnded()) {
+      QVERIFY(wizard.liveFrameSeq().has_value());
+      frames.insert(*wizard.liveFrameSeq());
       QVERIFY(!wizard.liveImage().isNull());
       QCOMPARE(capture->isEnabled(), wizard.boardVisible());
-      if (capture->isEnabled()) QTest::mouseClick(capture, Qt::LeftButton);
+      QTest::mouseClick(capture->isEnabled() ? capture : next, Qt::LeftButton);
     }
-    QCOMPARE(frames, 14);
+    QCOMPARE(frames.size(), 14);
     QCOMPARE(wizard.capturedViews(), 13);
     QVERIFY(!wizard.boardVisible());  // the last frame has no board
     QVERIFY(!wizard.captureView());

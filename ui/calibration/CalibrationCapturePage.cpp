@@ -29,6 +29,15 @@ CalibrationCapturePage::CalibrationCapturePage(CalibrationWizard* wizard)
   capture_ = new QPushButton(tr("&Capture view"), this);
   capture_->setObjectName(QStringLiteral("capture"));
   capture_->setEnabled(false);
+  next_ = new QPushButton(tr("&Next image"), this);
+  next_->setObjectName(QStringLiteral("nextImage"));
+  next_->setToolTip(tr("Skip this frame of the recording"));
+  captureAll_ = new QPushButton(tr("Capture &all images"), this);
+  captureAll_->setObjectName(QStringLiteral("captureAll"));
+  captureAll_->setToolTip(tr("Capture this and every remaining frame that shows the board"));
+  const bool recording = wizard_->stepsThroughRecording();
+  next_->setVisible(recording);
+  captureAll_->setVisible(recording);
   coverage_ = new CoverageMapView(&wizard_->coverage(), this);
   coverage_->setObjectName(QStringLiteral("coverageMap"));
 
@@ -37,6 +46,8 @@ CalibrationCapturePage::CalibrationCapturePage(CalibrationWizard* wizard)
   side->addWidget(coverage_);
   side->addStretch();
   side->addWidget(capture_);
+  side->addWidget(next_);
+  side->addWidget(captureAll_);
   auto* top = new QHBoxLayout;
   top->addWidget(live_, 1);
   top->addLayout(side);
@@ -50,10 +61,19 @@ CalibrationCapturePage::CalibrationCapturePage(CalibrationWizard* wizard)
     wizard_->captureView();
     emit completeChanged();
   });
+  connect(next_, &QPushButton::clicked, wizard_, [this] { wizard_->pollCamera(); });
+  connect(captureAll_, &QPushButton::clicked, wizard_, [this] {
+    wizard_->captureAllRemaining();
+    emit completeChanged();
+  });
   connect(wizard_, &CalibrationWizard::liveChanged, this, [this] { refresh(); });
-  // The live view runs only while this page is shown.
+  // The live view runs only while this page is shown; a recording shows its first frame and
+  // then moves only when asked.
   connect(wizard_, &QWizard::currentIdChanged, this, [this] {
-    if (wizard_->currentPage() == this && wizard_->liveInterval_ms() > 0) {
+    if (wizard_->currentPage() == this && wizard_->stepsThroughRecording()) {
+      if (!wizard_->liveFrameSeq()) wizard_->pollCamera();
+      timer_->stop();
+    } else if (wizard_->currentPage() == this && wizard_->liveInterval_ms() > 0) {
       timer_->start(wizard_->liveInterval_ms());
     } else {
       timer_->stop();
@@ -79,7 +99,9 @@ void CalibrationCapturePage::refresh() {
                                                       Qt::SmoothTransformation));
   }
   status_->setText(wizard_->status());
-  capture_->setEnabled(wizard_->boardVisible());
+  capture_->setEnabled(wizard_->canCapture());
+  next_->setEnabled(!wizard_->recordingEnded());
+  captureAll_->setEnabled(!wizard_->recordingEnded());
 }
 
 }  // namespace retrace::ui

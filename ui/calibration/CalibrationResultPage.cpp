@@ -17,11 +17,16 @@ CalibrationResultPage::CalibrationResultPage(CalibrationWizard* wizard)
     : QWizardPage(wizard), wizard_(wizard) {
   setTitle(tr("Calibration result"));
   setSubTitle(
-      tr("A good calibration has an RMS reprojection error below 0.5 px. Views flagged "
-         "bad are much worse than the others: go back and capture better ones."));
+      tr("A good calibration has an RMS reprojection error below 0.5 px over many views that "
+         "cover the image at different tilts. Views flagged bad are much worse than the others: "
+         "go back and capture better ones."));
   summary_ = new QLabel(this);
   summary_->setObjectName(QStringLiteral("summary"));
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  verdict_ = new QLabel(this);
+  verdict_->setObjectName(QStringLiteral("verdict"));
+  verdict_->setWordWrap(true);
+  verdict_->setTextFormat(Qt::RichText);
   views_ = new QTreeWidget(this);
   views_->setObjectName(QStringLiteral("views"));
   views_->setHeaderLabels({tr("View"), tr("Error (px)"), tr("")});
@@ -41,6 +46,7 @@ CalibrationResultPage::CalibrationResultPage(CalibrationWizard* wizard)
   file->addWidget(save_);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(summary_);
+  layout->addWidget(verdict_);
   layout->addWidget(views_, 1);
   layout->addLayout(file);
   layout->addWidget(saved_);
@@ -54,6 +60,7 @@ void CalibrationResultPage::initializePage() {
   saved_->clear();
   views_->clear();
   path_->setText(wizard_->calibrationPath());
+  verdict_->clear();
   QString error;
   if (!wizard_->calibrate(&error)) {
     summary_->setText(tr("The calibration failed: %1").arg(error));
@@ -73,6 +80,7 @@ void CalibrationResultPage::initializePage() {
                         .arg(c.fy_px, 0, 'f', 1)
                         .arg(c.cx_px, 0, 'f', 1)
                         .arg(c.cy_px, 0, 'f', 1));
+  showVerdict(r);
   for (const calibration::CalibrationView& v : r.views) {
     if (!v.boardFound) continue;
     auto* item = new QTreeWidgetItem(views_);
@@ -82,6 +90,33 @@ void CalibrationResultPage::initializePage() {
   }
   save_->setEnabled(true);
   emit completeChanged();
+}
+
+void CalibrationResultPage::showVerdict(const calibration::CalibrationResult& r) {
+  const calibration::CalibrationQuality& q = r.quality;
+  const QStringList warnings = calibration::calibrationWarnings(q);
+  const QString facts =
+      tr("%n view(s), covering %1% of the image, the board turned by up to %2°.", nullptr, q.views)
+          .arg(qRound(100.0 * q.coveredFraction))
+          .arg(q.rotationSpread_deg, 0, 'f', 0);
+  if (warnings.isEmpty() && r.rms_px < 0.5) {
+    verdict_->setText(tr("<b>Good:</b> %1").arg(facts.toHtmlEscaped()));
+    verdict_->setStyleSheet(QStringLiteral("QLabel { color: #1b5e20; }"));
+    return;
+  }
+  QString html = tr("<b>Do not trust this calibration yet:</b> %1").arg(facts.toHtmlEscaped());
+  html += QStringLiteral("<ul>");
+  for (const QString& w : warnings) html += QStringLiteral("<li>%1</li>").arg(w.toHtmlEscaped());
+  if (r.rms_px >= 0.5) {
+    html += QStringLiteral("<li>%1</li>")
+                .arg(tr("The RMS reprojection error is %1 px (below 0.5 px is good): drop the "
+                        "bad views or capture sharper ones.")
+                         .arg(r.rms_px, 0, 'f', 2)
+                         .toHtmlEscaped());
+  }
+  html += QStringLiteral("</ul>") + tr("Go back and capture more views.");
+  verdict_->setText(html);
+  verdict_->setStyleSheet(QStringLiteral("QLabel { color: #b71c1c; }"));
 }
 
 bool CalibrationResultPage::isComplete() const { return isSaved_; }

@@ -7,6 +7,7 @@
 #include "core/calibration/ChessboardDetection.h"
 #include "hardware/Camera.h"
 #include "hardware/camera/CameraFactory.h"
+#include "hardware/camera/ImageSequenceCamera.h"
 #include "ui/calibration/CalibrationCapturePage.h"
 #include "ui/calibration/CalibrationResultPage.h"
 
@@ -40,22 +41,42 @@ CalibrationWizard::CalibrationWizard(hw::Camera* camera, calibration::Chessboard
       coverage_(cv::Size(camera ? camera->model().width : 0, camera ? camera->model().height : 0)),
       calibrationPath_(QDir::current().filePath(QStringLiteral("camera.yml"))) {
   setWindowTitle(tr("Calibrate the camera"));
-  setOption(QWizard::NoBackButtonOnLastPage, true);
   capturePage_ = new CalibrationCapturePage(this);
   resultPage_ = new CalibrationResultPage(this);
   addPage(capturePage_);
   addPage(resultPage_);
-  setStatus(tr("Hold the %1×%2 board in front of the camera.")
-                .arg(board_.inner_columns + 1)
-                .arg(board_.inner_rows + 1));
+  if (const auto* folder = dynamic_cast<const hw::ImageSequenceCamera*>(camera_)) {
+    recordingFrames_ = folder->frameCount();
+  }
+  setStatus(stepsThroughRecording()
+                ? tr("Step through the recording: capture each view that shows the whole %1×%2 "
+                     "board.")
+                      .arg(board_.inner_columns + 1)
+                      .arg(board_.inner_rows + 1)
+                : tr("Hold the %1×%2 board in front of the camera.")
+                      .arg(board_.inner_columns + 1)
+                      .arg(board_.inner_rows + 1));
 }
 
 CalibrationWizard::~CalibrationWizard() = default;
 
+bool CalibrationWizard::stepsThroughRecording() const {
+  const auto* stream = dynamic_cast<const hw::StreamCamera*>(camera_);
+  return stream && stream->isRecording();
+}
+
 bool CalibrationWizard::pollCamera() {
-  if (!camera_) return false;
+  if (!camera_ || recordingEnded_) return false;
   const auto frame = camera_->grab();
-  if (!frame || frame->image.empty()) return false;
+  if (!frame || frame->image.empty()) {
+    if (stepsThroughRecording()) {
+      recordingEnded_ = true;
+      setStatus(
+          tr("The recording has no more frames; %n view(s) captured.", nullptr, capturedViews()));
+    }
+    return false;
+  }
+  liveSeq_ = frame->seq;
   if (frame->image.channels() == 3) {
     cv::cvtColor(frame->image, liveFrame_, cv::COLOR_BGR2GRAY);
   } else {
@@ -66,14 +87,39 @@ bool CalibrationWizard::pollCamera() {
   }
   liveCorners_ = calibration::findChessboard(liveFrame_, board_, calibration::BoardSearch::Preview);
   liveImage_ = pictureOf(liveFrame_, liveCorners_, board_);
-  setStatus(boardVisible() ? tr("Board found: capture this view.")
-                           : tr("No board in view. Show the whole board, tilted a little."));
+  showStatusOfFrame();
   return true;
+}
+
+void CalibrationWizard::showStatusOfFrame() {
+  QString where;
+  if (stepsThroughRecording() && liveSeq_) {
+    where = recordingFrames_ > 0 ? tr("Image %1 of %2: ").arg(*liveSeq_ + 1).arg(recordingFrames_)
+                                 : tr("Frame %1: ").arg(*liveSeq_ + 1);
+  }
+  if (!boardVisible()) {
+    setStatus(where + (stepsThroughRecording()
+                           ? tr("no board in this frame; go on to the next one.")
+                           : tr("No board in view. Show the whole board, tilted a little.")));
+  } else if (liveSeq_ && capturedSeqs_.count(*liveSeq_)) {
+    setStatus(where + tr("this frame is view %1 already.").arg(capturedSeqs_.at(*liveSeq_)));
+  } else {
+    setStatus(where + tr("Board found: capture this view."));
+  }
+}
+
+bool CalibrationWizard::canCapture() const {
+  return !liveFrame_.empty() && boardVisible() && !(liveSeq_ && capturedSeqs_.count(*liveSeq_));
 }
 
 bool CalibrationWizard::captureView() {
   if (liveFrame_.empty() || !boardVisible()) {
     setStatus(tr("The board is not in view: nothing captured."));
+    return false;
+  }
+  if (liveSeq_ && capturedSeqs_.count(*liveSeq_)) {
+    setStatus(tr("This frame is view %1 already: nothing captured. Wait for a new frame.")
+                  .arg(capturedSeqs_.at(*liveSeq_)));
     return false;
   }
   QString error;
@@ -85,10 +131,30 @@ bool CalibrationWizard::captureView() {
   std::vector<cv::Point2f> corners;
   for (const auto& [x, y] : calibrator_->lastCorners()) corners.emplace_back(x, y);
   coverage_.addView(corners);
+  if (liveSeq_) capturedSeqs_[*liveSeq_] = capturedViews();
   result_.reset();
-  setStatus(tr("%n view(s) captured; %1% of the image covered.", nullptr, capturedViews())
-                .arg(qRound(100.0 * coverage_.coveredFraction())));
+  const QString captured =
+      tr("%n view(s) captured; %1% of the image covered.", nullptr, capturedViews())
+          .arg(qRound(100.0 * coverage_.coveredFraction()));
+  setStatus(captured);
+  if (stepsThroughRecording() && pollCamera()) setStatus(captured + QLatin1Char(' ') + status_);
   return true;
+}
+
+int CalibrationWizard::captureAllRemaining() {
+  if (!stepsThroughRecording()) return 0;
+  int captured = 0;
+  do {
+    if (canCapture() && captureView()) {
+      ++captured;
+      continue;  // captureView() moved on to the next frame
+    }
+    if (!pollCamera()) break;
+  } while (!recordingEnded_);
+  setStatus(tr("Captured %n view(s) from the rest of the recording; ", nullptr, captured) +
+            tr("%n view(s) in all, %1% of the image covered.", nullptr, capturedViews())
+                .arg(qRound(100.0 * coverage_.coveredFraction())));
+  return captured;
 }
 
 int CalibrationWizard::capturedViews() const { return calibrator_->foundViews(); }
