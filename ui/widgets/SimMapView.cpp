@@ -1,7 +1,10 @@
 #include "ui/widgets/SimMapView.h"
 
+#include <QHelpEvent>
 #include <QPainter>
 #include <QPolygonF>
+#include <QToolTip>
+#include <algorithm>
 #include <cmath>
 
 #include "core/route/Route.h"
@@ -94,6 +97,70 @@ QPointF SimMapView::toWidget(double x_m, double z_m) const {
   return {ox + (x_m - minX_ + margin) * scale, oy + (maxZ_ + margin - z_m) * scale};
 }
 
+std::vector<std::pair<int, QRectF>> SimMapView::waypointLabels() const {
+  std::vector<std::pair<int, QRectF>> labels;
+  const int n = int(waypoints_.size());
+  if (n == 0) return labels;
+  // The target first, then the ends, then the others in order: each is kept when it overlaps
+  // no label kept before it and no other waypoint's dot.
+  std::vector<int> order;
+  if (target_ >= 0 && target_ < n) order.push_back(target_);
+  for (int i : {0, n - 1}) {
+    if (std::find(order.begin(), order.end(), i) == order.end()) order.push_back(i);
+  }
+  for (int i = 1; i < n - 1; ++i) {
+    if (i != target_) order.push_back(i);
+  }
+  std::vector<QPointF> dots;
+  for (const QPointF& q : waypoints_) dots.push_back(toWidget(q.x(), q.y()));
+  const QFontMetricsF metrics(font());
+  for (int i : order) {
+    const QString text = QString::number(i + 1);
+    const QPointF anchor = dots[size_t(i)] + QPointF(7, -5);  // the text's baseline
+    const QRectF rect(anchor.x(), anchor.y() - metrics.ascent(), metrics.horizontalAdvance(text),
+                      metrics.height());
+    const bool clash =
+        std::any_of(labels.begin(), labels.end(),
+                    [&](const auto& kept) { return kept.second.intersects(rect); }) ||
+        std::any_of(dots.begin(), dots.end(), [&](const QPointF& d) {
+          return &d != &dots[size_t(i)] && rect.adjusted(-3, -3, 3, 3).contains(d);
+        });
+    const bool always = i == target_ || i == 0 || i == n - 1;
+    if (!clash || (always && labels.empty())) labels.emplace_back(i, rect);
+  }
+  return labels;
+}
+
+int SimMapView::waypointAt(const QPointF& position) const {
+  int best = -1;
+  double bestDistance = 8.0;  // px
+  for (int i = 0; i < int(waypoints_.size()); ++i) {
+    const QPointF d = toWidget(waypoints_[size_t(i)].x(), waypoints_[size_t(i)].y()) - position;
+    const double distance = std::hypot(d.x(), d.y());
+    if (distance <= bestDistance) {
+      best = i;
+      bestDistance = distance;
+    }
+  }
+  return best;
+}
+
+bool SimMapView::event(QEvent* event) {
+  if (event->type() == QEvent::ToolTip) {
+    auto* help = static_cast<QHelpEvent*>(event);
+    const int i = waypointAt(help->pos());
+    if (i >= 0) {
+      QToolTip::showText(help->globalPos(),
+                         tr("Waypoint %1 of %2").arg(i + 1).arg(waypoints_.size()), this);
+    } else {
+      QToolTip::hideText();
+      event->ignore();
+    }
+    return true;
+  }
+  return QWidget::event(event);
+}
+
 void SimMapView::drawRobot(QPainter& p, const Pose2D& pose, const QColor& colour,
                            bool filled) const {
   const QPointF c = toWidget(pose.x_m, pose.z_m);
@@ -133,8 +200,11 @@ void SimMapView::paintEvent(QPaintEvent*) {
       p.setPen(QPen(QColor(30, 80, 180), 1));
       p.setBrush(isTarget ? QColor(255, 170, 0) : QColor(120, 170, 240));
       p.drawEllipse(line[i], isTarget ? 7 : 5, isTarget ? 7 : 5);
-      p.setPen(QColor(20, 40, 90));
-      p.drawText(line[i] + QPointF(7, -5), QString::number(i + 1));
+    }
+    p.setPen(QColor(20, 40, 90));
+    for (const auto& [i, rect] : waypointLabels()) {
+      p.drawText(rect.bottomLeft() - QPointF(0, QFontMetricsF(font()).descent()),
+                 QString::number(i + 1));
     }
   }
   if (trail_.size() > 1) {

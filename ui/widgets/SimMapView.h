@@ -19,6 +19,8 @@ namespace retrace::ui {
 
 /// A top-down map of a simulated world (+x right, +z up): walls and boxes, the taught route and
 /// its numbered waypoints, the robot's ground-truth pose and trail, and its odometry estimate.
+/// Waypoint numbers that would overlap another number or dot on screen are left out, the target's
+/// kept first, then the first and the last waypoint's; hovering a waypoint names it in a tooltip.
 class SimMapView : public QWidget {
   Q_OBJECT
 
@@ -34,8 +36,14 @@ class SimMapView : public QWidget {
   void clearTrail();
   QSize sizeHint() const override { return {360, 300}; }
 
+  /// The waypoint labels drawn at the present size: (waypoint index, the label's rectangle).
+  std::vector<std::pair<int, QRectF>> waypointLabels() const;
+  /// The waypoint within a few pixels of `position` (widget coordinates), or -1.
+  int waypointAt(const QPointF& position) const;
+
  protected:
   void paintEvent(QPaintEvent* event) override;
+  bool event(QEvent* event) override;
 
  private:
   QPointF toWidget(double x_m, double z_m) const;

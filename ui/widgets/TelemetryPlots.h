@@ -15,9 +15,16 @@ class QValueAxis;
 
 namespace retrace::ui {
 
+class SegmentedLineSeries;
+
 /// The replay's live plots over a scrolling time window (Qt Charts, no OpenGL): matches and
-/// inliers; mean |Δv| with the arrival threshold and a marker at each arrival; φ, speed and turn
-/// rate. Samples go into a fixed-size ring buffer; a timer repaints at most 30 times a second.
+/// inliers; mean |Δv| with the arrival threshold and a marker at each arrival; speed and turn
+/// rate, with φ on an axis of its own (at most ±180°). Samples go into a fixed-size ring buffer;
+/// a timer repaints at most 30 times a second.
+///
+/// The lines break where the samples do (a pause or an emergency stop leaves a gap in time, a
+/// stop ends the run): no line bridges them. Every axis has round ticks (whole, even numbers:
+/// PlotScale) and fits the data shown.
 class TelemetryPlots : public QWidget {
   Q_OBJECT
 
@@ -36,6 +43,12 @@ class TelemetryPlots : public QWidget {
   /// Redraws now (otherwise at the next timer tick when anything changed).
   void refresh();
 
+  /// The lines drawn now, for a look from outside (tests): the unbroken runs of matches, mean
+  /// |Δv| and φ.
+  const SegmentedLineSeries& matchesLine() const { return *matchSeries_; }
+  const SegmentedLineSeries& dvLine() const { return *dvSeries_; }
+  const SegmentedLineSeries& phiLine() const { return *phiSeries_; }
+
  private:
   struct Chart {
     QChart* chart = nullptr;
@@ -43,8 +56,9 @@ class TelemetryPlots : public QWidget {
     QValueAxis* x = nullptr;
     QValueAxis* y = nullptr;
   };
-  Chart makeChart(const QString& title, const QString& yTitle);
-  QLineSeries* addLine(Chart& chart, const QString& name, const QColor& colour);
+  Chart makeChart(const QString& name, const QString& title, const QString& yTitle);
+  std::unique_ptr<SegmentedLineSeries> addLine(Chart& chart, QValueAxis* y, const QString& name,
+                                               const QColor& colour);
 
   RingBuffer<homing::TelemetryRecord> samples_;
   double window_s_ = 60.0;
@@ -53,8 +67,10 @@ class TelemetryPlots : public QWidget {
   bool showInliers_ = true, showPhi_ = true, showThreshold_ = true;
   QTimer* timer_;
   Chart matches_, dv_, motion_;
-  QLineSeries *matchSeries_, *inlierSeries_, *dvSeries_, *thresholdSeries_, *phiSeries_,
-      *speedSeries_, *turnSeries_;
+  QValueAxis* phiAxis_ = nullptr;
+  std::unique_ptr<SegmentedLineSeries> matchSeries_, inlierSeries_, dvSeries_, phiSeries_,
+      speedSeries_, turnSeries_;
+  QLineSeries* thresholdSeries_;
   QScatterSeries* arrivalSeries_;
 };
 
