@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 
+#include "core/Logging.h"
 #include "core/calibration/CalibrationCoverage.h"
 
 namespace retrace::calibration {
@@ -15,24 +16,31 @@ struct Tr {
   Q_DECLARE_TR_FUNCTIONS(CalibrationQuality)
 };
 
+/// The mean distance between two views' corners, in either order (the board's corners may be
+/// found from either end).
 double meanCornerShift_px(const std::vector<cv::Point2f>& a, const std::vector<cv::Point2f>& b) {
   if (a.empty() || a.size() != b.size()) return 1e9;
-  double sum = 0.0;
-  for (size_t i = 0; i < a.size(); ++i) sum += std::hypot(a[i].x - b[i].x, a[i].y - b[i].y);
-  return sum / double(a.size());
+  double same = 0.0, reversed = 0.0;
+  const size_t n = a.size();
+  for (size_t i = 0; i < n; ++i) {
+    same += std::hypot(a[i].x - b[i].x, a[i].y - b[i].y);
+    reversed += std::hypot(a[i].x - b[n - 1 - i].x, a[i].y - b[n - 1 - i].y);
+  }
+  return std::min(same, reversed) / double(n);
 }
 
-cv::Mat rotationMatrix(const cv::Mat& rvec) {
+/// The board's normal in the camera's frame (the third column of its rotation).
+cv::Vec3d boardNormal(const cv::Mat& rvec) {
   cv::Mat v, r;
   rvec.convertTo(v, CV_64F);
   cv::Rodrigues(v, r);
-  return r;
+  return {r.at<double>(0, 2), r.at<double>(1, 2), r.at<double>(2, 2)};
 }
 
-/// The angle of the rotation between two boards' orientations.
-double rotationBetween_deg(const cv::Mat& ra, const cv::Mat& rb) {
-  const cv::Mat relative = ra.t() * rb;
-  const double c = std::clamp((cv::trace(relative)[0] - 1.0) / 2.0, -1.0, 1.0);
+/// The angle between two boards' planes (0..90°): how differently they are tilted, whatever
+/// their turn within their plane.
+double tiltBetween_deg(const cv::Vec3d& a, const cv::Vec3d& b) {
+  const double c = std::clamp(std::abs(a.dot(b)), 0.0, 1.0);
   return std::acos(c) * 180.0 / M_PI;
 }
 }  // namespace
@@ -49,23 +57,25 @@ CalibrationQuality assessCalibrationViews(const std::vector<std::vector<cv::Poin
       settings.repeat_px_fraction * std::hypot(double(imageSize.width), double(imageSize.height));
   for (size_t i = 1; i < corners.size(); ++i) {
     for (size_t j = 0; j < i; ++j) {
-      if (meanCornerShift_px(corners[i], corners[j]) < repeat_px) {
+      const double shift_px = meanCornerShift_px(corners[i], corners[j]);
+      qCDebug(lcVision, "calibration views %d and %d: corners %.1f px apart", int(j + 1),
+              int(i + 1), shift_px);
+      if (shift_px < repeat_px) {
         ++q.repeatedViews;
         break;
       }
     }
   }
-  std::vector<cv::Mat> matrices;
-  for (const cv::Mat& rvec : rotations) matrices.push_back(rotationMatrix(rvec));
-  for (size_t i = 0; i < matrices.size(); ++i) {
+  std::vector<cv::Vec3d> normals;
+  for (const cv::Mat& rvec : rotations) normals.push_back(boardNormal(rvec));
+  for (size_t i = 0; i < normals.size(); ++i) {
     for (size_t j = 0; j < i; ++j) {
-      q.rotationSpread_deg =
-          std::max(q.rotationSpread_deg, rotationBetween_deg(matrices[i], matrices[j]));
+      q.tiltSpread_deg = std::max(q.tiltSpread_deg, tiltBetween_deg(normals[i], normals[j]));
     }
   }
   q.tooFew = q.views < settings.min_views;
   q.poorCoverage = q.coveredFraction < settings.min_coverage;
-  q.tooAlike = q.repeatedViews > 0 || q.rotationSpread_deg < settings.min_rotation_spread_deg;
+  q.tooAlike = q.repeatedViews > 0 || q.tiltSpread_deg < settings.min_tilt_spread_deg;
   return q;
 }
 
@@ -88,12 +98,12 @@ QStringList calibrationWarnings(const CalibrationQuality& q,
     lines << Tr::tr("%n view(s) repeat an earlier one (almost the same corners): they add nothing.",
                     nullptr, q.repeatedViews);
   }
-  if (q.rotationSpread_deg < settings.min_rotation_spread_deg) {
+  if (q.tiltSpread_deg < settings.min_tilt_spread_deg) {
     lines << Tr::tr(
-                 "The views are too alike: the board turns by at most %1° between them (at "
-                 "least %2° are needed): tilt it more.")
-                 .arg(q.rotationSpread_deg, 0, 'f', 0)
-                 .arg(settings.min_rotation_spread_deg, 0, 'f', 0);
+                 "The views are too alike: the board's tilt differs by at most %1° between "
+                 "them (at least %2° are needed): tilt it more, to different sides.")
+                 .arg(q.tiltSpread_deg, 0, 'f', 0)
+                 .arg(settings.min_tilt_spread_deg, 0, 'f', 0);
   }
   return lines;
 }

@@ -15,18 +15,18 @@ struct CalibrationQualitySettings {
   double min_coverage = 0.5;  ///< share of the coverage grid's cells with a corner in them
   /// A view whose corners lie on average closer than this share of the image diagonal to those
   /// of an earlier view repeats it.
-  double repeat_px_fraction = 0.02;
-  /// The largest rotation between two views' boards must reach this: the focal length is only
-  /// determined by boards seen at different tilts.
-  double min_rotation_spread_deg = 15.0;
+  double repeat_px_fraction = 0.01;
+  /// The largest angle between two views' board planes must reach this: the focal length is
+  /// only determined by boards seen at different tilts.
+  double min_tilt_spread_deg = 15.0;
 };
 
 /// How well a set of views constrains the calibration.
 struct CalibrationQuality {
   int views = 0;
-  double coveredFraction = 0.0;     ///< of the CalibrationCoverage grid (8×6), 0..1
-  int repeatedViews = 0;            ///< views that repeat an earlier one
-  double rotationSpread_deg = 0.0;  ///< the largest angle between two views' board orientations
+  double coveredFraction = 0.0;  ///< of the CalibrationCoverage grid (8×6), 0..1
+  int repeatedViews = 0;         ///< views that repeat an earlier one
+  double tiltSpread_deg = 0.0;   ///< the largest angle between two views' board planes
   bool tooFew = false;
   bool poorCoverage = false;
   bool tooAlike = false;
@@ -34,7 +34,8 @@ struct CalibrationQuality {
 };
 
 /// Judges the found views of a calibration: each view's corners (in pixels) and its board's
-/// rotation (a Rodrigues vector from cv::calibrateCamera), on an image of `imageSize`.
+/// rotation (a Rodrigues vector from cv::calibrateCamera), on an image of `imageSize`. Logs the
+/// distance between views in retrace.core.vision (debug).
 CalibrationQuality assessCalibrationViews(const std::vector<std::vector<cv::Point2f>>& corners,
                                           const std::vector<cv::Mat>& rotations, cv::Size imageSize,
                                           const CalibrationQualitySettings& settings = {});

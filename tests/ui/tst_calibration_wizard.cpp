@@ -53,7 +53,9 @@ class TestCalibrationWizard : public QObject {
 
     auto* capture = wizard.findChild<QPushButton*>("capture");
     QVERIFY(capture);
-    QVERIFY(!capture->isEnabled());
+    // The folder's first image is shown at once (it has the board), nothing captured yet.
+    QCOMPARE(wizard.liveFrameSeq().value_or(99), std::uint64_t(0));
+    QVERIFY(capture->isEnabled());
     QVERIFY(!wizard.button(QWizard::NextButton)->isEnabled());
     // The folder is stepped through: its first image is shown, Capture takes the image shown and
     // moves on, Next image skips one.

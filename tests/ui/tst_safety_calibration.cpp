@@ -261,7 +261,7 @@ void TestSafetyCalibration::warnsAboutViewsTooAlike() {
         result.rms_px);
   const QString verdict = verdictOf(run.wizard);
   QVERIFY2(verdict.contains("Do not trust") && verdict.contains("too alike") &&
-               verdict.contains("10 views repeat an earlier one"),
+               verdict.contains("10 view(s) repeat an earlier one"),
            qPrintable(verdict));
   QVERIFY(!verdict.contains("Too few"));
   QCOMPARE(result.quality.repeatedViews, 10);

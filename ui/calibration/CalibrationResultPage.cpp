@@ -96,9 +96,10 @@ void CalibrationResultPage::showVerdict(const calibration::CalibrationResult& r)
   const calibration::CalibrationQuality& q = r.quality;
   const QStringList warnings = calibration::calibrationWarnings(q);
   const QString facts =
-      tr("%n view(s), covering %1% of the image, the board turned by up to %2°.", nullptr, q.views)
+      tr("%n view(s), covering %1% of the image, the board's tilt differing by up to %2°.", nullptr,
+         q.views)
           .arg(qRound(100.0 * q.coveredFraction))
-          .arg(q.rotationSpread_deg, 0, 'f', 0);
+          .arg(q.tiltSpread_deg, 0, 'f', 0);
   if (warnings.isEmpty() && r.rms_px < 0.5) {
     verdict_->setText(tr("<b>Good:</b> %1").arg(facts.toHtmlEscaped()));
     verdict_->setStyleSheet(QStringLiteral("QLabel { color: #1b5e20; }"));
