@@ -41,13 +41,19 @@ void StatusPanel::showSnapshot(const RobotSnapshot& s) {
   simulated_ = s.hasGroundTruth;  // only the simulator knows the true pose
   connected_ = true;
   const QString uri = s.robotUri.isEmpty() ? s.protocol : s.robotUri;
-  QString text =
-      s.connected ? tr("Robot: %1 connected").arg(uri) : tr("Robot: %1, link lost").arg(uri);
+  if (uri != robotUri_) {
+    robotUri_ = uri;  // another connection
+    linkSeen_ = false;
+  }
+  linkSeen_ = linkSeen_ || s.connected;
+  QString text = s.connected ? tr("Robot: %1 connected").arg(uri)
+                 : linkSeen_ ? tr("Robot: %1, link lost").arg(uri)
+                             : tr("Robot: %1, waiting for the link").arg(uri);
   if (s.battery_pct >= 0) text += tr(", battery %1 %").arg(s.battery_pct, 0, 'f', 0);
   if (s.emergencyStopped) text += tr(", EMERGENCY STOP");
   robot_->setText(text);
   robot_->setToolTip(QString());
-  robot_->setStyleSheet(s.connected ? QString() : kProblemStyle);
+  robot_->setStyleSheet(s.connected || !linkSeen_ ? QString() : kProblemStyle);
   updateCamera(s);
 }
 
@@ -100,6 +106,7 @@ void StatusPanel::showCamera(const CameraInfo& c) {
 
 void StatusPanel::showConnectionFailed(const QString& reason) {
   connected_ = false;
+  robotUri_.clear();
   cameraStalled_ = false;
   deliveredFps_ = -1.0;
   rateStart_s_ = -1.0;

@@ -43,6 +43,8 @@ class StatusPanel : public QObject {
   double rigTime_s_ = 0.0;
   bool simulated_ = true;
   bool connected_ = false;
+  QString robotUri_;       ///< of the snapshots shown
+  bool linkSeen_ = false;  ///< that robot's link was up once (else it is still coming up)
   CameraInfo cameraInfo_;
   bool cameraStalled_ = false;
   // The delivered frame rate, measured over about a second of rig time.

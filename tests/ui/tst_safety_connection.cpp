@@ -146,12 +146,13 @@ std::unique_ptr<ui::MainWindow> TestSafetyConnection::openWindow(const QString& 
   options.offerRecovery = false;
   auto window = std::make_unique<ui::MainWindow>(options);
   window->show();
+  window->activateWindow();
+  if (!QTest::qWaitForWindowActive(window.get())) qWarning("the window did not become active");
   return window;
 }
 
 void TestSafetyConnection::openConnectDialog(ui::MainWindow& window) {
-  window.activateWindow();
-  QVERIFY(QTest::qWaitForWindowActive(&window));
+  // driveConnectDialog()'s timer fires in the dialog's own event loop.
   QTest::keyClick(&window, Qt::Key_K, Qt::ControlModifier);  // File > Connect…
 }
 
@@ -208,9 +209,10 @@ void TestSafetyConnection::acceptsASerialRobotWithAnImageFolderAndShowsItsCamera
   // The Teach mode connects: the status bar names what is connected; the folder's three images
   // are used up in three steps, after which the camera reads as delivering nothing.
   QTest::mouseClick(window->findChild<QToolButton*>("modeTeach"), Qt::LeftButton);
-  QVERIFY2(pumpUntil([&] { return statusText(window.get(), "statusRobot").contains(robot); }),
+  QVERIFY2(pumpUntil([&] {
+             return statusText(window.get(), "statusRobot").contains(robot + " connected");
+           }),
            qPrintable(statusText(window.get(), "statusRobot")));
-  QVERIFY(statusText(window.get(), "statusRobot").contains("connected"));
   QVERIFY2(
       pumpUntil([&] { return statusText(window.get(), "statusCamera").contains("no frames"); }),
       qPrintable(statusText(window.get(), "statusCamera")));
@@ -237,9 +239,10 @@ void TestSafetyConnection::showsWhyTheRigDidNotConnect() {
   const QString camera = "device:" + dir_.filePath("no-such-video9");
   auto window = openWindow("sim:", camera);  // as `retrace gui --camera` would
   QTest::mouseClick(window->findChild<QToolButton*>("modeTeach"), Qt::LeftButton);
-  QVERIFY(
-      pumpUntil([&] { return statusText(window.get(), "statusRobot").contains("not connected"); }));
   auto* robot = window->findChild<QLabel*>("statusRobot");
+  QVERIFY(pumpUntil([&] { return !robot->toolTip().isEmpty(); }));
+  QVERIFY2(robot->text().startsWith("Robot: not connected: robot sim: with camera"),
+           qPrintable(robot->text()));
   QVERIFY2(robot->toolTip().contains(camera) && robot->toolTip().contains("simulator's camera"),
            qPrintable(robot->toolTip()));
   QCOMPARE(statusText(window.get(), "statusCamera"), QString("Camera: not connected"));
