@@ -66,6 +66,7 @@ ConnectionDialog::ConnectionDialog(const RigSettings& current, QWidget* parent)
   refusal_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   refusal_->setStyleSheet(QStringLiteral("QLabel { color: #b71c1c; }"));
   refusal_->hide();
+  setMinimumWidth(600);
   auto* form = new QFormLayout(this);
   form->addRow(tr("Simulated world:"), worldRow);
   form->addRow(tr("Robot:"), robot_);
@@ -92,10 +93,14 @@ void ConnectionDialog::accept() {
   const bool ok = SimRig::probe(chosen, base_, &why);
   QApplication::restoreOverrideCursor();
   if (!ok) {
-    refusal_->setText(tr("Not connected: robot %1 with camera %2 cannot work: %3")
-                          .arg(chosen.robotUri, chosen.cameraUri, why));
+    // Every reason names what it is about; the robot and the camera are named in any case.
+    const bool named = why.contains(chosen.robotUri) && why.contains(chosen.cameraUri);
+    refusal_->setText(named ? tr("Not connected: %1").arg(why)
+                            : tr("Not connected (robot %1, camera %2): %3")
+                                  .arg(chosen.robotUri, chosen.cameraUri, why));
     refusal_->show();
-    return;  // the dialog stays open; nothing is applied or saved
+    adjustSize();  // room for the reason
+    return;        // the dialog stays open; nothing is applied or saved
   }
   refusal_->clear();
   refusal_->hide();
