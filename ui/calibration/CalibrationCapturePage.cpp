@@ -29,7 +29,7 @@ CalibrationCapturePage::CalibrationCapturePage(CalibrationWizard* wizard)
   capture_ = new QPushButton(tr("&Capture view"), this);
   capture_->setObjectName(QStringLiteral("capture"));
   capture_->setEnabled(false);
-  next_ = new QPushButton(tr("&Next image"), this);
+  next_ = new QPushButton(tr("Next &image"), this);
   next_->setObjectName(QStringLiteral("nextImage"));
   next_->setToolTip(tr("Skip this frame of the recording"));
   captureAll_ = new QPushButton(tr("Capture &all images"), this);

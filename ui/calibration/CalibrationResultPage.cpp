@@ -8,6 +8,7 @@
 #include <QPushButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "ui/calibration/CalibrationWizard.h"
 
@@ -17,9 +18,7 @@ CalibrationResultPage::CalibrationResultPage(CalibrationWizard* wizard)
     : QWizardPage(wizard), wizard_(wizard) {
   setTitle(tr("Calibration result"));
   setSubTitle(
-      tr("A good calibration has an RMS reprojection error below 0.5 px over many views that "
-         "cover the image at different tilts. Views flagged bad are much worse than the others: "
-         "go back and capture better ones."));
+      tr("Good: below 0.5 px RMS, over many views that cover the image at different tilts."));
   summary_ = new QLabel(this);
   summary_->setObjectName(QStringLiteral("summary"));
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -100,8 +99,17 @@ void CalibrationResultPage::showVerdict(const calibration::CalibrationResult& r)
          q.views)
           .arg(qRound(100.0 * q.coveredFraction))
           .arg(q.tiltSpread_deg, 0, 'f', 0);
+  const auto bad = std::count_if(r.views.begin(), r.views.end(),
+                                 [](const calibration::CalibrationView& v) { return v.bad; });
   if (warnings.isEmpty() && r.rms_px < 0.5) {
-    verdict_->setText(tr("<b>Good:</b> %1").arg(facts.toHtmlEscaped()));
+    QString text = tr("<b>Good:</b> %1").arg(facts.toHtmlEscaped());
+    if (bad > 0) {
+      text += QLatin1Char(' ') +
+              tr("%n view(s) flagged bad below: capturing them again may lower the error.", nullptr,
+                 int(bad))
+                  .toHtmlEscaped();
+    }
+    verdict_->setText(text);
     verdict_->setStyleSheet(QStringLiteral("QLabel { color: #1b5e20; }"));
     return;
   }
