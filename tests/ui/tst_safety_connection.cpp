@@ -29,6 +29,7 @@
 #include "ui/ConnectionDialog.h"
 #include "ui/MainWindow.h"
 #include "ui/StatusPanel.h"
+#include "ui/controllers/SimRig.h"
 
 using namespace retrace;
 using retrace::test::pumpUntil;
@@ -101,6 +102,7 @@ class TestSafetyConnection : public QObject {
   void refusesTheSimulatedRobotWithADeviceCamera();
   void refusesACameraThatDoesNotOpenWithASerialRobot();
   void acceptsASerialRobotWithAnImageFolderAndShowsItsCameraStopping();
+  void doesNotReopenThePortTheConnectionHolds();
   void showsTheSimulatorsDeliveredFrameRate();
   void showsWhyTheRigDidNotConnect();
   void showsACameraThatStopsDeliveringWithinASecond();
@@ -219,6 +221,29 @@ void TestSafetyConnection::acceptsASerialRobotWithAnImageFolderAndShowsItsCamera
   QVERIFY(statusText(window.get(), "statusCamera").contains(camera));
   QVERIFY(!statusText(window.get(), "statusCamera").contains("fps"));
   window.reset();  // stops the robot before the emulator goes
+}
+
+void TestSafetyConnection::doesNotReopenThePortTheConnectionHolds() {
+  // Changing only the camera while the serial robot is connected: the port, which the running
+  // connection keeps open, is not opened a second time (it would be busy).
+  hw::serial::Create2Emulator emulator(Pose2D{});
+  QString error;
+  QVERIFY2(emulator.start(&error), qPrintable(error));
+  ui::RigSettings inUse;
+  inUse.robotUri = "create2:" + emulator.slavePath();
+  inUse.cameraUri = "images:" + frames_;
+  auto held = ui::SimRig::create(inUse, &error);
+  QVERIFY2(held, qPrintable(error));
+  ui::RigSettings chosen = inUse;
+  chosen.cameraUri = "images:" + frames_ + "/";
+  QVERIFY2(!ui::SimRig::probe(chosen, ui::RigSettings{}, &error), "the port opened twice");
+  QVERIFY2(error.contains(inUse.robotUri) && error.contains("did not open"), qPrintable(error));
+  error.clear();
+  QVERIFY2(ui::SimRig::probe(chosen, inUse, &error), qPrintable(error));
+  // A camera that does not open is still refused.
+  chosen.cameraUri = "images:" + dir_.filePath("no-such-folder");
+  QVERIFY(!ui::SimRig::probe(chosen, inUse, &error));
+  QVERIFY2(error.contains("no-such-folder"), qPrintable(error));
 }
 
 void TestSafetyConnection::showsTheSimulatorsDeliveredFrameRate() {
