@@ -50,8 +50,8 @@ TelemetryPlots::TelemetryPlots(QWidget* parent)
   layout->setSpacing(2);
   matches_ = makeChart(QStringLiteral("matchesChart"), tr("Matches and inliers"), tr("count"));
   dv_ = makeChart(QStringLiteral("dvChart"), tr("Mean |Δv|"), tr("px"));
-  motion_ = makeChart(QStringLiteral("motionChart"), tr("Speed, turn rate and φ"), tr("cm/s, °/s"));
-  phiAxis_ = makeAxis(QStringLiteral("phiAxis"), tr("φ (°)"));
+  motion_ = makeChart(QStringLiteral("motionChart"), tr("φ, speed and turn rate"), tr("cm/s, °/s"));
+  phiAxis_ = makeAxis(QStringLiteral("phiAxis"), tr("φ (deg)"));
   motion_.chart->addAxis(phiAxis_, Qt::AlignRight);
   matchSeries_ = addLine(matches_, matches_.y, tr("matches"), QColor(90, 150, 230));
   inlierSeries_ = addLine(matches_, matches_.y, tr("inliers"), QColor(40, 180, 90));
@@ -70,8 +70,8 @@ TelemetryPlots::TelemetryPlots(QWidget* parent)
   arrivalSeries_->attachAxis(dv_.x);
   arrivalSeries_->attachAxis(dv_.y);
   speedSeries_ = addLine(motion_, motion_.y, tr("speed (cm/s)"), QColor(40, 160, 200));
-  turnSeries_ = addLine(motion_, motion_.y, tr("turn rate (°/s)"), QColor(220, 90, 60));
-  phiSeries_ = addLine(motion_, phiAxis_, tr("φ (°)"), QColor(140, 90, 220));
+  turnSeries_ = addLine(motion_, motion_.y, tr("turn rate (deg/s)"), QColor(220, 90, 60));
+  phiSeries_ = addLine(motion_, phiAxis_, tr("φ (deg)"), QColor(140, 90, 220));
   for (Chart* c : {&matches_, &dv_, &motion_}) layout->addWidget(c->view);
   timer_->setInterval(kRepaintInterval_ms);
   connect(timer_, &QTimer::timeout, this, [this] {
@@ -99,7 +99,7 @@ TelemetryPlots::Chart TelemetryPlots::makeChart(const QString& name, const QStri
   c.view = new QChartView(c.chart);
   c.view->setObjectName(name + QStringLiteral("View"));
   c.view->setRenderHint(QPainter::Antialiasing, false);
-  c.view->setMinimumHeight(150);
+  c.view->setMinimumHeight(160);  // the vertical axis titles fit
   return c;
 }
 
