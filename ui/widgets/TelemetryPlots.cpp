@@ -52,6 +52,7 @@ TelemetryPlots::TelemetryPlots(QWidget* parent)
   dv_ = makeChart(QStringLiteral("dvChart"), tr("Mean |Δv|"), tr("px"));
   motion_ = makeChart(QStringLiteral("motionChart"), tr("φ, speed and turn rate"), tr("cm/s, °/s"));
   phiAxis_ = makeAxis(QStringLiteral("phiAxis"), tr("φ (deg)"));
+  phiAxis_->setGridLineVisible(false);  // the left axis draws the grid
   motion_.chart->addAxis(phiAxis_, Qt::AlignRight);
   matchSeries_ = addLine(matches_, matches_.y, tr("matches"), QColor(90, 150, 230));
   inlierSeries_ = addLine(matches_, matches_.y, tr("inliers"), QColor(40, 180, 90));
