@@ -101,8 +101,8 @@ std::vector<std::pair<int, QRectF>> SimMapView::waypointLabels() const {
   std::vector<std::pair<int, QRectF>> labels;
   const int n = int(waypoints_.size());
   if (n == 0) return labels;
-  // The target first, then the ends, then the others in order: each is kept when it overlaps
-  // no label kept before it and no other waypoint's dot.
+  // The target first (always named), then the ends, then the others in order: each is kept where
+  // it overlaps no label kept before it and no waypoint's dot.
   std::vector<int> order;
   if (target_ >= 0 && target_ < n) order.push_back(target_);
   for (int i : {0, n - 1}) {
@@ -116,17 +116,28 @@ std::vector<std::pair<int, QRectF>> SimMapView::waypointLabels() const {
   const QFontMetricsF metrics(font());
   for (int i : order) {
     const QString text = QString::number(i + 1);
-    const QPointF anchor = dots[size_t(i)] + QPointF(7, -5);  // the text's baseline
-    const QRectF rect(anchor.x(), anchor.y() - metrics.ascent(), metrics.horizontalAdvance(text),
-                      metrics.height());
-    const bool clash =
-        std::any_of(labels.begin(), labels.end(),
-                    [&](const auto& kept) { return kept.second.intersects(rect); }) ||
-        std::any_of(dots.begin(), dots.end(), [&](const QPointF& d) {
-          return &d != &dots[size_t(i)] && rect.adjusted(-3, -3, 3, 3).contains(d);
-        });
-    const bool always = i == target_ || i == 0 || i == n - 1;
-    if (!clash || (always && labels.empty())) labels.emplace_back(i, rect);
+    const QPointF dot = dots[size_t(i)];
+    const double w = metrics.horizontalAdvance(text), h = metrics.height();
+    // Beside the dot, up right first; then above, below and to the left of it (a horizontal run
+    // of waypoints has no room beside them).
+    const QPointF topLefts[] = {dot + QPointF(7, -5 - metrics.ascent()),
+                                dot + QPointF(-w / 2, -8 - h), dot + QPointF(-w / 2, 8),
+                                dot + QPointF(-7 - w, -5 - metrics.ascent())};
+    for (const QPointF& topLeft : topLefts) {
+      const QRectF rect(topLeft, QSizeF(w, h));
+      const bool clash =
+          std::any_of(labels.begin(), labels.end(),
+                      [&](const auto& kept) { return kept.second.intersects(rect); }) ||
+          std::any_of(dots.begin(), dots.end(),
+                      [&](const QPointF& d) { return rect.adjusted(-3, -3, 3, 3).contains(d); });
+      if (!clash) {
+        labels.emplace_back(i, rect);
+        break;
+      }
+    }
+    if (i == target_ && (labels.empty() || labels.back().first != i)) {
+      labels.emplace_back(i, QRectF(topLefts[0], QSizeF(w, h)));  // the target is always named
+    }
   }
   return labels;
 }
