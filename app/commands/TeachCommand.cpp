@@ -71,6 +71,12 @@ class TeachCommand : public Command {
           tr("--out: the folder %1 does not exist").arg(QFileInfo(*out).absolutePath()));
     }
 
+    // Refused before teaching: a save replaces the whole folder, so --out must be new, empty or
+    // a route.
+    if (const auto inTheWay = route::RouteStorage::checkDestination(*out)) {
+      return console.fail(kExitUsage, tr("--out: %1").arg(inTheWay->toString()));
+    }
+
     const QString method = parser.isSet("method") ? parser.value("method") : QStringLiteral("mvh");
     if (method != QLatin1String("mvh") && method != QLatin1String("qvn")) {
       return console.fail(kExitUsage, tr("--method: expected mvh or qvn, got '%1'").arg(method));
@@ -90,7 +96,9 @@ class TeachCommand : public Command {
     }
     if (!route) return console.fail(kExitTaskFailed, error);
     const route::SaveResult saved = route::RouteStorage::save(*route, *out);
-    if (!saved.ok()) return console.fail(kExitTaskFailed, saved.error->toString());
+    if (!saved.ok()) {
+      return console.fail(saved.refused ? kExitUsage : kExitTaskFailed, saved.error->toString());
+    }
 
     console.out() << tr("taught %1 waypoints (%2 intermediate, %3 stop, %4 final), %5 m, in %6 s "
                         "of simulated time")

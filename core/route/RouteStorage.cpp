@@ -62,12 +62,60 @@ cv::Mat decodeImage(const QByteArray& bytes) {
   }
 }
 
+/// Nothing when the folder `path` holds a route (its route.json parses as one), else why not.
+std::optional<QString> whyNotARoute(const QString& path) {
+  const QString json = path + QLatin1Char('/') + routeJsonName();
+  if (!QFileInfo(json).isFile()) {
+    return QCoreApplication::translate("RouteStorage", "it holds other things and no route.json");
+  }
+  QString reason;
+  const auto bytes = readFile(json, &reason);
+  if (!bytes) {
+    return QCoreApplication::translate("RouteStorage", "its route.json cannot be read: %1")
+        .arg(reason);
+  }
+  Route route;
+  QStringList imagePaths;
+  if (auto error = parseRouteJson(*bytes, json, &route, &imagePaths)) {
+    QString problem = error->field.isEmpty() ? error->problem
+                                             : error->field + QStringLiteral(": ") + error->problem;
+    return QCoreApplication::translate("RouteStorage", "its route.json is not a route (%1)")
+        .arg(problem);
+  }
+  return std::nullopt;
+}
+
+/// Nothing when a save may replace the existing folder `path` (it is empty or a route), else why
+/// not.
+std::optional<QString> whyNotReplaceable(const QString& path) {
+  const QDir dir(path);
+  if (!dir.isReadable()) {
+    return QCoreApplication::translate("RouteStorage", "its contents cannot be listed");
+  }
+  const QStringList entries =
+      dir.entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot);
+  if (entries.isEmpty()) return std::nullopt;
+  return whyNotARoute(path);
+}
+
+/// The refusal of a save to `path`, which is not replaceable for `why`.
+RouteError notARouteFolder(const QString& path, const QString& why) {
+  return RouteError{QDir::toNativeSeparators(path), QString(),
+                    QCoreApplication::translate(
+                        "RouteStorage",
+                        "not a route folder: %1. A save replaces the whole folder, so only an "
+                        "empty folder or a route is replaced; choose another name")
+                        .arg(why)};
+}
+
 /// Moves a leftover backup back into place when the folder itself is missing, i.e. a save was
-/// interrupted between its two renames. Returns a notice, or an error when the move fails.
+/// interrupted between its two renames. Returns a notice, or an error when the move fails. A
+/// backup that is not a route is not ours, and stays where it is.
 std::optional<RouteError> restoreBackup(FileSystem& fs, const QString& folder,
                                         const QString& display, QStringList* notices) {
   const QString backup = RouteStorage::backupPath(folder);
   if (isDirectory(folder) || !isDirectory(backup)) return std::nullopt;
+  if (whyNotARoute(backup)) return std::nullopt;
   QString reason;
   if (!fs.rename(backup, folder, &reason)) {
     return RouteError{display, QString(),
@@ -129,6 +177,23 @@ void carryFeatureCache(FileSystem& fs, const QString& from, const QString& to,
 
 QString RouteStorage::backupPath(const QString& folder) {
   return leftoverPrefix(folder) + QStringLiteral(".backup");
+}
+
+std::optional<RouteError> RouteStorage::checkDestination(const QString& folderArgument) {
+  const QString folder = absolute(folderArgument);
+  if (QFileInfo::exists(folder) && !isDirectory(folder)) {
+    return RouteError{QDir::cleanPath(folderArgument), QString(),
+                      QCoreApplication::translate(
+                          "RouteStorage", "cannot save: a file of that name is in the way")};
+  }
+  if (isDirectory(folder)) {
+    if (auto why = whyNotReplaceable(folder)) return notARouteFolder(folder, *why);
+  }
+  // A save moves the backup of an interrupted save back, or removes it.
+  if (const QString backup = backupPath(folder); isDirectory(backup)) {
+    if (auto why = whyNotReplaceable(backup)) return notARouteFolder(backup, *why);
+  }
+  return std::nullopt;
 }
 
 QStringList RouteStorage::temporaryPaths(const QString& folder) {
@@ -270,10 +335,12 @@ SaveResult RouteStorage::save(const Route& route, const QString& folderArgument,
         QCoreApplication::translate("RouteStorage", "cannot save: the folder %1 does not exist")
             .arg(QDir::toNativeSeparators(parent)));
   }
-  if (QFileInfo::exists(folder) && !isDirectory(folder)) {
-    return failWith(display, QString(),
-                    QCoreApplication::translate("RouteStorage",
-                                                "cannot save: a file of that name is in the way"));
+  // Only an empty folder or a route is replaced, and a backup is removed only when it is one:
+  // nothing else of the user's is ever moved or deleted.
+  if (auto error = checkDestination(folderArgument)) {
+    result.error = error;
+    result.refused = true;
+    return result;
   }
 
   // Leftovers of an interrupted save: the backup is the last good copy when the folder is gone.
@@ -408,7 +475,13 @@ SaveResult RouteStorage::save(const Route& route, const QString& folderArgument,
   fs.syncDirectory(tmp + QStringLiteral("/images"));
   fs.syncDirectory(tmp);
 
-  // 5. The swap: previous copy aside, new copy in, previous copy removed.
+  // 5. The swap: previous copy aside, new copy in, previous copy removed. What is there now is
+  // checked again: it may have changed while the images were written.
+  if (auto error = checkDestination(folderArgument)) {
+    abandon(error->file, error->field, error->problem);
+    result.refused = true;
+    return result;
+  }
   const bool hadPrevious = isDirectory(folder);
   if (hadPrevious && !fs.rename(folder, backup, &reason)) {
     return abandon(

@@ -44,6 +44,10 @@ struct SaveResult {
   int imagesLinked = 0;   ///< image files reused (linked or copied) instead of encoded
   /// After a successful save, where each waypoint's image now lies (see adoptSavedImages()).
   std::vector<ImageFileOrigin> origins;
+  /// The save was refused before anything was written: the destination is in the way (a file, or
+  /// a folder that is neither empty nor a route; see RouteStorage::checkDestination()). Bad input,
+  /// not a failure of the disk.
+  bool refused = false;
   bool ok() const { return !error.has_value(); }
 };
 
@@ -56,6 +60,9 @@ struct SaveResult {
 /// copy in place (or, after a crash between the two renames, in the backup, which the next load
 /// or save moves back). Loading validates everything and names the file, the field and the
 /// problem.
+///
+/// As a save replaces the whole folder, it only ever replaces an empty folder or a route (a
+/// folder whose route.json is a route); anything else is refused and left untouched.
 class RouteStorage {
  public:
   /// Loads and validates the route in `folder` (with or without a trailing slash), images
@@ -68,6 +75,12 @@ class RouteStorage {
   /// The feature cache of the previous copy is kept for the images that remain.
   static SaveResult save(const Route& route, const QString& folder,
                          const SaveOptions& options = {});
+
+  /// Why a save to `folder` would be refused before it writes anything, or nothing when it may go
+  /// ahead: a file of that name is in the way, or the folder exists and is neither empty nor a
+  /// route (no route.json, one that is not a route, or a folder that cannot be read). The same
+  /// holds for a leftover backup of an interrupted save. The error names the folder.
+  static std::optional<RouteError> checkDestination(const QString& folder);
 
   /// Points each waypoint's image origin at the file a successful save wrote, so that the next
   /// save of the same route links instead of encoding.

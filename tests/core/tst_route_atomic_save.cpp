@@ -1,6 +1,7 @@
 // Saving never destroys the last good copy: a save that fails at any step leaves the previous
 // route loadable and identical, a "crash" at any step leaves the old or the new route, and the
 // leftovers of a crash are recovered or cleaned up.
+#include <QDir>
 #include <QFileInfo>
 #include <QTemporaryDir>
 #include <QTest>
@@ -203,6 +204,69 @@ class TestRouteAtomicSave : public QObject {
     QVERIFY2(line.contains(QStringLiteral("the route folder does not exist (an unfinished save "
                                           "left")),
              qPrintable(line));
+  }
+
+  /// A save replaces the whole folder, so it replaces only an empty folder or a route: a folder
+  /// of someone's files is refused and left exactly as it was (issue 14: `teach --out` deleted
+  /// them).
+  void folderThatIsNotARouteIsRefusedAndKept_data() {
+    QTest::addColumn<QByteArray>("routeJson");  // empty: no route.json
+    QTest::newRow("other files only") << QByteArray();
+    QTest::newRow("a route.json that is not JSON") << QByteArray("precious\n");
+    QTest::newRow("a route.json that is not a route") << QByteArray("{\"thesis\": 1}\n");
+  }
+
+  void folderThatIsNotARouteIsRefusedAndKept() {
+    QFETCH(QByteArray, routeJson);
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(QStringLiteral("important"));
+    QVERIFY(QDir().mkpath(folder + QStringLiteral("/chapters")));
+    QVERIFY(test::writeAll(folder + QStringLiteral("/thesis.txt"), "precious\n"));
+    QVERIFY(test::writeAll(folder + QStringLiteral("/chapters/1.txt"), "one\n"));
+    if (!routeJson.isEmpty())
+      QVERIFY(test::writeAll(folder + QStringLiteral("/route.json"), routeJson));
+    const QStringList before = QDir(folder).entryList(QDir::AllEntries | QDir::NoDotAndDotDot);
+
+    const SaveResult saved = RouteStorage::save(oldRoute(), folder);
+    QVERIFY(!saved.ok());
+    const QString line = saved.error->toString();
+    QVERIFY2(line.startsWith(folder + QStringLiteral(": not a route folder")), qPrintable(line));
+    QVERIFY(saved.refused);
+    QCOMPARE(QDir(folder).entryList(QDir::AllEntries | QDir::NoDotAndDotDot), before);
+    QCOMPARE(test::readAll(folder + QStringLiteral("/thesis.txt")), QByteArray("precious\n"));
+    QCOMPARE(test::readAll(folder + QStringLiteral("/chapters/1.txt")), QByteArray("one\n"));
+    if (!routeJson.isEmpty())
+      QCOMPARE(test::readAll(folder + QStringLiteral("/route.json")), routeJson);
+    QCOMPARE(leftovers(folder), QStringList());
+    QVERIFY(RouteStorage::checkDestination(folder).has_value());
+  }
+
+  /// The backup name of an interrupted save beside a route is only removed when it is a route.
+  void foreignFolderWithTheBackupNameIsKept() {
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(QStringLiteral("r.retrace"));
+    QVERIFY(RouteStorage::save(oldRoute(), folder).ok());
+    const QString backup = RouteStorage::backupPath(folder);
+    QVERIFY(QDir().mkpath(backup));
+    QVERIFY(test::writeAll(backup + QStringLiteral("/notes.txt"), "mine\n"));
+    const SaveResult saved = RouteStorage::save(test::syntheticRoute(2), folder);
+    QVERIFY(!saved.ok());
+    QVERIFY(saved.refused);
+    QCOMPARE(test::readAll(backup + QStringLiteral("/notes.txt")), QByteArray("mine\n"));
+    QVERIFY(*RouteStorage::load(folder, {nullptr, false}).route == oldRoute());
+  }
+
+  void emptyFolderIsUsed() {
+    QTemporaryDir dir;
+    const QString folder = dir.filePath(QStringLiteral("empty.retrace"));
+    QVERIFY(QDir().mkpath(folder));
+    QVERIFY(!RouteStorage::checkDestination(folder).has_value());
+    const SaveResult saved = RouteStorage::save(oldRoute(), folder);
+    QVERIFY2(saved.ok(), test::why(saved).constData());
+    const LoadResult loaded = RouteStorage::load(folder);
+    QVERIFY2(loaded.ok(), test::why(loaded).constData());
+    QCOMPARE(loaded.route->waypoints.size(), oldRoute().waypoints.size());
+    QCOMPARE(leftovers(folder), QStringList());
   }
 
   void missingParentFolderIsRefused() {

@@ -1,4 +1,6 @@
-// `retrace route check` and `retrace route info` as a user runs them.
+// `retrace route check` and `retrace route info` as a user runs them, and `retrace teach --out`
+// refusing to replace a folder that is not a route.
+#include <QDir>
 #include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
@@ -144,6 +146,41 @@ class TestRouteCli : public QObject {
     QCOMPARE(r.exitCode, 2);
     QCOMPARE(r.err.count('\n'), 1);
     QVERIFY2(r.err.contains(mentions.toUtf8()), r.err.constData());
+  }
+
+  /// Issue 14: `teach --out DIR` replaced a folder that was not a route (and `--out .` the
+  /// working directory) and exited 0. It is refused with exit 2, before teaching, and the folder
+  /// is untouched.
+  void teachRefusesAFolderThatIsNotARoute_data() {
+    QTest::addColumn<bool>("asWorkingDirectory");
+    QTest::newRow("--out x/important") << false;
+    QTest::newRow("--out . in x/important") << true;
+  }
+
+  void teachRefusesAFolderThatIsNotARoute() {
+    QFETCH(bool, asWorkingDirectory);
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString folder = dir.filePath(QStringLiteral("x/important"));
+    QVERIFY(QDir().mkpath(folder));
+    QVERIFY(test::writeAll(folder + QStringLiteral("/thesis.txt"), "precious\n"));
+    const QStringList arguments{QStringLiteral("teach"), QStringLiteral("--world"),
+                                QStringLiteral("builtin:homing-arena"), QStringLiteral("--out"),
+                                asWorkingDirectory ? QStringLiteral(".") : folder};
+    const auto r = runRetrace(arguments, 600000, asWorkingDirectory ? folder : QString());
+    QVERIFY(!r.crashed);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.out.isEmpty());
+    QCOMPARE(r.err.count('\n'), 1);
+    QVERIFY2(r.err.startsWith("retrace teach: --out: "), r.err.constData());
+    QVERIFY2(r.err.contains(QDir::toNativeSeparators(folder).toUtf8() + ": not a route folder"),
+             r.err.constData());
+    QCOMPARE(QDir(folder).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+             QStringList{QStringLiteral("thesis.txt")});
+    QCOMPARE(test::readAll(folder + QStringLiteral("/thesis.txt")), QByteArray("precious\n"));
+    QCOMPARE(QDir(dir.filePath(QStringLiteral("x")))
+                 .entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+             QStringList{QStringLiteral("important")});
   }
 
  private:

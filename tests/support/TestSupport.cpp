@@ -6,7 +6,8 @@
 
 namespace retrace::test {
 
-ProcessResult runRetrace(const QStringList& arguments, int timeoutMs) {
+ProcessResult runRetrace(const QStringList& arguments, int timeoutMs,
+                         const QString& workingDirectory) {
   ProcessResult result;
   const QString exe = qEnvironmentVariable("RETRACE_EXE");
   if (exe.isEmpty()) {
@@ -19,6 +20,7 @@ ProcessResult runRetrace(const QStringList& arguments, int timeoutMs) {
   env.remove(QStringLiteral("LANGUAGE"));
   env.insert(QStringLiteral("LC_ALL"), QStringLiteral("C.UTF-8"));
   process.setProcessEnvironment(env);
+  if (!workingDirectory.isEmpty()) process.setWorkingDirectory(workingDirectory);
   process.start(exe, arguments);
   if (!process.waitForFinished(timeoutMs)) {
     process.kill();

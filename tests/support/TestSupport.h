@@ -14,9 +14,11 @@ struct ProcessResult {
   bool crashed = false;
 };
 
-/// Runs the retrace executable named by $RETRACE_EXE with `arguments`; fails the test when the
-/// variable is missing or the process does not finish within `timeoutMs`.
-ProcessResult runRetrace(const QStringList& arguments, int timeoutMs = 120000);
+/// Runs the retrace executable named by $RETRACE_EXE with `arguments` (in `workingDirectory`
+/// when given); fails the test when the variable is missing or the process does not finish within
+/// `timeoutMs`.
+ProcessResult runRetrace(const QStringList& arguments, int timeoutMs = 120000,
+                         const QString& workingDirectory = QString());
 
 /// The source tree ($RETRACE_SOURCE_DIR).
 QString sourceDir();
