@@ -2,8 +2,12 @@
 // so that the serial path can be tried by hand with `--robot create2:/dev/pts/N`.
 #include <QCoreApplication>
 #include <QEventLoop>
+#include <QFileInfo>
 #include <QTimer>
+#include <algorithm>
 #include <csignal>
+#include <iterator>
+#include <utility>
 
 #include "app/Command.h"
 #include "hardware/serial/emulators/FirmwareEmulator.h"
@@ -35,7 +39,8 @@ class EmulateCommand : public Command {
                       QStringLiteral("path")});
     parser.addOption({QStringLiteral("fault"),
                       tr("Start with faults switched on: a comma-separated list of silence, "
-                         "garbage, bad-checksum, bump, wheel-drop."),
+                         "garbage, bad-checksum, bump, wheel-drop, noise, truncated, header-only, "
+                         "oversized-length, flood, encoder-jump."),
                       QStringLiteral("list")});
   }
 
@@ -57,27 +62,44 @@ class EmulateCommand : public Command {
           tr("unknown protocol '%1' (known: create2, kobuki, arduino)").arg(args.first()));
     }
     if (parser.isSet(QStringLiteral("fault"))) {
+      using hw::serial::EmulatorFault;
+      const std::pair<const char*, EmulatorFault> known[] = {
+          {"silence", EmulatorFault::Silence},
+          {"garbage", EmulatorFault::Garbage},
+          {"bad-checksum", EmulatorFault::BadChecksum},
+          {"bump", EmulatorFault::Bump},
+          {"wheel-drop", EmulatorFault::WheelDrop},
+          {"noise", EmulatorFault::Noise},
+          {"truncated", EmulatorFault::Truncated},
+          {"header-only", EmulatorFault::HeaderOnly},
+          {"oversized-length", EmulatorFault::OversizedLength},
+          {"flood", EmulatorFault::Flood},
+          {"encoder-jump", EmulatorFault::EncoderJump},
+      };
+      QStringList names;
+      for (const auto& [name, fault] : known) names << QString::fromLatin1(name);
       for (const QString& f : parser.value(QStringLiteral("fault")).split(QLatin1Char(','))) {
         const QString name = f.trimmed();
-        using hw::serial::EmulatorFault;
-        if (name == QLatin1String("silence"))
-          emulator->setFault(EmulatorFault::Silence, true);
-        else if (name == QLatin1String("garbage"))
-          emulator->setFault(EmulatorFault::Garbage, true);
-        else if (name == QLatin1String("bad-checksum"))
-          emulator->setFault(EmulatorFault::BadChecksum, true);
-        else if (name == QLatin1String("bump"))
-          emulator->setFault(EmulatorFault::Bump, true);
-        else if (name == QLatin1String("wheel-drop"))
-          emulator->setFault(EmulatorFault::WheelDrop, true);
-        else
-          return console.fail(kExitUsage,
-                              tr("--fault: unknown fault '%1' (known: silence, garbage, "
-                                 "bad-checksum, bump, wheel-drop)")
-                                  .arg(name));
+        const auto* found = std::find_if(std::begin(known), std::end(known), [&](const auto& k) {
+          return name == QLatin1String(k.first);
+        });
+        if (found == std::end(known)) {
+          return console.fail(kExitUsage, tr("--fault: unknown fault '%1' (known: %2)")
+                                              .arg(name, names.join(QStringLiteral(", "))));
+        }
+        emulator->setFault(found->second, true);
       }
     }
-    if (parser.isSet(QStringLiteral("link"))) emulator->setLinkPath(parser.value("link"));
+    if (parser.isSet(QStringLiteral("link"))) {
+      // The link replaces only a symlink (a previous run's): never a file or folder of the user's.
+      const QString link = parser.value(QStringLiteral("link"));
+      const QFileInfo existing(link);
+      if (existing.exists() && !existing.isSymLink()) {
+        return console.fail(
+            kExitUsage, tr("--link: %1 exists and is not a symlink; it is not replaced").arg(link));
+      }
+      emulator->setLinkPath(link);
+    }
     QString error;
     if (!emulator->start(&error)) return console.fail(kExitTaskFailed, error);
     const QString path =

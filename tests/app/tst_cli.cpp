@@ -1,4 +1,7 @@
 // The command line as a user meets it: help, version, refusals and exit codes.
+#include <QFile>
+#include <QFileInfo>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include "tests/support/TestSupport.h"
@@ -86,6 +89,28 @@ class TestCli : public QObject {
   void quietAndVerboseAreAccepted() {
     QCOMPARE(runRetrace({"--quiet", "--version"}).exitCode, 0);
     QCOMPARE(runRetrace({"--verbose", "--version"}).exitCode, 0);
+  }
+
+  /// `emulate --link PATH` removed whatever was at PATH before making its symlink there (issue 14's
+  /// audit of paths that replace a user's files). Something that is not a symlink is refused.
+  void emulateDoesNotReplaceAFileWithItsLink() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("thesis.txt"));
+    {
+      QFile file(path);
+      QVERIFY(file.open(QIODevice::WriteOnly));
+      file.write("precious\n");
+    }
+    const auto r = runRetrace({"emulate", "create2", "--link", path}, 30000);
+    QVERIFY(!r.crashed);
+    QCOMPARE(r.exitCode, 2);
+    QCOMPARE(r.err.count('\n'), 1);
+    QVERIFY2(r.err.contains(path.toUtf8()), r.err.constData());
+    QVERIFY(!QFileInfo(path).isSymLink());
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QCOMPARE(file.readAll(), QByteArray("precious\n"));
   }
 };
 

@@ -20,6 +20,13 @@ ArduinoEmulator::ArduinoEmulator(const Pose2D& start, ArduinoEmulatorSettings ba
 
 void ArduinoEmulator::onPlugIn() { parser_ = CommandParser(); }
 
+// The protocol has no header: a bare CR, a line ending without its LF.
+QByteArray ArduinoEmulator::headerBytes() const { return QByteArrayLiteral("\r"); }
+
+QByteArray ArduinoEmulator::oversized(const QByteArray& frame) const {
+  return QByteArray(100, '9') + frame;  // replies are a few bytes; the driver reads 64 at most
+}
+
 void ArduinoEmulator::reply(const QByteArray& line) {
   QByteArray out = line + "\r\n";
   if (fault(EmulatorFault::BadChecksum) && !out.isEmpty()) out[0] = char(out[0] ^ 0x20);
@@ -48,8 +55,10 @@ void ArduinoEmulator::onReceived(const QByteArray& bytes) {
         break;
       case 'e': {
         advance();
+        // 100 m of travel between two polls: a reading no base makes.
+        const qint64 jump = encoderJumpDue() ? qint64(100.0 * base_.ticks_per_m) : 0;
         const auto ticks = [&](double travel_m) {
-          return QByteArray::number(qint64(std::floor(travel_m * base_.ticks_per_m)));
+          return QByteArray::number(qint64(std::floor(travel_m * base_.ticks_per_m)) + jump);
         };
         reply(ticks(leftTravel_m() - leftOffset_m_) + ' ' +
               ticks(rightTravel_m() - rightOffset_m_));

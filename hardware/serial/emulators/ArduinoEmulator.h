@@ -25,6 +25,8 @@ class ArduinoEmulator final : public FirmwareEmulator {
   void onReceived(const QByteArray& bytes) override;
   void onTick() override;
   void onPlugIn() override;
+  QByteArray headerBytes() const override;
+  QByteArray oversized(const QByteArray& frame) const override;
 
  private:
   void reply(const QByteArray& line);

@@ -31,6 +31,16 @@ void Create2Emulator::onPlugIn() {
   stream_.clear();
 }
 
+QByteArray Create2Emulator::headerBytes() const { return QByteArray(1, char(19)); }
+
+QByteArray Create2Emulator::oversized(const QByteArray& frame) const {
+  if (frame.size() < 3) return frame;
+  QByteArray out = frame.chopped(1);
+  out[1] = char(255);  // the OI's frames carry at most a few dozen bytes
+  out.append(char(checksum(out)));
+  return out;
+}
+
 void Create2Emulator::onReceived(const QByteArray& bytes) {
   input_.append(bytes);
   execute();
@@ -116,8 +126,10 @@ void Create2Emulator::onTick() {
   std::uint8_t bumps = 0;
   if (fault(EmulatorFault::Bump)) bumps |= kBumpLeft | kBumpRight;
   if (fault(EmulatorFault::WheelDrop)) bumps |= kDropLeft;
-  QByteArray frame =
-      encodeSensorFrame(bumps, mode_, counts(leftTravel_m()), counts(rightTravel_m()));
+  // About 5.3 m of travel in one 15 ms frame: a reading no Create 2 can make.
+  const std::uint16_t jump = encoderJumpDue() ? 12000 : 0;
+  QByteArray frame = encodeSensorFrame(bumps, mode_, std::uint16_t(counts(leftTravel_m()) + jump),
+                                       std::uint16_t(counts(rightTravel_m()) + jump));
   if (fault(EmulatorFault::BadChecksum)) frame[frame.size() - 1] = char(frame.back() + 1);
   send(frame);
 }

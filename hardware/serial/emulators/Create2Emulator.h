@@ -19,6 +19,8 @@ class Create2Emulator final : public FirmwareEmulator {
   void onReceived(const QByteArray& bytes) override;
   void onTick() override;
   void onPlugIn() override;
+  QByteArray headerBytes() const override;
+  QByteArray oversized(const QByteArray& frame) const override;
 
  private:
   void execute();

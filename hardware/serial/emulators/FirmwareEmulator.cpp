@@ -6,6 +6,7 @@
 #include <unistd.h>
 #include <QCoreApplication>
 #include <QFile>
+#include <QFileInfo>
 #include <QSocketNotifier>
 #include <QTimer>
 #include <cerrno>
@@ -53,7 +54,19 @@ bool FirmwareEmulator::plugIn(QString* error) {
   ::fcntl(master_, F_SETFL, ::fcntl(master_, F_GETFL) | O_NONBLOCK);
   slavePath_ = QString::fromLocal8Bit(name);
   if (!linkPath_.isEmpty()) {
-    QFile::remove(linkPath_);
+    // Only a symlink (one a previous run left) is replaced: never a file or folder of the user's.
+    const QFileInfo existing(linkPath_);
+    if (existing.isSymLink()) {
+      QFile::remove(linkPath_);
+    } else if (existing.exists()) {
+      if (error)
+        *error = QCoreApplication::translate("FirmwareEmulator",
+                                             "cannot make the link %1: something that is not a "
+                                             "symlink is in the way")
+                     .arg(linkPath_);
+      unplug();
+      return false;
+    }
     if (!QFile::link(slavePath_, linkPath_)) {
       if (error)
         *error = QCoreApplication::translate("FirmwareEmulator", "cannot make the link %1 to %2")
@@ -78,7 +91,7 @@ void FirmwareEmulator::unplug() {
   ::close(master_);
   ::close(slave_);
   master_ = slave_ = -1;
-  if (!linkPath_.isEmpty()) QFile::remove(linkPath_);
+  if (!linkPath_.isEmpty() && QFileInfo(linkPath_).isSymLink()) QFile::remove(linkPath_);
   qCInfo(lcSerial) << "emulator unplugged from" << slavePath_;
   slavePath_.clear();
   // The cable is out: the firmware loses power to the motors in this emulation.
@@ -90,8 +103,27 @@ void FirmwareEmulator::setFault(EmulatorFault fault, bool on) {
   faults_ = on ? (faults_ | bit) : (faults_ & ~bit);
 }
 
-void FirmwareEmulator::send(const QByteArray& bytes) {
+bool FirmwareEmulator::encoderJumpDue() {
+  if (!fault(EmulatorFault::EncoderJump)) return false;
+  return ++encoderReadings_ % 10 == 0;
+}
+
+void FirmwareEmulator::send(const QByteArray& original) {
   if (master_ < 0 || fault(EmulatorFault::Silence)) return;
+  std::uniform_int_distribution<int> randomByte(0, 255);
+  QByteArray bytes = original;
+  if (fault(EmulatorFault::Noise)) {
+    for (char& c : bytes) c = char(randomByte(random_));
+  } else if (fault(EmulatorFault::Truncated)) {
+    bytes.truncate(bytes.size() / 2);
+  } else if (fault(EmulatorFault::HeaderOnly)) {
+    bytes = headerBytes();
+  } else if (fault(EmulatorFault::OversizedLength)) {
+    bytes = oversized(bytes);
+  } else if (fault(EmulatorFault::Flood)) {
+    bytes.resize(40 * 1024);
+    for (char& c : bytes) c = char(randomByte(random_));
+  }
   QByteArray out;
   // A noisy line: a burst of random bytes before one write in three.
   if (fault(EmulatorFault::Garbage) && std::uniform_int_distribution<int>(0, 2)(random_) == 0) {
@@ -133,7 +165,11 @@ void FirmwareEmulator::readMaster() {
     const ssize_t n = ::read(master_, buffer, sizeof buffer);
     if (n > 0) {
       received_ += n;
-      onReceived(QByteArray(buffer, int(n)));
+      const QByteArray bytes(buffer, int(n));
+      receivedTail_.append(bytes);
+      if (receivedTail_.size() > kReceivedTailBytes)
+        receivedTail_.remove(0, receivedTail_.size() - kReceivedTailBytes);
+      onReceived(bytes);
       continue;
     }
     if (n < 0 && errno == EIO) {

@@ -25,6 +25,16 @@ enum class EmulatorFault {
   BadChecksum,  ///< every frame's checksum is wrong
   Bump,         ///< the bumper is pressed
   WheelDrop,    ///< a wheel is dropped (the Create 2 also falls back to Passive)
+  // Corrupted links: each replaces every write (frame or reply) of the firmware, so nothing valid
+  // arrives while it is on (commands are still obeyed).
+  Noise,            ///< random bytes of the same length
+  Truncated,        ///< the first half of the write only
+  HeaderOnly,       ///< the protocol's header bytes only (Create 2 `19`, Kobuki `AA 55`)
+  OversizedLength,  ///< a frame whose length field is beyond any real frame
+  Flood,            ///< 40 kB of random bytes (about 2 MB/s at the Create 2's stream rate)
+  /// Every tenth encoder reading is off by far more than the wheels can travel between two
+  /// readings, in a frame that is otherwise valid (checksums included).
+  EncoderJump,
 };
 
 struct EmulatorSettings {
@@ -80,6 +90,13 @@ class FirmwareEmulator : public QObject {
   long long bytesReceived() const { return received_; }
   /// Bytes written to the driver since start (garbage included; what a full pty dropped not).
   long long bytesSent() const { return sent_; }
+  /// The last bytes received from the driver (at most kReceivedTailBytes), oldest first: what
+  /// the robot heard last.
+  QByteArray receivedTail() const { return receivedTail_; }
+  static constexpr qsizetype kReceivedTailBytes = 4096;
+  /// Reads what the driver wrote and is waiting in the pty now, without the event loop (after the
+  /// driver's process ended, say).
+  void drain() { readMaster(); }
   /// Brings the integration up to now (also done every tick).
   void advance();
 
@@ -95,6 +112,14 @@ class FirmwareEmulator : public QObject {
   virtual void onTick() = 0;
   /// A new pty: forget protocol state (modes, streams).
   virtual void onPlugIn() {}
+  /// The protocol's frame header (for HeaderOnly); empty when it has none.
+  virtual QByteArray headerBytes() const = 0;
+  /// `frame` with a length field beyond any real frame's, otherwise consistent (checksum
+  /// included), for OversizedLength.
+  virtual QByteArray oversized(const QByteArray& frame) const = 0;
+  /// While EncoderJump is on: true for every tenth encoder reading, which the subclass then
+  /// corrupts by far more than the wheels can travel.
+  bool encoderJumpDue();
   /// Writes to the driver (nothing while Silence; random bytes are mixed in while Garbage).
   void send(const QByteArray& bytes);
   void setWheelSpeeds(double left_mps, double right_mps);
@@ -123,6 +148,8 @@ class FirmwareEmulator : public QObject {
   double rightTravel_m_ = 0.0;
   long long received_ = 0;
   long long sent_ = 0;
+  QByteArray receivedTail_;
+  int encoderReadings_ = 0;
   std::mt19937_64 random_;
 };
 

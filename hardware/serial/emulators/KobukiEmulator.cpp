@@ -23,6 +23,17 @@ KobukiEmulator::KobukiEmulator(const Pose2D& start, QObject* parent)
 
 void KobukiEmulator::onPlugIn() { parser_.reset(); }
 
+QByteArray KobukiEmulator::headerBytes() const { return QByteArrayLiteral("\xAA\x55"); }
+
+QByteArray KobukiEmulator::oversized(const QByteArray& frame) const {
+  if (frame.size() < 4) return frame;
+  QByteArray body = frame.mid(2, frame.size() - 3);
+  body[0] = char(255);  // Basic Sensor Data frames carry 17 bytes
+  QByteArray out = frame.left(2) + body;
+  out.append(char(checksum(body)));
+  return out;
+}
+
 void KobukiEmulator::onReceived(const QByteArray& bytes) {
   for (const QByteArray& payload : parser_.feedPayloads(bytes)) {
     int at = 0;
@@ -51,8 +62,10 @@ void KobukiEmulator::onTick() {
   s.timestamp_ms = std::uint16_t(std::int64_t(time_s() * 1000.0) & 0xffff);
   s.bumper = fault(EmulatorFault::Bump) ? kBumperCentre : 0;
   s.wheelDrop = fault(EmulatorFault::WheelDrop) ? kDropLeft : 0;
-  s.leftEncoder = ticks(leftTravel_m());
-  s.rightEncoder = ticks(rightTravel_m());
+  // About 1 m of travel in one 20 ms frame: a reading no Kobuki can make.
+  const std::uint16_t jump = encoderJumpDue() ? 12000 : 0;
+  s.leftEncoder = std::uint16_t(ticks(leftTravel_m()) + jump);
+  s.rightEncoder = std::uint16_t(ticks(rightTravel_m()) + jump);
   s.battery_dV = 160;
   QByteArray f = frame(encodeBasicSensorPayload(s));
   if (fault(EmulatorFault::BadChecksum)) f[f.size() - 1] = char(f.back() ^ 0x5A);

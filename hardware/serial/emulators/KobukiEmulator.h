@@ -16,6 +16,8 @@ class KobukiEmulator final : public FirmwareEmulator {
   void onReceived(const QByteArray& bytes) override;
   void onTick() override;
   void onPlugIn() override;
+  QByteArray headerBytes() const override;
+  QByteArray oversized(const QByteArray& frame) const override;
 
  private:
   kobuki::FrameParser parser_;
