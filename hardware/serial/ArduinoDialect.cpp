@@ -13,13 +13,12 @@ struct Tr {
   Q_DECLARE_TR_FUNCTIONS(ArduinoRobot)
 };
 constexpr size_t kMaxPending = 16;
-constexpr double kImplausible_mps = 5.0;  // an encoder jump faster than this is garbage
 }  // namespace
 
 void ArduinoDialect::reset() {
   parser_.reset();
   pending_s_.clear();
-  havePrevious_ = false;
+  travel_.reset();
 }
 
 QByteArray ArduinoDialect::sent(QByteArray command) {
@@ -83,27 +82,7 @@ void ArduinoDialect::consume(const QByteArray& bytes, double now_s,
     }
     events->push_back({SerialEvent::Kind::ValidData});
     if (r.kind != Reply::Kind::Encoders) continue;
-    if (havePrevious_) {
-      const double dl = double(r.left - previousLeft_) / base_.ticks_per_m;
-      const double dr = double(r.right - previousRight_) / base_.ticks_per_m;
-      const double dt = std::max(now_s - previousAt_s_, 1e-3);
-      if (std::max(std::abs(dl), std::abs(dr)) / dt > kImplausible_mps) {
-        SerialEvent e;
-        e.kind = SerialEvent::Kind::BadData;
-        e.message = Tr::tr("implausible encoder jump %1 %2").arg(r.left).arg(r.right);
-        events->push_back(e);
-      } else {
-        SerialEvent t;
-        t.kind = SerialEvent::Kind::WheelTravel;
-        t.left_m = dl;
-        t.right_m = dr;
-        events->push_back(t);
-      }
-    }
-    havePrevious_ = true;
-    previousLeft_ = r.left;
-    previousRight_ = r.right;
-    previousAt_s_ = now_s;
+    travel_.add(r.left, r.right, now_s, events);
   }
 }
 

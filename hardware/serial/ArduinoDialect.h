@@ -4,6 +4,7 @@
 
 #include "hardware/serial/ArduinoProtocol.h"
 #include "hardware/serial/SerialDialect.h"
+#include "hardware/serial/WheelTravelFilter.h"
 
 namespace retrace::hw::serial {
 
@@ -17,10 +18,12 @@ struct ArduinoBaseSettings {
 };
 
 /// ros_arduino_bridge as the driver speaks it: `m` targets from v and w, `e` polled for odometry,
-/// `Invalid Command` and missing replies reported.
+/// `Invalid Command` and missing replies reported, encoder readings faster than twice
+/// max_wheel_mps rejected.
 class ArduinoDialect final : public SerialDialect {
  public:
-  explicit ArduinoDialect(ArduinoBaseSettings base) : base_(base) {}
+  explicit ArduinoDialect(ArduinoBaseSettings base)
+      : base_(base), travel_({1.0 / base.ticks_per_m, 0, base.max_wheel_mps}) {}
   QString protocol() const override { return QStringLiteral("arduino"); }
   double wheelBase_m() const override { return base_.base_m; }
   void reset() override;
@@ -39,10 +42,7 @@ class ArduinoDialect final : public SerialDialect {
   arduino::ReplyParser parser_;
   std::deque<double> pending_s_;  ///< when each unanswered command was sent
   double now_s_ = 0.0;
-  bool havePrevious_ = false;
-  long long previousLeft_ = 0;
-  long long previousRight_ = 0;
-  double previousAt_s_ = 0.0;
+  WheelTravelFilter travel_;
 };
 
 }  // namespace retrace::hw::serial

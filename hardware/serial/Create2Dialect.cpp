@@ -17,7 +17,7 @@ constexpr int kFramesToEnterSafe = 70;  // about a second of stream
 
 void Create2Dialect::reset() {
   parser_.reset();
-  havePrevious_ = false;
+  travel_.reset();
   seenSafe_ = false;
   framesWithoutSafe_ = 0;
 }
@@ -67,16 +67,7 @@ void Create2Dialect::consume(const QByteArray& bytes, double now_s,
   for (const Sensors& s : frames) {
     if (!s.bumpsAndDrops || !s.mode || !s.leftCounts || !s.rightCounts) continue;
     events->push_back({SerialEvent::Kind::ValidData});
-    if (havePrevious_) {
-      SerialEvent t;
-      t.kind = SerialEvent::Kind::WheelTravel;
-      t.left_m = countsToMetres(countDelta(previousLeft_, *s.leftCounts));
-      t.right_m = countsToMetres(countDelta(previousRight_, *s.rightCounts));
-      events->push_back(t);
-    }
-    havePrevious_ = true;
-    previousLeft_ = *s.leftCounts;
-    previousRight_ = *s.rightCounts;
+    travel_.add(*s.leftCounts, *s.rightCounts, now_s, events);
 
     const std::uint8_t b = *s.bumpsAndDrops;
     if (b & (kDropLeft | kDropRight)) {

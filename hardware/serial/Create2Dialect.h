@@ -2,6 +2,7 @@
 
 #include "hardware/serial/Create2Protocol.h"
 #include "hardware/serial/SerialDialect.h"
+#include "hardware/serial/WheelTravelFilter.h"
 
 namespace retrace::hw::serial {
 
@@ -22,9 +23,8 @@ class Create2Dialect final : public SerialDialect {
 
  private:
   create2::StreamParser parser_;
-  bool havePrevious_ = false;
-  std::uint16_t previousLeft_ = 0;
-  std::uint16_t previousRight_ = 0;
+  WheelTravelFilter travel_{{create2::countsToMetres(1), 16, create2::kMaxWheelSpeed_mmps / 1000.0,
+                             create2::kStreamPeriod_ms / 1000.0}};
   bool seenSafe_ = false;
   int framesWithoutSafe_ = 0;
   int reportedBad_ = 0;

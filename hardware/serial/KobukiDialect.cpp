@@ -19,7 +19,7 @@ constexpr double kBatteryFull_V = 16.7;
 
 void KobukiDialect::reset() {
   parser_.reset();
-  havePrevious_ = false;
+  travel_.reset();
 }
 
 QByteArray KobukiDialect::driveCommand(double v_mps, double w_dps, QString* clamped) {
@@ -44,21 +44,11 @@ QByteArray KobukiDialect::stopCommand() { return encodeBaseControl({0, 0}); }
 
 void KobukiDialect::consume(const QByteArray& bytes, double now_s,
                             std::vector<SerialEvent>* events) {
-  (void)now_s;
   const std::vector<BasicSensors> frames = parser_.feed(bytes);
   reportBadData(parser_.badChecksums(), parser_.skippedBytes(), &reportedBad_, events);
   for (const BasicSensors& s : frames) {
     events->push_back({SerialEvent::Kind::ValidData});
-    if (havePrevious_) {
-      SerialEvent t;
-      t.kind = SerialEvent::Kind::WheelTravel;
-      t.left_m = ticksToMetres(tickDelta(previousLeft_, s.leftEncoder));
-      t.right_m = ticksToMetres(tickDelta(previousRight_, s.rightEncoder));
-      events->push_back(t);
-    }
-    havePrevious_ = true;
-    previousLeft_ = s.leftEncoder;
-    previousRight_ = s.rightEncoder;
+    travel_.add(s.leftEncoder, s.rightEncoder, now_s, events);
     SerialEvent battery;
     battery.kind = SerialEvent::Kind::Battery;
     battery.battery_pct = std::clamp(

@@ -2,11 +2,13 @@
 
 #include "hardware/serial/KobukiProtocol.h"
 #include "hardware/serial/SerialDialect.h"
+#include "hardware/serial/WheelTravelFilter.h"
 
 namespace retrace::hw::serial {
 
 /// The Kobuki as the driver speaks it: Base Control commands (wheels clamped to 700 mm/s),
-/// Basic Sensor Data for odometry, bumpers and wheel drops as faults.
+/// Basic Sensor Data for odometry (readings faster than twice 700 mm/s rejected), bumpers and
+/// wheel drops as faults.
 class KobukiDialect final : public SerialDialect {
  public:
   QString protocol() const override { return QStringLiteral("kobuki"); }
@@ -20,9 +22,8 @@ class KobukiDialect final : public SerialDialect {
 
  private:
   kobuki::FrameParser parser_;
-  bool havePrevious_ = false;
-  std::uint16_t previousLeft_ = 0;
-  std::uint16_t previousRight_ = 0;
+  WheelTravelFilter travel_{{kobuki::ticksToMetres(1), 16, kobuki::kMaxWheelSpeed_mmps / 1000.0,
+                             kobuki::kFeedbackPeriod_ms / 1000.0}};
   int reportedBad_ = 0;
 };
 

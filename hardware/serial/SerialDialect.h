@@ -19,6 +19,9 @@ struct SerialEvent {
     FaultGone,    ///< the condition of a Collision / WheelDrop fault is no longer present
     BadData,      ///< bytes that did not parse (garbage, bad checksum, unknown reply)
     Battery,      ///< battery_pct
+    /// A well-formed reading of the encoders that implies a wheel faster than the robot can
+    /// drive (left_m / right_m: the travel it claims); not integrated (see WheelTravelFilter).
+    ImplausibleTravel,
   };
   Kind kind = Kind::ValidData;
   double left_m = 0.0;

@@ -171,6 +171,7 @@ class SerialRobot::Worker final : public QObject {
     counters_.bytesReadAtOpen = counters_.bytesRead;
     linkUp_ = false;
     badDataReported_ = false;
+    implausibleReported_ = false;
     clampReported_ = false;
     watchdogReported_ = false;
     const double now = now_s(settings_);
@@ -331,6 +332,15 @@ class SerialRobot::Worker final : public QObject {
         case SerialEvent::Kind::Battery:
           status_.battery_pct = e.battery_pct;
           break;
+        case SerialEvent::Kind::ImplausibleTravel:
+          ++counters_.implausibleReadings;
+          if (!implausibleReported_) {
+            implausibleReported_ = true;
+            qCWarning(lcSerial).noquote()
+                << Tr::tr("robot on %1: %2 (reported once per connection)")
+                       .arg(settings_.portName, e.message);
+          }
+          break;
       }
     }
     if (!events.empty()) publish(moved);
@@ -400,6 +410,7 @@ class SerialRobot::Worker final : public QObject {
   bool held_ = false;
   bool lostReported_ = false;
   bool badDataReported_ = false;
+  bool implausibleReported_ = false;
   bool clampReported_ = false;
   bool watchdogReported_ = false;
 };

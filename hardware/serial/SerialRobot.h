@@ -40,6 +40,9 @@ struct SerialRobotSettings {
 struct SerialCounters {
   int validFrames = 0;
   int badData = 0;  ///< garbage bytes, bad checksums, unknown replies (events, not bytes)
+  /// Well-formed encoder readings rejected because they imply a wheel faster than the robot can
+  /// drive (see WheelTravelFilter); their travel is not in the odometry.
+  int implausibleReadings = 0;
   int commandsSent = 0;
   int droppedWrites = 0;
   int reconnects = 0;

@@ -1,6 +1,8 @@
 // Byte-exact encoding and decoding of the Create 2, Kobuki and ros_arduino_bridge protocols.
 #include <QTest>
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "hardware/serial/ArduinoDialect.h"
@@ -21,6 +23,29 @@ QByteArray bytes(std::initializer_list<int> values) {
 QByteArray create2Frame(int bumps, int mode, int left, int right) {
   return create2::encodeSensorFrame(std::uint8_t(bumps), create2::OiMode(mode), std::uint16_t(left),
                                     std::uint16_t(right));
+}
+/// A reading of both encoders at `counts`, as the robot of `protocol` sends it.
+QByteArray encoderReading(const QString& protocol, qlonglong counts) {
+  if (protocol == "create2") return create2Frame(0, 2, int(counts), int(counts));
+  if (protocol == "kobuki") {
+    kobuki::BasicSensors s;
+    s.leftEncoder = s.rightEncoder = std::uint16_t(counts);
+    return kobuki::frame(kobuki::encodeBasicSensorPayload(s));
+  }
+  return QByteArray::number(counts) + ' ' + QByteArray::number(counts) + "\r\n";
+}
+double metresPerCount(const QString& protocol) {
+  if (protocol == "create2") return create2::countsToMetres(1);
+  if (protocol == "kobuki") return kobuki::ticksToMetres(1);
+  return 1.0 / 1000.0;
+}
+std::unique_ptr<SerialDialect> makeDialect(const QString& protocol) {
+  if (protocol == "create2") return std::make_unique<Create2Dialect>();
+  if (protocol == "kobuki") return std::make_unique<KobukiDialect>();
+  ArduinoBaseSettings base;
+  base.ticks_per_m = 1000;
+  base.base_m = 0.3;
+  return std::make_unique<ArduinoDialect>(base);
 }
 QByteArray kobukiFrame(std::uint16_t left, std::uint16_t right, std::uint8_t bumper = 0) {
   kobuki::BasicSensors s;
@@ -52,6 +77,8 @@ class TestSerialCodecs : public QObject {
   void arduinoCommands();
   void arduinoReplies();
   void arduinoDialectOdometry();
+  void implausibleEncoderReadingsAreNotTravel_data();
+  void implausibleEncoderReadingsAreNotTravel();
 };
 
 void TestSerialCodecs::create2Commands_data() {
@@ -340,6 +367,47 @@ void TestSerialCodecs::arduinoDialectOdometry() {
   events.clear();
   d.consume("900000 120\r\n", 1.52, &events);
   for (const auto& e : events) QVERIFY(e.kind != SerialEvent::Kind::WheelTravel);
+}
+
+void TestSerialCodecs::implausibleEncoderReadingsAreNotTravel_data() {
+  QTest::addColumn<QString>("protocol");
+  QTest::addColumn<QList<qlonglong>>("counts");  // both wheels, one reading every 20 ms
+  for (const char* protocol : {"create2", "kobuki", "arduino"}) {
+    // 12000 counts in 20 ms: 266 m/s on a Create 2, 51 m/s on a Kobuki, 600 m/s on the Arduino
+    // base (valid checksums all the same).
+    QTest::addRow("%s: one absurd reading", protocol)
+        << QString(protocol) << QList<qlonglong>{1000, 13000, 1007};
+    QTest::addRow("%s: the counters reset", protocol)
+        << QString(protocol) << QList<qlonglong>{1000, 0, 7};
+  }
+}
+
+/// Issue 14: Create 2 frames with valid checksums but absurd encoder jumps drove the odometry to
+/// 23 m at 788 m/s. Such a reading moves nothing, and costs no travel: the next good reading
+/// counts from the last good one (or, after a reset, from the reset).
+void TestSerialCodecs::implausibleEncoderReadingsAreNotTravel() {
+  QFETCH(QString, protocol);
+  QFETCH(QList<qlonglong>, counts);
+  const auto dialect = makeDialect(protocol);
+  std::vector<SerialEvent> first, absurd, next;
+  dialect->consume(encoderReading(protocol, counts[0]), 1.0, &first);
+  dialect->consume(encoderReading(protocol, counts[1]), 1.02, &absurd);
+  dialect->consume(encoderReading(protocol, counts[2]), 1.04, &next);
+  for (const auto& e : absurd) {
+    QVERIFY2(e.kind != SerialEvent::Kind::WheelTravel,
+             qPrintable(QString("travel %1 m, %2 m").arg(e.left_m).arg(e.right_m)));
+  }
+  QVERIFY(std::any_of(absurd.begin(), absurd.end(), [](const SerialEvent& e) {
+    return e.kind == SerialEvent::Kind::ImplausibleTravel;
+  }));
+  int travels = 0;
+  for (const auto& e : next) {
+    if (e.kind != SerialEvent::Kind::WheelTravel) continue;
+    ++travels;
+    QCOMPARE(e.left_m, 7 * metresPerCount(protocol));
+    QCOMPARE(e.right_m, 7 * metresPerCount(protocol));
+  }
+  QCOMPARE(travels, 1);
 }
 
 QTEST_GUILESS_MAIN(TestSerialCodecs)
