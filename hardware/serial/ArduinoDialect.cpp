@@ -65,7 +65,8 @@ void ArduinoDialect::consume(const QByteArray& bytes, double now_s,
                              std::vector<SerialEvent>* events) {
   now_s_ = now_s;
   for (const Reply& r : parser_.feed(bytes)) {
-    if (r.kind == Reply::Kind::Garbage) {
+    // A bare number answers `b`, which the driver never sends: noise that happened to parse.
+    if (r.kind == Reply::Kind::Garbage || r.kind == Reply::Kind::Number) {
       SerialEvent e;
       e.kind = SerialEvent::Kind::BadData;
       e.message = Tr::tr("unexpected reply '%1'").arg(QString::fromLatin1(r.text.left(32)));

@@ -59,9 +59,16 @@ QByteArray Create2Dialect::driveCommand(double v_mps, double w_dps, QString* cla
 
 QByteArray Create2Dialect::stopCommand() { return encodeDriveDirect(0, 0); }
 
+QByteArray Create2Dialect::linkLostSequence() {
+  // Safe mode (from Full, or back from Passive) puts the robot's own cliff and wheel-drop stops
+  // in charge while nobody talks to it; then the stop, the last bytes it hears.
+  QByteArray out(1, char(kSafe));
+  out.append(stopCommand());
+  return out;
+}
+
 void Create2Dialect::consume(const QByteArray& bytes, double now_s,
                              std::vector<SerialEvent>* events) {
-  (void)now_s;
   const std::vector<Sensors> frames = parser_.feed(bytes);
   reportBadData(parser_.badChecksums(), parser_.skippedBytes(), &reportedBad_, events);
   for (const Sensors& s : frames) {

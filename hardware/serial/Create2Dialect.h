@@ -8,7 +8,8 @@ namespace retrace::hw::serial {
 
 /// The Create 2 as the driver speaks it: Start, Safe, stream of packets 7, 35, 43 and 44;
 /// Drive Direct (right wheel first) clamped to 500 mm/s per wheel; bumpers and wheel drops are
-/// faults; a drop out of Safe mode is ModeLost; Stop OI on close.
+/// faults; a drop out of Safe mode is ModeLost; a lost link gets Safe and a stop; Stop OI on
+/// close. Encoder readings faster than twice the wheels' 500 mm/s are rejected.
 class Create2Dialect final : public SerialDialect {
  public:
   QString protocol() const override { return QStringLiteral("create2"); }
@@ -19,6 +20,7 @@ class Create2Dialect final : public SerialDialect {
   QByteArray shutdownSequence() override;
   QByteArray driveCommand(double v_mps, double w_dps, QString* clamped) override;
   QByteArray stopCommand() override;
+  QByteArray linkLostSequence() override;
   void consume(const QByteArray& bytes, double now_s, std::vector<SerialEvent>* events) override;
 
  private:

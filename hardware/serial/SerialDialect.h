@@ -50,6 +50,10 @@ class SerialDialect {
   /// had to clamp, *clamped says how (translated, one line).
   virtual QByteArray driveCommand(double v_mps, double w_dps, QString* clamped) = 0;
   virtual QByteArray stopCommand() = 0;
+  /// Written when the link is lost, before the port closes: what leaves the robot stopped and
+  /// safe for as long as nobody talks to it. It ends with stopCommand(); a dialect whose protocol
+  /// has a safe mode asks for it first.
+  virtual QByteArray linkLostSequence() { return stopCommand(); }
   /// Sent at every repeat tick after the motion command (e.g. an encoder poll).
   virtual QByteArray pollCommand(double now_s) {
     (void)now_s;

@@ -1,12 +1,14 @@
 #include "hardware/serial/SerialRobot.h"
 
 #include <QCoreApplication>
+#include <QDeadlineTimer>
 #include <QEvent>
 #include <QMutex>
 #include <QMutexLocker>
 #include <QSerialPort>
 #include <QThread>
 #include <QTimer>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -35,6 +37,8 @@ double now_s(const SerialRobotSettings& settings) {
 }
 
 const QEvent::Type kEmergencyStopEvent = QEvent::Type(QEvent::registerEventType());
+/// How long a stop before a close may take to go out (a full buffer, a slow robot).
+constexpr int kStopDrain_ms = 200;
 }  // namespace
 
 struct SerialRobot::Shared {
@@ -103,9 +107,12 @@ class SerialRobot::Worker final : public QObject {
   void shutdown() {
     timer_->stop();
     if (port_->isOpen()) {
-      countWrite(port_->write(dialect_->stopCommand()));
-      countWrite(port_->write(dialect_->shutdownSequence()));
-      port_->waitForBytesWritten(200);
+      // The stop jumps the backlog: no stale drive command goes out after it.
+      discardUnwritten();
+      port_->clear(QSerialPort::Output);
+      const bool stopTaken = write(dialect_->stopCommand());
+      write(dialect_->shutdownSequence());
+      counters_.stopWasLast = stopTaken && drainOutput(kStopDrain_ms);
       discardUnwritten();
       port_->close();
     }
@@ -142,7 +149,9 @@ class SerialRobot::Worker final : public QObject {
     if (port_->isOpen()) {
       discardUnwritten();
       port_->clear(QSerialPort::Output);
-      countWrite(port_->write(dialect_->stopCommand()));
+      const qint64 taken = port_->write(dialect_->stopCommand());
+      countWrite(taken);
+      if (taken > 0) counters_.stopWasLast = true;
       port_->flush();
       ++counters_.commandsSent;
     }
@@ -182,14 +191,32 @@ class SerialRobot::Worker final : public QObject {
     return true;
   }
 
-  void write(const QByteArray& bytes) {
-    if (bytes.isEmpty() || !port_->isOpen()) return;
+  /// Queues bytes on the port; false when they were dropped (backlog full, port closed).
+  bool write(const QByteArray& bytes) {
+    if (bytes.isEmpty() || !port_->isOpen()) return false;
     if (port_->bytesToWrite() > settings_.max_backlog_bytes) {
       ++counters_.droppedWrites;
-      return;
+      return false;
     }
-    countWrite(port_->write(bytes));
+    const qint64 taken = port_->write(bytes);
+    countWrite(taken);
     ++counters_.commandsSent;
+    return taken == bytes.size();
+  }
+
+  /// A motion command: remembers whether the last one the port took was a stop.
+  void writeMotion(const QByteArray& bytes, bool isStop) {
+    if (write(bytes)) counters_.stopWasLast = isStop;
+  }
+
+  /// Writes out what the port holds, for at most timeout_ms; true when nothing is left.
+  bool drainOutput(int timeout_ms) {
+    const QDeadlineTimer deadline(timeout_ms);
+    port_->flush();
+    while (port_->bytesToWrite() > 0 && !deadline.hasExpired()) {
+      if (!port_->waitForBytesWritten(int(std::max<qint64>(1, deadline.remainingTime())))) break;
+    }
+    return port_->bytesToWrite() == 0;
   }
 
   void sendMotion(double now) {
@@ -216,9 +243,9 @@ class SerialRobot::Worker final : public QObject {
         QMetaObject::invokeMethod(
             robot_, [r = robot_, clamped] { emit r->limitApplied(clamped); }, Qt::QueuedConnection);
       }
-      write(bytes);
+      writeMotion(bytes, false);
     } else {
-      write(dialect_->stopCommand());
+      writeMotion(dialect_->stopCommand(), true);
     }
   }
 
@@ -249,9 +276,18 @@ class SerialRobot::Worker final : public QObject {
   }
 
   void linkLost(const QString& message) {
-    port_->clearError();
-    discardUnwritten();
-    port_->close();
+    if (port_->isOpen()) {
+      // Stop first, then close: the robot hears the dialect's stop sequence (before any stale
+      // command in the backlog, which is dropped) whatever made the link look lost, and only then
+      // does the port close. A stop that cannot go out (the cable is gone) is counted as such.
+      port_->clearError();
+      discardUnwritten();
+      port_->clear(QSerialPort::Output);
+      const bool taken = write(dialect_->linkLostSequence());
+      counters_.stopWasLast = taken && drainOutput(kStopDrain_ms);
+      discardUnwritten();
+      port_->close();
+    }
     counters_.portOpen = false;
     linkUp_ = false;
     status_.connected = false;
@@ -272,7 +308,7 @@ class SerialRobot::Worker final : public QObject {
     if (port_->isOpen()) {
       discardUnwritten();
       port_->clear(QSerialPort::Output);
-      write(dialect_->stopCommand());
+      writeMotion(dialect_->stopCommand(), true);
     }
     qCWarning(lcSerial).noquote() << message;
     QMetaObject::invokeMethod(

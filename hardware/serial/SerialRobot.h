@@ -52,13 +52,20 @@ struct SerialCounters {
   long long bytesWrittenAtOpen = 0;  ///< bytesWritten when the port was last opened
   long long bytesReadAtOpen = 0;     ///< bytesRead when the port was last opened
   bool portOpen = false;  ///< the port is open (it closes on a lost link until it returns)
+  /// The last motion command the port took was a stop (or a lost link's stop sequence) and it
+  /// went out; false while the robot may still be moving on a drive command, or when the stop
+  /// could not be written (e.g. the cable is out).
+  bool stopWasLast = true;
 };
 
 /// A robot behind a serial port. The port lives on a worker thread, which repeats the last
 /// command at a fixed rate, stops the robot when commands cease (watchdog), decodes the
 /// robot's frames into odometry, stops and latches a fault on a bumper, a wheel drop, a lost
 /// mode or a lost link, reopens the port when it returns and then stays stopped until the
-/// operator calls clearEmergencyStop() or clearFault(). The protocol is a SerialDialect.
+/// operator calls clearEmergencyStop() or clearFault(). On a lost link (the port errors, or no
+/// valid data for link_timeout_ms: silence, garbage, bad checksums, a flood) the dialect's stop
+/// sequence is written and flushed first, and only then does the port close. The protocol is a
+/// SerialDialect.
 class SerialRobot : public Robot {
   Q_OBJECT
 

@@ -187,6 +187,89 @@ inline bool wheelsStopped(const FirmwareEmulator& e) {
   return e.leftWheel_mps() == 0.0 && e.rightWheel_mps() == 0.0;
 }
 
+/// A protocol's stop on the wire, written out by hand (not by the driver's encoder, so that a
+/// wrong encoding shows): Create 2 Drive Direct `145 0 0 0 0`, Kobuki Base Control speed 0
+/// radius 0, ros_arduino_bridge `m 0 0`.
+inline QByteArray stopBytes(const QString& protocol) {
+  if (protocol == "create2") return QByteArray("\x91\x00\x00\x00\x00", 5);
+  if (protocol == "kobuki") return QByteArray("\xAA\x55\x06\x01\x04\x00\x00\x00\x00\x03", 10);
+  return QByteArrayLiteral("m 0 0\r");
+}
+
+/// The last bytes a lost link leaves on the wire: the stop, after `131` (Safe) on the Create 2.
+inline QByteArray linkLostBytes(const QString& protocol) {
+  if (protocol == "create2") return QByteArray(1, char(131)) + stopBytes(protocol);
+  return stopBytes(protocol);
+}
+
+/// The faults of a link that make it lost: nothing valid arrives while they are on.
+inline void addLostLinkRows() {
+  QTest::addColumn<int>("fault");
+  QTest::newRow("silence") << int(EmulatorFault::Silence);
+  QTest::newRow("noise only") << int(EmulatorFault::Noise);
+  QTest::newRow("bad checksums") << int(EmulatorFault::BadChecksum);
+  QTest::newRow("truncated frames") << int(EmulatorFault::Truncated);
+  QTest::newRow("header bytes only") << int(EmulatorFault::HeaderOnly);
+  QTest::newRow("oversized lengths") << int(EmulatorFault::OversizedLength);
+  QTest::newRow("flood") << int(EmulatorFault::Flood);
+}
+
+/// Issue 14: on a lost link the Create 2 driver closed the port before writing the stop, and the
+/// robot drove on at its last command. Whatever makes the link look lost, the stop (and the
+/// protocol's safe mode) must be the last bytes the robot hears before the port closes.
+inline void checkLostLinkStopsBeforeClosing(const QString& protocol, EmulatorFault fault) {
+  SerialRig rig;
+  QVERIFY(startRig(rig, protocol));
+  QSignalSpy faults(rig.robot.get(), &Robot::faultRaised);
+  QVERIFY(driveFor(rig, 0.2, 0.0, 300));
+  QVERIFY(!wheelsStopped(*rig.emulator));
+  rig.emulator->setFault(fault, true);
+  // The application goes on commanding motion, as `retrace drive` and a replay do.
+  const double until_s = rig.t_s + 5.0;
+  while (faults.isEmpty() && rig.t_s < until_s) {
+    rig.robot->command(0.2, 0.0);
+    QVERIFY(rig.step());
+  }
+  QCOMPARE(faults.size(), 1);
+  QCOMPARE(faults.first().at(0).value<RobotFault>(), RobotFault::LinkLost);
+  QVERIFY(!rig.robot->counters().portOpen);
+  // Everything the driver wrote before it closed has reached the robot.
+  QVERIFY(pumpUntil(
+      [&] { return rig.emulator->bytesReceived() == rig.robot->counters().bytesWritten; }));
+  const QByteArray tail = rig.emulator->receivedTail();
+  QVERIFY2(tail.endsWith(linkLostBytes(protocol)),
+           qPrintable("the robot heard last: " + tail.right(24).toHex(' ')));
+  QVERIFY(wheelsStopped(*rig.emulator));
+  QVERIFY(rig.robot->counters().stopWasLast);
+}
+
+/// Issue 14: encoder readings with valid checksums but absurd jumps were integrated. They are
+/// rejected and counted, and the odometry stays with the truth.
+inline void checkImplausibleEncoderReadingsAreRejected(const QString& protocol) {
+  SerialRig rig;
+  QVERIFY(startRig(rig, protocol));
+  QSignalSpy odometry(rig.robot.get(), &Robot::odometryChanged);
+  const Pose2D truth0 = rig.emulator->truth();
+  const Pose2D odom0 = rig.robot->odometry().pose;
+  rig.emulator->setFault(EmulatorFault::EncoderJump, true);
+  QVERIFY(driveFor(rig, 0.2, 0.0, 1500));
+  rig.robot->stop();
+  QVERIFY(rig.stepUntil([&] { return wheelsStopped(*rig.emulator); }, 5.0));
+  QVERIFY(rig.runFor(0.2));
+  double fastest_mps = 0.0;
+  for (const auto& sample : odometry)
+    fastest_mps = std::max(fastest_mps, std::abs(sample.at(0).value<OdometrySample>().v_mps));
+  QVERIFY2(fastest_mps < 0.5, qPrintable(QString("odometry at %1 m/s").arg(fastest_mps)));
+  const Pose2D truth = rig.emulator->truth();
+  const Pose2D odom = rig.robot->odometry().pose;
+  const double path_m = (rig.emulator->leftTravel_m() + rig.emulator->rightTravel_m()) / 2.0;
+  QVERIFY2(path_m > 0.2, qPrintable(QString("only %1 m driven").arg(path_m)));
+  const double error_m = std::hypot((odom.x_m - odom0.x_m) - (truth.x_m - truth0.x_m),
+                                    (odom.z_m - odom0.z_m) - (truth.z_m - truth0.z_m));
+  QVERIFY2(error_m <= 0.02 * path_m, qPrintable(QString("error %1 m").arg(error_m)));
+  QVERIFY(rig.robot->counters().implausibleReadings > 0);
+}
+
 inline void checkOdometryMatchesTruth(const QString& protocol) {
   SerialRig rig;
   QVERIFY(startRig(rig, protocol));

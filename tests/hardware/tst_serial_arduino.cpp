@@ -12,6 +12,14 @@ class TestSerialArduino : public QObject {
   void unplugIsDetectedAndReconnectWaitsForTheOperator() { checkUnplugAndReconnect("arduino"); }
   void garbageNeverCrashesNorMoves() { checkGarbage("arduino"); }
   void emergencyStopGoesOutAtOnce() { checkEmergencyStop("arduino"); }
+  void lostLinkStopsBeforeClosing_data() { addLostLinkRows(); }
+  void lostLinkStopsBeforeClosing() {
+    QFETCH(int, fault);
+    checkLostLinkStopsBeforeClosing("arduino", EmulatorFault(fault));
+  }
+  void implausibleEncoderReadingsAreRejected() {
+    checkImplausibleEncoderReadingsAreRejected("arduino");
+  }
 };
 
 QTEST_GUILESS_MAIN(TestSerialArduino)

@@ -13,6 +13,14 @@ class TestSerialCreate2 : public QObject {
   void unplugIsDetectedAndReconnectWaitsForTheOperator() { checkUnplugAndReconnect("create2"); }
   void garbageNeverCrashesNorMoves() { checkGarbage("create2"); }
   void emergencyStopGoesOutAtOnce() { checkEmergencyStop("create2"); }
+  void lostLinkStopsBeforeClosing_data() { addLostLinkRows(); }
+  void lostLinkStopsBeforeClosing() {
+    QFETCH(int, fault);
+    checkLostLinkStopsBeforeClosing("create2", EmulatorFault(fault));
+  }
+  void implausibleEncoderReadingsAreRejected() {
+    checkImplausibleEncoderReadingsAreRejected("create2");
+  }
 };
 
 QTEST_GUILESS_MAIN(TestSerialCreate2)

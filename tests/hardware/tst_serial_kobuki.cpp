@@ -13,6 +13,14 @@ class TestSerialKobuki : public QObject {
   void unplugIsDetectedAndReconnectWaitsForTheOperator() { checkUnplugAndReconnect("kobuki"); }
   void garbageNeverCrashesNorMoves() { checkGarbage("kobuki"); }
   void emergencyStopGoesOutAtOnce() { checkEmergencyStop("kobuki"); }
+  void lostLinkStopsBeforeClosing_data() { addLostLinkRows(); }
+  void lostLinkStopsBeforeClosing() {
+    QFETCH(int, fault);
+    checkLostLinkStopsBeforeClosing("kobuki", EmulatorFault(fault));
+  }
+  void implausibleEncoderReadingsAreRejected() {
+    checkImplausibleEncoderReadingsAreRejected("kobuki");
+  }
 };
 
 QTEST_GUILESS_MAIN(TestSerialKobuki)
