@@ -367,6 +367,12 @@ void MainWindow::emergencyStop() {
   showMessage(tr("Emergency stop: the robot is stopped."));
 }
 
+void MainWindow::releaseRobot() {
+  emergencyStop();
+  replay_->shutdown();  // the worker stops the robot before anything else
+  teach_->shutdown();
+}
+
 void MainWindow::releaseEmergencyStop() {
   teach_->clearEmergencyStop();
   release_->setEnabled(false);

@@ -69,6 +69,10 @@ class MainWindow : public QMainWindow {
  public slots:
   void emergencyStop();
   void releaseEmergencyStop();
+  /// Stops the robot and lets go of it, asking nothing (a termination signal, the end of the
+  /// session): the emergency stop, then both modes' workers shut down, each stopping the robot
+  /// before its link closes. Unsaved route edits are not saved.
+  void releaseRobot();
 
  signals:
   void routeOpened(const QString& path);

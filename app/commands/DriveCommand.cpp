@@ -1,13 +1,14 @@
 // `retrace drive`: a smoke test of a robot link. Drives at a constant v and w for a while, prints
-// the odometry and any fault, and always ends with the robot stopped (Ctrl+C included).
+// the odometry and any fault, and always ends with the robot stopped (Ctrl+C, SIGTERM, SIGHUP and
+// SIGQUIT included).
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QTimer>
-#include <csignal>
 
 #include "app/Arguments.h"
 #include "app/Command.h"
+#include "app/TerminationSignals.h"
 #include "hardware/Robot.h"
 #include "hardware/RobotFactory.h"
 #include "hardware/serial/SerialRobot.h"
@@ -15,14 +16,11 @@
 namespace retrace::app {
 
 namespace {
-volatile std::sig_atomic_t gInterrupted = 0;
-extern "C" void onInterrupt(int) { gInterrupted = 1; }
-
-/// Runs the event loop for ms milliseconds (or until Ctrl+C when stopOnInterrupt).
-void spin(int ms, bool stopOnInterrupt) {
+/// Runs the event loop for ms milliseconds, or until a termination signal when `stopOn` is set.
+void spin(int ms, const TerminationSignals* stopOn) {
   QElapsedTimer t;
   t.start();
-  while (t.elapsed() < ms && !(stopOnInterrupt && gInterrupted)) {
+  while (t.elapsed() < ms && !(stopOn && stopOn->received())) {
     QEventLoop loop;
     QTimer::singleShot(10, &loop, &QEventLoop::quit);
     loop.exec();
@@ -82,6 +80,9 @@ class DriveCommand : public Command {
     const auto seconds = numberOption(parser, QStringLiteral("seconds"), 2.0, 0.0, 600.0, console);
     if (!seconds) return kExitUsage;
 
+    // From here on a termination signal (Ctrl+C, SIGTERM, SIGHUP, SIGQUIT) ends the drive with the
+    // robot stopped, instead of killing the program while the robot drives.
+    TerminationSignals termination;
     QString error;
     std::unique_ptr<hw::Robot> robot = hw::makeRobot(*uri, {}, &error);
     if (!robot) return console.fail(kExitUsage, error);
@@ -99,13 +100,11 @@ class DriveCommand : public Command {
                          console.out() << tr("limit: %1").arg(message) << Qt::endl;
                        });
     }
-    gInterrupted = 0;
-    auto previous = std::signal(SIGINT, onInterrupt);
-
     // Wait for the robot to answer.
     QElapsedTimer waited;
     waited.start();
-    while (!robot->status().connected && waited.elapsed() < 3000 && !gInterrupted) spin(20, true);
+    while (!robot->status().connected && waited.elapsed() < 3000 && !termination.received())
+      spin(20, &termination);
     const bool answered = robot->status().connected;
     if (!answered) {
       console.out() << tr("the robot on %1 does not answer").arg(*uri) << Qt::endl;
@@ -113,25 +112,39 @@ class DriveCommand : public Command {
     QElapsedTimer driving;
     driving.start();
     qint64 lastPrint = -1000;
-    while (answered && !faulted && !gInterrupted && driving.elapsed() < qint64(*seconds * 1000)) {
+    while (answered && !faulted && !termination.received() &&
+           driving.elapsed() < qint64(*seconds * 1000)) {
       robot->command(*v, *w);
-      spin(50, true);
+      spin(50, &termination);
       if (driving.elapsed() - lastPrint >= 500) {
         lastPrint = driving.elapsed();
         printOdometry(console, robot->odometry());
       }
     }
-    if (gInterrupted) console.out() << tr("interrupted: stopping") << Qt::endl;
-    // Always end stopped: stop through the normal path, let it go out, then stop at once.
+    if (termination.received()) {
+      console.out()
+          << tr("interrupted by %1: stopping").arg(TerminationSignals::name(termination.received()))
+          << Qt::endl;
+    }
+    // Always end stopped: stop through the normal path, let it go out, then stop at once. Further
+    // signals meanwhile are absorbed: the stop is not cut short.
     robot->stop();
-    spin(300, false);
+    spin(300, nullptr);
     robot->emergencyStop();
-    spin(50, false);
+    spin(50, nullptr);
     printOdometry(console, robot->odometry());
-    console.out() << tr("stopped") << Qt::endl;
     robot->close();
-    std::signal(SIGINT, previous);
-    if (!answered || gInterrupted) return kExitTaskFailed;
+    // A serial driver knows whether its last word to the robot was a stop that went out.
+    if (auto* serial = qobject_cast<hw::serial::SerialRobot*>(robot.get());
+        serial && !serial->counters().stopWasLast) {
+      console.out() << tr("the stop could not be sent: the link to %1 is down; the robot may "
+                          "still be moving")
+                           .arg(*uri)
+                    << Qt::endl;
+      return kExitTaskFailed;
+    }
+    console.out() << tr("stopped") << Qt::endl;
+    if (!answered || termination.received()) return kExitTaskFailed;
     return faulted ? kExitTaskFailed : kExitSuccess;
   }
 

@@ -5,20 +5,15 @@
 #include <QFileInfo>
 #include <QTimer>
 #include <algorithm>
-#include <csignal>
 #include <iterator>
 #include <utility>
 
 #include "app/Command.h"
+#include "app/TerminationSignals.h"
 #include "hardware/serial/emulators/FirmwareEmulator.h"
 #include "hardware/sim/WorldLoader.h"
 
 namespace retrace::app {
-
-namespace {
-volatile std::sig_atomic_t gEmulateInterrupted = 0;
-extern "C" void onEmulateInterrupt(int) { gEmulateInterrupted = 1; }
-}  // namespace
 
 class EmulateCommand : public Command {
   Q_DECLARE_TR_FUNCTIONS(EmulateCommand)
@@ -107,15 +102,13 @@ class EmulateCommand : public Command {
     console.out() << emulator->slavePath() << Qt::endl;
     console.out() << tr("try: retrace drive --robot %1:%2").arg(args.first(), path) << Qt::endl;
 
-    gEmulateInterrupted = 0;
-    auto previous = std::signal(SIGINT, onEmulateInterrupt);
-    auto previousTerm = std::signal(SIGTERM, onEmulateInterrupt);
     Pose2D printed = emulator->truth();
     QEventLoop loop;
+    TerminationSignals termination;
+    QObject::connect(&termination, &TerminationSignals::requested, &loop, &QEventLoop::quit);
     QTimer poll;
     int ticks = 0;
     QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
-      if (gEmulateInterrupted) loop.quit();
       if (++ticks % 20 != 0) return;
       const Pose2D p = emulator->truth();
       if (p == printed) return;
@@ -128,8 +121,6 @@ class EmulateCommand : public Command {
     });
     poll.start(50);
     loop.exec();
-    std::signal(SIGINT, previous);
-    std::signal(SIGTERM, previousTerm);
     emulator->unplug();
     return kExitSuccess;
   }

@@ -1,8 +1,10 @@
 #include <QApplication>
+#include <QSessionManager>
 #include <QTimer>
 
 #include "app/Arguments.h"
 #include "app/Command.h"
+#include "app/TerminationSignals.h"
 #include "ui/EventLoopStallMeter.h"
 #include "ui/MainWindow.h"
 #include "ui/ScreenshotTour.h"
@@ -62,10 +64,30 @@ class GuiCommand final : public Command {
     const bool scripted = parser.isSet("screenshot") || parser.isSet("replay-and-quit");
     options.offerRecovery = !scripted;
 
+    // A termination signal must not kill the window while a robot drives: it stops the robot
+    // first, then quits. So does the end of the desktop session.
+    TerminationSignals termination;
     ui::MainWindow window(options);
     if (*rate != 1.0) window.setSimulationRate(*rate);
     window.show();
     int exitCode = kExitSuccess;
+    bool terminated = false;
+    QObject::connect(&termination, &TerminationSignals::requested, &window,
+                     [&console, &window, &terminated](int signalNumber) {
+                       if (terminated) return;  // already stopping
+                       terminated = true;
+                       console.err() << Tr::tr("retrace gui: %1: stopping the robot and quitting")
+                                            .arg(TerminationSignals::name(signalNumber))
+                                     << Qt::endl;
+                       window.releaseRobot();
+                       QCoreApplication::exit(kExitTaskFailed);
+                     });
+    // Logging out: the robot stops at once (the session may still be cancelled; the operator
+    // then releases the stop), and lets go of it when the application quits.
+    QObject::connect(qApp, &QGuiApplication::commitDataRequest, &window,
+                     [&window](QSessionManager&) { window.emergencyStop(); });
+    QObject::connect(qApp, &QCoreApplication::aboutToQuit, &window,
+                     [&window] { window.releaseRobot(); });
 
     if (parser.isSet("screenshot")) {
       auto* tour = new ui::ScreenshotTour(&window, parser.value("screenshot"), &window);
@@ -117,6 +139,7 @@ class GuiCommand final : public Command {
           });
     }
     const int code = QApplication::exec();
+    if (terminated) return kExitTaskFailed;
     return scripted ? exitCode : code;
   }
 };

@@ -3,3 +3,6 @@ retrace_add_test(tst_experiments SOURCES tst_experiments.cpp LIBS core LABELS in
                  TIMEOUT 3000 NEEDS_APP)
 # Qt Test's own limit per test function (300 s by default) is too short for the reduced tables.
 set_property(TEST tst_experiments APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=2900000)
+# `retrace drive` ended by each termination signal while it drives an emulated robot on a pty.
+retrace_add_test(tst_drive_signals SOURCES tst_drive_signals.cpp LIBS hardware LABELS integration
+                 NEEDS_APP TIMEOUT 600)
