@@ -66,13 +66,16 @@ class TestDriveSignals : public QObject {
     QCOMPARE(::kill(pid_t(drive.processId()), signalNumber), 0);
     QVERIFY2(pumpUntil([&] { return drive.state() == QProcess::NotRunning; }, 60000),
              "retrace drive did not end");
-    emulator->drain();  // what the driver wrote before it exited
+    // What the driver wrote before it exited, as it crosses the pty.
+    const QByteArray expected = closingBytes(protocol);
+    emulator->drain();
+    pumpUntil([&] { return emulator->receivedTail().endsWith(expected); });
 
     const QByteArray out = drive.readAllStandardOutput();
     const QByteArray err = drive.readAllStandardError();
     // What the robot heard last is a stop, and its wheels stand still.
     const QByteArray tail = emulator->receivedTail();
-    QVERIFY2(tail.endsWith(closingBytes(protocol)),
+    QVERIFY2(tail.endsWith(expected),
              qPrintable("the robot heard last: " + tail.right(24).toHex(' ') + "\n" + err));
     QCOMPARE(emulator->leftWheel_mps(), 0.0);
     QCOMPARE(emulator->rightWheel_mps(), 0.0);

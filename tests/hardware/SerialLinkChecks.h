@@ -233,11 +233,16 @@ inline void checkLostLinkStopsBeforeClosing(const QString& protocol, EmulatorFau
   QCOMPARE(faults.size(), 1);
   QCOMPARE(faults.first().at(0).value<RobotFault>(), RobotFault::LinkLost);
   QVERIFY(!rig.robot->counters().portOpen);
-  // Everything the driver wrote before it closed has reached the robot.
-  QVERIFY(pumpUntil(
-      [&] { return rig.emulator->bytesReceived() == rig.robot->counters().bytesWritten; }));
+  // Wait until what the driver wrote before it closed has reached the robot: every byte, or the
+  // expected end (bytes still in flight when the driver cleared its output are dropped by the
+  // flush, so the counts need not meet). Bytes arrive in order, and nothing is written after it.
+  const QByteArray expected = linkLostBytes(protocol);
+  pumpUntil([&] {
+    return rig.emulator->receivedTail().endsWith(expected) ||
+           rig.emulator->bytesReceived() == rig.robot->counters().bytesWritten;
+  });
   const QByteArray tail = rig.emulator->receivedTail();
-  QVERIFY2(tail.endsWith(linkLostBytes(protocol)),
+  QVERIFY2(tail.endsWith(expected),
            qPrintable("the robot heard last: " + tail.right(24).toHex(' ')));
   QVERIFY(wheelsStopped(*rig.emulator));
   QVERIFY(rig.robot->counters().stopWasLast);
