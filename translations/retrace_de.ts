@@ -19,10 +19,6 @@
         <source>the firmware answered 'Invalid Command' (is it ros_arduino_bridge?)</source>
         <translation>die Firmware antwortete 'Invalid Command' (ist es ros_arduino_bridge?)</translation>
     </message>
-    <message>
-        <source>implausible encoder jump %1 %2</source>
-        <translation>unplausibler Encodersprung %1 %2</translation>
-    </message>
 </context>
 <context>
     <name>Arguments</name>
@@ -764,8 +760,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>der Roboter an %1 antwortet nicht</translation>
     </message>
     <message>
-        <source>interrupted: stopping</source>
-        <translation>unterbrochen: wird angehalten</translation>
+        <source>interrupted by %1: stopping</source>
+        <translation>unterbrochen durch %1: wird angehalten</translation>
     </message>
     <message>
         <source>stopped</source>
@@ -774,6 +770,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>t=%1 s x=%2 m z=%3 m heading=%4 deg v=%5 m/s w=%6 deg/s</source>
         <translation>t=%1 s x=%2 m z=%3 m Richtung=%4 Grad v=%5 m/s w=%6 Grad/s</translation>
+    </message>
+    <message>
+        <source>the stop could not be sent: the link to %1 is down; the robot may still be moving</source>
+        <translation>der Halt konnte nicht gesendet werden: die Verbindung zu %1 ist unterbrochen; der Roboter fährt vielleicht noch</translation>
     </message>
 </context>
 <context>
@@ -795,8 +795,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Zusätzlich diesen symbolischen Link auf das Pty anlegen, ein gleichbleibender Pfad.</translation>
     </message>
     <message>
-        <source>Start with faults switched on: a comma-separated list of silence, garbage, bad-checksum, bump, wheel-drop.</source>
-        <translation>Mit eingeschalteten Fehlern starten: eine durch Kommas getrennte Liste aus silence, garbage, bad-checksum, bump, wheel-drop.</translation>
+        <source>Start with faults switched on: a comma-separated list of silence, garbage, bad-checksum, bump, wheel-drop, noise, truncated, header-only, oversized-length, flood, encoder-jump.</source>
+        <translation>Mit eingeschalteten Fehlern starten: eine durch Kommas getrennte Liste aus silence, garbage, bad-checksum, bump, wheel-drop, noise, truncated, header-only, oversized-length, flood, encoder-jump.</translation>
     </message>
     <message>
         <source>give one protocol: create2, kobuki or arduino</source>
@@ -807,8 +807,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>unbekanntes Protokoll '%1' (bekannt: create2, kobuki, arduino)</translation>
     </message>
     <message>
-        <source>--fault: unknown fault '%1' (known: silence, garbage, bad-checksum, bump, wheel-drop)</source>
-        <translation>--fault: unbekannter Fehler '%1' (bekannt: silence, garbage, bad-checksum, bump, wheel-drop)</translation>
+        <source>--fault: unknown fault '%1' (known: %2)</source>
+        <translation>--fault: unbekannter Fehler '%1' (bekannt: %2)</translation>
     </message>
     <message>
         <source>try: retrace drive --robot %1:%2</source>
@@ -817,6 +817,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>truth: x=%1 m z=%2 m heading=%3 deg</source>
         <translation>Ground Truth: x=%1 m z=%2 m Richtung=%3 Grad</translation>
+    </message>
+    <message>
+        <source>--link: %1 exists and is not a symlink; it is not replaced</source>
+        <translation>--link: %1 existiert und ist kein symbolischer Link; es wird nicht ersetzt</translation>
     </message>
 </context>
 <context>
@@ -933,6 +937,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>cannot make the link %1 to %2</source>
         <translation>der Link %1 auf %2 kann nicht angelegt werden</translation>
     </message>
+    <message>
+        <source>cannot make the link %1: something that is not a symlink is in the way</source>
+        <translation>der Link %1 kann nicht angelegt werden: dort liegt etwas, das kein symbolischer Link ist</translation>
+    </message>
 </context>
 <context>
     <name>GamepadMapping</name>
@@ -1042,6 +1050,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>wrote %1</source>
         <translation>%1 geschrieben</translation>
+    </message>
+    <message>
+        <source>retrace gui: %1: stopping the robot and quitting</source>
+        <translation>retrace gui: %1: der Roboter wird angehalten und das Programm beendet</translation>
     </message>
 </context>
 <context>
@@ -2214,6 +2226,26 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>cannot remove the previous copy %1: %2; the next save removes it</source>
         <translation>die vorherige Kopie %1 kann nicht entfernt werden: %2; das nächste Speichern entfernt sie</translation>
     </message>
+    <message>
+        <source>it holds other things and no route.json</source>
+        <translation>er enthält anderes und keine route.json</translation>
+    </message>
+    <message>
+        <source>its route.json cannot be read: %1</source>
+        <translation>seine route.json kann nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>its route.json is not a route (%1)</source>
+        <translation>seine route.json ist keine Route (%1)</translation>
+    </message>
+    <message>
+        <source>its contents cannot be listed</source>
+        <translation>sein Inhalt kann nicht aufgelistet werden</translation>
+    </message>
+    <message>
+        <source>not a route folder: %1. A save replaces the whole folder, so only an empty folder or a route is replaced; choose another name</source>
+        <translation>kein Routenordner: %1. Speichern ersetzt den ganzen Ordner, daher wird nur ein leerer Ordner oder eine Route ersetzt; wählen Sie einen anderen Namen</translation>
+    </message>
 </context>
 <context>
     <name>SerialDialect</name>
@@ -2243,6 +2275,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>bad data from the robot on %1 (%2); skipped, reported once per connection</source>
         <translation>fehlerhafte Daten vom Roboter an %1 (%2); übersprungen, einmal pro Verbindung gemeldet</translation>
+    </message>
+    <message>
+        <source>robot on %1: %2 (reported once per connection)</source>
+        <translation>Roboter an %1: %2 (einmal pro Verbindung gemeldet)</translation>
     </message>
 </context>
 <context>
@@ -2445,6 +2481,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>--method: expected mvh or qvn, got '%1'</source>
         <translation>--method: erwartet wird mvh oder qvn, erhalten: '%1'</translation>
     </message>
+    <message>
+        <source>--out: %1</source>
+        <translation>--out: %1</translation>
+    </message>
 </context>
 <context>
     <name>TelemetryCsv</name>
@@ -2512,6 +2552,13 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>%1: truncated or corrupt: the video ended after %2 of its %3 frames</source>
         <translation>%1: abgeschnitten oder beschädigt: das Video endete nach %2 von %3 Bildern</translation>
+    </message>
+</context>
+<context>
+    <name>WheelTravelFilter</name>
+    <message>
+        <source>implausible encoder reading %1 %2: the wheels would have moved %3 m and %4 m in %5 s, faster than %6 m/s; not integrated</source>
+        <translation>unplausibler Encoderwert %1 %2: die Räder hätten sich in %5 s um %3 m und %4 m bewegt, schneller als %6 m/s; nicht integriert</translation>
     </message>
 </context>
 <context>

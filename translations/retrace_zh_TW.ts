@@ -19,10 +19,6 @@
         <source>the firmware answered 'Invalid Command' (is it ros_arduino_bridge?)</source>
         <translation>韌體回應「Invalid Command」（是 ros_arduino_bridge 嗎？）</translation>
     </message>
-    <message>
-        <source>implausible encoder jump %1 %2</source>
-        <translation>不合理的編碼器跳動 %1 %2</translation>
-    </message>
 </context>
 <context>
     <name>Arguments</name>
@@ -764,8 +760,8 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>%1 上的機器人沒有回應</translation>
     </message>
     <message>
-        <source>interrupted: stopping</source>
-        <translation>已中斷：正在停止</translation>
+        <source>interrupted by %1: stopping</source>
+        <translation>已被 %1 中斷：正在停止</translation>
     </message>
     <message>
         <source>stopped</source>
@@ -774,6 +770,10 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>t=%1 s x=%2 m z=%3 m heading=%4 deg v=%5 m/s w=%6 deg/s</source>
         <translation>t=%1 s x=%2 m z=%3 m 航向=%4 度 v=%5 m/s w=%6 度/s</translation>
+    </message>
+    <message>
+        <source>the stop could not be sent: the link to %1 is down; the robot may still be moving</source>
+        <translation>無法送出停止指令：與 %1 的連線已中斷；機器人可能仍在移動</translation>
     </message>
 </context>
 <context>
@@ -795,8 +795,8 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>另外建立指向該 pty 的符號連結，作為固定不變的路徑。</translation>
     </message>
     <message>
-        <source>Start with faults switched on: a comma-separated list of silence, garbage, bad-checksum, bump, wheel-drop.</source>
-        <translation>啟動時即開啟故障：以逗號分隔的清單，可含 silence、garbage、bad-checksum、bump、wheel-drop。</translation>
+        <source>Start with faults switched on: a comma-separated list of silence, garbage, bad-checksum, bump, wheel-drop, noise, truncated, header-only, oversized-length, flood, encoder-jump.</source>
+        <translation>啟動時即開啟故障：以逗號分隔的清單，可含 silence、garbage、bad-checksum、bump、wheel-drop、noise、truncated、header-only、oversized-length、flood、encoder-jump。</translation>
     </message>
     <message>
         <source>give one protocol: create2, kobuki or arduino</source>
@@ -807,8 +807,8 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>未知的協定「%1」（已知：create2、kobuki、arduino）</translation>
     </message>
     <message>
-        <source>--fault: unknown fault '%1' (known: silence, garbage, bad-checksum, bump, wheel-drop)</source>
-        <translation>--fault：未知的故障「%1」（已知：silence、garbage、bad-checksum、bump、wheel-drop）</translation>
+        <source>--fault: unknown fault '%1' (known: %2)</source>
+        <translation>--fault：未知的故障「%1」（已知：%2）</translation>
     </message>
     <message>
         <source>try: retrace drive --robot %1:%2</source>
@@ -817,6 +817,10 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>truth: x=%1 m z=%2 m heading=%3 deg</source>
         <translation>真值：x=%1 m z=%2 m 航向=%3 度</translation>
+    </message>
+    <message>
+        <source>--link: %1 exists and is not a symlink; it is not replaced</source>
+        <translation>--link：%1 已存在且不是符號連結；不會被取代</translation>
     </message>
 </context>
 <context>
@@ -933,6 +937,10 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>cannot make the link %1 to %2</source>
         <translation>無法建立指向 %2 的連結 %1</translation>
     </message>
+    <message>
+        <source>cannot make the link %1: something that is not a symlink is in the way</source>
+        <translation>無法建立連結 %1：該處已有不是符號連結的東西</translation>
+    </message>
 </context>
 <context>
     <name>GamepadMapping</name>
@@ -1042,6 +1050,10 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>wrote %1</source>
         <translation>已寫出 %1</translation>
+    </message>
+    <message>
+        <source>retrace gui: %1: stopping the robot and quitting</source>
+        <translation>retrace gui：%1：正在停止機器人並結束</translation>
     </message>
 </context>
 <context>
@@ -2209,6 +2221,26 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>cannot remove the previous copy %1: %2; the next save removes it</source>
         <translation>無法移除先前的副本 %1：%2；下次儲存時會將其移除</translation>
     </message>
+    <message>
+        <source>it holds other things and no route.json</source>
+        <translation>其中有其他內容，且沒有 route.json</translation>
+    </message>
+    <message>
+        <source>its route.json cannot be read: %1</source>
+        <translation>其 route.json 無法讀取：%1</translation>
+    </message>
+    <message>
+        <source>its route.json is not a route (%1)</source>
+        <translation>其 route.json 不是路線（%1）</translation>
+    </message>
+    <message>
+        <source>its contents cannot be listed</source>
+        <translation>無法列出其內容</translation>
+    </message>
+    <message>
+        <source>not a route folder: %1. A save replaces the whole folder, so only an empty folder or a route is replaced; choose another name</source>
+        <translation>不是路線資料夾：%1。儲存會取代整個資料夾，因此只會取代空資料夾或路線；請選擇其他名稱</translation>
+    </message>
 </context>
 <context>
     <name>SerialDialect</name>
@@ -2238,6 +2270,10 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>bad data from the robot on %1 (%2); skipped, reported once per connection</source>
         <translation>%1 上的機器人傳來錯誤資料（%2）；已略過，每次連線只回報一次</translation>
+    </message>
+    <message>
+        <source>robot on %1: %2 (reported once per connection)</source>
+        <translation>%1 上的機器人：%2（每次連線只回報一次）</translation>
     </message>
 </context>
 <context>
@@ -2440,6 +2476,10 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>--method: expected mvh or qvn, got '%1'</source>
         <translation>--method：應為 mvh 或 qvn，得到「%1」</translation>
     </message>
+    <message>
+        <source>--out: %1</source>
+        <translation>--out：%1</translation>
+    </message>
 </context>
 <context>
     <name>TelemetryCsv</name>
@@ -2507,6 +2547,13 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>%1: truncated or corrupt: the video ended after %2 of its %3 frames</source>
         <translation>%1：檔案截斷或損毀：影片在 %3 個影格中的第 %2 個後結束</translation>
+    </message>
+</context>
+<context>
+    <name>WheelTravelFilter</name>
+    <message>
+        <source>implausible encoder reading %1 %2: the wheels would have moved %3 m and %4 m in %5 s, faster than %6 m/s; not integrated</source>
+        <translation>不合理的編碼器讀數 %1 %2：車輪將在 %5 秒內移動 %3 公尺和 %4 公尺，快於 %6 公尺/秒；不予積分</translation>
     </message>
 </context>
 <context>
