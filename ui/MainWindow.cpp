@@ -326,6 +326,12 @@ void MainWindow::emergencyStop() { safety_->engage(QStringLiteral("the window"))
 
 void MainWindow::releaseEmergencyStop() { safety_->release(); }
 
+void MainWindow::releaseRobot() {
+  safety_->engage(QStringLiteral("a termination signal or the end of the session"));
+  replay_->shutdown();  // the worker stops the robot before anything else
+  teach_->shutdown();
+}
+
 void MainWindow::startTeaching() {
   if (!safety_->claim(RobotDriver::Teaching, tr("Start teaching"))) return;  // says why
   if (!teach_->isConnected()) {

@@ -2,19 +2,18 @@
 // so that the serial path can be tried by hand with `--robot create2:/dev/pts/N`.
 #include <QCoreApplication>
 #include <QEventLoop>
+#include <QFileInfo>
 #include <QTimer>
-#include <csignal>
+#include <algorithm>
+#include <iterator>
+#include <utility>
 
 #include "app/Command.h"
+#include "app/TerminationSignals.h"
 #include "hardware/serial/emulators/FirmwareEmulator.h"
 #include "hardware/sim/WorldLoader.h"
 
 namespace retrace::app {
-
-namespace {
-volatile std::sig_atomic_t gEmulateInterrupted = 0;
-extern "C" void onEmulateInterrupt(int) { gEmulateInterrupted = 1; }
-}  // namespace
 
 class EmulateCommand : public Command {
   Q_DECLARE_TR_FUNCTIONS(EmulateCommand)
@@ -35,7 +34,8 @@ class EmulateCommand : public Command {
                       QStringLiteral("path")});
     parser.addOption({QStringLiteral("fault"),
                       tr("Start with faults switched on: a comma-separated list of silence, "
-                         "garbage, bad-checksum, bump, wheel-drop."),
+                         "garbage, bad-checksum, bump, wheel-drop, noise, truncated, header-only, "
+                         "oversized-length, flood, encoder-jump."),
                       QStringLiteral("list")});
   }
 
@@ -57,27 +57,44 @@ class EmulateCommand : public Command {
           tr("unknown protocol '%1' (known: create2, kobuki, arduino)").arg(args.first()));
     }
     if (parser.isSet(QStringLiteral("fault"))) {
+      using hw::serial::EmulatorFault;
+      const std::pair<const char*, EmulatorFault> known[] = {
+          {"silence", EmulatorFault::Silence},
+          {"garbage", EmulatorFault::Garbage},
+          {"bad-checksum", EmulatorFault::BadChecksum},
+          {"bump", EmulatorFault::Bump},
+          {"wheel-drop", EmulatorFault::WheelDrop},
+          {"noise", EmulatorFault::Noise},
+          {"truncated", EmulatorFault::Truncated},
+          {"header-only", EmulatorFault::HeaderOnly},
+          {"oversized-length", EmulatorFault::OversizedLength},
+          {"flood", EmulatorFault::Flood},
+          {"encoder-jump", EmulatorFault::EncoderJump},
+      };
+      QStringList names;
+      for (const auto& [name, fault] : known) names << QString::fromLatin1(name);
       for (const QString& f : parser.value(QStringLiteral("fault")).split(QLatin1Char(','))) {
         const QString name = f.trimmed();
-        using hw::serial::EmulatorFault;
-        if (name == QLatin1String("silence"))
-          emulator->setFault(EmulatorFault::Silence, true);
-        else if (name == QLatin1String("garbage"))
-          emulator->setFault(EmulatorFault::Garbage, true);
-        else if (name == QLatin1String("bad-checksum"))
-          emulator->setFault(EmulatorFault::BadChecksum, true);
-        else if (name == QLatin1String("bump"))
-          emulator->setFault(EmulatorFault::Bump, true);
-        else if (name == QLatin1String("wheel-drop"))
-          emulator->setFault(EmulatorFault::WheelDrop, true);
-        else
-          return console.fail(kExitUsage,
-                              tr("--fault: unknown fault '%1' (known: silence, garbage, "
-                                 "bad-checksum, bump, wheel-drop)")
-                                  .arg(name));
+        const auto* found = std::find_if(std::begin(known), std::end(known), [&](const auto& k) {
+          return name == QLatin1String(k.first);
+        });
+        if (found == std::end(known)) {
+          return console.fail(kExitUsage, tr("--fault: unknown fault '%1' (known: %2)")
+                                              .arg(name, names.join(QStringLiteral(", "))));
+        }
+        emulator->setFault(found->second, true);
       }
     }
-    if (parser.isSet(QStringLiteral("link"))) emulator->setLinkPath(parser.value("link"));
+    if (parser.isSet(QStringLiteral("link"))) {
+      // The link replaces only a symlink (a previous run's): never a file or folder of the user's.
+      const QString link = parser.value(QStringLiteral("link"));
+      const QFileInfo existing(link);
+      if (existing.exists() && !existing.isSymLink()) {
+        return console.fail(
+            kExitUsage, tr("--link: %1 exists and is not a symlink; it is not replaced").arg(link));
+      }
+      emulator->setLinkPath(link);
+    }
     QString error;
     if (!emulator->start(&error)) return console.fail(kExitTaskFailed, error);
     const QString path =
@@ -85,15 +102,13 @@ class EmulateCommand : public Command {
     console.out() << emulator->slavePath() << Qt::endl;
     console.out() << tr("try: retrace drive --robot %1:%2").arg(args.first(), path) << Qt::endl;
 
-    gEmulateInterrupted = 0;
-    auto previous = std::signal(SIGINT, onEmulateInterrupt);
-    auto previousTerm = std::signal(SIGTERM, onEmulateInterrupt);
     Pose2D printed = emulator->truth();
     QEventLoop loop;
+    TerminationSignals termination;
+    QObject::connect(&termination, &TerminationSignals::requested, &loop, &QEventLoop::quit);
     QTimer poll;
     int ticks = 0;
     QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
-      if (gEmulateInterrupted) loop.quit();
       if (++ticks % 20 != 0) return;
       const Pose2D p = emulator->truth();
       if (p == printed) return;
@@ -106,8 +121,6 @@ class EmulateCommand : public Command {
     });
     poll.start(50);
     loop.exec();
-    std::signal(SIGINT, previous);
-    std::signal(SIGTERM, previousTerm);
     emulator->unplug();
     return kExitSuccess;
   }

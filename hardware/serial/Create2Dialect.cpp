@@ -17,7 +17,7 @@ constexpr int kFramesToEnterSafe = 70;  // about a second of stream
 
 void Create2Dialect::reset() {
   parser_.reset();
-  havePrevious_ = false;
+  travel_.reset();
   seenSafe_ = false;
   framesWithoutSafe_ = 0;
 }
@@ -59,24 +59,22 @@ QByteArray Create2Dialect::driveCommand(double v_mps, double w_dps, QString* cla
 
 QByteArray Create2Dialect::stopCommand() { return encodeDriveDirect(0, 0); }
 
+QByteArray Create2Dialect::linkLostSequence() {
+  // Safe mode (from Full, or back from Passive) puts the robot's own cliff and wheel-drop stops
+  // in charge while nobody talks to it; then the stop, the last bytes it hears.
+  QByteArray out(1, char(kSafe));
+  out.append(stopCommand());
+  return out;
+}
+
 void Create2Dialect::consume(const QByteArray& bytes, double now_s,
                              std::vector<SerialEvent>* events) {
-  (void)now_s;
   const std::vector<Sensors> frames = parser_.feed(bytes);
   reportBadData(parser_.badChecksums(), parser_.skippedBytes(), &reportedBad_, events);
   for (const Sensors& s : frames) {
     if (!s.bumpsAndDrops || !s.mode || !s.leftCounts || !s.rightCounts) continue;
     events->push_back({SerialEvent::Kind::ValidData});
-    if (havePrevious_) {
-      SerialEvent t;
-      t.kind = SerialEvent::Kind::WheelTravel;
-      t.left_m = countsToMetres(countDelta(previousLeft_, *s.leftCounts));
-      t.right_m = countsToMetres(countDelta(previousRight_, *s.rightCounts));
-      events->push_back(t);
-    }
-    havePrevious_ = true;
-    previousLeft_ = *s.leftCounts;
-    previousRight_ = *s.rightCounts;
+    travel_.add(*s.leftCounts, *s.rightCounts, now_s, events);
 
     const std::uint8_t b = *s.bumpsAndDrops;
     if (b & (kDropLeft | kDropRight)) {

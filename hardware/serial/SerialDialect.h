@@ -19,6 +19,9 @@ struct SerialEvent {
     FaultGone,    ///< the condition of a Collision / WheelDrop fault is no longer present
     BadData,      ///< bytes that did not parse (garbage, bad checksum, unknown reply)
     Battery,      ///< battery_pct
+    /// A well-formed reading of the encoders that implies a wheel faster than the robot can
+    /// drive (left_m / right_m: the travel it claims); not integrated (see WheelTravelFilter).
+    ImplausibleTravel,
   };
   Kind kind = Kind::ValidData;
   double left_m = 0.0;
@@ -47,6 +50,10 @@ class SerialDialect {
   /// had to clamp, *clamped says how (translated, one line).
   virtual QByteArray driveCommand(double v_mps, double w_dps, QString* clamped) = 0;
   virtual QByteArray stopCommand() = 0;
+  /// Written when the link is lost, before the port closes: what leaves the robot stopped and
+  /// safe for as long as nobody talks to it. It ends with stopCommand(); a dialect whose protocol
+  /// has a safe mode asks for it first.
+  virtual QByteArray linkLostSequence() { return stopCommand(); }
   /// Sent at every repeat tick after the motion command (e.g. an encoder poll).
   virtual QByteArray pollCommand(double now_s) {
     (void)now_s;

@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSplitter>
 #include <QVBoxLayout>
 
@@ -89,7 +90,14 @@ ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent
   right->addWidget(camera_);
   right->addWidget(map_);
   auto* split = new QSplitter(Qt::Horizontal);
-  split->addWidget(plots_);
+  // The plots scroll rather than make the window taller than a 1366×768 screen.
+  auto* plotScroll = new QScrollArea;
+  plotScroll->setObjectName(QStringLiteral("replayPlotScroll"));
+  plotScroll->setWidget(plots_);
+  plotScroll->setWidgetResizable(true);
+  plotScroll->setFrameShape(QFrame::NoFrame);
+  plotScroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  split->addWidget(plotScroll);
   split->addWidget(right);
   split->setStretchFactor(0, 1);
   split->setStretchFactor(1, 1);
