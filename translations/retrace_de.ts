@@ -150,6 +150,29 @@
     </message>
 </context>
 <context>
+    <name>BuiltinWorlds</name>
+    <message>
+        <source>Hall with a rectangular route</source>
+        <translation>Halle mit einer rechteckigen Route</translation>
+    </message>
+    <message>
+        <source>L-shaped hallway, 28 m</source>
+        <translation>L-förmiger Flur, 28 m</translation>
+    </message>
+    <message>
+        <source>L-shaped hallway with similarity, 35 m</source>
+        <translation>L-förmiger Flur mit ähnlichen Abschnitten, 35 m</translation>
+    </message>
+    <message>
+        <source>Arena for single-waypoint homing</source>
+        <translation>Arena für das Homing zu einem Wegpunkt</translation>
+    </message>
+    <message>
+        <source>Office with a U-shaped route between two desks</source>
+        <translation>Büro mit einer U-förmigen Route zwischen zwei Schreibtischen</translation>
+    </message>
+</context>
+<context>
     <name>CalibrateCommand</name>
     <message>
         <source>Calibrate a camera from chessboard images and write an OpenCV calibration file.</source>
@@ -235,6 +258,10 @@
         <source>wrote %1</source>
         <translation>%1 geschrieben</translation>
     </message>
+    <message>
+        <source>warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
 </context>
 <context>
     <name>CalibrationLauncher</name>
@@ -273,6 +300,28 @@
     <message>
         <source>The camera could not be opened: %1</source>
         <translation>Die Kamera ließ sich nicht öffnen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>CalibrationQuality</name>
+    <message>
+        <source>Too few views: %1 (at least %2 are needed to trust the result).</source>
+        <translation>Zu wenige Ansichten: %1 (mindestens %2 sind nötig, um dem Ergebnis zu trauen).</translation>
+    </message>
+    <message>
+        <source>The views cover %1% of the image (at least %2% are needed): show the board near the edges and corners too.</source>
+        <translation>Die Ansichten decken %1 % des Bildes ab (mindestens %2 % sind nötig): zeigen Sie das Brett auch nahe den Rändern und Ecken.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) repeat an earlier one (almost the same corners): they add nothing.</source>
+        <translation>
+            <numerusform>%n Ansicht wiederholt eine frühere (fast dieselben Ecken): sie trägt nichts bei.</numerusform>
+            <numerusform>%n Ansichten wiederholen eine frühere (fast dieselben Ecken): sie tragen nichts bei.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The views are too alike: the board's tilt differs by at most %1° between them (at least %2° are needed): tilt it more, to different sides.</source>
+        <translation>Die Ansichten sind zu ähnlich: die Neigung des Bretts unterscheidet sich um höchstens %1° (mindestens %2° sind nötig): neigen Sie es stärker, zu verschiedenen Seiten.</translation>
     </message>
 </context>
 <context>
@@ -1938,6 +1987,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
             <numerusform>%n Wegpunkte aus der automatischen Sicherung %1 wiederhergestellt</numerusform>
         </translation>
     </message>
+    <message>
+        <source>cannot create the folder</source>
+        <translation>der Ordner kann nicht angelegt werden</translation>
+    </message>
 </context>
 <context>
     <name>RouteJson</name>
@@ -2074,16 +2127,16 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>die Route hat keine Wegpunkte</translation>
     </message>
     <message>
-        <source>only the last waypoint (%1) may be "final"</source>
-        <translation>nur der letzte Wegpunkt (%1) darf "final" sein</translation>
-    </message>
-    <message>
         <source>expected a time of 0 s or later, got %1</source>
         <translation>erwartet wird eine Zeit ab 0 s, erhalten: %1</translation>
     </message>
     <message>
         <source>%1 s is earlier than the %2 s of waypoint %3; timestamps must not decrease</source>
         <translation>%1 s liegt vor den %2 s von Wegpunkt %3; Zeitstempel dürfen nicht abnehmen</translation>
+    </message>
+    <message>
+        <source>only the last waypoint (waypoint %1) may be "final"</source>
+        <translation>nur der letzte Wegpunkt (Wegpunkt %1) darf „final“ sein</translation>
     </message>
 </context>
 <context>
@@ -2309,10 +2362,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>robot: %1</source>
         <translation>Roboter: %1</translation>
-    </message>
-    <message>
-        <source>the camera did not open: %1</source>
-        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
     </message>
     <message>
         <source>robot %1 with camera %2: the simulator's camera only sees the simulated robot; use sim: for both, or a real robot with a real camera</source>
@@ -2943,16 +2992,28 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>Coverage</source>
         <translation>Abdeckung</translation>
     </message>
+    <message>
+        <source>Next &amp;image</source>
+        <translation>Nächstes &amp;Bild</translation>
+    </message>
+    <message>
+        <source>Skip this frame of the recording</source>
+        <translation>Dieses Bild der Aufnahme überspringen</translation>
+    </message>
+    <message>
+        <source>Capture &amp;all images</source>
+        <translation>&amp;Alle Bilder erfassen</translation>
+    </message>
+    <message>
+        <source>Capture this and every remaining frame that shows the board</source>
+        <translation>Dieses und jedes weitere Bild erfassen, das das Brett zeigt</translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::CalibrationResultPage</name>
     <message>
         <source>Calibration result</source>
         <translation>Kalibrierergebnis</translation>
-    </message>
-    <message>
-        <source>A good calibration has an RMS reprojection error below 0.5 px. Views flagged bad are much worse than the others: go back and capture better ones.</source>
-        <translation>Eine gute Kalibrierung hat einen RMS-Rückprojektionsfehler unter 0,5 px. Als schlecht markierte Ansichten sind deutlich schlechter als die anderen: zurückgehen und bessere aufnehmen.</translation>
     </message>
     <message>
         <source>View</source>
@@ -2991,6 +3052,40 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     <message>
         <source>Not saved: %1</source>
         <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Good: below 0.5 px RMS, over many views that cover the image at different tilts.</source>
+        <translation>Gut: unter 0.5 px RMS, über viele Ansichten, die das Bild in verschiedenen Neigungen abdecken.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s), covering %1% of the image, the board's tilt differing by up to %2°.</source>
+        <translation>
+            <numerusform>%n Ansicht, deckt %1 % des Bildes ab, Neigung des Bretts bis zu %2° verschieden.</numerusform>
+            <numerusform>%n Ansichten, decken %1 % des Bildes ab, Neigung des Bretts bis zu %2° verschieden.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Good:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Gut:&lt;/b&gt; %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) flagged bad below: capturing them again may lower the error.</source>
+        <translation>
+            <numerusform>%n Ansicht ist unten als schlecht markiert: sie erneut zu erfassen kann den Fehler senken.</numerusform>
+            <numerusform>%n Ansichten sind unten als schlecht markiert: sie erneut zu erfassen kann den Fehler senken.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Do not trust this calibration yet:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;Dieser Kalibrierung noch nicht trauen:&lt;/b&gt; %1</translation>
+    </message>
+    <message>
+        <source>The RMS reprojection error is %1 px (below 0.5 px is good): drop the bad views or capture sharper ones.</source>
+        <translation>Der RMS-Rückprojektionsfehler beträgt %1 px (unter 0.5 px ist gut): verwerfen Sie die schlechten Ansichten oder erfassen Sie schärfere.</translation>
+    </message>
+    <message>
+        <source>Go back and capture more views.</source>
+        <translation>Gehen Sie zurück und erfassen Sie weitere Ansichten.</translation>
     </message>
 </context>
 <context>
@@ -3034,6 +3129,51 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <source>There is no calibration to save yet.</source>
         <translation>Es gibt noch keine Kalibrierung zum Speichern.</translation>
     </message>
+    <message>
+        <source>Step through the recording: capture each view that shows the whole %1×%2 board.</source>
+        <translation>Gehen Sie die Aufnahme Bild für Bild durch: erfassen Sie jede Ansicht, die das ganze %1×%2-Brett zeigt.</translation>
+    </message>
+    <message numerus="yes">
+        <source>The recording has no more frames; %n view(s) captured.</source>
+        <translation>
+            <numerusform>Die Aufnahme hat keine weiteren Bilder; %n Ansicht erfasst.</numerusform>
+            <numerusform>Die Aufnahme hat keine weiteren Bilder; %n Ansichten erfasst.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Image %1 of %2: </source>
+        <translation>Bild %1 von %2: </translation>
+    </message>
+    <message>
+        <source>Frame %1: </source>
+        <translation>Bild %1: </translation>
+    </message>
+    <message>
+        <source>no board in this frame; go on to the next one.</source>
+        <translation>kein Brett in diesem Bild; weiter zum nächsten.</translation>
+    </message>
+    <message>
+        <source>this frame is view %1 already.</source>
+        <translation>dieses Bild ist bereits Ansicht %1.</translation>
+    </message>
+    <message>
+        <source>This frame is view %1 already: nothing captured. Wait for a new frame.</source>
+        <translation>Dieses Bild ist bereits Ansicht %1: nichts erfasst. Warten Sie auf ein neues Bild.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Captured %n view(s) from the rest of the recording; </source>
+        <translation>
+            <numerusform>%n Ansicht aus dem Rest der Aufnahme erfasst; </numerusform>
+            <numerusform>%n Ansichten aus dem Rest der Aufnahme erfasst; </numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) in all, %1% of the image covered.</source>
+        <translation>
+            <numerusform>%n Ansicht insgesamt, %1 % des Bildes abgedeckt.</numerusform>
+            <numerusform>%n Ansichten insgesamt, %1 % des Bildes abgedeckt.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::ConnectionDialog</name>
@@ -3070,8 +3210,16 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <translation>Welten (*.json);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <source>Use sim: for both to drive the simulated world. A real robot (%1) needs a real camera (device:, file:, images:); docs/hardware.md explains the URIs and the wiring. The connection is checked when the rig starts.</source>
-        <translation>Verwenden Sie sim: für beide, um die simulierte Welt zu fahren. Ein echter Roboter (%1) braucht eine echte Kamera (device:, file:, images:); docs/hardware.md erklärt die URIs und die Verkabelung. Die Verbindung wird beim Start geprüft.</translation>
+        <source>Use sim: for both to drive the simulated world. A real robot (%1) needs a real camera (device:, file:, images:); docs/hardware.md explains the URIs and the wiring. OK opens the robot and the camera once to check them.</source>
+        <translation>Verwenden Sie sim: für beide, um die simulierte Welt zu fahren. Ein echter Roboter (%1) braucht eine echte Kamera (device:, file:, images:); docs/hardware.md erklärt die URIs und die Verkabelung. OK öffnet Roboter und Kamera einmal, um sie zu prüfen.</translation>
+    </message>
+    <message>
+        <source>Not connected: %1</source>
+        <translation>Nicht verbunden: %1</translation>
+    </message>
+    <message>
+        <source>Not connected (robot %1, camera %2): %3</source>
+        <translation>Nicht verbunden (Roboter %1, Kamera %2): %3</translation>
     </message>
 </context>
 <context>
@@ -3205,10 +3353,6 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <translation>Route gespeichert: %1 Wegpunkte in %2</translation>
     </message>
     <message>
-        <source>Replay ended; worst GUI stall %1 ms</source>
-        <translation>Wiedergabe beendet; längster GUI-Stillstand %1 ms</translation>
-    </message>
-    <message>
         <source>The demo route could not be taught: %1</source>
         <translation>Die Demo-Route konnte nicht eingelernt werden: %1</translation>
     </message>
@@ -3321,10 +3465,6 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <translation>Die Route kann nicht geöffnet werden: %1</translation>
     </message>
     <message>
-        <source>Emergency stop: the robot is stopped.</source>
-        <translation>Not-Halt: der Roboter steht.</translation>
-    </message>
-    <message>
         <source>Stop released: the robot may move again (Resume continues a replay).</source>
         <translation>Not-Halt gelöst: der Roboter darf sich wieder bewegen (Fortsetzen setzt eine Wiedergabe fort).</translation>
     </message>
@@ -3373,10 +3513,6 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <source>Not saved: %1</source>
-        <translation>Nicht gespeichert: %1</translation>
-    </message>
-    <message>
         <source>Save the route as</source>
         <translation>Route speichern unter</translation>
     </message>
@@ -3407,6 +3543,74 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     <message>
         <source>the open route has unsaved changes</source>
         <translation>die geöffnete Route hat ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>Not saved</source>
+        <translation>Nicht gespeichert</translation>
+    </message>
+    <message>
+        <source>The taught route was not saved: %1</source>
+        <translation>Die eingelernte Route wurde nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Replay ended.</source>
+        <translation>Wiedergabe beendet.</translation>
+    </message>
+    <message>
+        <source>Teaching the demo route: %1 of %2 waypoints driven</source>
+        <translation>Die Demo-Route wird eingelernt: %1 von %2 Wegpunkten gefahren</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the robot is stopped. Press Release stop before it may move again.</source>
+        <translation>Not-Halt: der Roboter steht. Drücken Sie „Not-Halt lösen“, bevor er wieder fahren darf.</translation>
+    </message>
+    <message>
+        <source>Refused</source>
+        <translation>Abgelehnt</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (Esc; Space types while the robot is still)</source>
+        <translation>NOT-HALT (Esc; Leertaste tippt, solange der Roboter steht)</translation>
+    </message>
+    <message>
+        <source>A replay is commanding the robot: stop it in the Replay mode to drive or teach.</source>
+        <translation>Eine Wiedergabe steuert den Roboter: beenden Sie sie im Modus Wiedergabe, um zu fahren oder einzulernen.</translation>
+    </message>
+    <message>
+        <source>Start teaching</source>
+        <translation>Einlernen starten</translation>
+    </message>
+    <message>
+        <source>Cannot teach</source>
+        <translation>Einlernen nicht möglich</translation>
+    </message>
+    <message>
+        <source>No robot is connected for teaching (robot %1, camera %2).</source>
+        <translation>Für das Einlernen ist kein Roboter verbunden (Roboter %1, Kamera %2).</translation>
+    </message>
+    <message>
+        <source>Cannot open the route</source>
+        <translation>Die Route kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>The route %1 cannot be opened:
+%2</source>
+        <translation>Die Route %1 kann nicht geöffnet werden:
+%2</translation>
+    </message>
+    <message>
+        <source>The interrupted route was not saved to %1: %2</source>
+        <translation>Die unterbrochene Route wurde nicht nach %1 gespeichert: %2</translation>
+    </message>
+    <message>
+        <source>The route %1 was not saved: %2
+The copy on disk is unchanged.</source>
+        <translation>Die Route %1 wurde nicht gespeichert: %2
+Die Kopie auf der Festplatte ist unverändert.</translation>
+    </message>
+    <message>
+        <source>The route was not saved as %1: %2</source>
+        <translation>Die Route wurde nicht als %1 gespeichert: %2</translation>
     </message>
 </context>
 <context>
@@ -3459,10 +3663,6 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     <message>
         <source>Open route…</source>
         <translation>Route öffnen…</translation>
-    </message>
-    <message>
-        <source> m/s</source>
-        <translation> m/s</translation>
     </message>
     <message>
         <source>Start</source>
@@ -3557,28 +3757,8 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <translation>Route beendet</translation>
     </message>
     <message>
-        <source>&lt;b&gt;Route finished.&lt;/b&gt; </source>
-        <translation>&lt;b&gt;Route beendet.&lt;/b&gt; </translation>
-    </message>
-    <message>
         <source>Lost (%1)</source>
         <translation>Verloren (%1)</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;The replay did not finish:&lt;/b&gt; %1. </source>
-        <translation>&lt;b&gt;Die Wiedergabe wurde nicht beendet:&lt;/b&gt; %1. </translation>
-    </message>
-    <message>
-        <source>Duration %1 s, distance %2 m, %3 of %4 waypoints reached.</source>
-        <translation>Dauer %1 s, Strecke %2 m, %3 von %4 Wegpunkten erreicht.</translation>
-    </message>
-    <message>
-        <source>%1: %2/%3 cm</source>
-        <translation>%1: %2/%3 cm</translation>
-    </message>
-    <message>
-        <source>Errors (lateral/forward): %1</source>
-        <translation>Fehler (seitlich/vorwärts): %1</translation>
     </message>
     <message>
         <source>Saved in %1</source>
@@ -3607,6 +3787,38 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     <message>
         <source>Following the funnel lane to milestone %1 of %2</source>
         <translation>Folge der Trichterspur zu Meilenstein %1 von %2</translation>
+    </message>
+    <message>
+        <source>Cannot replay</source>
+        <translation>Wiedergabe nicht möglich</translation>
+    </message>
+    <message>
+        <source>Cannot replay %1: %2</source>
+        <translation>%1 kann nicht wiedergegeben werden: %2</translation>
+    </message>
+    <message>
+        <source>%1's fixed speed</source>
+        <translation>die feste Geschwindigkeit von %1</translation>
+    </message>
+    <message>
+        <source>%1's maximal speed</source>
+        <translation>die Höchstgeschwindigkeit von %1</translation>
+    </message>
+    <message>
+        <source>The speed %1 drives at, %2 to %3 m/s</source>
+        <translation>Die Geschwindigkeit, mit der %1 fährt, %2 bis %3 m/s</translation>
+    </message>
+    <message>
+        <source>The most %1 may drive at, %2 to %3 m/s</source>
+        <translation>Die höchste Geschwindigkeit für %1, %2 bis %3 m/s</translation>
+    </message>
+    <message>
+        <source>taught %v of %m</source>
+        <translation>eingelernt %v von %m</translation>
+    </message>
+    <message>
+        <source>Stopped by the operator</source>
+        <translation>Vom Bediener angehalten</translation>
     </message>
 </context>
 <context>
@@ -3672,6 +3884,10 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     <message>
         <source>no route is open</source>
         <translation>keine Route geöffnet</translation>
+    </message>
+    <message>
+        <source>waypoint %1</source>
+        <translation>Wegpunkt %1</translation>
     </message>
 </context>
 <context>
@@ -3770,6 +3986,21 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     </message>
 </context>
 <context>
+    <name>retrace::ui::SafetySupervisor</name>
+    <message>
+        <source>%1 is refused: the emergency stop is latched. Press Release stop first, once the robot's way is clear.</source>
+        <translation>%1 wird abgelehnt: der Not-Halt ist eingerastet. Drücken Sie zuerst „Not-Halt lösen“, sobald der Weg des Roboters frei ist.</translation>
+    </message>
+    <message>
+        <source>%1 is refused: a replay is commanding the robot. Stop it in the Replay mode first.</source>
+        <translation>%1 wird abgelehnt: eine Wiedergabe steuert den Roboter. Beenden Sie sie zuerst im Modus Wiedergabe.</translation>
+    </message>
+    <message>
+        <source>%1 is refused: a route is being taught. Finish or discard it in the Teach mode first.</source>
+        <translation>%1 wird abgelehnt: eine Route wird gerade eingelernt. Beenden oder verwerfen Sie sie zuerst im Modus Einlernen.</translation>
+    </message>
+</context>
+<context>
     <name>retrace::ui::ScreenshotTour</name>
     <message>
         <source>cannot create the folder %1</source>
@@ -3822,16 +4053,27 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <source>green: ground truth and trail · grey: odometry · blue: taught route</source>
         <translation>grün: Ground Truth und Spur · grau: Odometrie · blau: eingelernte Route</translation>
     </message>
+    <message>
+        <source>Waypoint %1 of %2</source>
+        <translation>Wegpunkt %1 von %2</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::SpeedSpinBox</name>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <source>%1 m/s is refused: %2 is %3 to %4 m/s.</source>
+        <translation>%1 m/s wird abgelehnt: %2 ist %3 bis %4 m/s.</translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::StatusPanel</name>
     <message>
         <source>Robot: not connected</source>
         <translation>Roboter: nicht verbunden</translation>
-    </message>
-    <message>
-        <source>Camera: –</source>
-        <translation>Kamera: –</translation>
     </message>
     <message>
         <source>Homing loop: –</source>
@@ -3842,20 +4084,12 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <translation>Roboter: %1 verbunden</translation>
     </message>
     <message>
-        <source>Robot: link lost</source>
-        <translation>Roboter: Verbindung verloren</translation>
-    </message>
-    <message>
         <source>, battery %1 %</source>
         <translation>, Akku %1 %</translation>
     </message>
     <message>
         <source>, EMERGENCY STOP</source>
         <translation>, NOT-HALT</translation>
-    </message>
-    <message>
-        <source>Camera: %1×%2 at %3 fps</source>
-        <translation>Kamera: %1×%2 bei %3 fps</translation>
     </message>
     <message>
         <source>Homing loop: %1 Hz</source>
@@ -3868,6 +4102,46 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     <message>
         <source>Connected %1 s · %2</source>
         <translation>Verbunden %1 s · %2</translation>
+    </message>
+    <message>
+        <source>Camera: not connected</source>
+        <translation>Kamera: nicht verbunden</translation>
+    </message>
+    <message>
+        <source>Robot: %1, link lost</source>
+        <translation>Roboter: %1, Verbindung verloren</translation>
+    </message>
+    <message>
+        <source>Robot: %1, waiting for the link</source>
+        <translation>Roboter: %1, wartet auf die Verbindung</translation>
+    </message>
+    <message>
+        <source>Camera: %1, no frames since connecting (%2 s)</source>
+        <translation>Kamera: %1, keine Bilder seit dem Verbinden (%2 s)</translation>
+    </message>
+    <message>
+        <source>Camera: %1, no frames for %2 s</source>
+        <translation>Kamera: %1, seit %2 s keine Bilder</translation>
+    </message>
+    <message>
+        <source>Camera: %1</source>
+        <translation>Kamera: %1</translation>
+    </message>
+    <message>
+        <source>, %1×%2</source>
+        <translation>, %1×%2</translation>
+    </message>
+    <message>
+        <source> at %1 fps</source>
+        <translation> mit %1 fps</translation>
+    </message>
+    <message>
+        <source>Camera: %1, %2×%3</source>
+        <translation>Kamera: %1, %2×%3</translation>
+    </message>
+    <message>
+        <source>Robot: not connected: %1</source>
+        <translation>Roboter: nicht verbunden: %1</translation>
     </message>
 </context>
 <context>
@@ -3968,6 +4242,25 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <source>Drive (joystick, gamepad, arrows or WASD, Shift: fast)</source>
         <translation>Fahren (Joystick, Gamepad, Pfeile oder WASD, Umschalt: schnell)</translation>
     </message>
+    <message>
+        <source>Discard the route?</source>
+        <translation>Route verwerfen?</translation>
+    </message>
+    <message numerus="yes">
+        <source>Discard the route being taught? Its %n waypoint(s) will be lost.</source>
+        <translation>
+            <numerusform>Die gerade eingelernte Route verwerfen? Ihr %n Wegpunkt geht verloren.</numerusform>
+            <numerusform>Die gerade eingelernte Route verwerfen? Ihre %n Wegpunkte gehen verloren.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The route was discarded. Press Start teaching to begin again.</source>
+        <translation>Die Route wurde verworfen. Drücken Sie „Einlernen starten“, um neu zu beginnen.</translation>
+    </message>
+    <message>
+        <source>Driving</source>
+        <translation>Fahren</translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::TeachWorker</name>
@@ -3997,10 +4290,6 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     <message>
         <source>φ, speed and turn rate</source>
         <translation>φ, Geschwindigkeit und Drehrate</translation>
-    </message>
-    <message>
-        <source>deg, cm/s, deg/s</source>
-        <translation>Grad, cm/s, Grad/s</translation>
     </message>
     <message>
         <source>matches</source>
@@ -4037,6 +4326,10 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
     <message>
         <source>t (s)</source>
         <translation>t (s)</translation>
+    </message>
+    <message>
+        <source>cm/s, °/s</source>
+        <translation>cm/s, °/s</translation>
     </message>
 </context>
 <context>

@@ -150,6 +150,29 @@
     </message>
 </context>
 <context>
+    <name>BuiltinWorlds</name>
+    <message>
+        <source>Hall with a rectangular route</source>
+        <translation>矩形路線的大廳</translation>
+    </message>
+    <message>
+        <source>L-shaped hallway, 28 m</source>
+        <translation>L 形走廊，28 公尺</translation>
+    </message>
+    <message>
+        <source>L-shaped hallway with similarity, 35 m</source>
+        <translation>外觀相似的 L 形走廊，35 公尺</translation>
+    </message>
+    <message>
+        <source>Arena for single-waypoint homing</source>
+        <translation>單一航點歸位場地</translation>
+    </message>
+    <message>
+        <source>Office with a U-shaped route between two desks</source>
+        <translation>兩張書桌之間 U 形路線的辦公室</translation>
+    </message>
+</context>
+<context>
     <name>CalibrateCommand</name>
     <message>
         <source>Calibrate a camera from chessboard images and write an OpenCV calibration file.</source>
@@ -235,6 +258,10 @@
         <source>wrote %1</source>
         <translation>已寫出 %1</translation>
     </message>
+    <message>
+        <source>warning: %1</source>
+        <translation>警告：%1</translation>
+    </message>
 </context>
 <context>
     <name>CalibrationLauncher</name>
@@ -273,6 +300,27 @@
     <message>
         <source>The camera could not be opened: %1</source>
         <translation>無法開啟相機：%1</translation>
+    </message>
+</context>
+<context>
+    <name>CalibrationQuality</name>
+    <message>
+        <source>Too few views: %1 (at least %2 are needed to trust the result).</source>
+        <translation>視角太少：%1（至少需要 %2 個才能信任結果）。</translation>
+    </message>
+    <message>
+        <source>The views cover %1% of the image (at least %2% are needed): show the board near the edges and corners too.</source>
+        <translation>視角涵蓋影像的 %1%（至少需要 %2%）：也請在邊緣和角落附近展示棋盤。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) repeat an earlier one (almost the same corners): they add nothing.</source>
+        <translation>
+            <numerusform>%n 個視角與先前的重複（角點幾乎相同）：它們沒有幫助。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The views are too alike: the board's tilt differs by at most %1° between them (at least %2° are needed): tilt it more, to different sides.</source>
+        <translation>視角太相似：棋盤的傾斜最多只相差 %1°（至少需要 %2°）：請向不同方向傾斜更多。</translation>
     </message>
 </context>
 <context>
@@ -1934,6 +1982,10 @@ Without a subcommand, retrace opens the graphical application.</source>
             <numerusform>已從自動儲存 %1 復原 %n 個航點</numerusform>
         </translation>
     </message>
+    <message>
+        <source>cannot create the folder</source>
+        <translation>無法建立資料夾</translation>
+    </message>
 </context>
 <context>
     <name>RouteJson</name>
@@ -2070,16 +2122,16 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>路線沒有航點</translation>
     </message>
     <message>
-        <source>only the last waypoint (%1) may be "final"</source>
-        <translation>只有最後一個航點（%1）可以是 "final"</translation>
-    </message>
-    <message>
         <source>expected a time of 0 s or later, got %1</source>
         <translation>應為 0 s 或之後的時間，得到 %1</translation>
     </message>
     <message>
         <source>%1 s is earlier than the %2 s of waypoint %3; timestamps must not decrease</source>
         <translation>%1 s 早於航點 %3 的 %2 s；時間戳記不可遞減</translation>
+    </message>
+    <message>
+        <source>only the last waypoint (waypoint %1) may be "final"</source>
+        <translation>只有最後一個航點（航點 %1）可以是「final」</translation>
     </message>
 </context>
 <context>
@@ -2304,10 +2356,6 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>robot: %1</source>
         <translation>機器人：%1</translation>
-    </message>
-    <message>
-        <source>the camera did not open: %1</source>
-        <translation>相機無法開啟：%1</translation>
     </message>
     <message>
         <source>robot %1 with camera %2: the simulator's camera only sees the simulated robot; use sim: for both, or a real robot with a real camera</source>
@@ -2938,16 +2986,28 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>Coverage</source>
         <translation>覆蓋率</translation>
     </message>
+    <message>
+        <source>Next &amp;image</source>
+        <translation>下一張影像(&amp;I)</translation>
+    </message>
+    <message>
+        <source>Skip this frame of the recording</source>
+        <translation>略過錄影的這一幀</translation>
+    </message>
+    <message>
+        <source>Capture &amp;all images</source>
+        <translation>擷取所有影像(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Capture this and every remaining frame that shows the board</source>
+        <translation>擷取這一幀以及其餘每一幀顯示棋盤的影像</translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::CalibrationResultPage</name>
     <message>
         <source>Calibration result</source>
         <translation>校正結果</translation>
-    </message>
-    <message>
-        <source>A good calibration has an RMS reprojection error below 0.5 px. Views flagged bad are much worse than the others: go back and capture better ones.</source>
-        <translation>良好的校正其 RMS 重投影誤差低於 0.5 px。標示為不良的視角比其他視角差很多：請返回並擷取更好的視角。</translation>
     </message>
     <message>
         <source>View</source>
@@ -2986,6 +3046,38 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     <message>
         <source>Not saved: %1</source>
         <translation>未儲存：%1</translation>
+    </message>
+    <message>
+        <source>Good: below 0.5 px RMS, over many views that cover the image at different tilts.</source>
+        <translation>良好：RMS 低於 0.5 px，且許多視角以不同傾斜涵蓋影像。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s), covering %1% of the image, the board's tilt differing by up to %2°.</source>
+        <translation>
+            <numerusform>%n 個視角，涵蓋影像的 %1%，棋盤傾斜相差最多 %2°。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Good:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;良好：&lt;/b&gt;%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) flagged bad below: capturing them again may lower the error.</source>
+        <translation>
+            <numerusform>下方有 %n 個視角被標為不良：重新擷取可能降低誤差。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Do not trust this calibration yet:&lt;/b&gt; %1</source>
+        <translation>&lt;b&gt;暫時不要信任此校正：&lt;/b&gt;%1</translation>
+    </message>
+    <message>
+        <source>The RMS reprojection error is %1 px (below 0.5 px is good): drop the bad views or capture sharper ones.</source>
+        <translation>RMS 重投影誤差為 %1 px（低於 0.5 px 為良好）：請捨棄不良視角或擷取更清晰的影像。</translation>
+    </message>
+    <message>
+        <source>Go back and capture more views.</source>
+        <translation>請返回並擷取更多視角。</translation>
     </message>
 </context>
 <context>
@@ -3028,6 +3120,48 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <source>There is no calibration to save yet.</source>
         <translation>目前還沒有可儲存的校正。</translation>
     </message>
+    <message>
+        <source>Step through the recording: capture each view that shows the whole %1×%2 board.</source>
+        <translation>逐幀瀏覽錄影：擷取每個顯示完整 %1×%2 棋盤的視角。</translation>
+    </message>
+    <message numerus="yes">
+        <source>The recording has no more frames; %n view(s) captured.</source>
+        <translation>
+            <numerusform>錄影已沒有更多影格；已擷取 %n 個視角。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Image %1 of %2: </source>
+        <translation>影像 %1／%2：</translation>
+    </message>
+    <message>
+        <source>Frame %1: </source>
+        <translation>影格 %1：</translation>
+    </message>
+    <message>
+        <source>no board in this frame; go on to the next one.</source>
+        <translation>此影格中沒有棋盤；請前往下一幀。</translation>
+    </message>
+    <message>
+        <source>this frame is view %1 already.</source>
+        <translation>此影格已是視角 %1。</translation>
+    </message>
+    <message>
+        <source>This frame is view %1 already: nothing captured. Wait for a new frame.</source>
+        <translation>此影格已是視角 %1：未擷取任何內容。請等待新的影格。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Captured %n view(s) from the rest of the recording; </source>
+        <translation>
+            <numerusform>已從錄影的其餘部分擷取 %n 個視角；</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n view(s) in all, %1% of the image covered.</source>
+        <translation>
+            <numerusform>共 %n 個視角，涵蓋影像的 %1%。</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::ConnectionDialog</name>
@@ -3064,8 +3198,16 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>世界 (*.json);;所有檔案 (*)</translation>
     </message>
     <message>
-        <source>Use sim: for both to drive the simulated world. A real robot (%1) needs a real camera (device:, file:, images:); docs/hardware.md explains the URIs and the wiring. The connection is checked when the rig starts.</source>
-        <translation>兩者都用 sim: 即可駕駛模擬世界。真實機器人（%1）需要真實相機（device:、file:、images:）；docs/hardware.md 說明 URI 與接線。連線會在裝置啟動時檢查。</translation>
+        <source>Use sim: for both to drive the simulated world. A real robot (%1) needs a real camera (device:, file:, images:); docs/hardware.md explains the URIs and the wiring. OK opens the robot and the camera once to check them.</source>
+        <translation>兩者皆使用 sim: 以驅動模擬世界。真實機器人（%1）需要真實攝影機（device:、file:、images:）；docs/hardware.md 說明 URI 與接線。按「確定」會開啟機器人和攝影機一次以檢查它們。</translation>
+    </message>
+    <message>
+        <source>Not connected: %1</source>
+        <translation>未連線：%1</translation>
+    </message>
+    <message>
+        <source>Not connected (robot %1, camera %2): %3</source>
+        <translation>未連線（機器人 %1，攝影機 %2）：%3</translation>
     </message>
 </context>
 <context>
@@ -3198,10 +3340,6 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>路線已儲存：%1 個航點，存於 %2</translation>
     </message>
     <message>
-        <source>Replay ended; worst GUI stall %1 ms</source>
-        <translation>重播結束；GUI 最長停頓 %1 ms</translation>
-    </message>
-    <message>
         <source>The demo route could not be taught: %1</source>
         <translation>無法教導示範路線：%1</translation>
     </message>
@@ -3314,10 +3452,6 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>無法開啟路線：%1</translation>
     </message>
     <message>
-        <source>Emergency stop: the robot is stopped.</source>
-        <translation>緊急停止：機器人已停止。</translation>
-    </message>
-    <message>
         <source>Stop released: the robot may move again (Resume continues a replay).</source>
         <translation>已解除停止：機器人可以再次移動（按「繼續」可接續重播）。</translation>
     </message>
@@ -3366,10 +3500,6 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>已儲存 %1</translation>
     </message>
     <message>
-        <source>Not saved: %1</source>
-        <translation>未儲存：%1</translation>
-    </message>
-    <message>
         <source>Save the route as</source>
         <translation>路線另存為</translation>
     </message>
@@ -3400,6 +3530,74 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     <message>
         <source>the open route has unsaved changes</source>
         <translation>開啟中的路線有未儲存的變更</translation>
+    </message>
+    <message>
+        <source>Not saved</source>
+        <translation>未儲存</translation>
+    </message>
+    <message>
+        <source>The taught route was not saved: %1</source>
+        <translation>教導的路線未儲存：%1</translation>
+    </message>
+    <message>
+        <source>Replay ended.</source>
+        <translation>重播已結束。</translation>
+    </message>
+    <message>
+        <source>Teaching the demo route: %1 of %2 waypoints driven</source>
+        <translation>正在教導示範路線：已行駛 %1／%2 個航點</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the robot is stopped. Press Release stop before it may move again.</source>
+        <translation>緊急停止：機器人已停止。在它可以再次移動前，請按「解除停止」。</translation>
+    </message>
+    <message>
+        <source>Refused</source>
+        <translation>已拒絕</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP (Esc; Space types while the robot is still)</source>
+        <translation>緊急停止（Esc；機器人靜止時空白鍵用於輸入）</translation>
+    </message>
+    <message>
+        <source>A replay is commanding the robot: stop it in the Replay mode to drive or teach.</source>
+        <translation>重播正在控制機器人：請在重播模式中停止它，才能駕駛或教導。</translation>
+    </message>
+    <message>
+        <source>Start teaching</source>
+        <translation>開始教導</translation>
+    </message>
+    <message>
+        <source>Cannot teach</source>
+        <translation>無法教導</translation>
+    </message>
+    <message>
+        <source>No robot is connected for teaching (robot %1, camera %2).</source>
+        <translation>沒有連線可供教導的機器人（機器人 %1，攝影機 %2）。</translation>
+    </message>
+    <message>
+        <source>Cannot open the route</source>
+        <translation>無法開啟路線</translation>
+    </message>
+    <message>
+        <source>The route %1 cannot be opened:
+%2</source>
+        <translation>無法開啟路線 %1：
+%2</translation>
+    </message>
+    <message>
+        <source>The interrupted route was not saved to %1: %2</source>
+        <translation>中斷的路線未儲存至 %1：%2</translation>
+    </message>
+    <message>
+        <source>The route %1 was not saved: %2
+The copy on disk is unchanged.</source>
+        <translation>路線 %1 未儲存：%2
+磁碟上的副本未變更。</translation>
+    </message>
+    <message>
+        <source>The route was not saved as %1: %2</source>
+        <translation>路線未另存為 %1：%2</translation>
     </message>
 </context>
 <context>
@@ -3452,10 +3650,6 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     <message>
         <source>Open route…</source>
         <translation>開啟路線…</translation>
-    </message>
-    <message>
-        <source> m/s</source>
-        <translation> m/s</translation>
     </message>
     <message>
         <source>Start</source>
@@ -3550,28 +3744,8 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>路線完成</translation>
     </message>
     <message>
-        <source>&lt;b&gt;Route finished.&lt;/b&gt; </source>
-        <translation>&lt;b&gt;路線完成。&lt;/b&gt;</translation>
-    </message>
-    <message>
         <source>Lost (%1)</source>
         <translation>迷失（%1）</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;The replay did not finish:&lt;/b&gt; %1. </source>
-        <translation>&lt;b&gt;重播未完成：&lt;/b&gt;%1。</translation>
-    </message>
-    <message>
-        <source>Duration %1 s, distance %2 m, %3 of %4 waypoints reached.</source>
-        <translation>耗時 %1 s，距離 %2 m，抵達 %4 個航點中的 %3 個。</translation>
-    </message>
-    <message>
-        <source>%1: %2/%3 cm</source>
-        <translation>%1：%2/%3 cm</translation>
-    </message>
-    <message>
-        <source>Errors (lateral/forward): %1</source>
-        <translation>誤差（橫向/前向）：%1</translation>
     </message>
     <message>
         <source>Saved in %1</source>
@@ -3600,6 +3774,38 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     <message>
         <source>Following the funnel lane to milestone %1 of %2</source>
         <translation>沿漏斗通道前往第 %1 個里程碑（共 %2 個）</translation>
+    </message>
+    <message>
+        <source>Cannot replay</source>
+        <translation>無法重播</translation>
+    </message>
+    <message>
+        <source>Cannot replay %1: %2</source>
+        <translation>無法重播 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1's fixed speed</source>
+        <translation>%1 的固定速度</translation>
+    </message>
+    <message>
+        <source>%1's maximal speed</source>
+        <translation>%1 的最高速度</translation>
+    </message>
+    <message>
+        <source>The speed %1 drives at, %2 to %3 m/s</source>
+        <translation>%1 行駛的速度，%2 至 %3 m/s</translation>
+    </message>
+    <message>
+        <source>The most %1 may drive at, %2 to %3 m/s</source>
+        <translation>%1 可行駛的最高速度，%2 至 %3 m/s</translation>
+    </message>
+    <message>
+        <source>taught %v of %m</source>
+        <translation>已教導 %v／%m</translation>
+    </message>
+    <message>
+        <source>Stopped by the operator</source>
+        <translation>已由操作員停止</translation>
     </message>
 </context>
 <context>
@@ -3665,6 +3871,10 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     <message>
         <source>no route is open</source>
         <translation>沒有開啟的路線</translation>
+    </message>
+    <message>
+        <source>waypoint %1</source>
+        <translation>航點 %1</translation>
     </message>
 </context>
 <context>
@@ -3763,6 +3973,21 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     </message>
 </context>
 <context>
+    <name>retrace::ui::SafetySupervisor</name>
+    <message>
+        <source>%1 is refused: the emergency stop is latched. Press Release stop first, once the robot's way is clear.</source>
+        <translation>已拒絕%1：緊急停止已鎖定。待機器人的路徑淨空後，請先按「解除停止」。</translation>
+    </message>
+    <message>
+        <source>%1 is refused: a replay is commanding the robot. Stop it in the Replay mode first.</source>
+        <translation>已拒絕%1：重播正在控制機器人。請先在重播模式中停止它。</translation>
+    </message>
+    <message>
+        <source>%1 is refused: a route is being taught. Finish or discard it in the Teach mode first.</source>
+        <translation>已拒絕%1：正在教導路線。請先在教導模式中完成或捨棄它。</translation>
+    </message>
+</context>
+<context>
     <name>retrace::ui::ScreenshotTour</name>
     <message>
         <source>cannot create the folder %1</source>
@@ -3815,16 +4040,27 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <source>green: ground truth and trail · grey: odometry · blue: taught route</source>
         <translation>綠色：真值與軌跡 · 灰色：里程計 · 藍色：已教導的路線</translation>
     </message>
+    <message>
+        <source>Waypoint %1 of %2</source>
+        <translation>航點 %1／%2</translation>
+    </message>
+</context>
+<context>
+    <name>retrace::ui::SpeedSpinBox</name>
+    <message>
+        <source> m/s</source>
+        <translation> m/s</translation>
+    </message>
+    <message>
+        <source>%1 m/s is refused: %2 is %3 to %4 m/s.</source>
+        <translation>已拒絕 %1 m/s：%2 為 %3 至 %4 m/s。</translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::StatusPanel</name>
     <message>
         <source>Robot: not connected</source>
         <translation>機器人：未連線</translation>
-    </message>
-    <message>
-        <source>Camera: –</source>
-        <translation>相機：–</translation>
     </message>
     <message>
         <source>Homing loop: –</source>
@@ -3835,20 +4071,12 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>機器人：%1 已連線</translation>
     </message>
     <message>
-        <source>Robot: link lost</source>
-        <translation>機器人：連線中斷</translation>
-    </message>
-    <message>
         <source>, battery %1 %</source>
         <translation>，電量 %1%</translation>
     </message>
     <message>
         <source>, EMERGENCY STOP</source>
         <translation>，緊急停止</translation>
-    </message>
-    <message>
-        <source>Camera: %1×%2 at %3 fps</source>
-        <translation>相機：%1×%2，%3 fps</translation>
     </message>
     <message>
         <source>Homing loop: %1 Hz</source>
@@ -3861,6 +4089,46 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     <message>
         <source>Connected %1 s · %2</source>
         <translation>已連線 %1 s · %2</translation>
+    </message>
+    <message>
+        <source>Camera: not connected</source>
+        <translation>攝影機：未連線</translation>
+    </message>
+    <message>
+        <source>Robot: %1, link lost</source>
+        <translation>機器人：%1，連線中斷</translation>
+    </message>
+    <message>
+        <source>Robot: %1, waiting for the link</source>
+        <translation>機器人：%1，等待連線</translation>
+    </message>
+    <message>
+        <source>Camera: %1, no frames since connecting (%2 s)</source>
+        <translation>攝影機：%1，連線後沒有影格（%2 秒）</translation>
+    </message>
+    <message>
+        <source>Camera: %1, no frames for %2 s</source>
+        <translation>攝影機：%1，%2 秒沒有影格</translation>
+    </message>
+    <message>
+        <source>Camera: %1</source>
+        <translation>攝影機：%1</translation>
+    </message>
+    <message>
+        <source>, %1×%2</source>
+        <translation>，%1×%2</translation>
+    </message>
+    <message>
+        <source> at %1 fps</source>
+        <translation>，%1 fps</translation>
+    </message>
+    <message>
+        <source>Camera: %1, %2×%3</source>
+        <translation>攝影機：%1，%2×%3</translation>
+    </message>
+    <message>
+        <source>Robot: not connected: %1</source>
+        <translation>機器人：未連線：%1</translation>
     </message>
 </context>
 <context>
@@ -3961,6 +4229,24 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <source>Drive (joystick, gamepad, arrows or WASD, Shift: fast)</source>
         <translation>駕駛（搖桿、遊戲手把、方向鍵或 WASD，Shift：快速）</translation>
     </message>
+    <message>
+        <source>Discard the route?</source>
+        <translation>捨棄路線？</translation>
+    </message>
+    <message numerus="yes">
+        <source>Discard the route being taught? Its %n waypoint(s) will be lost.</source>
+        <translation>
+            <numerusform>要捨棄正在教導的路線嗎？它的 %n 個航點將會遺失。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The route was discarded. Press Start teaching to begin again.</source>
+        <translation>路線已捨棄。請按「開始教導」重新開始。</translation>
+    </message>
+    <message>
+        <source>Driving</source>
+        <translation>駕駛</translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::TeachWorker</name>
@@ -3990,10 +4276,6 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     <message>
         <source>φ, speed and turn rate</source>
         <translation>φ、速度與轉向速率</translation>
-    </message>
-    <message>
-        <source>deg, cm/s, deg/s</source>
-        <translation>度、cm/s、度/s</translation>
     </message>
     <message>
         <source>matches</source>
@@ -4030,6 +4312,10 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
     <message>
         <source>t (s)</source>
         <translation>t（s）</translation>
+    </message>
+    <message>
+        <source>cm/s, °/s</source>
+        <translation>cm/s, °/s</translation>
     </message>
 </context>
 <context>

@@ -121,13 +121,14 @@ void TestSafetyMessages::everyModeFitsA1366x768Screen() {
   auto window = test::openWindow(route_);
   // The window with its frame, menu and status bar on a 1366×768 screen's work area.
   const QSize screen(1366 - 16, 768 - 48);
-  for (const QString& mode : {QStringLiteral("modeTeach"), QStringLiteral("modeRoute"),
-                              QStringLiteral("modeReplay")}) {
+  for (const QString& mode :
+       {QStringLiteral("modeTeach"), QStringLiteral("modeRoute"), QStringLiteral("modeReplay")}) {
     test::clickMode(*window, mode);
     const QSize needed = window->minimumSizeHint();
-    QVERIFY2(needed.width() <= screen.width() && needed.height() <= screen.height(),
-             qPrintable(QStringLiteral("%1 needs %2×%3").arg(mode).arg(needed.width()).arg(
-                 needed.height())));
+    QVERIFY2(
+        needed.width() <= screen.width() && needed.height() <= screen.height(),
+        qPrintable(
+            QStringLiteral("%1 needs %2×%3").arg(mode).arg(needed.width()).arg(needed.height())));
   }
 }
 
