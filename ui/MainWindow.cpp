@@ -326,8 +326,8 @@ void MainWindow::emergencyStop() { safety_->engage(QStringLiteral("the window"))
 
 void MainWindow::releaseEmergencyStop() { safety_->release(); }
 
-void MainWindow::releaseRobot() {
-  safety_->engage(QStringLiteral("a termination signal or the end of the session"));
+void MainWindow::releaseRobot(const QString& by) {
+  safety_->engage(by);
   replay_->shutdown();  // the worker stops the robot before anything else
   teach_->shutdown();
 }

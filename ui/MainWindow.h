@@ -80,7 +80,8 @@ class MainWindow : public QMainWindow {
   /// Stops the robot and lets go of it, asking nothing (a termination signal, the end of the
   /// session): the emergency stop, then both modes' workers shut down, each stopping the robot
   /// before its link closes. Unsaved route edits are not saved.
-  void releaseRobot();
+  /// `by` names the cause in the safety log (e.g. "SIGTERM", "the application quitting").
+  void releaseRobot(const QString& by);
 
  signals:
   void routeOpened(const QString& path);

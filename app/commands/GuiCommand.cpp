@@ -7,6 +7,7 @@
 #include "app/TerminationSignals.h"
 #include "ui/EventLoopStallMeter.h"
 #include "ui/MainWindow.h"
+#include "ui/SafetySupervisor.h"
 #include "ui/ScreenshotTour.h"
 #include "ui/widgets/ReplayModeWidget.h"
 
@@ -79,15 +80,18 @@ class GuiCommand final : public Command {
                        console.err() << Tr::tr("retrace gui: %1: stopping the robot and quitting")
                                             .arg(TerminationSignals::name(signalNumber))
                                      << Qt::endl;
-                       window.releaseRobot();
+                       window.releaseRobot(TerminationSignals::name(signalNumber));
                        QCoreApplication::exit(kExitTaskFailed);
                      });
     // Logging out: the robot stops at once (the session may still be cancelled; the operator
     // then releases the stop), and lets go of it when the application quits.
     QObject::connect(qApp, &QGuiApplication::commitDataRequest, &window,
-                     [&window](QSessionManager&) { window.emergencyStop(); });
-    QObject::connect(qApp, &QCoreApplication::aboutToQuit, &window,
-                     [&window] { window.releaseRobot(); });
+                     [&window](QSessionManager&) {
+                       window.safety()->engage(QStringLiteral("the end of the desktop session"));
+                     });
+    QObject::connect(qApp, &QCoreApplication::aboutToQuit, &window, [&window] {
+      window.releaseRobot(QStringLiteral("the application quitting"));
+    });
 
     if (parser.isSet("screenshot")) {
       auto* tour = new ui::ScreenshotTour(&window, parser.value("screenshot"), &window);

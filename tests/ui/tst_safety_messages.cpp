@@ -9,11 +9,13 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
+#include <QScrollBar>
 #include <QTemporaryDir>
 
 #include "SafetyTestSupport.h"
 #include "core/homing/ReplayMethod.h"
 #include "tests/core/RouteTestSupport.h"
+#include "ui/Language.h"
 #include "ui/route/RouteDocument.h"
 #include "ui/route/RouteModeWidget.h"
 
@@ -29,6 +31,7 @@ class TestSafetyMessages : public QObject {
   void routeEditRefusalsNumberWaypointsAsTheList();
   void maxSpeedBoxSaysWhyAndFollowsTheMethod();
   void everyModeFitsA1366x768Screen();
+  void theWaypointListIsNotClippedInTraditionalChinese();
 
  private:
   QTemporaryDir dir_;
@@ -130,6 +133,31 @@ void TestSafetyMessages::everyModeFitsA1366x768Screen() {
         qPrintable(
             QStringLiteral("%1 needs %2×%3").arg(mode).arg(needed.width()).arg(needed.height())));
   }
+}
+
+void TestSafetyMessages::theWaypointListIsNotClippedInTraditionalChinese() {
+  QCOMPARE(ui::installTranslations(*QCoreApplication::instance(), QStringLiteral("zh_TW")),
+           QStringLiteral("zh_TW"));
+  auto window = test::openWindow(route_);
+  window->resize(1350, 720);
+  test::clickMode(*window, QStringLiteral("modeRoute"));
+  auto* list = test::child<QListWidget>(window.get(), QStringLiteral("waypointList"));
+  QVERIFY(list && list->count() == 5);
+  QVERIFY(list->item(0)->text().contains(QStringLiteral("中間點")) ||
+          list->item(0)->text().contains(QStringLiteral("停止點")) ||
+          list->item(0)->text().contains(QStringLiteral("終點")));
+  // Every item's lines fit beside the thumbnail without a horizontal scroll bar.
+  QVERIFY(!list->horizontalScrollBar()->isVisible());
+  int widest = 0;
+  for (int i = 0; i < list->count(); ++i) {
+    for (const QString& line : list->item(i)->text().split('\n')) {
+      widest = std::max(widest, list->fontMetrics().horizontalAdvance(line));
+    }
+  }
+  QVERIFY2(
+      list->viewport()->width() >= widest + 96,
+      qPrintable(
+          QStringLiteral("%1 px for %2 px of text").arg(list->viewport()->width()).arg(widest)));
 }
 
 QTEST_MAIN(TestSafetyMessages)

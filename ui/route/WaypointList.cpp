@@ -1,5 +1,7 @@
 #include "ui/route/WaypointList.h"
 
+#include <QScrollBar>
+
 #include <QTimer>
 #include <algorithm>
 
@@ -37,6 +39,7 @@ WaypointList::WaypointList(QWidget* parent) : QListWidget(parent) {
 void WaypointList::showRoute(const route::Route& route, int current) {
   rebuilding_ = true;
   clear();
+  int widest_px = 0;  // the number, the kind and the pose, whatever the language
   for (size_t i = 0; i < route.waypoints.size(); ++i) {
     const route::Waypoint& w = route.waypoints[i];
     const QImage thumb =
@@ -47,11 +50,18 @@ void WaypointList::showRoute(const route::Route& route, int current) {
                        .arg(w.odometry.x_m, 0, 'f', 2)
                        .arg(w.odometry.z_m, 0, 'f', 2)
                        .arg(w.odometry.heading_deg, 0, 'f', 0);
+    for (const QString& line : text.split(QLatin1Char('\n'))) {
+      widest_px = std::max(widest_px, fontMetrics().horizontalAdvance(line));
+    }
     if (!w.notes.isEmpty()) text += QLatin1Char('\n') + w.notes.section(QLatin1Char('\n'), 0, 0);
     auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(thumb)), text);
     item->setToolTip(w.notes);
     addItem(item);
   }
+  // Wide enough that no pose is cut (a translation may be wider than English); notes may be.
+  const int chrome_px = std::max(iconSize().width(), 96) + 3 * spacing() + 2 * frameWidth() +
+                        verticalScrollBar()->sizeHint().width() + 24;
+  setMinimumWidth(std::min(560, widest_px + chrome_px));
   const int n = count();
   rebuilding_ = false;
   if (n > 0) setCurrentRow(std::clamp(current, 0, n - 1));
