@@ -1,7 +1,6 @@
 #include "ui/route/WaypointList.h"
 
 #include <QScrollBar>
-
 #include <QTimer>
 #include <algorithm>
 
