@@ -216,7 +216,9 @@ void TestReplayModeMethods::startButtonAsksBeforeReplayingARouteThatWarns() {
   QVERIFY(!anyBox);
   QCOMPARE(started.size(), 1);
   controller.stop();
-  QVERIFY(controller.shutdown());
+  // The worker may still be building the simulated world (seconds under ASan on a loaded
+  // machine): the bound guards against a hang, it is not a timing requirement.
+  QVERIFY(controller.shutdown(60000));
 }
 
 QTEST_MAIN(TestReplayModeMethods)
