@@ -137,7 +137,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     stallMeter_->stop();
     qCInfo(lcUi).noquote() << QStringLiteral("worst GUI event-loop stall during the replay: %1 ms")
                                   .arg(stallMeter_->worstStall_ms(), 0, 'f', 1);
-    status_->showLoopRate(-1.0);  // no loop runs now
+    status_->showLoopRate(-1.0);                      // no loop runs now
+    if (mode() == Mode::Replay) handRouteToReplay();  // edits made during the run
     showMessage(tr("Replay ended."));
     if (mode() == Mode::Teach) connectTeachRig();  // the robot is free for teaching again
   });
@@ -278,7 +279,9 @@ void MainWindow::onRouteOpened(const QString& path) {
 }
 
 void MainWindow::handRouteToReplay() {
-  if (replayRevision_ == document_->revision()) return;
+  // A running replay keeps the route it started with; the edits reach the Replay mode when it
+  // ends (a note typed during a replay used to reset its state to "Ready to replay").
+  if (replayMode_->isActive() || replayRevision_ == document_->revision()) return;
   replayRevision_ = document_->revision();
   replayMode_->setRoute(document_->path(), document_->route());
 }

@@ -11,6 +11,7 @@
 #include <QTemporaryDir>
 
 #include "SafetyTestSupport.h"
+#include "ui/route/RouteDocument.h"
 #include "ui/widgets/TeachModeWidget.h"
 
 using namespace retrace;
@@ -92,6 +93,15 @@ void TestSafetyStop::spaceInTheNotesFieldStopsAMovingReplay() {
   const Pose2D stoppedAt = replay.lastSnapshot().groundTruth;
   QVERIFY(test::stepAndWait(replay, 10));
   QCOMPARE(replay.lastSnapshot().groundTruth, stoppedAt);
+  // A note kept during the replay does not reset the Replay mode's state: the run keeps its
+  // route, the edit reaches the Replay mode when the run ends.
+  QTest::keyClicks(notes, QStringLiteral("x"));
+  QTest::keyClick(notes, Qt::Key_Return);
+  QVERIFY(w.routeDocument()->isModified());
+  test::clickMode(w, QStringLiteral("modeReplay"));
+  QVERIFY(w.replayMode()->isActive());
+  const QString state = test::child<QLabel>(&w, QStringLiteral("replayState"))->text();
+  QVERIFY2(!state.contains(QStringLiteral("Ready")), qPrintable(state));
 }
 
 void TestSafetyStop::spaceIsTypedWhileTheRobotIsStill() {

@@ -39,6 +39,7 @@ QValueAxis* makeAxis(const QString& name, const QString& title) {
   axis->setLabelFormat(QStringLiteral("%.0f"));
   axis->setTickType(QValueAxis::TicksDynamic);
   axis->setMinorTickCount(0);
+  axis->setTruncateLabels(false);  // "-40", not "…", when the plot is narrow
   return axis;
 }
 }  // namespace
