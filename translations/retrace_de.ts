@@ -3797,22 +3797,6 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
         <translation>%1 kann nicht wiedergegeben werden: %2</translation>
     </message>
     <message>
-        <source>%1's fixed speed</source>
-        <translation>die feste Geschwindigkeit von %1</translation>
-    </message>
-    <message>
-        <source>%1's maximal speed</source>
-        <translation>die Höchstgeschwindigkeit von %1</translation>
-    </message>
-    <message>
-        <source>The speed %1 drives at, %2 to %3 m/s</source>
-        <translation>Die Geschwindigkeit, mit der %1 fährt, %2 bis %3 m/s</translation>
-    </message>
-    <message>
-        <source>The most %1 may drive at, %2 to %3 m/s</source>
-        <translation>Die höchste Geschwindigkeit für %1, %2 bis %3 m/s</translation>
-    </message>
-    <message>
         <source>taught %v of %m</source>
         <translation>eingelernt %v von %m</translation>
     </message>
@@ -4067,6 +4051,22 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
     <message>
         <source>%1 m/s is refused: %2 is %3 to %4 m/s.</source>
         <translation>%1 m/s wird abgelehnt: %2 ist %3 bis %4 m/s.</translation>
+    </message>
+    <message>
+        <source>%1's fixed speed</source>
+        <translation>die feste Geschwindigkeit von %1</translation>
+    </message>
+    <message>
+        <source>%1's maximal speed</source>
+        <translation>die Höchstgeschwindigkeit von %1</translation>
+    </message>
+    <message>
+        <source>The speed %1 drives at, %2 to %3 m/s</source>
+        <translation>Die Geschwindigkeit, mit der %1 fährt, %2 bis %3 m/s</translation>
+    </message>
+    <message>
+        <source>The most %1 may drive at, %2 to %3 m/s</source>
+        <translation>Die höchste Geschwindigkeit für %1, %2 bis %3 m/s</translation>
     </message>
 </context>
 <context>

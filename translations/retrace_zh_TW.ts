@@ -3784,22 +3784,6 @@ The copy on disk is unchanged.</source>
         <translation>無法重播 %1：%2</translation>
     </message>
     <message>
-        <source>%1's fixed speed</source>
-        <translation>%1 的固定速度</translation>
-    </message>
-    <message>
-        <source>%1's maximal speed</source>
-        <translation>%1 的最高速度</translation>
-    </message>
-    <message>
-        <source>The speed %1 drives at, %2 to %3 m/s</source>
-        <translation>%1 行駛的速度，%2 至 %3 m/s</translation>
-    </message>
-    <message>
-        <source>The most %1 may drive at, %2 to %3 m/s</source>
-        <translation>%1 可行駛的最高速度，%2 至 %3 m/s</translation>
-    </message>
-    <message>
         <source>taught %v of %m</source>
         <translation>已教導 %v／%m</translation>
     </message>
@@ -4054,6 +4038,22 @@ The copy on disk is unchanged.</source>
     <message>
         <source>%1 m/s is refused: %2 is %3 to %4 m/s.</source>
         <translation>已拒絕 %1 m/s：%2 為 %3 至 %4 m/s。</translation>
+    </message>
+    <message>
+        <source>%1's fixed speed</source>
+        <translation>%1 的固定速度</translation>
+    </message>
+    <message>
+        <source>%1's maximal speed</source>
+        <translation>%1 的最高速度</translation>
+    </message>
+    <message>
+        <source>The speed %1 drives at, %2 to %3 m/s</source>
+        <translation>%1 行駛的速度，%2 至 %3 m/s</translation>
+    </message>
+    <message>
+        <source>The most %1 may drive at, %2 to %3 m/s</source>
+        <translation>%1 可行駛的最高速度，%2 至 %3 m/s</translation>
     </message>
 </context>
 <context>

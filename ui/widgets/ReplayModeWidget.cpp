@@ -123,10 +123,7 @@ ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent
     speedHint_->setText(why);
     speedHint_->show();
   });
-  connect(speedBox_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-    speeds_[method()] = v;
-    speedHint_->hide();
-  });
+  connect(speedBox_, &QDoubleSpinBox::valueChanged, speedHint_, &QWidget::hide);
   connect(pauseButton_, &QPushButton::clicked, this, &ReplayModeWidget::pauseOrResume);
   connect(stopButton_, &QPushButton::clicked, this, &ReplayModeWidget::stopReplay);
   connect(controller_, &ReplayController::telemetry, this, &ReplayModeWidget::onTelemetry);
@@ -178,22 +175,7 @@ double ReplayModeWidget::maxSpeed_mps() const { return speedBox_->value(); }
 void ReplayModeWidget::setMaxSpeed_mps(double v) { speedBox_->setValue(v); }
 
 void ReplayModeWidget::onMethodChanged() {
-  const auto speed = homing::replayMethodSpeed(method());
-  if (!speed) return;
-  const double chosen = speeds_.value(method(), speed->max_mps);
-  speedBox_->setRange(speed->min_mps, speed->max_mps);
-  speedBox_->setMeaning(speed->fixed ? tr("%1's fixed speed").arg(method())
-                                     : tr("%1's maximal speed").arg(method()));
-  speedBox_->setToolTip(speed->fixed ? tr("The speed %1 drives at, %2 to %3 m/s")
-                                           .arg(method())
-                                           .arg(speed->min_mps, 0, 'f', 2)
-                                           .arg(speed->max_mps, 0, 'f', 2)
-                                     : tr("The most %1 may drive at, %2 to %3 m/s")
-                                           .arg(method())
-                                           .arg(speed->min_mps, 0, 'f', 2)
-                                           .arg(speed->max_mps, 0, 'f', 2));
-  speedBox_->setValue(chosen);
-  speeds_[method()] = speedBox_->value();
+  speedBox_->setMethod(method());
   speedHint_->hide();
 }
 

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <QElapsedTimer>
-#include <QHash>
 #include <QString>
 #include <QWidget>
 
@@ -100,9 +99,8 @@ class ReplayModeWidget : public QWidget {
   SimMapView* map_;
   SafetySupervisor* safety_ = nullptr;
   RunState state_ = RunState::Idle;
-  bool starting_ = false;          ///< Start was accepted; the worker has not said Running yet
-  bool confirming_ = false;        ///< the Start button is asking about the route's warnings
-  QHash<QString, double> speeds_;  ///< the speed chosen for each method
+  bool starting_ = false;    ///< Start was accepted; the worker has not said Running yet
+  bool confirming_ = false;  ///< the Start button is asking about the route's warnings
   QString runningMethod_;
   QElapsedTimer rateClock_;
   int rateSteps_ = 0;

@@ -2,12 +2,35 @@
 
 #include <cmath>
 
+#include "core/homing/ReplayMethod.h"
+
 namespace retrace::ui {
 
 SpeedSpinBox::SpeedSpinBox(QWidget* parent) : QDoubleSpinBox(parent) {
   setDecimals(2);
   setSingleStep(0.05);
   setSuffix(tr(" m/s"));
+  connect(this, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+    if (!method_.isEmpty()) chosen_[method_] = v;
+  });
+}
+
+bool SpeedSpinBox::setMethod(const QString& method) {
+  const auto speed = homing::replayMethodSpeed(method);
+  if (!speed) return false;
+  method_.clear();  // the range change below must not overwrite the other method's choice
+  setRange(speed->min_mps, speed->max_mps);
+  meaning_ =
+      speed->fixed ? tr("%1's fixed speed").arg(method) : tr("%1's maximal speed").arg(method);
+  setToolTip((speed->fixed ? tr("The speed %1 drives at, %2 to %3 m/s")
+                           : tr("The most %1 may drive at, %2 to %3 m/s"))
+                 .arg(method)
+                 .arg(speed->min_mps, 0, 'f', 2)
+                 .arg(speed->max_mps, 0, 'f', 2));
+  setValue(chosen_.value(method, speed->max_mps));
+  method_ = method;
+  chosen_[method_] = value();
+  return true;
 }
 
 std::optional<double> SpeedSpinBox::typedValue(const QString& input) const {
