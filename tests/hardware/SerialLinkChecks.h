@@ -20,6 +20,7 @@
 #include "hardware/serial/emulators/ArduinoEmulator.h"
 #include "hardware/serial/emulators/Create2Emulator.h"
 #include "hardware/serial/emulators/KobukiEmulator.h"
+#include "tests/hardware/SerialDialects.h"
 #include "tests/support/EventPump.h"
 
 namespace retrace::test {
@@ -113,15 +114,6 @@ struct SerialRig {
     return true;
   }
 };
-
-inline std::unique_ptr<SerialDialect> dialectFor(const QString& protocol) {
-  if (protocol == "create2") return std::make_unique<Create2Dialect>();
-  if (protocol == "kobuki") return std::make_unique<KobukiDialect>();
-  ArduinoBaseSettings base;
-  base.ticks_per_m = 1000;
-  base.base_m = 0.3;
-  return std::make_unique<ArduinoDialect>(base);
-}
 
 inline SerialRobotSettings fastSettings(const QString& port, const Clock* clock) {
   SerialRobotSettings s;

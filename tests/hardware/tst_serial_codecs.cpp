@@ -11,6 +11,7 @@
 #include "hardware/serial/Create2Protocol.h"
 #include "hardware/serial/KobukiDialect.h"
 #include "hardware/serial/KobukiProtocol.h"
+#include "tests/hardware/SerialDialects.h"
 
 using namespace retrace::hw::serial;
 
@@ -38,14 +39,6 @@ double metresPerCount(const QString& protocol) {
   if (protocol == "create2") return create2::countsToMetres(1);
   if (protocol == "kobuki") return kobuki::ticksToMetres(1);
   return 1.0 / 1000.0;
-}
-std::unique_ptr<SerialDialect> makeDialect(const QString& protocol) {
-  if (protocol == "create2") return std::make_unique<Create2Dialect>();
-  if (protocol == "kobuki") return std::make_unique<KobukiDialect>();
-  ArduinoBaseSettings base;
-  base.ticks_per_m = 1000;
-  base.base_m = 0.3;
-  return std::make_unique<ArduinoDialect>(base);
 }
 QByteArray kobukiFrame(std::uint16_t left, std::uint16_t right, std::uint8_t bumper = 0) {
   kobuki::BasicSensors s;
@@ -388,7 +381,7 @@ void TestSerialCodecs::implausibleEncoderReadingsAreNotTravel_data() {
 void TestSerialCodecs::implausibleEncoderReadingsAreNotTravel() {
   QFETCH(QString, protocol);
   QFETCH(QList<qlonglong>, counts);
-  const auto dialect = makeDialect(protocol);
+  const auto dialect = retrace::test::dialectFor(protocol);
   std::vector<SerialEvent> first, absurd, next;
   dialect->consume(encoderReading(protocol, counts[0]), 1.0, &first);
   dialect->consume(encoderReading(protocol, counts[1]), 1.02, &absurd);
