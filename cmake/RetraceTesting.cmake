@@ -4,6 +4,9 @@
 #                  [LABELS label...]     unit | integration | gui | slow
 #                  [TIMEOUT seconds]     default: 60 for unit, 300 otherwise, 900 for slow
 #                  [NEEDS_APP]           the test runs the retrace executable (RETRACE_EXE)
+#                  [USES_ARENA_ROUTE]    the test copies the homing-arena route taught once for the
+#                                        suite (fixture arena_route, $RETRACE_ARENA_ROUTE;
+#                                        tests/support/ArenaRoute.h)
 #                  [ARGS arg...])
 # Builds a Qt Test executable and registers it with CTest. Each test runs headless
 # (QT_QPA_PLATFORM=offscreen) with its own temporary directory as TMPDIR, which QTemporaryDir
@@ -11,7 +14,7 @@
 set(RETRACE_TEST_LABELS unit integration gui slow)
 
 function(retrace_add_test name)
-  cmake_parse_arguments(T "NEEDS_APP" "TIMEOUT" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})
+  cmake_parse_arguments(T "NEEDS_APP;USES_ARENA_ROUTE" "TIMEOUT" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})
   if(NOT T_SOURCES)
     message(FATAL_ERROR "retrace_add_test(${name}): SOURCES is required")
   endif()
@@ -46,7 +49,29 @@ function(retrace_add_test name)
     add_dependencies(${name} retrace)
     list(APPEND env RETRACE_EXE=$<TARGET_FILE:retrace>)
   endif()
+  if(T_USES_ARENA_ROUTE)
+    retrace_add_arena_route_fixture()
+    list(APPEND env RETRACE_ARENA_ROUTE=${RETRACE_ARENA_ROUTE})
+  endif()
   add_test(NAME ${name} COMMAND ${name} ${T_ARGS})
   set_tests_properties(${name} PROPERTIES
     LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${env}")
+  if(T_USES_ARENA_ROUTE)
+    set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED arena_route)
+  endif()
+endfunction()
+
+# The homing-arena route, taught once by `retrace teach` before the tests that replay it
+# (USES_ARENA_ROUTE); they copy it, so none of them changes the shared folder.
+set(RETRACE_ARENA_ROUTE ${CMAKE_BINARY_DIR}/test-fixtures/arena.retrace)
+function(retrace_add_arena_route_fixture)
+  if(TEST fixture_arena_route)
+    return()
+  endif()
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-fixtures)
+  add_test(NAME fixture_arena_route
+           COMMAND retrace teach --world builtin:homing-arena --out ${RETRACE_ARENA_ROUTE})
+  set_tests_properties(fixture_arena_route PROPERTIES
+    FIXTURES_SETUP arena_route LABELS integration TIMEOUT 300
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen;LC_ALL=C.UTF-8")
 endfunction()

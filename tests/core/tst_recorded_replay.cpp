@@ -13,8 +13,8 @@
 #include "core/dataset/DatasetRecorder.h"
 #include "core/route/RouteStorage.h"
 #include "hardware/sim/SimReplayRun.h"
-#include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
+#include "tests/support/ArenaRoute.h"
 #include "tests/support/TestSupport.h"
 
 using namespace retrace;
@@ -53,15 +53,10 @@ class TestRecordedReplay : public QObject {
     const auto world = sim::loadWorld("builtin:homing-arena", &worldError);
     QVERIFY2(world, qPrintable(worldError.message()));
     world_ = *world;
-    QString error;
-    const auto route = sim::runSimTeach(world_, {}, "arena", &error);
-    QVERIFY2(route, qPrintable(error));
     routePath_ = dir_.filePath("arena.retrace");
-    const auto saved = route::RouteStorage::save(*route, routePath_);
-    QVERIFY2(saved.ok(), saved.ok() ? "" : qPrintable(saved.error->toString()));
-    const auto loaded = route::RouteStorage::load(routePath_);
-    QVERIFY(loaded.ok());
-    route_ = *loaded.route;
+    const auto route = test::loadArenaRoute(routePath_);
+    QVERIFY(route);
+    route_ = *route;
     // 1.2 m behind the final waypoint, 0.3 m to its left, turned 8 degrees.
     const Pose2D goal = *route_.waypoints.back().groundTruth;
     const double h = goal.heading_deg * std::numbers::pi / 180.0;

@@ -9,4 +9,4 @@ foreach(protocol create2 kobuki arduino)
 endforeach()
 # End to end: MVH replay with the motion through the Create 2 driver and emulator, in simulated time.
 retrace_add_test(tst_create2_replay SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_create2_replay.cpp
-                 LIBS hardware LABELS integration TIMEOUT 240)
+                 LIBS hardware LABELS integration TIMEOUT 240 USES_ARENA_ROUTE)

@@ -4,6 +4,7 @@
 // emulator and the driver read one stepped clock, and each control step pumps the Qt event loop
 // (bounded) until its bytes have been exchanged. Nothing sleeps on the wall clock.
 #include <QCoreApplication>
+#include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
 #include <numbers>
@@ -18,9 +19,9 @@
 #include "hardware/serial/emulators/Create2Emulator.h"
 #include "hardware/sim/SimCamera.h"
 #include "hardware/sim/SimReplayRun.h"
-#include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/SimTiming.h"
 #include "hardware/sim/WorldLoader.h"
+#include "tests/support/ArenaRoute.h"
 #include "tests/support/EventPump.h"
 
 using namespace retrace;
@@ -60,11 +61,13 @@ class TestCreate2Replay : public QObject {
     sim::WorldError worldError;
     const auto world = sim::loadWorld("builtin:homing-arena", &worldError);
     QVERIFY2(world, qPrintable(worldError.message()));
-    QString error;
-    const auto route = sim::runSimTeach(*world, {}, "arena", &error);
-    QVERIFY2(route, qPrintable(error));
+    QTemporaryDir routeDir;
+    QVERIFY(routeDir.isValid());
+    const auto route = test::loadArenaRoute(routeDir.filePath("arena.retrace"));
+    QVERIFY(route);
     QVERIFY(!route->waypoints.empty());
     QVERIFY(route->waypoints.back().groundTruth.has_value());
+    QString error;
 
     // Start 1.2 m behind the final waypoint, 0.3 m to its left, turned 8 degrees.
     const Pose2D goal = *route->waypoints.back().groundTruth;

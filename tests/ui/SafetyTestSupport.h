@@ -17,8 +17,8 @@
 
 #include "ControllerTestSupport.h"
 #include "core/route/RouteStorage.h"
-#include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
+#include "tests/support/ArenaRoute.h"
 #include "tests/support/EventPump.h"
 #include "ui/MainWindow.h"
 #include "ui/SafetySupervisor.h"
@@ -33,17 +33,6 @@ inline void isolateSettings() {
   QStandardPaths::setTestModeEnabled(true);
   QSettings().clear();
   QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
-}
-
-/// The homing-arena route taught by the scripted operator, saved to `path`; empty on success.
-inline QString teachArenaRoute(const QString& path) {
-  const auto world = sim::loadWorld(QStringLiteral("builtin:homing-arena"));
-  if (!world) return QStringLiteral("no homing-arena");
-  QString error;
-  const auto route = sim::runSimTeach(*world, {}, QStringLiteral("arena"), &error);
-  if (!route) return error;
-  const route::SaveResult saved = route::RouteStorage::save(*route, path);
-  return saved.ok() ? QString() : saved.error->toString();
 }
 
 /// The main window on homing-arena with `route` open (if given), stepped only by the test.

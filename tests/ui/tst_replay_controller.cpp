@@ -16,6 +16,7 @@
 #include "hardware/sim/SimReplayRun.h"
 #include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
+#include "tests/support/ArenaRoute.h"
 #include "ui/controllers/ReplayController.h"
 
 using namespace retrace;
@@ -43,6 +44,7 @@ class TestReplayController : public QObject {
   bool loadAndWait(ui::ReplayController& replay, ui::RigSettings rig, QString outputFolder = {});
   bool stepUntilMoving(ui::ReplayController& replay);
   route::Route route_;
+  QTemporaryDir routeDir_;
   route::Route oneWaypoint_;  ///< the arena's own route (one leg), taught for MVH
   route::Route qvnRoute_;     ///< the same, taught for QVN (milestones)
 };
@@ -60,8 +62,8 @@ void TestReplayController::initTestCase() {
 
   const auto arena = sim::loadWorld(QStringLiteral("builtin:homing-arena"));
   QVERIFY(arena);
-  const auto one = sim::runSimTeach(*arena, {}, QStringLiteral("arena-one"), &error);
-  QVERIFY2(one, qPrintable(error));
+  const auto one = test::loadArenaRoute(routeDir_.filePath(QStringLiteral("arena.retrace")));
+  QVERIFY(one);
   oneWaypoint_ = *one;
   const auto qvn = sim::runQvnTeach(*arena, {}, QStringLiteral("arena-qvn"), &error);
   QVERIFY2(qvn, qPrintable(error));

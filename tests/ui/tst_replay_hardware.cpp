@@ -11,8 +11,7 @@
 
 #include "core/route/Route.h"
 #include "hardware/serial/emulators/Create2Emulator.h"
-#include "hardware/sim/SimTeachRun.h"
-#include "hardware/sim/WorldLoader.h"
+#include "tests/support/ArenaRoute.h"
 #include "tests/support/EventPump.h"
 #include "ui/controllers/ReplayController.h"
 
@@ -23,13 +22,11 @@ class TestReplayHardware : public QObject {
   Q_OBJECT
 
  private slots:
-  /// One route of the homing arena, taught once for every test.
+  /// The suite's homing-arena route, for every test.
   void initTestCase() {
-    const auto world = sim::loadWorld(QStringLiteral("builtin:homing-arena"));
-    QVERIFY(world);
-    QString error;
-    const auto route = sim::runSimTeach(*world, {}, QStringLiteral("arena"), &error);
-    QVERIFY2(route, qPrintable(error));
+    QVERIFY(routeDir_.isValid());
+    const auto route = test::loadArenaRoute(routeDir_.filePath(QStringLiteral("arena.retrace")));
+    QVERIFY(route);
     route_ = *route;
   }
 
@@ -150,6 +147,7 @@ class TestReplayHardware : public QObject {
     return true;
   }
 
+  QTemporaryDir routeDir_;
   route::Route route_;
 };
 

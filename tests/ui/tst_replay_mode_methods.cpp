@@ -17,8 +17,8 @@
 
 #include "core/route/RouteStorage.h"
 #include "hardware/sim/QvnTeachRun.h"
-#include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
+#include "tests/support/ArenaRoute.h"
 #include "ui/controllers/ReplayController.h"
 #include "ui/widgets/ReplayModeWidget.h"
 #include "ui/widgets/TelemetryPlots.h"
@@ -58,15 +58,15 @@ void TestReplayModeMethods::initTestCase() {
   const auto world = sim::loadWorld(QStringLiteral("builtin:homing-arena"));
   QVERIFY(world);
   QString error;
-  const auto mvh = sim::runSimTeach(*world, {}, QStringLiteral("arena"), &error);
-  QVERIFY2(mvh, qPrintable(error));
+  mvhPath_ = dir_.filePath(QStringLiteral("arena.retrace"));
+  const auto mvh = test::loadArenaRoute(mvhPath_);
+  QVERIFY(mvh);
   const auto qvn = sim::runQvnTeach(*world, {}, QStringLiteral("arena-qvn"), &error);
   QVERIFY2(qvn, qPrintable(error));
   mvhRoute_ = *mvh;
   qvnRoute_ = *qvn;
-  mvhPath_ = save(mvhRoute_, QStringLiteral("arena.retrace"));
   qvnPath_ = save(qvnRoute_, QStringLiteral("arena-qvn.retrace"));
-  QVERIFY(!mvhPath_.isEmpty() && !qvnPath_.isEmpty());
+  QVERIFY(!qvnPath_.isEmpty());
 }
 
 QString TestReplayModeMethods::save(const route::Route& route, const QString& name) {

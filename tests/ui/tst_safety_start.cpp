@@ -31,7 +31,7 @@ class TestSafetyStart : public QObject {
 void TestSafetyStart::initTestCase() {
   QVERIFY(dir_.isValid());
   route_ = dir_.filePath(QStringLiteral("arena.retrace"));
-  const QString error = test::teachArenaRoute(route_);
+  const QString error = test::copyArenaRoute(route_);
   QVERIFY2(error.isEmpty(), qPrintable(error));
 }
 

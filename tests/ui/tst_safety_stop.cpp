@@ -52,7 +52,7 @@ class TestSafetyStop : public QObject {
 void TestSafetyStop::initTestCase() {
   QVERIFY(dir_.isValid());
   route_ = dir_.filePath(QStringLiteral("arena.retrace"));
-  const QString error = test::teachArenaRoute(route_);
+  const QString error = test::copyArenaRoute(route_);
   QVERIFY2(error.isEmpty(), qPrintable(error));
   previousHandler = qInstallMessageHandler(collect);
 }

@@ -1,0 +1,63 @@
+#pragma once
+
+// The homing-arena route that `retrace teach --world builtin:homing-arena` taught once for the
+// whole suite (the CTest fixture arena_route; register a test with USES_ARENA_ROUTE). Teaching it
+// costs about 14 s under the sanitizers; the tests that only replay it share one copy.
+
+#include <QDir>
+#include <QDirIterator>
+#include <QFile>
+#include <QFileInfo>
+#include <QTest>
+#include <optional>
+
+#include "core/route/Route.h"
+#include "core/route/RouteStorage.h"
+
+namespace retrace::test {
+
+/// Copies the suite's arena route folder to `destination` (which must not exist), so that a test
+/// may edit, save or cache features in it without touching the shared copy. Empty on success,
+/// else the reason.
+inline QString copyArenaRoute(const QString& destination) {
+  const QString source = qEnvironmentVariable("RETRACE_ARENA_ROUTE");
+  if (source.isEmpty() || !QFileInfo(source).isDir()) {
+    return QStringLiteral(
+        "RETRACE_ARENA_ROUTE does not name the taught arena route: run the test through ctest "
+        "(fixture arena_route), or set it to a folder made by `retrace teach --world "
+        "builtin:homing-arena --out arena.retrace`");
+  }
+  if (QFileInfo::exists(destination)) return destination + QStringLiteral(" exists");
+  QDirIterator it(source, QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden,
+                  QDirIterator::Subdirectories);
+  if (!QDir().mkpath(destination)) return QStringLiteral("cannot create ") + destination;
+  const QDir from(source);
+  while (it.hasNext()) {
+    const QString path = it.next();
+    const QString target = QDir(destination).filePath(from.relativeFilePath(path));
+    if (it.fileInfo().isDir()) {
+      if (!QDir().mkpath(target)) return QStringLiteral("cannot create ") + target;
+    } else if (!QFile::copy(path, target)) {
+      return QStringLiteral("cannot copy %1 to %2").arg(path, target);
+    }
+  }
+  return {};
+}
+
+/// The arena route, loaded from a private copy at `folder` (made by copyArenaRoute); fails the
+/// test and returns nothing when that does not work.
+inline std::optional<route::Route> loadArenaRoute(const QString& folder) {
+  const QString copied = copyArenaRoute(folder);
+  if (!copied.isEmpty()) {
+    QTest::qFail(qPrintable(copied), __FILE__, __LINE__);
+    return std::nullopt;
+  }
+  const route::LoadResult loaded = route::RouteStorage::load(folder);
+  if (!loaded.ok()) {
+    QTest::qFail(qPrintable(loaded.error->toString()), __FILE__, __LINE__);
+    return std::nullopt;
+  }
+  return loaded.route;
+}
+
+}  // namespace retrace::test
