@@ -19,6 +19,8 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Conc
                                           LinguistTools)
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs features2d calib3d video videoio)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# zlib reads the gzip feature cache files before OpenCV parses them (Qt and OpenCV depend on it).
+find_package(ZLIB REQUIRED)
 find_package(SDL2 REQUIRED)
 qt_standard_project_setup()
 

@@ -15,6 +15,7 @@
 #include "core/Logging.h"
 #include "core/NaturalSort.h"
 #include "core/calibration/ChessboardDetection.h"
+#include "core/vision/ImageDecoder.h"
 
 namespace retrace::calibration {
 
@@ -80,9 +81,10 @@ bool ChessboardCalibrator::addView(const cv::Mat& image, const QString& name, QS
 }
 
 bool ChessboardCalibrator::addImageFile(const QString& path, QString* error) {
-  const cv::Mat image = cv::imread(QFile::encodeName(path).toStdString(), cv::IMREAD_GRAYSCALE);
+  QString problem;
+  const cv::Mat image = vision::readImageFile(path, cv::IMREAD_GRAYSCALE, &problem);
   if (image.empty()) {
-    return fail(error, Tr::tr("%1: cannot be read as an image").arg(path));
+    return fail(error, Tr::tr("%1: cannot be read as an image: %2").arg(path, problem));
   }
   return addView(image, QFileInfo(path).fileName(), error);
 }

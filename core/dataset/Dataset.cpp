@@ -10,7 +10,9 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/AtomicFile.h"
+#include "core/InputFile.h"
 #include "core/dataset/DatasetJson.h"
+#include "core/vision/ImageDecoder.h"
 
 namespace retrace::dataset {
 
@@ -24,13 +26,14 @@ struct Tr {
 /// string or the problem.
 bool readCsv(const QString& path, const QString& header, bool required,
              const std::function<QString(const QStringList&)>& row, QString* error) {
-  QFile file(path);
-  if (!file.exists() && !required) return true;
-  if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
-    if (error) *error = Tr::tr("%1: %2").arg(path, file.errorString());
+  if (!QFile::exists(path) && !required) return true;
+  QString problem;
+  const auto bytes = readInputFile(path, input_limits::kTableBytes, &problem);
+  if (!bytes) {
+    if (error) *error = Tr::tr("%1: %2").arg(path, problem);
     return false;
   }
-  QTextStream in(&file);
+  QTextStream in(*bytes);
   if (in.readLine() != header) {
     if (error) *error = Tr::tr("%1:1: the header must be '%2'").arg(path, header);
     return false;
@@ -78,9 +81,10 @@ cv::Mat Dataset::loadImage(size_t index, QString* error) const {
   }
   const QString file =
       QDir(path).filePath(QStringLiteral("%1/%2").arg(files::kImages, frames[index].file));
-  cv::Mat image = cv::imread(QFile::encodeName(file).toStdString(), cv::IMREAD_UNCHANGED);
+  QString problem;
+  cv::Mat image = vision::readImageFile(file, cv::IMREAD_UNCHANGED, &problem);
   if (image.empty()) {
-    if (error) *error = Tr::tr("%1: missing or not a readable image").arg(file);
+    if (error) *error = Tr::tr("%1: %2").arg(file, problem);
   }
   return image;
 }

@@ -5,6 +5,7 @@
 #include <QJsonDocument>
 
 #include "core/AtomicFile.h"
+#include "core/InputFile.h"
 
 namespace retrace::dataset {
 
@@ -44,10 +45,11 @@ bool readDatasetInfo(const QString& path, DatasetInfo* info, QString* error) {
     if (error) *error = Tr::tr("%1: %2").arg(path, message);
     return false;
   };
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly)) return fail(file.errorString());
+  QString problem;
+  const auto bytes = readInputFile(path, input_limits::kSmallJsonBytes, &problem);
+  if (!bytes) return fail(problem);
   QJsonParseError parseError;
-  const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parseError);
+  const QJsonDocument doc = QJsonDocument::fromJson(*bytes, &parseError);
   if (!doc.isObject()) {
     return fail(
         Tr::tr("not JSON: %1 at byte %2").arg(parseError.errorString()).arg(parseError.offset));

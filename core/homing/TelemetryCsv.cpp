@@ -5,6 +5,8 @@
 #include <QLocale>
 #include <QTextStream>
 
+#include "core/InputFile.h"
+
 namespace retrace::homing {
 
 namespace {
@@ -97,12 +99,13 @@ bool TelemetryCsvWriter::close(QString* error) {
 }
 
 std::optional<std::vector<TelemetryRow>> readTelemetryCsv(const QString& path, QString* error) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
-    if (error) *error = QStringLiteral("%1: %2").arg(path, file.errorString());
+  QString problem;
+  const auto bytes = readInputFile(path, input_limits::kTableBytes, &problem);
+  if (!bytes) {
+    if (error) *error = QStringLiteral("%1: %2").arg(path, problem);
     return std::nullopt;
   }
-  QTextStream in(&file);
+  QTextStream in(*bytes);
   const QString header = in.readLine();
   if (header != telemetryCsvHeader()) {
     if (error) *error = Tr::tr("%1: line 1: not a Retrace telemetry header").arg(path);

@@ -7,6 +7,8 @@
 #include <opencv2/core.hpp>
 #include <optional>
 
+#include "core/FileStorageText.h"
+#include "core/InputFile.h"
 #include "core/Logging.h"
 #include "core/route/FileSystem.h"
 #include "core/route/Route.h"
@@ -28,14 +30,28 @@ struct CacheFile {
 
 std::string nativePath(const QString& path) { return QFile::encodeName(path).toStdString(); }
 
-/// Reads a cache file; nothing when it is missing, unreadable or not of this format.
-std::optional<CacheFile> readCacheFile(const QString& path, bool withFeatures) {
-  if (!QFileInfo::exists(path)) return std::nullopt;
+/// Reads the cache file `path` of the route folder `folder`; nothing when it is missing, and
+/// nothing with `*problem` when it is unreadable, not of this format, damaged, or a link out of
+/// the route folder. Files are read through readInputFile and openFileStorage, so a crafted file
+/// (deeply nested, a FIFO, a gzip bomb) is refused before OpenCV parses it.
+std::optional<CacheFile> readCacheFile(const QString& path, const QString& folder,
+                                       bool withFeatures, QString* problem) {
+  if (!QFileInfo::exists(path) && !QFileInfo(path).isSymLink()) return std::nullopt;
+  if (auto outside = pathOutsideFolder(path, folder)) {
+    *problem = QStringLiteral("it leads outside the route folder, to %1").arg(*outside);
+    return std::nullopt;
+  }
+  const auto bytes = readInputFile(path, input_limits::kFeatureCacheBytes, problem);
+  if (!bytes) return std::nullopt;
   try {
-    cv::FileStorage in(nativePath(path), cv::FileStorage::READ);
-    if (!in.isOpened()) return std::nullopt;
-    if (std::string(in["format"]) != kCacheFormat || int(in["version"]) != kCacheVersion)
+    cv::FileStorage in;
+    if (!openFileStorage(in, *bytes, input_limits::kFeatureCacheTextBytes, problem)) {
       return std::nullopt;
+    }
+    if (std::string(in["format"]) != kCacheFormat || int(in["version"]) != kCacheVersion) {
+      *problem = QStringLiteral("not a feature cache file of version %1").arg(kCacheVersion);
+      return std::nullopt;
+    }
     CacheFile file;
     file.featureType = QString::fromStdString(std::string(in["feature_type"]));
     file.parameters = QString::fromStdString(std::string(in["parameters"]));
@@ -45,12 +61,14 @@ std::optional<CacheFile> readCacheFile(const QString& path, bool withFeatures) {
       cv::read(in["keypoints"], file.features.keypoints);
       if (count > 0) in["descriptors"] >> file.features.descriptors;
       if (count < 0 || int(file.features.keypoints.size()) != count ||
-          (count > 0 && file.features.descriptors.rows != count))
+          (count > 0 && file.features.descriptors.rows != count)) {
+        *problem = QStringLiteral("the keypoints and descriptors do not match keypoint_count");
         return std::nullopt;
+      }
     }
     return file;
   } catch (const cv::Exception& e) {
-    qCDebug(lcRoute) << "unreadable feature cache file" << path << e.what();
+    *problem = QString::fromStdString(e.msg).simplified().left(200);
     return std::nullopt;
   }
 }
@@ -79,8 +97,9 @@ QString FeatureCache::filePath(const QByteArray& pixelSha1) const {
 FeatureCache::State FeatureCache::state(const cv::Mat& image) const {
   const QByteArray hash = imageContentHash(image);
   const QString path = filePath(hash);
-  if (!QFileInfo::exists(path)) return State::Missing;
-  const auto file = readCacheFile(path, false);
+  if (!QFileInfo::exists(path) && !QFileInfo(path).isSymLink()) return State::Missing;
+  QString problem;
+  const auto file = readCacheFile(path, folder_, false, &problem);
   if (!file || file->featureType != vision::featureTypeName(type_) ||
       file->parameters != parameters_ || file->imageSha1Hex != hash.toHex())
     return State::Stale;
@@ -90,7 +109,8 @@ FeatureCache::State FeatureCache::state(const cv::Mat& image) const {
 vision::FeatureSet FeatureCache::features(const cv::Mat& image) {
   const QByteArray hash = imageContentHash(image);
   const QString path = filePath(hash);
-  if (auto file = readCacheFile(path, true)) {
+  QString problem;
+  if (auto file = readCacheFile(path, folder_, true, &problem)) {
     if (file->featureType == vision::featureTypeName(type_) && file->parameters == parameters_ &&
         file->imageSha1Hex == hash.toHex()) {
       ++loaded_;
@@ -99,6 +119,12 @@ vision::FeatureSet FeatureCache::features(const cv::Mat& image) {
     }
   }
 
+  if (!problem.isEmpty()) {
+    qCWarning(lcRoute).noquote() << QStringLiteral(
+                                        "%1: the feature cache file cannot be used (%2); its "
+                                        "features are computed again and the file rewritten")
+                                        .arg(QDir::toNativeSeparators(path), problem);
+  }
   vision::FeatureSet set = compute_(image);
   ++computed_;
   set.type = type_;
@@ -111,6 +137,14 @@ vision::FeatureSet FeatureCache::features(const cv::Mat& image) {
       qCWarning(lcRoute) << "cannot create the feature cache" << d << reason;
       return set;
     }
+  }
+  if (auto outside = pathOutsideFolder(dir, folder_)) {
+    qCWarning(lcRoute).noquote()
+        << QStringLiteral(
+               "%1: the feature cache is not written: it leads outside the route "
+               "folder, to %2")
+               .arg(QDir::toNativeSeparators(dir), *outside);
+    return set;
   }
   const QString temporary =
       dir +
@@ -154,8 +188,11 @@ FeatureCache::Summary FeatureCache::inspect(const QString& routeFolder, const Ro
   const QString folder = QDir::cleanPath(routeFolder);
   for (const Waypoint& w : route.waypoints) {
     const QByteArray hash = w.imageOrigin ? w.imageOrigin->pixelSha1 : imageContentHash(w.image);
-    const auto file =
-        readCacheFile(folder + QLatin1Char('/') + relativeFileName(route.features, hash), false);
+    const QString path = folder + QLatin1Char('/') + relativeFileName(route.features, hash);
+    QString problem;
+    const auto file = readCacheFile(path, folder, false, &problem);
+    if (!problem.isEmpty())
+      summary.damaged << QDir::toNativeSeparators(path) + QStringLiteral(": ") + problem;
     if (file && file->imageSha1Hex == hash.toHex() &&
         file->featureType == vision::featureTypeName(route.features)) {
       ++summary.cached;

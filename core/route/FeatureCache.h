@@ -38,7 +38,7 @@ class FeatureCache {
 
   enum class State {
     Fresh,    ///< a file for this image, type and parameters
-    Stale,    ///< a file for this image, but of other parameters, or unreadable
+    Stale,    ///< a file for this image, but of other parameters, unreadable or damaged
     Missing,  ///< no file for this image
   };
   State state(const cv::Mat& image) const;
@@ -59,6 +59,7 @@ class FeatureCache {
     int cached = 0;          ///< images with a readable file of the route's feature type
     int missing = 0;         ///< images without one (or with an unreadable one)
     QStringList parameters;  ///< the distinct extractor parameters of the cached files
+    QStringList damaged;     ///< "FILE: problem" for each file that cannot be used (rebuilt)
   };
   static Summary inspect(const QString& routeFolder, const Route& route);
 

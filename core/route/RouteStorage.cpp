@@ -12,10 +12,12 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/InputFile.h"
 #include "core/Logging.h"
 #include "core/route/FeatureCache.h"
 #include "core/route/FileSystem.h"
 #include "core/route/RouteJson.h"
+#include "core/vision/ImageDecoder.h"
 
 namespace retrace::route {
 
@@ -38,28 +40,9 @@ QByteArray sha1(const QByteArray& bytes) {
   return QCryptographicHash::hash(bytes, QCryptographicHash::Sha1);
 }
 
-/// Reads a whole file; nothing (and `reason`) when that fails.
-std::optional<QByteArray> readFile(const QString& path, QString* reason) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly)) {
-    *reason = file.errorString();
-    return std::nullopt;
-  }
-  QByteArray bytes = file.readAll();
-  if (file.error() != QFileDevice::NoError) {
-    *reason = file.errorString();
-    return std::nullopt;
-  }
-  return bytes;
-}
-
-cv::Mat decodeImage(const QByteArray& bytes) {
-  try {
-    const cv::Mat buffer(1, int(bytes.size()), CV_8UC1, const_cast<char*>(bytes.constData()));
-    return cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    return cv::Mat();
-  }
+/// Reads route.json: a regular file of at most input_limits::kRouteJsonBytes.
+std::optional<QByteArray> readRouteJson(const QString& path, QString* reason) {
+  return readInputFile(path, input_limits::kRouteJsonBytes, reason);
 }
 
 /// Nothing when the folder `path` holds a route (its route.json parses as one), else why not.
@@ -69,7 +52,7 @@ std::optional<QString> whyNotARoute(const QString& path) {
     return QCoreApplication::translate("RouteStorage", "it holds other things and no route.json");
   }
   QString reason;
-  const auto bytes = readFile(json, &reason);
+  const auto bytes = readRouteJson(json, &reason);
   if (!bytes) {
     return QCoreApplication::translate("RouteStorage", "its route.json cannot be read: %1")
         .arg(reason);
@@ -264,12 +247,8 @@ LoadResult RouteStorage::load(const QString& folderArgument, const LoadOptions& 
                    QCoreApplication::translate("RouteStorage", "the file does not exist")});
   }
   QString reason;
-  const auto bytes = readFile(jsonPath, &reason);
-  if (!bytes) {
-    return failWith(
-        RouteError{jsonDisplay, QString(),
-                   QCoreApplication::translate("RouteStorage", "cannot be read: %1").arg(reason)});
-  }
+  const auto bytes = readRouteJson(jsonPath, &reason);
+  if (!bytes) return failWith(RouteError{jsonDisplay, QString(), reason});
   Route route;
   QStringList imagePaths;
   if (auto error = parseRouteJson(*bytes, jsonDisplay, &route, &imagePaths)) {
@@ -281,31 +260,28 @@ LoadResult RouteStorage::load(const QString& folderArgument, const LoadOptions& 
     const QString relative = imagePaths[qsizetype(i)];
     const QString path = QDir::cleanPath(folder + QLatin1Char('/') + relative);
     const QString imageDisplay = display + QLatin1Char('/') + relative;
-    if (!QFileInfo(path).isFile()) {
+    if (!QFileInfo::exists(path) && !QFileInfo(path).isSymLink()) {
       return failWith(RouteError{
           jsonDisplay, field,
           QCoreApplication::translate("RouteStorage", "the image file \"%1\" does not exist")
               .arg(relative)});
     }
-    const auto imageBytes = readFile(path, &reason);
-    if (!imageBytes) {
+    if (const auto outside = pathOutsideFolder(path, folder)) {
       return failWith(RouteError{
-          imageDisplay, field,
-          QCoreApplication::translate("RouteStorage", "cannot be read: %1").arg(reason)});
+          jsonDisplay, field,
+          QCoreApplication::translate("RouteStorage",
+                                      "the image file \"%1\" leads outside the route folder (to "
+                                      "%2); a route's images must be inside its folder")
+              .arg(relative, QDir::toNativeSeparators(*outside))});
     }
+    QByteArray imageBytes;
     Waypoint& w = route.waypoints[i];
-    w.image = decodeImage(*imageBytes);
-    if (w.image.empty()) {
-      return failWith(
-          RouteError{imageDisplay, field,
-                     QCoreApplication::translate(
-                         "RouteStorage", "not a readable image (%1 bytes; expected a PNG file)")
-                         .arg(imageBytes->size())});
-    }
+    w.image = vision::readImageFile(path, cv::IMREAD_UNCHANGED, &reason, &imageBytes);
+    if (w.image.empty()) return failWith(RouteError{imageDisplay, field, reason});
     if (auto error = checkWaypointImage(w.image, route.camera, imageDisplay, field)) {
       return failWith(*error);
     }
-    w.imageOrigin = ImageFileOrigin{path, sha1(*imageBytes), imageContentHash(w.image)};
+    w.imageOrigin = ImageFileOrigin{path, sha1(imageBytes), imageContentHash(w.image)};
   }
   qCDebug(lcRoute) << "loaded" << display << route.waypoints.size() << "waypoints";
   result.route = std::move(route);
@@ -418,7 +394,7 @@ SaveResult RouteStorage::save(const Route& route, const QString& folderArgument,
     hashes.insert(origin.pixelSha1);
     if (const auto known = knownFiles.constFind(origin.pixelSha1); known != knownFiles.cend()) {
       QString readReason;
-      const auto bytes = readFile(known->path, &readReason);
+      const auto bytes = readInputFile(known->path, input_limits::kImageBytes, &readReason);
       if (bytes && sha1(*bytes) == known->fileSha1) {
         // Link only files of the previous copy, which goes away; copy anything else (another
         // route, a journal) so that no two routes share a file.

@@ -6,6 +6,8 @@
 #include <opencv2/core/persistence.hpp>
 
 #include "core/AtomicFile.h"
+#include "core/FileStorageText.h"
+#include "core/InputFile.h"
 
 namespace retrace::vision {
 
@@ -44,19 +46,11 @@ std::optional<CameraCalibration> readCameraFile(const QString& path, QString* er
     fail(error, Tr::tr("%1: no such file").arg(path));
     return std::nullopt;
   }
-  if (!info.isFile() || !info.isReadable()) {
-    fail(error, Tr::tr("%1: cannot be read").arg(path));
-    return std::nullopt;
-  }
+  QString problem;
+  const auto bytes = readInputFile(path, input_limits::kCalibrationBytes, &problem);
   cv::FileStorage fs;
-  try {
-    if (!fs.open(QFile::encodeName(path).toStdString(), cv::FileStorage::READ)) {
-      fail(error, Tr::tr("%1: not an OpenCV calibration file (YAML, XML or JSON)").arg(path));
-      return std::nullopt;
-    }
-  } catch (const cv::Exception& ex) {
-    fail(error, Tr::tr("%1: not an OpenCV calibration file: %2")
-                    .arg(path, QString::fromStdString(ex.msg).simplified()));
+  if (!bytes || !openFileStorage(fs, *bytes, input_limits::kCalibrationBytes, &problem)) {
+    fail(error, Tr::tr("%1: %2").arg(path, problem));
     return std::nullopt;
   }
 

@@ -1,12 +1,12 @@
 #include "core/vision/ImageFile.h"
 
 #include <QCoreApplication>
-#include <QFile>
 #include <QFileInfo>
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
 
 #include "core/AtomicFile.h"
+#include "core/vision/ImageDecoder.h"
 
 namespace retrace::vision {
 
@@ -18,25 +18,13 @@ struct ImageFile {
 }  // namespace
 
 cv::Mat readImage(const QString& path, QString* error) {
-  auto fail = [&](const QString& message) {
-    if (error) *error = message;
+  if (!QFileInfo::exists(path)) {
+    if (error) *error = ImageFile::tr("%1: no such file").arg(path);
     return cv::Mat();
-  };
-  const QFileInfo info(path);
-  if (!info.exists()) return fail(ImageFile::tr("%1: no such file").arg(path));
-  QFile file(path);
-  if (!info.isFile() || !file.open(QIODevice::ReadOnly)) {
-    return fail(ImageFile::tr("%1: cannot be read").arg(path));
   }
-  const QByteArray bytes = file.readAll();
-  cv::Mat image;
-  try {
-    const cv::Mat buffer(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.constData()));
-    if (!bytes.isEmpty()) image = cv::imdecode(buffer, cv::IMREAD_COLOR);
-  } catch (const cv::Exception&) {
-    image.release();
-  }
-  if (image.empty()) return fail(ImageFile::tr("%1: not a readable image").arg(path));
+  QString problem;
+  cv::Mat image = readImageFile(path, cv::IMREAD_COLOR, &problem);
+  if (image.empty() && error) *error = ImageFile::tr("%1: %2").arg(path, problem);
   return image;
 }
 

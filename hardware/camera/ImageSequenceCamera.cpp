@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/InputFile.h"
 #include "core/NaturalSort.h"
+#include "core/vision/ImageDecoder.h"
 
 namespace retrace::hw {
 
@@ -50,12 +52,13 @@ bool ImageSequenceCamera::open(QString* error) {
 }
 
 bool ImageSequenceCamera::readTimes(const QString& path, QString* error) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
-    if (error) *error = Tr::tr("%1: %2").arg(path, file.errorString());
+  QString problem;
+  const auto bytes = readInputFile(path, input_limits::kTableBytes, &problem);
+  if (!bytes) {
+    if (error) *error = Tr::tr("%1: %2").arg(path, problem);
     return false;
   }
-  QTextStream in(&file);
+  QTextStream in(*bytes);
   int lineNumber = 0;
   while (!in.atEnd()) {
     const QString line = in.readLine().section(QLatin1Char('#'), 0, 0).trimmed();
@@ -115,8 +118,14 @@ std::optional<Frame> ImageSequenceCamera::grab() {
     const size_t index = next_++;
     const QString path = QDir(folder_).filePath(files_[int(index)]);
     Frame frame;
-    frame.image = cv::imread(QFile::encodeName(path).toStdString(), cv::IMREAD_UNCHANGED);
-    if (frame.image.empty() || frame.image.depth() != CV_8U ||
+    QString problem;
+    frame.image = vision::readImageFile(path, cv::IMREAD_UNCHANGED, &problem);
+    if (frame.image.empty()) {
+      ++stats_.dropped;
+      report(Tr::tr("%1: %2; skipped").arg(path, problem));
+      continue;
+    }
+    if (frame.image.depth() != CV_8U ||
         (frame.image.channels() != 1 && frame.image.channels() != 3)) {
       ++stats_.dropped;
       report(Tr::tr("%1: not a readable 8-bit grey or colour image; skipped").arg(path));

@@ -1,12 +1,13 @@
 #include "hardware/sim/TextureGenerator.h"
 
 #include <QCoreApplication>
-#include <QFile>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "core/vision/ImageDecoder.h"
 
 namespace retrace::sim {
 
@@ -371,12 +372,12 @@ cv::Mat ceilingTiles(cv::RNG& rng, int side) {
 }
 
 cv::Mat imageTexture(const TextureSpec& spec, QString* error) {
-  const QByteArray path = QFile::encodeName(spec.imagePath);
-  cv::Mat img = cv::imread(path.toStdString(), cv::IMREAD_COLOR);
+  QString problem;
+  const cv::Mat img = vision::readImageFile(spec.imagePath, cv::IMREAD_COLOR, &problem);
   if (img.empty()) {
     if (error) {
-      *error = QCoreApplication::translate("TextureGenerator", "%1: cannot read the image")
-                   .arg(spec.imagePath);
+      *error = QCoreApplication::translate("TextureGenerator", "%1: cannot read the image: %2")
+                   .arg(spec.imagePath, problem);
     }
     return cv::Mat(64, 64, CV_8UC3, cv::Scalar(128, 128, 128));
   }

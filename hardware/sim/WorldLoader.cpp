@@ -12,6 +12,8 @@
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/InputFile.h"
+#include "core/vision/ImageDecoder.h"
 #include "hardware/Logging.h"
 #include "hardware/sim/WorldJsonField.h"
 
@@ -25,7 +27,6 @@ using detail::JsonObjectReader;
 namespace {
 
 constexpr int kFormatVersion = 1;
-constexpr qint64 kMaxFileBytes = 16 * 1024 * 1024;
 constexpr double kMinWallLength_m = 0.01;
 constexpr double kSamePoint_m = 1e-3;
 constexpr double kMaxSize_m = 1000.0;
@@ -164,21 +165,22 @@ class WorldReader {
     if (relative.isEmpty())
       field.fail(QCoreApplication::translate("WorldLoader", "must not be empty"));
     const QString path = QDir::cleanPath(QDir(baseDir_).absoluteFilePath(relative));
-    const QFileInfo info(path);
-    if (!info.exists())
+    if (!QFileInfo::exists(path))
       field.fail(
           QCoreApplication::translate("WorldLoader", "image file %1 does not exist").arg(path));
-    if (!info.isFile() || !info.isReadable()) {
-      field.fail(QCoreApplication::translate("WorldLoader", "image file %1 is not a readable file")
-                     .arg(path));
-    }
-    // Decoding at 1/8 size is cheap and proves the file is an image OpenCV can read.
-    const cv::Mat probe =
-        cv::imread(QFile::encodeName(path).toStdString(), cv::IMREAD_REDUCED_GRAYSCALE_8);
+    // Decoding checks the header's size first, and at 1/8 size it is cheap; it proves the file is
+    // an image OpenCV can read. An image under 8 pixels is decoded whole (1/8 of it is nothing).
+    QString problem;
+    const auto bytes = readInputFile(path, input_limits::kImageBytes, &problem);
+    if (!bytes) field.fail(QStringLiteral("%1: %2").arg(path, problem));
+    const auto header = vision::readImageHeader(*bytes);
+    const bool tiny = header && (header->width < 8 || header->height < 8);
+    const cv::Mat probe = vision::decodeImage(
+        *bytes, tiny ? cv::IMREAD_GRAYSCALE : cv::IMREAD_REDUCED_GRAYSCALE_8, &problem);
     if (probe.empty()) {
       field.fail(
-          QCoreApplication::translate("WorldLoader", "%1 is not an image file that can be read")
-              .arg(path));
+          QCoreApplication::translate("WorldLoader", "%1 is not an image file that can be read: %2")
+              .arg(path, problem));
     }
     return path;
   }
@@ -538,20 +540,10 @@ std::optional<World> loadWorld(const QString& fileOrBuiltin, WorldError* error) 
   }
   const QFileInfo info(fileOrBuiltin);
   if (!info.exists()) return refuse(QCoreApplication::translate("WorldLoader", "no such file"));
-  if (!info.isFile()) return refuse(QCoreApplication::translate("WorldLoader", "not a file"));
-  if (info.size() > kMaxFileBytes) {
-    return refuse(QCoreApplication::translate(
-                      "WorldLoader", "the file is too large for a world (%1 bytes; at most %2)")
-                      .arg(info.size())
-                      .arg(kMaxFileBytes));
-  }
-  QFile file(fileOrBuiltin);
-  if (!file.open(QIODevice::ReadOnly)) {
-    return refuse(
-        QCoreApplication::translate("WorldLoader", "cannot read: %1").arg(file.errorString()));
-  }
-  return loadParsed(file.readAll(), fileOrBuiltin, info.absoluteFilePath(), info.absolutePath(),
-                    error);
+  QString problem;
+  const auto bytes = readInputFile(fileOrBuiltin, input_limits::kWorldJsonBytes, &problem);
+  if (!bytes) return refuse(problem);
+  return loadParsed(*bytes, fileOrBuiltin, info.absoluteFilePath(), info.absolutePath(), error);
 }
 
 }  // namespace retrace::sim

@@ -12,6 +12,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "core/InputFile.h"
 #include "core/homing/ReplayReport.h"
 #include "core/homing/TelemetryCsv.h"
 #include "ui/widgets/ReplaySummary.h"
@@ -44,12 +45,11 @@ std::unique_ptr<PastReplayDialog> PastReplayDialog::open(const QString& folder, 
   };
   const QDir dir(folder);
   const QString reportPath = dir.filePath(QStringLiteral("report.json"));
-  QFile file(reportPath);
-  if (!file.open(QIODevice::ReadOnly)) {
-    return fail(tr("%1: cannot read it: %2").arg(reportPath, file.errorString()));
-  }
+  QString problem;
+  const auto bytes = readInputFile(reportPath, input_limits::kSmallJsonBytes, &problem);
+  if (!bytes) return fail(tr("%1: cannot read it: %2").arg(reportPath, problem));
   QJsonParseError parseError;
-  const QJsonDocument json = QJsonDocument::fromJson(file.readAll(), &parseError);
+  const QJsonDocument json = QJsonDocument::fromJson(*bytes, &parseError);
   if (!json.isObject()) {
     return fail(tr("%1: not a JSON object (%2)").arg(reportPath, parseError.errorString()));
   }
