@@ -121,7 +121,8 @@ std::optional<QString> pathOutsideFolder(const QString& path, const QString& fol
     rest = QLatin1Char('/') + info.fileName() + rest;
     existing = info.path();
   }
-  const QString resolved = QFileInfo(existing).canonicalFilePath() + rest;
+  const QString canonical = QFileInfo(existing).canonicalFilePath();
+  const QString resolved = canonical.isEmpty() ? QString() : QDir::cleanPath(canonical + rest);
   if (!root.isEmpty() && (resolved == root || resolved.startsWith(root + QLatin1Char('/')))) {
     return std::nullopt;
   }
