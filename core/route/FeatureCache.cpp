@@ -132,12 +132,6 @@ vision::FeatureSet FeatureCache::features(const cv::Mat& image) {
   // Write beside the final name, then rename: a reader never sees half a file.
   const QString dir = QFileInfo(path).path();  // features/<type>
   QString reason;
-  for (const QString& d : {QFileInfo(dir).path(), dir}) {
-    if (!QFileInfo::exists(d) && !fs_->makeDirectory(d, &reason)) {
-      qCWarning(lcRoute) << "cannot create the feature cache" << d << reason;
-      return set;
-    }
-  }
   if (auto outside = pathOutsideFolder(dir, folder_)) {
     qCWarning(lcRoute).noquote()
         << QStringLiteral(
@@ -145,6 +139,12 @@ vision::FeatureSet FeatureCache::features(const cv::Mat& image) {
                "folder, to %2")
                .arg(QDir::toNativeSeparators(dir), *outside);
     return set;
+  }
+  for (const QString& d : {QFileInfo(dir).path(), dir}) {
+    if (!QFileInfo::exists(d) && !fs_->makeDirectory(d, &reason)) {
+      qCWarning(lcRoute) << "cannot create the feature cache" << d << reason;
+      return set;
+    }
   }
   const QString temporary =
       dir +
