@@ -169,13 +169,12 @@ bool openFileStorage(cv::FileStorage& fs, const QByteArray& bytes, qint64 maxTex
   if (auto why = nestingProblem(*text)) return fail(*why);
   try {
     if (!fs.open(text->toStdString(), cv::FileStorage::READ | cv::FileStorage::MEMORY)) {
-      return fail(FileStorageText::tr("not a YAML, XML or JSON file that OpenCV can read"));
+      return fail(FileStorageText::tr("OpenCV cannot parse it as YAML, XML or JSON"));
     }
   } catch (const cv::Exception& ex) {
-    QString what = QString::fromStdString(ex.msg).simplified();
-    if (what.size() > 200) what = what.left(200) + QStringLiteral("…");
-    return fail(
-        FileStorageText::tr("not a YAML, XML or JSON file that OpenCV can read: %1").arg(what));
+    QString what = QString::fromStdString(ex.err).simplified();
+    if (what.size() > 80) what = what.left(80) + QStringLiteral("…");
+    return fail(FileStorageText::tr("OpenCV cannot parse it as YAML, XML or JSON (%1)").arg(what));
   }
   return true;
 }

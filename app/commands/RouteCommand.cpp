@@ -115,6 +115,11 @@ class RouteCommand : public Command {
                       cache.parameters.join(QStringLiteral(" | ")))
           << '\n';
     }
+    for (const QString& damaged : cache.damaged) {
+      out << tr("warning: feature cache file %1; its features are computed again on first use")
+                 .arg(damaged)
+          << '\n';
+    }
     if (!r.notes.isEmpty()) out << tr("notes:         %1").arg(r.notes.simplified()) << '\n';
     if (r.count(WaypointKind::Final) == 0) {
       out << tr("warning: the route has no final waypoint; a replay will not align the heading "

@@ -48,9 +48,13 @@ std::optional<CameraCalibration> readCameraFile(const QString& path, QString* er
   }
   QString problem;
   const auto bytes = readInputFile(path, input_limits::kCalibrationBytes, &problem);
-  cv::FileStorage fs;
-  if (!bytes || !openFileStorage(fs, *bytes, input_limits::kCalibrationBytes, &problem)) {
+  if (!bytes) {
     fail(error, Tr::tr("%1: %2").arg(path, problem));
+    return std::nullopt;
+  }
+  cv::FileStorage fs;
+  if (!openFileStorage(fs, *bytes, input_limits::kCalibrationBytes, &problem)) {
+    fail(error, Tr::tr("%1: not an OpenCV calibration file: %2").arg(path, problem));
     return std::nullopt;
   }
 

@@ -11,7 +11,14 @@
 #include <QFile>
 #include <QString>
 
+#include "tests/support/TestSupport.h"
+
 namespace retrace::test {
+
+/// A checked-in reproducer, e.g. "feature-cache/nested-50000.yml.gz" (tests/data/reproducers/).
+inline QString reproducerFile(const QString& name) {
+  return sourceDir() + QStringLiteral("/tests/data/reproducers/") + name;
+}
 
 /// `data` as one gzip member, as cv::FileStorage writes *.gz files.
 inline QByteArray gzip(const QByteArray& data) {

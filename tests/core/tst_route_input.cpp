@@ -27,10 +27,6 @@ vision::FeatureSet fakeFeatures(const cv::Mat& image) {
   return set;
 }
 
-QString reproducer(const QString& name) {
-  return test::sourceDir() + QStringLiteral("/tests/data/reproducers/") + name;
-}
-
 }  // namespace
 
 class TestRouteInput : public QObject {
@@ -149,7 +145,7 @@ class TestRouteInput : public QObject {
     const QByteArray good = test::readAll(file);
     QVERIFY(QFile::remove(file));
     if (breakage == "nested") {
-      QVERIFY(QFile::copy(reproducer("feature-cache/nested-50000.yml.gz"), file));
+      QVERIFY(QFile::copy(test::reproducerFile("feature-cache/nested-50000.yml.gz"), file));
     } else if (breakage == "fifo") {
       QVERIFY(test::makeFifo(file));
     } else if (breakage == "zero") {
