@@ -8,6 +8,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "core/homing/CachedReferences.h"
 #include "core/route/FeatureCache.h"
 #include "core/route/RouteStorage.h"
 #include "tests/core/InputReproducers.h"
@@ -176,6 +177,30 @@ class TestRouteInput : public QObject {
     QCOMPARE(set.keypoints.size(), size_t(1));
     QCOMPARE(cache.state(image), FeatureCache::State::Fresh);
     QVERIFY(QFileInfo(file).isFile() && !QFileInfo(file).isSymLink());
+  }
+
+  void replayReferencesRebuildACacheFileNested50000Deep() {
+    // What `retrace replay` does before it starts: the references of every waypoint, through the
+    // cache. A crafted cache file killed it (signal 11); now that image's features are computed.
+    const LoadResult loaded = RouteStorage::load(folder_);
+    QVERIFY2(loaded.ok(), test::why(loaded).constData());
+    int computed = -1;
+    QCOMPARE(homing::cachedReferences(folder_, *loaded.route, {}, &computed).size(), size_t(3));
+    QCOMPARE(computed, 3);
+    const QString file =
+        folder_ + QLatin1Char('/') +
+        FeatureCache::relativeFileName(loaded.route->features,
+                                       imageContentHash(loaded.route->waypoints[2].image));
+    QVERIFY(QFile::remove(file));
+    QVERIFY(QFile::copy(test::reproducerFile("feature-cache/nested-50000.yml.gz"), file));
+    QTest::ignoreMessage(QtWarningMsg,
+                         qPrintable(file + QStringLiteral(": the feature cache file cannot be used "
+                                                          "(nested too deeply: more than 32 "
+                                                          "levels by line 5); its features are "
+                                                          "computed again and the file "
+                                                          "rewritten")));
+    QCOMPARE(homing::cachedReferences(folder_, *loaded.route, {}, &computed).size(), size_t(3));
+    QCOMPARE(computed, 1);
   }
 
   void aCacheFolderLinkedOutIsNotWritten() {
