@@ -1,5 +1,6 @@
 #include "core/route/FeatureCache.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -38,7 +39,9 @@ std::optional<CacheFile> readCacheFile(const QString& path, const QString& folde
                                        bool withFeatures, QString* problem) {
   if (!QFileInfo::exists(path) && !QFileInfo(path).isSymLink()) return std::nullopt;
   if (auto outside = pathOutsideFolder(path, folder)) {
-    *problem = QStringLiteral("it leads outside the route folder, to %1").arg(*outside);
+    *problem =
+        QCoreApplication::translate("FeatureCache", "it leads outside the route folder, to %1")
+            .arg(*outside);
     return std::nullopt;
   }
   const auto bytes = readInputFile(path, input_limits::kFeatureCacheBytes, problem);
@@ -49,7 +52,9 @@ std::optional<CacheFile> readCacheFile(const QString& path, const QString& folde
       return std::nullopt;
     }
     if (std::string(in["format"]) != kCacheFormat || int(in["version"]) != kCacheVersion) {
-      *problem = QStringLiteral("not a feature cache file of version %1").arg(kCacheVersion);
+      *problem =
+          QCoreApplication::translate("FeatureCache", "not a feature cache file of version %1")
+              .arg(kCacheVersion);
       return std::nullopt;
     }
     CacheFile file;
@@ -62,7 +67,8 @@ std::optional<CacheFile> readCacheFile(const QString& path, const QString& folde
       if (count > 0) in["descriptors"] >> file.features.descriptors;
       if (count < 0 || int(file.features.keypoints.size()) != count ||
           (count > 0 && file.features.descriptors.rows != count)) {
-        *problem = QStringLiteral("the keypoints and descriptors do not match keypoint_count");
+        *problem = QCoreApplication::translate(
+            "FeatureCache", "the keypoints and descriptors do not match keypoint_count");
         return std::nullopt;
       }
     }
