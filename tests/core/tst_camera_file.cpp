@@ -102,6 +102,12 @@ class TestCameraFile : public QObject {
     QTest::newRow("not YAML") << QByteArray("\x89PNG\r\n garbage {[")
                               << "not an OpenCV calibration file";
     QTest::newRow("truncated") << kGood.left(120) << "good";
+    QTest::newRow("over 1 MiB") << kGood + QByteArray(1 << 20, '#')
+                                << "is too large (" + QString::number(kGood.size() + (1 << 20)) +
+                                       " bytes; at most 1048576)";
+    QTest::newRow("nested 100000 deep")
+        << kGood + "extra: " + QByteArray(100000, '[')
+        << "not an OpenCV calibration file: nested too deeply: more than 32 levels";
   }
 
   void refusesBrokenFiles() {
