@@ -19,3 +19,13 @@ if(RETRACE_SANITIZE)
   add_link_options(-fsanitize=${RETRACE_SANITIZE})
   message(STATUS "Retrace: sanitizers ${RETRACE_SANITIZE}")
 endif()
+
+# RETRACE_LIBFUZZER=ON (clang only): the retrace_fuzz_* targets link libFuzzer instead of the
+# in-tree driver, and everything is compiled with its coverage instrumentation.
+option(RETRACE_LIBFUZZER "Build the fuzz targets with libFuzzer (clang)" OFF)
+if(RETRACE_LIBFUZZER)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RETRACE_LIBFUZZER needs clang (configure with CXX=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()

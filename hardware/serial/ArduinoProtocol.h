@@ -39,6 +39,8 @@ class ReplyParser {
  public:
   std::vector<Reply> feed(const QByteArray& bytes);
   void reset() { line_.clear(); }
+  /// Bytes held back waiting for the rest of a frame; bounded by the longest frame.
+  qsizetype bufferedBytes() const { return line_.size(); }
 
  private:
   QByteArray line_;

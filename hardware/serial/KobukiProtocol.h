@@ -74,6 +74,8 @@ class FrameParser {
   void reset();
   int badChecksums() const { return badChecksums_; }
   int skippedBytes() const { return skippedBytes_; }
+  /// Bytes held back waiting for the rest of a frame; bounded by the longest frame.
+  qsizetype bufferedBytes() const { return buffer_.size(); }
 
  private:
   QByteArray buffer_;
