@@ -13,9 +13,12 @@ add_library(retrace_fuzz_driver STATIC FuzzDriver.cpp FuzzMutator.cpp FuzzMutato
 target_include_directories(retrace_fuzz_driver PUBLIC ${PROJECT_SOURCE_DIR})
 
 # retrace_add_fuzz_target(NAME FORMAT folder SOURCES file... LIBS target... RUNS n
-#                         [DEFINITIONS def...])
+#                         [MAX_LEN bytes] [DEFINITIONS def...])
 function(retrace_add_fuzz_target name)
-  cmake_parse_arguments(F "" "FORMAT;RUNS" "SOURCES;LIBS;DEFINITIONS" ${ARGN})
+  cmake_parse_arguments(F "" "FORMAT;RUNS;MAX_LEN" "SOURCES;LIBS;DEFINITIONS" ${ARGN})
+  if(NOT F_MAX_LEN)
+    set(F_MAX_LEN 131072)  # deep enough nesting (50,000 levels) to find stack overflows
+  endif()
   set(target retrace_fuzz_${name})
   add_executable(${target} ${F_SOURCES} FuzzScratch.h)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -42,7 +45,7 @@ function(retrace_add_fuzz_target name)
 
   add_test(NAME ${target}_corpus COMMAND ${target} ${seeds} -runs=0 -timeout=30)
   add_test(NAME ${target}_mutation
-           COMMAND ${target} ${seeds} -runs=${F_RUNS} -seed=1 -max_total_time=20 -timeout=10
+           COMMAND ${target} ${seeds} -runs=${F_RUNS} -seed=1 -max_len=${F_MAX_LEN} -max_total_time=20 -timeout=10
                    -artifact_prefix=${artifacts}/)
   set_tests_properties(${target}_corpus ${target}_mutation PROPERTIES
     LABELS fuzz TIMEOUT 90 ENVIRONMENT "${env}")
@@ -58,5 +61,6 @@ retrace_add_fuzz_target(feature_cache FORMAT feature-cache SOURCES fuzz_feature_
                         LIBS core RUNS 4000)
 foreach(dialect create2 kobuki arduino)
   retrace_add_fuzz_target(serial_${dialect} FORMAT serial-${dialect} SOURCES fuzz_serial.cpp
-                          LIBS hardware DEFINITIONS RETRACE_FUZZ_DIALECT=${dialect} RUNS 20000)
+                          LIBS hardware DEFINITIONS RETRACE_FUZZ_DIALECT=${dialect} RUNS 20000
+                          MAX_LEN 4096)
 endforeach()

@@ -2,7 +2,8 @@
 // given on the command line (files, or folders read recursively), then mutates them
 // deterministically (FuzzMutator) for -runs=N inputs or -max_total_time=S seconds, whichever
 // comes first. It accepts libFuzzer's flags so the same command lines work with both; see
-// docs/fuzzing.md. An input that crashes is written to <artifact_prefix>crash-<hash> first.
+// docs/fuzzing.md. An input that crashes is written to <artifact_prefix>crash-<hash> first, one
+// that runs longer than -timeout=S to <artifact_prefix>timeout-<hash> (exit 70).
 #include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
@@ -45,7 +46,8 @@ std::size_t g_currentSize = 0;
 char g_artifactPrefix[4096] = "./";
 volatile sig_atomic_t g_written = 0;
 
-void writeCurrentInput() {
+/// Writes the input being run to <artifact_prefix><kind>-<hash>.
+void writeCurrentInput(const char* kind) {
   if (g_written || !g_current) return;
   g_written = 1;
   std::uint64_t hash = 1469598103934665603ull;  // FNV-1a, so equal inputs get equal names
@@ -53,7 +55,8 @@ void writeCurrentInput() {
   char path[4200];
   std::size_t n = 0;
   for (const char* p = g_artifactPrefix; *p && n < 4096; ++p) path[n++] = *p;
-  for (const char* p = "crash-"; *p; ++p) path[n++] = *p;
+  for (const char* p = kind; *p; ++p) path[n++] = *p;
+  path[n++] = '-';
   for (int shift = 60; shift >= 0; shift -= 4) path[n++] = "0123456789abcdef"[(hash >> shift) & 15];
   path[n] = '\0';
   const int fd = ::open(path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -65,14 +68,16 @@ void writeCurrentInput() {
     done += std::size_t(w);
   }
   ::close(fd);
-  const char note[] = "\nretrace_fuzz: the crashing input is in ";
+  const char note[] = "\nretrace_fuzz: the input is in ";
   (void)!::write(2, note, sizeof note - 1);
   (void)!::write(2, path, n);
   (void)!::write(2, "\n", 1);
 }
 
+void writeCrash() { writeCurrentInput("crash"); }
+
 void onFatalSignal(int signal) {
-  writeCurrentInput();
+  writeCrash();
   ::signal(signal, SIG_DFL);
   ::raise(signal);
 }
@@ -80,7 +85,7 @@ void onFatalSignal(int signal) {
 void onTimeout(int) {
   const char note[] = "\nretrace_fuzz: an input ran longer than -timeout\n";
   (void)!::write(2, note, sizeof note - 1);
-  writeCurrentInput();
+  writeCurrentInput("timeout");
   ::_exit(70);
 }
 
@@ -164,7 +169,7 @@ int main(int argc, char** argv) {
   const Options options = parseOptions(argc, argv, &timeout_s);
   std::snprintf(g_artifactPrefix, sizeof g_artifactPrefix, "%s", options.artifactPrefix.c_str());
   if (__sanitizer_set_death_callback) {
-    __sanitizer_set_death_callback(writeCurrentInput);
+    __sanitizer_set_death_callback(writeCrash);
   } else {
     for (int s : {SIGSEGV, SIGBUS, SIGILL, SIGFPE}) ::signal(s, onFatalSignal);
   }
