@@ -14,9 +14,11 @@
 
 #include "hardware/Logging.h"
 #include "hardware/sim/WorldJsonField.h"
+#include "hardware/sim/WorldLimits.h"
 
 namespace retrace::sim {
 
+using detail::elementsUpTo;
 using detail::FieldError;
 using detail::formatNumber;
 using detail::JsonField;
@@ -74,23 +76,26 @@ class WorldReader {
     world.camera = readCamera(top.required("camera"));
     world.robot = readRobot(top.required("robot"));
     if (auto walls = top.optional("walls")) {
-      for (const JsonField& wall : walls->elements()) world.walls.push_back(readWall(wall));
+      for (const JsonField& wall : elementsUpTo(*walls, WorldLimits::kWalls))
+        world.walls.push_back(readWall(wall));
       resolveRepeats(world.walls, *walls);
     }
     if (auto boxes = top.optional("boxes")) {
-      for (const JsonField& box : boxes->elements()) world.boxes.push_back(readBox(box));
+      for (const JsonField& box : elementsUpTo(*boxes, WorldLimits::kBoxes))
+        world.boxes.push_back(readBox(box));
     }
     if (auto actors = top.optional("actors")) {
-      for (const JsonField& actor : actors->elements()) world.actors.push_back(readActor(actor));
+      for (const JsonField& actor : elementsUpTo(*actors, WorldLimits::kActors))
+        world.actors.push_back(readActor(actor));
     }
     if (auto doors = top.optional("doors")) {
-      const auto list = doors->elements();
+      const auto list = elementsUpTo(*doors, WorldLimits::kDoors);
       for (const JsonField& door : list) world.doors.push_back(readDoor(door, world.walls));
       checkDoorOverlaps(world.doors, list);
     }
     if (auto lighting = top.optional("lighting")) world.lighting = readLighting(*lighting);
     if (auto markers = top.optional("markers")) {
-      for (const JsonField& marker : markers->elements()) {
+      for (const JsonField& marker : elementsUpTo(*markers, WorldLimits::kMarkers)) {
         world.markers.push_back(readMarker(marker));
       }
     }
@@ -160,6 +165,13 @@ class WorldReader {
   }
 
   QString readImagePath(const JsonField& field) const {
+    if (++imageTextures_ > WorldLimits::kImageTextures) {
+      field.fail(QCoreApplication::translate("WorldLoader",
+                                             "more textures of kind \"image\" than a world may "
+                                             "have (at most %1; see \"Limits\" in "
+                                             "docs/world-format.md)")
+                     .arg(WorldLimits::kImageTextures));
+    }
     const QString relative = field.string();
     if (relative.isEmpty())
       field.fail(QCoreApplication::translate("WorldLoader", "must not be empty"));
@@ -314,7 +326,8 @@ class WorldReader {
               .arg(actor.kind));
     }
     const JsonField path = o.required("path");
-    for (const JsonField& point : path.elements()) actor.path.push_back(point.point());
+    for (const JsonField& point : elementsUpTo(path, WorldLimits::kActorPathPoints))
+      actor.path.push_back(point.point());
     if (actor.path.empty())
       path.fail(QCoreApplication::translate("WorldLoader", "expected at least one point"));
     actor.speed_mps = o.required("speed_mps").nonNegative(10.0);
@@ -390,7 +403,7 @@ class WorldReader {
 
   static std::vector<LightingKey> readLighting(const JsonField& field) {
     std::vector<LightingKey> keys;
-    for (const JsonField& element : field.elements()) {
+    for (const JsonField& element : elementsUpTo(field, WorldLimits::kLightingKeys)) {
       const JsonObjectReader o = element.object({"t_s", "gain"});
       LightingKey key;
       const JsonField t = o.required("t_s");
@@ -434,7 +447,7 @@ class WorldReader {
     route.start.heading_deg = JsonField(pose[2], start.indexPath(2)).between(-360.0, 360.0);
     const JsonField waypoints = o.required("waypoints");
     Vec2 previous{route.start.x_m, route.start.z_m};
-    for (const JsonField& element : waypoints.elements()) {
+    for (const JsonField& element : elementsUpTo(waypoints, WorldLimits::kRouteWaypoints)) {
       const Vec2 w = element.point();
       if (distance(w, previous) < kSamePoint_m) {
         element.fail(
@@ -453,6 +466,7 @@ class WorldReader {
 
   QString baseDir_;
   double ceiling_m_ = 2.6;
+  mutable int imageTextures_ = 0;  ///< seen so far, against WorldLimits::kImageTextures
 };
 
 std::optional<World> loadParsed(const QByteArray& json, const QString& errorName,
