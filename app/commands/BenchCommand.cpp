@@ -14,6 +14,7 @@
 #include "app/Command.h"
 #include "app/commands/BenchSupport.h"
 #include "app/commands/HomingBenchmark.h"
+#include "app/commands/RouteCheckBenchmark.h"
 #include "hardware/sim/Renderer.h"
 #include "hardware/sim/WorldLoader.h"
 
@@ -85,6 +86,7 @@ struct Benchmark {
   const char* summary;  ///< translated in the "BenchCommand" context
   const char* defaultWorld;
   std::vector<BenchRow> (*run)(const BenchInput&);
+  int defaultFrames = 200;
 };
 
 const Benchmark kBenchmarks[] = {
@@ -97,6 +99,11 @@ const Benchmark kBenchmarks[] = {
                        "ms per homing step (features, matching, geometry, decision) with SIFT and "
                        "ORB at 320x240 and 640x480 along the route"),
      "builtin:hallway-l35-similar", &benchHoming},
+    {"route-check",
+     QT_TRANSLATE_NOOP("BenchCommand",
+                       "ms per 'route check' of a route of --waypoints waypoints (default 1000), "
+                       "without and with a feature cache; --frames checks each (default 5)"),
+     "builtin:hall-rectangle", &benchRouteCheck, 5},
 };
 
 }  // namespace
@@ -128,7 +135,12 @@ class BenchCommand : public Command {
     parser.addOption({QStringLiteral("frames"),
                       QCoreApplication::translate("BenchCommand",
                                                   "Number of timed samples per configuration "
-                                                  "(default 200)."),
+                                                  "(default 200; route-check: 5)."),
+                      QStringLiteral("n")});
+    parser.addOption({QStringLiteral("waypoints"),
+                      QCoreApplication::translate("BenchCommand",
+                                                  "Waypoints of the route (route-check; default "
+                                                  "1000)."),
                       QStringLiteral("n")});
   }
 
@@ -146,11 +158,19 @@ class BenchCommand : public Command {
           kExitUsage,
           tr("unknown benchmark '%1'; the benchmarks are: %2").arg(args.first(), benchmarkNames()));
     }
-    const auto frames = numberOption(parser, QStringLiteral("frames"), 200, 1, 100000, console);
+    const auto frames =
+        numberOption(parser, QStringLiteral("frames"), bench->defaultFrames, 1, 100000, console);
     if (!frames) return kExitUsage;
     if (*frames != std::floor(*frames)) {
       return console.fail(kExitUsage, tr("--frames: expected a whole number, got '%1'")
                                           .arg(parser.value(QStringLiteral("frames"))));
+    }
+    const auto waypoints =
+        numberOption(parser, QStringLiteral("waypoints"), 1000, 1, 100000, console);
+    if (!waypoints) return kExitUsage;
+    if (*waypoints != std::floor(*waypoints)) {
+      return console.fail(kExitUsage, tr("--waypoints: expected a whole number, got '%1'")
+                                          .arg(parser.value(QStringLiteral("waypoints"))));
     }
     const QString worldName = parser.isSet(QStringLiteral("world"))
                                   ? parser.value(QStringLiteral("world"))
@@ -160,7 +180,7 @@ class BenchCommand : public Command {
     if (!world) return console.fail(kExitUsage, tr("--world: %1").arg(error.message()));
 
     cv::setNumThreads(1);
-    BenchInput input{std::move(*world), int(*frames)};
+    BenchInput input{std::move(*world), int(*frames), int(*waypoints)};
     const std::vector<BenchRow> rows = bench->run(input);
     if (rows.empty()) {
       return console.fail(kExitUsage, tr("--world: %1 has nothing to measure for benchmark %2 "

@@ -14,6 +14,7 @@ namespace retrace::app {
 struct BenchInput {
   sim::World world;
   int frames = 200;
+  int waypoints = 1000;  ///< the route's length, for benchmarks of routes (route-check)
 };
 
 /// A further per-sample quantity of a benchmark (e.g. a stage's time, a count), reported by its

@@ -1,11 +1,14 @@
 #include "core/route/FeatureCache.h"
 
+#include <zlib.h>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QRandomGenerator>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <string>
+#include <string_view>
 
 #include "core/Logging.h"
 #include "core/route/FileSystem.h"
@@ -51,6 +54,50 @@ std::optional<CacheFile> readCacheFile(const QString& path, bool withFeatures) {
     return file;
   } catch (const cv::Exception& e) {
     qCDebug(lcRoute) << "unreadable feature cache file" << path << e.what();
+    return std::nullopt;
+  }
+}
+
+/// The key that follows the stamp in a cache file (written right after it, see features()).
+constexpr std::string_view kAfterStamp = "\nkeypoint_count:";
+/// A stamp is a few short lines; reading stops here when the key above has not come.
+constexpr std::size_t kMaxStampBytes = 64 * 1024;
+
+/// Reads only the stamp of a cache file (format, version, feature type, parameters, image hash):
+/// the text before `keypoint_count`, decompressed with zlib (which reads uncompressed files as
+/// they are) and parsed on its own. A cache file of SIFT's size holds about a megabyte of
+/// keypoints and descriptors, which cv::FileStorage parses in full (some 20 ms) before it answers
+/// a single key; `route check` asks for the stamps of every image. Nothing when the file is
+/// missing, unreadable or not of this format.
+std::optional<CacheFile> readCacheStamp(const QString& path) {
+  if (!QFileInfo(path).isFile()) return std::nullopt;
+  gzFile in = gzopen(nativePath(path).c_str(), "rb");
+  if (!in) return std::nullopt;
+  std::string text;
+  char chunk[4096];
+  std::size_t end = std::string::npos;
+  while (text.size() < kMaxStampBytes) {
+    const int n = gzread(in, chunk, sizeof chunk);
+    if (n <= 0) break;
+    text.append(chunk, std::size_t(n));
+    end = text.find(kAfterStamp);
+    if (end != std::string::npos) break;
+  }
+  gzclose(in);
+  if (end == std::string::npos) return std::nullopt;
+  text.resize(end + 1);
+  try {
+    cv::FileStorage stamp(text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    if (!stamp.isOpened()) return std::nullopt;
+    if (std::string(stamp["format"]) != kCacheFormat || int(stamp["version"]) != kCacheVersion)
+      return std::nullopt;
+    CacheFile file;
+    file.featureType = QString::fromStdString(std::string(stamp["feature_type"]));
+    file.parameters = QString::fromStdString(std::string(stamp["parameters"]));
+    file.imageSha1Hex = QByteArray::fromStdString(std::string(stamp["image_sha1"]));
+    return file;
+  } catch (const cv::Exception& e) {
+    qCDebug(lcRoute) << "unreadable feature cache stamp" << path << e.what();
     return std::nullopt;
   }
 }
@@ -155,7 +202,7 @@ FeatureCache::Summary FeatureCache::inspect(const QString& routeFolder, const Ro
   for (const Waypoint& w : route.waypoints) {
     const QByteArray hash = w.imageOrigin ? w.imageOrigin->pixelSha1 : imageContentHash(w.image);
     const auto file =
-        readCacheFile(folder + QLatin1Char('/') + relativeFileName(route.features, hash), false);
+        readCacheStamp(folder + QLatin1Char('/') + relativeFileName(route.features, hash));
     if (file && file->imageSha1Hex == hash.toHex() &&
         file->featureType == vision::featureTypeName(route.features)) {
       ++summary.cached;

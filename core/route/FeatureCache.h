@@ -54,7 +54,9 @@ class FeatureCache {
   int loadedCount() const { return loaded_; }      ///< features read from the cache so far
 
   /// What a route folder's cache holds for the route's images and feature type, whatever the
-  /// parameters (`retrace route check` reports it).
+  /// parameters (`retrace route check` reports it). Reads only each file's stamp (the lines before
+  /// the features), so a file whose features are damaged counts as cached here; features() finds
+  /// that out and computes them again.
   struct Summary {
     int cached = 0;          ///< images with a readable file of the route's feature type
     int missing = 0;         ///< images without one (or with an unreadable one)

@@ -9,8 +9,13 @@
 #include <QJsonDocument>
 #include <QRandomGenerator>
 #include <QSet>
+#include <algorithm>
+#include <atomic>
+#include <functional>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <thread>
+#include <vector>
 
 #include "core/Logging.h"
 #include "core/route/FeatureCache.h"
@@ -173,6 +178,68 @@ void carryFeatureCache(FileSystem& fs, const QString& from, const QString& to,
   }
 }
 
+/// A waypoint's image as load() reads it, or why it cannot be used.
+struct LoadedImage {
+  std::optional<RouteError> error;
+  cv::Mat image;
+  std::optional<ImageFileOrigin> origin;
+};
+
+/// Reads, decodes and checks the image of waypoint `index` at `relative` inside `folder`.
+LoadedImage loadWaypointImage(const QString& folder, const QString& display,
+                              const QString& jsonDisplay, const QString& relative,
+                              const CameraModel& camera, std::size_t index) {
+  LoadedImage result;
+  const QString field = QStringLiteral("waypoints[%1].image").arg(index);
+  const QString path = QDir::cleanPath(folder + QLatin1Char('/') + relative);
+  const QString imageDisplay = display + QLatin1Char('/') + relative;
+  if (!QFileInfo(path).isFile()) {
+    result.error = RouteError{
+        jsonDisplay, field,
+        QCoreApplication::translate("RouteStorage", "the image file \"%1\" does not exist")
+            .arg(relative)};
+    return result;
+  }
+  QString reason;
+  const auto imageBytes = readFile(path, &reason);
+  if (!imageBytes) {
+    result.error =
+        RouteError{imageDisplay, field,
+                   QCoreApplication::translate("RouteStorage", "cannot be read: %1").arg(reason)};
+    return result;
+  }
+  result.image = decodeImage(*imageBytes);
+  if (result.image.empty()) {
+    result.error =
+        RouteError{imageDisplay, field,
+                   QCoreApplication::translate(
+                       "RouteStorage", "not a readable image (%1 bytes; expected a PNG file)")
+                       .arg(imageBytes->size())};
+    return result;
+  }
+  if (auto error = checkWaypointImage(result.image, camera, imageDisplay, field)) {
+    result.error = std::move(error);
+    return result;
+  }
+  result.origin = ImageFileOrigin{path, sha1(*imageBytes), imageContentHash(result.image)};
+  return result;
+}
+
+/// Calls `work(i)` for every i in [0, count), on up to as many threads as the machine has cores.
+/// `work` must be safe to run concurrently for different indices.
+void forEachIndex(std::size_t count, const std::function<void(std::size_t)>& work) {
+  const std::size_t threads =
+      std::min<std::size_t>({std::max(1u, std::thread::hardware_concurrency()), 8, count});
+  std::atomic<std::size_t> next{0};
+  auto drain = [&] {
+    for (std::size_t i = next++; i < count; i = next++) work(i);
+  };
+  std::vector<std::thread> helpers;
+  for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(drain);
+  drain();
+  for (std::thread& helper : helpers) helper.join();
+}
+
 }  // namespace
 
 QString RouteStorage::backupPath(const QString& folder) {
@@ -276,36 +343,18 @@ LoadResult RouteStorage::load(const QString& folderArgument, const LoadOptions& 
     return failWith(*error);
   }
 
+  // Reading and decoding the images is most of a long route's load: spread it over the cores.
+  // Each image is checked on its own; the first waypoint (in order) with a problem is reported.
+  std::vector<LoadedImage> images(route.waypoints.size());
+  forEachIndex(images.size(), [&](std::size_t i) {
+    images[i] =
+        loadWaypointImage(folder, display, jsonDisplay, imagePaths[qsizetype(i)], route.camera, i);
+  });
   for (size_t i = 0; i < route.waypoints.size(); ++i) {
-    const QString field = QStringLiteral("waypoints[%1].image").arg(i);
-    const QString relative = imagePaths[qsizetype(i)];
-    const QString path = QDir::cleanPath(folder + QLatin1Char('/') + relative);
-    const QString imageDisplay = display + QLatin1Char('/') + relative;
-    if (!QFileInfo(path).isFile()) {
-      return failWith(RouteError{
-          jsonDisplay, field,
-          QCoreApplication::translate("RouteStorage", "the image file \"%1\" does not exist")
-              .arg(relative)});
-    }
-    const auto imageBytes = readFile(path, &reason);
-    if (!imageBytes) {
-      return failWith(RouteError{
-          imageDisplay, field,
-          QCoreApplication::translate("RouteStorage", "cannot be read: %1").arg(reason)});
-    }
+    if (images[i].error) return failWith(*images[i].error);
     Waypoint& w = route.waypoints[i];
-    w.image = decodeImage(*imageBytes);
-    if (w.image.empty()) {
-      return failWith(
-          RouteError{imageDisplay, field,
-                     QCoreApplication::translate(
-                         "RouteStorage", "not a readable image (%1 bytes; expected a PNG file)")
-                         .arg(imageBytes->size())});
-    }
-    if (auto error = checkWaypointImage(w.image, route.camera, imageDisplay, field)) {
-      return failWith(*error);
-    }
-    w.imageOrigin = ImageFileOrigin{path, sha1(*imageBytes), imageContentHash(w.image)};
+    w.image = std::move(images[i].image);
+    w.imageOrigin = std::move(images[i].origin);
   }
   qCDebug(lcRoute) << "loaded" << display << route.waypoints.size() << "waypoints";
   result.route = std::move(route);
