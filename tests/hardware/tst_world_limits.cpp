@@ -21,8 +21,18 @@ QByteArray worldWith(const QString& key, int count) {
       {"format", "retrace-world"},
       {"version", 1},
       {"name", "limits"},
-      {"camera", QJsonObject{{"width", 64}, {"height", 48}, {"hfov_deg", 60}, {"vfov_deg", 45}}},
-      {"robot", QJsonObject{{"max_speed_mps", 1}, {"max_accel_mps2", 1}, {"max_turn_dps", 90}}},
+      // Camera and robot as in tests/hardware/data/worlds/valid-room.json.
+      {"camera", QJsonObject{{"width", 320},
+                             {"height", 240},
+                             {"hfov_deg", 62.2},
+                             {"vfov_deg", 46.4},
+                             {"height_m", 0.45},
+                             {"noise_sigma", 2.0}}},
+      {"robot", QJsonObject{{"max_speed_mps", 1.2},
+                            {"max_accel_mps2", 1.0},
+                            {"max_turn_dps", 90},
+                            {"latency_s", 0.05},
+                            {"odometry_noise", 0.01}}},
   };
   auto wall = [](double x0, double z0, double x1, double z1) {
     return QJsonObject{{"from", QJsonArray{x0, z0}},
