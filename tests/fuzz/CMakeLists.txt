@@ -52,13 +52,13 @@ function(retrace_add_fuzz_target name)
 endfunction()
 
 retrace_add_fuzz_target(route_json FORMAT route-json SOURCES fuzz_route_json.cpp LIBS core
-                        RUNS 1500)
+                        RUNS 3000)
 retrace_add_fuzz_target(world_json FORMAT world-json SOURCES fuzz_world_json.cpp LIBS hardware
-                        RUNS 1500)
+                        RUNS 3000)
 retrace_add_fuzz_target(camera_yaml FORMAT camera-yaml SOURCES fuzz_camera_yaml.cpp LIBS core
-                        RUNS 1500)
+                        RUNS 3000)
 retrace_add_fuzz_target(feature_cache FORMAT feature-cache SOURCES fuzz_feature_cache.cpp
-                        LIBS core RUNS 1500)
+                        LIBS core RUNS 3000)
 foreach(dialect create2 kobuki arduino)
   retrace_add_fuzz_target(serial_${dialect} FORMAT serial-${dialect} SOURCES fuzz_serial.cpp
                           LIBS hardware DEFINITIONS RETRACE_FUZZ_DIALECT=${dialect} RUNS 600
