@@ -1,5 +1,7 @@
 #include "core/route/FeatureCache.h"
 
+#include <zlib.h>
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -7,6 +9,7 @@
 #include <QRandomGenerator>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <string>
 
 #include "core/FileStorageText.h"
 #include "core/InputFile.h"
@@ -31,6 +34,41 @@ struct CacheFile {
 
 std::string nativePath(const QString& path) { return QFile::encodeName(path).toStdString(); }
 
+/// The key that follows the stamp in a cache file (written right after it, see features()).
+constexpr char kAfterStamp[] = "\nkeypoint_count:";
+/// A stamp is a few short lines; decompression stops here when the key above has not come.
+constexpr int kMaxStampBytes = 64 * 1024;
+
+/// The stamp of a cache file's contents `bytes` (format, version, feature type, parameters, image
+/// hash): the text before `keypoint_count`, decompressed only that far. A cache file of SIFT's
+/// size holds about a megabyte of keypoints and descriptors, which cv::FileStorage parses in full
+/// (some 20 ms) before it answers a single key, and `route check` asks for the stamps of every
+/// image. Nothing when the key does not come within kMaxStampBytes or the data is damaged.
+std::optional<QByteArray> stampText(const QByteArray& bytes) {
+  QByteArray text;
+  if (!bytes.startsWith("\x1f\x8b")) {
+    text = bytes.left(kMaxStampBytes);
+  } else {
+    z_stream stream{};
+    if (inflateInit2(&stream, 15 + 16) != Z_OK) return std::nullopt;  // 16: gzip only
+    stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.constData()));
+    stream.avail_in = uInt(bytes.size());
+    char chunk[4096];
+    int status = Z_OK;
+    while (status == Z_OK && text.size() < kMaxStampBytes && !text.contains(kAfterStamp)) {
+      stream.next_out = reinterpret_cast<Bytef*>(chunk);
+      stream.avail_out = sizeof chunk;
+      status = inflate(&stream, Z_NO_FLUSH);
+      text.append(chunk, qsizetype(sizeof chunk - stream.avail_out));
+    }
+    inflateEnd(&stream);
+  }
+  const qsizetype end = text.indexOf(kAfterStamp);
+  if (end < 0) return std::nullopt;
+  text.truncate(end + 1);
+  return text;
+}
+
 /// Reads the cache file `path` of the route folder `folder`; nothing when it is missing, and
 /// nothing with `*problem` when it is unreadable, not of this format, damaged, or a link out of
 /// the route folder. Files are read through readInputFile and openFileStorage, so a crafted file
@@ -44,8 +82,16 @@ std::optional<CacheFile> readCacheFile(const QString& path, const QString& folde
             .arg(*outside);
     return std::nullopt;
   }
-  const auto bytes = readInputFile(path, input_limits::kFeatureCacheBytes, problem);
+  auto bytes = readInputFile(path, input_limits::kFeatureCacheBytes, problem);
   if (!bytes) return std::nullopt;
+  if (!withFeatures) {
+    bytes = stampText(*bytes);
+    if (!bytes) {
+      *problem = QCoreApplication::translate(
+          "FeatureCache", "no stamp (format, version, image hash) before keypoint_count");
+      return std::nullopt;
+    }
+  }
   try {
     cv::FileStorage in;
     if (!openFileStorage(in, *bytes, input_limits::kFeatureCacheTextBytes, problem)) {
