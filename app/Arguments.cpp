@@ -1,10 +1,13 @@
 #include "app/Arguments.h"
 
 #include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
 #include <QStringList>
 #include <cmath>
 
 #include "app/Command.h"
+#include "core/Elide.h"
 
 namespace retrace::app {
 
@@ -32,10 +35,69 @@ std::optional<double> numberOption(const QCommandLineParser& parser, const QStri
                                  .arg(name)
                                  .arg(min)
                                  .arg(max)
-                                 .arg(text));
+                                 .arg(elide(text)));
     return std::nullopt;
   }
   return value;
+}
+
+std::optional<qint64> integerOption(const QCommandLineParser& parser, const QString& name,
+                                    qint64 defaultValue, qint64 min, qint64 max, Console& console) {
+  if (!parser.isSet(name)) return defaultValue;
+  bool ok = false;
+  const QString text = parser.value(name);
+  const qint64 value = text.trimmed().toLongLong(&ok);
+  if (!ok || value < min || value > max) {
+    console.fail(kExitUsage,
+                 QCoreApplication::translate(
+                     "Arguments", "--%1: expected a whole number from %2 to %3, got '%4'")
+                     .arg(name)
+                     .arg(min)
+                     .arg(max)
+                     .arg(elide(text)));
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<std::vector<double>> numberListOption(const QCommandLineParser& parser,
+                                                    const QString& name, double min, double max,
+                                                    Console& console) {
+  std::vector<double> values;
+  if (!parser.isSet(name)) return values;
+  const QString text = parser.value(name);
+  for (const QString& part : text.split(QLatin1Char(','))) {
+    bool ok = false;
+    const double value = part.trimmed().toDouble(&ok);
+    if (!ok || !std::isfinite(value) || value < min || value > max) {
+      console.fail(kExitUsage, QCoreApplication::translate(
+                                   "Arguments",
+                                   "--%1: expected numbers from %2 to %3 separated by commas, "
+                                   "got '%4'")
+                                   .arg(name)
+                                   .arg(min)
+                                   .arg(max)
+                                   .arg(elide(text)));
+      return std::nullopt;
+    }
+    values.push_back(value);
+  }
+  return values;
+}
+
+QString outputFolderProblem(const QString& path) {
+  const QFileInfo folder(QFileInfo(path).absolutePath());
+  const QString name = QDir::toNativeSeparators(folder.filePath());
+  if (!folder.exists()) {
+    return QCoreApplication::translate("Arguments", "the folder %1 does not exist").arg(name);
+  }
+  if (!folder.isDir()) {
+    return QCoreApplication::translate("Arguments", "%1 is not a folder").arg(name);
+  }
+  if (!folder.isWritable()) {
+    return QCoreApplication::translate("Arguments", "the folder %1 cannot be written").arg(name);
+  }
+  return {};
 }
 
 std::optional<QString> requiredOption(const QCommandLineParser& parser, const QString& name,

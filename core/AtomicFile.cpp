@@ -2,15 +2,22 @@
 
 #include <QCoreApplication>
 #include <QSaveFile>
+#include <cerrno>
+
+#include "core/WriteFailure.h"
 
 namespace retrace {
 
-bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* error) {
+bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* error,
+                         bool* diskFull) {
   QSaveFile file(path);
+  errno = 0;
   if (file.open(QIODevice::WriteOnly) && file.write(bytes) == bytes.size() && file.commit()) {
     return true;
   }
-  const QString reason = file.errorString();
+  const int errorNumber = errno;
+  const QString reason = writeFailureReason(file, errorNumber);
+  if (diskFull) *diskFull = isDiskFull(errorNumber);
   file.cancelWriting();
   if (error) {
     *error =

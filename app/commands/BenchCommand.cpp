@@ -146,12 +146,8 @@ class BenchCommand : public Command {
           kExitUsage,
           tr("unknown benchmark '%1'; the benchmarks are: %2").arg(args.first(), benchmarkNames()));
     }
-    const auto frames = numberOption(parser, QStringLiteral("frames"), 200, 1, 100000, console);
+    const auto frames = integerOption(parser, QStringLiteral("frames"), 200, 1, 100000, console);
     if (!frames) return kExitUsage;
-    if (*frames != std::floor(*frames)) {
-      return console.fail(kExitUsage, tr("--frames: expected a whole number, got '%1'")
-                                          .arg(parser.value(QStringLiteral("frames"))));
-    }
     const QString worldName = parser.isSet(QStringLiteral("world"))
                                   ? parser.value(QStringLiteral("world"))
                                   : QString::fromLatin1(bench->defaultWorld);

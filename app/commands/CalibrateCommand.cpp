@@ -5,6 +5,7 @@
 
 #include "app/Arguments.h"
 #include "app/Command.h"
+#include "core/Elide.h"
 #include "core/calibration/ChessboardCalibration.h"
 
 namespace retrace::app {
@@ -52,11 +53,12 @@ class CalibrateCommand : public Command {
       const auto match = boardPattern.match(parser.value("board"));
       const int columns = match.hasMatch() ? match.captured(1).toInt() : 0;
       const int rows = match.hasMatch() ? match.captured(2).toInt() : 0;
-      if (columns < 2 || rows < 2 || columns > 100 || rows > 100) {
+      // OpenCV's chessboard detector needs at least 3 inner corners each way.
+      if (columns < 3 || rows < 3 || columns > 100 || rows > 100) {
         return console.fail(kExitUsage,
-                            tr("--board: expected inner corners as COLUMNSxROWS (e.g. 9x6), "
-                               "got '%1'")
-                                .arg(parser.value("board")));
+                            tr("--board: expected inner corners as COLUMNSxROWS, each from 3 to "
+                               "100 (e.g. 9x6), got '%1'")
+                                .arg(elide(parser.value("board"))));
       }
       settings.inner_columns = columns;
       settings.inner_rows = rows;

@@ -53,28 +53,21 @@ class ExperimentCommand : public Command {
     }
     const auto out = requiredOption(parser, "out", console);
     if (!out) return kExitUsage;
-    const auto trials = numberOption(parser, "trials", -1, 1, 10000, console);
-    const auto seed = numberOption(parser, "seed", 1, 0, 4294967295.0, console);
-    const auto jobs = numberOption(parser, "jobs", TrialPool::defaultJobs(), 1, 256, console);
-    if (!trials || !seed || !jobs) return kExitUsage;
+    const auto trials = integerOption(parser, "trials", -1, 1, 10000, console);
+    if (!trials) return kExitUsage;
+    const auto seed = integerOption(parser, "seed", 1, 0, 4294967295, console);
+    if (!seed) return kExitUsage;
+    const auto jobs = integerOption(parser, "jobs", TrialPool::defaultJobs(), 1, 256, console);
+    if (!jobs) return kExitUsage;
+    const auto speeds = numberListOption(parser, "speeds", 0.01, 1.2, console);
+    if (!speeds) return kExitUsage;
 
     ExperimentOptions options;
     options.outDir = *out;
     options.trials = int(*trials);
     options.seed = std::uint64_t(*seed);
     options.jobs = int(*jobs);
-    if (parser.isSet("speeds")) {
-      for (const QString& part : parser.value("speeds").split(QLatin1Char(','))) {
-        bool ok = false;
-        const double v = part.trimmed().toDouble(&ok);
-        if (!ok || v < 0.01 || v > 1.2) {
-          return console.fail(kExitUsage, tr("--speeds: expected speeds from 0.01 to 1.2 m/s "
-                                             "separated by commas, got '%1'")
-                                              .arg(parser.value("speeds")));
-        }
-        options.speeds_mps.push_back(v);
-      }
-    }
+    options.speeds_mps = *speeds;
     if (!QDir().mkpath(options.outDir)) {
       return console.fail(kExitUsage, tr("--out: cannot create the folder %1").arg(options.outDir));
     }

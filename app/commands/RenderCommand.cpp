@@ -8,6 +8,7 @@
 
 #include "app/Arguments.h"
 #include "app/Command.h"
+#include "core/AtomicFile.h"
 #include "hardware/sim/Renderer.h"
 #include "hardware/sim/WorldLoader.h"
 
@@ -79,15 +80,12 @@ class RenderCommand : public Command {
     }
     const auto t_s = numberOption(parser, QStringLiteral("time"), 0.0, 0.0, 1e7, console);
     if (!t_s) return kExitUsage;
-    const auto width = numberOption(parser, QStringLiteral("width"), 0.0, 16.0, 8192.0, console);
+    const auto width = integerOption(parser, QStringLiteral("width"), 0, 16, 8192, console);
     if (!width) return kExitUsage;
-    const auto height = numberOption(parser, QStringLiteral("height"), 0.0, 16.0, 8192.0, console);
+    const auto height = integerOption(parser, QStringLiteral("height"), 0, 16, 8192, console);
     if (!height) return kExitUsage;
     if (parser.isSet(QStringLiteral("width")) != parser.isSet(QStringLiteral("height"))) {
       return console.fail(kExitUsage, tr("--width and --height go together"));
-    }
-    if (*width != std::floor(*width) || *height != std::floor(*height)) {
-      return console.fail(kExitUsage, tr("--width and --height must be whole numbers"));
     }
     const auto out = requiredOption(parser, QStringLiteral("out"), console);
     if (!out) return kExitUsage;
@@ -96,6 +94,9 @@ class RenderCommand : public Command {
       return console.fail(kExitUsage,
                           tr("--out: cannot write images of type '%1' (use .png, .jpg or .pgm)")
                               .arg(QFileInfo(*out).suffix()));
+    }
+    if (const QString problem = outputFolderProblem(*out); !problem.isEmpty()) {
+      return console.fail(kExitUsage, tr("--out: %1").arg(problem));
     }
 
     sim::WorldError error;
@@ -107,6 +108,12 @@ class RenderCommand : public Command {
     options.height = int(*height);
     options.noise = !parser.isSet(QStringLiteral("no-noise"));
     if (parser.isSet(QStringLiteral("color"))) options.color = true;
+    // OpenCV's PGM and PBM writers take grey images only (a colour one aborts in cv::imencode).
+    if (options.color.value_or(world->camera.color) && (extension == "pgm" || extension == "pbm")) {
+      return console.fail(kExitUsage, tr("--out: a .%1 file holds grey images; the frame is in "
+                                         "colour (--color or the world's camera): use .png or .jpg")
+                                          .arg(QString::fromStdString(extension)));
+    }
     sim::Renderer renderer(std::move(*world), options);
     if (!renderer.textureErrors().isEmpty()) {
       return console.fail(kExitUsage, tr("--world: %1").arg(renderer.textureErrors().first()));
@@ -119,11 +126,13 @@ class RenderCommand : public Command {
           kExitTaskFailed,
           tr("cannot encode the image as %1").arg(QString::fromStdString(extension)));
     }
-    QFile file(*out);
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(reinterpret_cast<const char*>(bytes.data()), qint64(bytes.size())) !=
-            qint64(bytes.size())) {
-      return console.fail(kExitTaskFailed, tr("cannot write %1: %2").arg(*out, file.errorString()));
+    QString writeError;
+    bool diskFull = false;
+    if (!writeFileAtomically(
+            *out, QByteArray(reinterpret_cast<const char*>(bytes.data()), qsizetype(bytes.size())),
+            &writeError, &diskFull)) {
+      // A full disk is the run failing; a path that cannot be written is the user's input.
+      return console.fail(diskFull ? kExitTaskFailed : kExitUsage, writeError);
     }
     const CameraModel& m = renderer.model();
     console.out() << tr("%1: %2x%3 at (%4 m, %5 m, %6°), t = %7 s")

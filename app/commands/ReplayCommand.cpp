@@ -63,7 +63,7 @@ class ReplayCommand : public Command {
     const auto out = requiredOption(parser, "out", console);
     if (!out) return kExitUsage;
     const auto maxSpeed = numberOption(parser, "max-speed-mps", -1.0, 0.01, 5.0, console);
-    const auto seed = numberOption(parser, "seed", 1, 0, 4294967295.0, console);
+    const auto seed = integerOption(parser, "seed", 1, 0, 4294967295, console);
     if (!maxSpeed || !seed) return kExitUsage;
 
     sim::SimReplaySettings settings;

@@ -45,7 +45,7 @@ class TeachCommand : public Command {
     if (!out) return kExitUsage;
     const auto speed = numberOption(parser, "speed-mps", 0.1, 0.01, 2.0, console);
     const auto turn = numberOption(parser, "turn-dps", 4.0, 0.5, 90.0, console);
-    const auto seed = numberOption(parser, "seed", 1, 0, 4294967295.0, console);
+    const auto seed = integerOption(parser, "seed", 1, 0, 4294967295, console);
     if (!speed || !turn || !seed) return kExitUsage;
 
     sim::SimTeachSettings settings;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "app/Arguments.h"
 #include "app/Command.h"
 #include "core/AtomicFile.h"
 #include "hardware/sim/WorldLoader.h"
@@ -170,18 +171,12 @@ class WorldCommand : public Command {
                           tr("%1: the map is written as PNG; name it *.png").arg(outPath));
     }
     sim::WorldMapOptions options;
-    if (parser.isSet(scaleOption_)) {
-      bool ok = false;
-      options.scale_px_per_m = parser.value(scaleOption_).toDouble(&ok);
-      if (!ok || options.scale_px_per_m < sim::kMinMapScale_px_per_m ||
-          options.scale_px_per_m > sim::kMaxMapScale_px_per_m) {
-        return console.fail(kExitUsage, tr("--scale-px-per-m: expected a number from %1 to %2 "
-                                           "(got '%3')")
-                                            .arg(sim::kMinMapScale_px_per_m)
-                                            .arg(sim::kMaxMapScale_px_per_m)
-                                            .arg(parser.value(scaleOption_)));
-      }
-    }
+    // numberOption refuses NaN, which a range check alone lets through.
+    const auto scale =
+        numberOption(parser, scaleOption_.names().first(), options.scale_px_per_m,
+                     sim::kMinMapScale_px_per_m, sim::kMaxMapScale_px_per_m, console);
+    if (!scale) return kExitUsage;
+    options.scale_px_per_m = *scale;
     const cv::Mat image = sim::drawWorldMap(world, options);
     if (image.empty()) {
       const cv::Size size = sim::worldMapSize(world, options);

@@ -6,3 +6,6 @@ set_property(TEST tst_experiments APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIM
 # `retrace drive` ended by each termination signal while it drives an emulated robot on a pty.
 retrace_add_test(tst_drive_signals SOURCES tst_drive_signals.cpp LIBS hardware LABELS integration
                  NEEDS_APP TIMEOUT 600)
+# Bad arguments and inputs of every subcommand: refused with exit 2, never an abort (issue 14).
+retrace_add_test(tst_cli_bad_input SOURCES tst_cli_bad_input.cpp LIBS opencv_core opencv_imgcodecs
+                 LABELS integration NEEDS_APP)
