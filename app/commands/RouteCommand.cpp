@@ -5,6 +5,7 @@
 #include <QFileInfo>
 
 #include "app/Command.h"
+#include "core/homing/ReplayMethod.h"
 #include "core/route/FeatureCache.h"
 #include "core/route/RouteStorage.h"
 
@@ -54,6 +55,10 @@ class RouteCommand : public Command {
     for (const QString& notice : loaded.notices)
       console.out() << tr("note: %1").arg(notice) << '\n';
     if (action == QLatin1String("check")) {
+      // Everything `replay` needs, checked the way it checks it.
+      if (const QString problem = homing::replayRouteProblem(*loaded.route); !problem.isEmpty()) {
+        return console.fail(kExitUsage, tr("%1: %2").arg(folder, problem));
+      }
       printSummary(*loaded.route, folder, console.out());
     } else {
       printWaypoints(*loaded.route, folder, console.out());

@@ -39,7 +39,12 @@ std::optional<QvnMilestones> QvnMilestones::fromJsonText(const QString& text, QS
   };
   QJsonParseError parseError;
   const QJsonDocument doc = QJsonDocument::fromJson(text.toUtf8(), &parseError);
-  if (!doc.isObject()) return fail(Tr::tr("not a JSON object (%1)").arg(parseError.errorString()));
+  if (parseError.error != QJsonParseError::NoError) {
+    return fail(Tr::tr("not valid JSON at character %1: %2")
+                    .arg(parseError.offset)
+                    .arg(parseError.errorString()));
+  }
+  if (!doc.isObject()) return fail(Tr::tr("not a JSON object"));
   const QJsonValue segments = doc.object().value("segments");
   if (!segments.isArray()) return fail(Tr::tr("'segments' must be an array"));
   QvnMilestones m;
@@ -54,10 +59,20 @@ std::optional<QvnMilestones> QvnMilestones::fromJsonText(const QString& text, QS
     QvnSegment s;
     s.curvature_per_m = o.value("curvature_per_m").toDouble();
     s.duration_s = o.value("duration_s").toDouble();
+    if (!(s.duration_s > 0.0)) {
+      return fail(Tr::tr("segment %1: duration_s must be more than 0 s, got %2")
+                      .arg(index)
+                      .arg(s.duration_s));
+    }
     for (const QJsonValue& f : o.value("features").toArray()) {
       const QJsonArray a = f.toArray();
       if (a.size() != 4)
         return fail(Tr::tr("segment %1: a feature must be [u0, v0, u1, v1]").arg(index));
+      for (const QJsonValue& c : a) {
+        if (!c.isDouble()) {
+          return fail(Tr::tr("segment %1: a feature's coordinates must be numbers").arg(index));
+        }
+      }
       s.start_px.emplace_back(float(a[0].toDouble()), float(a[1].toDouble()));
       s.end_px.emplace_back(float(a[2].toDouble()), float(a[3].toDouble()));
     }

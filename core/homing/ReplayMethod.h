@@ -79,6 +79,12 @@ struct ReplayMethodSpeed {
 /// Nothing for an unknown name.
 std::optional<ReplayMethodSpeed> replayMethodSpeed(const QString& name);
 
+/// Why `route` cannot be replayed by the methods it was taught for (a QVN route: its milestones
+/// are missing, malformed, have a duration <= 0 or do not match its waypoints); empty when it
+/// can. The same checks makeReplayMethod() makes, so that `route check` refuses what `replay`
+/// would.
+QString replayRouteProblem(const route::Route& route);
+
 /// Builds the method `name` for `route`; nothing with *error when the name is unknown or the
 /// route does not suit the method (e.g. a QVN replay of a route without QVN milestones).
 std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route::Route& route,

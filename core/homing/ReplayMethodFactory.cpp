@@ -14,7 +14,44 @@ namespace {
 struct Tr {
   Q_DECLARE_TR_FUNCTIONS(ReplayMethod)
 };
+bool isQvnRoute(const route::Route& route) {
+  return route.teaching.value("method").toString() == QLatin1String("qvn");
+}
+
+/// The milestones of a route taught for QVN, checked against its waypoints.
+std::optional<baselines::QvnMilestones> qvnMilestones(const route::Route& route, QString* error) {
+  const auto fail = [&](const QString& why) -> std::optional<baselines::QvnMilestones> {
+    if (error) *error = why;
+    return std::nullopt;
+  };
+  if (!isQvnRoute(route) || !route.teaching.contains("qvn_segments")) {
+    return fail(
+        Tr::tr("qvn: the route has no QVN milestones; teach it with 'retrace teach --method qvn'"));
+  }
+  if (!route.teaching.value("qvn_segments").isString()) {
+    return fail(Tr::tr("teaching.qvn_segments: expected the milestones as JSON text"));
+  }
+  QString why;
+  auto milestones =
+      baselines::QvnMilestones::fromJsonText(route.teaching.value("qvn_segments").toString(), &why);
+  if (!milestones) return fail(why);
+  if (milestones->segments.size() + 1 != route.waypoints.size()) {
+    return fail(Tr::tr("qvn: %1 milestone segments for %2 milestones")
+                    .arg(milestones->segments.size())
+                    .arg(route.waypoints.size()));
+  }
+  return milestones;
+}
+
 }  // namespace
+
+QString replayRouteProblem(const route::Route& route) {
+  // MVH and EVH need the waypoints and their images, which loading the route checks; QVN needs
+  // its milestones as well.
+  QString why;
+  if (isQvnRoute(route) && !qvnMilestones(route, &why)) return why;
+  return {};
+}
 
 QStringList replayMethodNames() {
   return {QStringLiteral("mvh"), QStringLiteral("mvh-disp"), QStringLiteral("evh"),
@@ -57,7 +94,7 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
     if (error) *error = why;
     return nullptr;
   };
-  const bool qvnRoute = route.teaching.value("method").toString() == QLatin1String("qvn");
+  const bool qvnRoute = isQvnRoute(route);
   if (name == QLatin1String("mvh") || name == QLatin1String("mvh-disp")) {
     if (qvnRoute)
       return fail(Tr::tr("%1: the route was taught for QVN; teach it for MVH").arg(name));
@@ -79,20 +116,9 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
     return std::make_unique<baselines::EvhReplayMethod>(route, p, settings.engine.vision);
   }
   if (name == QLatin1String("qvn")) {
-    if (!qvnRoute || !route.teaching.contains("qvn_segments")) {
-      return fail(
-          Tr::tr("qvn: the route has no QVN milestones; teach it with "
-                 "'retrace teach --method qvn'"));
-    }
     QString why;
-    auto milestones = baselines::QvnMilestones::fromJsonText(
-        route.teaching.value("qvn_segments").toString(), &why);
+    auto milestones = qvnMilestones(route, &why);
     if (!milestones) return fail(why);
-    if (milestones->segments.size() + 1 != route.waypoints.size()) {
-      return fail(Tr::tr("qvn: %1 milestone segments for %2 milestones")
-                      .arg(milestones->segments.size())
-                      .arg(route.waypoints.size()));
-    }
     baselines::QvnParameters p = settings.qvn;
     if (settings.speed_mps > 0) p.speed_mps = settings.speed_mps;
     return std::make_unique<baselines::QvnReplayMethod>(route, std::move(*milestones), p);

@@ -7,3 +7,5 @@ foreach(_t roundtrip refusals atomic_save journal feature_cache)
 endforeach()
 retrace_add_test(tst_route_cli SOURCES ${_route}/tst_route_cli.cpp ${_route}/RouteTestSupport.h
                  LIBS core opencv_core LABELS integration NEEDS_APP)
+retrace_add_test(tst_route_qvn_check SOURCES ${_route}/tst_route_qvn_check.cpp ${_route}/RouteTestSupport.h
+                 LIBS core opencv_core LABELS integration NEEDS_APP)
