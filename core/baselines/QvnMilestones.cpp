@@ -6,6 +6,8 @@
 #include <QJsonObject>
 #include <cmath>
 
+#include "core/StrictJson.h"
+
 namespace retrace::baselines {
 
 namespace {
@@ -37,15 +39,23 @@ std::optional<QvnMilestones> QvnMilestones::fromJsonText(const QString& text, QS
     if (error) *error = Tr::tr("teaching.qvn_segments: %1").arg(why);
     return std::nullopt;
   };
-  QJsonParseError parseError;
-  const QJsonDocument doc = QJsonDocument::fromJson(text.toUtf8(), &parseError);
-  if (parseError.error != QJsonParseError::NoError) {
-    return fail(Tr::tr("not valid JSON at character %1: %2")
-                    .arg(parseError.offset)
-                    .arg(parseError.errorString()));
+  StrictJsonError jsonError;
+  const std::optional<QJsonObject> root = parseStrictJsonObject(text.toUtf8(), &jsonError);
+  if (!root) {
+    switch (jsonError.kind) {
+      case StrictJsonError::Kind::Syntax:
+        return fail(Tr::tr("not valid JSON at character %1: %2")
+                        .arg(jsonError.offset)
+                        .arg(jsonError.problem));
+      case StrictJsonError::Kind::NotAnObject:
+        return fail(jsonError.problem);
+      case StrictJsonError::Kind::Refused:
+        return fail(jsonError.path.isEmpty()
+                        ? jsonError.problem
+                        : Tr::tr("%1: %2").arg(jsonError.path, jsonError.problem));
+    }
   }
-  if (!doc.isObject()) return fail(Tr::tr("not a JSON object"));
-  const QJsonValue segments = doc.object().value("segments");
+  const QJsonValue segments = root->value("segments");
   if (!segments.isArray()) return fail(Tr::tr("'segments' must be an array"));
   QvnMilestones m;
   int index = 0;

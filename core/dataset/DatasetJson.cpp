@@ -5,6 +5,7 @@
 #include <QJsonDocument>
 
 #include "core/AtomicFile.h"
+#include "core/StrictJson.h"
 
 namespace retrace::dataset {
 
@@ -46,13 +47,21 @@ bool readDatasetInfo(const QString& path, DatasetInfo* info, QString* error) {
   };
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly)) return fail(file.errorString());
-  QJsonParseError parseError;
-  const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parseError);
-  if (!doc.isObject()) {
-    return fail(
-        Tr::tr("not JSON: %1 at byte %2").arg(parseError.errorString()).arg(parseError.offset));
+  StrictJsonError jsonError;
+  const std::optional<QJsonObject> parsed = parseStrictJsonObject(file.readAll(), &jsonError);
+  if (!parsed) {
+    switch (jsonError.kind) {
+      case StrictJsonError::Kind::Syntax:
+        return fail(Tr::tr("not JSON: %1 at byte %2").arg(jsonError.problem).arg(jsonError.offset));
+      case StrictJsonError::Kind::NotAnObject:
+        return fail(jsonError.problem);
+      case StrictJsonError::Kind::Refused:
+        return fail(jsonError.path.isEmpty()
+                        ? jsonError.problem
+                        : Tr::tr("%1: %2").arg(jsonError.path, jsonError.problem));
+    }
   }
-  const QJsonObject root = doc.object();
+  const QJsonObject& root = *parsed;
   if (root["format"].toString() != QLatin1String(kFormat)) {
     return fail(Tr::tr("'format' must be \"%1\"").arg(kFormat));
   }

@@ -10,6 +10,9 @@
 #include <initializer_list>
 #include <limits>
 
+#include "core/Elide.h"
+#include "core/StrictJson.h"
+
 namespace retrace::route {
 
 namespace {
@@ -36,7 +39,7 @@ QString describe(const QJsonValue& value) {
       return QCoreApplication::translate("RouteJson", "a number (%1)").arg(value.toDouble());
     case QJsonValue::String:
       return QCoreApplication::translate("RouteJson", "a string (\"%1\")")
-          .arg(value.toString().left(40));
+          .arg(elide(value.toString()));
     case QJsonValue::Array:
       return QCoreApplication::translate("RouteJson", "an array");
     case QJsonValue::Object:
@@ -87,7 +90,7 @@ class JsonReader {
         known = known || it.key() == QLatin1String(key);
       }
       if (!known) {
-        fail(joinField(path, it.key()),
+        fail(joinField(path, elide(it.key())),
              QCoreApplication::translate("RouteJson", "unknown key (allowed here: %1)")
                  .arg(names.join(QStringLiteral(", "))));
       }
@@ -211,7 +214,7 @@ void readWaypoint(JsonReader& in, const QJsonValue& value, qsizetype i, Waypoint
       in.fail(waypointField(i, "kind"),
               QCoreApplication::translate(
                   "RouteJson", "expected \"intermediate\", \"stop\" or \"final\", got \"%1\"")
-                  .arg(kind->left(40)));
+                  .arg(elide(*kind)));
     }
   }
   if (const auto image = in.string(object, path, "image")) {
@@ -219,7 +222,7 @@ void readWaypoint(JsonReader& in, const QJsonValue& value, qsizetype i, Waypoint
       in.fail(waypointField(i, "image"),
               QCoreApplication::translate(
                   "RouteJson", "expected a relative path inside the route folder, got \"%1\"")
-                  .arg(image->left(80)));
+                  .arg(elide(*image)));
     }
     *imagePath = *image;
   }
@@ -312,27 +315,28 @@ QJsonObject routeToJson(const Route& route) {
 
 std::optional<RouteError> parseRouteJson(const QByteArray& bytes, const QString& file, Route* route,
                                          QStringList* imagePaths) {
-  QJsonParseError parseError;
-  const QJsonDocument document = QJsonDocument::fromJson(bytes, &parseError);
-  if (parseError.error != QJsonParseError::NoError) {
-    const qsizetype offset = std::min<qsizetype>(parseError.offset, bytes.size());
-    const QByteArray before = bytes.left(offset);
-    const qsizetype line = before.count('\n') + 1;
-    const qsizetype column = before.size() - (before.lastIndexOf('\n') + 1) + 1;
-    return RouteError{file, QString(),
-                      QCoreApplication::translate(
-                          "RouteJson", "not valid JSON at line %1, column %2 (byte %3 of %4): %5")
-                          .arg(line)
-                          .arg(column)
-                          .arg(offset)
-                          .arg(bytes.size())
-                          .arg(parseError.errorString())};
+  StrictJsonError jsonError;
+  const std::optional<QJsonObject> parsed = parseStrictJsonObject(bytes, &jsonError);
+  if (!parsed) {
+    switch (jsonError.kind) {
+      case StrictJsonError::Kind::Syntax:
+        return RouteError{
+            file, QString(),
+            QCoreApplication::translate("RouteJson",
+                                        "not valid JSON at line %1, column %2 (byte %3 of %4): %5")
+                .arg(jsonError.line)
+                .arg(jsonError.column)
+                .arg(jsonError.offset)
+                .arg(bytes.size())
+                .arg(jsonError.problem)};
+      case StrictJsonError::Kind::NotAnObject:
+        return RouteError{file, QString(),
+                          QCoreApplication::translate("RouteJson", "expected a JSON object")};
+      case StrictJsonError::Kind::Refused:
+        return RouteError{file, jsonError.path, jsonError.problem};
+    }
   }
-  if (!document.isObject()) {
-    return RouteError{file, QString(),
-                      QCoreApplication::translate("RouteJson", "expected a JSON object")};
-  }
-  const QJsonObject root = document.object();
+  const QJsonObject& root = *parsed;
   JsonReader in(file);
   const QString top;
   // Format and version first: a newer file may well have keys this build does not know.
@@ -340,7 +344,7 @@ std::optional<RouteError> parseRouteJson(const QByteArray& bytes, const QString&
       format && *format != QLatin1String(kRouteFormatName)) {
     in.fail(QStringLiteral("format"),
             QCoreApplication::translate("RouteJson", "expected \"%1\", got \"%2\"")
-                .arg(QLatin1String(kRouteFormatName), format->left(40)));
+                .arg(QLatin1String(kRouteFormatName), elide(*format)));
   }
   if (!in.ok()) return in.error();
   if (const auto version = in.integer(root, top, "version");
@@ -365,7 +369,7 @@ std::optional<RouteError> parseRouteJson(const QByteArray& bytes, const QString&
               QCoreApplication::translate("RouteJson",
                                           "expected an ISO 8601 date and time such as "
                                           "\"2024-05-01T12:00:00Z\", got \"%1\"")
-                  .arg(created->left(40)));
+                  .arg(elide(*created)));
     }
   }
   r.notes = in.string(root, top, "notes", false).value_or(QString());
@@ -377,7 +381,7 @@ std::optional<RouteError> parseRouteJson(const QByteArray& bytes, const QString&
       in.fail(QStringLiteral("features"),
               QCoreApplication::translate("RouteJson",
                                           "expected \"sift\", \"orb\" or \"akaze\", got \"%1\"")
-                  .arg(features->left(40)));
+                  .arg(elide(*features)));
     }
   }
   r.teaching = in.object(root, top, "teaching", false).value_or(QJsonObject());

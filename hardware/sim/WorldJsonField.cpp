@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/Elide.h"
+
 namespace retrace::sim::detail {
 
 namespace {
@@ -37,7 +39,7 @@ JsonField::JsonField(QJsonValue value, QString path)
     : value_(std::move(value)), path_(std::move(path)) {}
 
 QString JsonField::keyPath(const QString& key) const {
-  return path_.isEmpty() ? key : path_ + QLatin1Char('.') + key;
+  return path_.isEmpty() ? elide(key) : path_ + QLatin1Char('.') + elide(key);
 }
 
 QString JsonField::indexPath(qsizetype index) const {

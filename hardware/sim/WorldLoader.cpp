@@ -5,13 +5,13 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonParseError>
 #include <QRegularExpression>
 #include <array>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/Elide.h"
+#include "core/StrictJson.h"
 #include "hardware/Logging.h"
 #include "hardware/sim/WorldJsonField.h"
 
@@ -109,7 +109,7 @@ class WorldReader {
     if (format.string() != QLatin1String("retrace-world")) {
       format.fail(
           QCoreApplication::translate("WorldLoader", "expected \"retrace-world\" (got \"%1\")")
-              .arg(format.string()));
+              .arg(elide(format.string())));
     }
     const JsonField version(root.value("version"), QStringLiteral("version"));
     if (!root.contains("version"))
@@ -142,7 +142,7 @@ class WorldReader {
     if (!kind) {
       kindField.fail(QCoreApplication::translate(
                          "WorldLoader", "unknown texture kind \"%1\" (expected one of: %2)")
-                         .arg(kindField.string(), kindNames().join(", ")));
+                         .arg(elide(kindField.string()), kindNames().join(", ")));
     }
     spec.kind = *kind;
     if (spec.kind == TextureKind::Image) {
@@ -311,7 +311,7 @@ class WorldReader {
     if (actor.kind != QLatin1String("person")) {
       kind.fail(
           QCoreApplication::translate("WorldLoader", "unknown actor kind \"%1\" (expected: person)")
-              .arg(actor.kind));
+              .arg(elide(actor.kind)));
     }
     const JsonField path = o.required("path");
     for (const JsonField& point : path.elements()) actor.path.push_back(point.point());
@@ -463,20 +463,27 @@ std::optional<World> loadParsed(const QByteArray& json, const QString& errorName
     qCDebug(lcSim) << "refused world" << errorName << path << problem;
     return std::nullopt;
   };
-  QJsonParseError parseError;
-  const QJsonDocument document = QJsonDocument::fromJson(json, &parseError);
-  if (parseError.error != QJsonParseError::NoError) {
-    return refuse(QString(),
-                  QCoreApplication::translate("WorldLoader", "invalid JSON at offset %1: %2")
-                      .arg(parseError.offset)
-                      .arg(parseError.errorString()));
-  }
-  if (!document.isObject()) {
-    return refuse(QString(), QCoreApplication::translate(
-                                 "WorldLoader", "expected a JSON object at the top level"));
+  StrictJsonError jsonError;
+  const std::optional<QJsonObject> root = parseStrictJsonObject(json, &jsonError);
+  if (!root) {
+    switch (jsonError.kind) {
+      case StrictJsonError::Kind::Syntax:
+        return refuse(QString(),
+                      QCoreApplication::translate(
+                          "WorldLoader", "invalid JSON at offset %1 (line %2, column %3): %4")
+                          .arg(jsonError.offset)
+                          .arg(jsonError.line)
+                          .arg(jsonError.column)
+                          .arg(jsonError.problem));
+      case StrictJsonError::Kind::NotAnObject:
+        return refuse(QString(), QCoreApplication::translate(
+                                     "WorldLoader", "expected a JSON object at the top level"));
+      case StrictJsonError::Kind::Refused:
+        return refuse(jsonError.path, jsonError.problem);
+    }
   }
   try {
-    World world = WorldReader(baseDir).read(document.object());
+    World world = WorldReader(baseDir).read(*root);
     world.sourcePath = sourcePath;
     return world;
   } catch (const FieldError& e) {

@@ -6,12 +6,12 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QJsonDocument>
-#include <QJsonParseError>
 #include <QLabel>
 #include <QMessageBox>
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "core/StrictJson.h"
 #include "core/homing/ReplayReport.h"
 #include "core/homing/TelemetryCsv.h"
 #include "ui/widgets/ReplaySummary.h"
@@ -48,13 +48,22 @@ std::unique_ptr<PastReplayDialog> PastReplayDialog::open(const QString& folder, 
   if (!file.open(QIODevice::ReadOnly)) {
     return fail(tr("%1: cannot read it: %2").arg(reportPath, file.errorString()));
   }
-  QJsonParseError parseError;
-  const QJsonDocument json = QJsonDocument::fromJson(file.readAll(), &parseError);
-  if (!json.isObject()) {
-    return fail(tr("%1: not a JSON object (%2)").arg(reportPath, parseError.errorString()));
+  StrictJsonError jsonError;
+  const std::optional<QJsonObject> json = parseStrictJsonObject(file.readAll(), &jsonError);
+  if (!json) {
+    if (jsonError.kind == StrictJsonError::Kind::Syntax) {
+      return fail(tr("%1: not valid JSON at line %2, column %3: %4")
+                      .arg(reportPath)
+                      .arg(jsonError.line)
+                      .arg(jsonError.column)
+                      .arg(jsonError.problem));
+    }
+    return fail(jsonError.path.isEmpty()
+                    ? tr("%1: %2").arg(reportPath, jsonError.problem)
+                    : tr("%1: %2: %3").arg(reportPath, jsonError.path, jsonError.problem));
   }
   QString why;
-  const auto report = homing::ReplayReport::fromJson(json.object(), &why);
+  const auto report = homing::ReplayReport::fromJson(*json, &why);
   if (!report) return fail(tr("%1: %2").arg(reportPath, why));
   const QString csvPath = dir.filePath(QStringLiteral("telemetry.csv"));
   const auto rows = homing::readTelemetryCsv(csvPath, &why);
