@@ -15,6 +15,19 @@ namespace {
 struct ImageFile {
   Q_DECLARE_TR_FUNCTIONS(ImageFile)
 };
+/// Why `bytes` hold a truncated image that the decoder would read without a word (libjpeg fills a
+/// JPEG cut short with grey and only warns); empty when they do not. A JPEG's last scan ends with
+/// the end-of-image marker FF D9 (inside a scan an FF byte is always followed by 00 or a restart
+/// marker), so a file cut anywhere after its last start-of-scan marker has no FF D9 after it.
+QString truncationProblem(const QByteArray& bytes) {
+  if (!bytes.startsWith("\xFF\xD8")) return {};  // not a JPEG
+  const qsizetype lastScan = bytes.lastIndexOf("\xFF\xDA");
+  if (lastScan < 0 || bytes.indexOf("\xFF\xD9", lastScan) < 0) {
+    return ImageFile::tr("the JPEG file is truncated (it ends before its end-of-image marker)");
+  }
+  return {};
+}
+
 }  // namespace
 
 cv::Mat readImage(const QString& path, QString* error) {
@@ -29,6 +42,9 @@ cv::Mat readImage(const QString& path, QString* error) {
     return fail(ImageFile::tr("%1: cannot be read").arg(path));
   }
   const QByteArray bytes = file.readAll();
+  if (const QString problem = truncationProblem(bytes); !problem.isEmpty()) {
+    return fail(ImageFile::tr("%1: %2").arg(path, problem));
+  }
   cv::Mat image;
   try {
     const cv::Mat buffer(1, int(bytes.size()), CV_8U, const_cast<char*>(bytes.constData()));

@@ -13,3 +13,5 @@ retrace_add_test(tst_match_command SOURCES ${_vision}/tst_match_command.cpp
                  LIBS core LABELS integration NEEDS_APP)
 retrace_add_test(tst_planar_motion SOURCES ${_vision}/tst_planar_motion.cpp ${_vision}/VisionScene.h
                  LIBS core LABELS unit)
+retrace_add_test(tst_truncated_images SOURCES ${_vision}/tst_truncated_images.cpp
+                 LIBS core LABELS integration NEEDS_APP)
