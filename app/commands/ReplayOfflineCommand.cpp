@@ -69,7 +69,7 @@ class ReplayOfflineCommand : public Command {
     if (!loaded.ok()) return console.fail(kExitUsage, loaded.error->toString());
     const route::Route& route = *loaded.route;
     if (!route::checkCameraMatchesRoute(dataset->info.camera, route, parser.isSet("allow-rescale"),
-                                        &error)) {
+                                        &error, QStringLiteral("--allow-rescale"))) {
       return console.fail(kExitUsage, tr("%1: %2").arg(*datasetPath, error));
     }
 
