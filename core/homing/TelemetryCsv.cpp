@@ -4,6 +4,9 @@
 #include <QFile>
 #include <QLocale>
 #include <QTextStream>
+#include <cerrno>
+
+#include "core/WriteFailure.h"
 
 namespace retrace::homing {
 
@@ -55,13 +58,23 @@ bool TelemetryCsvWriter::open(const QString& path, QString* error) {
     return false;
   }
   stream_ = std::make_unique<QTextStream>(file_.get());
+  failure_.clear();
   *stream_ << telemetryCsvHeader() << '\n';
-  stream_->flush();
+  flush();
   return true;
 }
 
+void TelemetryCsvWriter::flush() {
+  errno = 0;
+  stream_->flush();
+  if (failure_.isEmpty() &&
+      (file_->error() != QFileDevice::NoError || stream_->status() != QTextStream::Ok)) {
+    failure_ = writeFailureReason(*file_, errno);
+  }
+}
+
 void TelemetryCsvWriter::write(const TelemetryRow& row) {
-  if (!stream_) return;
+  if (!stream_ || !failure_.isEmpty()) return;
   const TelemetryRecord& r = row.record;
   QStringList cells{number(r.t_s),
                     QLatin1String(homingStateName(r.state)),
@@ -80,20 +93,29 @@ void TelemetryCsvWriter::write(const TelemetryRow& row) {
   cells << number(r.yaw_deg) << number(r.arrival_signal_px);
   *stream_ << cells.join(QLatin1Char(',')) << '\n';
   if (++unflushed_ >= 10) {
-    stream_->flush();
+    flush();
     unflushed_ = 0;
   }
 }
 
 bool TelemetryCsvWriter::close(QString* error) {
   if (!file_) return true;
-  stream_->flush();
-  const bool ok = file_->error() == QFileDevice::NoError;
-  if (!ok && error) *error = QStringLiteral("%1: %2").arg(file_->fileName(), file_->errorString());
+  if (failure_.isEmpty()) flush();
   stream_.reset();
+  errno = 0;
   file_->close();
+  if (failure_.isEmpty() && file_->error() != QFileDevice::NoError) {
+    failure_ = writeFailureReason(*file_, errno);
+  }
+  const QString path = file_->fileName();
   file_.reset();
-  return ok;
+  if (failure_.isEmpty()) return true;
+  // A truncated telemetry.csv reads as a shorter run; no file says plainly that there is none.
+  QFile::remove(path);
+  if (error) {
+    *error = Tr::tr("%1: cannot be written: %2; the partial file was removed").arg(path, failure_);
+  }
+  return false;
 }
 
 std::optional<std::vector<TelemetryRow>> readTelemetryCsv(const QString& path, QString* error) {
