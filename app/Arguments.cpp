@@ -23,6 +23,17 @@ std::optional<Pose2D> parsePose(const QString& text) {
   return Pose2D{v[0], v[1], v[2]};
 }
 
+namespace {
+
+/// Prints "--NAME: expected WHAT from MIN to MAX, got 'TEXT'" (`expected` holds %1 … %4).
+void refuseNumber(Console& console, const char* expected, const QString& name, const QString& min,
+                  const QString& max, const QString& text) {
+  console.fail(kExitUsage,
+               QCoreApplication::translate("Arguments", expected).arg(name, min, max, elide(text)));
+}
+
+}  // namespace
+
 std::optional<double> numberOption(const QCommandLineParser& parser, const QString& name,
                                    double defaultValue, double min, double max, Console& console) {
   if (!parser.isSet(name)) return defaultValue;
@@ -30,12 +41,9 @@ std::optional<double> numberOption(const QCommandLineParser& parser, const QStri
   const QString text = parser.value(name);
   const double value = text.toDouble(&ok);
   if (!ok || !std::isfinite(value) || value < min || value > max) {
-    console.fail(kExitUsage, QCoreApplication::translate(
-                                 "Arguments", "--%1: expected a number from %2 to %3, got '%4'")
-                                 .arg(name)
-                                 .arg(min)
-                                 .arg(max)
-                                 .arg(elide(text)));
+    refuseNumber(console,
+                 QT_TRANSLATE_NOOP("Arguments", "--%1: expected a number from %2 to %3, got '%4'"),
+                 name, QString::number(min), QString::number(max), text);
     return std::nullopt;
   }
   return value;
@@ -48,13 +56,10 @@ std::optional<qint64> integerOption(const QCommandLineParser& parser, const QStr
   const QString text = parser.value(name);
   const qint64 value = text.trimmed().toLongLong(&ok);
   if (!ok || value < min || value > max) {
-    console.fail(kExitUsage,
-                 QCoreApplication::translate(
-                     "Arguments", "--%1: expected a whole number from %2 to %3, got '%4'")
-                     .arg(name)
-                     .arg(min)
-                     .arg(max)
-                     .arg(elide(text)));
+    refuseNumber(
+        console,
+        QT_TRANSLATE_NOOP("Arguments", "--%1: expected a whole number from %2 to %3, got '%4'"),
+        name, QString::number(min), QString::number(max), text);
     return std::nullopt;
   }
   return value;
@@ -70,14 +75,11 @@ std::optional<std::vector<double>> numberListOption(const QCommandLineParser& pa
     bool ok = false;
     const double value = part.trimmed().toDouble(&ok);
     if (!ok || !std::isfinite(value) || value < min || value > max) {
-      console.fail(kExitUsage, QCoreApplication::translate(
-                                   "Arguments",
-                                   "--%1: expected numbers from %2 to %3 separated by commas, "
-                                   "got '%4'")
-                                   .arg(name)
-                                   .arg(min)
-                                   .arg(max)
-                                   .arg(elide(text)));
+      refuseNumber(console,
+                   QT_TRANSLATE_NOOP("Arguments",
+                                     "--%1: expected numbers from %2 to %3 separated by commas, "
+                                     "got '%4'"),
+                   name, QString::number(min), QString::number(max), text);
       return std::nullopt;
     }
     values.push_back(value);

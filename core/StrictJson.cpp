@@ -196,6 +196,10 @@ class StrictScanner {
 
 }  // namespace
 
+QString StrictJsonError::located() const {
+  return path.isEmpty() ? problem : QStringLiteral("%1: %2").arg(path, problem);
+}
+
 std::optional<QJsonObject> parseStrictJsonObject(const QByteArray& text, StrictJsonError* error) {
   QJsonParseError parseError;
   const QJsonDocument document = QJsonDocument::fromJson(text, &parseError);

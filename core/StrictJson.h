@@ -26,6 +26,9 @@ struct StrictJsonError {
   QString path;
   /// What is wrong, translated, one line; for Refused it ends with "at line L, column C".
   QString problem;
+
+  /// "PATH: PROBLEM", or the problem alone at the top level.
+  QString located() const;
 };
 
 /// Parses `text` as one JSON object, more strictly than QJsonDocument::fromJson (which it uses):

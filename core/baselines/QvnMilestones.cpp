@@ -42,18 +42,9 @@ std::optional<QvnMilestones> QvnMilestones::fromJsonText(const QString& text, QS
   StrictJsonError jsonError;
   const std::optional<QJsonObject> root = parseStrictJsonObject(text.toUtf8(), &jsonError);
   if (!root) {
-    switch (jsonError.kind) {
-      case StrictJsonError::Kind::Syntax:
-        return fail(Tr::tr("not valid JSON at character %1: %2")
-                        .arg(jsonError.offset)
-                        .arg(jsonError.problem));
-      case StrictJsonError::Kind::NotAnObject:
-        return fail(jsonError.problem);
-      case StrictJsonError::Kind::Refused:
-        return fail(jsonError.path.isEmpty()
-                        ? jsonError.problem
-                        : Tr::tr("%1: %2").arg(jsonError.path, jsonError.problem));
-    }
+    if (jsonError.kind != StrictJsonError::Kind::Syntax) return fail(jsonError.located());
+    return fail(
+        Tr::tr("not valid JSON at character %1: %2").arg(jsonError.offset).arg(jsonError.problem));
   }
   const QJsonValue segments = root->value("segments");
   if (!segments.isArray()) return fail(Tr::tr("'segments' must be an array"));

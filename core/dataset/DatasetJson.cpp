@@ -50,16 +50,8 @@ bool readDatasetInfo(const QString& path, DatasetInfo* info, QString* error) {
   StrictJsonError jsonError;
   const std::optional<QJsonObject> parsed = parseStrictJsonObject(file.readAll(), &jsonError);
   if (!parsed) {
-    switch (jsonError.kind) {
-      case StrictJsonError::Kind::Syntax:
-        return fail(Tr::tr("not JSON: %1 at byte %2").arg(jsonError.problem).arg(jsonError.offset));
-      case StrictJsonError::Kind::NotAnObject:
-        return fail(jsonError.problem);
-      case StrictJsonError::Kind::Refused:
-        return fail(jsonError.path.isEmpty()
-                        ? jsonError.problem
-                        : Tr::tr("%1: %2").arg(jsonError.path, jsonError.problem));
-    }
+    if (jsonError.kind != StrictJsonError::Kind::Syntax) return fail(jsonError.located());
+    return fail(Tr::tr("not JSON: %1 at byte %2").arg(jsonError.problem).arg(jsonError.offset));
   }
   const QJsonObject& root = *parsed;
   if (root["format"].toString() != QLatin1String(kFormat)) {

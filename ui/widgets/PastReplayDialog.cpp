@@ -58,9 +58,7 @@ std::unique_ptr<PastReplayDialog> PastReplayDialog::open(const QString& folder, 
                       .arg(jsonError.column)
                       .arg(jsonError.problem));
     }
-    return fail(jsonError.path.isEmpty()
-                    ? tr("%1: %2").arg(reportPath, jsonError.problem)
-                    : tr("%1: %2: %3").arg(reportPath, jsonError.path, jsonError.problem));
+    return fail(tr("%1: %2").arg(reportPath, jsonError.located()));
   }
   QString why;
   const auto report = homing::ReplayReport::fromJson(*json, &why);
