@@ -124,6 +124,42 @@ class JsonReproducersTest : public QObject {
     const auto accepted = runRetrace(arguments);
     QVERIFY2(accepted.exitCode == 0, accepted.err.constData());
   }
+
+  /// A 10 MB key or value is quoted cut at 80 characters, not echoed in full.
+  void aHugeKeyOrValueIsCut_data() {
+    QTest::addColumn<QString>("format");
+    QTest::addColumn<QByteArray>("from");  // in the fixed duplicate-name world or image route
+    QTest::addColumn<QByteArray>("to");    // HUGE stands for 10 MB of 'k'
+    QTest::newRow("route: unknown key")
+        << "route-json" << QByteArray(R"("index": 0,)") << QByteArray(R"("index": 0, "HUGE": 1,)");
+    QTest::newRow("world: unknown key") << "world-json" << QByteArray(R"("version": 1,)")
+                                        << QByteArray(R"("version": 1, "HUGE": 1,)");
+    QTest::newRow("world: texture kind")
+        << "world-json" << QByteArray(R"("kind": "posters")") << QByteArray(R"("kind": "HUGE")");
+  }
+
+  void aHugeKeyOrValueIsCut() {
+    QFETCH(QString, format);
+    QFETCH(QByteArray, from);
+    QFETCH(QByteArray, to);
+    const bool route = format == QLatin1String("route-json");
+    QByteArray bytes = readAll(
+        reproducer(format, route ? "duplicate-image-key.json" : "duplicate-top-level-key.json"));
+    bytes.replace(route ? QByteArray(R"("image": "../../etc/passwd", )")
+                        : QByteArray(R"(, "name": "Other room")"),
+                  QByteArray());
+    QVERIFY(bytes.contains(from));
+    bytes.replace(from, QByteArray(to).replace("HUGE", QByteArray(10'000'000, 'k')));
+    QTemporaryDir dir;
+    QVERIFY(QDir(dir.path()).mkpath(QStringLiteral("r.retrace")));
+    const QString target = dir.filePath(route ? "r.retrace/route.json" : "w.json");
+    QVERIFY(writeAll(target, bytes));
+    const auto r = runRetrace(route ? QStringList{"route", "check", dir.filePath("r.retrace")}
+                                    : QStringList{"world", "check", target});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("… (10000000 characters)"), r.err.left(300).constData());
+    QVERIFY2(r.err.size() < 400, r.err.left(300).constData());
+  }
 };
 
 QTEST_GUILESS_MAIN(JsonReproducersTest)
