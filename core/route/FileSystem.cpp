@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <system_error>
 
+#include "core/WriteFailure.h"
+
 #ifdef Q_OS_UNIX
 #include <fcntl.h>
 #include <unistd.h>
@@ -58,19 +60,22 @@ bool LocalFileSystem::makeDirectory(const QString& path, QString* error) {
 bool LocalFileSystem::writeFile(const QString& path, const QByteArray& data, QString* error) {
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly)) return fail(error, file.errorString());
+  errno = 0;
+  // "disk full" for ENOSPC, never Qt's "Unknown error" (writeFailureReason).
   if (file.write(data) != data.size() || !file.flush()) {
-    const QString reason = file.errorString();
+    const QString reason = writeFailureReason(file, errno);
     file.cancelWriting();
     return fail(error, reason);
   }
 #ifdef Q_OS_UNIX
   if (::fsync(file.handle()) != 0) {
-    const QString reason = QString::fromLocal8Bit(std::strerror(errno));
+    const QString reason = writeFailureReason(file, errno);
     file.cancelWriting();
     return fail(error, reason);
   }
 #endif
-  if (!file.commit()) return fail(error, file.errorString());
+  errno = 0;
+  if (!file.commit()) return fail(error, writeFailureReason(file, errno));
   return true;
 }
 
