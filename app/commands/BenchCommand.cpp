@@ -158,20 +158,12 @@ class BenchCommand : public Command {
           kExitUsage,
           tr("unknown benchmark '%1'; the benchmarks are: %2").arg(args.first(), benchmarkNames()));
     }
-    const auto frames =
-        numberOption(parser, QStringLiteral("frames"), bench->defaultFrames, 1, 100000, console);
+    const auto frames = integerOption(parser, QStringLiteral("frames"), bench->defaultFrames, 1,
+                                      100000, console);
     if (!frames) return kExitUsage;
-    if (*frames != std::floor(*frames)) {
-      return console.fail(kExitUsage, tr("--frames: expected a whole number, got '%1'")
-                                          .arg(parser.value(QStringLiteral("frames"))));
-    }
     const auto waypoints =
-        numberOption(parser, QStringLiteral("waypoints"), 1000, 1, 100000, console);
+        integerOption(parser, QStringLiteral("waypoints"), 1000, 1, 100000, console);
     if (!waypoints) return kExitUsage;
-    if (*waypoints != std::floor(*waypoints)) {
-      return console.fail(kExitUsage, tr("--waypoints: expected a whole number, got '%1'")
-                                          .arg(parser.value(QStringLiteral("waypoints"))));
-    }
     const QString worldName = parser.isSet(QStringLiteral("world"))
                                   ? parser.value(QStringLiteral("world"))
                                   : QString::fromLatin1(bench->defaultWorld);

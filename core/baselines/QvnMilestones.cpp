@@ -6,6 +6,8 @@
 #include <QJsonObject>
 #include <cmath>
 
+#include "core/StrictJson.h"
+
 namespace retrace::baselines {
 
 namespace {
@@ -37,10 +39,14 @@ std::optional<QvnMilestones> QvnMilestones::fromJsonText(const QString& text, QS
     if (error) *error = Tr::tr("teaching.qvn_segments: %1").arg(why);
     return std::nullopt;
   };
-  QJsonParseError parseError;
-  const QJsonDocument doc = QJsonDocument::fromJson(text.toUtf8(), &parseError);
-  if (!doc.isObject()) return fail(Tr::tr("not a JSON object (%1)").arg(parseError.errorString()));
-  const QJsonValue segments = doc.object().value("segments");
+  StrictJsonError jsonError;
+  const std::optional<QJsonObject> root = parseStrictJsonObject(text.toUtf8(), &jsonError);
+  if (!root) {
+    if (jsonError.kind != StrictJsonError::Kind::Syntax) return fail(jsonError.located());
+    return fail(
+        Tr::tr("not valid JSON at character %1: %2").arg(jsonError.offset).arg(jsonError.problem));
+  }
+  const QJsonValue segments = root->value("segments");
   if (!segments.isArray()) return fail(Tr::tr("'segments' must be an array"));
   QvnMilestones m;
   int index = 0;
@@ -54,10 +60,20 @@ std::optional<QvnMilestones> QvnMilestones::fromJsonText(const QString& text, QS
     QvnSegment s;
     s.curvature_per_m = o.value("curvature_per_m").toDouble();
     s.duration_s = o.value("duration_s").toDouble();
+    if (!(s.duration_s > 0.0)) {
+      return fail(Tr::tr("segment %1: duration_s must be more than 0 s, got %2")
+                      .arg(index)
+                      .arg(s.duration_s));
+    }
     for (const QJsonValue& f : o.value("features").toArray()) {
       const QJsonArray a = f.toArray();
       if (a.size() != 4)
         return fail(Tr::tr("segment %1: a feature must be [u0, v0, u1, v1]").arg(index));
+      for (const QJsonValue& c : a) {
+        if (!c.isDouble()) {
+          return fail(Tr::tr("segment %1: a feature's coordinates must be numbers").arg(index));
+        }
+      }
       s.start_px.emplace_back(float(a[0].toDouble()), float(a[1].toDouble()));
       s.end_px.emplace_back(float(a[2].toDouble()), float(a[3].toDouble()));
     }

@@ -6,6 +6,7 @@
 
 #include "core/AtomicFile.h"
 #include "core/InputFile.h"
+#include "core/StrictJson.h"
 
 namespace retrace::dataset {
 
@@ -45,16 +46,10 @@ bool readDatasetInfo(const QString& path, DatasetInfo* info, QString* error) {
     if (error) *error = Tr::tr("%1: %2").arg(path, message);
     return false;
   };
-  QString problem;
-  const auto bytes = readInputFile(path, input_limits::kSmallJsonBytes, &problem);
-  if (!bytes) return fail(problem);
-  QJsonParseError parseError;
-  const QJsonDocument doc = QJsonDocument::fromJson(*bytes, &parseError);
-  if (!doc.isObject()) {
-    return fail(
-        Tr::tr("not JSON: %1 at byte %2").arg(parseError.errorString()).arg(parseError.offset));
+#include "core/InputFile.h"
+#include "core/StrictJson.h"
   }
-  const QJsonObject root = doc.object();
+  const QJsonObject& root = *parsed;
   if (root["format"].toString() != QLatin1String(kFormat)) {
     return fail(Tr::tr("'format' must be \"%1\"").arg(kFormat));
   }

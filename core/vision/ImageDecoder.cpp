@@ -14,6 +14,19 @@ struct ImageDecoder {
   Q_DECLARE_TR_FUNCTIONS(ImageDecoder)
 };
 
+/// Why `bytes` hold a truncated image that the decoder would read without a word (libjpeg fills a
+/// JPEG cut short with grey and only warns); empty when they do not. A JPEG's last scan ends with
+/// the end-of-image marker FF D9 (inside a scan an FF byte is always followed by 00 or a restart
+/// marker), so a file cut anywhere after its last start-of-scan marker has no FF D9 after it.
+QString truncationProblem(const QByteArray& bytes) {
+  if (!bytes.startsWith("\xFF\xD8")) return {};  // not a JPEG
+  const qsizetype lastScan = bytes.lastIndexOf("\xFF\xDA");
+  if (lastScan < 0 || bytes.indexOf("\xFF\xD9", lastScan) < 0) {
+    return ImageDecoder::tr("the JPEG file is truncated (it ends before its end-of-image marker)");
+  }
+  return {};
+}
+
 /// Bounds-checked big- and little-endian reads; 0 past the end (a size of 0 is refused).
 class Bytes {
  public:
@@ -188,6 +201,9 @@ cv::Mat decodeImage(const QByteArray& bytes, int imreadFlags, QString* problem) 
                     .arg(header->height)
                     .arg(kMaxImageSide)
                     .arg(kMaxImagePixels / 1'000'000));
+  }
+  if (const QString truncated = truncationProblem(bytes); !truncated.isEmpty()) {
+    return fail(truncated);
   }
   cv::Mat image;
   try {

@@ -6,13 +6,13 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QJsonDocument>
-#include <QJsonParseError>
 #include <QLabel>
 #include <QMessageBox>
 #include <QVBoxLayout>
 #include <algorithm>
 
 #include "core/InputFile.h"
+#include "core/StrictJson.h"
 #include "core/homing/ReplayReport.h"
 #include "core/homing/TelemetryCsv.h"
 #include "ui/widgets/ReplaySummary.h"
@@ -48,13 +48,20 @@ std::unique_ptr<PastReplayDialog> PastReplayDialog::open(const QString& folder, 
   QString problem;
   const auto bytes = readInputFile(reportPath, input_limits::kSmallJsonBytes, &problem);
   if (!bytes) return fail(tr("%1: cannot read it: %2").arg(reportPath, problem));
-  QJsonParseError parseError;
-  const QJsonDocument json = QJsonDocument::fromJson(*bytes, &parseError);
-  if (!json.isObject()) {
-    return fail(tr("%1: not a JSON object (%2)").arg(reportPath, parseError.errorString()));
+  StrictJsonError jsonError;
+  const std::optional<QJsonObject> json = parseStrictJsonObject(*bytes, &jsonError);
+  if (!json) {
+    if (jsonError.kind == StrictJsonError::Kind::Syntax) {
+      return fail(tr("%1: not valid JSON at line %2, column %3: %4")
+                      .arg(reportPath)
+                      .arg(jsonError.line)
+                      .arg(jsonError.column)
+                      .arg(jsonError.problem));
+    }
+    return fail(tr("%1: %2").arg(reportPath, jsonError.located()));
   }
   QString why;
-  const auto report = homing::ReplayReport::fromJson(json.object(), &why);
+  const auto report = homing::ReplayReport::fromJson(*json, &why);
   if (!report) return fail(tr("%1: %2").arg(reportPath, why));
   const QString csvPath = dir.filePath(QStringLiteral("telemetry.csv"));
   const auto rows = homing::readTelemetryCsv(csvPath, &why);
