@@ -30,6 +30,26 @@
         <source>--%1 is required</source>
         <translation>--%1 ist erforderlich</translation>
     </message>
+    <message>
+        <source>--%1: expected a whole number from %2 to %3, got '%4'</source>
+        <translation>--%1: erwartet wird eine ganze Zahl von %2 bis %3, erhalten: '%4'</translation>
+    </message>
+    <message>
+        <source>--%1: expected numbers from %2 to %3 separated by commas, got '%4'</source>
+        <translation>--%1: erwartet werden durch Kommas getrennte Zahlen von %2 bis %3, erhalten: '%4'</translation>
+    </message>
+    <message>
+        <source>the folder %1 does not exist</source>
+        <translation>der Ordner %1 existiert nicht</translation>
+    </message>
+    <message>
+        <source>%1 is not a folder</source>
+        <translation>%1 ist kein Ordner</translation>
+    </message>
+    <message>
+        <source>the folder %1 cannot be written</source>
+        <translation>in den Ordner %1 kann nicht geschrieben werden</translation>
+    </message>
 </context>
 <context>
     <name>AtomicFile</name>
@@ -53,20 +73,12 @@
         <translation>Die Weltdatei oder builtin:NAME (Vorgabe: die des Benchmarks).</translation>
     </message>
     <message>
-        <source>Number of timed samples per configuration (default 200).</source>
-        <translation>Anzahl gemessener Stichproben je Konfiguration (Vorgabe 200).</translation>
-    </message>
-    <message>
         <source>give one benchmark: %1</source>
         <translation>einen Benchmark angeben: %1</translation>
     </message>
     <message>
         <source>unknown benchmark '%1'; the benchmarks are: %2</source>
         <translation>unbekannter Benchmark '%1'; verfügbar sind: %2</translation>
-    </message>
-    <message>
-        <source>--frames: expected a whole number, got '%1'</source>
-        <translation>--frames: erwartet wird eine ganze Zahl, erhalten: '%1'</translation>
     </message>
     <message>
         <source>--world: %1</source>
@@ -148,6 +160,18 @@
         <source>decide_cpu_ms</source>
         <translation>decide_cpu_ms</translation>
     </message>
+    <message>
+        <source>ms per 'route check' of a route of --waypoints waypoints (default 1000), without and with a feature cache; --frames checks each (default 5)</source>
+        <translation>ms pro 'route check' einer Route mit --waypoints Wegpunkten (Vorgabe 1000), ohne und mit Merkmalscache; --frames Prüfungen je Fall (Vorgabe 5)</translation>
+    </message>
+    <message>
+        <source>Number of timed samples per configuration (default 200; route-check: 5).</source>
+        <translation>Anzahl gemessener Stichproben je Konfiguration (Vorgabe 200; route-check: 5).</translation>
+    </message>
+    <message>
+        <source>Waypoints of the route (route-check; default 1000).</source>
+        <translation>Wegpunkte der Route (route-check; Vorgabe 1000).</translation>
+    </message>
 </context>
 <context>
     <name>BuiltinWorlds</name>
@@ -219,10 +243,6 @@
         <translation>unerwartetes Argument '%1'</translation>
     </message>
     <message>
-        <source>--board: expected inner corners as COLUMNSxROWS (e.g. 9x6), got '%1'</source>
-        <translation>--board: erwartet werden innere Ecken als SPALTENxZEILEN (z. B. 9x6), erhalten: '%1'</translation>
-    </message>
-    <message>
         <source>--images: no image matches '%1'</source>
         <translation>--images: kein Bild passt zu '%1'</translation>
     </message>
@@ -261,6 +281,10 @@
     <message>
         <source>warning: %1</source>
         <translation>Warnung: %1</translation>
+    </message>
+    <message>
+        <source>--board: expected inner corners as COLUMNSxROWS, each from 3 to 100 (e.g. 9x6), got '%1'</source>
+        <translation>--board: erwartet werden innere Ecken als SPALTENxZEILEN, jeweils von 3 bis 100 (z. B. 9x6), erhalten: '%1'</translation>
     </message>
 </context>
 <context>
@@ -370,14 +394,6 @@
         <translation>%1: keine solche Datei</translation>
     </message>
     <message>
-        <source>%1: cannot be read</source>
-        <translation>%1: kann nicht gelesen werden</translation>
-    </message>
-    <message>
-        <source>%1: not an OpenCV calibration file (YAML, XML or JSON)</source>
-        <translation>%1: keine OpenCV-Kalibrierdatei (YAML, XML oder JSON)</translation>
-    </message>
-    <message>
         <source>%1: not an OpenCV calibration file: %2</source>
         <translation>%1: keine OpenCV-Kalibrierdatei: %2</translation>
     </message>
@@ -425,12 +441,32 @@
         <translation>die Bilder der Kamera sind %1×%2, die Route '%3' wurde mit %4×%5 eingelernt: die Seitenverhältnisse unterscheiden sich, daher lassen sich die Bilder nicht umskalieren</translation>
     </message>
     <message>
-        <source>the camera's images are %1×%2, the route '%3' was taught at %4×%5; use a camera at the route's resolution or allow rescaling</source>
-        <translation>die Bilder der Kamera sind %1×%2, die Route '%3' wurde mit %4×%5 eingelernt; eine Kamera mit der Auflösung der Route verwenden oder Umskalieren erlauben</translation>
+        <source>%1 %2 (route: %3)</source>
+        <translation>%1 %2 (Route: %3)</translation>
     </message>
     <message>
-        <source>the camera's calibration (%1) differs from the route '%2' (%3); use the camera the route was taught with or allow rescaling</source>
-        <translation>die Kalibrierung der Kamera (%1) weicht von der Route '%2' ab (%3); die Kamera verwenden, mit der die Route eingelernt wurde, oder Umskalieren erlauben</translation>
+        <source>use a camera at the route's resolution</source>
+        <translation>eine Kamera mit der Auflösung der Route verwenden</translation>
+    </message>
+    <message>
+        <source>use a camera at the route's resolution or allow rescaling with %1</source>
+        <translation>eine Kamera mit der Auflösung der Route verwenden oder Umskalieren mit %1 erlauben</translation>
+    </message>
+    <message>
+        <source>the camera's images are %1×%2, the route '%3' was taught at %4×%5; %6</source>
+        <translation>die Bilder der Kamera sind %1×%2, die Route '%3' wurde mit %4×%5 eingelernt; %6</translation>
+    </message>
+    <message>
+        <source>use the camera the route was taught with</source>
+        <translation>die Kamera verwenden, mit der die Route eingelernt wurde</translation>
+    </message>
+    <message>
+        <source>use the camera the route was taught with, or allow rescaling with %1</source>
+        <translation>die Kamera verwenden, mit der die Route eingelernt wurde, oder Umskalieren mit %1 erlauben</translation>
+    </message>
+    <message>
+        <source>the camera's calibration differs from the route '%1': %2; %3</source>
+        <translation>die Kalibrierung der Kamera weicht von der Route '%1' ab: %2; %3</translation>
     </message>
 </context>
 <context>
@@ -463,10 +499,6 @@
         <translation>%1: %2×%3 Pixel, die erste Ansicht hat aber %4×%5</translation>
     </message>
     <message>
-        <source>%1: cannot be read as an image</source>
-        <translation>%1: kann nicht als Bild gelesen werden</translation>
-    </message>
-    <message>
         <source>the board was found in %1 of %2 views; at least 3 are needed</source>
         <translation>das Brett wurde in %1 von %2 Ansichten gefunden; mindestens 3 sind nötig</translation>
     </message>
@@ -481,6 +513,10 @@
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read as an image: %2</source>
+        <translation>%1: kann nicht als Bild gelesen werden: %2</translation>
     </message>
 </context>
 <context>
@@ -562,6 +598,18 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>unknown subcommand '%1'; run 'retrace --help' for the list</source>
         <translation>unbekannter Unterbefehl '%1'; 'retrace --help' zeigt die Liste</translation>
     </message>
+    <message>
+        <source>failed in OpenCV (%1): %2</source>
+        <translation>in OpenCV fehlgeschlagen (%1): %2</translation>
+    </message>
+    <message>
+        <source>failed: out of memory</source>
+        <translation>fehlgeschlagen: kein Speicher mehr frei</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>fehlgeschlagen: %1</translation>
+    </message>
 </context>
 <context>
     <name>Create2Robot</name>
@@ -633,10 +681,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>%1: kein Bild %2</translation>
     </message>
     <message>
-        <source>%1: missing or not a readable image</source>
-        <translation>%1: fehlt oder ist kein lesbares Bild</translation>
-    </message>
-    <message>
         <source>%1: no such folder</source>
         <translation>%1: kein solcher Ordner</translation>
     </message>
@@ -662,10 +706,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>not JSON: %1 at byte %2</source>
-        <translation>kein JSON: %1 bei Byte %2</translation>
     </message>
     <message>
         <source>'format' must be "%1"</source>
@@ -826,6 +866,13 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>Elide</name>
+    <message>
+        <source>%1… (%2 characters)</source>
+        <translation>%1… (%2 Zeichen)</translation>
+    </message>
+</context>
+<context>
     <name>EmulateCommand</name>
     <message>
         <source>Run a robot's firmware emulator on a pseudo-terminal and print its path.</source>
@@ -923,10 +970,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>unbekanntes Experiment '%1' (bekannt: %2)</translation>
     </message>
     <message>
-        <source>--speeds: expected speeds from 0.01 to 1.2 m/s separated by commas, got '%1'</source>
-        <translation>--speeds: erwartet werden durch Kommas getrennte Geschwindigkeiten von 0.01 bis 1.2 m/s, erhalten: '%1'</translation>
-    </message>
-    <message>
         <source>--out: cannot create the folder %1</source>
         <translation>--out: der Ordner %1 kann nicht angelegt werden</translation>
     </message>
@@ -955,6 +998,25 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>FeatureCache</name>
+    <message>
+        <source>it leads outside the route folder, to %1</source>
+        <translation>sie führt aus dem Routenordner hinaus, nach %1</translation>
+    </message>
+    <message>
+        <source>no stamp (format, version, image hash) before keypoint_count</source>
+        <translation>kein Stempel (Format, Version, Bild-Hash) vor keypoint_count</translation>
+    </message>
+    <message>
+        <source>not a feature cache file of version %1</source>
+        <translation>keine Merkmalscache-Datei der Version %1</translation>
+    </message>
+    <message>
+        <source>the keypoints and descriptors do not match keypoint_count</source>
+        <translation>die Keypoints und Deskriptoren passen nicht zu keypoint_count</translation>
+    </message>
+</context>
+<context>
     <name>Fig6</name>
     <message>
         <source>Pure geometry: the paper's camera (320×240, fx = %1 px, 0.45 m above the floor), %2 random landmarks inside the waypoint's field of view 6–12 m ahead, %3 landmark set(s), the robot with the waypoint's heading at every point of a 10 m × 10 m grid in 10 cm steps.</source>
@@ -963,6 +1025,45 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>Files: fig6.csv (the field), fig6-field.png (heat map), fig6-cuts.png (the cuts, the 4 px arrival threshold dashed).</source>
         <translation>Dateien: fig6.csv (das Feld), fig6-field.png (Heatmap), fig6-cuts.png (die Schnitte, die Ankunftsschwelle von 4 px gestrichelt).</translation>
+    </message>
+</context>
+<context>
+    <name>FileStorageText</name>
+    <message>
+        <source>nested too deeply: more than %1 levels by line %2</source>
+        <translation>zu tief verschachtelt: mehr als %1 Ebenen bis Zeile %2</translation>
+    </message>
+    <message>
+        <source>holds more than %1 opening brackets or XML elements (by line %2)</source>
+        <translation>enthält mehr als %1 öffnende Klammern oder XML-Elemente (bis Zeile %2)</translation>
+    </message>
+    <message>
+        <source>cannot be decompressed (zlib cannot start)</source>
+        <translation>kann nicht entpackt werden (zlib kann nicht starten)</translation>
+    </message>
+    <message>
+        <source>decompresses to more than %1 bytes</source>
+        <translation>ergibt entpackt mehr als %1 Byte</translation>
+    </message>
+    <message>
+        <source>is damaged gzip data (%1)</source>
+        <translation>enthält beschädigte gzip-Daten (%1)</translation>
+    </message>
+    <message>
+        <source>cut short</source>
+        <translation>vorzeitig abgeschnitten</translation>
+    </message>
+    <message>
+        <source>is too large (%1 bytes; at most %2)</source>
+        <translation>ist zu groß (%1 Byte; höchstens %2)</translation>
+    </message>
+    <message>
+        <source>OpenCV cannot parse it as YAML, XML or JSON</source>
+        <translation>OpenCV kann sie nicht als YAML, XML oder JSON verarbeiten</translation>
+    </message>
+    <message>
+        <source>OpenCV cannot parse it as YAML, XML or JSON (%1)</source>
+        <translation>OpenCV kann sie nicht als YAML, XML oder JSON verarbeiten (%1)</translation>
     </message>
 </context>
 <context>
@@ -1106,6 +1207,29 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>ImageDecoder</name>
+    <message>
+        <source>the JPEG file is truncated (it ends before its end-of-image marker)</source>
+        <translation>die JPEG-Datei ist abgeschnitten (sie endet vor ihrer End-of-Image-Markierung)</translation>
+    </message>
+    <message>
+        <source>not a readable image (%1 bytes; not a PNG, JPEG, BMP, TIFF, WebP, PNM or Sun raster file)</source>
+        <translation>kein lesbares Bild (%1 Byte; keine PNG-, JPEG-, BMP-, TIFF-, WebP-, PNM- oder Sun-Raster-Datei)</translation>
+    </message>
+    <message>
+        <source>not a readable image (its %1 header gives a size of %2×%3)</source>
+        <translation>kein lesbares Bild (sein %1-Header gibt eine Größe von %2×%3 an)</translation>
+    </message>
+    <message>
+        <source>the %1 image of %2×%3 pixels is too large (at most %4 pixels wide and high and %5 megapixels)</source>
+        <translation>das %1-Bild mit %2×%3 Pixeln ist zu groß (höchstens %4 Pixel breit und hoch und %5 Megapixel)</translation>
+    </message>
+    <message>
+        <source>not a readable image (%1 bytes; a damaged %2 file)</source>
+        <translation>kein lesbares Bild (%1 Byte; eine beschädigte %2-Datei)</translation>
+    </message>
+</context>
+<context>
     <name>ImageFile</name>
     <message>
         <source>%1: the image could not be encoded as PNG</source>
@@ -1116,12 +1240,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>%1: keine solche Datei</translation>
     </message>
     <message>
-        <source>%1: cannot be read</source>
-        <translation>%1: kann nicht gelesen werden</translation>
-    </message>
-    <message>
-        <source>%1: not a readable image</source>
-        <translation>%1: kein lesbares Bild</translation>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -1161,6 +1281,61 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>%1: not a readable 8-bit grey or colour image; skipped</source>
         <translation>%1: kein lesbares 8-Bit-Grau- oder Farbbild; übersprungen</translation>
+    </message>
+    <message>
+        <source>%1: %2; skipped</source>
+        <translation>%1: %2; übersprungen</translation>
+    </message>
+</context>
+<context>
+    <name>InputFile</name>
+    <message>
+        <source>does not exist</source>
+        <translation>existiert nicht</translation>
+    </message>
+    <message>
+        <source>does not exist (a part of its path is not a folder)</source>
+        <translation>existiert nicht (ein Teil des Pfads ist kein Ordner)</translation>
+    </message>
+    <message>
+        <source>cannot be read: permission denied</source>
+        <translation>kann nicht gelesen werden: Zugriff verweigert</translation>
+    </message>
+    <message>
+        <source>cannot be read: too many levels of symbolic links</source>
+        <translation>kann nicht gelesen werden: zu viele Ebenen symbolischer Links</translation>
+    </message>
+    <message>
+        <source>cannot be read: %1</source>
+        <translation>kann nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>is a FIFO (named pipe), not a regular file</source>
+        <translation>ist ein FIFO (Named Pipe), keine reguläre Datei</translation>
+    </message>
+    <message>
+        <source>is a folder, not a regular file</source>
+        <translation>ist ein Ordner, keine reguläre Datei</translation>
+    </message>
+    <message>
+        <source>is a device, not a regular file</source>
+        <translation>ist ein Gerät, keine reguläre Datei</translation>
+    </message>
+    <message>
+        <source>is a socket, not a regular file</source>
+        <translation>ist ein Socket, keine reguläre Datei</translation>
+    </message>
+    <message>
+        <source>is not a regular file</source>
+        <translation>ist keine reguläre Datei</translation>
+    </message>
+    <message>
+        <source>is too large (%1 bytes; at most %2)</source>
+        <translation>ist zu groß (%1 Byte; höchstens %2)</translation>
+    </message>
+    <message>
+        <source>does not exist (the path is empty)</source>
+        <translation>existiert nicht (der Pfad ist leer)</translation>
     </message>
 </context>
 <context>
@@ -1336,10 +1511,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>teaching.qvn_segments: %1</translation>
     </message>
     <message>
-        <source>not a JSON object (%1)</source>
-        <translation>kein JSON-Objekt (%1)</translation>
-    </message>
-    <message>
         <source>'segments' must be an array</source>
         <translation>'segments' muss ein Array sein</translation>
     </message>
@@ -1350,6 +1521,18 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>segment %1: a feature must be [u0, v0, u1, v1]</source>
         <translation>Segment %1: ein Merkmal muss [u0, v0, u1, v1] sein</translation>
+    </message>
+    <message>
+        <source>not valid JSON at character %1: %2</source>
+        <translation>kein gültiges JSON bei Zeichen %1: %2</translation>
+    </message>
+    <message>
+        <source>segment %1: duration_s must be more than 0 s, got %2</source>
+        <translation>Segment %1: duration_s muss größer als 0 s sein, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>segment %1: a feature's coordinates must be numbers</source>
+        <translation>Segment %1: die Koordinaten eines Merkmals müssen Zahlen sein</translation>
     </message>
 </context>
 <context>
@@ -1426,10 +1609,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>--width und --height gehören zusammen</translation>
     </message>
     <message>
-        <source>--width and --height must be whole numbers</source>
-        <translation>--width und --height müssen ganze Zahlen sein</translation>
-    </message>
-    <message>
         <source>--out: cannot write images of type '%1' (use .png, .jpg or .pgm)</source>
         <translation>--out: Bilder vom Typ '%1' können nicht geschrieben werden (.png, .jpg oder .pgm verwenden)</translation>
     </message>
@@ -1442,12 +1621,16 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>das Bild kann nicht als %1 kodiert werden</translation>
     </message>
     <message>
-        <source>cannot write %1: %2</source>
-        <translation>%1 kann nicht geschrieben werden: %2</translation>
-    </message>
-    <message>
         <source>%1: %2x%3 at (%4 m, %5 m, %6°), t = %7 s</source>
         <translation>%1: %2x%3 bei (%4 m, %5 m, %6°), t = %7 s</translation>
+    </message>
+    <message>
+        <source>--out: %1</source>
+        <translation>--out: %1</translation>
+    </message>
+    <message>
+        <source>--out: a .%1 file holds grey images; the frame is in colour (--color or the world's camera): use .png or .jpg</source>
+        <translation>--out: eine .%1-Datei enthält Graubilder; das Bild ist farbig (--color oder die Kamera der Welt): .png oder .jpg verwenden</translation>
     </message>
 </context>
 <context>
@@ -1645,6 +1828,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>%1: %2 reference feature sets for %3 waypoints</source>
         <translation>%1: %2 Referenz-Merkmalssätze für %3 Wegpunkte</translation>
+    </message>
+    <message>
+        <source>teaching.qvn_segments: expected the milestones as JSON text</source>
+        <translation>teaching.qvn_segments: erwartet werden die Meilensteine als JSON-Text</translation>
     </message>
 </context>
 <context>
@@ -1941,6 +2128,14 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>poses are (x_m, z_m, heading_deg)</source>
         <translation>Posen sind (x_m, z_m, heading_deg)</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>warning: feature cache file %1; its features are computed again on first use</source>
+        <translation>Warnung: Merkmalscache-Datei %1; ihre Merkmale werden bei der ersten Verwendung neu berechnet</translation>
+    </message>
 </context>
 <context>
     <name>RouteJournal</name>
@@ -2208,16 +2403,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>die Datei existiert nicht</translation>
     </message>
     <message>
-        <source>cannot be read: %1</source>
-        <translation>kann nicht gelesen werden: %1</translation>
-    </message>
-    <message>
         <source>the image file "%1" does not exist</source>
         <translation>die Bilddatei "%1" existiert nicht</translation>
-    </message>
-    <message>
-        <source>not a readable image (%1 bytes; expected a PNG file)</source>
-        <translation>kein lesbares Bild (%1 Byte; erwartet wird eine PNG-Datei)</translation>
     </message>
     <message>
         <source>cannot save: the folder %1 does not exist</source>
@@ -2298,6 +2485,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>not a route folder: %1. A save replaces the whole folder, so only an empty folder or a route is replaced; choose another name</source>
         <translation>kein Routenordner: %1. Speichern ersetzt den ganzen Ordner, daher wird nur ein leerer Ordner oder eine Route ersetzt; wählen Sie einen anderen Namen</translation>
+    </message>
+    <message>
+        <source>the image file "%1" leads outside the route folder (to %2); a route's images must be inside its folder</source>
+        <translation>die Bilddatei "%1" führt aus dem Routenordner hinaus (nach %2); die Bilder einer Route müssen in ihrem Ordner liegen</translation>
     </message>
 </context>
 <context>
@@ -2405,6 +2596,45 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>teaching did not finish within %1 s of simulated time</source>
         <translation>das Einlernen wurde nicht innerhalb von %1 s simulierter Zeit fertig</translation>
+    </message>
+</context>
+<context>
+    <name>StrictJson</name>
+    <message>
+        <source>nested deeper than %1 objects and arrays</source>
+        <translation>tiefer als %1 Objekte und Arrays verschachtelt</translation>
+    </message>
+    <message>
+        <source>duplicate key "%1"</source>
+        <translation>doppelter Schlüssel "%1"</translation>
+    </message>
+    <message>
+        <source> (first at line %1, column %2)</source>
+        <translation> (zuerst in Zeile %1, Spalte %2)</translation>
+    </message>
+    <message>
+        <source>a raw control character (byte 0x%1) in a %2</source>
+        <translation>ein rohes Steuerzeichen (Byte 0x%1) in %2</translation>
+    </message>
+    <message>
+        <source>a NUL character (\u0000) in a %1</source>
+        <translation>ein NUL-Zeichen (\u0000) in %1</translation>
+    </message>
+    <message>
+        <source>key</source>
+        <translation>einem Schlüssel</translation>
+    </message>
+    <message>
+        <source>string</source>
+        <translation>einer Zeichenkette</translation>
+    </message>
+    <message>
+        <source>%1 at line %2, column %3</source>
+        <translation>%1 in Zeile %2, Spalte %3</translation>
+    </message>
+    <message>
+        <source>not a JSON object</source>
+        <translation>kein JSON-Objekt</translation>
     </message>
 </context>
 <context>
@@ -2557,12 +2787,16 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>a number could not be read</source>
         <translation>eine Zahl konnte nicht gelesen werden</translation>
     </message>
+    <message>
+        <source>%1: cannot be written: %2; the partial file was removed</source>
+        <translation>%1: kann nicht geschrieben werden: %2; die unvollständige Datei wurde entfernt</translation>
+    </message>
 </context>
 <context>
     <name>TextureGenerator</name>
     <message>
-        <source>%1: cannot read the image</source>
-        <translation>%1: das Bild kann nicht gelesen werden</translation>
+        <source>%1: cannot read the image: %2</source>
+        <translation>%1: das Bild kann nicht gelesen werden: %2</translation>
     </message>
 </context>
 <context>
@@ -2683,10 +2917,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>%1: the map is written as PNG; name it *.png</source>
         <translation>%1: die Karte wird als PNG geschrieben; bitte *.png benennen</translation>
-    </message>
-    <message>
-        <source>--scale-px-per-m: expected a number from %1 to %2 (got '%3')</source>
-        <translation>--scale-px-per-m: erwartet wird eine Zahl von %1 bis %2 (erhalten: '%3')</translation>
     </message>
     <message>
         <source>the map would be %1x%2 px (at most %3 on a side); lower --scale-px-per-m</source>
@@ -2856,14 +3086,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Bilddatei %1 existiert nicht</translation>
     </message>
     <message>
-        <source>image file %1 is not a readable file</source>
-        <translation>Bilddatei %1 ist keine lesbare Datei</translation>
-    </message>
-    <message>
-        <source>%1 is not an image file that can be read</source>
-        <translation>%1 ist keine lesbare Bilddatei</translation>
-    </message>
-    <message>
         <source>%1 m is not below the ceiling (%2 m)</source>
         <translation>%1 m liegt nicht unter der Decke (%2 m)</translation>
     </message>
@@ -2924,10 +3146,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>erwartet wird mindestens ein Wegpunkt</translation>
     </message>
     <message>
-        <source>invalid JSON at offset %1: %2</source>
-        <translation>ungültiges JSON an Position %1: %2</translation>
-    </message>
-    <message>
         <source>expected a JSON object at the top level</source>
         <translation>erwartet wird ein JSON-Objekt auf oberster Ebene</translation>
     </message>
@@ -2940,16 +3158,31 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>keine solche Datei</translation>
     </message>
     <message>
-        <source>not a file</source>
-        <translation>keine Datei</translation>
+        <source>%1 elements, more than a world may have (at most %2; see "Limits" in docs/world-format.md)</source>
+        <translation>%1 Elemente, mehr als eine Welt haben darf (höchstens %2; siehe "Limits" in docs/world-format.md)</translation>
     </message>
     <message>
-        <source>the file is too large for a world (%1 bytes; at most %2)</source>
-        <translation>die Datei ist für eine Welt zu groß (%1 Byte; höchstens %2)</translation>
+        <source>more textures of kind "image" than a world may have (at most %1; see "Limits" in docs/world-format.md)</source>
+        <translation>mehr Texturen der Art "image", als eine Welt haben darf (höchstens %1; siehe "Limits" in docs/world-format.md)</translation>
     </message>
     <message>
-        <source>cannot read: %1</source>
-        <translation>kann nicht gelesen werden: %1</translation>
+        <source>%1 is not an image file that can be read: %2</source>
+        <translation>%1 ist keine lesbare Bilddatei: %2</translation>
+    </message>
+    <message>
+        <source>invalid JSON at offset %1 (line %2, column %3): %4</source>
+        <translation>ungültiges JSON an Position %1 (Zeile %2, Spalte %3): %4</translation>
+    </message>
+</context>
+<context>
+    <name>WriteFailure</name>
+    <message>
+        <source>disk full</source>
+        <translation>Datenträger voll</translation>
+    </message>
+    <message>
+        <source>the data could not be written</source>
+        <translation>die Daten konnten nicht geschrieben werden</translation>
     </message>
 </context>
 <context>
@@ -3627,10 +3860,6 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
         <translation>%1: nicht lesbar: %2</translation>
     </message>
     <message>
-        <source>%1: not a JSON object (%2)</source>
-        <translation>%1: kein JSON-Objekt (%2)</translation>
-    </message>
-    <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -3645,6 +3874,10 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
     <message>
         <source>Cannot open the replay</source>
         <translation>Die Wiedergabe kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <source>%1: not valid JSON at line %2, column %3: %4</source>
+        <translation>%1: kein gültiges JSON in Zeile %2, Spalte %3: %4</translation>
     </message>
 </context>
 <context>

@@ -30,6 +30,26 @@
         <source>--%1 is required</source>
         <translation>必須指定 --%1</translation>
     </message>
+    <message>
+        <source>--%1: expected a whole number from %2 to %3, got '%4'</source>
+        <translation>--%1：應為 %2 到 %3 之間的整數，得到「%4」</translation>
+    </message>
+    <message>
+        <source>--%1: expected numbers from %2 to %3 separated by commas, got '%4'</source>
+        <translation>--%1：應為以逗號分隔、介於 %2 到 %3 的數字，得到「%4」</translation>
+    </message>
+    <message>
+        <source>the folder %1 does not exist</source>
+        <translation>資料夾 %1 不存在</translation>
+    </message>
+    <message>
+        <source>%1 is not a folder</source>
+        <translation>%1 不是資料夾</translation>
+    </message>
+    <message>
+        <source>the folder %1 cannot be written</source>
+        <translation>無法寫入資料夾 %1</translation>
+    </message>
 </context>
 <context>
     <name>AtomicFile</name>
@@ -53,20 +73,12 @@
         <translation>世界檔案或 builtin:NAME（預設：該基準測試的世界）。</translation>
     </message>
     <message>
-        <source>Number of timed samples per configuration (default 200).</source>
-        <translation>每種組態的計時取樣數（預設 200）。</translation>
-    </message>
-    <message>
         <source>give one benchmark: %1</source>
         <translation>請指定一個基準測試：%1</translation>
     </message>
     <message>
         <source>unknown benchmark '%1'; the benchmarks are: %2</source>
         <translation>未知的基準測試「%1」；可用的基準測試：%2</translation>
-    </message>
-    <message>
-        <source>--frames: expected a whole number, got '%1'</source>
-        <translation>--frames：應為整數，得到「%1」</translation>
     </message>
     <message>
         <source>--world: %1</source>
@@ -148,6 +160,18 @@
         <source>decide_cpu_ms</source>
         <translation>decide_cpu_ms</translation>
     </message>
+    <message>
+        <source>ms per 'route check' of a route of --waypoints waypoints (default 1000), without and with a feature cache; --frames checks each (default 5)</source>
+        <translation>對含 --waypoints 個航點（預設 1000）的路線執行每次「route check」所需的 ms，分別不使用與使用特徵快取；每種各檢查 --frames 次（預設 5）</translation>
+    </message>
+    <message>
+        <source>Number of timed samples per configuration (default 200; route-check: 5).</source>
+        <translation>每種組態的計時取樣數（預設 200；route-check：5）。</translation>
+    </message>
+    <message>
+        <source>Waypoints of the route (route-check; default 1000).</source>
+        <translation>路線的航點數（route-check；預設 1000）。</translation>
+    </message>
 </context>
 <context>
     <name>BuiltinWorlds</name>
@@ -219,10 +243,6 @@
         <translation>非預期的引數「%1」</translation>
     </message>
     <message>
-        <source>--board: expected inner corners as COLUMNSxROWS (e.g. 9x6), got '%1'</source>
-        <translation>--board：內角點應為 欄數x列數（例如 9x6），得到「%1」</translation>
-    </message>
-    <message>
         <source>--images: no image matches '%1'</source>
         <translation>--images：沒有符合「%1」的影像</translation>
     </message>
@@ -261,6 +281,10 @@
     <message>
         <source>warning: %1</source>
         <translation>警告：%1</translation>
+    </message>
+    <message>
+        <source>--board: expected inner corners as COLUMNSxROWS, each from 3 to 100 (e.g. 9x6), got '%1'</source>
+        <translation>--board：內角點應為 欄數x列數，各介於 3 到 100（例如 9x6），得到「%1」</translation>
     </message>
 </context>
 <context>
@@ -369,14 +393,6 @@
         <translation>%1：沒有此檔案</translation>
     </message>
     <message>
-        <source>%1: cannot be read</source>
-        <translation>%1：無法讀取</translation>
-    </message>
-    <message>
-        <source>%1: not an OpenCV calibration file (YAML, XML or JSON)</source>
-        <translation>%1：不是 OpenCV 校正檔（YAML、XML 或 JSON）</translation>
-    </message>
-    <message>
         <source>%1: not an OpenCV calibration file: %2</source>
         <translation>%1：不是 OpenCV 校正檔：%2</translation>
     </message>
@@ -424,12 +440,32 @@
         <translation>相機影像為 %1×%2，路線「%3」是以 %4×%5 教導的：長寬比不同，無法縮放影像</translation>
     </message>
     <message>
-        <source>the camera's images are %1×%2, the route '%3' was taught at %4×%5; use a camera at the route's resolution or allow rescaling</source>
-        <translation>相機影像為 %1×%2，路線「%3」是以 %4×%5 教導的；請使用與路線解析度相同的相機，或允許縮放</translation>
+        <source>%1 %2 (route: %3)</source>
+        <translation>%1 %2（路線：%3）</translation>
     </message>
     <message>
-        <source>the camera's calibration (%1) differs from the route '%2' (%3); use the camera the route was taught with or allow rescaling</source>
-        <translation>相機的校正（%1）與路線「%2」（%3）不同；請使用教導路線時的相機，或允許縮放</translation>
+        <source>use a camera at the route's resolution</source>
+        <translation>請使用與路線解析度相同的相機</translation>
+    </message>
+    <message>
+        <source>use a camera at the route's resolution or allow rescaling with %1</source>
+        <translation>請使用與路線解析度相同的相機，或以 %1 允許縮放</translation>
+    </message>
+    <message>
+        <source>the camera's images are %1×%2, the route '%3' was taught at %4×%5; %6</source>
+        <translation>相機影像為 %1×%2，路線「%3」是以 %4×%5 教導的；%6</translation>
+    </message>
+    <message>
+        <source>use the camera the route was taught with</source>
+        <translation>請使用教導路線時的相機</translation>
+    </message>
+    <message>
+        <source>use the camera the route was taught with, or allow rescaling with %1</source>
+        <translation>請使用教導路線時的相機，或以 %1 允許縮放</translation>
+    </message>
+    <message>
+        <source>the camera's calibration differs from the route '%1': %2; %3</source>
+        <translation>相機的校正與路線「%1」不同：%2；%3</translation>
     </message>
 </context>
 <context>
@@ -462,10 +498,6 @@
         <translation>%1：%2×%3 像素，但第一個視角為 %4×%5</translation>
     </message>
     <message>
-        <source>%1: cannot be read as an image</source>
-        <translation>%1：無法當作影像讀取</translation>
-    </message>
-    <message>
         <source>the board was found in %1 of %2 views; at least 3 are needed</source>
         <translation>在 %2 個視角中的 %1 個找到棋盤；至少需要 3 個</translation>
     </message>
@@ -480,6 +512,10 @@
     <message>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>%1: cannot be read as an image: %2</source>
+        <translation>%1：無法當作影像讀取：%2</translation>
     </message>
 </context>
 <context>
@@ -561,6 +597,18 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>unknown subcommand '%1'; run 'retrace --help' for the list</source>
         <translation>未知的子命令「%1」；執行「retrace --help」查看清單</translation>
     </message>
+    <message>
+        <source>failed in OpenCV (%1): %2</source>
+        <translation>在 OpenCV 中失敗（%1）：%2</translation>
+    </message>
+    <message>
+        <source>failed: out of memory</source>
+        <translation>失敗：記憶體不足</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>失敗：%1</translation>
+    </message>
 </context>
 <context>
     <name>Create2Robot</name>
@@ -632,10 +680,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>%1：沒有第 %2 個影格</translation>
     </message>
     <message>
-        <source>%1: missing or not a readable image</source>
-        <translation>%1：缺少或不是可讀取的影像</translation>
-    </message>
-    <message>
         <source>%1: no such folder</source>
         <translation>%1：沒有此資料夾</translation>
     </message>
@@ -661,10 +705,6 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
-    </message>
-    <message>
-        <source>not JSON: %1 at byte %2</source>
-        <translation>不是 JSON：%1，位於第 %2 位元組</translation>
     </message>
     <message>
         <source>'format' must be "%1"</source>
@@ -825,6 +865,13 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>Elide</name>
+    <message>
+        <source>%1… (%2 characters)</source>
+        <translation>%1…（%2 個字元）</translation>
+    </message>
+</context>
+<context>
     <name>EmulateCommand</name>
     <message>
         <source>Run a robot's firmware emulator on a pseudo-terminal and print its path.</source>
@@ -922,10 +969,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>未知的實驗「%1」（已知：%2）</translation>
     </message>
     <message>
-        <source>--speeds: expected speeds from 0.01 to 1.2 m/s separated by commas, got '%1'</source>
-        <translation>--speeds：應為以逗號分隔、介於 0.01 到 1.2 m/s 的速度，得到「%1」</translation>
-    </message>
-    <message>
         <source>--out: cannot create the folder %1</source>
         <translation>--out：無法建立資料夾 %1</translation>
     </message>
@@ -954,6 +997,25 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>FeatureCache</name>
+    <message>
+        <source>it leads outside the route folder, to %1</source>
+        <translation>它指向路線資料夾之外：%1</translation>
+    </message>
+    <message>
+        <source>no stamp (format, version, image hash) before keypoint_count</source>
+        <translation>keypoint_count 之前沒有戳記（格式、版本、影像雜湊）</translation>
+    </message>
+    <message>
+        <source>not a feature cache file of version %1</source>
+        <translation>不是版本 %1 的特徵快取檔</translation>
+    </message>
+    <message>
+        <source>the keypoints and descriptors do not match keypoint_count</source>
+        <translation>關鍵點與描述子和 keypoint_count 不符</translation>
+    </message>
+</context>
+<context>
     <name>Fig6</name>
     <message>
         <source>Pure geometry: the paper's camera (320×240, fx = %1 px, 0.45 m above the floor), %2 random landmarks inside the waypoint's field of view 6–12 m ahead, %3 landmark set(s), the robot with the waypoint's heading at every point of a 10 m × 10 m grid in 10 cm steps.</source>
@@ -962,6 +1024,45 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>Files: fig6.csv (the field), fig6-field.png (heat map), fig6-cuts.png (the cuts, the 4 px arrival threshold dashed).</source>
         <translation>檔案：fig6.csv（場）、fig6-field.png（熱圖）、fig6-cuts.png（剖面，虛線為 4 px 抵達門檻）。</translation>
+    </message>
+</context>
+<context>
+    <name>FileStorageText</name>
+    <message>
+        <source>nested too deeply: more than %1 levels by line %2</source>
+        <translation>巢狀層級過深：到第 %2 行已超過 %1 層</translation>
+    </message>
+    <message>
+        <source>holds more than %1 opening brackets or XML elements (by line %2)</source>
+        <translation>含有超過 %1 個左括號或 XML 元素（到第 %2 行為止）</translation>
+    </message>
+    <message>
+        <source>cannot be decompressed (zlib cannot start)</source>
+        <translation>無法解壓縮（zlib 無法啟動）</translation>
+    </message>
+    <message>
+        <source>decompresses to more than %1 bytes</source>
+        <translation>解壓縮後超過 %1 位元組</translation>
+    </message>
+    <message>
+        <source>is damaged gzip data (%1)</source>
+        <translation>是損壞的 gzip 資料（%1）</translation>
+    </message>
+    <message>
+        <source>cut short</source>
+        <translation>提前截斷</translation>
+    </message>
+    <message>
+        <source>is too large (%1 bytes; at most %2)</source>
+        <translation>太大（%1 位元組；最多 %2）</translation>
+    </message>
+    <message>
+        <source>OpenCV cannot parse it as YAML, XML or JSON</source>
+        <translation>OpenCV 無法將其解析為 YAML、XML 或 JSON</translation>
+    </message>
+    <message>
+        <source>OpenCV cannot parse it as YAML, XML or JSON (%1)</source>
+        <translation>OpenCV 無法將其解析為 YAML、XML 或 JSON（%1）</translation>
     </message>
 </context>
 <context>
@@ -1105,6 +1206,29 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>ImageDecoder</name>
+    <message>
+        <source>the JPEG file is truncated (it ends before its end-of-image marker)</source>
+        <translation>JPEG 檔案已截斷（在影像結束標記之前就結束了）</translation>
+    </message>
+    <message>
+        <source>not a readable image (%1 bytes; not a PNG, JPEG, BMP, TIFF, WebP, PNM or Sun raster file)</source>
+        <translation>不是可讀取的影像（%1 位元組；不是 PNG、JPEG、BMP、TIFF、WebP、PNM 或 Sun raster 檔案）</translation>
+    </message>
+    <message>
+        <source>not a readable image (its %1 header gives a size of %2×%3)</source>
+        <translation>不是可讀取的影像（其 %1 標頭記載的尺寸為 %2×%3）</translation>
+    </message>
+    <message>
+        <source>the %1 image of %2×%3 pixels is too large (at most %4 pixels wide and high and %5 megapixels)</source>
+        <translation>%2×%3 像素的 %1 影像太大（寬與高最多 %4 像素，且最多 %5 百萬像素）</translation>
+    </message>
+    <message>
+        <source>not a readable image (%1 bytes; a damaged %2 file)</source>
+        <translation>不是可讀取的影像（%1 位元組；損壞的 %2 檔案）</translation>
+    </message>
+</context>
+<context>
     <name>ImageFile</name>
     <message>
         <source>%1: the image could not be encoded as PNG</source>
@@ -1115,12 +1239,8 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>%1：沒有此檔案</translation>
     </message>
     <message>
-        <source>%1: cannot be read</source>
-        <translation>%1：無法讀取</translation>
-    </message>
-    <message>
-        <source>%1: not a readable image</source>
-        <translation>%1：不是可讀取的影像</translation>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
     </message>
 </context>
 <context>
@@ -1160,6 +1280,61 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>%1: not a readable 8-bit grey or colour image; skipped</source>
         <translation>%1：不是可讀取的 8 位元灰階或彩色影像；已略過</translation>
+    </message>
+    <message>
+        <source>%1: %2; skipped</source>
+        <translation>%1：%2；已略過</translation>
+    </message>
+</context>
+<context>
+    <name>InputFile</name>
+    <message>
+        <source>does not exist</source>
+        <translation>不存在</translation>
+    </message>
+    <message>
+        <source>does not exist (a part of its path is not a folder)</source>
+        <translation>不存在（路徑中有一部分不是資料夾）</translation>
+    </message>
+    <message>
+        <source>cannot be read: permission denied</source>
+        <translation>無法讀取：權限不足</translation>
+    </message>
+    <message>
+        <source>cannot be read: too many levels of symbolic links</source>
+        <translation>無法讀取：符號連結層數過多</translation>
+    </message>
+    <message>
+        <source>cannot be read: %1</source>
+        <translation>無法讀取：%1</translation>
+    </message>
+    <message>
+        <source>is a FIFO (named pipe), not a regular file</source>
+        <translation>是 FIFO（具名管道），不是一般檔案</translation>
+    </message>
+    <message>
+        <source>is a folder, not a regular file</source>
+        <translation>是資料夾，不是一般檔案</translation>
+    </message>
+    <message>
+        <source>is a device, not a regular file</source>
+        <translation>是裝置，不是一般檔案</translation>
+    </message>
+    <message>
+        <source>is a socket, not a regular file</source>
+        <translation>是 socket，不是一般檔案</translation>
+    </message>
+    <message>
+        <source>is not a regular file</source>
+        <translation>不是一般檔案</translation>
+    </message>
+    <message>
+        <source>is too large (%1 bytes; at most %2)</source>
+        <translation>太大（%1 位元組；最多 %2）</translation>
+    </message>
+    <message>
+        <source>does not exist (the path is empty)</source>
+        <translation>不存在（路徑為空）</translation>
     </message>
 </context>
 <context>
@@ -1335,10 +1510,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>teaching.qvn_segments：%1</translation>
     </message>
     <message>
-        <source>not a JSON object (%1)</source>
-        <translation>不是 JSON 物件（%1）</translation>
-    </message>
-    <message>
         <source>'segments' must be an array</source>
         <translation>'segments' 必須是陣列</translation>
     </message>
@@ -1349,6 +1520,18 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>segment %1: a feature must be [u0, v0, u1, v1]</source>
         <translation>區段 %1：特徵必須為 [u0, v0, u1, v1]</translation>
+    </message>
+    <message>
+        <source>not valid JSON at character %1: %2</source>
+        <translation>第 %1 個字元處不是有效的 JSON：%2</translation>
+    </message>
+    <message>
+        <source>segment %1: duration_s must be more than 0 s, got %2</source>
+        <translation>區段 %1：duration_s 必須大於 0 s，得到 %2</translation>
+    </message>
+    <message>
+        <source>segment %1: a feature's coordinates must be numbers</source>
+        <translation>區段 %1：特徵的座標必須是數字</translation>
     </message>
 </context>
 <context>
@@ -1425,10 +1608,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>--width 與 --height 須一起指定</translation>
     </message>
     <message>
-        <source>--width and --height must be whole numbers</source>
-        <translation>--width 與 --height 必須是整數</translation>
-    </message>
-    <message>
         <source>--out: cannot write images of type '%1' (use .png, .jpg or .pgm)</source>
         <translation>--out：無法寫出「%1」類型的影像（請使用 .png、.jpg 或 .pgm）</translation>
     </message>
@@ -1441,12 +1620,16 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>無法將影像編碼為 %1</translation>
     </message>
     <message>
-        <source>cannot write %1: %2</source>
-        <translation>無法寫入 %1：%2</translation>
-    </message>
-    <message>
         <source>%1: %2x%3 at (%4 m, %5 m, %6°), t = %7 s</source>
         <translation>%1：%2x%3，位於 (%4 m, %5 m, %6°)，t = %7 s</translation>
+    </message>
+    <message>
+        <source>--out: %1</source>
+        <translation>--out：%1</translation>
+    </message>
+    <message>
+        <source>--out: a .%1 file holds grey images; the frame is in colour (--color or the world's camera): use .png or .jpg</source>
+        <translation>--out：.%1 檔案只能存放灰階影像；此影像為彩色（--color 或世界的相機）：請使用 .png 或 .jpg</translation>
     </message>
 </context>
 <context>
@@ -1643,6 +1826,10 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>%1: %2 reference feature sets for %3 waypoints</source>
         <translation>%1：%3 個航點有 %2 組參考特徵</translation>
+    </message>
+    <message>
+        <source>teaching.qvn_segments: expected the milestones as JSON text</source>
+        <translation>teaching.qvn_segments：里程碑應為 JSON 文字</translation>
     </message>
 </context>
 <context>
@@ -1937,6 +2124,14 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>poses are (x_m, z_m, heading_deg)</source>
         <translation>姿態為 (x_m, z_m, heading_deg)</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>warning: feature cache file %1; its features are computed again on first use</source>
+        <translation>警告：特徵快取檔 %1；其特徵會在首次使用時重新計算</translation>
+    </message>
 </context>
 <context>
     <name>RouteJournal</name>
@@ -2202,16 +2397,8 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>檔案不存在</translation>
     </message>
     <message>
-        <source>cannot be read: %1</source>
-        <translation>無法讀取：%1</translation>
-    </message>
-    <message>
         <source>the image file "%1" does not exist</source>
         <translation>影像檔「%1」不存在</translation>
-    </message>
-    <message>
-        <source>not a readable image (%1 bytes; expected a PNG file)</source>
-        <translation>不是可讀取的影像（%1 位元組；應為 PNG 檔案）</translation>
     </message>
     <message>
         <source>cannot save: the folder %1 does not exist</source>
@@ -2292,6 +2479,10 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>not a route folder: %1. A save replaces the whole folder, so only an empty folder or a route is replaced; choose another name</source>
         <translation>不是路線資料夾：%1。儲存會取代整個資料夾，因此只會取代空資料夾或路線；請選擇其他名稱</translation>
+    </message>
+    <message>
+        <source>the image file "%1" leads outside the route folder (to %2); a route's images must be inside its folder</source>
+        <translation>影像檔「%1」指向路線資料夾之外（%2）；路線的影像必須位於其資料夾內</translation>
     </message>
 </context>
 <context>
@@ -2399,6 +2590,45 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>teaching did not finish within %1 s of simulated time</source>
         <translation>教導未在模擬時間 %1 s 內完成</translation>
+    </message>
+</context>
+<context>
+    <name>StrictJson</name>
+    <message>
+        <source>nested deeper than %1 objects and arrays</source>
+        <translation>物件與陣列的巢狀層級超過 %1 層</translation>
+    </message>
+    <message>
+        <source>duplicate key "%1"</source>
+        <translation>重複的鍵 "%1"</translation>
+    </message>
+    <message>
+        <source> (first at line %1, column %2)</source>
+        <translation>（首次出現於第 %1 行第 %2 欄）</translation>
+    </message>
+    <message>
+        <source>a raw control character (byte 0x%1) in a %2</source>
+        <translation>%2中有未跳脫的控制字元（位元組 0x%1）</translation>
+    </message>
+    <message>
+        <source>a NUL character (\u0000) in a %1</source>
+        <translation>%1中有 NUL 字元（\u0000）</translation>
+    </message>
+    <message>
+        <source>key</source>
+        <translation>鍵</translation>
+    </message>
+    <message>
+        <source>string</source>
+        <translation>字串</translation>
+    </message>
+    <message>
+        <source>%1 at line %2, column %3</source>
+        <translation>%1，位於第 %2 行第 %3 欄</translation>
+    </message>
+    <message>
+        <source>not a JSON object</source>
+        <translation>不是 JSON 物件</translation>
     </message>
 </context>
 <context>
@@ -2551,12 +2781,16 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>a number could not be read</source>
         <translation>無法讀取數字</translation>
     </message>
+    <message>
+        <source>%1: cannot be written: %2; the partial file was removed</source>
+        <translation>%1：無法寫入：%2；已移除不完整的檔案</translation>
+    </message>
 </context>
 <context>
     <name>TextureGenerator</name>
     <message>
-        <source>%1: cannot read the image</source>
-        <translation>%1：無法讀取影像</translation>
+        <source>%1: cannot read the image: %2</source>
+        <translation>%1：無法讀取影像：%2</translation>
     </message>
 </context>
 <context>
@@ -2677,10 +2911,6 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>%1: the map is written as PNG; name it *.png</source>
         <translation>%1：地圖以 PNG 寫出；請命名為 *.png</translation>
-    </message>
-    <message>
-        <source>--scale-px-per-m: expected a number from %1 to %2 (got '%3')</source>
-        <translation>--scale-px-per-m：應為 %1 到 %2 之間的數字（得到「%3」）</translation>
     </message>
     <message>
         <source>the map would be %1x%2 px (at most %3 on a side); lower --scale-px-per-m</source>
@@ -2850,14 +3080,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>影像檔 %1 不存在</translation>
     </message>
     <message>
-        <source>image file %1 is not a readable file</source>
-        <translation>影像檔 %1 不是可讀取的檔案</translation>
-    </message>
-    <message>
-        <source>%1 is not an image file that can be read</source>
-        <translation>%1 不是可讀取的影像檔</translation>
-    </message>
-    <message>
         <source>%1 m is not below the ceiling (%2 m)</source>
         <translation>%1 m 不在天花板（%2 m）之下</translation>
     </message>
@@ -2918,10 +3140,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>至少需要一個航點</translation>
     </message>
     <message>
-        <source>invalid JSON at offset %1: %2</source>
-        <translation>偏移 %1 處的 JSON 無效：%2</translation>
-    </message>
-    <message>
         <source>expected a JSON object at the top level</source>
         <translation>最上層應為 JSON 物件</translation>
     </message>
@@ -2934,16 +3152,31 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>沒有此檔案</translation>
     </message>
     <message>
-        <source>not a file</source>
-        <translation>不是檔案</translation>
+        <source>%1 elements, more than a world may have (at most %2; see "Limits" in docs/world-format.md)</source>
+        <translation>%1 個元素，超過世界允許的數量（最多 %2；見 docs/world-format.md 中的 "Limits"）</translation>
     </message>
     <message>
-        <source>the file is too large for a world (%1 bytes; at most %2)</source>
-        <translation>檔案太大，不像是世界檔案（%1 位元組；最多 %2）</translation>
+        <source>more textures of kind "image" than a world may have (at most %1; see "Limits" in docs/world-format.md)</source>
+        <translation>種類為 "image" 的材質超過世界允許的數量（最多 %1；見 docs/world-format.md 中的 "Limits"）</translation>
     </message>
     <message>
-        <source>cannot read: %1</source>
-        <translation>無法讀取：%1</translation>
+        <source>%1 is not an image file that can be read: %2</source>
+        <translation>%1 不是可讀取的影像檔：%2</translation>
+    </message>
+    <message>
+        <source>invalid JSON at offset %1 (line %2, column %3): %4</source>
+        <translation>偏移 %1 處（第 %2 行第 %3 欄）的 JSON 無效：%4</translation>
+    </message>
+</context>
+<context>
+    <name>WriteFailure</name>
+    <message>
+        <source>disk full</source>
+        <translation>磁碟已滿</translation>
+    </message>
+    <message>
+        <source>the data could not be written</source>
+        <translation>無法寫入資料</translation>
     </message>
 </context>
 <context>
@@ -3614,10 +3847,6 @@ The copy on disk is unchanged.</source>
         <translation>%1：無法讀取：%2</translation>
     </message>
     <message>
-        <source>%1: not a JSON object (%2)</source>
-        <translation>%1：不是 JSON 物件（%2）</translation>
-    </message>
-    <message>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -3632,6 +3861,10 @@ The copy on disk is unchanged.</source>
     <message>
         <source>Cannot open the replay</source>
         <translation>無法開啟重播</translation>
+    </message>
+    <message>
+        <source>%1: not valid JSON at line %2, column %3: %4</source>
+        <translation>%1：第 %2 行第 %3 欄處不是有效的 JSON：%4</translation>
     </message>
 </context>
 <context>
