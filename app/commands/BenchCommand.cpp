@@ -158,8 +158,8 @@ class BenchCommand : public Command {
           kExitUsage,
           tr("unknown benchmark '%1'; the benchmarks are: %2").arg(args.first(), benchmarkNames()));
     }
-    const auto frames = integerOption(parser, QStringLiteral("frames"), bench->defaultFrames, 1,
-                                      100000, console);
+    const auto frames =
+        integerOption(parser, QStringLiteral("frames"), bench->defaultFrames, 1, 100000, console);
     if (!frames) return kExitUsage;
     const auto waypoints =
         integerOption(parser, QStringLiteral("waypoints"), 1000, 1, 100000, console);

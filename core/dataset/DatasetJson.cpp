@@ -46,8 +46,14 @@ bool readDatasetInfo(const QString& path, DatasetInfo* info, QString* error) {
     if (error) *error = Tr::tr("%1: %2").arg(path, message);
     return false;
   };
-#include "core/InputFile.h"
-#include "core/StrictJson.h"
+  QString problem;
+  const auto bytes = readInputFile(path, input_limits::kSmallJsonBytes, &problem);
+  if (!bytes) return fail(problem);
+  StrictJsonError jsonError;
+  const std::optional<QJsonObject> parsed = parseStrictJsonObject(*bytes, &jsonError);
+  if (!parsed) {
+    if (jsonError.kind != StrictJsonError::Kind::Syntax) return fail(jsonError.located());
+    return fail(Tr::tr("not JSON: %1 at byte %2").arg(jsonError.problem).arg(jsonError.offset));
   }
   const QJsonObject& root = *parsed;
   if (root["format"].toString() != QLatin1String(kFormat)) {
