@@ -179,4 +179,13 @@ bool openFileStorage(cv::FileStorage& fs, const QByteArray& bytes, qint64 maxTex
   return true;
 }
 
+bool isPlainMatrix(const cv::FileNode& node, int maxRows, int maxCols) {
+  if (!node.isMap()) return false;
+  const cv::FileNode rows = node["rows"], cols = node["cols"], dt = node["dt"], data = node["data"];
+  if (!rows.isInt() || !cols.isInt() || !dt.isString() || !data.isSeq()) return false;
+  const int r = int(rows), c = int(cols);
+  if (r < 1 || c < 1 || r > maxRows || c > maxCols || std::string(dt).size() != 1) return false;
+  return data.size() == std::size_t(r) * std::size_t(c);
+}
+
 }  // namespace retrace

@@ -6,8 +6,9 @@
 #include <optional>
 
 namespace cv {
+class FileNode;
 class FileStorage;
-}
+}  // namespace cv
 
 namespace retrace {
 
@@ -39,5 +40,11 @@ std::optional<QByteArray> gunzipIfCompressed(const QByteArray& bytes, qint64 max
 /// when OpenCV cannot parse it.
 bool openFileStorage(cv::FileStorage& fs, const QByteArray& bytes, qint64 maxTextBytes,
                      QString* problem);
+
+/// Whether `node` is a one-channel !!opencv-matrix of 1 to `maxRows` × 1 to `maxCols` whose `data`
+/// holds exactly rows × cols numbers. Check it before `node >> mat`: OpenCV's reader allocates
+/// and reads rows × cols × channels of `dt` as the file gives them, so a crafted header (a cols of
+/// null, a dt of "1000000d") asks for gigabytes or reads without end.
+bool isPlainMatrix(const cv::FileNode& node, int maxRows, int maxCols);
 
 }  // namespace retrace

@@ -84,13 +84,10 @@ std::optional<CacheFile> readCacheFile(const QString& path, const QString& folde
   }
   auto bytes = readInputFile(path, input_limits::kFeatureCacheBytes, problem);
   if (!bytes) return std::nullopt;
+  // Only the stamp when that is all that is asked for; a file without one is parsed whole, so its
+  // problem (too deep, cut short, not YAML) is named.
   if (!withFeatures) {
-    bytes = stampText(*bytes);
-    if (!bytes) {
-      *problem = QCoreApplication::translate(
-          "FeatureCache", "no stamp (format, version, image hash) before keypoint_count");
-      return std::nullopt;
-    }
+    if (auto stamp = stampText(*bytes)) bytes = std::move(stamp);
   }
   try {
     cv::FileStorage in;
@@ -110,7 +107,10 @@ std::optional<CacheFile> readCacheFile(const QString& path, const QString& folde
     if (withFeatures) {
       const int count = int(in["keypoint_count"]);
       cv::read(in["keypoints"], file.features.keypoints);
-      if (count > 0) in["descriptors"] >> file.features.descriptors;
+      // Descriptors of at most a million keypoints and 512 columns (SIFT has 128, ORB 32 bytes).
+      if (count > 0 && isPlainMatrix(in["descriptors"], 1'000'000, 512)) {
+        in["descriptors"] >> file.features.descriptors;
+      }
       if (count < 0 || int(file.features.keypoints.size()) != count ||
           (count > 0 && file.features.descriptors.rows != count)) {
         *problem = QCoreApplication::translate(

@@ -67,7 +67,7 @@ std::optional<CameraCalibration> readCameraFile(const QString& path, QString* er
       return std::nullopt;
     }
     cv::Mat K;
-    matrixNode >> K;
+    if (isPlainMatrix(matrixNode, 16, 16)) matrixNode >> K;
     if (K.rows != 3 || K.cols != 3 || K.channels() != 1) {
       fail(error, Tr::tr("%1: 'camera_matrix' must be a 3×3 matrix").arg(path));
       return std::nullopt;
@@ -99,7 +99,7 @@ std::optional<CameraCalibration> readCameraFile(const QString& path, QString* er
     const cv::FileNode distNode = fs["distortion_coefficients"];
     if (!distNode.empty()) {
       cv::Mat D;
-      distNode >> D;
+      if (isPlainMatrix(distNode, 16, 16)) distNode >> D;
       const int count = int(D.total());
       if (D.empty() || D.channels() != 1 || (D.rows != 1 && D.cols != 1) ||
           (count != 4 && count != 5 && count != 8 && count != 12 && count != 14)) {

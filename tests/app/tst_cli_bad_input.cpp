@@ -114,27 +114,27 @@ class CliBadInputTest : public QObject {
     QCOMPARE(made, QStringList{QStringLiteral("board.png")});
   }
 
-  /// What no check foresees still reaches no abort: OpenCV's exception (here cv::resize on a
-  /// 4 px wall picture) ends the command with one line naming OpenCV.
-  void anOpenCvExceptionEndsTheCommandWithoutAnAbort_data() {
+  /// A 4 px wall picture aborted `world check` and `render` in cv::resize (issue 14, items 6 and
+  /// 7). The world probe now decodes a picture that small whole, so both commands succeed.
+  void aTinyWallPictureIsDrawnNotAnAbort_data() {
     QTest::addColumn<QStringList>("arguments");
-    QTest::newRow("world check") << QStringList{"world", "check", "world.json"};
+    QTest::addColumn<bool>("writesFrame");
+    QTest::newRow("world check") << QStringList{"world", "check", "world.json"} << false;
     QTest::newRow("render") << QStringList{"render",  "--world", "world.json", "--pose",
-                                           "3,2,180", "--out",   "f.png"};
+                                           "3,2,180", "--out",   "f.png"}
+                            << true;
   }
 
-  void anOpenCvExceptionEndsTheCommandWithoutAnAbort() {
+  void aTinyWallPictureIsDrawnNotAnAbort() {
     QFETCH(QStringList, arguments);
+    QFETCH(bool, writesFrame);
     QTemporaryDir dir;
     writeGreyImage(dir.filePath(QStringLiteral("tiny.png")), 4);
     QVERIFY(!worldWithImageTexture(QDir(dir.path()), QStringLiteral("tiny.png")).isEmpty());
     const auto r = runRetrace(arguments, 120000, dir.path());
     QVERIFY2(!r.crashed, r.err.constData());
-    // Exit 1 from the command boundary today; exit 2 once the texture's size is checked first.
-    QVERIFY2(r.exitCode == 1 || r.exitCode == 2, r.err.constData());
-    QCOMPARE(r.err.count('\n'), 1);
-    QVERIFY2(r.err.startsWith("retrace "), r.err.constData());
-    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("f.png"))));
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QCOMPARE(QFile::exists(dir.filePath(QStringLiteral("f.png"))), writesFrame);
   }
 };
 

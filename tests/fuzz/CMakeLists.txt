@@ -3,7 +3,8 @@
 # then deterministic mutations, or, with RETRACE_LIBFUZZER=ON under clang, libFuzzer does.
 #
 # Each target is registered twice with CTest, label `fuzz`:
-#   retrace_fuzz_NAME_corpus    every file of corpus/NAME/ and tests/data/reproducers/FORMAT/
+#   retrace_fuzz_NAME_corpus    every file of corpus/NAME/, tests/data/reproducers/FORMAT/ and
+#                               findings/NAME/ (what earlier mutation runs found)
 #   retrace_fuzz_NAME_mutation  RUNS mutated inputs from a fixed seed (capped at 20 s), which
 #                               writes a crashing input to BUILD/fuzz-artifacts/NAME/crash-HASH
 set(RETRACE_FUZZ_CORPORA ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
@@ -37,6 +38,10 @@ function(retrace_add_fuzz_target name)
   file(GLOB _known CONFIGURE_DEPENDS ${reproducers}/*)
   if(EXISTS ${reproducers} OR NOT RETRACE_LIBFUZZER)
     list(APPEND seeds ${reproducers})
+  endif()
+  # The inputs the mutation runs found (findings/NAME/), kept as regression cases.
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/findings/${name})
+    list(APPEND seeds ${CMAKE_CURRENT_SOURCE_DIR}/findings/${name})
   endif()
   set(tmp ${CMAKE_BINARY_DIR}/test-tmp/${target})
   set(artifacts ${CMAKE_BINARY_DIR}/fuzz-artifacts/${name})
