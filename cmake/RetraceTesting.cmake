@@ -65,9 +65,13 @@ endfunction()
 # (USES_ARENA_ROUTE); they copy it, so none of them changes the shared folder.
 set(RETRACE_ARENA_ROUTE ${CMAKE_BINARY_DIR}/test-fixtures/arena.retrace)
 function(retrace_add_arena_route_fixture)
-  if(TEST fixture_arena_route)
+  # Once per build tree (if(TEST) sees only the current directory's tests): two setups would
+  # teach into the same folder at once.
+  get_property(added GLOBAL PROPERTY RETRACE_ARENA_ROUTE_FIXTURE)
+  if(added)
     return()
   endif()
+  set_property(GLOBAL PROPERTY RETRACE_ARENA_ROUTE_FIXTURE TRUE)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-fixtures)
   add_test(NAME fixture_arena_route
            COMMAND retrace teach --world builtin:homing-arena --out ${RETRACE_ARENA_ROUTE})
