@@ -113,7 +113,7 @@ std::optional<QString> nestingProblem(const QByteArray& text, int maxDepth, int 
 }
 
 std::optional<QByteArray> gunzipIfCompressed(const QByteArray& bytes, qint64 maxBytes,
-                                             QString* problem) {
+                                             QString* problem, const char* stopAfter) {
   if (!bytes.startsWith("\x1f\x8b")) return bytes;
   auto fail = [&](const QString& why) -> std::optional<QByteArray> {
     if (problem) *problem = why;
@@ -130,14 +130,20 @@ std::optional<QByteArray> gunzipIfCompressed(const QByteArray& bytes, qint64 max
   while (status == Z_OK) {
     if (qint64(out.size()) > maxBytes) break;
     const qsizetype used = out.size();
-    const qsizetype chunk = qsizetype(std::min<qint64>(
-        maxBytes + 1 - used, std::max<qint64>(qint64(used), qint64(bytes.size()) * 4 + 4096)));
+    // Small steps when only a beginning is wanted, else growing ones.
+    const qint64 step =
+        stopAfter ? 4096 : std::max<qint64>(qint64(used), qint64(bytes.size()) * 4 + 4096);
+    const qsizetype chunk = qsizetype(std::min<qint64>(maxBytes + 1 - used, step));
     if (chunk <= 0) break;
     out.resize(used + chunk);
     stream.next_out = reinterpret_cast<Bytef*>(out.data() + used);
     stream.avail_out = uInt(chunk);
     status = inflate(&stream, Z_NO_FLUSH);
     out.resize(used + (chunk - qsizetype(stream.avail_out)));
+    if (stopAfter && out.contains(stopAfter)) {
+      inflateEnd(&stream);
+      return out;
+    }
     if (status == Z_BUF_ERROR && stream.avail_in == 0) break;  // cut short
   }
   inflateEnd(&stream);

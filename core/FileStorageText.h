@@ -30,9 +30,11 @@ std::optional<QString> nestingProblem(const QByteArray& text, int maxDepth = kMa
                                       int maxOpenings = kMaxFileStorageOpenings);
 
 /// `bytes` decompressed when they are gzip data (magic 1f 8b), else unchanged; nothing and
-/// `*problem` when the data is damaged or decompresses to more than `maxBytes`.
+/// `*problem` when the data is damaged or decompresses to more than `maxBytes`. With `stopAfter`,
+/// decompression stops as soon as the text holds it, and what came so far is returned (the rest
+/// of the data is neither unpacked nor checked).
 std::optional<QByteArray> gunzipIfCompressed(const QByteArray& bytes, qint64 maxBytes,
-                                             QString* problem);
+                                             QString* problem, const char* stopAfter = nullptr);
 
 /// Opens `fs` for reading the contents `bytes` of a file (YAML, XML or JSON, plain or gzip), after
 /// gunzipIfCompressed (at most `maxTextBytes`) and nestingProblem: the only way Retrace hands user

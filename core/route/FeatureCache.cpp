@@ -1,7 +1,5 @@
 #include "core/route/FeatureCache.h"
 
-#include <zlib.h>
-
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -45,27 +43,11 @@ constexpr int kMaxStampBytes = 64 * 1024;
 /// (some 20 ms) before it answers a single key, and `route check` asks for the stamps of every
 /// image. Nothing when the key does not come within kMaxStampBytes or the data is damaged.
 std::optional<QByteArray> stampText(const QByteArray& bytes) {
-  QByteArray text;
-  if (!bytes.startsWith("\x1f\x8b")) {
-    text = bytes.left(kMaxStampBytes);
-  } else {
-    z_stream stream{};
-    if (inflateInit2(&stream, 15 + 16) != Z_OK) return std::nullopt;  // 16: gzip only
-    stream.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(bytes.constData()));
-    stream.avail_in = uInt(bytes.size());
-    char chunk[4096];
-    int status = Z_OK;
-    while (status == Z_OK && text.size() < kMaxStampBytes && !text.contains(kAfterStamp)) {
-      stream.next_out = reinterpret_cast<Bytef*>(chunk);
-      stream.avail_out = sizeof chunk;
-      status = inflate(&stream, Z_NO_FLUSH);
-      text.append(chunk, qsizetype(sizeof chunk - stream.avail_out));
-    }
-    inflateEnd(&stream);
-  }
-  const qsizetype end = text.indexOf(kAfterStamp);
-  if (end < 0) return std::nullopt;
-  text.truncate(end + 1);
+  auto text = gunzipIfCompressed(bytes, kMaxStampBytes, nullptr, kAfterStamp);
+  if (!text) return std::nullopt;
+  const qsizetype end = text->indexOf(kAfterStamp);
+  if (end < 0 || end > kMaxStampBytes) return std::nullopt;
+  text->truncate(end + 1);
   return text;
 }
 
