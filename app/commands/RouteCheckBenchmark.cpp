@@ -1,10 +1,13 @@
 #include "app/commands/RouteCheckBenchmark.h"
 
+#include <QCoreApplication>
 #include <QDateTime>
+#include <QProcess>
 #include <QTemporaryDir>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <sys/resource.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -23,6 +26,14 @@ double processCpu_ms() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
+
+/// CPU time of the finished child processes (user + system).
+double childrenCpu_ms() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 +
+         double(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
 }
 
 double msSince(Clock::time_point t0) {
@@ -97,6 +108,32 @@ BenchRow timeChecks(const QString& folder, const QString& configuration, int sam
   return row;
 }
 
+/// Times `samples` runs of the whole command, `retrace route check FOLDER`, as a user runs it:
+/// process start-up (loading Qt's and OpenCV's libraries) included.
+BenchRow timeCommand(const QString& folder, const QString& configuration, int samples) {
+  BenchRow row;
+  row.configuration = configuration;
+  for (int i = 0; i < samples; ++i) {
+    QProcess process;
+    process.setProgram(QCoreApplication::applicationFilePath());
+    process.setArguments({QStringLiteral("route"), QStringLiteral("check"), folder});
+    process.setStandardOutputFile(QProcess::nullDevice());
+    process.setStandardErrorFile(QProcess::nullDevice());
+    const double cpu0 = childrenCpu_ms();
+    const auto t0 = Clock::now();
+    process.start();
+    if (!process.waitForFinished(-1) || process.exitStatus() != QProcess::NormalExit ||
+        process.exitCode() != 0) {
+      std::fprintf(stderr, "retrace route check %s failed (exit %d)\n", qPrintable(folder),
+                   process.exitCode());
+      return row;
+    }
+    row.samples_ms.push_back(msSince(t0));
+    row.cpu_ms.push_back(childrenCpu_ms() - cpu0);
+  }
+  return row;
+}
+
 }  // namespace
 
 std::vector<BenchRow> benchRouteCheck(const BenchInput& in) {
@@ -112,12 +149,14 @@ std::vector<BenchRow> benchRouteCheck(const BenchInput& in) {
   const QString size = QStringLiteral("%1 wp").arg(in.waypoints);
   rows.push_back(timeChecks(folder, size + QStringLiteral(", no cache"), in.frames));
   rows.back().setup_ms = setup_ms;
+  rows.push_back(timeCommand(folder, size + QStringLiteral(", no cache, command"), in.frames));
 
   const auto t1 = Clock::now();
   route::FeatureCache cache(folder, r.features, QStringLiteral("bench"), &siftSizedFeatures);
   cache.build(r);
   rows.push_back(timeChecks(folder, size + QStringLiteral(", cache"), in.frames));
   rows.back().setup_ms = msSince(t1);
+  rows.push_back(timeCommand(folder, size + QStringLiteral(", cache, command"), in.frames));
   return rows;
 }
 

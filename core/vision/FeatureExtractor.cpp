@@ -3,6 +3,8 @@
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/vision/MatBufferPool.h"
+
 namespace retrace::vision {
 
 struct FeatureExtractor::Detector {
@@ -31,6 +33,7 @@ cv::Ptr<cv::Feature2D> makeDetector(const FeatureExtractorParams& p) {
 
 FeatureExtractor::FeatureExtractor(FeatureExtractorParams params)
     : params_(params), detector_(std::make_unique<Detector>()) {
+  installMatBufferPool();
   detector_->feature2d = makeDetector(params_);
 }
 

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "core/vision/MatBufferPool.h"
 #include "hardware/sim/SensorModel.h"
 #include "hardware/sim/TextureBank.h"
 #include "hardware/sim/TextureGenerator.h"
@@ -607,7 +608,9 @@ void Renderer::Impl::drawMarkers(const Pose2D& pose, cv::Mat& columns) const {
 }
 
 Renderer::Renderer(World world, RenderOptions options)
-    : d(std::make_unique<Impl>(std::move(world), options)) {}
+    : d(std::make_unique<Impl>(std::move(world), options)) {
+  vision::installMatBufferPool();
+}
 
 Renderer::~Renderer() = default;
 

@@ -15,3 +15,8 @@ retrace_add_test(tst_planar_motion SOURCES ${_vision}/tst_planar_motion.cpp ${_v
                  LIBS core LABELS unit)
 retrace_add_test(tst_truncated_images SOURCES ${_vision}/tst_truncated_images.cpp
                  LIBS core LABELS integration NEEDS_APP)
+retrace_add_test(tst_mat_buffer_pool SOURCES ${_vision}/tst_mat_buffer_pool.cpp LIBS core LABELS unit)
+if("address" IN_LIST _retrace_sanitizers)
+  # moc does not see the compiler's __SANITIZE_ADDRESS__: the poisoning test slot needs its own.
+  target_compile_definitions(tst_mat_buffer_pool PRIVATE RETRACE_TEST_WITH_ASAN=1)
+endif()
