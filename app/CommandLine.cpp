@@ -4,11 +4,9 @@
 #include <QCoreApplication>
 #include <QLoggingCategory>
 #include <QRegularExpression>
-#include <new>
-#include <opencv2/core.hpp>
 
 #include "app/Command.h"
-#include "core/Elide.h"
+#include "app/CommandGuard.h"
 
 namespace retrace::app {
 
@@ -103,25 +101,6 @@ QString commandHelp(QCommandLineParser& parser, const Command& command) {
   text.replace(QRegularExpression(QStringLiteral("^([^\\n\\[]*\\S) \\[")),
                QStringLiteral("\\1 ") + command.name() + QStringLiteral(" ["));
   return text + QLatin1Char('\n') + exitCodeHelp();
-}
-
-/// Runs the subcommand; an exception that escapes it (OpenCV's cv::Exception on an input no check
-/// foresaw, std::bad_alloc) ends it with one line and exit 1 rather than std::terminate's abort.
-int runGuarded(Command& command, const QCommandLineParser& parser, Console& console) {
-  try {
-    return command.run(parser, console);
-  } catch (const cv::Exception& e) {
-    return console.fail(
-        kExitTaskFailed,
-        QCoreApplication::translate("CommandLine", "failed in OpenCV (%1): %2")
-            .arg(QString::fromStdString(e.func), elide(QString::fromStdString(e.err))));
-  } catch (const std::bad_alloc&) {
-    return console.fail(kExitTaskFailed,
-                        QCoreApplication::translate("CommandLine", "failed: out of memory"));
-  } catch (const std::exception& e) {
-    return console.fail(kExitTaskFailed, QCoreApplication::translate("CommandLine", "failed: %1")
-                                             .arg(elide(QString::fromLocal8Bit(e.what()))));
-  }
 }
 
 }  // namespace
@@ -233,7 +212,7 @@ int runCommandLine(const QStringList& arguments) {
     commandConsole.out() << commandHelp(parser, *command);
     return kExitSuccess;
   }
-  return runGuarded(*command, parser, commandConsole);
+  return runGuarded([&] { return command->run(parser, commandConsole); }, commandConsole);
 }
 
 }  // namespace retrace::app

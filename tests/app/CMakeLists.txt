@@ -9,3 +9,8 @@ retrace_add_test(tst_drive_signals SOURCES tst_drive_signals.cpp LIBS hardware L
 # Bad arguments and inputs of every subcommand: refused with exit 2, never an abort (issue 14).
 retrace_add_test(tst_cli_bad_input SOURCES tst_cli_bad_input.cpp LIBS opencv_core opencv_imgcodecs
                  LABELS integration NEEDS_APP)
+# Every exception a subcommand lets escape is one line and exit 1 (issue 14, item 7).
+retrace_add_test(tst_command_guard
+                 SOURCES tst_command_guard.cpp ${PROJECT_SOURCE_DIR}/app/CommandGuard.cpp
+                         ${PROJECT_SOURCE_DIR}/app/Command.cpp
+                 LIBS core opencv_core LABELS unit)
