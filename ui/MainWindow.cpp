@@ -120,7 +120,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
   connect(teachMode_, &TeachModeWidget::startRequested, this, &MainWindow::startTeaching);
   connect(teachMode_, &TeachModeWidget::finishRequested, this, &MainWindow::finishTeaching);
   connect(teach_, &TeachController::saved, this, [this](const QString& path, int n) {
-    showMessage(tr("Route saved: %1 waypoints in %2").arg(n).arg(path));
+    showMessage(tr("Route saved: %n waypoint(s) in %1", nullptr, n).arg(path));
     openRouteOrRefuse(path);
   });
   connect(teach_, &TeachController::saveFailed, this, [this](const QString& why) {

@@ -124,8 +124,11 @@ BenchRow timeCommand(const QString& folder, const QString& configuration, int sa
     process.start();
     if (!process.waitForFinished(-1) || process.exitStatus() != QProcess::NormalExit ||
         process.exitCode() != 0) {
-      std::fprintf(stderr, "retrace route check %s failed (exit %d)\n", qPrintable(folder),
-                   process.exitCode());
+      std::fprintf(stderr, "%s\n",
+                   qPrintable(QCoreApplication::translate("RouteCheckBenchmark",
+                                                          "retrace route check %1 failed (exit %2)")
+                                  .arg(folder)
+                                  .arg(process.exitCode())));
       return row;
     }
     row.samples_ms.push_back(msSince(t0));

@@ -100,9 +100,9 @@ class TeachCommand : public Command {
       return console.fail(saved.refused ? kExitUsage : kExitTaskFailed, saved.error->toString());
     }
 
-    console.out() << tr("taught %1 waypoints (%2 intermediate, %3 stop, %4 final), %5 m, in %6 s "
-                        "of simulated time")
-                         .arg(route->waypoints.size())
+    console.out() << tr("taught %n waypoint(s) (%1 intermediate, %2 stop, %3 final), %4 m, in %5 s "
+                        "of simulated time",
+                        nullptr, int(route->waypoints.size()))
                          .arg(route->count(route::WaypointKind::Intermediate))
                          .arg(route->count(route::WaypointKind::Stop))
                          .arg(route->count(route::WaypointKind::Final))

@@ -89,7 +89,9 @@ void RigWorker::emergencyStop() {
 }
 
 void RigWorker::clearEmergencyStop() {
-  if (rig_) rig_->robot().clearEmergencyStop();
+  if (!rig_) return;
+  rig_->robot().clearEmergencyStop();
+  emit snapshot(rig_->snapshot(steps_));  // the status bar no longer shows the stop
 }
 
 void RigWorker::shutdown(QThread* home) {

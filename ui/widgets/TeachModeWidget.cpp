@@ -162,7 +162,7 @@ TeachModeWidget::TeachModeWidget(TeachController* controller, QWidget* parent)
     updateButtons();
   });
   connect(controller_, &TeachController::saved, this, [this](const QString& path, int n) {
-    status_->setText(tr("Saved %1 waypoints to %2.").arg(n).arg(path));
+    status_->setText(tr("Saved %n waypoint(s) to %1.", nullptr, n).arg(path));
   });
   connect(controller_, &TeachController::saveFailed, this,
           [this](const QString& message) { status_->setText(tr("Not saved: %1").arg(message)); });
