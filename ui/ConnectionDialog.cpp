@@ -9,11 +9,11 @@
 #include <QLabel>
 #include <QPushButton>
 
+#include "hardware/RigFactory.h"
 #include "hardware/RobotFactory.h"
 #include "hardware/camera/CameraFactory.h"
 #include "hardware/serial/SerialPorts.h"
 #include "hardware/sim/WorldLoader.h"
-#include "ui/controllers/SimRig.h"
 
 namespace retrace::ui {
 
@@ -90,7 +90,7 @@ void ConnectionDialog::accept() {
   const RigSettings chosen = settings();
   QString why;
   QApplication::setOverrideCursor(Qt::WaitCursor);
-  const bool ok = SimRig::probe(chosen, base_, &why);
+  const bool ok = hw::probeRig(rigSpecOf(chosen), rigSpecOf(base_), &why);
   QApplication::restoreOverrideCursor();
   if (!ok) {
     // Every reason names what it is about; the robot and the camera are named in any case.

@@ -14,7 +14,7 @@ namespace retrace::ui {
 /// hardware/RobotFactory (offered for each serial port found, e.g. create2:/dev/ttyUSB0) with a
 /// camera of hardware/camera/CameraFactory (device:0, file:, images:).
 ///
-/// OK checks the choice first, as the rig will be built (SimRig::probe): what cannot work (a
+/// OK checks the choice first, as the rig will be built (hw::probeRig): what cannot work (a
 /// simulated robot with a real camera, a camera or port that does not open, a world that does not
 /// load) is refused with the reason shown in the dialog, which stays open.
 class ConnectionDialog : public QDialog {

@@ -2,18 +2,18 @@
 // telemetry.csv.
 #include <QCoreApplication>
 #include <QDir>
-#include <QJsonDocument>
 
 #include "app/Arguments.h"
 #include "app/Command.h"
-#include "core/AtomicFile.h"
 #include "core/dataset/DatasetRecorder.h"
 #include "core/homing/CachedReferences.h"
 #include "core/homing/MvhParameterTable.h"
 #include "core/homing/ReplayMethod.h"
 #include "core/route/CameraMatch.h"
 #include "core/route/RouteStorage.h"
+#include "core/run/ReplayRun.h"
 #include "hardware/sim/SimReplayRun.h"
+#include "hardware/sim/SimulatedRig.h"
 #include "hardware/sim/WorldLoader.h"
 
 namespace retrace::app {
@@ -105,12 +105,6 @@ class ReplayCommand : public Command {
                       << Qt::endl;
       }
     }
-    {
-      QString why;
-      if (!homing::makeReplayMethod(method, route, settings, &why)) {
-        return console.fail(kExitUsage, tr("%1: %2").arg(*routePath, why));
-      }
-    }
     const QString worldName = parser.isSet("world") ? parser.value("world") : route.world;
     if (worldName.isEmpty()) {
       return console.fail(kExitUsage, tr("--world is required: the route names no world"));
@@ -132,15 +126,11 @@ class ReplayCommand : public Command {
       return console.fail(kExitUsage, tr("--out: cannot create the folder %1").arg(*out));
     }
     QDir dir(*out);
-    homing::TelemetryCsvWriter telemetry;
-    QString error;
-    if (!telemetry.open(dir.filePath("telemetry.csv"), &error)) {
-      return console.fail(kExitUsage, error);
-    }
     // Simulated time: waiting for the disk stalls no robot, and the dataset keeps every frame.
     dataset::DatasetRecorderSettings recorderSettings;
     recorderSettings.wait_when_full = true;
     dataset::DatasetRecorder recorder(recorderSettings);
+    QString error;
     if (parser.isSet("record")) {
       dataset::DatasetInfo info;
       info.source = QStringLiteral("sim-replay");
@@ -153,18 +143,22 @@ class ReplayCommand : public Command {
       }
       settings.recorder = &recorder;
     }
-    homing::ReplayReport report =
-        sim::runSimReplay(*world, route, settings,
-                          [&telemetry](const homing::TelemetryRow& row) { telemetry.write(row); });
-    report.route = *routePath;
-    if (!telemetry.close(&error)) return console.fail(kExitTaskFailed, error);
+    sim::SimRobotSettings robotSettings;
+    robotSettings.odometry_seed = settings.seed;
+    sim::SimulatedRig rig(*world, robotSettings);
+    settings.start = settings.start.value_or(sim::defaultReplayStart(*world, route));
+    settings.routeName = *routePath;
+    settings.outputFolder = *out;
+    run::ReplayRun replay(rig, route, settings);
+    if (!replay.ready())
+      return console.fail(kExitUsage, tr("%1: %2").arg(*routePath, replay.error()));
+    replay.start();
+    if (!replay.outputError().isEmpty()) return console.fail(kExitUsage, replay.outputError());
+    run::runToEnd(replay);
+    const homing::ReplayReport& report = replay.report();
+    if (!replay.outputError().isEmpty()) return console.fail(kExitTaskFailed, replay.outputError());
     QString recordingError;
     const bool recorded = !settings.recorder || recorder.finish(&recordingError);
-
-    if (!writeFileAtomically(dir.filePath("report.json"), QJsonDocument(report.toJson()).toJson(),
-                             &error)) {
-      return console.fail(kExitTaskFailed, error);
-    }
 
     QTextStream& o = console.out();
     o << (report.success ? tr("success") : tr("failed: %1").arg(report.failure)) << '\n';

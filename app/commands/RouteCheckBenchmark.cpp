@@ -1,5 +1,6 @@
 #include "app/commands/RouteCheckBenchmark.h"
 
+#include <sys/resource.h>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QProcess>
@@ -7,7 +8,6 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
-#include <sys/resource.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "core/Pose.h"
+#include "core/Twist.h"
 
 /// Exact kinematics of a unicycle / differential-drive base, shared by the simulated robot and the
 /// serial firmware emulators.
@@ -21,12 +22,8 @@ double rampDuration(double current, double target, double max_rate);
 
 enum class Wheel { None, Left, Right };
 
-/// A unicycle command in the units of Robot::command().
-struct Twist {
-  double v_mps = 0.0;
-  double w_dps = 0.0;
-  friend bool operator==(const Twist&, const Twist&) = default;
-};
+/// A unicycle command in the units of Robot::command() (core/Twist.h).
+using Twist = retrace::Twist;
 
 /// The motion a differential drive with wheel base `wheel_base_m` makes for `twist` when `stalled`
 /// does not turn: the other wheel keeps its speed, so the base curves around the stalled wheel.

@@ -1,13 +1,13 @@
 // runGuarded (app/CommandGuard): whatever a subcommand throws ends it with one line on stderr,
 // "retrace NAME: failed ...", and exit 1, never std::terminate's abort; a normal return passes
 // through unchanged.
+#include <unistd.h>
 #include <QTemporaryFile>
 #include <QTest>
 #include <cstdio>
 #include <new>
 #include <opencv2/core.hpp>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "app/Command.h"
 #include "app/CommandGuard.h"

@@ -7,10 +7,12 @@
 #include <QTest>
 #include <opencv2/imgcodecs.hpp>
 
+#include "core/run/Rig.h"
+#include "hardware/RigFactory.h"
 #include "hardware/Robot.h"
 #include "hardware/serial/emulators/Create2Emulator.h"
 #include "tests/support/EventPump.h"
-#include "ui/controllers/SimRig.h"
+#include "ui/controllers/RigTypes.h"
 
 using namespace retrace;
 using retrace::test::pumpUntil;
@@ -36,24 +38,24 @@ class TestHardwareRig : public QObject {
     settings.robotUri = "create2:" + emulator.slavePath();
     settings.cameraUri = "images:" + dir_.filePath("frames");
     settings.rate = 5.0;  // ignored: real hardware runs in real time
-    auto rig = ui::SimRig::create(settings, &error);
+    auto rig = hw::makeRig(ui::rigSpecOf(settings), &error);
     QVERIFY2(rig, qPrintable(error));
     QVERIFY(!rig->simulated());
     QVERIFY(!rig->groundTruth().has_value());
     QVERIFY(rig->worldPath().isEmpty());
-    QCOMPARE(rig->cameraInfo().width_px, 320);
-    QCOMPARE(rig->cameraInfo().height_px, 240);
 
-    const auto frame = rig->grab();
+    const auto frame = rig->grab();  // an image folder is a recording: read on demand
     QVERIFY(frame.has_value());
     QCOMPARE(frame->image.cols, 320);
+    QCOMPARE(ui::cameraInfoOf(*rig, settings).width_px, 320);
+    QCOMPARE(ui::cameraInfoOf(*rig, settings).height_px, 240);
 
     // The link comes up (the emulator streams once the driver has sent Start and Safe).
     QVERIFY(pumpUntil([&] { return rig->robot().status().connected; }));
     rig->command(0.1, 0.0);
     QVERIFY(pumpUntil([&] { return emulator.leftWheel_mps() > 0.09; }));
     QVERIFY(std::abs(emulator.rightWheel_mps() - 0.1) < 1e-9);
-    const ui::RobotSnapshot snapshot = rig->snapshot(1);
+    const ui::RobotSnapshot snapshot = ui::snapshotOf(*rig, settings, 1);
     QVERIFY(!snapshot.hasGroundTruth);
     QCOMPARE(snapshot.commanded_v_mps, 0.1);
     QVERIFY(snapshot.connected);
@@ -70,7 +72,7 @@ class TestHardwareRig : public QObject {
     settings.robotUri = "create2:/dev/ttyUSB9";
     settings.cameraUri = "sim:";
     QString error;
-    QVERIFY(!ui::SimRig::create(settings, &error));
+    QVERIFY(!hw::makeRig(ui::rigSpecOf(settings), &error));
     QVERIFY2(error.contains("create2:/dev/ttyUSB9") && error.contains("sim:"), qPrintable(error));
   }
 
@@ -79,7 +81,7 @@ class TestHardwareRig : public QObject {
     settings.robotUri = "create2:" + dir_.filePath("no-such-port");
     settings.cameraUri = "images:" + dir_.filePath("frames");
     QString error;
-    QVERIFY(!ui::SimRig::create(settings, &error));
+    QVERIFY(!hw::makeRig(ui::rigSpecOf(settings), &error));
     QVERIFY2(error.contains("no-such-port"), qPrintable(error));
   }
 

@@ -23,13 +23,15 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/route/RouteStorage.h"
+#include "core/run/Rig.h"
+#include "hardware/RigFactory.h"
 #include "hardware/serial/emulators/Create2Emulator.h"
 #include "tests/core/RouteTestSupport.h"
 #include "tests/support/EventPump.h"
 #include "ui/ConnectionDialog.h"
 #include "ui/MainWindow.h"
 #include "ui/StatusPanel.h"
-#include "ui/controllers/SimRig.h"
+#include "ui/controllers/RigTypes.h"
 
 using namespace retrace;
 using retrace::test::pumpUntil;
@@ -232,17 +234,17 @@ void TestSafetyConnection::doesNotReopenThePortTheConnectionHolds() {
   ui::RigSettings inUse;
   inUse.robotUri = "create2:" + emulator.slavePath();
   inUse.cameraUri = "images:" + frames_;
-  auto held = ui::SimRig::create(inUse, &error);
+  auto held = hw::makeRig(ui::rigSpecOf(inUse), &error);
   QVERIFY2(held, qPrintable(error));
   ui::RigSettings chosen = inUse;
   chosen.cameraUri = "images:" + frames_ + "/";
-  QVERIFY2(!ui::SimRig::probe(chosen, ui::RigSettings{}, &error), "the port opened twice");
+  QVERIFY2(!hw::probeRig(ui::rigSpecOf(chosen), hw::RigSpec{}, &error), "the port opened twice");
   QVERIFY2(error.contains(inUse.robotUri) && error.contains("did not open"), qPrintable(error));
   error.clear();
-  QVERIFY2(ui::SimRig::probe(chosen, inUse, &error), qPrintable(error));
+  QVERIFY2(hw::probeRig(ui::rigSpecOf(chosen), ui::rigSpecOf(inUse), &error), qPrintable(error));
   // A camera that does not open is still refused.
   chosen.cameraUri = "images:" + dir_.filePath("no-such-folder");
-  QVERIFY(!ui::SimRig::probe(chosen, inUse, &error));
+  QVERIFY(!hw::probeRig(ui::rigSpecOf(chosen), ui::rigSpecOf(inUse), &error));
   QVERIFY2(error.contains("no-such-folder"), qPrintable(error));
 }
 

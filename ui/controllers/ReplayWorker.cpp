@@ -2,23 +2,20 @@
 
 #include <QCoreApplication>
 #include <QDir>
-#include <QJsonDocument>
-#include <QSaveFile>
 #include <algorithm>
 #include <cmath>
 
 #include "core/homing/CachedReferences.h"
-#include "core/homing/TelemetryCsv.h"
+#include "core/run/ReplayRun.h"
+#include "core/run/Rig.h"
 #include "core/vision/FeatureExtractor.h"
 #include "core/vision/MatchDrawing.h"
 #include "core/vision/MotionEstimator.h"
-#include "hardware/Robot.h"
 #include "hardware/sim/SimReplayRun.h"
-#include "hardware/sim/SimRobot.h"
+#include "hardware/sim/SimulatedRig.h"
 #include "hardware/sim/Simulation.h"
 #include "ui/ImageConversion.h"
 #include "ui/Logging.h"
-#include "ui/controllers/SimRig.h"
 
 namespace retrace::ui {
 
@@ -76,7 +73,7 @@ ReplayWorker::ReplayWorker(RigSettings settings, route::Route route, ReplayOptio
 
 ReplayWorker::~ReplayWorker() = default;
 
-QString ReplayWorker::operatorStopText() { return tr("stopped by the operator"); }
+QString ReplayWorker::operatorStopText() { return run::ReplayRun::operatorStopText(); }
 
 bool ReplayWorker::setUp(QString* error) {
   const QString problem = replayRouteProblem(options_.method, route_, route_.name);
@@ -84,7 +81,10 @@ bool ReplayWorker::setUp(QString* error) {
     *error = problem;
     return false;
   }
-  homing::ReplayMethodSettings settings;
+  run::ReplayRunSettings settings;
+  settings.method = options_.method;
+  settings.timing = this->settings().timing;
+  settings.outputFolder = options_.outputFolder;
   // The maximum speed caps each method's own speed: MVH's and EVH's maximum, QVN's fixed speed
   // (which must stay near the teaching speed, its milestones are taken in time).
   const double cap = options_.max_speed_mps;
@@ -105,19 +105,17 @@ bool ReplayWorker::setUp(QString* error) {
     settings.references = references_;  // MVH's: extracted once, shared with the pictures
   }
   // In the simulator the robot is put at the replay's start; a real robot starts where it stands.
-  sim::SimReplaySetUp s = rig().simulated()
-                              ? sim::setUpSimReplay(rig().simulation(), route_, options_.method,
-                                                    settings, options_.start)
-                              : sim::setUpReplay(QString(), route_, options_.method, settings);
-  if (!s.method) {
-    *error = s.report.failure;
+  if (auto* simulated = dynamic_cast<sim::SimulatedRig*>(&rig())) {
+    settings.start =
+        options_.start.value_or(sim::defaultReplayStart(simulated->simulation().world(), route_));
+  }
+  run_ = std::make_unique<run::ReplayRun>(rig(), route_, std::move(settings));
+  if (!run_->ready()) {
+    *error = run_->error();
+    run_.reset();
     return false;
   }
-  method_ = std::move(s.method);
-  report_ = std::move(s.report);
-  timeout_s_ = s.timeout_s;
-  last_ = rig().groundTruth().value_or(rig().robot().odometry().pose);
-  vision::MotionEstimatorSettings vision = settings.engine.vision;
+  vision::MotionEstimatorSettings vision = run_->settings().engine.vision;
   vision.features.type = route_.features;
   drawEstimator_ = std::make_unique<vision::MotionEstimator>(route_.camera, vision);
   return true;
@@ -130,18 +128,8 @@ void ReplayWorker::setState(RunState state) {
 }
 
 void ReplayWorker::start() {
-  if (!hasRig() || state_ != RunState::Idle) return;
-  if (!options_.outputFolder.isEmpty()) {
-    QString error;
-    csv_ = std::make_unique<homing::TelemetryCsvWriter>();
-    if (!QDir().mkpath(options_.outputFolder) ||
-        !csv_->open(QDir(options_.outputFolder).filePath(QStringLiteral("telemetry.csv")),
-                    &error)) {
-      qCWarning(lcUi) << "telemetry not saved:" << options_.outputFolder << error;
-      csv_.reset();
-    }
-  }
-  start_s_ = rig().time_s();
+  if (!hasRig() || !run_ || state_ != RunState::Idle) return;
+  run_->start();
   setState(RunState::Running);
   resumeStepping();
 }
@@ -161,7 +149,7 @@ void ReplayWorker::resume() {
   if (!hasRig()) return;
   // Also clears a latched fault (a lost link once the robot answers again); a fault that
   // persists pauses the replay again at the next step.
-  if (state_ == RunState::EmergencyStopped || rig().robot().status().fault != hw::RobotFault::None)
+  if (state_ == RunState::EmergencyStopped || rig().robot().status().fault != run::RobotFault::None)
     clearEmergencyStop();
   if (state_ == RunState::Paused || state_ == RunState::EmergencyStopped) {
     setState(RunState::Running);
@@ -169,8 +157,8 @@ void ReplayWorker::resume() {
 }
 
 void ReplayWorker::stop() {
-  if (state_ == RunState::Idle || state_ == RunState::Finished || !hasRig()) return;
-  method_->stop();
+  if (state_ == RunState::Idle || state_ == RunState::Finished || !run_) return;
+  run_->method().stop();
   complete(operatorStopText());
 }
 
@@ -184,83 +172,34 @@ void ReplayWorker::tearDown() {
   if (state_ != RunState::Idle && state_ != RunState::Finished) {
     complete(tr("the application quit during the replay"));
   }
+  run_.reset();
 }
 
 void ReplayWorker::controlStep() {
-  SimRig& r = rig();
-  const double t = r.time_s();
-  if (state_ == RunState::Idle || state_ == RunState::Finished) return;
+  if (!run_ || state_ == RunState::Idle || state_ == RunState::Finished) return;
   if (state_ == RunState::EmergencyStopped) {
-    r.finishStep(t, std::nullopt);
+    run_->hold(false);
     return;
   }
   if (state_ == RunState::Paused) {
-    r.finishStep(t, sim::Twist{});
+    run_->hold(true);
     return;
   }
-  const hw::RobotStatus status = r.robot().status();
-  if (status.fault != hw::RobotFault::None && status.fault != hw::RobotFault::Collision) {
-    // A pulled cable or a dropped wheel: stop and wait for the operator, on the same target.
-    r.command(0.0, 0.0);
+  const run::ReplayStep step = run_->step();
+  if (!step.fault.isEmpty()) {
+    // A pulled cable or a dropped wheel: the robot stopped; wait for the operator.
     setState(RunState::Paused);
-    emit pausedByFault(status.faultMessage);
-    r.finishStep(t, std::nullopt);
+    emit pausedByFault(step.fault);
     return;
   }
-  const auto frame = r.grab();
-  if (!frame) {
-    complete(tr("the camera gave no frame"));
-    return;
-  }
-  if (measurePending_ >= 0 && r.atRest()) {
-    const route::Waypoint& w = route_.waypoints[measurePending_];
-    if (w.groundTruth && r.groundTruth()) {
-      homing::measureWaypointError(report_.waypoints[measurePending_], *r.groundTruth(),
-                                   *w.groundTruth);
-    }
-    measurePending_ = -1;
-    if (homingFinished_) {
-      complete({});
-      return;
+  if (step.telemetry) {
+    emit telemetry(*step.telemetry);
+    if (options_.drawEvery > 0 && ++sinceDraw_ >= options_.drawEvery && step.frame) {
+      sinceDraw_ = 0;
+      emitMatchPicture(step.frame->image, step.target);
     }
   }
-  if (homingFinished_) {
-    r.finishStep(t, sim::Twist{});
-    return;
-  }
-
-  const int target = method_->target();
-  const homing::ReplayMethodStep step = method_->step(frame->image, t);
-  homing::TelemetryRow row;
-  row.record = step.record;
-  row.groundTruth = r.groundTruth();
-  row.odometry = r.robot().odometry().pose;
-  if (csv_) csv_->write(row);
-  emit telemetry(row);
-  if (options_.drawEvery > 0 && ++sinceDraw_ >= options_.drawEvery) {
-    sinceDraw_ = 0;
-    emitMatchPicture(frame->image, target);
-  }
-
-  sim::noteReplayStep(report_, route_, step, row.groundTruth, t - start_s_);
-  if (step.decision.state == homing::HomingState::Finished) {
-    homingFinished_ = true;
-    measurePending_ = int(route_.waypoints.size()) - 1;
-  } else if (step.decision.state == homing::HomingState::Lost) {
-    complete(tr("lost at waypoint %1: %2")
-                 .arg(step.decision.waypoint + 1)
-                 .arg(QString::fromUtf8(step.decision.reason)));
-    return;
-  }
-  r.finishStep(t, sim::Twist{step.decision.command.v_mps, step.decision.command.w_dps});
-  const Pose2D now = r.groundTruth().value_or(r.robot().odometry().pose);
-  report_.distance_m += std::hypot(now.x_m - last_.x_m, now.z_m - last_.z_m);
-  last_ = now;
-  if (r.robot().status().fault == hw::RobotFault::Collision) {
-    complete(tr("collision: %1").arg(r.robot().status().faultMessage));
-  } else if (r.time_s() - start_s_ > timeout_s_) {
-    complete(tr("timed out after %1 s at waypoint %2").arg(timeout_s_).arg(method_->target() + 1));
-  }
+  if (step.ended) complete(run_->report().failure);
 }
 
 void ReplayWorker::emitMatchPicture(const cv::Mat& frame, int target) {
@@ -287,30 +226,11 @@ void ReplayWorker::emitMatchPicture(const cv::Mat& frame, int target) {
 }
 
 void ReplayWorker::complete(const QString& failure) {
-  SimRig& r = rig();
-  r.command(0.0, 0.0);
-  r.robot().stop();
-  report_.failure = failure;
-  report_.duration_s = r.time_s() - start_s_;
-  report_.collisions = r.collisionCount();
-  bool all = true;
-  for (const auto& w : report_.waypoints) all = all && w.reached;
-  report_.success = failure.isEmpty() && homingFinished_ && all;
-  if (report_.failure.isEmpty() && !report_.success)
-    report_.failure = tr("not every waypoint was reached");
-  QString error;
-  if (csv_ && !csv_->close(&error)) qCWarning(lcUi) << "telemetry:" << error;
-  csv_.reset();
-  if (!options_.outputFolder.isEmpty()) {
-    QSaveFile file(QDir(options_.outputFolder).filePath(QStringLiteral("report.json")));
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(QJsonDocument(report_.toJson()).toJson()) < 0 || !file.commit()) {
-      qCWarning(lcUi) << "report not saved:" << file.fileName() << file.errorString();
-    }
-  }
+  if (!run_->ended()) run_->end(failure);
+  const homing::ReplayReport& report = run_->report();
   setState(RunState::Finished);
-  qCInfo(lcUi) << "replay" << (report_.success ? "succeeded" : "failed") << report_.failure;
-  emit finished(report_, options_.outputFolder);
+  qCInfo(lcUi) << "replay" << (report.success ? "succeeded" : "failed") << report.failure;
+  emit finished(report, options_.outputFolder);
 }
 
 }  // namespace retrace::ui

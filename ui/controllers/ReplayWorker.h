@@ -12,8 +12,8 @@
 #include "core/vision/ReferenceFeatures.h"
 #include "ui/controllers/RigWorker.h"
 
-namespace retrace::homing {
-class TelemetryCsvWriter;
+namespace retrace::run {
+class ReplayRun;
 }
 namespace retrace::vision {
 class MotionEstimator;
@@ -52,8 +52,9 @@ TelemetryFields telemetryFieldsOf(const QString& method);
 /// Replays a route on the worker thread by any homing::ReplayMethod (MVH, mvh-disp, EVH, QVN):
 /// per step it grabs a frame, runs the method, commands the robot, and emits the telemetry (a
 /// value type). Pause commands zero at once and keeps the target; the emergency stop stops the
-/// robot at once. Every replay writes telemetry.csv and report.json to
-/// ReplayOptions::outputFolder. The set-up is sim::setUpSimReplay(), as in the headless replay.
+/// robot at once. The replay itself is a run::ReplayRun, the one `retrace replay` steps: it
+/// writes telemetry.csv and report.json to ReplayOptions::outputFolder; this worker keeps only
+/// the threading, pause and resume, and the signals.
 class ReplayWorker : public RigWorker {
   Q_OBJECT
 
@@ -96,18 +97,11 @@ class ReplayWorker : public RigWorker {
 
   route::Route route_;
   ReplayOptions options_;
-  std::unique_ptr<homing::ReplayMethod> method_;
+  std::unique_ptr<run::ReplayRun> run_;
   std::vector<vision::ReferenceFeatures> references_;  ///< for the match pictures
   std::unique_ptr<vision::MotionEstimator> drawEstimator_;
-  std::unique_ptr<homing::TelemetryCsvWriter> csv_;
-  homing::ReplayReport report_;
   RunState state_ = RunState::Idle;
-  double start_s_ = 0.0;
-  double timeout_s_ = 0.0;
-  int measurePending_ = -1;
-  bool homingFinished_ = false;
   int sinceDraw_ = 0;
-  Pose2D last_;
 };
 
 }  // namespace retrace::ui

@@ -8,7 +8,12 @@
 #include "core/Pose.h"
 #include "core/homing/ReplayReport.h"
 #include "core/homing/TelemetryCsv.h"
-#include "hardware/sim/SimTiming.h"
+#include "core/run/StepTiming.h"
+#include "hardware/RigFactory.h"
+
+namespace retrace::run {
+class Rig;
+}
 
 namespace retrace::ui {
 
@@ -18,12 +23,15 @@ struct RigSettings {
   QString robotUri = QStringLiteral("sim:");
   QString cameraUri = QStringLiteral("sim:");
   std::uint64_t seed = 1;  ///< odometry and sensor noise
-  sim::SimTiming timing;
+  run::StepTiming timing;
   /// Simulated seconds per wall-clock second; <= 0 steps as fast as the host can.
   double rate = 1.0;
   /// Steps only when advance() asks (tests step the simulation themselves).
   bool manualStepping = false;
 };
+
+/// What hw::makeRig() connects to for these settings.
+hw::RigSpec rigSpecOf(const RigSettings& settings);
 
 /// The robot's state after one control step, with what the camera delivered (a small value type
 /// for queued signals).
@@ -60,6 +68,11 @@ struct CameraInfo {
 
 /// What a run is doing.
 enum class RunState { Idle, Running, Paused, EmergencyStopped, Finished };
+
+/// The rig's state for the status bar and the map after `step` control steps.
+RobotSnapshot snapshotOf(const run::Rig& rig, const RigSettings& settings, int step);
+/// The rig's camera as the status bar shows it.
+CameraInfo cameraInfoOf(const run::Rig& rig, const RigSettings& settings);
 
 /// Registers the value types above (and the telemetry and report types) for queued signals.
 void registerRigMetaTypes();

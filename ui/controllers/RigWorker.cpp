@@ -4,9 +4,9 @@
 #include <QTimer>
 #include <cmath>
 
-#include "hardware/Robot.h"
+#include "core/run/Rig.h"
+#include "hardware/RigFactory.h"
 #include "ui/Logging.h"
-#include "ui/controllers/SimRig.h"
 
 namespace retrace::ui {
 
@@ -17,7 +17,7 @@ RigWorker::~RigWorker() = default;
 
 void RigWorker::initialize() {
   QString error;
-  rig_ = SimRig::create(settings_, &error);
+  rig_ = hw::makeRig(rigSpecOf(settings_), &error);
   if (rig_ && !setUp(&error)) rig_.reset();
   if (!rig_) {
     emit failed(error);
@@ -31,8 +31,8 @@ void RigWorker::initialize() {
   timer_->setTimerType(Qt::PreciseTimer);
   connect(timer_, &QTimer::timeout, this, &RigWorker::onTick);
   updateTimer();
-  emit ready(rig_->cameraInfo());
-  emit snapshot(rig_->snapshot(steps_));
+  emit ready(cameraInfoOf(*rig_, settings_));
+  emit snapshot(snapshotOf(*rig_, settings_, steps_));
 }
 
 bool RigWorker::setUp(QString*) { return true; }
@@ -76,7 +76,7 @@ void RigWorker::onTick() {
   }
   controlStep();
   ++steps_;
-  if (rig_) emit snapshot(rig_->snapshot(steps_));
+  if (rig_) emit snapshot(snapshotOf(*rig_, settings_, steps_));
   if (settings_.manualStepping && budget_ <= 0 && timer_) timer_->stop();
 }
 
@@ -85,13 +85,13 @@ void RigWorker::emergencyStop() {
   rig_->robot().emergencyStop();
   rig_->command(0.0, 0.0);
   onEmergencyStop();
-  emit snapshot(rig_->snapshot(steps_));
+  emit snapshot(snapshotOf(*rig_, settings_, steps_));
 }
 
 void RigWorker::clearEmergencyStop() {
   if (!rig_) return;
   rig_->robot().clearEmergencyStop();
-  emit snapshot(rig_->snapshot(steps_));  // the status bar no longer shows the stop
+  emit snapshot(snapshotOf(*rig_, settings_, steps_));  // the status bar no longer shows the stop
 }
 
 void RigWorker::shutdown(QThread* home) {

@@ -8,9 +8,11 @@
 class QTimer;
 class QThread;
 
-namespace retrace::ui {
+namespace retrace::run {
+class Rig;
+}
 
-class SimRig;
+namespace retrace::ui {
 
 /// The base of the workers that run on a QThread and drive the rig one control step per event:
 /// a timer paces the steps in real time (or as fast as the host can, or only when advance() asks),
@@ -58,7 +60,7 @@ class RigWorker : public QObject {
   /// Restarts the pacing after wantsSteps() became true again.
   void resumeStepping() { updateTimer(); }
 
-  SimRig& rig() { return *rig_; }
+  run::Rig& rig() { return *rig_; }
   bool hasRig() const { return rig_ != nullptr; }
   const RigSettings& settings() const { return settings_; }
   int stepCount() const { return steps_; }
@@ -68,7 +70,7 @@ class RigWorker : public QObject {
   void updateTimer();
 
   RigSettings settings_;
-  std::unique_ptr<SimRig> rig_;
+  std::unique_ptr<run::Rig> rig_;
   QTimer* timer_ = nullptr;
   int budget_ = 0;
   int steps_ = 0;

@@ -6,13 +6,10 @@
 
 #include "core/route/RouteJournal.h"
 #include "core/route/RouteStorage.h"
+#include "core/run/Rig.h"
 #include "core/teach/TeachSession.h"
-#include "hardware/Robot.h"
-#include "hardware/sim/SimRobot.h"
-#include "hardware/sim/Simulation.h"
 #include "ui/ImageConversion.h"
 #include "ui/Logging.h"
-#include "ui/controllers/SimRig.h"
 
 namespace retrace::ui {
 
@@ -39,7 +36,7 @@ void TeachWorker::startTeaching(const QString& routeName, const QString& journal
   if (!hasRig() || session_) return;
   teach::TeachSessionSettings settings;
   settings.drop_close_intermediate = false;  // the operator saw every capture in the strip
-  session_ = std::make_unique<teach::TeachSession>(rig().camera().model(), settings, routeName);
+  session_ = std::make_unique<teach::TeachSession>(rig().cameraModel(), settings, routeName);
   journaled_ = 0;
   pending_ = Pending::None;
   lastReferenceKey_.clear();
@@ -84,11 +81,11 @@ void TeachWorker::tearDown() {
 }
 
 void TeachWorker::controlStep() {
-  SimRig& r = rig();
+  run::Rig& r = rig();
   const double t = r.time_s();
   const auto grabbed = r.grab();
   if (!grabbed) {
-    r.finishStep(t, sim::Twist{});
+    run::finishStep(r, settings().timing, t, Twist{});
     return;
   }
   const cv::Mat& image = grabbed->image;
@@ -109,7 +106,7 @@ void TeachWorker::controlStep() {
   }
   emit frame(matToQImage(image), session_ ? session_->lastMatches() : -1);
   const bool stopping = pending_ != Pending::None;
-  r.finishStep(t, stopping ? sim::Twist{} : sim::Twist{v_mps_, w_dps_});
+  run::finishStep(r, settings().timing, t, stopping ? Twist{} : Twist{v_mps_, w_dps_});
 }
 
 void TeachWorker::syncJournal() {

@@ -206,8 +206,7 @@ void RouteModeWidget::rebuild(int focus) {
   const route::Route& route = document_->route();
   name_->setEnabled(true);
   if (name_->text() != route.name) name_->setText(route.name);
-  header_->setText(tr("%n waypoint(s) (%1 stop), %2 m taught", nullptr,
-                          int(route.waypoints.size()))
+  header_->setText(tr("%n waypoint(s) (%1 stop), %2 m taught", nullptr, int(route.waypoints.size()))
                        .arg(route.count(route::WaypointKind::Stop))
                        .arg(route.taughtLength_m(), 0, 'f', 1));
   header_->setToolTip(document_->path());

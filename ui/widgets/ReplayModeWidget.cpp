@@ -161,8 +161,8 @@ void ReplayModeWidget::setRig(const RigSettings& rig) {
 void ReplayModeWidget::setRoute(const QString& path, const route::Route& route) {
   routePath_ = path;
   route_ = route;
-  routeLabel_->setText(
-      tr("%1 (%n waypoint(s))", nullptr, int(route.waypoints.size())).arg(QFileInfo(path).fileName()));
+  routeLabel_->setText(tr("%1 (%n waypoint(s))", nullptr, int(route.waypoints.size()))
+                           .arg(QFileInfo(path).fileName()));
   routeLabel_->setToolTip(path);
   progress_->setRange(0, int(route.waypoints.size()));
   progress_->setValue(0);
