@@ -5,6 +5,7 @@
 #include "app/Arguments.h"
 #include "app/Command.h"
 #include "app/TerminationSignals.h"
+#include "core/homing/ReplayMethod.h"
 #include "ui/EventLoopStallMeter.h"
 #include "ui/MainWindow.h"
 #include "ui/SafetySupervisor.h"
@@ -47,6 +48,14 @@ class GuiCommand final : public Command {
     parser.addOption(
         {"rate", Tr::tr("Simulated seconds per wall second (default 1; 0: as fast as possible)."),
          Tr::tr("rate")});
+    parser.addOption({"method",
+                      Tr::tr("With --replay-and-quit: the replay method (mvh, mvh-disp, evh or "
+                             "qvn; default: the Replay mode's choice)."),
+                      Tr::tr("method")});
+    parser.addOption({"out",
+                      Tr::tr("With --replay-and-quit: the folder for report.json and "
+                             "telemetry.csv (default: a new folder beside the route)."),
+                      Tr::tr("dir")});
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
@@ -63,6 +72,17 @@ class GuiCommand final : public Command {
     options.robotUri = parser.value("robot");
     options.cameraUri = parser.value("camera");
     const bool scripted = parser.isSet("screenshot") || parser.isSet("replay-and-quit");
+    for (const char* option : {"method", "out", "stop-after"}) {
+      if (parser.isSet(QLatin1String(option)) && !parser.isSet("replay-and-quit")) {
+        return console.fail(kExitUsage,
+                            Tr::tr("--%1 goes with --replay-and-quit").arg(QLatin1String(option)));
+      }
+    }
+    const QString method = parser.value("method");
+    if (parser.isSet("method") && !homing::replayMethodNames().contains(method)) {
+      return console.fail(kExitUsage, Tr::tr("--method: expected one of %1, got '%2'")
+                                          .arg(homing::replayMethodNames().join(", "), method));
+    }
     options.offerRecovery = !scripted;
 
     // A termination signal must not kill the window while a robot drives: it stops the robot
@@ -108,6 +128,8 @@ class GuiCommand final : public Command {
       QTimer::singleShot(0, tour, &ui::ScreenshotTour::start);
     } else if (parser.isSet("replay-and-quit")) {
       ui::ReplayModeWidget* mode = window.replayMode();
+      if (!method.isEmpty()) mode->setMethod(method);
+      if (parser.isSet("out")) mode->setOutputFolder(parser.value("out"));
       const double stopAfter_s = *stopAfter;
       const auto begin = [&window, mode, stopAfter_s] {
         window.setMode(ui::MainWindow::Mode::Replay);

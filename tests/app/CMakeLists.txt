@@ -14,3 +14,8 @@ retrace_add_test(tst_command_guard
                  SOURCES tst_command_guard.cpp ${PROJECT_SOURCE_DIR}/app/CommandGuard.cpp
                          ${PROJECT_SOURCE_DIR}/app/Command.cpp
                  LIBS core opencv_core LABELS unit)
+# The window's replay and `retrace replay` give the same report (issue 15: one ReplayRun).
+retrace_add_test(tst_gui_replay_equals_cli SOURCES tst_gui_replay_equals_cli.cpp LIBS core
+                 LABELS integration gui slow TIMEOUT 1800 NEEDS_APP)
+set_property(TEST tst_gui_replay_equals_cli APPEND PROPERTY ENVIRONMENT
+             QTEST_FUNCTION_TIMEOUT=1700000)

@@ -259,7 +259,7 @@ void ReplayModeWidget::startReplay() {
   runningMethod_ = options.method;
   options.max_speed_mps = maxSpeed_mps();
   options.routeFolder = routePath_;
-  options.outputFolder = outputFolderFor(routePath_);
+  options.outputFolder = outputFolder_.isEmpty() ? outputFolderFor(routePath_) : outputFolder_;
   starting_ = true;
   if (safety_) {
     safety_->beginRunLog(options.outputFolder);

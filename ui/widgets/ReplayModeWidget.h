@@ -60,6 +60,9 @@ class ReplayModeWidget : public QWidget {
 
   /// Where a replay started now would write its files.
   static QString outputFolderFor(const QString& routePath);
+  /// The next replays write into `folder` instead of a new one beside the route (empty: beside
+  /// the route again); `retrace gui --replay-and-quit --out DIR`.
+  void setOutputFolder(const QString& folder) { outputFolder_ = folder; }
 
  public slots:
   void startReplay();
@@ -102,6 +105,7 @@ class ReplayModeWidget : public QWidget {
   bool starting_ = false;    ///< Start was accepted; the worker has not said Running yet
   bool confirming_ = false;  ///< the Start button is asking about the route's warnings
   QString runningMethod_;
+  QString outputFolder_;
   QElapsedTimer rateClock_;
   int rateSteps_ = 0;
   int reached_ = 0;
