@@ -1,8 +1,10 @@
 // End to end through the serial path: a taught route of the homing arena is replayed by MVH with
 // the motion going through the Create 2 driver, over a pseudo-terminal, to the Create 2 firmware
-// emulator, whose base moves the simulator's camera. Everything runs in simulated time: the
-// emulator and the driver read one stepped clock, and each control step pumps the Qt event loop
-// (bounded) until its bytes have been exchanged. Nothing sleeps on the wall clock.
+// emulator, whose base moves the simulator's camera. The replay is the run::ReplayRun that
+// `retrace replay` and the window step; this test only supplies the rig. Everything runs in
+// simulated time: the emulator and the driver read one stepped clock, and each advance of the
+// rig's time pumps the Qt event loop (bounded) until its bytes have been exchanged. Nothing
+// sleeps on the wall clock.
 #include <QCoreApplication>
 #include <QTemporaryDir>
 #include <QTest>
@@ -10,9 +12,10 @@
 #include <numbers>
 
 #include "core/Clock.h"
-#include "core/homing/HomingEngine.h"
 #include "core/homing/ReplayReport.h"
 #include "core/route/Route.h"
+#include "core/run/ReplayRun.h"
+#include "core/run/Rig.h"
 #include "hardware/serial/Create2Dialect.h"
 #include "hardware/serial/Create2Protocol.h"
 #include "hardware/serial/SerialRobot.h"
@@ -50,6 +53,81 @@ WheelSpeeds expectedWheels(double v_mps, double w_dps) {
   if (b.size() != 5 || std::uint8_t(b[0]) != create2::kDriveDirect) return {};
   return {int16(3) / 1000.0, int16(1) / 1000.0};  // Drive Direct: right wheel first
 }
+
+/// The driver, checked: every command must reach the emulator's wheels over the pty.
+class CheckedCreate2 final : public run::RobotPort {
+ public:
+  CheckedCreate2(SerialRobot& robot, Create2Emulator& emulator)
+      : robot_(robot), emulator_(emulator) {}
+  void command(double v_mps, double w_dps) override {
+    robot_.command(v_mps, w_dps);
+    const WheelSpeeds wheels = expectedWheels(v_mps, w_dps);
+    ++commands_;
+    const bool arrived = pumpUntil([&] {
+      return std::abs(emulator_.leftWheel_mps() - wheels.left_mps) < 1e-9 &&
+             std::abs(emulator_.rightWheel_mps() - wheels.right_mps) < 1e-9;
+    });
+    if (!arrived && firstMismatch_.isEmpty()) {
+      firstMismatch_ = QString("command %1: the emulator's wheels are %2/%3 m/s, not %4/%5")
+                           .arg(commands_)
+                           .arg(emulator_.leftWheel_mps())
+                           .arg(emulator_.rightWheel_mps())
+                           .arg(wheels.left_mps)
+                           .arg(wheels.right_mps);
+    }
+  }
+  void emergencyStop() override { robot_.emergencyStop(); }
+  void clearEmergencyStop() override { robot_.clearEmergencyStop(); }
+  run::OdometrySample odometry() const override { return robot_.odometry(); }
+  run::RobotStatus status() const override { return robot_.status(); }
+  int commands() const { return commands_; }
+  const QString& firstMismatch() const { return firstMismatch_; }
+
+ private:
+  SerialRobot& robot_;
+  Create2Emulator& emulator_;
+  int commands_ = 0;
+  QString firstMismatch_;
+};
+
+/// The serial robot with the simulator's camera riding on the emulated base, on a stepped clock:
+/// letting time pass steps the emulator and the driver and waits until the sensor stream has
+/// reached the driver. Ground truth is the emulator's base.
+class EmulatorRig final : public run::Rig {
+ public:
+  EmulatorRig(CheckedCreate2& robot, SerialRobot& driver, Create2Emulator& emulator,
+              sim::SimCamera& camera, SteppedClock& clock)
+      : robot_(robot), driver_(driver), emulator_(emulator), camera_(camera), clock_(clock) {}
+  run::RobotPort& robot() override { return robot_; }
+  const run::RobotPort& robot() const override { return robot_; }
+  CameraModel cameraModel() const override { return camera_.model(); }
+  double time_s() const override { return clock_.now_s(); }
+  bool simulated() const override { return true; }
+  std::optional<Pose2D> groundTruth() const override { return emulator_.truth(); }
+  void advanceTo(double t_s) override {
+    if (t_s <= clock_.now_s()) return;
+    const Pose2D before = emulator_.truth();
+    clock_.set(t_s);
+    emulator_.step();
+    driver_.step();  // the driver's period: repeat, watchdog, link timeout
+    if (!pumpUntil([&] { return driver_.odometry().t_s + 1e-9 >= t_s; })) ++missedFrames_;
+    path_m_ += std::hypot(emulator_.truth().x_m - before.x_m, emulator_.truth().z_m - before.z_m);
+  }
+  int missedFrames() const { return missedFrames_; }
+  double path_m() const { return path_m_; }
+
+ protected:
+  std::optional<run::Frame> grabFrame() override { return camera_.grab(); }
+
+ private:
+  CheckedCreate2& robot_;
+  SerialRobot& driver_;
+  Create2Emulator& emulator_;
+  sim::SimCamera& camera_;
+  SteppedClock& clock_;
+  int missedFrames_ = 0;
+  double path_m_ = 0.0;
+};
 
 }  // namespace
 
@@ -102,65 +180,39 @@ class TestCreate2Replay : public QObject {
 
     sim::SimCamera camera(*world, clock, [&emulator] { return emulator.truth(); });
     QVERIFY2(camera.open(&error), qPrintable(error));
-    homing::HomingEngine engine(*route, homing::HomingEngineSettings{});
-    std::vector<bool> reached(route->waypoints.size(), false);
-    bool finished = false;
+    CheckedCreate2 checked(robot, emulator);
+    EmulatorRig rig(checked, robot, emulator, camera, clock);
+    run::ReplayRunSettings replaySettings;  // MVH as `retrace replay` runs it; no start: here
+    replaySettings.timing = timing;
+    replaySettings.timeout_s = 90.0;
+    run::ReplayRun replay(rig, *route, replaySettings);
+    QVERIFY2(replay.ready(), qPrintable(replay.error()));
     int steps = 0;
-    double path_m = 0.0;
-    const double latency = timing.processing_latency_s;
-    const double timeout_s = t + 90.0;
-    while (t < timeout_s && !finished) {
-      const Pose2D before = emulator.truth();
-      const auto frame = camera.grab();
-      QVERIFY(frame.has_value());
-      const homing::HomingStep step = engine.step(frame->image, t);
-      ++steps;
-      if (step.decision.arrived) reached[size_t(step.decision.arrivedWaypoint)] = true;
-      QVERIFY2(step.decision.state != homing::HomingState::Lost, step.decision.reason);
-      finished = step.decision.state == homing::HomingState::Finished;
-      const double v = finished ? 0.0 : step.decision.command.v_mps;
-      const double w = finished ? 0.0 : step.decision.command.w_dps;
-
-      // The command leaves after the processing latency and crosses the pty.
-      clock.set(t + latency);
-      emulator.step();
-      robot.command(v, w);
-      const WheelSpeeds wheels = expectedWheels(v, w);
-      QVERIFY2(pumpUntil([&] {
-                 return std::abs(emulator.leftWheel_mps() - wheels.left_mps) < 1e-9 &&
-                        std::abs(emulator.rightWheel_mps() - wheels.right_mps) < 1e-9;
-               }),
-               qPrintable(QString("step %1: the emulator's wheels are %2/%3 m/s, not %4/%5")
-                              .arg(steps)
-                              .arg(emulator.leftWheel_mps())
-                              .arg(emulator.rightWheel_mps())
-                              .arg(wheels.left_mps)
-                              .arg(wheels.right_mps)));
-
-      // The base moves until the next frame; the sensor stream it sends reaches the driver.
-      t += timing.control_period_s;
-      clock.set(t);
-      emulator.step();
-      robot.step();  // the driver's period: repeat, watchdog, link timeout
-      path_m += std::hypot(emulator.truth().x_m - before.x_m, emulator.truth().z_m - before.z_m);
-      const double expected_s = t;
-      QVERIFY2(pumpUntil([&] { return robot.odometry().t_s + 1e-9 >= expected_s; }),
-               qPrintable(QString("step %1: no sensor frame reached the driver").arg(steps)));
-      QCOMPARE(robot.status().fault, hw::RobotFault::None);
+    replay.start();
+    while (!replay.ended()) {
+      const run::ReplayStep step = replay.step();
+      QVERIFY2(step.fault.isEmpty(), qPrintable(step.fault));
+      QVERIFY2(checked.firstMismatch().isEmpty(), qPrintable(checked.firstMismatch()));
+      QCOMPARE(rig.missedFrames(), 0);
+      steps += step.telemetry ? 1 : 0;
     }
-    QVERIFY2(finished, qPrintable(QString("not finished after %1 s").arg(t)));
-    for (size_t i = 0; i < reached.size(); ++i) {
-      QVERIFY2(reached[i], qPrintable(QString("waypoint %1 not reached").arg(i)));
+    const homing::ReplayReport& report = replay.report();
+    QVERIFY2(report.success, qPrintable(report.failure));
+    for (const homing::WaypointResult& w : report.waypoints) {
+      QVERIFY2(w.reached, qPrintable(QString("waypoint %1 not reached").arg(w.index)));
     }
+    QVERIFY(checked.commands() > steps);
 
     // Where the emulated base stopped, against the taught pose (the paper's error measure).
-    homing::WaypointResult result;
-    homing::measureWaypointError(result, emulator.truth(), goal);
+    const homing::WaypointResult& result = report.waypoints.back();
+    QVERIFY(result.lateral_error_m && result.forward_error_m && result.heading_error_deg);
     qInfo("%d steps, %.1f s simulated; final lateral %.3f m, forward %.3f m, heading %.1f deg",
-          steps, t, *result.lateral_error_m, *result.forward_error_m, *result.heading_error_deg);
+          steps, report.duration_s, *result.lateral_error_m, *result.forward_error_m,
+          *result.heading_error_deg);
     QVERIFY(std::abs(*result.lateral_error_m) < 0.25);
     QVERIFY(std::abs(*result.forward_error_m) < 0.35);
     QVERIFY(std::abs(*result.heading_error_deg) < 10.0);
+    const double path_m = rig.path_m();
 
     // The driver's odometry, from the encoder counts over the pty, followed the base.
     // Odometry starts at zero where the robot started, so compare it in the start's frame.
