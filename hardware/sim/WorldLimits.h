@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "hardware/sim/WorldJsonField.h"
+#include "core/JsonFieldReader.h"
 
 namespace retrace::sim {
 

@@ -186,9 +186,8 @@ class TestRouteRefusals : public QObject {
     QTest::newRow("wrong type") << "string for a number" << json
                                 << ": waypoints[0].odometry.x_m: expected a number, got a "
                                    "string (\"1.5\")";
-    QTest::newRow("fractional width") << "fractional width" << json
-                                      << ": camera.width: expected an integer, got a number "
-                                         "(64.5)";
+    QTest::newRow("fractional width")
+        << "fractional width" << json << ": camera.width: expected a whole number, got 64.5";
     QTest::newRow("missing key") << "missing key" << json
                                  << ": waypoints[1].t_s: required key is missing";
     QTest::newRow("empty waypoints")

@@ -56,7 +56,7 @@ class TestWorldCli : public QObject {
     QTest::addColumn<QString>("fixture");
     QTest::addColumn<QString>("mentions");
     QTest::newRow("truncated") << "truncated.json"
-                               << "invalid JSON at offset";
+                               << "not valid JSON at line";
     QTest::newRow("missing image") << "image-missing.json"
                                    << "walls[0].texture.path: ";
     QTest::newRow("not a world") << "route-file.json"

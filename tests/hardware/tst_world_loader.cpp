@@ -147,7 +147,7 @@ class TestWorldLoader : public QObject {
     QTest::newRow("truncated JSON") << "file:truncated.json"
                                     << ""
                                     << ""
-                                    << "invalid JSON at offset ";
+                                    << "not valid JSON at line ";
     QTest::newRow("top level is not an object") << "file:not-an-object.json"
                                                 << ""
                                                 << ""
@@ -163,7 +163,7 @@ class TestWorldLoader : public QObject {
     QTest::newRow("wrong format") << ""
                                   << R"({"format": "world"})"
                                   << "format"
-                                  << "expected \"retrace-world\" (got \"world\")";
+                                  << "expected \"retrace-world\", got \"world\"";
     QTest::newRow("format missing") << ""
                                     << R"({"format": "<delete>"})"
                                     << "format"
@@ -402,8 +402,9 @@ class TestWorldLoader : public QObject {
     const QByteArray text = file.readAll();
     WorldError error;
     QVERIFY(!loadWorldFromJson(text, QStringLiteral("t.json"), QString(), &error));
-    const auto m = QRegularExpression(QStringLiteral("offset (\\d+)")).match(error.problem);
+    const auto m = QRegularExpression(QStringLiteral("byte (\\d+) of (\\d+)")).match(error.problem);
     QVERIFY2(m.hasMatch(), qPrintable(error.problem));
+    QCOMPARE(m.captured(2).toLongLong(), text.size());
     const int offset = m.captured(1).toInt();
     // Qt reports the offset just past the character where parsing stopped: the end of the text.
     QVERIFY2(offset > text.size() - 40 && offset <= text.size() + 1, qPrintable(error.problem));
