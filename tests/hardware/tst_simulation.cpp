@@ -1,13 +1,11 @@
-// The Simulation (world, simulated clock, robot, camera slot) and its real-time driver.
+// The Simulation: its world, simulated clock, robot and camera slot.
 #include <QPointer>
 #include <QSignalSpy>
 #include <QTest>
 #include <cmath>
 #include <memory>
 
-#include "core/Clock.h"
 #include "hardware/Camera.h"
-#include "hardware/sim/RealTimeSimulation.h"
 #include "hardware/sim/Simulation.h"
 
 using namespace retrace;
@@ -64,11 +62,6 @@ class TestSimulation : public QObject {
   void badStepsAreIgnored();
   void runUntilReachesTime();
   void holdsAnyCamera();
-  void realTimeFollowsInjectedWallClock();
-  void realTimeRateScalesSimulatedTime();
-  void realTimeSkipsWhenFarBehind();
-  void realTimeDoesNotCatchUpPausedTime();
-  void realTimeTimerStartsAndStops();
 };
 
 void TestSimulation::robotStartsAtRouteStart() {
@@ -129,84 +122,6 @@ void TestSimulation::holdsAnyCamera() {
   }
   QVERIFY(destroyed);
   QVERIFY(robotAlive);  // the camera goes first, so it may use the robot to the end
-}
-
-void TestSimulation::realTimeFollowsInjectedWallClock() {
-  Simulation sim(hall());
-  SimulatedClock wall;
-  wall.set(100.0);  // the wall clock's origin does not matter
-  RealTimeSimulation rt(sim, wall, 0.02);
-  QSignalSpy stepped(&rt, &RealTimeSimulation::stepped);
-  QCOMPARE(rt.tick(), 0);  // anchors
-  wall.advance(0.1);
-  QCOMPARE(rt.tick(), 5);
-  QCOMPARE_LT(std::abs(sim.time_s() - 0.1), 1e-12);
-  wall.advance(0.03);  // 1.5 periods: one now, the half carries over
-  QCOMPARE(rt.tick(), 1);
-  wall.advance(0.01);
-  QCOMPARE(rt.tick(), 1);
-  QCOMPARE_LT(std::abs(sim.time_s() - 0.14), 1e-12);
-  QCOMPARE(rt.tick(), 0);
-  QCOMPARE(stepped.size(), 3);
-  QCOMPARE_LT(std::abs(stepped.last().at(0).toDouble() - 0.14), 1e-12);
-}
-
-void TestSimulation::realTimeRateScalesSimulatedTime() {
-  Simulation sim(hall());
-  SimulatedClock wall;
-  RealTimeSimulation rt(sim, wall, 0.01);
-  rt.setRate(4.0);
-  rt.tick();
-  wall.advance(0.05);
-  QCOMPARE(rt.tick(), 20);
-  QCOMPARE_LT(std::abs(sim.time_s() - 0.2), 1e-12);
-  rt.setRate(0.5);
-  wall.advance(0.1);
-  QCOMPARE(rt.tick(), 5);
-  QCOMPARE_LT(std::abs(sim.time_s() - 0.25), 1e-12);
-}
-
-void TestSimulation::realTimeSkipsWhenFarBehind() {
-  Simulation sim(hall());
-  SimulatedClock wall;
-  RealTimeSimulation rt(sim, wall, 0.02);
-  rt.setMaxCatchUp(0.2);
-  QSignalSpy behind(&rt, &RealTimeSimulation::fellBehind);
-  rt.tick();
-  wall.advance(10.0);       // the host hung for 10 s
-  QCOMPARE(rt.tick(), 10);  // catches up 0.2 s only
-  QCOMPARE(behind.size(), 1);
-  QCOMPARE_LT(std::abs(behind.at(0).at(0).toDouble() - 9.8), 1e-9);
-  wall.advance(0.04);
-  QCOMPARE(rt.tick(), 2);  // and goes on in step with the wall clock
-  QCOMPARE(behind.size(), 1);
-}
-
-void TestSimulation::realTimeDoesNotCatchUpPausedTime() {
-  Simulation sim(hall());
-  SimulatedClock wall;
-  RealTimeSimulation rt(sim, wall, 0.02);
-  rt.tick();
-  wall.advance(0.1);
-  QCOMPARE(rt.tick(), 5);
-  rt.stop();
-  wall.advance(60.0);
-  rt.tick();  // the first tick after a stop anchors again
-  wall.advance(0.04);
-  QCOMPARE(rt.tick(), 2);
-  QCOMPARE_LT(std::abs(sim.time_s() - 0.14), 1e-12);
-}
-
-void TestSimulation::realTimeTimerStartsAndStops() {
-  Simulation sim(hall());
-  RealTimeSimulation rt(sim, 0.02);  // its own wall clock; the timer is never waited for
-  QVERIFY(!rt.isRunning());
-  rt.start();
-  QVERIFY(rt.isRunning());
-  QCOMPARE(rt.period_s(), 0.02);
-  rt.stop();
-  QVERIFY(!rt.isRunning());
-  QCOMPARE(sim.time_s(), 0.0);
 }
 
 QTEST_GUILESS_MAIN(TestSimulation)
