@@ -58,15 +58,19 @@ double JsonField::number() const {
   return v;
 }
 
+double JsonField::atMost(double v, double max) const {
+  if (v > max)
+    fail(QCoreApplication::translate("JsonFieldReader", "must be at most %1, got %2")
+             .arg(formatJsonNumber(max), formatJsonNumber(v)));
+  return v;
+}
+
 double JsonField::positive(double max) const {
   const double v = number();
   if (v <= 0.0)
     fail(QCoreApplication::translate("JsonFieldReader", "must be positive, got %1")
              .arg(formatJsonNumber(v)));
-  if (v > max)
-    fail(QCoreApplication::translate("JsonFieldReader", "must be at most %1, got %2")
-             .arg(formatJsonNumber(max), formatJsonNumber(v)));
-  return v;
+  return atMost(v, max);
 }
 
 double JsonField::nonNegative(double max) const {
@@ -74,10 +78,7 @@ double JsonField::nonNegative(double max) const {
   if (v < 0.0)
     fail(QCoreApplication::translate("JsonFieldReader", "must not be negative, got %1")
              .arg(formatJsonNumber(v)));
-  if (v > max)
-    fail(QCoreApplication::translate("JsonFieldReader", "must be at most %1, got %2")
-             .arg(formatJsonNumber(max), formatJsonNumber(v)));
-  return v;
+  return atMost(v, max);
 }
 
 double JsonField::between(double min, double max) const {

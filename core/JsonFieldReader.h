@@ -65,6 +65,9 @@ class JsonField {
   QJsonObject objectOfAnyKeys() const;
 
  private:
+  /// `v`, refused when above `max`.
+  double atMost(double v, double max) const;
+
   QJsonValue value_;
   QString path_;
 };
