@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/InputFile.h"
 #include "core/Logging.h"
 #include "core/route/FileSystem.h"
 #include "core/route/RouteFolder.h"
