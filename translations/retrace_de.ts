@@ -1339,6 +1339,117 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>JsonFieldReader</name>
+    <message>
+        <source>null</source>
+        <translation>null</translation>
+    </message>
+    <message>
+        <source>a boolean (%1)</source>
+        <translation>ein Wahrheitswert (%1)</translation>
+    </message>
+    <message>
+        <source>a number (%1)</source>
+        <translation>eine Zahl (%1)</translation>
+    </message>
+    <message>
+        <source>a string ("%1")</source>
+        <translation>eine Zeichenkette ("%1")</translation>
+    </message>
+    <message>
+        <source>an array</source>
+        <translation>ein Array</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>ein Objekt</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>nichts</translation>
+    </message>
+    <message>
+        <source>expected a number, got %1</source>
+        <translation>erwartet wird eine Zahl, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected a finite number</source>
+        <translation>erwartet wird eine endliche Zahl</translation>
+    </message>
+    <message>
+        <source>must be at most %1, got %2</source>
+        <translation>darf höchstens %1 sein, erhalten: %2</translation>
+    </message>
+    <message>
+        <source>must be positive, got %1</source>
+        <translation>muss positiv sein, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>must not be negative, got %1</source>
+        <translation>darf nicht negativ sein, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>must be between %1 and %2, got %3</source>
+        <translation>muss zwischen %1 und %2 liegen, erhalten: %3</translation>
+    </message>
+    <message>
+        <source>must be greater than %1 and less than %2, got %3</source>
+        <translation>muss größer als %1 und kleiner als %2 sein, erhalten: %3</translation>
+    </message>
+    <message>
+        <source>expected a whole number, got %1</source>
+        <translation>erwartet wird eine ganze Zahl, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected a string, got %1</source>
+        <translation>erwartet wird eine Zeichenkette, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected true or false, got %1</source>
+        <translation>erwartet wird true oder false, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>expected an array of %1 numbers</source>
+        <translation>erwartet wird ein Array aus %1 Zahlen</translation>
+    </message>
+    <message>
+        <source>expected an array, got %1</source>
+        <translation>erwartet wird ein Array, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>unknown key (allowed here: %1)</source>
+        <translation>unbekannter Schlüssel (hier erlaubt: %1)</translation>
+    </message>
+    <message>
+        <source>expected an object, got %1</source>
+        <translation>erwartet wird ein Objekt, erhalten: %1</translation>
+    </message>
+    <message>
+        <source>required key is missing</source>
+        <translation>erforderlicher Schlüssel fehlt</translation>
+    </message>
+    <message>
+        <source>not valid JSON at line %1, column %2 (byte %3 of %4): %5</source>
+        <translation>kein gültiges JSON in Zeile %1, Spalte %2 (Byte %3 von %4): %5</translation>
+    </message>
+    <message>
+        <source>expected a JSON object at the top level</source>
+        <translation>erwartet wird ein JSON-Objekt auf oberster Ebene</translation>
+    </message>
+    <message>
+        <source>required key is missing; the file should start with "format": "%1"</source>
+        <translation>erforderlicher Schlüssel fehlt; die Datei sollte mit "format": "%1" beginnen</translation>
+    </message>
+    <message>
+        <source>expected "%1", got "%2"</source>
+        <translation>erwartet wird "%1", erhalten: "%2"</translation>
+    </message>
+    <message>
+        <source>version %1 is not supported; this build reads version %2</source>
+        <translation>Version %1 wird nicht unterstützt; dieser Build liest Version %2</translation>
+    </message>
+</context>
+<context>
     <name>KobukiRobot</name>
     <message>
         <source>kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
@@ -2190,58 +2301,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
 <context>
     <name>RouteJson</name>
     <message>
-        <source>null</source>
-        <translation>null</translation>
-    </message>
-    <message>
-        <source>a boolean (%1)</source>
-        <translation>ein Wahrheitswert (%1)</translation>
-    </message>
-    <message>
-        <source>a number (%1)</source>
-        <translation>eine Zahl (%1)</translation>
-    </message>
-    <message>
-        <source>a string ("%1")</source>
-        <translation>eine Zeichenkette ("%1")</translation>
-    </message>
-    <message>
-        <source>an array</source>
-        <translation>ein Array</translation>
-    </message>
-    <message>
-        <source>an object</source>
-        <translation>ein Objekt</translation>
-    </message>
-    <message>
-        <source>nothing</source>
-        <translation>nichts</translation>
-    </message>
-    <message>
-        <source>unknown key (allowed here: %1)</source>
-        <translation>unbekannter Schlüssel (hier erlaubt: %1)</translation>
-    </message>
-    <message>
-        <source>required key is missing</source>
-        <translation>erforderlicher Schlüssel fehlt</translation>
-    </message>
-    <message>
-        <source>expected a number, got %1</source>
-        <translation>erwartet wird eine Zahl, erhalten: %1</translation>
-    </message>
-    <message>
-        <source>expected an integer, got %1</source>
-        <translation>erwartet wird eine ganze Zahl, erhalten: %1</translation>
-    </message>
-    <message>
-        <source>expected a string, got %1</source>
-        <translation>erwartet wird eine Zeichenkette, erhalten: %1</translation>
-    </message>
-    <message>
-        <source>expected an object, got %1</source>
-        <translation>erwartet wird ein Objekt, erhalten: %1</translation>
-    </message>
-    <message>
         <source>expected %1, got %2: waypoints must be listed in order with indices 0, 1, 2, ...</source>
         <translation>erwartet wird %1, erhalten: %2: Wegpunkte müssen der Reihe nach mit den Indizes 0, 1, 2, ... aufgeführt sein</translation>
     </message>
@@ -2270,32 +2329,12 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>das Bild ist %1x%2, die Kamera aber %3x%4</translation>
     </message>
     <message>
-        <source>not valid JSON at line %1, column %2 (byte %3 of %4): %5</source>
-        <translation>kein gültiges JSON in Zeile %1, Spalte %2 (Byte %3 von %4): %5</translation>
-    </message>
-    <message>
-        <source>expected a JSON object</source>
-        <translation>erwartet wird ein JSON-Objekt</translation>
-    </message>
-    <message>
-        <source>expected "%1", got "%2"</source>
-        <translation>erwartet wird "%1", erhalten: "%2"</translation>
-    </message>
-    <message>
-        <source>version %1 is not supported; this build reads version %2</source>
-        <translation>Version %1 wird nicht unterstützt; dieser Build liest Version %2</translation>
-    </message>
-    <message>
         <source>expected an ISO 8601 date and time such as "2024-05-01T12:00:00Z", got "%1"</source>
         <translation>erwartet werden Datum und Uhrzeit nach ISO 8601, etwa "2024-05-01T12:00:00Z", erhalten: "%1"</translation>
     </message>
     <message>
         <source>expected "sift", "orb" or "akaze", got "%1"</source>
         <translation>erwartet wird "sift", "orb" oder "akaze", erhalten: "%1"</translation>
-    </message>
-    <message>
-        <source>expected an array, got %1</source>
-        <translation>erwartet wird ein Array, erhalten: %1</translation>
     </message>
     <message>
         <source>the route has no name</source>
@@ -2958,112 +2997,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
 <context>
     <name>WorldLoader</name>
     <message>
-        <source>null</source>
-        <translation>null</translation>
-    </message>
-    <message>
-        <source>true or false</source>
-        <translation>true oder false</translation>
-    </message>
-    <message>
-        <source>a number</source>
-        <translation>eine Zahl</translation>
-    </message>
-    <message>
-        <source>a string</source>
-        <translation>eine Zeichenkette</translation>
-    </message>
-    <message>
-        <source>an array</source>
-        <translation>ein Array</translation>
-    </message>
-    <message>
-        <source>an object</source>
-        <translation>ein Objekt</translation>
-    </message>
-    <message>
-        <source>nothing</source>
-        <translation>nichts</translation>
-    </message>
-    <message>
-        <source>expected a number, got %1</source>
-        <translation>erwartet wird eine Zahl, erhalten: %1</translation>
-    </message>
-    <message>
-        <source>expected a finite number</source>
-        <translation>erwartet wird eine endliche Zahl</translation>
-    </message>
-    <message>
-        <source>must be positive (got %1)</source>
-        <translation>muss positiv sein (erhalten: %1)</translation>
-    </message>
-    <message>
-        <source>must be at most %1 (got %2)</source>
-        <translation>darf höchstens %1 sein (erhalten: %2)</translation>
-    </message>
-    <message>
-        <source>must not be negative (got %1)</source>
-        <translation>darf nicht negativ sein (erhalten: %1)</translation>
-    </message>
-    <message>
-        <source>must be between %1 and %2 (got %3)</source>
-        <translation>muss zwischen %1 und %2 liegen (erhalten: %3)</translation>
-    </message>
-    <message>
-        <source>must be greater than %1 and less than %2 (got %3)</source>
-        <translation>muss größer als %1 und kleiner als %2 sein (erhalten: %3)</translation>
-    </message>
-    <message>
-        <source>expected a whole number, got %1</source>
-        <translation>erwartet wird eine ganze Zahl, erhalten: %1</translation>
-    </message>
-    <message>
-        <source>expected a whole number (got %1)</source>
-        <translation>erwartet wird eine ganze Zahl (erhalten: %1)</translation>
-    </message>
-    <message>
-        <source>expected a string, got %1</source>
-        <translation>erwartet wird eine Zeichenkette, erhalten: %1</translation>
-    </message>
-    <message>
-        <source>expected true or false, got %1</source>
-        <translation>erwartet wird true oder false, erhalten: %1</translation>
-    </message>
-    <message>
-        <source>expected an array of %1 numbers</source>
-        <translation>erwartet wird ein Array aus %1 Zahlen</translation>
-    </message>
-    <message>
-        <source>expected an array, got %1</source>
-        <translation>erwartet wird ein Array, erhalten: %1</translation>
-    </message>
-    <message>
-        <source>expected an object, got %1</source>
-        <translation>erwartet wird ein Objekt, erhalten: %1</translation>
-    </message>
-    <message>
-        <source>unknown key (expected one of: %1)</source>
-        <translation>unbekannter Schlüssel (erwartet wird einer von: %1)</translation>
-    </message>
-    <message>
-        <source>required key is missing</source>
-        <translation>erforderlicher Schlüssel fehlt</translation>
-    </message>
-    <message>
         <source>must not be empty</source>
         <translation>darf nicht leer sein</translation>
-    </message>
-    <message>
-        <source>required key is missing; a world file starts with "format": "retrace-world"</source>
-        <translation>erforderlicher Schlüssel fehlt; eine Weltdatei beginnt mit "format": "retrace-world"</translation>
-    </message>
-    <message>
-        <source>expected "retrace-world" (got "%1")</source>
-        <translation>erwartet wird "retrace-world" (erhalten: "%1")</translation>
-    </message>
-    <message>
-        <source>version %1 is not supported (this Retrace reads version %2)</source>
-        <translation>Version %1 wird nicht unterstützt (dieses Retrace liest Version %2)</translation>
     </message>
     <message>
         <source>repeat_of is allowed on a wall's texture only</source>
@@ -3146,10 +3081,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>erwartet wird mindestens ein Wegpunkt</translation>
     </message>
     <message>
-        <source>expected a JSON object at the top level</source>
-        <translation>erwartet wird ein JSON-Objekt auf oberster Ebene</translation>
-    </message>
-    <message>
         <source>no built-in world of this name (there are: %1)</source>
         <translation>keine eingebaute Welt dieses Namens (vorhanden sind: %1)</translation>
     </message>
@@ -3169,11 +3100,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>%1 is not an image file that can be read: %2</source>
         <translation>%1 ist keine lesbare Bilddatei: %2</translation>
     </message>
-    <message>
-        <source>invalid JSON at offset %1 (line %2, column %3): %4</source>
-        <translation>ungültiges JSON an Position %1 (Zeile %2, Spalte %3): %4</translation>
-    </message>
-</context>
+    </context>
 <context>
     <name>WriteFailure</name>
     <message>

@@ -1338,6 +1338,117 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>JsonFieldReader</name>
+    <message>
+        <source>null</source>
+        <translation>null</translation>
+    </message>
+    <message>
+        <source>a boolean (%1)</source>
+        <translation>布林值（%1）</translation>
+    </message>
+    <message>
+        <source>a number (%1)</source>
+        <translation>數字（%1）</translation>
+    </message>
+    <message>
+        <source>a string ("%1")</source>
+        <translation>字串（"%1"）</translation>
+    </message>
+    <message>
+        <source>an array</source>
+        <translation>陣列</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>物件</translation>
+    </message>
+    <message>
+        <source>nothing</source>
+        <translation>無內容</translation>
+    </message>
+    <message>
+        <source>expected a number, got %1</source>
+        <translation>應為數字，得到 %1</translation>
+    </message>
+    <message>
+        <source>expected a finite number</source>
+        <translation>應為有限的數字</translation>
+    </message>
+    <message>
+        <source>must be at most %1, got %2</source>
+        <translation>最多只能是 %1，得到 %2</translation>
+    </message>
+    <message>
+        <source>must be positive, got %1</source>
+        <translation>必須是正數，得到 %1</translation>
+    </message>
+    <message>
+        <source>must not be negative, got %1</source>
+        <translation>不可為負數，得到 %1</translation>
+    </message>
+    <message>
+        <source>must be between %1 and %2, got %3</source>
+        <translation>必須介於 %1 與 %2 之間，得到 %3</translation>
+    </message>
+    <message>
+        <source>must be greater than %1 and less than %2, got %3</source>
+        <translation>必須大於 %1 且小於 %2，得到 %3</translation>
+    </message>
+    <message>
+        <source>expected a whole number, got %1</source>
+        <translation>應為整數，得到 %1</translation>
+    </message>
+    <message>
+        <source>expected a string, got %1</source>
+        <translation>應為字串，得到 %1</translation>
+    </message>
+    <message>
+        <source>expected true or false, got %1</source>
+        <translation>應為 true 或 false，得到 %1</translation>
+    </message>
+    <message>
+        <source>expected an array of %1 numbers</source>
+        <translation>應為含 %1 個數字的陣列</translation>
+    </message>
+    <message>
+        <source>expected an array, got %1</source>
+        <translation>應為陣列，得到 %1</translation>
+    </message>
+    <message>
+        <source>unknown key (allowed here: %1)</source>
+        <translation>未知的鍵（此處允許：%1）</translation>
+    </message>
+    <message>
+        <source>expected an object, got %1</source>
+        <translation>應為物件，得到 %1</translation>
+    </message>
+    <message>
+        <source>required key is missing</source>
+        <translation>缺少必要的鍵</translation>
+    </message>
+    <message>
+        <source>not valid JSON at line %1, column %2 (byte %3 of %4): %5</source>
+        <translation>第 %1 行第 %2 欄（第 %3 位元組，共 %4 位元組）不是有效的 JSON：%5</translation>
+    </message>
+    <message>
+        <source>expected a JSON object at the top level</source>
+        <translation>最上層應為 JSON 物件</translation>
+    </message>
+    <message>
+        <source>required key is missing; the file should start with "format": "%1"</source>
+        <translation>缺少必要的鍵；檔案應以 "format": "%1" 開頭</translation>
+    </message>
+    <message>
+        <source>expected "%1", got "%2"</source>
+        <translation>應為 "%1"，得到 "%2"</translation>
+    </message>
+    <message>
+        <source>version %1 is not supported; this build reads version %2</source>
+        <translation>不支援版本 %1；此版本只讀取版本 %2</translation>
+    </message>
+</context>
+<context>
     <name>KobukiRobot</name>
     <message>
         <source>kobuki: v=%1 m/s, w=%2 deg/s needs a wheel faster than %3 mm/s; both wheels scaled down</source>
@@ -2185,58 +2296,6 @@ Without a subcommand, retrace opens the graphical application.</source>
 <context>
     <name>RouteJson</name>
     <message>
-        <source>null</source>
-        <translation>null</translation>
-    </message>
-    <message>
-        <source>a boolean (%1)</source>
-        <translation>布林值（%1）</translation>
-    </message>
-    <message>
-        <source>a number (%1)</source>
-        <translation>數字（%1）</translation>
-    </message>
-    <message>
-        <source>a string ("%1")</source>
-        <translation>字串（"%1"）</translation>
-    </message>
-    <message>
-        <source>an array</source>
-        <translation>陣列</translation>
-    </message>
-    <message>
-        <source>an object</source>
-        <translation>物件</translation>
-    </message>
-    <message>
-        <source>nothing</source>
-        <translation>無內容</translation>
-    </message>
-    <message>
-        <source>unknown key (allowed here: %1)</source>
-        <translation>未知的鍵（此處允許：%1）</translation>
-    </message>
-    <message>
-        <source>required key is missing</source>
-        <translation>缺少必要的鍵</translation>
-    </message>
-    <message>
-        <source>expected a number, got %1</source>
-        <translation>應為數字，得到 %1</translation>
-    </message>
-    <message>
-        <source>expected an integer, got %1</source>
-        <translation>應為整數，得到 %1</translation>
-    </message>
-    <message>
-        <source>expected a string, got %1</source>
-        <translation>應為字串，得到 %1</translation>
-    </message>
-    <message>
-        <source>expected an object, got %1</source>
-        <translation>應為物件，得到 %1</translation>
-    </message>
-    <message>
         <source>expected %1, got %2: waypoints must be listed in order with indices 0, 1, 2, ...</source>
         <translation>應為 %1，得到 %2：航點必須依序列出，索引為 0、1、2……</translation>
     </message>
@@ -2265,32 +2324,12 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>影像為 %1x%2，但相機為 %3x%4</translation>
     </message>
     <message>
-        <source>not valid JSON at line %1, column %2 (byte %3 of %4): %5</source>
-        <translation>第 %1 行第 %2 欄（第 %3 位元組，共 %4 位元組）不是有效的 JSON：%5</translation>
-    </message>
-    <message>
-        <source>expected a JSON object</source>
-        <translation>應為 JSON 物件</translation>
-    </message>
-    <message>
-        <source>expected "%1", got "%2"</source>
-        <translation>應為 "%1"，得到 "%2"</translation>
-    </message>
-    <message>
-        <source>version %1 is not supported; this build reads version %2</source>
-        <translation>不支援版本 %1；此版本只讀取版本 %2</translation>
-    </message>
-    <message>
         <source>expected an ISO 8601 date and time such as "2024-05-01T12:00:00Z", got "%1"</source>
         <translation>應為 ISO 8601 日期時間，如 "2024-05-01T12:00:00Z"，得到 "%1"</translation>
     </message>
     <message>
         <source>expected "sift", "orb" or "akaze", got "%1"</source>
         <translation>應為 "sift"、"orb" 或 "akaze"，得到 "%1"</translation>
-    </message>
-    <message>
-        <source>expected an array, got %1</source>
-        <translation>應為陣列，得到 %1</translation>
     </message>
     <message>
         <source>the route has no name</source>
@@ -2952,112 +2991,8 @@ Without a subcommand, retrace opens the graphical application.</source>
 <context>
     <name>WorldLoader</name>
     <message>
-        <source>null</source>
-        <translation>null</translation>
-    </message>
-    <message>
-        <source>true or false</source>
-        <translation>true 或 false</translation>
-    </message>
-    <message>
-        <source>a number</source>
-        <translation>數字</translation>
-    </message>
-    <message>
-        <source>a string</source>
-        <translation>字串</translation>
-    </message>
-    <message>
-        <source>an array</source>
-        <translation>陣列</translation>
-    </message>
-    <message>
-        <source>an object</source>
-        <translation>物件</translation>
-    </message>
-    <message>
-        <source>nothing</source>
-        <translation>無內容</translation>
-    </message>
-    <message>
-        <source>expected a number, got %1</source>
-        <translation>應為數字，得到 %1</translation>
-    </message>
-    <message>
-        <source>expected a finite number</source>
-        <translation>應為有限的數字</translation>
-    </message>
-    <message>
-        <source>must be positive (got %1)</source>
-        <translation>必須是正數（得到 %1）</translation>
-    </message>
-    <message>
-        <source>must be at most %1 (got %2)</source>
-        <translation>最多只能是 %1（得到 %2）</translation>
-    </message>
-    <message>
-        <source>must not be negative (got %1)</source>
-        <translation>不可為負數（得到 %1）</translation>
-    </message>
-    <message>
-        <source>must be between %1 and %2 (got %3)</source>
-        <translation>必須介於 %1 與 %2 之間（得到 %3）</translation>
-    </message>
-    <message>
-        <source>must be greater than %1 and less than %2 (got %3)</source>
-        <translation>必須大於 %1 且小於 %2（得到 %3）</translation>
-    </message>
-    <message>
-        <source>expected a whole number, got %1</source>
-        <translation>應為整數，得到 %1</translation>
-    </message>
-    <message>
-        <source>expected a whole number (got %1)</source>
-        <translation>應為整數（得到 %1）</translation>
-    </message>
-    <message>
-        <source>expected a string, got %1</source>
-        <translation>應為字串，得到 %1</translation>
-    </message>
-    <message>
-        <source>expected true or false, got %1</source>
-        <translation>應為 true 或 false，得到 %1</translation>
-    </message>
-    <message>
-        <source>expected an array of %1 numbers</source>
-        <translation>應為含 %1 個數字的陣列</translation>
-    </message>
-    <message>
-        <source>expected an array, got %1</source>
-        <translation>應為陣列，得到 %1</translation>
-    </message>
-    <message>
-        <source>expected an object, got %1</source>
-        <translation>應為物件，得到 %1</translation>
-    </message>
-    <message>
-        <source>unknown key (expected one of: %1)</source>
-        <translation>未知的鍵（應為下列之一：%1）</translation>
-    </message>
-    <message>
-        <source>required key is missing</source>
-        <translation>缺少必要的鍵</translation>
-    </message>
-    <message>
         <source>must not be empty</source>
         <translation>不可為空</translation>
-    </message>
-    <message>
-        <source>required key is missing; a world file starts with "format": "retrace-world"</source>
-        <translation>缺少必要的鍵；世界檔案以 "format": "retrace-world" 開頭</translation>
-    </message>
-    <message>
-        <source>expected "retrace-world" (got "%1")</source>
-        <translation>應為 "retrace-world"（得到 "%1"）</translation>
-    </message>
-    <message>
-        <source>version %1 is not supported (this Retrace reads version %2)</source>
-        <translation>不支援版本 %1（此 Retrace 只讀取版本 %2）</translation>
     </message>
     <message>
         <source>repeat_of is allowed on a wall's texture only</source>
@@ -3140,10 +3075,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>至少需要一個航點</translation>
     </message>
     <message>
-        <source>expected a JSON object at the top level</source>
-        <translation>最上層應為 JSON 物件</translation>
-    </message>
-    <message>
         <source>no built-in world of this name (there are: %1)</source>
         <translation>沒有這個名稱的內建世界（現有：%1）</translation>
     </message>
@@ -3163,11 +3094,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>%1 is not an image file that can be read: %2</source>
         <translation>%1 不是可讀取的影像檔：%2</translation>
     </message>
-    <message>
-        <source>invalid JSON at offset %1 (line %2, column %3): %4</source>
-        <translation>偏移 %1 處（第 %2 行第 %3 欄）的 JSON 無效：%4</translation>
-    </message>
-</context>
+    </context>
 <context>
     <name>WriteFailure</name>
     <message>
