@@ -12,11 +12,19 @@ void appendInt16Be(QByteArray& out, int value) {
   out.append(char(v >> 8));
   out.append(char(v & 0xff));
 }
-std::uint16_t readUint16Be(const QByteArray& b, qsizetype at) {
+std::uint16_t readUint16Be(QByteArrayView b, qsizetype at) {
   return std::uint16_t((std::uint8_t(b[at]) << 8) | std::uint8_t(b[at + 1]));
 }
 constexpr int kHeader = 19;
 constexpr int kMaxFrameData = 120;
+
+const char kHeaderBytes[] = {char(kHeader)};
+
+/// The low 8 bits of the sum of every byte of the frame, checksum included, are zero.
+bool sumIsZero(QByteArrayView frame) { return checksum(frame) == 0; }
+
+const SerialFrameFormat kStreamFormat{QByteArrayView(kHeaderBytes, 1), 1, kMaxFrameData,
+                                      &sumIsZero};
 }  // namespace
 
 double countsToMetres(int counts) {
@@ -62,7 +70,7 @@ QByteArray encodePauseResumeStream(bool resume) {
   return out;
 }
 
-std::uint8_t checksum(const QByteArray& bytes) {
+std::uint8_t checksum(QByteArrayView bytes) {
   std::uint8_t sum = 0;
   for (char c : bytes) sum = std::uint8_t(sum + std::uint8_t(c));
   return std::uint8_t(0x100 - sum);
@@ -146,71 +154,31 @@ int packetSize(std::uint8_t id) {
   }
 }
 
-void StreamParser::reset() { buffer_.clear(); }
+StreamParser::StreamParser() : SerialFrameParser(kStreamFormat) {}
 
 std::vector<Sensors> StreamParser::feed(const QByteArray& bytes) {
   std::vector<Sensors> frames;
-  buffer_.append(bytes);
-  qsizetype pos = 0;
-  while (true) {
-    const qsizetype header = buffer_.indexOf(char(kHeader), pos);
-    if (header < 0) {
-      skippedBytes_ += int(buffer_.size() - pos);
-      pos = buffer_.size();
-      break;
-    }
-    skippedBytes_ += int(header - pos);
-    pos = header;
-    if (buffer_.size() - pos < 2) break;
-    const int n = std::uint8_t(buffer_[pos + 1]);
-    if (n == 0 || n > kMaxFrameData) {
-      ++skippedBytes_;
-      ++pos;
-      continue;
-    }
-    if (buffer_.size() - pos < n + 3) break;
-    std::uint8_t sum = 0;
-    for (qsizetype i = pos; i < pos + n + 3; ++i)
-      sum = std::uint8_t(sum + std::uint8_t(buffer_[i]));
-    if (sum != 0) {
-      ++badChecksums_;
-      ++skippedBytes_;
-      ++pos;
-      continue;
-    }
+  // The packet list must add up and name only packets this parser knows.
+  feedFrames(bytes, [&](QByteArrayView packets) {
     Sensors s;
-    qsizetype at = pos + 2;
-    const qsizetype end = pos + 2 + n;
-    bool ok = true;
-    while (at < end) {
-      const auto id = std::uint8_t(buffer_[at]);
+    qsizetype at = 0;
+    while (at < packets.size()) {
+      const auto id = std::uint8_t(packets[at]);
       const int size = packetSize(id);
-      if (size < 0 || at + 1 + size > end) {
-        ok = false;
-        break;
-      }
-      if (id == kBumpsAndWheelDrops) s.bumpsAndDrops = std::uint8_t(buffer_[at + 1]);
+      if (size < 0 || at + 1 + size > packets.size()) return false;
+      if (id == kBumpsAndWheelDrops) s.bumpsAndDrops = std::uint8_t(packets[at + 1]);
       if (id == kOiMode) {
-        const auto m = std::uint8_t(buffer_[at + 1]);
-        if (m > 3) {
-          ok = false;
-          break;
-        }
+        const auto m = std::uint8_t(packets[at + 1]);
+        if (m > 3) return false;
         s.mode = OiMode(m);
       }
-      if (id == kLeftEncoderCounts) s.leftCounts = readUint16Be(buffer_, at + 1);
-      if (id == kRightEncoderCounts) s.rightCounts = readUint16Be(buffer_, at + 1);
+      if (id == kLeftEncoderCounts) s.leftCounts = readUint16Be(packets, at + 1);
+      if (id == kRightEncoderCounts) s.rightCounts = readUint16Be(packets, at + 1);
       at += 1 + size;
     }
-    if (!ok) {
-      ++skippedBytes_;
-      ++pos;
-      continue;
-    }
     frames.push_back(s);
-    pos += n + 3;
-  }
-  buffer_.remove(0, pos);
+    return true;
+  });
   return frames;
 }
 

@@ -5,6 +5,8 @@
 #include <optional>
 #include <vector>
 
+#include "hardware/serial/SerialFrameParser.h"
+
 /// The iRobot Create 2 Open Interface, byte by byte (no I/O): commands, the sensor stream frame and
 /// the unit conversions. See docs/hardware.md and the OI specification.
 namespace retrace::hw::serial::create2 {
@@ -58,7 +60,7 @@ QByteArray encodeStream(const std::vector<std::uint8_t>& ids);
 /// `[150][0|1]`.
 QByteArray encodePauseResumeStream(bool resume);
 /// The byte that makes the low 8 bits of the sum of `bytes` plus it zero.
-std::uint8_t checksum(const QByteArray& bytes);
+std::uint8_t checksum(QByteArrayView bytes);
 
 /// The packets this driver streams (7, 35, 43, 44), decoded.
 struct Sensors {
@@ -75,22 +77,14 @@ QByteArray encodeSensorFrame(std::uint8_t bumpsAndDrops, OiMode mode, std::uint1
 /// Data bytes of a packet id, or -1 when this parser does not know it.
 int packetSize(std::uint8_t id);
 
-/// Splits a byte stream into checked sensor frames. Bytes before a header, frames with a bad
+/// Splits a byte stream into checked sensor frames `[19][N][packets...][cs]` (N from 1 to 120,
+/// the low 8 bits of the sum of every byte zero). Bytes before a header, frames with a bad
 /// checksum and frames whose packet list does not add up are skipped; it then resynchronises on
 /// the next header byte.
-class StreamParser {
+class StreamParser : public SerialFrameParser {
  public:
+  StreamParser();
   std::vector<Sensors> feed(const QByteArray& bytes);
-  void reset();
-  int badChecksums() const { return badChecksums_; }
-  int skippedBytes() const { return skippedBytes_; }
-  /// Bytes held back waiting for the rest of a frame; bounded by the longest frame.
-  qsizetype bufferedBytes() const { return buffer_.size(); }
-
- private:
-  QByteArray buffer_;
-  int badChecksums_ = 0;
-  int skippedBytes_ = 0;
 };
 
 }  // namespace retrace::hw::serial::create2

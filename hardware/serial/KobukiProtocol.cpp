@@ -12,10 +12,18 @@ void appendInt16Le(QByteArray& out, int value) {
   out.append(char(v & 0xff));
   out.append(char(v >> 8));
 }
-std::uint16_t readUint16Le(const QByteArray& b, qsizetype at) {
+std::uint16_t readUint16Le(QByteArrayView b, qsizetype at) {
   return std::uint16_t(std::uint8_t(b[at]) | (std::uint8_t(b[at + 1]) << 8));
 }
 int roundToInt16(double v) { return int(std::clamp(std::lround(v), -32768L, 32767L)); }
+
+/// `AA 55 len payload cs`: cs is the XOR of len and the payload, and an empty frame is refused.
+bool xorMatches(QByteArrayView bytes) {
+  const qsizetype length = std::uint8_t(bytes[2]);
+  return length != 0 && checksum(bytes.sliced(2, length + 1)) == std::uint8_t(bytes.back());
+}
+
+const SerialFrameFormat kFrameFormat{QByteArrayView("\xAA\x55", 2), 0, 255, &xorMatches};
 }  // namespace
 
 double ticksToMetres(int ticks) { return double(ticks) * kRadPerTick * kWheelRadius_m; }
@@ -59,7 +67,7 @@ void wheelSpeedsFromBaseControl(const BaseControl& c, double wheelBase_m, double
   *right_mps = wz * (r + b / 2.0);
 }
 
-std::uint8_t checksum(const QByteArray& bytes) {
+std::uint8_t checksum(QByteArrayView bytes) {
   std::uint8_t cs = 0;
   for (char c : bytes) cs ^= std::uint8_t(c);
   return cs;
@@ -105,37 +113,14 @@ QByteArray encodeBasicSensorPayload(const BasicSensors& s) {
   return p;
 }
 
-void FrameParser::reset() { buffer_.clear(); }
+FrameParser::FrameParser() : SerialFrameParser(kFrameFormat) {}
 
 std::vector<QByteArray> FrameParser::feedPayloads(const QByteArray& bytes) {
   std::vector<QByteArray> payloads;
-  buffer_.append(bytes);
-  qsizetype pos = 0;
-  while (true) {
-    const qsizetype header = buffer_.indexOf(QByteArrayView("\xAA\x55", 2), pos);
-    if (header < 0) {
-      // Keep a trailing 0xAA: it may be the start of the next header.
-      const qsizetype keep = buffer_.endsWith(char(0xAA)) ? 1 : 0;
-      skippedBytes_ += int(buffer_.size() - keep - pos);
-      pos = buffer_.size() - keep;
-      break;
-    }
-    skippedBytes_ += int(header - pos);
-    pos = header;
-    if (buffer_.size() - pos < 3) break;
-    const int len = std::uint8_t(buffer_[pos + 2]);
-    if (buffer_.size() - pos < len + 4) break;
-    const QByteArray body = buffer_.mid(pos + 2, len + 1);
-    if (checksum(body) != std::uint8_t(buffer_[pos + 3 + len]) || len == 0) {
-      ++badChecksums_;
-      skippedBytes_ += 2;
-      pos += 2;
-      continue;
-    }
-    payloads.push_back(body.mid(1));
-    pos += len + 4;
-  }
-  buffer_.remove(0, pos);
+  feedFrames(bytes, [&](QByteArrayView payload) {
+    payloads.push_back(payload.toByteArray());
+    return true;
+  });
   return payloads;
 }
 

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "hardware/serial/SerialFrameParser.h"
+
 /// The Kobuki (TurtleBot 2) serial protocol, byte by byte (no I/O): `AA 55 len payload cs`, all
 /// values little-endian, cs = XOR of len and the payload.
 namespace retrace::hw::serial::kobuki {
@@ -39,7 +41,7 @@ void wheelSpeedsFromBaseControl(const BaseControl& c, double wheelBase_m, double
                                 double* right_mps);
 
 /// XOR of every byte in `bytes`.
-std::uint8_t checksum(const QByteArray& bytes);
+std::uint8_t checksum(QByteArrayView bytes);
 /// A whole frame `AA 55 len payload cs` around `payload`.
 QByteArray frame(const QByteArray& payload);
 /// A Base Control command frame (sub-payload 0x01, length 4).
@@ -65,22 +67,13 @@ QByteArray encodeBasicSensorPayload(const BasicSensors& s);
 
 /// Splits a byte stream into frames with a good checksum and reads the Basic Sensor Data in them
 /// (other sub-payloads are skipped). Resynchronises on the next `AA 55` after garbage or a bad
-/// checksum.
-class FrameParser {
+/// checksum; a frame of length 0 counts as a bad checksum.
+class FrameParser : public SerialFrameParser {
  public:
+  FrameParser();
   std::vector<BasicSensors> feed(const QByteArray& bytes);
   /// Whole command payloads (for the emulator, which reads what the driver sends).
   std::vector<QByteArray> feedPayloads(const QByteArray& bytes);
-  void reset();
-  int badChecksums() const { return badChecksums_; }
-  int skippedBytes() const { return skippedBytes_; }
-  /// Bytes held back waiting for the rest of a frame; bounded by the longest frame.
-  qsizetype bufferedBytes() const { return buffer_.size(); }
-
- private:
-  QByteArray buffer_;
-  int badChecksums_ = 0;
-  int skippedBytes_ = 0;
 };
 
 }  // namespace retrace::hw::serial::kobuki
