@@ -4,40 +4,25 @@
 #include <QLoggingCategory>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <opencv2/calib3d.hpp>
 
 #include "core/Logging.h"
 #include "core/vision/EssentialRefinement.h"
-#include "core/vision/PlanarMotion.h"
+#include "core/vision/MotionMeasures.h"
+#include "core/vision/PlanarEstimate.h"
 
 namespace retrace::vision {
 
 namespace {
 
+using detail::applyDisplacement;
+using detail::matrixOf;
+using detail::meanDerotatedDv;
+using detail::median;
+using detail::medianParallax;
+
 constexpr double kToDeg = 180.0 / std::numbers::pi;
-
-double median(std::vector<double>& values) {
-  if (values.empty()) return 0.0;
-  const auto mid = values.begin() + values.size() / 2;
-  std::nth_element(values.begin(), mid, values.end());
-  if (values.size() % 2 == 1) return *mid;
-  const double upper = *mid;
-  const double lower = *std::max_element(values.begin(), mid);
-  return 0.5 * (lower + upper);
-}
-
-cv::Matx33d matrixOf(const CameraModel& camera) {
-  return {camera.fx_px, 0.0, camera.cx_px, 0.0, camera.fy_px, camera.cy_px, 0.0, 0.0, 1.0};
-}
-
-void applyDisplacement(MotionEstimate& e, const Displacement& d) {
-  e.mean_du_px = d.mean_du_px;
-  e.mean_dv_px = d.mean_dv_px;
-  e.mean_duv_px = d.mean_duv_px;
-  e.median_du_px = d.median_du_px;
-}
 
 /// The first 3×3 solution of a stacked result, as doubles; empty when there is none.
 cv::Mat firstSolution(const cv::Mat& stacked) {
@@ -45,105 +30,6 @@ cv::Mat firstSolution(const cv::Mat& stacked) {
   cv::Mat m;
   stacked.rowRange(0, 3).convertTo(m, CV_64F);
   return cv::checkRange(m) ? m : cv::Mat();
-}
-
-/// Median distance between the reference points and the current points carried over by the
-/// rotation alone (the infinite homography K R K⁻¹): the flow translation explains.
-double medianParallax(const std::vector<cv::Point2f>& current,
-                      const std::vector<cv::Point2f>& reference,
-                      const std::vector<unsigned char>& mask, const cv::Matx33d& K,
-                      const cv::Matx33d& R) {
-  const cv::Matx33d H = K * R * K.inv();
-  std::vector<double> residuals;
-  residuals.reserve(current.size());
-  for (size_t i = 0; i < current.size(); ++i) {
-    if (!mask[i]) continue;
-    const cv::Vec3d q = H * cv::Vec3d(current[i].x, current[i].y, 1.0);
-    if (q[2] <= 1e-12) {
-      residuals.push_back(std::numeric_limits<double>::infinity());
-      continue;
-    }
-    residuals.push_back(std::hypot(q[0] / q[2] - reference[i].x, q[1] / q[2] - reference[i].y));
-  }
-  return median(residuals);
-}
-
-/// Mean |v' - v| over the inliers once the current points are rotated into the reference
-/// camera's orientation (H = K R K⁻¹): what is left is the translation's share alone.
-double meanDerotatedDv(const std::vector<cv::Point2f>& current,
-                       const std::vector<cv::Point2f>& reference,
-                       const std::vector<unsigned char>& mask, const cv::Matx33d& K,
-                       const cv::Matx33d& R) {
-  const cv::Matx33d H = K * R * K.inv();
-  double sum = 0.0;
-  int count = 0;
-  for (size_t i = 0; i < current.size(); ++i) {
-    if (!mask[i]) continue;
-    const cv::Vec3d q = H * cv::Vec3d(current[i].x, current[i].y, 1.0);
-    if (q[2] <= 1e-12) continue;
-    sum += std::abs(q[1] / q[2] - reference[i].y);
-    ++count;
-  }
-  return count > 0 ? sum / count : -1.0;
-}
-
-/// The calibrated estimate under the planar-motion model (rotation about the vertical axis,
-/// translation in the floor plane): see PlanarMotion.h.
-void estimatePlanar(MotionResult& r, const std::vector<cv::Point2f>& current,
-                    const std::vector<cv::Point2f>& reference, const std::vector<cv::Vec3d>& x1,
-                    const std::vector<cv::Vec3d>& x2, const cv::Matx33d& K, double threshold,
-                    int minimum, const MotionParams& params, const CameraModel& model) {
-  MotionEstimate& e = r.estimate;
-  PlanarFitParams fitParams;
-  fitParams.threshold = threshold;
-  fitParams.refineBand = params.refineBand;
-  fitParams.confidence = params.confidence;
-  fitParams.maxIterations = params.maxIterations;
-  const PlanarFit fit = fitPlanarMotion(x1, x2, fitParams);
-  if (!fit.ok) {
-    r.problem = MotionProblem::EstimationFailed;
-    applyDisplacement(e, meanDisplacement(current, reference));
-    return;
-  }
-  r.inlierMask = fit.inliers;
-  e.inliers = fit.inlierCount;
-  if (e.inliers < minimum) {
-    r.problem = MotionProblem::TooFewInliers;
-    applyDisplacement(e, meanDisplacement(current, reference));
-    return;
-  }
-  e.geometryValid = true;
-  applyDisplacement(e, meanDisplacement(current, reference, r.inlierMask));
-
-  const cv::Matx33d R = planarRotation(fit.motion.theta_rad);
-  const cv::Matx33d Rrot = planarRotation(planarRotationOnly(x1, x2, r.inlierMask));
-  const cv::Matx33d E = planarEssential(fit.motion);
-  std::vector<double> residuals;
-  residuals.reserve(e.inliers);
-  const double focal = 0.5 * (model.fx_px + model.fy_px);
-  for (size_t i = 0; i < x1.size(); ++i) {
-    if (r.inlierMask[i]) residuals.push_back(sampsonDistance(E, x1[i], x2[i]) * focal);
-  }
-  const double noise_px = median(residuals);
-  const double parallaxE = medianParallax(current, reference, r.inlierMask, K, R);
-  const double parallaxRot = medianParallax(current, reference, r.inlierMask, K, Rrot);
-  const double parallax = std::min(parallaxE, parallaxRot);
-  const double shortBelow =
-      std::max(params.minParallax_px * pixelScale(model), params.parallaxToNoise * noise_px);
-  r.medianParallax_px = parallax;
-  if (parallax < shortBelow) {
-    r.problem = MotionProblem::ShortBaseline;
-    r.R = parallaxRot <= parallaxE ? Rrot : R;
-    r.t = cv::Vec3d(0, 0, 0);
-    e.phi_deg = 0.0;
-  } else {
-    r.R = R;
-    r.t = planarTranslation(fit.motion.alpha_rad);
-    const cv::Vec3d c = -(r.R.t() * r.t);
-    e.phi_deg = std::atan2(c[0], c[2]) * kToDeg;
-  }
-  e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
-  e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
 }
 
 }  // namespace
@@ -174,32 +60,6 @@ QString describeProblem(MotionProblem problem) {
                                          "the feature sets are of different types");
   }
   return {};
-}
-
-Displacement meanDisplacement(const std::vector<cv::Point2f>& current,
-                              const std::vector<cv::Point2f>& reference,
-                              const std::vector<unsigned char>& mask) {
-  Displacement d;
-  const size_t n = std::min(current.size(), reference.size());
-  std::vector<double> signedDu;
-  signedDu.reserve(n);
-  double sumU = 0.0, sumV = 0.0, sumUv = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    if (!mask.empty() && !mask[i]) continue;
-    const double du = double(current[i].x) - double(reference[i].x);
-    const double dv = double(current[i].y) - double(reference[i].y);
-    sumU += std::abs(du);
-    sumV += std::abs(dv);
-    sumUv += std::hypot(du, dv);
-    signedDu.push_back(du);
-  }
-  d.count = int(signedDu.size());
-  if (d.count == 0) return d;
-  d.mean_du_px = sumU / d.count;
-  d.mean_dv_px = sumV / d.count;
-  d.mean_duv_px = sumUv / d.count;
-  d.median_du_px = median(signedDu);
-  return d;
 }
 
 MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
@@ -245,7 +105,7 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   const double focal = 0.5 * (model.fx_px + model.fy_px);
   const double threshold = threshold_px / focal;  // in normalized units
   if (camera && params.planar) {
-    estimatePlanar(r, current, reference, x1, x2, K, threshold, minimum, params, model);
+    detail::estimatePlanar(r, current, reference, x1, x2, K, threshold, minimum, params, model);
     return r;
   }
 
