@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "hardware/sim/MapGeometry.h"
 #include "hardware/sim/WorldLoader.h"
 
 namespace retrace::sim {
@@ -61,38 +62,8 @@ std::string ascii(const QString& text) {
   return s;
 }
 
-struct Bounds {
-  double minX = 0, maxX = 0, minZ = 0, maxZ = 0;
-  bool empty = true;
-  void add(double x, double z) {
-    if (empty) {
-      minX = maxX = x;
-      minZ = maxZ = z;
-      empty = false;
-    }
-    minX = std::min(minX, x);
-    maxX = std::max(maxX, x);
-    minZ = std::min(minZ, z);
-    maxZ = std::max(maxZ, z);
-  }
-};
-
-std::vector<Vec2> boxCorners(const Box& b) {
-  const double yaw = b.yaw_deg * std::numbers::pi / 180.0;
-  const double c = std::cos(yaw);
-  const double s = std::sin(yaw);
-  std::vector<Vec2> corners;
-  for (const auto& [lx, lz] : {std::pair{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}}) {
-    const double x = lx * b.size_x_m;
-    const double z = lz * b.size_z_m;
-    // Local z is the box's "forward": a yaw turns it like a heading (clockwise seen from above).
-    corners.push_back({b.center.x + x * c + z * s, b.center.z - x * s + z * c});
-  }
-  return corners;
-}
-
-Bounds worldBounds(const World& world) {
-  Bounds b;
+MapBounds worldBounds(const World& world) {
+  MapBounds b;
   for (const Wall& w : world.walls) {
     b.add(w.from.x, w.from.z);
     b.add(w.to.x, w.to.z);
@@ -131,6 +102,7 @@ class MapPainter {
     size_ = cv::Size(width, plotHeight + kTitle_px + kFooter_px);
     offsetX_px_ = (size_.width - plotWidth) / 2.0;
     plotBottom_px_ = kTitle_px + plotHeight;
+    frame_ = {bounds_, options.margin_m, s_, offsetX_px_, double(kTitle_px)};
   }
 
   cv::Size size() const { return size_; }
@@ -152,8 +124,8 @@ class MapPainter {
 
  private:
   cv::Point2d px(double x, double z) const {
-    return {offsetX_px_ + (x - bounds_.minX + options_.margin_m) * s_,
-            kTitle_px + (bounds_.maxZ - z + options_.margin_m) * s_};
+    const MapPixel p = frame_.toPixel(x, z);
+    return {p.x_px, p.y_px};
   }
   cv::Point2d px(const Vec2& p) const { return px(p.x, p.z); }
   static cv::Point ip(const cv::Point2d& p) {
@@ -323,8 +295,9 @@ class MapPainter {
 
   const World& world_;
   WorldMapOptions options_;
-  Bounds bounds_;
+  MapBounds bounds_;
   double s_ = 40.0;
+  MapFrame frame_;
   cv::Size size_;
   double offsetX_px_ = 0.0;
   int plotBottom_px_ = 0;

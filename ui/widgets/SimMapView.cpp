@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "core/route/Route.h"
+#include "hardware/sim/MapGeometry.h"
 #include "hardware/sim/World.h"
 #include "hardware/sim/WorldTitle.h"
 
@@ -24,33 +25,18 @@ void SimMapView::setWorld(const sim::World& world) {
   walls_.clear();
   boxes_.clear();
   title_ = sim::worldTitle(world);
-  bool first = true;
-  const auto grow = [&](double x, double z) {
-    if (first) {
-      minX_ = maxX_ = x;
-      minZ_ = maxZ_ = z;
-      first = false;
-    }
-    minX_ = std::min(minX_, x);
-    maxX_ = std::max(maxX_, x);
-    minZ_ = std::min(minZ_, z);
-    maxZ_ = std::max(maxZ_, z);
-  };
+  sim::MapBounds bounds;
   for (const sim::Wall& w : world.walls) {
     walls_.push_back({QPointF(w.from.x, w.from.z), QPointF(w.to.x, w.to.z)});
-    grow(w.from.x, w.from.z);
-    grow(w.to.x, w.to.z);
+    bounds.add(w.from.x, w.from.z);
+    bounds.add(w.to.x, w.to.z);
   }
   for (const sim::Box& b : world.boxes) {
-    const double c = std::cos(b.yaw_deg * M_PI / 180.0), s = std::sin(b.yaw_deg * M_PI / 180.0);
     QPolygonF poly;
-    for (const auto& [dx, dz] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-      const double lx = dx * b.size_x_m / 2, lz = dz * b.size_z_m / 2;
-      poly << QPointF(b.center.x + c * lx + s * lz, b.center.z - s * lx + c * lz);
-    }
+    for (const sim::Vec2& corner : sim::boxCorners(b)) poly << QPointF(corner.x, corner.z);
     boxes_.push_back(poly);
   }
-  if (first) minX_ = minZ_ = -1, maxX_ = maxZ_ = 1;
+  bounds_ = bounds.empty ? kNoWorld : bounds;
   trail_.clear();
   update();
 }
@@ -90,12 +76,18 @@ void SimMapView::clearTrail() {
   update();
 }
 
-QPointF SimMapView::toWidget(double x_m, double z_m) const {
+sim::MapFrame SimMapView::frame() const {
   const double margin = 0.5;
-  const double w = maxX_ - minX_ + 2 * margin, h = maxZ_ - minZ_ + 2 * margin;
+  const double w = bounds_.maxX - bounds_.minX + 2 * margin;
+  const double h = bounds_.maxZ - bounds_.minZ + 2 * margin;
   const double scale = std::min((width() - 10) / w, (height() - 24) / h);
   const double ox = (width() - w * scale) / 2, oy = 20 + (height() - 20 - h * scale) / 2;
-  return {ox + (x_m - minX_ + margin) * scale, oy + (maxZ_ + margin - z_m) * scale};
+  return {bounds_, margin, scale, ox, oy};
+}
+
+QPointF SimMapView::toWidget(double x_m, double z_m) const {
+  const sim::MapPixel p = frame().toPixel(x_m, z_m);
+  return {p.x_px, p.y_px};
 }
 
 std::vector<std::pair<int, QRectF>> SimMapView::waypointLabels() const {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/Pose.h"
+#include "hardware/sim/MapGeometry.h"
 #include "ui/widgets/RingBuffer.h"
 
 namespace retrace::sim {
@@ -46,6 +47,8 @@ class SimMapView : public QWidget {
   bool event(QEvent* event) override;
 
  private:
+  /// Where the floor lands in the widget at its present size.
+  sim::MapFrame frame() const;
   QPointF toWidget(double x_m, double z_m) const;
   void drawRobot(class QPainter& p, const Pose2D& pose, const QColor& colour, bool filled) const;
 
@@ -58,7 +61,9 @@ class SimMapView : public QWidget {
   QPointF routeStart_;
   bool hasRoute_ = false;
   int target_ = -1;
-  double minX_ = -1, maxX_ = 1, minZ_ = -1, maxZ_ = 1;
+  /// The floor shown before a world with walls is set.
+  static constexpr sim::MapBounds kNoWorld{-1, 1, -1, 1, false};
+  sim::MapBounds bounds_ = kNoWorld;
   RingBuffer<QPointF> trail_;
   Pose2D truth_, odometry_;
   bool hasTruth_ = false, hasRobot_ = false;
