@@ -102,6 +102,27 @@ QString outputFolderProblem(const QString& path) {
   return {};
 }
 
+bool noPositionalArguments(const QCommandLineParser& parser, Console& console) {
+  const QStringList arguments = parser.positionalArguments();
+  if (arguments.isEmpty()) return true;
+  console.fail(
+      kExitUsage,
+      QCoreApplication::translate("Arguments", "unexpected argument '%1'").arg(arguments.first()));
+  return false;
+}
+
+QString optionOr(const QCommandLineParser& parser, const QString& name, const QString& fallback) {
+  return parser.isSet(name) ? parser.value(name) : fallback;
+}
+
+bool createOutputFolder(const QString& path, Console& console) {
+  if (QDir().mkpath(path)) return true;
+  console.fail(
+      kExitUsage,
+      QCoreApplication::translate("Arguments", "--out: cannot create the folder %1").arg(path));
+  return false;
+}
+
 std::optional<QString> requiredOption(const QCommandLineParser& parser, const QString& name,
                                       Console& console) {
   if (!parser.isSet(name) || parser.value(name).isEmpty()) {

@@ -36,6 +36,17 @@ std::optional<std::vector<double>> numberListOption(const QCommandLineParser& pa
 /// (exit 2), found before the work that would be lost.
 QString outputFolderProblem(const QString& path);
 
+/// True when no positional argument was given; false after printing "unexpected argument
+/// 'FIRST'" (for a subcommand that takes options only).
+bool noPositionalArguments(const QCommandLineParser& parser, Console& console);
+
+/// The value of an option, or `fallback` when it is not given.
+QString optionOr(const QCommandLineParser& parser, const QString& name, const QString& fallback);
+
+/// Creates the folder an --out DIR names (and its parents); false after printing "--out: cannot
+/// create the folder DIR".
+bool createOutputFolder(const QString& path, Console& console);
+
 /// The value of a required option; nothing after printing "--name is required".
 std::optional<QString> requiredOption(const QCommandLineParser& parser, const QString& name,
                                       Console& console);

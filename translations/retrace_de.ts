@@ -50,6 +50,14 @@
         <source>the folder %1 cannot be written</source>
         <translation>in den Ordner %1 kann nicht geschrieben werden</translation>
     </message>
+    <message>
+        <source>unexpected argument '%1'</source>
+        <translation>unerwartetes Argument '%1'</translation>
+    </message>
+    <message>
+        <source>--out: cannot create the folder %1</source>
+        <translation>--out: der Ordner %1 kann nicht angelegt werden</translation>
+    </message>
 </context>
 <context>
     <name>AtomicFile</name>
@@ -237,10 +245,6 @@
     <message>
         <source>file</source>
         <translation>Datei</translation>
-    </message>
-    <message>
-        <source>unexpected argument '%1'</source>
-        <translation>unerwartetes Argument '%1'</translation>
     </message>
     <message>
         <source>--images: no image matches '%1'</source>
@@ -970,10 +974,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>unbekanntes Experiment '%1' (bekannt: %2)</translation>
     </message>
     <message>
-        <source>--out: cannot create the folder %1</source>
-        <translation>--out: der Ordner %1 kann nicht angelegt werden</translation>
-    </message>
-    <message>
         <source>%1 done in %2 s with %3 jobs; wrote %4</source>
         <translation>%1 fertig in %2 s mit %3 Jobs; %4 geschrieben</translation>
     </message>
@@ -1597,10 +1597,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Die zu schreibende Bilddatei (.png, .jpg, .pgm; erforderlich).</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>unerwartetes Argument '%1'</translation>
-    </message>
-    <message>
         <source>--pose: expected X,Z,HEADING (three numbers), got '%1'</source>
         <translation>--pose: erwartet wird X,Z,RICHTUNG (drei Zahlen), erhalten: '%1'</translation>
     </message>
@@ -1869,10 +1865,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Eine Datensatzkamera mit anderer Auflösung oder Kalibrierung akzeptieren.</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>unerwartetes Argument '%1'</translation>
-    </message>
-    <message>
         <source>--method: expected mvh or mvh-disp, got '%1'</source>
         <translation>--method: erwartet wird mvh oder mvh-disp, erhalten: '%1'</translation>
     </message>
@@ -1883,10 +1875,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>--out: cannot create the folder %1</source>
-        <translation>--out: der Ordner %1 kann nicht angelegt werden</translation>
     </message>
     <message>
         <source>arrived at waypoint %1 at frame %2 (%3 s)</source>

@@ -50,6 +50,14 @@
         <source>the folder %1 cannot be written</source>
         <translation>無法寫入資料夾 %1</translation>
     </message>
+    <message>
+        <source>unexpected argument '%1'</source>
+        <translation>非預期的引數「%1」</translation>
+    </message>
+    <message>
+        <source>--out: cannot create the folder %1</source>
+        <translation>--out：無法建立資料夾 %1</translation>
+    </message>
 </context>
 <context>
     <name>AtomicFile</name>
@@ -237,10 +245,6 @@
     <message>
         <source>file</source>
         <translation>檔案</translation>
-    </message>
-    <message>
-        <source>unexpected argument '%1'</source>
-        <translation>非預期的引數「%1」</translation>
     </message>
     <message>
         <source>--images: no image matches '%1'</source>
@@ -969,10 +973,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>未知的實驗「%1」（已知：%2）</translation>
     </message>
     <message>
-        <source>--out: cannot create the folder %1</source>
-        <translation>--out：無法建立資料夾 %1</translation>
-    </message>
-    <message>
         <source>%1 done in %2 s with %3 jobs; wrote %4</source>
         <translation>%1 以 %3 個工作在 %2 s 內完成；已寫出 %4</translation>
     </message>
@@ -1596,10 +1596,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>要寫出的影像檔（.png、.jpg、.pgm；必填）。</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>非預期的引數「%1」</translation>
-    </message>
-    <message>
         <source>--pose: expected X,Z,HEADING (three numbers), got '%1'</source>
         <translation>--pose：應為 X,Z,HEADING（三個數字），得到「%1」</translation>
     </message>
@@ -1867,10 +1863,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>接受解析度或校正不同的資料集相機。</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>非預期的引數「%1」</translation>
-    </message>
-    <message>
         <source>--method: expected mvh or mvh-disp, got '%1'</source>
         <translation>--method：應為 mvh 或 mvh-disp，得到「%1」</translation>
     </message>
@@ -1881,10 +1873,6 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
-    </message>
-    <message>
-        <source>--out: cannot create the folder %1</source>
-        <translation>--out：無法建立資料夾 %1</translation>
     </message>
     <message>
         <source>arrived at waypoint %1 at frame %2 (%3 s)</source>

@@ -164,9 +164,8 @@ class BenchCommand : public Command {
     const auto waypoints =
         integerOption(parser, QStringLiteral("waypoints"), 1000, 1, 100000, console);
     if (!waypoints) return kExitUsage;
-    const QString worldName = parser.isSet(QStringLiteral("world"))
-                                  ? parser.value(QStringLiteral("world"))
-                                  : QString::fromLatin1(bench->defaultWorld);
+    const QString worldName =
+        optionOr(parser, QStringLiteral("world"), QString::fromLatin1(bench->defaultWorld));
     sim::WorldError error;
     std::optional<sim::World> world = sim::loadWorld(worldName, &error);
     if (!world) return console.fail(kExitUsage, tr("--world: %1").arg(error.message()));

@@ -34,10 +34,7 @@ class CalibrateCommand : public Command {
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
-    if (!parser.positionalArguments().isEmpty()) {
-      return console.fail(kExitUsage,
-                          tr("unexpected argument '%1'").arg(parser.positionalArguments().first()));
-    }
+    if (!noPositionalArguments(parser, console)) return kExitUsage;
     const auto images = requiredOption(parser, "images", console);
     if (!images) return kExitUsage;
     const auto out = requiredOption(parser, "out", console);

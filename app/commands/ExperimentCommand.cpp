@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <QCoreApplication>
-#include <QDir>
 #include <QElapsedTimer>
 
 #include "app/Arguments.h"
@@ -68,9 +67,7 @@ class ExperimentCommand : public Command {
     options.seed = std::uint64_t(*seed);
     options.jobs = int(*jobs);
     options.speeds_mps = *speeds;
-    if (!QDir().mkpath(options.outDir)) {
-      return console.fail(kExitUsage, tr("--out: cannot create the folder %1").arg(options.outDir));
-    }
+    if (!createOutputFolder(options.outDir, console)) return kExitUsage;
     QTextStream progress(stderr);
     options.progress = &progress;
     options.terminal = isatty(fileno(stderr)) != 0;

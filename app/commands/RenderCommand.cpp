@@ -65,10 +65,7 @@ class RenderCommand : public Command {
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
-    if (!parser.positionalArguments().isEmpty()) {
-      return console.fail(kExitUsage,
-                          tr("unexpected argument '%1'").arg(parser.positionalArguments().first()));
-    }
+    if (!noPositionalArguments(parser, console)) return kExitUsage;
     const auto worldName = requiredOption(parser, QStringLiteral("world"), console);
     if (!worldName) return kExitUsage;
     const auto poseText = requiredOption(parser, QStringLiteral("pose"), console);

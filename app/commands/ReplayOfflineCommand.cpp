@@ -40,10 +40,7 @@ class ReplayOfflineCommand : public Command {
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
-    if (!parser.positionalArguments().isEmpty()) {
-      return console.fail(kExitUsage,
-                          tr("unexpected argument '%1'").arg(parser.positionalArguments().first()));
-    }
+    if (!noPositionalArguments(parser, console)) return kExitUsage;
     const auto datasetPath = requiredOption(parser, "dataset", console);
     if (!datasetPath) return kExitUsage;
     const auto routePath = requiredOption(parser, "route", console);
@@ -52,7 +49,7 @@ class ReplayOfflineCommand : public Command {
     if (!out) return kExitUsage;
 
     homing::HomingEngineSettings settings;
-    const QString method = parser.isSet("method") ? parser.value("method") : QStringLiteral("mvh");
+    const QString method = optionOr(parser, "method", QStringLiteral("mvh"));
     if (method == QLatin1String("mvh-disp")) {
       settings.mvh.arrival_signal = homing::ArrivalSignal::MeanAbsDuv;
     } else if (method != QLatin1String("mvh")) {
@@ -73,9 +70,7 @@ class ReplayOfflineCommand : public Command {
       return console.fail(kExitUsage, tr("%1: %2").arg(*datasetPath, error));
     }
 
-    if (!QDir().mkpath(*out)) {
-      return console.fail(kExitUsage, tr("--out: cannot create the folder %1").arg(*out));
-    }
+    if (!createOutputFolder(*out, console)) return kExitUsage;
     const QDir dir(*out);
     homing::TelemetryCsvWriter telemetry;
     if (!telemetry.open(dir.filePath("telemetry.csv"), &error)) {

@@ -92,6 +92,16 @@ class CliBadInputTest : public QObject {
         << "--width: expected a whole number from 16 to 8192";
     QTest::newRow("bench frames nan")
         << QStringList{"bench", "render", "--frames", "nan"} << "--frames: expected a whole number";
+    // The option reader's refusals (app/Arguments) say the same in every command.
+    QTest::newRow("render stray argument")
+        << QStringList{"render", "stray", "--world", w, "--pose", "1,1,0", "--out", "x.png"}
+        << "unexpected argument 'stray'";
+    QTest::newRow("calibrate stray argument")
+        << QStringList{"calibrate", "stray", "--images", img, "--out", "c.yml"}
+        << "unexpected argument 'stray'";
+    QTest::newRow("experiment out under a file")
+        << QStringList{"experiment", "table2", "--out", "board.png/e"}
+        << "--out: cannot create the folder board.png/e";
     QTest::newRow("long value cut")
         << QStringList{"teach", "--world",  w, "--seed", QString(100000, QLatin1Char('7')),
                        "--out", "t.retrace"}
