@@ -11,6 +11,7 @@
 #include "hardware/serial/Create2Protocol.h"
 #include "hardware/serial/KobukiDialect.h"
 #include "hardware/serial/KobukiProtocol.h"
+#include "hardware/serial/SerialFrameParser.h"
 #include "tests/hardware/SerialDialects.h"
 
 using namespace retrace::hw::serial;
@@ -48,6 +49,9 @@ QByteArray kobukiFrame(std::uint16_t left, std::uint16_t right, std::uint8_t bum
   s.battery_dV = 152;
   return kobuki::frame(kobuki::encodeBasicSensorPayload(s));
 }
+/// A made-up format for the shared frame parser: `AA 55 len payload 00`, lengths 1 to 3.
+bool endsInZero(QByteArrayView frame) { return frame.back() == 0; }
+const SerialFrameFormat kTestFormat{QByteArrayView("\xAA\x55", 2), 1, 3, &endsInZero};
 }  // namespace
 
 class TestSerialCodecs : public QObject {
@@ -67,6 +71,7 @@ class TestSerialCodecs : public QObject {
   void kobukiFrames_data();
   void kobukiFrames();
   void kobukiUnits();
+  void frameParserSkipsBadFramesByTheirHeader();
   void arduinoCommands();
   void arduinoReplies();
   void arduinoDialectOdometry();
@@ -297,6 +302,36 @@ void TestSerialCodecs::kobukiUnits() {
     QCOMPARE(e.right_m, kobuki::ticksToMetres(10));
   }
   QVERIFY(found);
+}
+
+void TestSerialCodecs::frameParserSkipsBadFramesByTheirHeader() {
+  // Garbage, a length over the limit, a payload the reader refuses, a bad checksum, a good frame
+  // and the first byte of the next header.
+  const QByteArray stream = bytes({'x',  0xAA, 0x55, 5, 0xAA, 0x55, 2, 'r', 'e', 0, 0xAA,
+                                   0x55, 1,    'k',  7, 0xAA, 0x55, 2, 'o', 'k', 0, 0xAA});
+  const auto readAll = [](SerialFrameParser& parser, const QList<QByteArray>& reads) {
+    QList<QByteArray> taken;
+    for (const QByteArray& read : reads) {
+      parser.feedFrames(read, [&](QByteArrayView payload) {
+        if (payload.startsWith('r')) return false;
+        taken.append(payload.toByteArray());
+        return true;
+      });
+    }
+    return taken;
+  };
+  SerialFrameParser whole(kTestFormat);
+  QCOMPARE(readAll(whole, {stream}), QList<QByteArray>{"ok"});
+  QCOMPARE(whole.badChecksums(), 1);
+  // 'x'; the long frame's header and length; the refused frame (6); the bad one (5).
+  QCOMPARE(whole.skippedBytes(), 1 + 3 + 6 + 5);
+  QCOMPARE(whole.bufferedBytes(), 1);
+  QList<QByteArray> oneByOne;
+  for (char c : stream) oneByOne.append(QByteArray(1, c));
+  SerialFrameParser split(kTestFormat);
+  QCOMPARE(readAll(split, oneByOne), QList<QByteArray>{"ok"});
+  QCOMPARE(split.badChecksums(), 1);
+  QCOMPARE(split.bufferedBytes(), 1);
 }
 
 void TestSerialCodecs::arduinoCommands() {
