@@ -18,7 +18,9 @@ void SerialFrameParser::feedFrames(const QByteArray& bytes,
   while (true) {
     const qsizetype start = buffer_.indexOf(header, pos);
     if (start < 0) {
-      // Keep a trailing first header byte: it may be the start of the next header.
+      // Keep a trailing first header byte: it may be the start of the next header. That is so
+      // even when it is the checksum of the frame just taken (the count of skipped bytes then
+      // dips by one until it is skipped); kept as the Kobuki parser has always done it.
       const qsizetype keep = headerSize > 1 && buffer_.endsWith(header[0]) ? 1 : 0;
       skippedBytes_ += int(buffer_.size() - keep - pos);
       pos = buffer_.size() - keep;
