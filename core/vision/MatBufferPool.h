@@ -18,19 +18,19 @@ namespace retrace::vision {
 /// handed out again, so a use after release is still reported.
 ///
 /// With the environment variable RETRACE_MAT_BUFFER_POOL=off it installs nothing (to measure
-/// what it saves). Idempotent and thread-safe; the feature extractor and the renderer call it, so every process
-/// that homes or renders (command line, window, tests) reuses buffers. The pool is never
-/// destroyed: Mats may be released during static destruction.
+/// what it saves). Idempotent and thread-safe; the feature extractor and the renderer call it, so
+/// every process that homes or renders (command line, window, tests) reuses buffers. The pool is
+/// never destroyed: Mats may be released during static destruction.
 void installMatBufferPool();
 
 inline constexpr std::size_t kMatBufferPoolMinBytes = 128 * 1024;
 inline constexpr std::size_t kMatBufferPoolCapacityBytes = 512u * 1024 * 1024;
 
 struct MatBufferPoolStats {
-  std::size_t reused = 0;        ///< large allocations served from the pool
-  std::size_t allocated = 0;     ///< large allocations that needed new memory
-  std::size_t keptBytes = 0;     ///< bytes held for reuse now
-  std::size_t evicted = 0;       ///< buffers freed to stay within the capacity
+  std::size_t reused = 0;     ///< large allocations served from the pool
+  std::size_t allocated = 0;  ///< large allocations that needed new memory
+  std::size_t keptBytes = 0;  ///< bytes held for reuse now
+  std::size_t evicted = 0;    ///< buffers freed to stay within the capacity
 };
 
 /// The pool's counters since installation (all zero if it is not installed).
