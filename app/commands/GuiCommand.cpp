@@ -5,7 +5,7 @@
 #include "app/Arguments.h"
 #include "app/Command.h"
 #include "app/TerminationSignals.h"
-#include "core/homing/ReplayMethod.h"
+#include "core/run/ReplayMethods.h"
 #include "ui/EventLoopStallMeter.h"
 #include "ui/MainWindow.h"
 #include "ui/SafetySupervisor.h"
@@ -59,10 +59,7 @@ class GuiCommand final : public Command {
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
-    if (!parser.positionalArguments().isEmpty()) {
-      return console.fail(
-          kExitUsage, Tr::tr("unexpected argument '%1'").arg(parser.positionalArguments().first()));
-    }
+    if (!noPositionalArguments(parser, console)) return kExitUsage;
     const auto rate = numberOption(parser, "rate", 1.0, 0.0, 100.0, console);
     const auto stopAfter = numberOption(parser, "stop-after", 0.0, 0.0, 86400.0, console);
     if (!rate || !stopAfter) return kExitUsage;
@@ -79,9 +76,9 @@ class GuiCommand final : public Command {
       }
     }
     const QString method = parser.value("method");
-    if (parser.isSet("method") && !homing::replayMethodNames().contains(method)) {
+    if (parser.isSet("method") && !run::replayMethodNames().contains(method)) {
       return console.fail(kExitUsage, Tr::tr("--method: expected one of %1, got '%2'")
-                                          .arg(homing::replayMethodNames().join(", "), method));
+                                          .arg(run::replayMethodNames().join(", "), method));
     }
     options.offerRecovery = !scripted;
 

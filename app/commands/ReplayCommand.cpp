@@ -8,9 +8,9 @@
 #include "core/dataset/DatasetRecorder.h"
 #include "core/homing/CachedReferences.h"
 #include "core/homing/MvhParameterTable.h"
-#include "core/homing/ReplayMethod.h"
 #include "core/route/CameraMatch.h"
 #include "core/route/RouteStorage.h"
+#include "core/run/ReplayMethods.h"
 #include "core/run/ReplayRun.h"
 #include "hardware/sim/SimReplayRun.h"
 #include "hardware/sim/SimulatedRig.h"
@@ -54,10 +54,7 @@ class ReplayCommand : public Command {
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
-    if (!parser.positionalArguments().isEmpty()) {
-      return console.fail(kExitUsage,
-                          tr("unexpected argument '%1'").arg(parser.positionalArguments().first()));
-    }
+    if (!noPositionalArguments(parser, console)) return kExitUsage;
     const auto routePath = requiredOption(parser, "route", console);
     if (!routePath) return kExitUsage;
     const auto out = requiredOption(parser, "out", console);
@@ -69,15 +66,15 @@ class ReplayCommand : public Command {
     sim::SimReplaySettings settings;
     if (parser.isSet("max-speed-mps")) settings.speed_mps = *maxSpeed;
     settings.seed = std::uint64_t(*seed);
-    const QString method = parser.isSet("method") ? parser.value("method") : QStringLiteral("mvh");
-    if (!homing::replayMethodNames().contains(method)) {
+    const QString method = optionOr(parser, "method", QStringLiteral("mvh"));
+    if (!run::replayMethodNames().contains(method)) {
       return console.fail(kExitUsage, tr("--method: expected one of %1, got '%2'")
-                                          .arg(homing::replayMethodNames().join(", "), method));
+                                          .arg(run::replayMethodNames().join(", "), method));
     }
     settings.method = method;
     for (const QString& assignment : parser.values("param")) {
       QString error;
-      if (!homing::setReplayMethodParameter(settings, method, assignment, &error)) {
+      if (!run::setReplayMethodParameter(settings, method, assignment, &error)) {
         return console.fail(kExitUsage, tr("--param: %1").arg(error));
       }
     }
@@ -93,7 +90,7 @@ class ReplayCommand : public Command {
     const route::LoadResult loaded = route::RouteStorage::load(*routePath);
     if (!loaded.ok()) return console.fail(kExitUsage, loaded.error->toString());
     const route::Route& route = *loaded.route;
-    if (method == QLatin1String("mvh") || method == QLatin1String("mvh-disp")) {
+    if (run::replayMethodInfo(method)->usesReferenceFeatures) {
       // Reference features from the route's feature cache, written back where missing.
       int computed = 0;
       settings.references =
@@ -105,7 +102,14 @@ class ReplayCommand : public Command {
                       << Qt::endl;
       }
     }
-    const QString worldName = parser.isSet("world") ? parser.value("world") : route.world;
+    {
+      // The route must suit the method before the world is loaded (route check refuses the same).
+      QString why;
+      if (!run::makeReplayMethod(method, route, settings, &why)) {
+        return console.fail(kExitUsage, tr("%1: %2").arg(*routePath, why));
+      }
+    }
+    const QString worldName = optionOr(parser, "world", route.world);
     if (worldName.isEmpty()) {
       return console.fail(kExitUsage, tr("--world is required: the route names no world"));
     }
@@ -122,9 +126,7 @@ class ReplayCommand : public Command {
       }
     }
 
-    if (!QDir().mkpath(*out)) {
-      return console.fail(kExitUsage, tr("--out: cannot create the folder %1").arg(*out));
-    }
+    if (!createOutputFolder(*out, console)) return kExitUsage;
     QDir dir(*out);
     // Simulated time: waiting for the disk stalls no robot, and the dataset keeps every frame.
     dataset::DatasetRecorderSettings recorderSettings;

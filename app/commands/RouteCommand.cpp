@@ -5,9 +5,9 @@
 #include <QFileInfo>
 
 #include "app/Command.h"
-#include "core/homing/ReplayMethod.h"
 #include "core/route/FeatureCache.h"
 #include "core/route/RouteStorage.h"
+#include "core/run/ReplayMethods.h"
 
 namespace retrace::app {
 
@@ -56,7 +56,7 @@ class RouteCommand : public Command {
       console.out() << tr("note: %1").arg(notice) << '\n';
     if (action == QLatin1String("check")) {
       // Everything `replay` needs, checked the way it checks it.
-      if (const QString problem = homing::replayRouteProblem(*loaded.route); !problem.isEmpty()) {
+      if (const QString problem = run::replayRouteProblem(*loaded.route); !problem.isEmpty()) {
         return console.fail(kExitUsage, tr("%1: %2").arg(folder, problem));
       }
       printSummary(*loaded.route, folder, console.out());

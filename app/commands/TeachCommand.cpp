@@ -35,10 +35,7 @@ class TeachCommand : public Command {
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
-    if (!parser.positionalArguments().isEmpty()) {
-      return console.fail(kExitUsage,
-                          tr("unexpected argument '%1'").arg(parser.positionalArguments().first()));
-    }
+    if (!noPositionalArguments(parser, console)) return kExitUsage;
     const auto worldName = requiredOption(parser, "world", console);
     if (!worldName) return kExitUsage;
     const auto out = requiredOption(parser, "out", console);
@@ -65,10 +62,8 @@ class TeachCommand : public Command {
     sim::WorldError worldError;
     const auto world = sim::loadWorld(*worldName, &worldError);
     if (!world) return console.fail(kExitUsage, worldError.message());
-    if (!QFileInfo(QFileInfo(*out).absolutePath()).isDir()) {
-      return console.fail(
-          kExitUsage,
-          tr("--out: the folder %1 does not exist").arg(QFileInfo(*out).absolutePath()));
+    if (const QString problem = outputFolderProblem(*out); !problem.isEmpty()) {
+      return console.fail(kExitUsage, tr("--out: %1").arg(problem));
     }
 
     // Refused before teaching: a save replaces the whole folder, so --out must be new, empty or
@@ -77,7 +72,7 @@ class TeachCommand : public Command {
       return console.fail(kExitUsage, tr("--out: %1").arg(inTheWay->toString()));
     }
 
-    const QString method = parser.isSet("method") ? parser.value("method") : QStringLiteral("mvh");
+    const QString method = optionOr(parser, "method", QStringLiteral("mvh"));
     if (method != QLatin1String("mvh") && method != QLatin1String("qvn")) {
       return console.fail(kExitUsage, tr("--method: expected mvh or qvn, got '%1'").arg(method));
     }

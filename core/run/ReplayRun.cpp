@@ -1,4 +1,5 @@
 #include "core/run/ReplayRun.h"
+#include "core/run/ReplayMethods.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -48,7 +49,7 @@ ReplayRun::ReplayRun(Rig& rig, const route::Route& route, ReplayRunSettings sett
                                              20.0 * route_.taughtLength_m();
   QString why;
   std::unique_ptr<homing::ReplayMethod> method =
-      homing::makeReplayMethod(settings_.method, route_, settings_, &why);
+      makeReplayMethod(settings_.method, route_, settings_, &why);
   if (!method) {
     error_ = report_.failure = why;
     return;

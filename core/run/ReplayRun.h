@@ -11,6 +11,7 @@
 #include "core/homing/ReplayReport.h"
 #include "core/homing/TelemetryCsv.h"
 #include "core/run/CameraPort.h"
+#include "core/run/ReplayMethods.h"
 #include "core/run/StepTiming.h"
 
 namespace retrace::route {
@@ -26,8 +27,8 @@ class Rig;
 
 /// How a replay runs: the method and its settings (engine, evh, qvn, speed_mps, references), the
 /// loop's timing and what it writes.
-struct ReplayRunSettings : homing::ReplayMethodSettings {
-  QString method = QStringLiteral("mvh");  ///< a name of homing::replayMethodNames()
+struct ReplayRunSettings : ReplayMethodSettings {
+  QString method = QStringLiteral("mvh");  ///< a name of replayMethodNames()
   StepTiming timing;
   /// Where the robot is put before the run (Rig::placeRobot: the simulator); nothing: where it
   /// stands.

@@ -1,5 +1,4 @@
 #include "hardware/sim/QvnTeachRun.h"
-#include "hardware/Camera.h"
 
 #include <QCoreApplication>
 #include <algorithm>
@@ -7,8 +6,9 @@
 #include <numbers>
 
 #include "core/baselines/QvnTeacher.h"
+#include "core/run/TeachRun.h"
 #include "hardware/Logging.h"
-#include "hardware/sim/Simulation.h"
+#include "hardware/sim/SimulatedRig.h"
 
 namespace retrace::sim {
 
@@ -96,43 +96,27 @@ std::optional<route::Route> runQvnTeach(const World& world, const QvnTeachSettin
   }
   SimRobotSettings robotSettings;
   robotSettings.odometry_seed = settings.seed;
-  Simulation sim(world, robotSettings);
-  SimRobot& robot = sim.robot();
+  SimulatedRig rig(world, robotSettings);
   QString cameraError;
-  hw::Camera* mounted = sim.startAt(world.route->start, &cameraError);
-  if (!mounted) return fail(Tr::tr("the camera did not open: %1").arg(cameraError));
-  hw::Camera& camera = *mounted;
+  if (!rig.placeRobot(world.route->start, &cameraError)) {
+    return fail(Tr::tr("the camera did not open: %1").arg(cameraError));
+  }
 
-  baselines::QvnTeacher teacher(settings.qvn, camera.model(), routeName);
+  baselines::QvnTeacher teacher(settings.qvn, rig.cameraModel(), routeName);
+  run::QvnRecorder recorder(teacher);
+  run::TeachRun teaching(rig, recorder, settings.timing);
   ArcOperator person(*world.route, settings.qvn);
-  const double period = settings.timing.control_period_s;
   const double timeout_s =
       settings.timeout_s > 0 ? settings.timeout_s
                              : 60.0 + 3.0 * world.route->length_m() / settings.qvn.teach_speed_mps;
   bool stopping = false;
-  while (sim.time_s() < timeout_s) {
-    const double t = sim.time_s();
-    const auto frame = camera.grab();
-    if (!frame) return fail(Tr::tr("the camera gave no frame"));
-    const Pose2D truth = robot.groundTruth();
-    const Pose2D odometry = robot.odometry().pose;
+  while (rig.time_s() < timeout_s && !teaching.finished()) {
     double v = 0, w = 0;
-    if (stopping) {
-      const auto twist = robot.actualTwist();
-      if (std::abs(twist.v_mps) < 1e-4 && std::abs(twist.w_dps) < 1e-3) {
-        teacher.finish(frame->image, t, odometry, truth);
-        break;
-      }
-    } else if (!person.step(truth, &v, &w)) {
-      stopping = true;
-    } else {
-      teacher.onFrame(frame->image, t, odometry, truth);
-    }
-    if (robot.status().fault != hw::RobotFault::None) {
-      return fail(Tr::tr("teaching stopped: %1").arg(robot.status().faultMessage));
-    }
-    robot.command(v, w);
-    sim.runUntil(t + period);
+    stopping = stopping || !person.step(*rig.groundTruth(), &v, &w);
+    const run::TeachStep step =
+        teaching.step({Twist{v, w}, teach::TeachMotion::Driving, false, /*finish=*/stopping});
+    if (!step.frame) return fail(Tr::tr("the camera gave no frame"));
+    if (!step.fault.isEmpty()) return fail(Tr::tr("teaching stopped: %1").arg(step.fault));
   }
   route::Route route = teacher.route();
   if (route.waypoints.empty() || route.waypoints.back().kind != route::WaypointKind::Final) {
@@ -145,8 +129,8 @@ std::optional<route::Route> runQvnTeach(const World& world, const QvnTeachSettin
   route.teaching.insert("start_x_m", world.route->start.x_m);
   route.teaching.insert("start_z_m", world.route->start.z_m);
   route.teaching.insert("start_heading_deg", world.route->start.heading_deg);
-  route.teaching.insert("duration_s", sim.time_s());
-  qCInfo(lcSim) << "QVN taught" << route.waypoints.size() << "milestones in" << sim.time_s()
+  route.teaching.insert("duration_s", rig.time_s());
+  qCInfo(lcSim) << "QVN taught" << route.waypoints.size() << "milestones in" << rig.time_s()
                 << "s of simulated time";
   return route;
 }

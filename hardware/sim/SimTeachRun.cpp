@@ -1,20 +1,15 @@
 #include "hardware/sim/SimTeachRun.h"
-#include "hardware/Camera.h"
 
 #include <QCoreApplication>
 #include <cmath>
 
+#include "core/run/TeachRun.h"
 #include "hardware/Logging.h"
-#include "hardware/sim/Simulation.h"
+#include "hardware/sim/SimulatedRig.h"
 
 namespace retrace::sim {
 
 namespace {
-bool atRest(const SimRobot& robot) {
-  const auto twist = robot.actualTwist();
-  return std::abs(twist.v_mps) < 1e-4 && std::abs(twist.w_dps) < 1e-3;
-}
-
 double defaultTimeout(const World& world, const SimTeachSettings& s) {
   const RouteSpec& r = *world.route;
   const double turns_s = 180.0 / s.driving.turn_dps + s.driving.pause_s;
@@ -34,57 +29,35 @@ std::optional<route::Route> runSimTeach(const World& world, const SimTeachSettin
   }
   SimRobotSettings robotSettings;
   robotSettings.odometry_seed = settings.seed;
-  Simulation sim(world, robotSettings);
-  SimRobot& robot = sim.robot();
+  SimulatedRig rig(world, robotSettings);
   QString cameraError;
-  hw::Camera* mounted = sim.startAt(world.route->start, &cameraError);
-  if (!mounted) {
+  if (!rig.placeRobot(world.route->start, &cameraError)) {
     return fail(
         QCoreApplication::translate("SimTeach", "the camera did not open: %1").arg(cameraError));
   }
-  hw::Camera& camera = *mounted;
 
-  teach::TeachSession session(camera.model(), settings.session, routeName);
+  teach::TeachSession session(rig.cameraModel(), settings.session, routeName);
+  run::SessionRecorder recorder(session);
+  run::TeachRun teaching(rig, recorder, settings.timing);
   ScriptedOperator person(*world.route, settings.driving);
-  enum class Pending { None, Stop, Final } pending = Pending::None;
   const double timeout_s =
       settings.timeout_s > 0 ? settings.timeout_s : defaultTimeout(world, settings);
-  const double period = settings.timing.control_period_s;
   int reported = 0;
 
-  while (sim.time_s() < timeout_s) {
-    const double t = sim.time_s();
-    const auto frame = camera.grab();
-    if (!frame) return fail(QCoreApplication::translate("SimTeach", "the camera gave no frame"));
-    const Pose2D truth = robot.groundTruth();
-    const Pose2D odometry = robot.odometry().pose;
-    const OperatorAction action = person.step(truth, t);
+  while (rig.time_s() < timeout_s && !teaching.finished()) {
+    const OperatorAction action = person.step(*rig.groundTruth(), rig.time_s());
     if (settings.progress && person.nextWaypoint() != reported) {
       reported = person.nextWaypoint();
       settings.progress(reported, int(world.route->waypoints.size()));
     }
-
-    if (pending != Pending::None && atRest(robot)) {
-      if (pending == Pending::Stop) {
-        session.markStop(frame->image, t, odometry, truth);
-      } else {
-        session.finish(frame->image, t, odometry, truth);
-        break;
-      }
-      pending = Pending::None;
-    } else if (action.markStop) {
-      pending = Pending::Stop;
-    } else if (action.finish) {
-      pending = Pending::Final;
-    } else if (pending == Pending::None) {
-      session.onFrame(frame->image, t, action.motion, odometry, truth);
+    const run::TeachStep step = teaching.step(
+        {Twist{action.v_mps, action.w_dps}, action.motion, action.markStop, action.finish});
+    if (!step.frame) {
+      return fail(QCoreApplication::translate("SimTeach", "the camera gave no frame"));
     }
-    if (robot.status().fault != hw::RobotFault::None) {
-      return fail(QCoreApplication::translate("SimTeach", "teaching stopped: %1")
-                      .arg(robot.status().faultMessage));
+    if (!step.fault.isEmpty()) {
+      return fail(QCoreApplication::translate("SimTeach", "teaching stopped: %1").arg(step.fault));
     }
-    robot.command(action.v_mps, action.w_dps);
-    sim.runUntil(t + period);
   }
   if (!session.finished()) {
     return fail(QCoreApplication::translate("SimTeach",
@@ -99,8 +72,8 @@ std::optional<route::Route> runSimTeach(const World& world, const SimTeachSettin
                                {"start_x_m", world.route->start.x_m},
                                {"start_z_m", world.route->start.z_m},
                                {"start_heading_deg", world.route->start.heading_deg},
-                               {"duration_s", sim.time_s()}};
-  qCInfo(lcSim) << "taught" << route.waypoints.size() << "waypoints in" << sim.time_s()
+                               {"duration_s", rig.time_s()}};
+  qCInfo(lcSim) << "taught" << route.waypoints.size() << "waypoints in" << rig.time_s()
                 << "s of simulated time";
   return route;
 }

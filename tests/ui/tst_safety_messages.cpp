@@ -13,7 +13,7 @@
 #include <QTemporaryDir>
 
 #include "SafetyTestSupport.h"
-#include "core/homing/ReplayMethod.h"
+#include "core/run/ReplayMethods.h"
 #include "tests/core/RouteTestSupport.h"
 #include "ui/Language.h"
 #include "ui/route/RouteDocument.h"
@@ -98,7 +98,7 @@ void TestSafetyMessages::maxSpeedBoxSaysWhyAndFollowsTheMethod() {
   auto* speed = test::child<QDoubleSpinBox>(&w, QStringLiteral("replayMaxSpeed"));
   auto* hint = test::child<QLabel>(&w, QStringLiteral("replaySpeedHint"));
   QVERIFY(method && speed && hint);
-  const auto mvh = homing::replayMethodSpeed(QStringLiteral("mvh"));
+  const auto mvh = &run::replayMethodInfo(QStringLiteral("mvh"))->speed;
   QVERIFY(mvh);
   QCOMPARE(speed->maximum(), mvh->max_mps);
   QCOMPARE(speed->minimum(), mvh->min_mps);
@@ -112,7 +112,7 @@ void TestSafetyMessages::maxSpeedBoxSaysWhyAndFollowsTheMethod() {
   QVERIFY2(hint->text().contains(QString::number(mvh->max_mps, 'f', 2)), qPrintable(hint->text()));
   // QVN's is a fixed speed with a range of its own.
   method->setCurrentIndex(method->findData(QStringLiteral("qvn")));
-  const auto qvn = homing::replayMethodSpeed(QStringLiteral("qvn"));
+  const auto qvn = &run::replayMethodInfo(QStringLiteral("qvn"))->speed;
   QCOMPARE(speed->maximum(), qvn->max_mps);
   QVERIFY(!hint->isVisible());
   // Back to mvh: the speed chosen for it before is kept.

@@ -1,4 +1,5 @@
 #include "ui/controllers/ReplayWorker.h"
+#include "core/run/ReplayMethods.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -26,7 +27,7 @@ struct Tr {
 };
 }  // namespace
 
-QStringList replayMethods() { return homing::replayMethodNames(); }
+QStringList replayMethods() { return run::replayMethodNames(); }
 
 QString replayRouteProblem(const QString& method, const route::Route& route,
                            const QString& routeName) {
@@ -37,7 +38,7 @@ QString replayRouteProblem(const QString& method, const route::Route& route,
     return Tr::tr("The route %1 has no waypoints.").arg(routeName);
   }
   const bool qvnRoute = route.teaching.value("method").toString() == QLatin1String("qvn");
-  if (homing::replayMethodNeedsQvnRoute(method)) {
+  if (run::replayMethodInfo(method)->needsQvnRoute) {
     if (!qvnRoute || !route.teaching.contains("qvn_segments")) {
       return Tr::tr(
                  "The route %1 has no QVN milestones, which %2 needs. Teach a route for QVN with "
@@ -51,18 +52,6 @@ QString replayRouteProblem(const QString& method, const route::Route& route,
         .arg(routeName, method);
   }
   return {};
-}
-
-TelemetryFields telemetryFieldsOf(const QString& method) {
-  TelemetryFields f;
-  if (method == QLatin1String("qvn")) {
-    f.inliers = false;
-    f.phi = false;
-    f.arrivalThreshold = false;
-  } else if (method == QLatin1String("evh")) {
-    f.arrivalThreshold = false;  // EVH arrives on mean |Δu,Δv|, not on mean |Δv|
-  }
-  return f;
 }
 
 ReplayWorker::ReplayWorker(RigSettings settings, route::Route route, ReplayOptions options,
@@ -101,7 +90,7 @@ bool ReplayWorker::setUp(QString* error) {
       references_.push_back(vision::ReferenceFeatures::fromImage(w.image, extractor));
     }
   }
-  if (!homing::replayMethodNeedsQvnRoute(options_.method) && options_.method != "evh") {
+  if (run::replayMethodInfo(options_.method)->usesReferenceFeatures) {
     settings.references = references_;  // MVH's: extracted once, shared with the pictures
   }
   // In the simulator the robot is put at the replay's start; a real robot starts where it stands.

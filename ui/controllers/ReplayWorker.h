@@ -34,20 +34,12 @@ struct ReplayOptions {
   int drawEvery = 3;            ///< a match picture every this many steps (0: none)
 };
 
-/// The replay methods the application knows (homing::replayMethodNames()), default first.
+/// The replay methods the application knows (run::replayMethodNames()), default first.
 QStringList replayMethods();
 /// Why `route` (called `routeName` in the message) cannot be replayed by `method`, translated and
 /// saying how to make a route that suits it; empty when it can.
 QString replayRouteProblem(const QString& method, const route::Route& route,
                            const QString& routeName);
-
-/// Which telemetry fields a method fills; the plots leave the others empty.
-struct TelemetryFields {
-  bool inliers = true;           ///< geometric inliers (QVN tracks features, it has no inliers)
-  bool phi = true;               ///< a heading of motion φ (QVN has none)
-  bool arrivalThreshold = true;  ///< arrival at a local minimum of mean |Δv| below a threshold
-};
-TelemetryFields telemetryFieldsOf(const QString& method);
 
 /// Replays a route on the worker thread by any homing::ReplayMethod (MVH, mvh-disp, EVH, QVN):
 /// per step it grabs a frame, runs the method, commands the robot, and emits the telemetry (a

@@ -7,6 +7,7 @@
 #include "core/route/RouteJournal.h"
 #include "core/route/RouteStorage.h"
 #include "core/run/Rig.h"
+#include "core/run/TeachRun.h"
 #include "core/teach/TeachSession.h"
 #include "ui/ImageConversion.h"
 #include "ui/Logging.h"
@@ -37,8 +38,10 @@ void TeachWorker::startTeaching(const QString& routeName, const QString& journal
   teach::TeachSessionSettings settings;
   settings.drop_close_intermediate = false;  // the operator saw every capture in the strip
   session_ = std::make_unique<teach::TeachSession>(rig().cameraModel(), settings, routeName);
+  recorder_ = std::make_unique<run::SessionRecorder>(*session_);
+  run_ = std::make_unique<run::TeachRun>(rig(), *recorder_, this->settings().timing);
   journaled_ = 0;
-  pending_ = Pending::None;
+  request_ = Request::None;
   lastReferenceKey_.clear();
   if (!journalFolder.isEmpty()) {
     if (QDir(journalFolder).exists()) QDir(journalFolder).removeRecursively();
@@ -54,7 +57,7 @@ void TeachWorker::startTeaching(const QString& routeName, const QString& journal
 }
 
 void TeachWorker::markWaypoint() {
-  if (session_ && session_->started() && pending_ == Pending::None) pending_ = Pending::Stop;
+  if (session_ && session_->started() && !run_->pending()) request_ = Request::Stop;
 }
 
 void TeachWorker::finish(const QString& destination) {
@@ -63,50 +66,57 @@ void TeachWorker::finish(const QString& destination) {
     return;
   }
   destination_ = destination;
-  pending_ = Pending::Final;
+  if (session_->finished()) {  // captured, but the last save failed: save again
+    completeFinish(finishedAt_s_);
+    return;
+  }
+  request_ = Request::Final;
 }
 
 void TeachWorker::discard() {
   if (journal_) journal_->discard();
   journal_.reset();
-  session_.reset();
-  pending_ = Pending::None;
+  endSession();
   emit teachingChanged(false);
+}
+
+void TeachWorker::endSession() {
+  run_.reset();
+  recorder_.reset();
+  session_.reset();
+  request_ = Request::None;
 }
 
 void TeachWorker::tearDown() {
   // The journal stays on disk after a quit while teaching: the next start offers to recover it.
   journal_.reset();
-  session_.reset();
+  endSession();
 }
 
 void TeachWorker::controlStep() {
   run::Rig& r = rig();
-  const double t = r.time_s();
-  const auto grabbed = r.grab();
-  if (!grabbed) {
-    run::finishStep(r, settings().timing, t, Twist{});
+  const run::TeachInput input{Twist{v_mps_, w_dps_}, motionOf(v_mps_, w_dps_),
+                              request_ == Request::Stop, request_ == Request::Final};
+  if (!run_ || run_->finished()) {  // driving without teaching: the same pace, nothing recorded
+    const double t = r.time_s();
+    const auto grabbed = r.grab();
+    r.command(grabbed ? input.twist : Twist{});
+    r.advanceTo(t + settings().timing.control_period_s);
+    if (grabbed) emit frame(matToQImage(grabbed->image), -1);
     return;
   }
-  const cv::Mat& image = grabbed->image;
-  const Pose2D odometry = r.robot().odometry().pose;
-  const std::optional<Pose2D> truth = r.groundTruth();
-  if (session_) {
-    if (pending_ != Pending::None && r.atRest()) {
-      if (pending_ == Pending::Stop) {
-        session_->markStop(image, t, odometry, truth);
-        pending_ = Pending::None;
-      } else {
-        completeFinish(image, t);
-      }
-    } else if (pending_ == Pending::None) {
-      session_->onFrame(image, t, motionOf(v_mps_, w_dps_), odometry, truth);
-    }
-    if (session_) syncJournal();
+  const bool wasPending = run_->pending();
+  const double t = r.time_s();
+  const run::TeachStep step = run_->step(input);
+  if (!wasPending && step.frame) request_ = Request::None;  // the run took it
+  if (step.finished) {
+    completeFinish(t);
+  } else {
+    syncJournal();
   }
-  emit frame(matToQImage(image), session_ ? session_->lastMatches() : -1);
-  const bool stopping = pending_ != Pending::None;
-  run::finishStep(r, settings().timing, t, stopping ? Twist{} : Twist{v_mps_, w_dps_});
+  if (step.frame) {
+    emit frame(matToQImage(step.frame->image), session_ ? session_->lastMatches() : -1);
+  }
 }
 
 void TeachWorker::syncJournal() {
@@ -131,21 +141,20 @@ void TeachWorker::syncJournal() {
   }
 }
 
-void TeachWorker::completeFinish(const cv::Mat& image, double t_s) {
-  session_->finish(image, t_s, rig().robot().odometry().pose, rig().groundTruth());
-  pending_ = Pending::None;
+void TeachWorker::completeFinish(double t_s) {
+  finishedAt_s_ = t_s;
   route::Route route = session_->route();
   route.world = rig().worldPath();
   route.teaching = QJsonObject{{"method", "gui"}, {"duration_s", t_s}};
   const route::SaveResult result = route::RouteStorage::save(route, destination_);
   if (!result.ok()) {
     emit saveFailed(result.error->toString());
-    return;  // the session and its journal stay, so nothing is lost
+    return;  // the session and its journal stay, so nothing is lost; Finish tries again
   }
   if (journal_) journal_->discard();
   journal_.reset();
   const int count = int(route.waypoints.size());
-  session_.reset();
+  endSession();
   emit saved(destination_, count);
   emit teachingChanged(false);
 }

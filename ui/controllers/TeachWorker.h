@@ -13,6 +13,10 @@ class TeachSession;
 namespace retrace::route {
 class RouteJournal;
 }
+namespace retrace::run {
+class SessionRecorder;
+class TeachRun;
+}  // namespace retrace::run
 
 namespace retrace::ui {
 
@@ -55,16 +59,20 @@ class TeachWorker : public RigWorker {
   void tearDown() override;
 
  private:
-  enum class Pending { None, Stop, Final };
+  enum class Request { None, Stop, Final };
   void syncJournal();
-  void completeFinish(const cv::Mat& image, double t_s);
+  void completeFinish(double t_s);
+  void endSession();
 
   double v_mps_ = 0.0;
   double w_dps_ = 0.0;
   std::unique_ptr<teach::TeachSession> session_;
+  std::unique_ptr<run::SessionRecorder> recorder_;
+  std::unique_ptr<run::TeachRun> run_;  ///< the teaching loop, the one `retrace teach` steps
   std::unique_ptr<route::RouteJournal> journal_;
   int journaled_ = 0;
-  Pending pending_ = Pending::None;
+  Request request_ = Request::None;  ///< the operator's, for the next step
+  double finishedAt_s_ = 0.0;
   QString destination_;
   QString lastReferenceKey_;
 };

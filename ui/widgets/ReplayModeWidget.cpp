@@ -1,4 +1,5 @@
 #include "ui/widgets/ReplayModeWidget.h"
+#include "core/run/ReplayMethods.h"
 
 #include <QComboBox>
 #include <QDateTime>
@@ -12,7 +13,6 @@
 #include <QSplitter>
 #include <QVBoxLayout>
 
-#include "core/homing/ReplayMethod.h"
 #include "core/homing/TelemetryCsv.h"
 #include "hardware/sim/WorldLoader.h"
 #include "ui/RefusalBox.h"
@@ -38,7 +38,7 @@ ReplayModeWidget::ReplayModeWidget(ReplayController* controller, QWidget* parent
   methodBox_->setObjectName(QStringLiteral("replayMethod"));
   for (const QString& name : replayMethods()) {
     methodBox_->addItem(name, name);
-    methodBox_->setItemData(methodBox_->count() - 1, homing::replayMethodDescription(name),
+    methodBox_->setItemData(methodBox_->count() - 1, run::replayMethodDescription(name),
                             Qt::ToolTipRole);
   }
   methodBox_->setCurrentIndex(0);  // mvh
@@ -270,7 +270,7 @@ void ReplayModeWidget::startReplay() {
   }
   controller_->load(rig_, route_, options);
   controller_->start();
-  const TelemetryFields fields = telemetryFieldsOf(options.method);
+  const run::TelemetryFields fields = run::replayMethodInfo(options.method)->fields;
   plots_->setShownFields(fields.inliers, fields.phi, fields.arrivalThreshold);
   plots_->clear();
   map_->clearTrail();
@@ -318,7 +318,7 @@ void ReplayModeWidget::endRun(const QString& event) {
 QString ReplayModeWidget::stateText(const homing::TelemetryRow& row) const {
   const int n = int(route_.waypoints.size());
   const int w = row.record.waypoint + 1;
-  if (homing::replayMethodNeedsQvnRoute(runningMethod_)) {
+  if (const auto* info = run::replayMethodInfo(runningMethod_); info && info->needsQvnRoute) {
     // QVN follows milestones along funnel lanes: no search, approach or alignment states.
     if (row.record.state == homing::HomingState::Finished) return tr("Arrived: route finished");
     if (row.record.state == homing::HomingState::Lost) return tr("Lost at milestone %1").arg(w);

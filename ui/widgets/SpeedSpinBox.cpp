@@ -1,8 +1,7 @@
 #include "ui/widgets/SpeedSpinBox.h"
+#include "core/run/ReplayMethods.h"
 
 #include <cmath>
-
-#include "core/homing/ReplayMethod.h"
 
 namespace retrace::ui {
 
@@ -16,8 +15,9 @@ SpeedSpinBox::SpeedSpinBox(QWidget* parent) : QDoubleSpinBox(parent) {
 }
 
 bool SpeedSpinBox::setMethod(const QString& method) {
-  const auto speed = homing::replayMethodSpeed(method);
-  if (!speed) return false;
+  const run::ReplayMethodInfo* info = run::replayMethodInfo(method);
+  if (!info) return false;
+  const run::ReplayMethodSpeed* speed = &info->speed;
   method_.clear();  // the range change below must not overwrite the other method's choice
   setRange(speed->min_mps, speed->max_mps);
   meaning_ =

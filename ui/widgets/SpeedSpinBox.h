@@ -6,7 +6,7 @@
 
 namespace retrace::ui {
 
-/// A replay method's speed in m/s (its range is the method's, homing::replayMethodSpeed()) that
+/// A replay method's speed in m/s (its range is the method's, run::replayMethodInfo()) that
 /// says why a typed value is refused (refused() with the reason) instead of dropping the keystroke
 /// or clamping it silently, as QDoubleSpinBox does. It keeps the speed chosen for each method.
 class SpeedSpinBox : public QDoubleSpinBox {

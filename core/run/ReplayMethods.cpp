@@ -1,13 +1,16 @@
+#include "core/run/ReplayMethods.h"
+
 #include <QCoreApplication>
 
 #include "core/baselines/EvhReplayMethod.h"
 #include "core/baselines/QvnReplayMethod.h"
 #include "core/homing/MvhParameterTable.h"
 #include "core/homing/MvhReplayMethod.h"
-#include "core/homing/ReplayMethod.h"
 #include "core/route/Route.h"
 
-namespace retrace::homing {
+namespace retrace::run {
+
+using homing::ReplayMethod;
 
 namespace {
 // lupdate reads the context from Q_DECLARE_TR_FUNCTIONS; calls are Tr::tr("...").
@@ -53,9 +56,44 @@ QString replayRouteProblem(const route::Route& route) {
   return {};
 }
 
+namespace {
+/// The methods, in the order the window lists them (the default first).
+const std::vector<ReplayMethodInfo>& methods() {
+  static const std::vector<ReplayMethodInfo> table = [] {
+    const homing::MvhParameters mvh;
+    ReplayMethodInfo m;
+    m.name = QStringLiteral("mvh");
+    m.usesReferenceFeatures = true;
+    m.speed = {mvh.min_speed_mps, mvh.max_speed_mps, false};
+    ReplayMethodInfo disp = m;
+    disp.name = QStringLiteral("mvh-disp");
+    ReplayMethodInfo evh;
+    evh.name = QStringLiteral("evh");
+    evh.fields.arrivalThreshold = false;  // EVH arrives on mean |Δu,Δv|, not on mean |Δv|
+    evh.speed = {mvh.min_speed_mps, baselines::EvhParameters{}.max_speed_mps, false};
+    ReplayMethodInfo qvn;
+    qvn.name = QStringLiteral("qvn");
+    qvn.needsQvnRoute = true;
+    qvn.fields = {false, false, false};  // it tracks features: no inliers, no φ, no threshold
+    // QVN drives at a fixed speed, by default the teaching speed; the floor is MVH's.
+    qvn.speed = {mvh.min_speed_mps, baselines::QvnParameters{}.speed_mps, true};
+    return std::vector<ReplayMethodInfo>{m, disp, evh, qvn};
+  }();
+  return table;
+}
+}  // namespace
+
 QStringList replayMethodNames() {
-  return {QStringLiteral("mvh"), QStringLiteral("mvh-disp"), QStringLiteral("evh"),
-          QStringLiteral("qvn")};
+  QStringList names;
+  for (const ReplayMethodInfo& m : methods()) names << m.name;
+  return names;
+}
+
+const ReplayMethodInfo* replayMethodInfo(const QString& name) {
+  for (const ReplayMethodInfo& m : methods()) {
+    if (m.name == name) return &m;
+  }
+  return nullptr;
 }
 
 QString replayMethodDescription(const QString& name) {
@@ -70,23 +108,6 @@ QString replayMethodDescription(const QString& name) {
   return {};
 }
 
-bool replayMethodNeedsQvnRoute(const QString& name) { return name == QLatin1String("qvn"); }
-
-std::optional<ReplayMethodSpeed> replayMethodSpeed(const QString& name) {
-  const MvhParameters mvh;
-  if (name == QLatin1String("mvh") || name == QLatin1String("mvh-disp")) {
-    return ReplayMethodSpeed{mvh.min_speed_mps, mvh.max_speed_mps, false};
-  }
-  if (name == QLatin1String("evh")) {
-    return ReplayMethodSpeed{mvh.min_speed_mps, baselines::EvhParameters{}.max_speed_mps, false};
-  }
-  if (name == QLatin1String("qvn")) {
-    // QVN drives at a fixed speed, by default the teaching speed; the floor is MVH's.
-    return ReplayMethodSpeed{mvh.min_speed_mps, baselines::QvnParameters{}.speed_mps, true};
-  }
-  return std::nullopt;
-}
-
 std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route::Route& route,
                                                const ReplayMethodSettings& settings,
                                                QString* error) {
@@ -98,8 +119,9 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
   if (name == QLatin1String("mvh") || name == QLatin1String("mvh-disp")) {
     if (qvnRoute)
       return fail(Tr::tr("%1: the route was taught for QVN; teach it for MVH").arg(name));
-    HomingEngineSettings engine = settings.engine;
-    if (name == QLatin1String("mvh-disp")) engine.mvh.arrival_signal = ArrivalSignal::MeanAbsDuv;
+    homing::HomingEngineSettings engine = settings.engine;
+    if (name == QLatin1String("mvh-disp"))
+      engine.mvh.arrival_signal = homing::ArrivalSignal::MeanAbsDuv;
     if (settings.speed_mps > 0) engine.mvh.max_speed_mps = settings.speed_mps;
     if (!settings.references.empty() && settings.references.size() != route.waypoints.size()) {
       return fail(Tr::tr("%1: %2 reference feature sets for %3 waypoints")
@@ -107,7 +129,8 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
                       .arg(settings.references.size())
                       .arg(route.waypoints.size()));
     }
-    return std::make_unique<MvhReplayMethod>(name, route, std::move(engine), settings.references);
+    return std::make_unique<homing::MvhReplayMethod>(name, route, std::move(engine),
+                                                     settings.references);
   }
   if (name == QLatin1String("evh")) {
     if (qvnRoute) return fail(Tr::tr("evh: the route was taught for QVN; teach it for MVH"));
@@ -133,7 +156,7 @@ bool setReplayMethodParameter(ReplayMethodSettings& settings, const QString& met
     return baselines::setEvhParameter(settings.evh, assignment, error);
   if (method == QLatin1String("qvn"))
     return baselines::setQvnParameter(settings.qvn, assignment, error);
-  return setMvhParameter(settings.engine.mvh, assignment, error);
+  return homing::setMvhParameter(settings.engine.mvh, assignment, error);
 }
 
-}  // namespace retrace::homing
+}  // namespace retrace::run
