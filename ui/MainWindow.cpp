@@ -193,6 +193,7 @@ void MainWindow::wireSafety() {
   });
   connect(safety_, &SafetySupervisor::released, this, [this] {
     teach_->clearEmergencyStop();
+    replay_->clearEmergencyStop();  // a stopped replay still waits for Resume
     release_->setEnabled(false);
     showMessage(tr("Stop released: the robot may move again (Resume continues a replay)."));
   });

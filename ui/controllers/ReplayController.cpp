@@ -53,6 +53,7 @@ void ReplayController::pause() { queue(&ReplayWorker::pause); }
 void ReplayController::resume() { queue(&ReplayWorker::resume); }
 void ReplayController::stop() { queue(&ReplayWorker::stop); }
 void ReplayController::emergencyStop() { queue(&RigWorker::emergencyStop); }
+void ReplayController::clearEmergencyStop() { queue(&RigWorker::clearEmergencyStop); }
 
 void ReplayController::advance(int steps) {
   if (worker_) {

@@ -36,6 +36,9 @@ class ReplayController : public QObject {
   void resume();
   void stop();
   void emergencyStop();
+  /// The operator released the emergency stop: the robot may move again, but a replay stopped
+  /// by it stays stopped until resume().
+  void clearEmergencyStop();
   /// Manual stepping: run `steps` more control steps.
   void advance(int steps);
   void setRate(double rate);
