@@ -19,3 +19,40 @@ retrace_add_test(tst_gui_replay_equals_cli SOURCES tst_gui_replay_equals_cli.cpp
                  LABELS integration gui slow TIMEOUT 1800 NEEDS_APP)
 set_property(TEST tst_gui_replay_equals_cli APPEND PROPERTY ENVIRONMENT
              QTEST_FUNCTION_TIMEOUT=1700000)
+
+# `retrace match` as a user meets it: text and JSON, the picture, the refusals.
+retrace_add_test(tst_match_command SOURCES tst_match_command.cpp
+                 LIBS core LABELS integration NEEDS_APP)
+# The JSON reproducers of issue 14 (tests/data/reproducers/*-json, also the fuzz corpus seeds)
+# through `route check` and `world check`.
+retrace_add_test(tst_json_reproducers SOURCES tst_json_reproducers.cpp
+                 LIBS opencv_core opencv_imgcodecs LABELS integration NEEDS_APP)
+# Crafted input files (issue 14) through the subcommands that read them.
+retrace_add_test(tst_input_cli
+                 SOURCES tst_input_cli.cpp ${PROJECT_SOURCE_DIR}/tests/core/InputReproducers.h
+                         ${PROJECT_SOURCE_DIR}/tests/core/RouteTestSupport.h
+                 LIBS core opencv_core ZLIB::ZLIB LABELS integration NEEDS_APP)
+# `retrace route check|info`, and `route check` refusing the QVN routes that replay refuses.
+retrace_add_test(tst_route_cli
+                 SOURCES tst_route_cli.cpp ${PROJECT_SOURCE_DIR}/tests/core/RouteTestSupport.h
+                 LIBS core opencv_core LABELS integration NEEDS_APP)
+retrace_add_test(tst_route_qvn_check
+                 SOURCES tst_route_qvn_check.cpp ${PROJECT_SOURCE_DIR}/tests/core/RouteTestSupport.h
+                 LIBS core opencv_core LABELS integration NEEDS_APP)
+# `retrace replay --record` on the homing arena, then `retrace replay-offline` on the dataset.
+retrace_add_test(tst_recorded_replay SOURCES tst_recorded_replay.cpp
+                 LIBS hardware LABELS integration NEEDS_APP TIMEOUT 600 USES_ARENA_ROUTE)
+# Two runs of the executable in one test function: room for the sanitizers.
+set_property(TEST tst_recorded_replay APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=580000)
+# retrace bench homing (app/commands/HomingBenchmark) from the command line.
+retrace_add_test(tst_bench_homing_cli SOURCES tst_bench_homing_cli.cpp
+                 LIBS Qt6::Core LABELS integration NEEDS_APP)
+# `retrace render` and `retrace bench render` (the simulated camera).
+retrace_add_test(tst_render_cli SOURCES tst_render_cli.cpp
+                 LIBS opencv_core opencv_imgcodecs LABELS integration NEEDS_APP)
+# `retrace world`.
+retrace_add_test(tst_world_cli SOURCES tst_world_cli.cpp
+                 LIBS hardware opencv_imgcodecs LABELS integration NEEDS_APP)
+# The window ended by each termination signal while a replay drives a serial robot on a pty.
+retrace_add_test(tst_gui_signals SOURCES tst_gui_signals.cpp LIBS hardware LABELS gui integration
+                 NEEDS_APP TIMEOUT 900)

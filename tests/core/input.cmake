@@ -8,7 +8,3 @@ retrace_add_test(tst_route_input
                  SOURCES ${_input}/tst_route_input.cpp ${_input}/InputReproducers.h
                          ${_input}/RouteTestSupport.h
                  LIBS core opencv_core opencv_imgcodecs ZLIB::ZLIB LABELS unit)
-retrace_add_test(tst_input_cli
-                 SOURCES ${_input}/tst_input_cli.cpp ${_input}/InputReproducers.h
-                         ${_input}/RouteTestSupport.h
-                 LIBS core opencv_core ZLIB::ZLIB LABELS integration NEEDS_APP)

@@ -1,11 +1,7 @@
 # Route storage: route.json and images on disk, atomic saves, the teaching journal, the feature
-# cache and `retrace route check|info`.
+# cache.
 set(_route ${CMAKE_CURRENT_LIST_DIR})
 foreach(_t roundtrip refusals atomic_save journal feature_cache)
   retrace_add_test(tst_route_${_t} SOURCES ${_route}/tst_route_${_t}.cpp ${_route}/RouteTestSupport.h
                    LIBS core opencv_core opencv_imgcodecs LABELS unit)
 endforeach()
-retrace_add_test(tst_route_cli SOURCES ${_route}/tst_route_cli.cpp ${_route}/RouteTestSupport.h
-                 LIBS core opencv_core LABELS integration NEEDS_APP)
-retrace_add_test(tst_route_qvn_check SOURCES ${_route}/tst_route_qvn_check.cpp ${_route}/RouteTestSupport.h
-                 LIBS core opencv_core LABELS integration NEEDS_APP)

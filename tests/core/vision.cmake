@@ -9,8 +9,6 @@ retrace_add_test(tst_feature_matching SOURCES ${_vision}/tst_feature_matching.cp
                  LIBS core LABELS unit TIMEOUT 180)
 retrace_add_test(tst_camera_file SOURCES ${_vision}/tst_camera_file.cpp LIBS core LABELS unit)
 retrace_add_test(tst_match_drawing SOURCES ${_vision}/tst_match_drawing.cpp LIBS core LABELS unit)
-retrace_add_test(tst_match_command SOURCES ${_vision}/tst_match_command.cpp
-                 LIBS core LABELS integration NEEDS_APP)
 retrace_add_test(tst_planar_motion SOURCES ${_vision}/tst_planar_motion.cpp ${_vision}/VisionScene.h
                  LIBS core LABELS unit)
 retrace_add_test(tst_truncated_images SOURCES ${_vision}/tst_truncated_images.cpp

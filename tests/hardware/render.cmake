@@ -8,5 +8,3 @@ retrace_add_test(tst_render_occlusion SOURCES ${_render_dir}/tst_render_occlusio
                  LIBS hardware opencv_imgproc LABELS unit)
 retrace_add_test(tst_render_realism SOURCES ${_render_dir}/tst_render_realism.cpp
                  LIBS hardware opencv_imgproc opencv_features2d opencv_calib3d LABELS integration)
-retrace_add_test(tst_render_cli SOURCES ${_render_dir}/tst_render_cli.cpp
-                 LIBS opencv_core opencv_imgcodecs LABELS integration NEEDS_APP)

@@ -8,9 +8,6 @@ retrace_add_test(tst_world_roundtrip
 retrace_add_test(tst_world_builtins
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_world_builtins.cpp
   LIBS hardware LABELS unit)
-retrace_add_test(tst_world_cli
-  SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_world_cli.cpp
-  LIBS hardware opencv_imgcodecs LABELS integration NEEDS_APP)
 retrace_add_test(tst_world_limits
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/tst_world_limits.cpp
   LIBS hardware opencv_imgcodecs LABELS unit)

@@ -6,6 +6,3 @@ retrace_add_test(tst_replay_controller SOURCES tst_replay_controller.cpp Control
                  LIBS ui LABELS integration gui TIMEOUT 600 USES_ARENA_ROUTE)
 retrace_add_test(tst_gui_screenshot SOURCES tst_gui_screenshot.cpp LIBS Qt6::Gui LABELS gui integration
                  NEEDS_APP TIMEOUT 600)
-# The window ended by each termination signal while a replay drives a serial robot on a pty.
-retrace_add_test(tst_gui_signals SOURCES tst_gui_signals.cpp LIBS hardware LABELS gui integration
-                 NEEDS_APP TIMEOUT 900)
