@@ -5,7 +5,7 @@
 
 #include "core/vision/MotionEstimator.h"
 #include "core/vision/PaperCamera.h"
-#include "tests/core/VisionScene.h"
+#include "tests/core/vision/VisionScene.h"
 
 using namespace retrace;
 using namespace retrace::vision;
