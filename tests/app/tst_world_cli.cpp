@@ -42,7 +42,7 @@ class TestWorldCli : public QObject {
   }
 
   void checkOfAFileSummarisesIt() {
-    const QString file = retrace::test::sourceDir() + "/tests/hardware/data/worlds/valid-room.json";
+    const QString file = retrace::test::sourceDir() + "/tests/data/worlds/valid-room.json";
     const auto r = runRetrace({"world", "check", file});
     QCOMPARE(r.exitCode, 0);
     const QString out = QString::fromUtf8(r.out);
@@ -66,7 +66,7 @@ class TestWorldCli : public QObject {
   void brokenWorldFailsWithOneLineAndExitTwo() {
     QFETCH(QString, fixture);
     QFETCH(QString, mentions);
-    const QString file = retrace::test::sourceDir() + "/tests/hardware/data/worlds/" + fixture;
+    const QString file = retrace::test::sourceDir() + "/tests/data/worlds/" + fixture;
     const auto r = runRetrace({"world", "check", file});
     QVERIFY(!r.crashed);
     QCOMPARE(r.exitCode, 2);

@@ -1,5 +1,8 @@
-# Each area registers its tests in a *.cmake file of its own beside this one.
-file(GLOB parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
-foreach(part IN LISTS parts)
-  include(${part})
-endforeach()
+# Tests of hardware/, one folder per folder of hardware/ (the files at hardware/'s top level: here).
+
+# Robot URIs (hardware/RobotFactory).
+retrace_add_test(tst_robot_factory SOURCES tst_robot_factory.cpp LIBS hardware LABELS unit)
+
+add_subdirectory(camera)
+add_subdirectory(serial)
+add_subdirectory(sim)

@@ -20,7 +20,7 @@ using namespace retrace::sim;
 namespace {
 
 QString fixture(const QString& name) {
-  return retrace::test::sourceDir() + QStringLiteral("/tests/hardware/data/worlds/") + name;
+  return retrace::test::sourceDir() + QStringLiteral("/tests/data/worlds/") + name;
 }
 
 QJsonObject validRoom() {

@@ -12,7 +12,7 @@
 #include "hardware/serial/KobukiDialect.h"
 #include "hardware/serial/KobukiProtocol.h"
 #include "hardware/serial/SerialFrameParser.h"
-#include "tests/hardware/SerialDialects.h"
+#include "tests/hardware/serial/SerialDialects.h"
 
 using namespace retrace::hw::serial;
 

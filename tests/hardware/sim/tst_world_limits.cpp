@@ -21,7 +21,7 @@ QByteArray worldWith(const QString& key, int count) {
       {"format", "retrace-world"},
       {"version", 1},
       {"name", "limits"},
-      // Camera and robot as in tests/hardware/data/worlds/valid-room.json.
+      // Camera and robot as in tests/data/worlds/valid-room.json.
       {"camera", QJsonObject{{"width", 320},
                              {"height", 240},
                              {"hfov_deg", 62.2},

@@ -1,6 +1,6 @@
 // Each serial driver against its firmware emulator over a pseudo-terminal: every check runs once
 // per dialect (the global data rows), with the checks shared in SerialLinkChecks.h.
-#include "tests/hardware/SerialLinkChecks.h"
+#include "tests/hardware/serial/SerialLinkChecks.h"
 
 using namespace retrace::test;
 

@@ -20,7 +20,7 @@
 #include "hardware/serial/emulators/ArduinoEmulator.h"
 #include "hardware/serial/emulators/Create2Emulator.h"
 #include "hardware/serial/emulators/KobukiEmulator.h"
-#include "tests/hardware/SerialDialects.h"
+#include "tests/hardware/serial/SerialDialects.h"
 #include "tests/support/EventPump.h"
 
 namespace retrace::test {

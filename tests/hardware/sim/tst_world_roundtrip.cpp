@@ -31,7 +31,7 @@ class TestWorldRoundTrip : public QObject {
       QTest::newRow(qPrintable(name)) << QStringLiteral("builtin:") + name;
     }
     QTest::newRow("valid-room") << retrace::test::sourceDir() +
-                                       "/tests/hardware/data/worlds/valid-room.json";
+                                       "/tests/data/worlds/valid-room.json";
   }
 
   void builtinWorldSurvivesWriteAndLoad() {
@@ -51,8 +51,8 @@ class TestWorldRoundTrip : public QObject {
     QVERIFY(cv::imwrite(photo.toStdString(), cv::Mat(40, 60, CV_8UC3, cv::Scalar(10, 200, 90))));
 
     WorldError error;
-    auto base = loadWorld(
-        retrace::test::sourceDir() + "/tests/hardware/data/worlds/valid-room.json", &error);
+    auto base =
+        loadWorld(retrace::test::sourceDir() + "/tests/data/worlds/valid-room.json", &error);
     QVERIFY2(base, qPrintable(error.message()));
     World world = *base;
     world.sourcePath = dir.filePath(QStringLiteral("changed.json"));

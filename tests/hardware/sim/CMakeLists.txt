@@ -1,0 +1,38 @@
+# The simulator (hardware/sim): the robot, its geometry, the simulation loop, camera failure
+# injection, the renderer, world files, and homing on simulated routes.
+
+# The simulated robot, its geometry, the simulation loop, camera failure injection.
+retrace_add_test(tst_sim_robot SOURCES tst_sim_robot.cpp LIBS hardware LABELS unit)
+retrace_add_test(tst_collision SOURCES tst_collision.cpp LIBS hardware LABELS unit)
+retrace_add_test(tst_simulation SOURCES tst_simulation.cpp LIBS hardware LABELS unit)
+retrace_add_test(tst_faulty_camera SOURCES tst_faulty_camera.cpp LIBS hardware LABELS unit)
+
+# The simulated camera (Renderer, SensorModel, SimCamera).
+retrace_add_test(tst_render_geometry SOURCES tst_render_geometry.cpp
+                 LIBS hardware opencv_imgproc LABELS unit)
+retrace_add_test(tst_render_determinism SOURCES tst_render_determinism.cpp
+                 LIBS hardware opencv_imgproc LABELS unit)
+retrace_add_test(tst_render_occlusion SOURCES tst_render_occlusion.cpp
+                 LIBS hardware opencv_imgproc LABELS unit)
+retrace_add_test(tst_render_realism SOURCES tst_render_realism.cpp
+                 LIBS hardware opencv_imgproc opencv_features2d opencv_calib3d LABELS integration)
+
+# World files: the loader, the writer, the built-in worlds (tests/data/worlds: the fixtures).
+retrace_add_test(tst_world_loader SOURCES tst_world_loader.cpp
+                 LIBS hardware opencv_imgcodecs LABELS unit)
+retrace_add_test(tst_world_roundtrip SOURCES tst_world_roundtrip.cpp
+                 LIBS hardware opencv_imgcodecs LABELS unit)
+retrace_add_test(tst_world_builtins SOURCES tst_world_builtins.cpp LIBS hardware LABELS unit)
+retrace_add_test(tst_world_limits SOURCES tst_world_limits.cpp
+                 LIBS hardware opencv_imgcodecs LABELS unit)
+
+# Local homing and whole routes replayed in the simulated worlds.
+retrace_add_test(tst_sim_local_homing SOURCES tst_sim_local_homing.cpp
+                 LIBS hardware core LABELS integration slow TIMEOUT 900)
+retrace_add_test(tst_sim_route_replay SOURCES tst_sim_route_replay.cpp
+                 LIBS hardware core LABELS integration slow TIMEOUT 900)
+# One Qt Test function runs every trial (a whole route): beyond Qt Test's 300 s default under the
+# sanitizers, where a replay of hall-rectangle alone takes about 4 minutes
+# (RETRACE_ROUTE_REPLAY_WORLDS=all adds the hallways: run that one with --timeout 2400).
+set_property(TEST tst_sim_local_homing APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=880000)
+set_property(TEST tst_sim_route_replay APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=2390000)
