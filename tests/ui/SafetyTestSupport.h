@@ -15,11 +15,11 @@
 #include <QToolButton>
 #include <memory>
 
-#include "ControllerTestSupport.h"
 #include "core/route/RouteStorage.h"
 #include "hardware/sim/WorldLoader.h"
 #include "tests/support/ArenaRoute.h"
 #include "tests/support/EventPump.h"
+#include "tests/ui/controllers/ControllerTestSupport.h"
 #include "ui/MainWindow.h"
 #include "ui/SafetySupervisor.h"
 #include "ui/controllers/ReplayController.h"
