@@ -1,6 +1,6 @@
 include(RetraceTesting)
 
-add_library(retrace_test_support STATIC support/TestSupport.cpp support/TestSupport.h)
+add_library(retrace_test_support STATIC support/RetraceProcess.cpp support/RetraceProcess.h)
 target_include_directories(retrace_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(retrace_test_support PUBLIC Qt6::Core Qt6::Test)
 

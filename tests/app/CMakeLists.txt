@@ -29,15 +29,16 @@ retrace_add_test(tst_json_reproducers SOURCES tst_json_reproducers.cpp
                  LIBS opencv_core opencv_imgcodecs LABELS integration NEEDS_APP)
 # Crafted input files (issue 14) through the subcommands that read them.
 retrace_add_test(tst_input_cli
-                 SOURCES tst_input_cli.cpp ${PROJECT_SOURCE_DIR}/tests/core/InputReproducers.h
-                         ${PROJECT_SOURCE_DIR}/tests/core/RouteTestSupport.h
+                 SOURCES tst_input_cli.cpp ${PROJECT_SOURCE_DIR}/tests/support/InputReproducers.h
+                         ${PROJECT_SOURCE_DIR}/tests/support/SyntheticRoutes.h
                  LIBS core opencv_core ZLIB::ZLIB LABELS integration NEEDS_APP)
 # `retrace route check|info`, and `route check` refusing the QVN routes that replay refuses.
 retrace_add_test(tst_route_cli
-                 SOURCES tst_route_cli.cpp ${PROJECT_SOURCE_DIR}/tests/core/RouteTestSupport.h
+                 SOURCES tst_route_cli.cpp ${PROJECT_SOURCE_DIR}/tests/support/SyntheticRoutes.h
                  LIBS core opencv_core LABELS integration NEEDS_APP)
 retrace_add_test(tst_route_qvn_check
-                 SOURCES tst_route_qvn_check.cpp ${PROJECT_SOURCE_DIR}/tests/core/RouteTestSupport.h
+                 SOURCES tst_route_qvn_check.cpp
+                         ${PROJECT_SOURCE_DIR}/tests/support/SyntheticRoutes.h
                  LIBS core opencv_core LABELS integration NEEDS_APP)
 # `retrace replay --record` on the homing arena, then `retrace replay-offline` on the dataset.
 retrace_add_test(tst_recorded_replay SOURCES tst_recorded_replay.cpp

@@ -11,7 +11,7 @@
 
 #include "core/homing/ReplayReport.h"
 #include "core/homing/TelemetryCsv.h"
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 using retrace::test::runRetrace;
 

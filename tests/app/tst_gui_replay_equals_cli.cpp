@@ -12,7 +12,7 @@
 #include <cmath>
 
 #include "core/homing/ReplayReport.h"
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 using retrace::test::runRetrace;
 using namespace retrace;

@@ -13,7 +13,7 @@
 
 #include "hardware/serial/emulators/Create2Emulator.h"
 #include "tests/support/EventPump.h"
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 using namespace retrace;
 using retrace::test::pumpUntil;

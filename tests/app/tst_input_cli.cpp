@@ -11,9 +11,9 @@
 
 #include "core/route/FeatureCache.h"
 #include "core/route/RouteStorage.h"
-#include "tests/core/InputReproducers.h"
-#include "tests/core/RouteTestSupport.h"
-#include "tests/support/TestSupport.h"
+#include "tests/support/InputReproducers.h"
+#include "tests/support/RetraceProcess.h"
+#include "tests/support/SyntheticRoutes.h"
 
 using namespace retrace;
 using namespace retrace::route;

@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 using retrace::test::runRetrace;
 

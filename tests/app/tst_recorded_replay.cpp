@@ -15,7 +15,7 @@
 #include "hardware/sim/SimReplayRun.h"
 #include "hardware/sim/WorldLoader.h"
 #include "tests/support/ArenaRoute.h"
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 using namespace retrace;
 

@@ -4,7 +4,7 @@
 #include <QTest>
 #include <opencv2/imgcodecs.hpp>
 
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 using retrace::test::runRetrace;
 

@@ -6,8 +6,8 @@
 #include <QTest>
 
 #include "core/route/RouteStorage.h"
-#include "tests/core/RouteTestSupport.h"
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
+#include "tests/support/SyntheticRoutes.h"
 
 using namespace retrace;
 using namespace retrace::route;

@@ -7,8 +7,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "tests/core/RouteTestSupport.h"
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
+#include "tests/support/SyntheticRoutes.h"
 
 #include "core/route/RouteStorage.h"
 

@@ -8,7 +8,7 @@
 
 #include "hardware/sim/WorldLoader.h"
 #include "hardware/sim/WorldMap.h"
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 using retrace::test::runRetrace;
 using namespace retrace::sim;

@@ -11,7 +11,7 @@
 #include "core/FileStorageText.h"
 #include "core/InputFile.h"
 #include "core/vision/ImageDecoder.h"
-#include "tests/core/InputReproducers.h"
+#include "tests/support/InputReproducers.h"
 
 using namespace retrace;
 

@@ -6,7 +6,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 using namespace retrace;
 

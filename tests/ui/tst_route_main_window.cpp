@@ -12,7 +12,7 @@
 #include <QUndoStack>
 
 #include "core/route/RouteStorage.h"
-#include "tests/core/RouteTestSupport.h"
+#include "tests/support/SyntheticRoutes.h"
 #include "ui/MainWindow.h"
 #include "ui/route/RouteDocument.h"
 

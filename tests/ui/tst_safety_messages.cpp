@@ -12,9 +12,9 @@
 #include <QScrollBar>
 #include <QTemporaryDir>
 
-#include "SafetyTestSupport.h"
 #include "core/run/ReplayMethods.h"
-#include "tests/core/RouteTestSupport.h"
+#include "tests/support/SyntheticRoutes.h"
+#include "tests/ui/MainWindowDriver.h"
 #include "ui/Language.h"
 #include "ui/route/RouteDocument.h"
 #include "ui/route/RouteModeWidget.h"

@@ -5,7 +5,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
-#include "SafetyTestSupport.h"
+#include "tests/ui/MainWindowDriver.h"
 #include "ui/widgets/TeachModeWidget.h"
 
 using namespace retrace;

@@ -10,7 +10,7 @@
 #include <QStatusBar>
 #include <QTemporaryDir>
 
-#include "SafetyTestSupport.h"
+#include "tests/ui/MainWindowDriver.h"
 #include "ui/route/RouteDocument.h"
 #include "ui/widgets/TeachModeWidget.h"
 

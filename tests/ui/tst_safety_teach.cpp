@@ -4,9 +4,9 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
-#include "SafetyTestSupport.h"
 #include "core/route/RouteStorage.h"
-#include "tests/core/RouteTestSupport.h"
+#include "tests/support/SyntheticRoutes.h"
+#include "tests/ui/MainWindowDriver.h"
 
 using namespace retrace;
 

@@ -8,7 +8,7 @@
 
 #include "core/calibration/ChessboardCalibration.h"
 #include "core/vision/CameraFile.h"
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 using namespace retrace;
 

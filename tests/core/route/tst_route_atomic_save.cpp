@@ -7,7 +7,8 @@
 #include <QTest>
 
 #include "core/route/RouteStorage.h"
-#include "tests/core/RouteTestSupport.h"
+#include "tests/core/route/ScriptedFileSystem.h"
+#include "tests/support/SyntheticRoutes.h"
 
 using namespace retrace;
 using namespace retrace::route;

@@ -8,7 +8,7 @@
 #include "core/homing/CachedReferences.h"
 #include "core/route/FeatureCache.h"
 #include "core/route/RouteStorage.h"
-#include "tests/core/RouteTestSupport.h"
+#include "tests/support/SyntheticRoutes.h"
 
 using namespace retrace;
 using namespace retrace::route;

@@ -6,7 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/route/RouteStorage.h"
-#include "tests/core/RouteTestSupport.h"
+#include "tests/support/SyntheticRoutes.h"
 
 using namespace retrace;
 using namespace retrace::route;

@@ -6,7 +6,7 @@
 #include <QTest>
 
 #include "core/vision/ImageFile.h"
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 using retrace::test::runRetrace;
 

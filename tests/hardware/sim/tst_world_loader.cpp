@@ -13,7 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "hardware/sim/WorldLoader.h"
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 using namespace retrace::sim;
 

@@ -10,13 +10,13 @@
 #include <QTest>
 #include <cmath>
 
-#include "ControllerTestSupport.h"
 #include "core/homing/TelemetryCsv.h"
 #include "hardware/sim/QvnTeachRun.h"
 #include "hardware/sim/SimReplayRun.h"
 #include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
 #include "tests/support/ArenaRoute.h"
+#include "tests/ui/controllers/ControllerStepping.h"
 #include "ui/controllers/ReplayController.h"
 
 using namespace retrace;

@@ -5,11 +5,11 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "ControllerTestSupport.h"
 #include "core/route/RouteJournal.h"
 #include "core/route/RouteStorage.h"
 #include "hardware/sim/ScriptedOperator.h"
 #include "hardware/sim/WorldLoader.h"
+#include "tests/ui/controllers/ControllerStepping.h"
 #include "ui/controllers/TeachController.h"
 
 using namespace retrace;

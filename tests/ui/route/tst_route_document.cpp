@@ -12,7 +12,7 @@
 #include "core/route/RouteJournal.h"
 #include "core/route/RouteJson.h"
 #include "core/route/RouteStorage.h"
-#include "tests/core/RouteTestSupport.h"
+#include "tests/support/SyntheticRoutes.h"
 #include "ui/route/RouteDocument.h"
 
 using namespace retrace;

@@ -16,7 +16,7 @@
 #include <QTimer>
 #include <QUndoStack>
 
-#include "tests/core/RouteTestSupport.h"
+#include "tests/support/SyntheticRoutes.h"
 #include "ui/route/RetakeSource.h"
 #include "ui/route/RouteDocument.h"
 #include "ui/route/RouteModeWidget.h"

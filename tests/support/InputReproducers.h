@@ -11,7 +11,7 @@
 #include <QFile>
 #include <QString>
 
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 namespace retrace::test {
 

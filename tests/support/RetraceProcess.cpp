@@ -1,4 +1,4 @@
-#include "tests/support/TestSupport.h"
+#include "tests/support/RetraceProcess.h"
 
 #include <QProcess>
 #include <QProcessEnvironment>

@@ -19,7 +19,7 @@
 #include "hardware/sim/WorldLoader.h"
 #include "tests/support/ArenaRoute.h"
 #include "tests/support/EventPump.h"
-#include "tests/ui/controllers/ControllerTestSupport.h"
+#include "tests/ui/controllers/ControllerStepping.h"
 #include "ui/MainWindow.h"
 #include "ui/SafetySupervisor.h"
 #include "ui/controllers/ReplayController.h"

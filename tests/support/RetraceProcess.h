@@ -1,4 +1,5 @@
 #pragma once
+// Runs the retrace executable ($RETRACE_EXE) as a user does, and finds the source tree.
 
 #include <QByteArray>
 #include <QString>
