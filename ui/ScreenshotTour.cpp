@@ -52,26 +52,6 @@ void ScreenshotTour::waitFor(std::function<bool()> condition, int timeout_ms, co
   timer->start(100);
 }
 
-QString ScreenshotTour::widgetReport() const {
-  static const char* const names[] = {
-      "mainWindow",     "modeStack",     "modeTeach",   "modeRoute",    "modeReplay",
-      "emergencyStop",  "releaseStop",   "teachMode",   "teachCamera",  "teachReference",
-      "teachMatches",   "joystick",      "teachSpeed",  "teachTurn",    "thumbnailStrip",
-      "teachStart",     "teachMark",     "teachFinish", "teachDiscard", "routeMode",
-      "waypointList",   "waypointImage", "replayMode",  "replayMethod", "replayMaxSpeed",
-      "replayStart",    "replayPause",   "replayStop",  "replayState",  "replayProgress",
-      "replayPlots",    "replayCamera",  "replayMap",   "statusRobot",  "statusCamera",
-      "statusLoopRate", "statusClock"};
-  QString text;
-  for (const char* name : names) {
-    const QString id = QString::fromLatin1(name);
-    const bool found = window_->objectName() == id || window_->findChild<QWidget*>(id);
-    text += QStringLiteral("widget %1 %2\n")
-                .arg(id, found ? QStringLiteral("found") : QStringLiteral("MISSING"));
-  }
-  return text;
-}
-
 bool ScreenshotTour::save(QWidget* widget, const QString& name) {
   const QString path = QDir(folder_).filePath(name);
   if (!widget->grab().save(path, "PNG")) return false;
@@ -133,9 +113,8 @@ void ScreenshotTour::replay() {
               const bool ok = save(window_, QStringLiteral("replay.png")) &&
                               save(mode->map(), QStringLiteral("map.png"));
               window_->replayController()->stop();
-              emit done(
-                  ok, ok ? widgetReport() + tr("wrote %1").arg(written_.join(QStringLiteral(", ")))
-                         : tr("cannot save the replay screenshots"));
+              emit done(ok, ok ? tr("wrote %1").arg(written_.join(QStringLiteral(", ")))
+                               : tr("cannot save the replay screenshots"));
             });
           });
 }

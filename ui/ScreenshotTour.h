@@ -21,8 +21,6 @@ class ScreenshotTour : public QObject {
   ScreenshotTour(MainWindow* window, QString folder, QObject* parent = nullptr);
   void start();
   const QStringList& written() const { return written_; }
-  /// One line per key widget: "widget NAME found" (or MISSING).
-  QString widgetReport() const;
 
  signals:
   void done(bool ok, const QString& message);

@@ -3,9 +3,9 @@
 retrace_add_test(tst_language SOURCES tst_language.cpp LIBS ui LABELS unit)
 # The main window with a route open: its title, undo, and closing with unsaved edits.
 retrace_add_test(tst_route_main_window SOURCES tst_route_main_window.cpp LIBS ui LABELS gui)
-# The window rendered offscreen by `retrace gui --screenshot`.
-retrace_add_test(tst_gui_screenshot SOURCES tst_gui_screenshot.cpp LIBS Qt6::Gui LABELS gui integration
-                 NEEDS_APP TIMEOUT 600)
+# The window of `retrace gui --screenshot` rendered offscreen in-process (ui/ScreenshotTour).
+retrace_add_test(tst_gui_screenshot SOURCES tst_gui_screenshot.cpp LIBS ui LABELS gui integration
+                 TIMEOUT 600)
 # Issue 13, honest state: the Connect dialog refuses what cannot work and the status bar shows
 # what is connected.
 retrace_add_test(tst_safety_connection SOURCES tst_safety_connection.cpp LIBS ui LABELS gui

@@ -1,12 +1,17 @@
-// `retrace gui --screenshot DIR` offscreen: each mode is rendered to PNG, the images are not
-// blank, and the key widgets exist by object name (checked in-process on the same window).
+// The window of `retrace gui --screenshot DIR`, offscreen and in-process: ScreenshotTour renders
+// each mode to PNG, the images are not blank, and the key widgets exist, looked up by object name
+// on the same window.
+#include <QApplication>
 #include <QDir>
 #include <QImage>
 #include <QSet>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 
-#include "tests/support/RetraceProcess.h"
+#include "ui/MainWindow.h"
+#include "ui/ScreenshotTour.h"
 
 using namespace retrace;
 
@@ -24,39 +29,65 @@ int distinctColours(const QImage& image) {
 class TestGuiScreenshot : public QObject {
   Q_OBJECT
 
+ public:
+  explicit TestGuiScreenshot(QString home) : home_(std::move(home)) {}
+
  private slots:
   void everyModeIsRendered();
+
+ private:
+  QString home_;
 };
 
 void TestGuiScreenshot::everyModeIsRendered() {
-  QTemporaryDir home;
-  // A fresh data and settings folder: the demo route of the arena is taught on first start.
-  qputenv("HOME", home.path().toUtf8());
-  qputenv("XDG_DATA_HOME", home.filePath(QStringLiteral("data")).toUtf8());
-  qputenv("XDG_CONFIG_HOME", home.filePath(QStringLiteral("config")).toUtf8());
-  const QString out = home.filePath(QStringLiteral("shots"));
-  const test::ProcessResult run = test::runRetrace(
-      {QStringLiteral("gui"), QStringLiteral("--world"), QStringLiteral("builtin:homing-arena"),
-       QStringLiteral("--screenshot"), out},
-      600000);
-  QVERIFY2(run.exitCode == 0, run.err.constData());
+  ui::MainWindowOptions options;
+  options.world = QStringLiteral("builtin:homing-arena");
+  options.offerRecovery = false;  // as `retrace gui --screenshot`
+  ui::MainWindow window(options);
+  window.show();
+  const QString out = QDir(home_).filePath(QStringLiteral("shots"));
+  ui::ScreenshotTour tour(&window, out);
+  QSignalSpy done(&tour, &ui::ScreenshotTour::done);
+  QTimer::singleShot(0, &tour, &ui::ScreenshotTour::start);
+  QVERIFY(done.wait(600000));
+  QVERIFY2(done.first().at(0).toBool(), qPrintable(done.first().at(1).toString()));
   for (const char* name : {"teach.png", "route.png", "replay.png", "map.png"}) {
     const QImage image(QDir(out).filePath(QString::fromLatin1(name)));
     QVERIFY2(!image.isNull(), name);
     QVERIFY2(image.width() >= 300 && image.height() >= 200, name);
     QVERIFY2(distinctColours(image) > 8, name);
   }
-  // The window looked its widgets up by object name and printed what it found.
-  QVERIFY(!run.out.contains("MISSING"));
+  // The key widgets of every mode, by object name.
+  QCOMPARE(window.objectName(), QStringLiteral("mainWindow"));
   for (const char* widget :
-       {"emergencyStop", "modeTeach", "modeRoute", "modeReplay", "teachCamera", "joystick",
-        "thumbnailStrip", "waypointList", "replayPlots", "replayCamera", "replayMap", "replayState",
-        "statusRobot", "statusCamera", "statusLoopRate", "statusClock"}) {
-    QVERIFY2(run.out.contains(QByteArray("widget ") + widget + " found"), widget);
+       {"modeStack",     "modeTeach",   "modeRoute",    "modeReplay",     "emergencyStop",
+        "releaseStop",   "teachMode",   "teachCamera",  "teachReference", "teachMatches",
+        "joystick",      "teachSpeed",  "teachTurn",    "thumbnailStrip", "teachStart",
+        "teachMark",     "teachFinish", "teachDiscard", "routeMode",      "waypointList",
+        "waypointImage", "replayMode",  "replayMethod", "replayMaxSpeed", "replayStart",
+        "replayPause",   "replayStop",  "replayState",  "replayProgress", "replayPlots",
+        "replayCamera",  "replayMap",   "statusRobot",  "statusCamera",   "statusLoopRate",
+        "statusClock"}) {
+    QVERIFY2(window.findChild<QWidget*>(QString::fromLatin1(widget)), widget);
   }
   // The demo route was cached for the next start.
-  QVERIFY(QDir(home.filePath(QStringLiteral("data"))).exists());
+  QVERIFY(QDir(QDir(home_).filePath(QStringLiteral("data"))).exists());
 }
 
-QTEST_GUILESS_MAIN(TestGuiScreenshot)
+int main(int argc, char** argv) {
+  // A fresh home, data and settings folder before anything reads them: the demo route of the
+  // arena is taught on first start.
+  QTemporaryDir home;
+  if (!home.isValid()) return 1;
+  qputenv("HOME", home.path().toUtf8());
+  qputenv("XDG_DATA_HOME", home.filePath(QStringLiteral("data")).toUtf8());
+  qputenv("XDG_CONFIG_HOME", home.filePath(QStringLiteral("config")).toUtf8());
+  QCoreApplication::setOrganizationName(QStringLiteral("Retrace"));
+  QCoreApplication::setApplicationName(QStringLiteral("retrace"));
+  QApplication app(argc, argv);
+  app.setAttribute(Qt::AA_Use96Dpi, true);
+  TestGuiScreenshot test(home.path());
+  return QTest::qExec(&test, argc, argv);
+}
+
 #include "tst_gui_screenshot.moc"
