@@ -1,6 +1,10 @@
 # format-check: fails when a source file differs from .clang-format; format: rewrites them.
-find_program(RETRACE_CLANG_FORMAT NAMES clang-format clang-format-14 REQUIRED)
-if(TRUE)
+# clang-format is optional: without it the configure succeeds and says that the format-check
+# test is not registered (scripts/install-deps.sh installs it, so the CI runs the check).
+find_program(RETRACE_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(RETRACE_CLANG_FORMAT)
+  # A glob, unlike the build's source lists: the check covers every C++ file there is, the tests'
+  # and any file that no target lists yet, and CONFIGURE_DEPENDS picks up a new one.
   file(GLOB_RECURSE RETRACE_FORMAT_SOURCES CONFIGURE_DEPENDS
        ${PROJECT_SOURCE_DIR}/app/*.cpp ${PROJECT_SOURCE_DIR}/app/*.h
        ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/*.h
@@ -17,4 +21,8 @@ if(TRUE)
   add_test(NAME format-check COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR}
                                      --target format-check)
   set_tests_properties(format-check PROPERTIES LABELS unit TIMEOUT 120)
+else()
+  message(STATUS "Retrace: clang-format not found: the format-check test is not registered and "
+                 "there are no format/format-check targets (install clang-format, e.g. with "
+                 "scripts/install-deps.sh, and configure again)")
 endif()
