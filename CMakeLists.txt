@@ -14,6 +14,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(RetraceCompilerCache)
 include(RetraceSanitizers)
 include(RetraceLayering)
+include(RetraceSources)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts SerialPort Concurrent Test
                                           LinguistTools)
@@ -30,6 +31,17 @@ add_subdirectory(core)
 add_subdirectory(hardware)
 add_subdirectory(ui)
 add_subdirectory(app)
+
+# Every .cpp and .h of the four folders is in its folder's source list (explicit lists, no globs).
+retrace_check_source_lists(core core hardware hardware ui ui app retrace)
+
+# update_translations: lupdate over exactly what is compiled (the .qm files are built in ui/).
+retrace_listed_sources(RETRACE_TRANSLATABLE_SOURCES core hardware ui retrace)
+qt_add_lupdate(ui
+  TS_FILES ${RETRACE_TS_FILES}
+  SOURCES ${RETRACE_TRANSLATABLE_SOURCES}
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
+  OPTIONS -no-obsolete -locations none)
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,5 +1,51 @@
 # app: the retrace executable, a thin main() plus the command line.
-file(GLOB_RECURSE RETRACE_APP_SOURCES CONFIGURE_DEPENDS *.cpp *.h)
+# Every file, one per line, sorted, grouped by subfolder (the top-level retrace_check_source_lists
+# names a file that is in no list).
+set(RETRACE_APP_SOURCES
+  Arguments.cpp
+  Arguments.h
+  Command.cpp
+  Command.h
+  CommandGuard.cpp
+  CommandGuard.h
+  CommandLine.cpp
+  CommandLine.h
+  TerminationSignals.cpp
+  TerminationSignals.h
+  main.cpp
+
+  commands/BenchCommand.cpp
+  commands/BenchSupport.cpp
+  commands/BenchSupport.h
+  commands/CalibrateCommand.cpp
+  commands/DriveCommand.cpp
+  commands/EmulateCommand.cpp
+  commands/ExperimentCommand.cpp
+  commands/GuiCommand.cpp
+  commands/HomingBenchmark.cpp
+  commands/HomingBenchmark.h
+  commands/MatchCommand.cpp
+  commands/PortsCommand.cpp
+  commands/RenderCommand.cpp
+  commands/ReplayCommand.cpp
+  commands/ReplayOfflineCommand.cpp
+  commands/RouteCheckBenchmark.cpp
+  commands/RouteCheckBenchmark.h
+  commands/RouteCommand.cpp
+  commands/TeachCommand.cpp
+  commands/WorldCommand.cpp
+
+  experiments/ExperimentSupport.cpp
+  experiments/Experiments.h
+  experiments/Fig6Experiment.cpp
+  experiments/Plot.cpp
+  experiments/Plot.h
+  experiments/Table1Experiment.cpp
+  experiments/Table2Experiment.cpp
+  experiments/Table3Experiment.cpp
+  experiments/TrialPool.cpp
+  experiments/TrialPool.h
+)
 qt_add_executable(retrace ${RETRACE_APP_SOURCES})
 target_link_libraries(retrace PRIVATE ui hardware core Qt6::Core Qt6::Gui Qt6::Widgets)
 target_compile_definitions(retrace PRIVATE RETRACE_VERSION="${PROJECT_VERSION}")

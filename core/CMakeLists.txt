@@ -1,5 +1,157 @@
 # core: the vision and homing logic. std, OpenCV, Eigen and Qt Core only (see RetraceLayering).
-file(GLOB_RECURSE RETRACE_CORE_SOURCES CONFIGURE_DEPENDS *.cpp *.h)
+# Every file, one per line, sorted, grouped by subfolder (the top-level retrace_check_source_lists
+# names a file that is in no list).
+set(RETRACE_CORE_SOURCES
+  AtomicFile.cpp
+  AtomicFile.h
+  CameraModel.cpp
+  CameraModel.h
+  Clock.cpp
+  Clock.h
+  Elide.cpp
+  Elide.h
+  FileStorageText.cpp
+  FileStorageText.h
+  InputFile.cpp
+  InputFile.h
+  JsonFieldReader.cpp
+  JsonFieldReader.h
+  Logging.cpp
+  Logging.h
+  NaturalSort.cpp
+  NaturalSort.h
+  Pose.cpp
+  Pose.h
+  StrictJson.cpp
+  StrictJson.h
+  Twist.h
+  WriteFailure.cpp
+  WriteFailure.h
+
+  baselines/BaselineParameterTables.cpp
+  baselines/EvhController.cpp
+  baselines/EvhController.h
+  baselines/EvhParameters.h
+  baselines/EvhReplayMethod.cpp
+  baselines/EvhReplayMethod.h
+  baselines/ParameterTable.h
+  baselines/QvnFunnelLane.cpp
+  baselines/QvnFunnelLane.h
+  baselines/QvnMilestones.cpp
+  baselines/QvnMilestones.h
+  baselines/QvnParameters.h
+  baselines/QvnReplayMethod.cpp
+  baselines/QvnReplayMethod.h
+  baselines/QvnTeacher.cpp
+  baselines/QvnTeacher.h
+
+  calibration/CalibrationCoverage.cpp
+  calibration/CalibrationCoverage.h
+  calibration/CalibrationQuality.cpp
+  calibration/CalibrationQuality.h
+  calibration/ChessboardCalibration.cpp
+  calibration/ChessboardCalibration.h
+  calibration/ChessboardDetection.cpp
+  calibration/ChessboardDetection.h
+
+  dataset/Dataset.cpp
+  dataset/Dataset.h
+  dataset/DatasetJson.cpp
+  dataset/DatasetJson.h
+  dataset/DatasetRecorder.cpp
+  dataset/DatasetRecorder.h
+
+  homing/CachedReferences.cpp
+  homing/CachedReferences.h
+  homing/HomingEngine.cpp
+  homing/HomingEngine.h
+  homing/LocalMinimumDetector.cpp
+  homing/LocalMinimumDetector.h
+  homing/MvhParameterTable.cpp
+  homing/MvhParameterTable.h
+  homing/MvhParameters.h
+  homing/MvhReplayMethod.cpp
+  homing/MvhReplayMethod.h
+  homing/MvhStateMachine.cpp
+  homing/MvhStateMachine.h
+  homing/ReplayMethod.h
+  homing/ReplayReport.cpp
+  homing/ReplayReport.h
+  homing/Telemetry.cpp
+  homing/Telemetry.h
+  homing/TelemetryCsv.cpp
+  homing/TelemetryCsv.h
+
+  route/CameraMatch.cpp
+  route/CameraMatch.h
+  route/FeatureCache.cpp
+  route/FeatureCache.h
+  route/FileSystem.cpp
+  route/FileSystem.h
+  route/Route.cpp
+  route/Route.h
+  route/RouteError.h
+  route/RouteFolder.cpp
+  route/RouteFolder.h
+  route/RouteJournal.cpp
+  route/RouteJournal.h
+  route/RouteJson.cpp
+  route/RouteJson.h
+  route/RouteStorage.cpp
+  route/RouteStorage.h
+  route/RouteStorageSave.cpp
+  route/RouteValidation.cpp
+  route/RouteValidation.h
+
+  run/CameraPort.h
+  run/ReplayMethods.cpp
+  run/ReplayMethods.h
+  run/ReplayRun.cpp
+  run/ReplayRun.h
+  run/Rig.cpp
+  run/Rig.h
+  run/RobotPort.h
+  run/StepTiming.h
+  run/TeachRun.cpp
+  run/TeachRun.h
+
+  teach/ReferenceSelector.cpp
+  teach/ReferenceSelector.h
+  teach/TeachSession.cpp
+  teach/TeachSession.h
+
+  vision/CameraFile.cpp
+  vision/CameraFile.h
+  vision/EssentialRefinement.cpp
+  vision/EssentialRefinement.h
+  vision/FeatureExtractor.cpp
+  vision/FeatureExtractor.h
+  vision/FeatureMatcher.cpp
+  vision/FeatureMatcher.h
+  vision/Features.cpp
+  vision/Features.h
+  vision/ImageDecoder.cpp
+  vision/ImageDecoder.h
+  vision/ImageFile.cpp
+  vision/ImageFile.h
+  vision/MatBufferPool.cpp
+  vision/MatBufferPool.h
+  vision/MatchDrawing.cpp
+  vision/MatchDrawing.h
+  vision/MotionEstimate.h
+  vision/MotionEstimator.cpp
+  vision/MotionEstimator.h
+  vision/MotionMeasures.cpp
+  vision/MotionMeasures.h
+  vision/PaperCamera.cpp
+  vision/PaperCamera.h
+  vision/PlanarEstimate.cpp
+  vision/PlanarEstimate.h
+  vision/PlanarMotion.cpp
+  vision/PlanarMotion.h
+  vision/ReferenceFeatures.cpp
+  vision/ReferenceFeatures.h
+)
 add_library(core STATIC ${RETRACE_CORE_SOURCES})
 target_include_directories(core PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(ZLIB REQUIRED)  # feature cache stamps (FeatureCache.cpp); OpenCV links it anyway
