@@ -47,6 +47,7 @@ set(RETRACE_APP_SOURCES
   experiments/TrialPool.h
 )
 qt_add_executable(retrace ${RETRACE_APP_SOURCES})
+retrace_layer_include_root(retrace PRIVATE app)  # and every library's, through the links below
 target_link_libraries(retrace PRIVATE ui hardware core Qt6::Core Qt6::Gui Qt6::Widgets)
 target_compile_definitions(retrace PRIVATE RETRACE_VERSION="${PROJECT_VERSION}")
 set_target_properties(retrace PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -47,3 +47,31 @@ function(retrace_forbid_links target)
     endforeach()
   endforeach()
 endfunction()
+
+# retrace_layer_include_root(TARGET SCOPE FOLDER)
+# The layering core <- hardware <- ui <- app, enforced by the compiler. Sources include from the
+# source root ("core/...", "hardware/..."), but no layer gets the source root as an include path.
+# Each layer gets its own root instead, BUILD/include/FOLDER, which holds only the symlink
+# BUILD/include/FOLDER/FOLDER -> SOURCE/FOLDER. The root is PUBLIC on the libraries, so a target
+# sees its own layer and, through target_link_libraries, the layers below it, and nothing else:
+# in core, #include "hardware/..." fails with "No such file or directory". Tests add the source
+# root and may include anything. tests/cmake checks each direction (layering-include-*).
+function(retrace_layer_include_root target scope folder)
+  set(root ${PROJECT_BINARY_DIR}/include/${folder})
+  set(link ${root}/${folder})
+  file(MAKE_DIRECTORY ${root})
+  set(current "")
+  if(IS_SYMLINK ${link})
+    file(READ_SYMLINK ${link} current)
+  endif()
+  if(NOT current STREQUAL "${PROJECT_SOURCE_DIR}/${folder}")
+    file(REMOVE ${link})
+    file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${link} SYMBOLIC RESULT failed)
+    if(failed)
+      message(FATAL_ERROR "retrace_layer_include_root: cannot create the symlink ${link} -> "
+                          "${PROJECT_SOURCE_DIR}/${folder} (${failed}); the build tree needs a "
+                          "file system with symbolic links")
+    endif()
+  endif()
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${root}>)
+endfunction()

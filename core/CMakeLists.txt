@@ -153,7 +153,7 @@ set(RETRACE_CORE_SOURCES
   vision/ReferenceFeatures.h
 )
 add_library(core STATIC ${RETRACE_CORE_SOURCES})
-target_include_directories(core PUBLIC ${PROJECT_SOURCE_DIR})
+retrace_layer_include_root(core PUBLIC core)  # "core/..." and nothing else (RetraceLayering)
 find_package(ZLIB REQUIRED)  # feature cache stamps (FeatureCache.cpp); OpenCV links it anyway
 target_link_libraries(core
   PUBLIC Qt6::Core

@@ -124,7 +124,7 @@ set(RETRACE_HARDWARE_SOURCES
   sim/WorldWriter.cpp
 )
 add_library(hardware STATIC ${RETRACE_HARDWARE_SOURCES})
-target_include_directories(hardware PUBLIC ${PROJECT_SOURCE_DIR})
+retrace_layer_include_root(hardware PUBLIC hardware)  # and core's, through the link below
 target_link_libraries(hardware
   PUBLIC core Qt6::Core opencv_core
   PRIVATE Qt6::SerialPort opencv_imgproc opencv_imgcodecs opencv_videoio)

@@ -102,7 +102,7 @@ set(RETRACE_UI_SOURCES
   widgets/TelemetryPlots.h
 )
 add_library(ui STATIC ${RETRACE_UI_SOURCES})
-target_include_directories(ui PUBLIC ${PROJECT_SOURCE_DIR})
+retrace_layer_include_root(ui PUBLIC ui)  # and hardware's and core's, through the links below
 target_link_libraries(ui
   PUBLIC hardware core Qt6::Core Qt6::Gui Qt6::Widgets
   PRIVATE Qt6::Charts SDL2::SDL2 opencv_core opencv_imgproc)

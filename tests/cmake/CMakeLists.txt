@@ -31,3 +31,48 @@ foreach(case clean forgotten missing)
   set_tests_properties(source-list-check-${case} PROPERTIES
     LABELS unit TIMEOUT 60 PASS_REGULAR_EXPRESSION "${expect}")
 endforeach()
+
+# The compiler enforces core <- hardware <- ui <- app (retrace_layer_include_root): a file compiled
+# with a layer's include directories includes a header of its own layer or of one below it, and
+# "No such file or directory" for one above. One test per pair, label unit, each a one-line probe
+# (#include of the first header in the other layer's source list) run through the preprocessor,
+# which resolves every include the header pulls in as a compile of the layer would.
+set(layers core hardware ui app)
+set(layer_targets core hardware ui retrace)
+set(probe_dir ${CMAKE_CURRENT_BINARY_DIR}/include-probes)
+foreach(i RANGE 3)
+  list(GET layers ${i} layer)
+  list(GET layer_targets ${i} target)
+  # What a source of the layer is compiled with: its include directories, the ones of every
+  # library it links included (Qt, OpenCV), and the language standard.
+  file(GENERATE OUTPUT ${probe_dir}/${layer}.rsp
+       CONTENT "-I$<JOIN:$<TARGET_PROPERTY:${target},INCLUDE_DIRECTORIES>,\n-I>\n")
+  retrace_listed_sources(sources ${target})
+  list(FILTER sources INCLUDE REGEX "\\.h$")
+  list(GET sources 0 header)
+  file(RELATIVE_PATH header_of_${layer} ${PROJECT_SOURCE_DIR} ${header})
+endforeach()
+foreach(i RANGE 3)
+  list(GET layers ${i} from)
+  foreach(j RANGE 3)
+    list(GET layers ${j} to)
+    set(header ${header_of_${to}})
+    set(probe ${probe_dir}/${from}_includes_${to}.cpp)
+    file(WRITE ${probe} "// A source of ${from}/ that includes a header of ${to}/.\n"
+                        "#include \"${header}\"\n")
+    if(j LESS_EQUAL i)
+      set(name layering-include-${from}-sees-${to})
+    else()
+      set(name layering-include-${from}-refuses-${to})
+    endif()
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_CXX_COMPILER} @${probe_dir}/${from}.rsp -std=c++20 -fPIC -E -o /dev/null
+                     ${probe})
+    set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 60)
+    if(j GREATER i)
+      string(REPLACE "." "\\." header_regex "${header}")
+      set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION
+        "${header_regex}: No such file or directory|'${header_regex}' file not found")
+    endif()
+  endforeach()
+endforeach()
