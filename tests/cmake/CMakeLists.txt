@@ -66,8 +66,8 @@ foreach(i RANGE 3)
       set(name layering-include-${from}-refuses-${to})
     endif()
     add_test(NAME ${name}
-             COMMAND ${CMAKE_CXX_COMPILER} @${probe_dir}/${from}.rsp -std=c++20 -fPIC -E -o /dev/null
-                     ${probe})
+             COMMAND ${CMAKE_CXX_COMPILER} @${probe_dir}/${from}.rsp -std=c++20 -fPIC -E
+                     -o /dev/null ${probe})
     set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT 60)
     if(j GREATER i)
       string(REPLACE "." "\\." header_regex "${header}")
