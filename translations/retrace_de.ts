@@ -614,6 +614,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>failed: %1</source>
         <translation>fehlgeschlagen: %1</translation>
     </message>
+    <message>
+        <source>failed: unknown exception</source>
+        <translation>fehlgeschlagen: unbekannte Ausnahme</translation>
+    </message>
 </context>
 <context>
     <name>Create2Robot</name>
@@ -726,6 +730,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>'camera' must have a positive size</source>
         <translation>'camera' muss eine positive Größe haben</translation>
+    </message>
+    <message>
+        <source>not JSON: %1 at byte %2</source>
+        <translation>kein JSON: %1 bei Byte %2</translation>
     </message>
 </context>
 <context>
@@ -1004,10 +1012,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>sie führt aus dem Routenordner hinaus, nach %1</translation>
     </message>
     <message>
-        <source>no stamp (format, version, image hash) before keypoint_count</source>
-        <translation>kein Stempel (Format, Version, Bild-Hash) vor keypoint_count</translation>
-    </message>
-    <message>
         <source>not a feature cache file of version %1</source>
         <translation>keine Merkmalscache-Datei der Version %1</translation>
     </message>
@@ -1178,10 +1182,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>rate</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>unerwartetes Argument '%1'</translation>
-    </message>
-    <message>
         <source>success</source>
         <translation>Erfolg</translation>
     </message>
@@ -1204,6 +1204,30 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>retrace gui: %1: stopping the robot and quitting</source>
         <translation>retrace gui: %1: der Roboter wird angehalten und das Programm beendet</translation>
+    </message>
+    <message>
+        <source>With --replay-and-quit: the replay method (mvh, mvh-disp, evh or qvn; default: the Replay mode's choice).</source>
+        <translation>Mit --replay-and-quit: das Verfahren der Wiederholung (mvh, mvh-disp, evh oder qvn; Vorgabe: die Wahl im Wiederholen-Modus).</translation>
+    </message>
+    <message>
+        <source>method</source>
+        <translation>Methode</translation>
+    </message>
+    <message>
+        <source>With --replay-and-quit: the folder for report.json and telemetry.csv (default: a new folder beside the route).</source>
+        <translation>Mit --replay-and-quit: der Ordner für report.json und telemetry.csv (Vorgabe: ein neuer Ordner neben der Route).</translation>
+    </message>
+    <message>
+        <source>dir</source>
+        <translation>ordner</translation>
+    </message>
+    <message>
+        <source>--%1 goes with --replay-and-quit</source>
+        <translation>--%1 gehört zu --replay-and-quit</translation>
+    </message>
+    <message>
+        <source>--method: expected one of %1, got '%2'</source>
+        <translation>--method: erwartet wird eines von %1, erhalten: '%2'</translation>
     </message>
 </context>
 <context>
@@ -1799,10 +1823,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>name=wert</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>unerwartetes Argument '%1'</translation>
-    </message>
-    <message>
         <source>--param: %1</source>
         <translation>--param: %1</translation>
     </message>
@@ -1813,10 +1833,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>--world is required: the route names no world</source>
         <translation>--world ist erforderlich: die Route nennt keine Welt</translation>
-    </message>
-    <message>
-        <source>--out: cannot create the folder %1</source>
-        <translation>--out: der Ordner %1 kann nicht angelegt werden</translation>
     </message>
     <message>
         <source>success</source>
@@ -2031,6 +2047,53 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>ReplayRun</name>
+    <message>
+        <source>stopped by a fault: %1</source>
+        <translation>durch eine Störung angehalten: %1</translation>
+    </message>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>vom Bediener angehalten</translation>
+    </message>
+    <message>
+        <source>the camera did not open: %1</source>
+        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
+    </message>
+    <message>
+        <source>the replay was abandoned</source>
+        <translation>die Wiederholung wurde abgebrochen</translation>
+    </message>
+    <message>
+        <source>%1: the folder cannot be created</source>
+        <translation>%1: der Ordner kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <source>the camera gave no frame</source>
+        <translation>die Kamera lieferte kein Bild</translation>
+    </message>
+    <message>
+        <source>the camera delivers no frames</source>
+        <translation>die Kamera liefert keine Bilder</translation>
+    </message>
+    <message>
+        <source>lost at waypoint %1: %2</source>
+        <translation>verloren bei Wegpunkt %1: %2</translation>
+    </message>
+    <message>
+        <source>collision: %1</source>
+        <translation>Kollision: %1</translation>
+    </message>
+    <message>
+        <source>timed out after %1 s at waypoint %2</source>
+        <translation>Zeitüberschreitung nach %1 s bei Wegpunkt %2</translation>
+    </message>
+    <message>
+        <source>not every waypoint was reached</source>
+        <translation>nicht jeder Wegpunkt wurde erreicht</translation>
+    </message>
+</context>
+<context>
     <name>ReplaySummary</name>
     <message>
         <source>&lt;b&gt;Route finished.&lt;/b&gt; </source>
@@ -2051,6 +2114,33 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>Errors (lateral/forward): %1</source>
         <translation>Fehler (seitlich/vorwärts): %1</translation>
+    </message>
+</context>
+<context>
+    <name>RigFactory</name>
+    <message>
+        <source>robot %1: %2</source>
+        <translation>Roboter %1: %2</translation>
+    </message>
+    <message>
+        <source>camera %1: %2</source>
+        <translation>Kamera %1: %2</translation>
+    </message>
+    <message>
+        <source>robot %1 did not open: %2</source>
+        <translation>Roboter %1 ließ sich nicht öffnen: %2</translation>
+    </message>
+    <message>
+        <source>camera %1 did not open: %2</source>
+        <translation>Kamera %1 ließ sich nicht öffnen: %2</translation>
+    </message>
+    <message>
+        <source>robot: %1</source>
+        <translation>Roboter: %1</translation>
+    </message>
+    <message>
+        <source>robot %1 with camera %2: the simulator's camera only sees the simulated robot; use sim: for both, or a real robot with a real camera</source>
+        <translation>Roboter %1 mit Kamera %2: Die Kamera des Simulators sieht nur den simulierten Roboter; verwenden Sie sim: für beide oder einen echten Roboter mit einer echten Kamera</translation>
     </message>
 </context>
 <context>
@@ -2106,6 +2196,13 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>unknown robot scheme '%1' (known: %2)</source>
         <translation>unbekanntes Roboterschema '%1' (bekannt: %2)</translation>
+    </message>
+</context>
+<context>
+    <name>RouteCheckBenchmark</name>
+    <message>
+        <source>retrace route check %1 failed (exit %2)</source>
+        <translation>retrace route check %1 fehlgeschlagen (Exit-Code %2)</translation>
     </message>
 </context>
 <context>
@@ -2553,56 +2650,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
-    <name>SimReplay</name>
-    <message>
-        <source>the camera did not open: %1</source>
-        <translation>die Kamera ließ sich nicht öffnen: %1</translation>
-    </message>
-    <message>
-        <source>the camera gave no frame</source>
-        <translation>die Kamera lieferte kein Bild</translation>
-    </message>
-    <message>
-        <source>lost at waypoint %1: %2</source>
-        <translation>verloren bei Wegpunkt %1: %2</translation>
-    </message>
-    <message>
-        <source>collision: %1</source>
-        <translation>Kollision: %1</translation>
-    </message>
-    <message>
-        <source>timed out after %1 s at waypoint %2</source>
-        <translation>Zeitüberschreitung nach %1 s bei Wegpunkt %2</translation>
-    </message>
-</context>
-<context>
-    <name>SimRig</name>
-    <message>
-        <source>robot: %1</source>
-        <translation>Roboter: %1</translation>
-    </message>
-    <message>
-        <source>robot %1 with camera %2: the simulator's camera only sees the simulated robot; use sim: for both, or a real robot with a real camera</source>
-        <translation>Roboter %1 mit Kamera %2: Die Kamera des Simulators sieht nur den simulierten Roboter; verwenden Sie sim: für beide oder einen echten Roboter mit einer echten Kamera</translation>
-    </message>
-    <message>
-        <source>robot %1: %2</source>
-        <translation>Roboter %1: %2</translation>
-    </message>
-    <message>
-        <source>camera %1: %2</source>
-        <translation>Kamera %1: %2</translation>
-    </message>
-    <message>
-        <source>robot %1 did not open: %2</source>
-        <translation>Roboter %1 ließ sich nicht öffnen: %2</translation>
-    </message>
-    <message>
-        <source>camera %1 did not open: %2</source>
-        <translation>Kamera %1 ließ sich nicht öffnen: %2</translation>
-    </message>
-</context>
-<context>
     <name>SimTeach</name>
     <message>
         <source>%1: the world has no route to teach</source>
@@ -2756,20 +2803,8 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>n</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>unerwartetes Argument '%1'</translation>
-    </message>
-    <message>
         <source>--features: expected sift, orb or akaze, got '%1'</source>
         <translation>--features: erwartet wird sift, orb oder akaze, erhalten: '%1'</translation>
-    </message>
-    <message>
-        <source>--out: the folder %1 does not exist</source>
-        <translation>--out: der Ordner %1 existiert nicht</translation>
-    </message>
-    <message>
-        <source>taught %1 waypoints (%2 intermediate, %3 stop, %4 final), %5 m, in %6 s of simulated time</source>
-        <translation>%1 Wegpunkte eingelernt (%2 Zwischenpunkte, %3 Halt, %4 Ziel), %5 m, in %6 s simulierter Zeit</translation>
     </message>
     <message>
         <source>saved %1</source>
@@ -2790,6 +2825,13 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>--out: %1</source>
         <translation>--out: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>taught %n waypoint(s) (%1 intermediate, %2 stop, %3 final), %4 m, in %5 s of simulated time</source>
+        <translation>
+            <numerusform>%n Wegpunkt eingelernt (%1 Zwischenpunkte, %2 Halt, %3 Ziel), %4 m, in %5 s simulierter Zeit</numerusform>
+            <numerusform>%n Wegpunkte eingelernt (%1 Zwischenpunkte, %2 Halt, %3 Ziel), %4 m, in %5 s simulierter Zeit</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3088,7 +3130,7 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>%1 is not an image file that can be read: %2</source>
         <translation>%1 ist keine lesbare Bilddatei: %2</translation>
     </message>
-    </context>
+</context>
 <context>
     <name>WriteFailure</name>
     <message>
@@ -3497,10 +3539,6 @@ fx %5 px, fy %6 px, cx %7 px, cy %8 px</translation>
         <translation>NOT-HALT (Leertaste / Esc)</translation>
     </message>
     <message>
-        <source>Route saved: %1 waypoints in %2</source>
-        <translation>Route gespeichert: %1 Wegpunkte in %2</translation>
-    </message>
-    <message>
         <source>The demo route could not be taught: %1</source>
         <translation>Die Demo-Route konnte nicht eingelernt werden: %1</translation>
     </message>
@@ -3760,6 +3798,13 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
         <source>The route was not saved as %1: %2</source>
         <translation>Die Route wurde nicht als %1 gespeichert: %2</translation>
     </message>
+    <message numerus="yes">
+        <source>Route saved: %n waypoint(s) in %1</source>
+        <translation>
+            <numerusform>Route gespeichert: %n Wegpunkt in %1</numerusform>
+            <numerusform>Route gespeichert: %n Wegpunkte in %1</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::MoveWaypointCommand</name>
@@ -3851,10 +3896,6 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
     <message>
         <source>Cannot replay: %1</source>
         <translation>Wiedergabe nicht möglich: %1</translation>
-    </message>
-    <message>
-        <source>%1 (%2 waypoints)</source>
-        <translation>%1 (%2 Wegpunkte)</translation>
     </message>
     <message>
         <source>Ready to replay</source>
@@ -3952,36 +3993,19 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
         <source>Stopped by the operator</source>
         <translation>Vom Bediener angehalten</translation>
     </message>
+    <message numerus="yes">
+        <source>%1 (%n waypoint(s))</source>
+        <translation>
+            <numerusform>%1 (%n Wegpunkt)</numerusform>
+            <numerusform>%1 (%n Wegpunkte)</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::ReplayWorker</name>
     <message>
-        <source>stopped by the operator</source>
-        <translation>vom Bediener angehalten</translation>
-    </message>
-    <message>
         <source>the application quit during the replay</source>
         <translation>die Anwendung wurde während der Wiedergabe beendet</translation>
-    </message>
-    <message>
-        <source>the camera gave no frame</source>
-        <translation>die Kamera lieferte kein Bild</translation>
-    </message>
-    <message>
-        <source>lost at waypoint %1: %2</source>
-        <translation>verloren bei Wegpunkt %1: %2</translation>
-    </message>
-    <message>
-        <source>collision: %1</source>
-        <translation>Kollision: %1</translation>
-    </message>
-    <message>
-        <source>timed out after %1 s at waypoint %2</source>
-        <translation>Zeitüberschreitung nach %1 s bei Wegpunkt %2</translation>
-    </message>
-    <message>
-        <source>not every waypoint was reached</source>
-        <translation>nicht jeder Wegpunkt wurde erreicht</translation>
     </message>
 </context>
 <context>
@@ -4089,10 +4113,6 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
         <translation>Prüfungen vor einer Wiedergabe:</translation>
     </message>
     <message>
-        <source>%1 waypoints (%2 stop), %3 m taught</source>
-        <translation>%1 Wegpunkte (%2 Halt), %3 m eingelernt</translation>
-    </message>
-    <message>
         <source>True pose x %1 m, z %2 m.</source>
         <translation>Wahre Pose x %1 m, z %2 m.</translation>
     </message>
@@ -4115,6 +4135,13 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
     <message>
         <source>No problems found.</source>
         <translation>Keine Probleme gefunden.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n waypoint(s) (%1 stop), %2 m taught</source>
+        <translation>
+            <numerusform>%n Wegpunkt (%1 Halt), %2 m eingelernt</numerusform>
+            <numerusform>%n Wegpunkte (%1 Halt), %2 m eingelernt</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -4367,10 +4394,6 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
         <translation>Einlernen: die Route abfahren; Wegpunkt setzen, wo der Roboter anhalten und drehen muss; am Ende Fertig.</translation>
     </message>
     <message>
-        <source>Saved %1 waypoints to %2.</source>
-        <translation>%1 Wegpunkte in %2 gespeichert.</translation>
-    </message>
-    <message>
         <source>Not saved: %1</source>
         <translation>Nicht gespeichert: %1</translation>
     </message>
@@ -4408,6 +4431,13 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
     <message>
         <source>Driving</source>
         <translation>Fahren</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %n waypoint(s) to %1.</source>
+        <translation>
+            <numerusform>%n Wegpunkt in %1 gespeichert.</numerusform>
+            <numerusform>%n Wegpunkte in %1 gespeichert.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -613,6 +613,10 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>failed: %1</source>
         <translation>失敗：%1</translation>
     </message>
+    <message>
+        <source>failed: unknown exception</source>
+        <translation>失敗：未知的例外</translation>
+    </message>
 </context>
 <context>
     <name>Create2Robot</name>
@@ -725,6 +729,10 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>'camera' must have a positive size</source>
         <translation>'camera' 的尺寸必須為正</translation>
+    </message>
+    <message>
+        <source>not JSON: %1 at byte %2</source>
+        <translation>不是 JSON：%1，位於第 %2 位元組</translation>
     </message>
 </context>
 <context>
@@ -1003,10 +1011,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>它指向路線資料夾之外：%1</translation>
     </message>
     <message>
-        <source>no stamp (format, version, image hash) before keypoint_count</source>
-        <translation>keypoint_count 之前沒有戳記（格式、版本、影像雜湊）</translation>
-    </message>
-    <message>
         <source>not a feature cache file of version %1</source>
         <translation>不是版本 %1 的特徵快取檔</translation>
     </message>
@@ -1177,10 +1181,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>速率</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>非預期的引數「%1」</translation>
-    </message>
-    <message>
         <source>success</source>
         <translation>成功</translation>
     </message>
@@ -1203,6 +1203,30 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>retrace gui: %1: stopping the robot and quitting</source>
         <translation>retrace gui：%1：正在停止機器人並結束</translation>
+    </message>
+    <message>
+        <source>With --replay-and-quit: the replay method (mvh, mvh-disp, evh or qvn; default: the Replay mode's choice).</source>
+        <translation>搭配 --replay-and-quit：重播方法（mvh、mvh-disp、evh 或 qvn；預設：重播模式中的選擇）。</translation>
+    </message>
+    <message>
+        <source>method</source>
+        <translation>方法</translation>
+    </message>
+    <message>
+        <source>With --replay-and-quit: the folder for report.json and telemetry.csv (default: a new folder beside the route).</source>
+        <translation>搭配 --replay-and-quit：存放 report.json 與 telemetry.csv 的資料夾（預設：路線旁的新資料夾）。</translation>
+    </message>
+    <message>
+        <source>dir</source>
+        <translation>資料夾</translation>
+    </message>
+    <message>
+        <source>--%1 goes with --replay-and-quit</source>
+        <translation>--%1 須搭配 --replay-and-quit</translation>
+    </message>
+    <message>
+        <source>--method: expected one of %1, got '%2'</source>
+        <translation>--method：應為 %1 之一，得到「%2」</translation>
     </message>
 </context>
 <context>
@@ -1798,10 +1822,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>名稱=值</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>非預期的引數「%1」</translation>
-    </message>
-    <message>
         <source>--param: %1</source>
         <translation>--param：%1</translation>
     </message>
@@ -1812,10 +1832,6 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>--world is required: the route names no world</source>
         <translation>必須指定 --world：路線未指定世界</translation>
-    </message>
-    <message>
-        <source>--out: cannot create the folder %1</source>
-        <translation>--out：無法建立資料夾 %1</translation>
     </message>
     <message>
         <source>success</source>
@@ -2029,6 +2045,53 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>ReplayRun</name>
+    <message>
+        <source>stopped by a fault: %1</source>
+        <translation>因故障而停止：%1</translation>
+    </message>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>已由操作員停止</translation>
+    </message>
+    <message>
+        <source>the camera did not open: %1</source>
+        <translation>相機無法開啟：%1</translation>
+    </message>
+    <message>
+        <source>the replay was abandoned</source>
+        <translation>重播已中止</translation>
+    </message>
+    <message>
+        <source>%1: the folder cannot be created</source>
+        <translation>%1：無法建立資料夾</translation>
+    </message>
+    <message>
+        <source>the camera gave no frame</source>
+        <translation>相機沒有提供影格</translation>
+    </message>
+    <message>
+        <source>the camera delivers no frames</source>
+        <translation>攝影機沒有送出影像</translation>
+    </message>
+    <message>
+        <source>lost at waypoint %1: %2</source>
+        <translation>在航點 %1 迷失：%2</translation>
+    </message>
+    <message>
+        <source>collision: %1</source>
+        <translation>碰撞：%1</translation>
+    </message>
+    <message>
+        <source>timed out after %1 s at waypoint %2</source>
+        <translation>在航點 %2 經過 %1 s 後逾時</translation>
+    </message>
+    <message>
+        <source>not every waypoint was reached</source>
+        <translation>並非每個航點都已抵達</translation>
+    </message>
+</context>
+<context>
     <name>ReplaySummary</name>
     <message>
         <source>&lt;b&gt;Route finished.&lt;/b&gt; </source>
@@ -2049,6 +2112,33 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>Errors (lateral/forward): %1</source>
         <translation>誤差（橫向/前向）：%1</translation>
+    </message>
+</context>
+<context>
+    <name>RigFactory</name>
+    <message>
+        <source>robot %1: %2</source>
+        <translation>機器人 %1：%2</translation>
+    </message>
+    <message>
+        <source>camera %1: %2</source>
+        <translation>相機 %1：%2</translation>
+    </message>
+    <message>
+        <source>robot %1 did not open: %2</source>
+        <translation>無法開啟機器人 %1：%2</translation>
+    </message>
+    <message>
+        <source>camera %1 did not open: %2</source>
+        <translation>無法開啟相機 %1：%2</translation>
+    </message>
+    <message>
+        <source>robot: %1</source>
+        <translation>機器人：%1</translation>
+    </message>
+    <message>
+        <source>robot %1 with camera %2: the simulator's camera only sees the simulated robot; use sim: for both, or a real robot with a real camera</source>
+        <translation>機器人 %1 搭配相機 %2：模擬器的相機只看得到模擬的機器人；請兩者都用 sim:，或以真實機器人搭配真實相機</translation>
     </message>
 </context>
 <context>
@@ -2104,6 +2194,13 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>unknown robot scheme '%1' (known: %2)</source>
         <translation>未知的機器人 scheme「%1」（已知：%2）</translation>
+    </message>
+</context>
+<context>
+    <name>RouteCheckBenchmark</name>
+    <message>
+        <source>retrace route check %1 failed (exit %2)</source>
+        <translation>retrace route check %1 失敗（結束碼 %2）</translation>
     </message>
 </context>
 <context>
@@ -2547,56 +2644,6 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
-    <name>SimReplay</name>
-    <message>
-        <source>the camera did not open: %1</source>
-        <translation>相機無法開啟：%1</translation>
-    </message>
-    <message>
-        <source>the camera gave no frame</source>
-        <translation>相機沒有提供影格</translation>
-    </message>
-    <message>
-        <source>lost at waypoint %1: %2</source>
-        <translation>在航點 %1 迷失：%2</translation>
-    </message>
-    <message>
-        <source>collision: %1</source>
-        <translation>碰撞：%1</translation>
-    </message>
-    <message>
-        <source>timed out after %1 s at waypoint %2</source>
-        <translation>在航點 %2 經過 %1 s 後逾時</translation>
-    </message>
-</context>
-<context>
-    <name>SimRig</name>
-    <message>
-        <source>robot: %1</source>
-        <translation>機器人：%1</translation>
-    </message>
-    <message>
-        <source>robot %1 with camera %2: the simulator's camera only sees the simulated robot; use sim: for both, or a real robot with a real camera</source>
-        <translation>機器人 %1 搭配相機 %2：模擬器的相機只看得到模擬的機器人；請兩者都用 sim:，或以真實機器人搭配真實相機</translation>
-    </message>
-    <message>
-        <source>robot %1: %2</source>
-        <translation>機器人 %1：%2</translation>
-    </message>
-    <message>
-        <source>camera %1: %2</source>
-        <translation>相機 %1：%2</translation>
-    </message>
-    <message>
-        <source>robot %1 did not open: %2</source>
-        <translation>無法開啟機器人 %1：%2</translation>
-    </message>
-    <message>
-        <source>camera %1 did not open: %2</source>
-        <translation>無法開啟相機 %1：%2</translation>
-    </message>
-</context>
-<context>
     <name>SimTeach</name>
     <message>
         <source>%1: the world has no route to teach</source>
@@ -2750,20 +2797,8 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>n</translation>
     </message>
     <message>
-        <source>unexpected argument '%1'</source>
-        <translation>非預期的引數「%1」</translation>
-    </message>
-    <message>
         <source>--features: expected sift, orb or akaze, got '%1'</source>
         <translation>--features：應為 sift、orb 或 akaze，得到「%1」</translation>
-    </message>
-    <message>
-        <source>--out: the folder %1 does not exist</source>
-        <translation>--out：資料夾 %1 不存在</translation>
-    </message>
-    <message>
-        <source>taught %1 waypoints (%2 intermediate, %3 stop, %4 final), %5 m, in %6 s of simulated time</source>
-        <translation>已教導 %1 個航點（中途 %2、停靠 %3、終點 %4），%5 m，耗時模擬時間 %6 s</translation>
     </message>
     <message>
         <source>saved %1</source>
@@ -2784,6 +2819,12 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>--out: %1</source>
         <translation>--out：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>taught %n waypoint(s) (%1 intermediate, %2 stop, %3 final), %4 m, in %5 s of simulated time</source>
+        <translation>
+            <numerusform>已教導 %n 個航點（中途 %1、停靠 %2、終點 %3），%4 m，耗時模擬時間 %5 s</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3082,7 +3123,7 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>%1 is not an image file that can be read: %2</source>
         <translation>%1 不是可讀取的影像檔：%2</translation>
     </message>
-    </context>
+</context>
 <context>
     <name>WriteFailure</name>
     <message>
@@ -3484,10 +3525,6 @@ fx %5 px，fy %6 px，cx %7 px，cy %8 px</translation>
         <translation>緊急停止（空白鍵 / Esc）</translation>
     </message>
     <message>
-        <source>Route saved: %1 waypoints in %2</source>
-        <translation>路線已儲存：%1 個航點，存於 %2</translation>
-    </message>
-    <message>
         <source>The demo route could not be taught: %1</source>
         <translation>無法教導示範路線：%1</translation>
     </message>
@@ -3747,6 +3784,12 @@ The copy on disk is unchanged.</source>
         <source>The route was not saved as %1: %2</source>
         <translation>路線未另存為 %1：%2</translation>
     </message>
+    <message numerus="yes">
+        <source>Route saved: %n waypoint(s) in %1</source>
+        <translation>
+            <numerusform>路線已儲存：%n 個航點，存於 %1</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::MoveWaypointCommand</name>
@@ -3838,10 +3881,6 @@ The copy on disk is unchanged.</source>
     <message>
         <source>Cannot replay: %1</source>
         <translation>無法重播：%1</translation>
-    </message>
-    <message>
-        <source>%1 (%2 waypoints)</source>
-        <translation>%1（%2 個航點）</translation>
     </message>
     <message>
         <source>Ready to replay</source>
@@ -3939,36 +3978,18 @@ The copy on disk is unchanged.</source>
         <source>Stopped by the operator</source>
         <translation>已由操作員停止</translation>
     </message>
+    <message numerus="yes">
+        <source>%1 (%n waypoint(s))</source>
+        <translation>
+            <numerusform>%1（%n 個航點）</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::ReplayWorker</name>
     <message>
-        <source>stopped by the operator</source>
-        <translation>已由操作員停止</translation>
-    </message>
-    <message>
         <source>the application quit during the replay</source>
         <translation>應用程式在重播期間結束</translation>
-    </message>
-    <message>
-        <source>the camera gave no frame</source>
-        <translation>相機沒有提供影格</translation>
-    </message>
-    <message>
-        <source>lost at waypoint %1: %2</source>
-        <translation>在航點 %1 迷失：%2</translation>
-    </message>
-    <message>
-        <source>collision: %1</source>
-        <translation>碰撞：%1</translation>
-    </message>
-    <message>
-        <source>timed out after %1 s at waypoint %2</source>
-        <translation>在航點 %2 經過 %1 s 後逾時</translation>
-    </message>
-    <message>
-        <source>not every waypoint was reached</source>
-        <translation>並非每個航點都已抵達</translation>
     </message>
 </context>
 <context>
@@ -4076,10 +4097,6 @@ The copy on disk is unchanged.</source>
         <translation>重播前檢查：</translation>
     </message>
     <message>
-        <source>%1 waypoints (%2 stop), %3 m taught</source>
-        <translation>%1 個航點（%2 個停止點），教導 %3 m</translation>
-    </message>
-    <message>
         <source>True pose x %1 m, z %2 m.</source>
         <translation>真實位姿 x %1 m，z %2 m。</translation>
     </message>
@@ -4102,6 +4119,12 @@ The copy on disk is unchanged.</source>
     <message>
         <source>No problems found.</source>
         <translation>未發現問題。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n waypoint(s) (%1 stop), %2 m taught</source>
+        <translation>
+            <numerusform>%n 個航點（%1 個停止點），教導 %2 m</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -4354,10 +4377,6 @@ The copy on disk is unchanged.</source>
         <translation>教導中：沿路線行駛；在機器人必須停下並轉向處按「標記航點」；在終點按「完成」。</translation>
     </message>
     <message>
-        <source>Saved %1 waypoints to %2.</source>
-        <translation>已將 %1 個航點儲存到 %2。</translation>
-    </message>
-    <message>
         <source>Not saved: %1</source>
         <translation>未儲存：%1</translation>
     </message>
@@ -4394,6 +4413,12 @@ The copy on disk is unchanged.</source>
     <message>
         <source>Driving</source>
         <translation>駕駛</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %n waypoint(s) to %1.</source>
+        <translation>
+            <numerusform>已將 %n 個航點儲存到 %1。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
