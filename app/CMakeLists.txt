@@ -15,8 +15,8 @@ set(RETRACE_APP_SOURCES
   main.cpp
 
   commands/BenchCommand.cpp
-  commands/BenchSupport.cpp
-  commands/BenchSupport.h
+  commands/Benchmark.cpp
+  commands/Benchmark.h
   commands/CalibrateCommand.cpp
   commands/DriveCommand.cpp
   commands/EmulateCommand.cpp
@@ -35,11 +35,13 @@ set(RETRACE_APP_SOURCES
   commands/TeachCommand.cpp
   commands/WorldCommand.cpp
 
-  experiments/ExperimentSupport.cpp
+  experiments/Experiments.cpp
   experiments/Experiments.h
   experiments/Fig6Experiment.cpp
   experiments/Plot.cpp
   experiments/Plot.h
+  experiments/StartOffset.cpp
+  experiments/StartOffset.h
   experiments/Table1Experiment.cpp
   experiments/Table2Experiment.cpp
   experiments/Table3Experiment.cpp

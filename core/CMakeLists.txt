@@ -63,10 +63,10 @@ set(RETRACE_CORE_SOURCES
 
   homing/CachedReferences.cpp
   homing/CachedReferences.h
-  homing/HomingEngine.cpp
-  homing/HomingEngine.h
   homing/LocalMinimumDetector.cpp
   homing/LocalMinimumDetector.h
+  homing/MvhEngine.cpp
+  homing/MvhEngine.h
   homing/MvhParameterTable.cpp
   homing/MvhParameterTable.h
   homing/MvhParameters.h

@@ -68,12 +68,12 @@ set(RETRACE_HARDWARE_SOURCES
 
   sim/Collision.cpp
   sim/Collision.h
-  sim/FaultyCamera.cpp
-  sim/FaultyCamera.h
   sim/Kinematics.cpp
   sim/Kinematics.h
   sim/MapGeometry.cpp
   sim/MapGeometry.h
+  sim/MvhTeachRun.cpp
+  sim/MvhTeachRun.h
   sim/QvnTeachRun.cpp
   sim/QvnTeachRun.h
   sim/Renderer.cpp
@@ -93,15 +93,11 @@ set(RETRACE_HARDWARE_SOURCES
   sim/SimRobot.h
   sim/SimRobotLink.cpp
   sim/SimRobotLink.h
-  sim/SimTeachRun.cpp
-  sim/SimTeachRun.h
   sim/SimTiming.h
   sim/SimulatedRig.cpp
   sim/SimulatedRig.h
   sim/Simulation.cpp
   sim/Simulation.h
-  sim/StartOffset.cpp
-  sim/StartOffset.h
   sim/TextureBank.cpp
   sim/TextureBank.h
   sim/TextureDrawing.cpp

@@ -12,7 +12,7 @@
 
 #include "app/Arguments.h"
 #include "app/Command.h"
-#include "app/commands/BenchSupport.h"
+#include "app/commands/Benchmark.h"
 #include "app/commands/HomingBenchmark.h"
 #include "app/commands/RouteCheckBenchmark.h"
 #include "hardware/sim/Renderer.h"

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "core/homing/HomingEngine.h"
+#include "core/homing/MvhEngine.h"
 #include "core/route/Route.h"
 #include "core/vision/FeatureExtractor.h"
 #include "core/vision/FeatureMatcher.h"
@@ -79,7 +79,7 @@ BenchRow benchConfiguration(const RenderedViews& views, const std::vector<PosePa
                             vision::FeatureType type) {
   BenchRow row;
   row.configuration = QStringLiteral("%1-%2").arg(vision::featureTypeName(type), views.size);
-  homing::HomingEngineSettings settings;
+  homing::MvhEngineSettings settings;
   settings.vision.features.type = type;
 
   // The route's feature cache, as a replay reads it: the references' features, extracted once.
@@ -91,7 +91,7 @@ BenchRow benchConfiguration(const RenderedViews& views, const std::vector<PosePa
   }
   row.setup_ms = msSince(setupStart);
 
-  // The timed samples: one HomingEngine::step per frame, each against its own reference. A fresh
+  // The timed samples: one MvhEngine::step per frame, each against its own reference. A fresh
   // engine per frame (built outside the timer) starts in the search state, which estimates the
   // geometry on every frame.
   BenchDetail matches{detailName(QT_TRANSLATE_NOOP("BenchCommand", "matches")), {}};
@@ -99,8 +99,8 @@ BenchRow benchConfiguration(const RenderedViews& views, const std::vector<PosePa
   const std::size_t warmUp = std::min<std::size_t>(kWarmUpSteps, views.frames.size());
   for (std::size_t i = 0; i < warmUp + views.frames.size(); ++i) {
     const std::size_t k = i < warmUp ? i : i - warmUp;
-    homing::HomingEngine engine(oneWaypointRoute(views.camera, type, pairs[k].reference),
-                                {references[k]}, settings);
+    homing::MvhEngine engine(oneWaypointRoute(views.camera, type, pairs[k].reference),
+                             {references[k]}, settings);
     const double t_s = kFramePeriod_s * double(k);
     const double cpu0 = threadCpu_ms();
     const auto start = Clock::now();
@@ -115,7 +115,7 @@ BenchRow benchConfiguration(const RenderedViews& views, const std::vector<PosePa
   }
 
   // A second pass through the same pipeline by its parts (as MotionEstimator::estimate and
-  // HomingEngine::step run them), to show where the time goes: CPU time of the thread, which a
+  // MvhEngine::step run them), to show where the time goes: CPU time of the thread, which a
   // loaded machine inflates less than the wall clock.
   BenchDetail extractStage{detailName(QT_TRANSLATE_NOOP("BenchCommand", "extract_cpu_ms")), {}};
   BenchDetail matchStage{detailName(QT_TRANSLATE_NOOP("BenchCommand", "match_cpu_ms")), {}};

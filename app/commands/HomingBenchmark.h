@@ -3,11 +3,11 @@
 
 #include <vector>
 
-#include "app/commands/BenchSupport.h"
+#include "app/commands/Benchmark.h"
 
 namespace retrace::app {
 
-/// Median ms per homing step (one HomingEngine::step: extract the current frame's features, match
+/// Median ms per homing step (one MvhEngine::step: extract the current frame's features, match
 /// them against the cached reference, estimate the geometry, decide) for SIFT and ORB at 320x240
 /// and 640x480. The frames and their references (the view kReferenceAhead_m further along the
 /// route) are rendered beforehand and the references' features extracted beforehand, so that a

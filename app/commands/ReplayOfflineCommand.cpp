@@ -9,7 +9,7 @@
 #include "app/Command.h"
 #include "core/AtomicFile.h"
 #include "core/dataset/Dataset.h"
-#include "core/homing/HomingEngine.h"
+#include "core/homing/MvhEngine.h"
 #include "core/homing/TelemetryCsv.h"
 #include "core/route/CameraMatch.h"
 #include "core/route/RouteStorage.h"
@@ -48,7 +48,7 @@ class ReplayOfflineCommand : public Command {
     const auto out = requiredOption(parser, "out", console);
     if (!out) return kExitUsage;
 
-    homing::HomingEngineSettings settings;
+    homing::MvhEngineSettings settings;
     const QString method = optionOr(parser, "method", QStringLiteral("mvh"));
     if (method == QLatin1String("mvh-disp")) {
       settings.mvh.arrival_signal = homing::ArrivalSignal::MeanAbsDuv;
@@ -78,7 +78,7 @@ class ReplayOfflineCommand : public Command {
     }
     QByteArray arrivals = "waypoint,frame_seq,t_s\n";
 
-    homing::HomingEngine engine(route, settings);
+    homing::MvhEngine engine(route, settings);
     QTextStream& o = console.out();
     int steps = 0;
     for (size_t i = 0; i < dataset->frames.size(); ++i) {

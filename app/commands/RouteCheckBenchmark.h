@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "app/commands/BenchSupport.h"
+#include "app/commands/Benchmark.h"
 
 namespace retrace::app {
 

@@ -5,8 +5,8 @@
 #include "app/Arguments.h"
 #include "app/Command.h"
 #include "core/route/RouteStorage.h"
+#include "hardware/sim/MvhTeachRun.h"
 #include "hardware/sim/QvnTeachRun.h"
-#include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
 
 namespace retrace::app {
@@ -45,7 +45,7 @@ class TeachCommand : public Command {
     const auto seed = integerOption(parser, "seed", 1, 0, 4294967295, console);
     if (!speed || !turn || !seed) return kExitUsage;
 
-    sim::SimTeachSettings settings;
+    sim::MvhTeachSettings settings;
     settings.driving.speed_mps = *speed;
     settings.driving.turn_dps = *turn;
     settings.seed = std::uint64_t(*seed);
@@ -87,7 +87,7 @@ class TeachCommand : public Command {
       qvn.seed = settings.seed;
       route = sim::runQvnTeach(*world, qvn, routeName, &error);
     } else {
-      route = sim::runSimTeach(*world, settings, routeName, &error);
+      route = sim::runMvhTeach(*world, settings, routeName, &error);
     }
     if (!route) return console.fail(kExitTaskFailed, error);
     const route::SaveResult saved = route::RouteStorage::save(*route, *out);

@@ -10,9 +10,9 @@
 
 #include "app/experiments/Experiments.h"
 #include "app/experiments/Plot.h"
+#include "app/experiments/StartOffset.h"
 #include "app/experiments/TrialPool.h"
 #include "core/vision/PaperCamera.h"
-#include "hardware/sim/StartOffset.h"
 
 namespace retrace::app {
 

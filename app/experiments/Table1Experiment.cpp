@@ -8,10 +8,10 @@
 
 #include "app/experiments/Experiments.h"
 #include "app/experiments/Plot.h"
+#include "app/experiments/StartOffset.h"
 #include "app/experiments/TrialPool.h"
+#include "hardware/sim/MvhTeachRun.h"
 #include "hardware/sim/SimReplayRun.h"
-#include "hardware/sim/SimTeachRun.h"
-#include "hardware/sim/StartOffset.h"
 
 namespace retrace::app {
 
@@ -61,10 +61,10 @@ ExperimentResult runTable1(const ExperimentOptions& options) {
     Table1Run& run = runs[size_t(i)];
     const sim::World& world = worlds[size_t(i / perWorld)];
     const std::uint64_t seed = sim::trialSeed(options.seed, std::uint64_t(i % perWorld));
-    sim::SimTeachSettings teach;
+    sim::MvhTeachSettings teach;
     teach.seed = seed;
     teach.timing = paperPlatformTiming("mvh");
-    const auto route = sim::runSimTeach(world, teach, QStringLiteral("route"), &run.error);
+    const auto route = sim::runMvhTeach(world, teach, QStringLiteral("route"), &run.error);
     if (!route) return;
     run.length_m = route->taughtLength_m();
     run.waypoints = int(route->waypoints.size());

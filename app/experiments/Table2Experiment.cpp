@@ -6,10 +6,10 @@
 
 #include "app/experiments/Experiments.h"
 #include "app/experiments/Plot.h"
+#include "app/experiments/StartOffset.h"
 #include "app/experiments/TrialPool.h"
+#include "hardware/sim/MvhTeachRun.h"
 #include "hardware/sim/SimReplayRun.h"
-#include "hardware/sim/SimTeachRun.h"
-#include "hardware/sim/StartOffset.h"
 
 namespace retrace::app {
 
@@ -62,10 +62,10 @@ ExperimentResult runTable2(const ExperimentOptions& options) {
     sim::World world = *baseWorld;
     run.sceneSeed = std::uint32_t(seed & 0xffffffffu);
     world.seed = run.sceneSeed;  // a new scene: every texture is drawn anew
-    sim::SimTeachSettings teach;
+    sim::MvhTeachSettings teach;
     teach.seed = seed;
     teach.timing = paperPlatformTiming("mvh");
-    const auto route = sim::runSimTeach(world, teach, QStringLiteral("arena"), &run.teachError);
+    const auto route = sim::runMvhTeach(world, teach, QStringLiteral("arena"), &run.teachError);
     if (!route || route->waypoints.empty() || !route->waypoints.back().groundTruth) {
       if (run.teachError.isEmpty()) run.teachError = Tr::tr("the taught route has no waypoint");
       return;

@@ -7,11 +7,11 @@
 
 #include "app/experiments/Experiments.h"
 #include "app/experiments/Plot.h"
+#include "app/experiments/StartOffset.h"
 #include "app/experiments/TrialPool.h"
+#include "hardware/sim/MvhTeachRun.h"
 #include "hardware/sim/QvnTeachRun.h"
 #include "hardware/sim/SimReplayRun.h"
-#include "hardware/sim/SimTeachRun.h"
-#include "hardware/sim/StartOffset.h"
 
 namespace retrace::app {
 
@@ -88,7 +88,7 @@ ExperimentResult runTable3(const ExperimentOptions& options) {
     return result;
   }
   // Teaching, once per method: MVH as usual, QVN at 10 cm/s with milestones.
-  sim::SimTeachSettings mvhTeach;
+  sim::MvhTeachSettings mvhTeach;
   mvhTeach.seed = options.seed;
   mvhTeach.timing = paperPlatformTiming("mvh");
   sim::QvnTeachSettings qvnTeach;
@@ -99,7 +99,7 @@ ExperimentResult runTable3(const ExperimentOptions& options) {
   TrialPool teachPool(options.jobs, *options.progress, options.terminal);
   teachPool.run(QStringLiteral("table3 teaching"), 2, [&](int i) {
     if (i == 0)
-      mvhRoute = sim::runSimTeach(*world, mvhTeach, QStringLiteral("office-mvh"), &mvhError);
+      mvhRoute = sim::runMvhTeach(*world, mvhTeach, QStringLiteral("office-mvh"), &mvhError);
     if (i == 1)
       qvnRoute = sim::runQvnTeach(*world, qvnTeach, QStringLiteral("office-qvn"), &qvnError);
   });

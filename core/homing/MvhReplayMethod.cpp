@@ -5,7 +5,7 @@
 namespace retrace::homing {
 
 MvhReplayMethod::MvhReplayMethod(QString name, const route::Route& route,
-                                 HomingEngineSettings settings,
+                                 MvhEngineSettings settings,
                                  std::vector<vision::ReferenceFeatures> references)
     : name_(std::move(name)), engine_(route, std::move(references), std::move(settings)) {}
 

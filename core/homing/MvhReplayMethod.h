@@ -1,14 +1,14 @@
 #pragma once
 
-#include "core/homing/HomingEngine.h"
+#include "core/homing/MvhEngine.h"
 #include "core/homing/ReplayMethod.h"
 
 namespace retrace::homing {
 
-/// MVH (and its ablation mvh-disp) behind the ReplayMethod seam: an adapter over HomingEngine.
+/// MVH (and its ablation mvh-disp) behind the ReplayMethod seam: an adapter over MvhEngine.
 class MvhReplayMethod final : public ReplayMethod {
  public:
-  MvhReplayMethod(QString name, const route::Route& route, HomingEngineSettings settings,
+  MvhReplayMethod(QString name, const route::Route& route, MvhEngineSettings settings,
                   std::vector<vision::ReferenceFeatures> references = {});
 
   QString name() const override { return name_; }
@@ -19,11 +19,11 @@ class MvhReplayMethod final : public ReplayMethod {
   int waypointCount() const override { return engine_.waypointCount(); }
   QJsonObject parameters() const override;
 
-  const HomingEngine& engine() const { return engine_; }
+  const MvhEngine& engine() const { return engine_; }
 
  private:
   QString name_;
-  HomingEngine engine_;
+  MvhEngine engine_;
 };
 
 }  // namespace retrace::homing

@@ -119,7 +119,7 @@ std::unique_ptr<ReplayMethod> makeReplayMethod(const QString& name, const route:
   if (name == QLatin1String("mvh") || name == QLatin1String("mvh-disp")) {
     if (qvnRoute)
       return fail(Tr::tr("%1: the route was taught for QVN; teach it for MVH").arg(name));
-    homing::HomingEngineSettings engine = settings.engine;
+    homing::MvhEngineSettings engine = settings.engine;
     if (name == QLatin1String("mvh-disp"))
       engine.mvh.arrival_signal = homing::ArrivalSignal::MeanAbsDuv;
     if (settings.speed_mps > 0) engine.mvh.max_speed_mps = settings.speed_mps;

@@ -8,7 +8,7 @@
 
 #include "core/baselines/EvhParameters.h"
 #include "core/baselines/QvnParameters.h"
-#include "core/homing/HomingEngine.h"
+#include "core/homing/MvhEngine.h"
 #include "core/homing/ReplayMethod.h"
 
 namespace retrace::route {
@@ -19,7 +19,7 @@ namespace retrace::run {
 
 /// Everything any method may need; each method reads its own part.
 struct ReplayMethodSettings {
-  homing::HomingEngineSettings engine;  ///< mvh, mvh-disp (and the vision settings EVH shares)
+  homing::MvhEngineSettings engine;  ///< mvh, mvh-disp (and the vision settings EVH shares)
   baselines::EvhParameters evh;
   baselines::QvnParameters qvn;
   /// The replay's maximal speed (MVH, EVH) or fixed speed (QVN), m/s; < 0: each method's default.

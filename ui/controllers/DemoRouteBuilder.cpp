@@ -9,7 +9,7 @@
 #include <QThread>
 
 #include "core/route/RouteStorage.h"
-#include "hardware/sim/SimTeachRun.h"
+#include "hardware/sim/MvhTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
 #include "ui/Logging.h"
 
@@ -46,7 +46,7 @@ void DemoRouteBuilder::build(const QString& world, const QString& destination) {
     if (!loaded) {
       error = worldError.message();
     } else {
-      sim::SimTeachSettings settings;
+      sim::MvhTeachSettings settings;
       settings.progress = [self](int done, int total) {
         if (!self) return;
         QMetaObject::invokeMethod(
@@ -57,7 +57,7 @@ void DemoRouteBuilder::build(const QString& world, const QString& destination) {
             Qt::QueuedConnection);
       };
       route =
-          sim::runSimTeach(*loaded, settings, QFileInfo(destination).completeBaseName(), &error);
+          sim::runMvhTeach(*loaded, settings, QFileInfo(destination).completeBaseName(), &error);
     }
     if (route) {
       QDir().mkpath(QFileInfo(destination).absolutePath());

@@ -12,9 +12,7 @@ void registerRigMetaTypes() {
   qRegisterMetaType<homing::ReplayReport>();
 }
 
-hw::RigSpec rigSpecOf(const RigSettings& settings) {
-  return {settings.world, settings.robotUri, settings.cameraUri, settings.seed};
-}
+hw::RigSpec rigSpecOf(const RigSettings& settings) { return settings; }
 
 RobotSnapshot snapshotOf(const run::Rig& rig, const RigSettings& settings, int step) {
   RobotSnapshot s;

@@ -18,11 +18,8 @@ class Rig;
 namespace retrace::ui {
 
 /// What the controllers connect to and how fast they run. Copied by value to the workers.
-struct RigSettings {
-  QString world = QStringLiteral("builtin:homing-arena");  ///< "builtin:NAME" or a world file
-  QString robotUri = QStringLiteral("sim:");
-  QString cameraUri = QStringLiteral("sim:");
-  std::uint64_t seed = 1;  ///< odometry and sensor noise
+/// The world, robot, camera and seed are the rig's (hw::RigSpec).
+struct RigSettings : hw::RigSpec {
   run::StepTiming timing;
   /// Simulated seconds per wall-clock second; <= 0 steps as fast as the host can.
   double rate = 1.0;

@@ -25,7 +25,7 @@ struct RouteWarning {
   QString message;    ///< one translated line
 };
 
-/// How the checks match images: as MVH does (HomingEngine's defaults, route's feature type).
+/// How the checks match images: as MVH does (MvhEngine's defaults, route's feature type).
 struct RouteCheckSettings {
   vision::FeatureExtractorParams features;
   vision::MatchParams matching;

@@ -5,7 +5,10 @@
 retrace_add_test(tst_sim_robot SOURCES tst_sim_robot.cpp LIBS hardware LABELS unit)
 retrace_add_test(tst_collision SOURCES tst_collision.cpp LIBS hardware LABELS unit)
 retrace_add_test(tst_simulation SOURCES tst_simulation.cpp LIBS hardware LABELS unit)
-retrace_add_test(tst_faulty_camera SOURCES tst_faulty_camera.cpp LIBS hardware LABELS unit)
+retrace_add_test(tst_faulty_camera
+                 SOURCES tst_faulty_camera.cpp ${PROJECT_SOURCE_DIR}/tests/support/FaultyCamera.cpp
+                         ${PROJECT_SOURCE_DIR}/tests/support/FaultyCamera.h
+                 LIBS hardware LABELS unit)
 
 # The simulated camera (Renderer, SensorModel, SimCamera).
 retrace_add_test(tst_render_geometry SOURCES tst_render_geometry.cpp
@@ -27,7 +30,8 @@ retrace_add_test(tst_world_limits SOURCES tst_world_limits.cpp
                  LIBS hardware opencv_imgcodecs LABELS unit)
 
 # Local homing and whole routes replayed in the simulated worlds.
-retrace_add_test(tst_sim_local_homing SOURCES tst_sim_local_homing.cpp
+retrace_add_test(tst_sim_local_homing
+                 SOURCES tst_sim_local_homing.cpp ${PROJECT_SOURCE_DIR}/app/experiments/StartOffset.cpp
                  LIBS hardware core LABELS integration slow TIMEOUT 900)
 retrace_add_test(tst_sim_route_replay SOURCES tst_sim_route_replay.cpp
                  LIBS hardware core LABELS integration slow TIMEOUT 900)

@@ -3,7 +3,7 @@
 #include <memory>
 #include <opencv2/core.hpp>
 
-#include "hardware/sim/FaultyCamera.h"
+#include "tests/support/FaultyCamera.h"
 
 using namespace retrace;
 using namespace retrace::sim;

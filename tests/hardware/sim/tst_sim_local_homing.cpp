@@ -9,10 +9,10 @@
 #include <optional>
 #include <random>
 
+#include "app/experiments/StartOffset.h"
 #include "core/route/Route.h"
+#include "hardware/sim/MvhTeachRun.h"
 #include "hardware/sim/SimReplayRun.h"
-#include "hardware/sim/SimTeachRun.h"
-#include "hardware/sim/StartOffset.h"
 #include "hardware/sim/WorldLoader.h"
 
 using namespace retrace;
@@ -63,7 +63,7 @@ class TestSimLocalHoming : public QObject {
       if (!route || world.seed != s.sceneSeed) {
         world.seed = s.sceneSeed;
         QString why;
-        route = sim::runSimTeach(world, {}, "arena", &why);
+        route = sim::runMvhTeach(world, {}, "arena", &why);
         QVERIFY2(route, qPrintable(why));
         // Single-waypoint trials: a scene poor in texture may have made the teacher capture an
         // intermediate waypoint on the way too; home to the final one alone.

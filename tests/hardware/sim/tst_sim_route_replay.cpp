@@ -10,8 +10,8 @@
 #include <cmath>
 
 #include "core/route/Route.h"
+#include "hardware/sim/MvhTeachRun.h"
 #include "hardware/sim/SimReplayRun.h"
-#include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
 
 using namespace retrace;
@@ -35,7 +35,7 @@ class TestSimRouteReplay : public QObject {
     const auto loaded = sim::loadWorld(world, &worldError);
     QVERIFY2(loaded, qPrintable(worldError.message()));
     QString why;
-    const auto route = sim::runSimTeach(*loaded, {}, "route", &why);
+    const auto route = sim::runMvhTeach(*loaded, {}, "route", &why);
     QVERIFY2(route, qPrintable(why));
     QVERIFY(route->waypoints.size() >= 5);
     QCOMPARE(route->waypoints.back().kind, route::WaypointKind::Final);

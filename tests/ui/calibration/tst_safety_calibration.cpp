@@ -16,7 +16,7 @@
 
 #include "core/calibration/ChessboardCalibration.h"
 #include "hardware/camera/ImageSequenceCamera.h"
-#include "hardware/sim/FaultyCamera.h"
+#include "tests/support/FaultyCamera.h"
 #include "ui/calibration/CalibrationCapturePage.h"
 #include "ui/calibration/CalibrationWizard.h"
 

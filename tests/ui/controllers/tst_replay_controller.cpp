@@ -11,9 +11,9 @@
 #include <cmath>
 
 #include "core/homing/TelemetryCsv.h"
+#include "hardware/sim/MvhTeachRun.h"
 #include "hardware/sim/QvnTeachRun.h"
 #include "hardware/sim/SimReplayRun.h"
-#include "hardware/sim/SimTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
 #include "tests/support/ArenaRoute.h"
 #include "tests/ui/controllers/ControllerStepping.h"
@@ -55,7 +55,7 @@ void TestReplayController::initTestCase() {
   // Two legs in the arena (its own route has one): a stop waypoint, then straight on to the final.
   world->route->waypoints = {{3.0, 4.5}, {2.91, 5.0}};
   QString error;
-  const auto route = sim::runSimTeach(*world, {}, QStringLiteral("arena"), &error);
+  const auto route = sim::runMvhTeach(*world, {}, QStringLiteral("arena"), &error);
   QVERIFY2(route, qPrintable(error));
   route_ = *route;
   QVERIFY(route_.waypoints.size() >= 2);

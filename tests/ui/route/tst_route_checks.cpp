@@ -5,7 +5,7 @@
 #include <QTest>
 
 #include <QSignalSpy>
-#include "hardware/sim/SimTeachRun.h"
+#include "hardware/sim/MvhTeachRun.h"
 #include "hardware/sim/WorldLoader.h"
 
 #include "ui/route/RouteCheckRunner.h"
@@ -52,7 +52,7 @@ void TestRouteChecks::initTestCase() {
   // Four legs in the arena: nearly straight ones, then a wide turn before the final.
   world->route->waypoints = {{3.2, 3.6}, {3.0, 4.5}, {2.91, 5.0}, {3.3, 5.4}};
   QString error;
-  const auto route = sim::runSimTeach(*world, {}, QStringLiteral("arena"), &error);
+  const auto route = sim::runMvhTeach(*world, {}, QStringLiteral("arena"), &error);
   QVERIFY2(route, qPrintable(error));
   good_ = *route;
   QVERIFY2(good_.waypoints.size() >= 3, QByteArray::number(int(good_.waypoints.size())));

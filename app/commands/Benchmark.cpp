@@ -1,4 +1,4 @@
-#include "app/commands/BenchSupport.h"
+#include "app/commands/Benchmark.h"
 
 #include <algorithm>
 #include <cmath>

@@ -12,7 +12,7 @@
 
 namespace retrace::sim {
 
-struct SimTeachSettings {
+struct MvhTeachSettings {
   ScriptedOperatorSettings driving;
   teach::TeachSessionSettings session;
   SimTiming timing;
@@ -25,7 +25,7 @@ struct SimTeachSettings {
 
 /// Teaches the world's `route` headlessly: the scripted operator drives it in the simulator and a
 /// TeachSession records the waypoints. Nothing on failure, with *error saying why.
-std::optional<route::Route> runSimTeach(const World& world, const SimTeachSettings& settings,
+std::optional<route::Route> runMvhTeach(const World& world, const MvhTeachSettings& settings,
                                         const QString& routeName, QString* error);
 
 }  // namespace retrace::sim

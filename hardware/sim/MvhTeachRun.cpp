@@ -1,4 +1,4 @@
-#include "hardware/sim/SimTeachRun.h"
+#include "hardware/sim/MvhTeachRun.h"
 
 #include <QCoreApplication>
 #include <cmath>
@@ -10,14 +10,14 @@
 namespace retrace::sim {
 
 namespace {
-double defaultTimeout(const World& world, const SimTeachSettings& s) {
+double defaultTimeout(const World& world, const MvhTeachSettings& s) {
   const RouteSpec& r = *world.route;
   const double turns_s = 180.0 / s.driving.turn_dps + s.driving.pause_s;
   return 60.0 + 2.0 * r.length_m() / s.driving.speed_mps + double(r.waypoints.size()) * turns_s;
 }
 }  // namespace
 
-std::optional<route::Route> runSimTeach(const World& world, const SimTeachSettings& settings,
+std::optional<route::Route> runMvhTeach(const World& world, const MvhTeachSettings& settings,
                                         const QString& routeName, QString* error) {
   const auto fail = [&](const QString& why) -> std::optional<route::Route> {
     if (error) *error = why;

@@ -13,7 +13,7 @@ struct Route;
 
 namespace retrace::homing {
 
-struct HomingEngineSettings {
+struct MvhEngineSettings {
   MvhParameters mvh;
   vision::MotionEstimatorSettings vision;
 };
@@ -28,13 +28,13 @@ struct HomingStep {
 /// The replay's per-frame work, the same for the GUI's worker and the headless replay: extract
 /// the current frame's features, match them against the target waypoint's cached reference,
 /// estimate the geometry, and let the MVH state machine decide. Owns no robot and no clock.
-class HomingEngine {
+class MvhEngine {
  public:
   /// References are extracted from the route's images once, here.
-  HomingEngine(const route::Route& route, HomingEngineSettings settings = {});
+  MvhEngine(const route::Route& route, MvhEngineSettings settings = {});
   /// With references computed elsewhere (e.g. a route's feature cache), one per waypoint.
-  HomingEngine(const route::Route& route, std::vector<vision::ReferenceFeatures> references,
-               HomingEngineSettings settings = {});
+  MvhEngine(const route::Route& route, std::vector<vision::ReferenceFeatures> references,
+            MvhEngineSettings settings = {});
 
   HomingStep step(const cv::Mat& frame, double t_s);
   /// The operator stopped the replay.
@@ -44,14 +44,14 @@ class HomingEngine {
   int target() const { return machine_.target(); }
   int waypointCount() const { return int(references_.size()); }
   const vision::ReferenceFeatures& reference(int index) const { return references_[index]; }
-  const HomingEngineSettings& settings() const { return settings_; }
+  const MvhEngineSettings& settings() const { return settings_; }
 
   /// What the state machine learns from the taught poses: the search direction of waypoint i
   /// (the sign of the turn taught before it) and the taught distance from waypoint i-1 to i.
   static MvhRouteHints routeHints(const route::Route& route);
 
  private:
-  HomingEngineSettings settings_;
+  MvhEngineSettings settings_;
   vision::MotionEstimator estimator_;
   std::vector<vision::ReferenceFeatures> references_;
   MvhStateMachine machine_;

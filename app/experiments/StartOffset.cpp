@@ -1,4 +1,4 @@
-#include "hardware/sim/StartOffset.h"
+#include "app/experiments/StartOffset.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "core/homing/HomingEngine.h"
+#include "core/homing/MvhEngine.h"
 
 #include <chrono>
 #include <cmath>
@@ -29,7 +29,7 @@ std::vector<vision::ReferenceFeatures> extractAll(const route::Route& route,
 }
 }  // namespace
 
-MvhRouteHints HomingEngine::routeHints(const route::Route& route) {
+MvhRouteHints MvhEngine::routeHints(const route::Route& route) {
   MvhRouteHints hints;
   hints.searchDirections.assign(route.waypoints.size(), 1);
   hints.legLengths_m.assign(route.waypoints.size(), 0.0);
@@ -42,19 +42,18 @@ MvhRouteHints HomingEngine::routeHints(const route::Route& route) {
   return hints;
 }
 
-HomingEngine::HomingEngine(const route::Route& route, HomingEngineSettings settings)
-    : HomingEngine(route, {}, std::move(settings)) {}
+MvhEngine::MvhEngine(const route::Route& route, MvhEngineSettings settings)
+    : MvhEngine(route, {}, std::move(settings)) {}
 
-HomingEngine::HomingEngine(const route::Route& route,
-                           std::vector<vision::ReferenceFeatures> references,
-                           HomingEngineSettings settings)
+MvhEngine::MvhEngine(const route::Route& route, std::vector<vision::ReferenceFeatures> references,
+                     MvhEngineSettings settings)
     : settings_(std::move(settings)),
       estimator_(route.camera, matchingRoute(settings_.vision, route)),
       references_(references.empty() ? extractAll(route, estimator_) : std::move(references)),
       machine_(withMinimum(settings_.mvh, settings_.vision), vision::pixelScale(route.camera),
                int(references_.size()), routeHints(route)) {}
 
-HomingStep HomingEngine::step(const cv::Mat& frame, double t_s) {
+HomingStep MvhEngine::step(const cv::Mat& frame, double t_s) {
   const auto started = std::chrono::steady_clock::now();
   HomingStep out;
   const int target = machine_.target();

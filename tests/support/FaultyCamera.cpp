@@ -1,4 +1,4 @@
-#include "hardware/sim/FaultyCamera.h"
+#include "tests/support/FaultyCamera.h"
 
 #include <algorithm>
 
