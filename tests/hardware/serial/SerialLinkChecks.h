@@ -1,4 +1,7 @@
 #pragma once
+
+#include <utility>
+#include <vector>
 // Checks shared by the pty tests of each serial protocol: a driver (SerialRobot) against that
 // protocol's firmware emulator on a pseudo-terminal, both in simulated time. The test moves one
 // stepped clock 20 ms at a time; each step integrates the emulated base and sends its stream,
@@ -195,15 +198,15 @@ inline QByteArray linkLostBytes(const QString& protocol) {
 }
 
 /// The faults of a link that make it lost: nothing valid arrives while they are on.
-inline void addLostLinkRows() {
-  QTest::addColumn<int>("fault");
-  QTest::newRow("silence") << int(EmulatorFault::Silence);
-  QTest::newRow("noise only") << int(EmulatorFault::Noise);
-  QTest::newRow("bad checksums") << int(EmulatorFault::BadChecksum);
-  QTest::newRow("truncated frames") << int(EmulatorFault::Truncated);
-  QTest::newRow("header bytes only") << int(EmulatorFault::HeaderOnly);
-  QTest::newRow("oversized lengths") << int(EmulatorFault::OversizedLength);
-  QTest::newRow("flood") << int(EmulatorFault::Flood);
+/// Every way the emulator makes a link look lost, with a row name.
+inline std::vector<std::pair<const char*, EmulatorFault>> lostLinkFaults() {
+  return {{"silence", EmulatorFault::Silence},
+          {"noise only", EmulatorFault::Noise},
+          {"bad checksums", EmulatorFault::BadChecksum},
+          {"truncated frames", EmulatorFault::Truncated},
+          {"header bytes only", EmulatorFault::HeaderOnly},
+          {"oversized lengths", EmulatorFault::OversizedLength},
+          {"flood", EmulatorFault::Flood}};
 }
 
 /// Issue 14: on a lost link the Create 2 driver closed the port before writing the stop, and the
