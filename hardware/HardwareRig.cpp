@@ -11,8 +11,8 @@ namespace retrace::hw {
 HardwareRig::HardwareRig(std::unique_ptr<Clock> clock, std::unique_ptr<Robot> robot,
                          std::unique_ptr<Camera> camera)
     : clock_(std::move(clock)), robot_(std::move(robot)), camera_(std::move(camera)) {
-  const auto* stream = dynamic_cast<const StreamCamera*>(camera_.get());
-  if (!stream || !stream->isRecording()) {
+  stream_ = dynamic_cast<const StreamCamera*>(camera_.get());
+  if (!stream_ || !stream_->isRecording()) {
     grabber_ = std::make_unique<LatestFrameGrabber>(*camera_, *clock_);
     grabber_->start();
   }
@@ -32,8 +32,7 @@ CameraModel HardwareRig::cameraModel() const { return camera_->model(); }
 double HardwareRig::time_s() const { return clock_->now_s(); }
 bool HardwareRig::cameraStalled() const {
   if (grabber_) return grabber_->stalled();
-  const auto* stream = dynamic_cast<const StreamCamera*>(camera_.get());
-  return stream && stream->atEnd();  // a recording that has ended delivers nothing more
+  return stream_ && stream_->atEnd();  // a recording that has ended delivers nothing more
 }
 
 std::optional<run::Frame> HardwareRig::grabFrame() {

@@ -14,6 +14,7 @@ namespace retrace::hw {
 class Robot;
 class Camera;
 class LatestFrameGrabber;
+class StreamCamera;
 
 /// Real hardware as a run::Rig: a robot from makeRobot() (`create2:`, `kobuki:`, `arduino:`) and
 /// a camera from makeCamera() (`device:`, `file:`, `images:`) on the wall clock, without ground
@@ -49,6 +50,7 @@ class HardwareRig final : public run::Rig {
   std::unique_ptr<Clock> clock_;
   std::unique_ptr<Robot> robot_;
   std::unique_ptr<Camera> camera_;
+  const StreamCamera* stream_ = nullptr;         // camera_ when it is a stream (looked up once)
   std::unique_ptr<LatestFrameGrabber> grabber_;  // live cameras only
 };
 

@@ -67,7 +67,7 @@ void TeachWorker::finish(const QString& destination) {
   }
   destination_ = destination;
   if (session_->finished()) {  // captured, but the last save failed: save again
-    completeFinish(finishedAt_s_);
+    completeFinish(session_->route().waypoints.back().t_s);
     return;
   }
   request_ = Request::Final;
@@ -142,7 +142,6 @@ void TeachWorker::syncJournal() {
 }
 
 void TeachWorker::completeFinish(double t_s) {
-  finishedAt_s_ = t_s;
   route::Route route = session_->route();
   route.world = rig().worldPath();
   route.teaching = QJsonObject{{"method", "gui"}, {"duration_s", t_s}};

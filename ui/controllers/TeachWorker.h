@@ -72,7 +72,6 @@ class TeachWorker : public RigWorker {
   std::unique_ptr<route::RouteJournal> journal_;
   int journaled_ = 0;
   Request request_ = Request::None;  ///< the operator's, for the next step
-  double finishedAt_s_ = 0.0;
   QString destination_;
   QString lastReferenceKey_;
 };
