@@ -122,6 +122,8 @@ set(RETRACE_CORE_SOURCES
 
   vision/CameraFile.cpp
   vision/CameraFile.h
+  vision/CameraGeometry.cpp
+  vision/CameraGeometry.h
   vision/EssentialRefinement.cpp
   vision/EssentialRefinement.h
   vision/FeatureExtractor.cpp

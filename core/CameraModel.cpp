@@ -1,6 +1,8 @@
 #include "core/CameraModel.h"
 
 #include <cmath>
+#include <cstring>
+#include <initializer_list>
 #include <numbers>
 
 namespace retrace {
@@ -28,6 +30,31 @@ CameraModel CameraModel::scaledTo(int newWidth, int newHeight) const {
   m.cx_px = (cx_px + 0.5) * sx - 0.5;
   m.cy_px = (cy_px + 0.5) * sy - 0.5;
   return m;
+}
+
+const char* mountSourceName(CameraMount::Source source) {
+  switch (source) {
+    case CameraMount::Source::Assumed:
+      return "assumed";
+    case CameraMount::Source::Calibration:
+      return "calibration";
+    case CameraMount::Source::Estimated:
+      return "estimated";
+    case CameraMount::Source::World:
+      return "world";
+  }
+  return "assumed";
+}
+
+bool parseMountSource(const char* name, CameraMount::Source* source) {
+  for (auto s : {CameraMount::Source::Assumed, CameraMount::Source::Calibration,
+                 CameraMount::Source::Estimated, CameraMount::Source::World}) {
+    if (std::strcmp(name, mountSourceName(s)) == 0) {
+      *source = s;
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace retrace

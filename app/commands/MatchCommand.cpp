@@ -124,10 +124,10 @@ class MatchCommand : public Command {
     if (calibration) {
       CameraModel camera = calibration->camera;
       if (calibration->needsFullDistortion()) {
-        // CameraModel carries k1, k2 only: remove the whole lens model here instead.
+        // CameraModel carries the first five coefficients only: remove the whole lens model here.
         const auto ua = vision::undistortPixels(pa, *calibration);
         const auto ub = vision::undistortPixels(pb, *calibration);
-        camera.k1 = camera.k2 = 0.0;
+        camera.k1 = camera.k2 = camera.p1 = camera.p2 = camera.k3 = 0.0;
         result = vision::estimateMotion(ua, ub, &camera, params);
       } else {
         result = vision::estimateMotion(pa, pb, &camera, params);

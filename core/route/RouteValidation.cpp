@@ -86,11 +86,22 @@ std::optional<RouteError> validateRoute(const Route& route, const QString& file,
     }
   }
   const std::pair<const char*, double> others[] = {
-      {"cx_px", c.cx_px}, {"cy_px", c.cy_px}, {"k1", c.k1}, {"k2", c.k2}};
+      {"cx_px", c.cx_px}, {"cy_px", c.cy_px}, {"k1", c.k1}, {"k2", c.k2},
+      {"p1", c.p1},       {"p2", c.p2},       {"k3", c.k3}};
   for (const auto& [key, v] : others) {
     if (!std::isfinite(v)) {
       return problem(QStringLiteral("camera.") + QLatin1String(key),
                      QCoreApplication::translate("RouteJson", "must be a finite number"));
+    }
+  }
+  const std::pair<const char*, double> mount[] = {{"mount.pitch_deg", c.mount.pitch_deg},
+                                                  {"mount.roll_deg", c.mount.roll_deg}};
+  for (const auto& [key, v] : mount) {
+    if (!(std::isfinite(v) && std::abs(v) <= kMaxMountAngle_deg)) {
+      return problem(QStringLiteral("camera.") + QLatin1String(key),
+                     QCoreApplication::translate("RouteJson", "must be within ±%1°, got %2")
+                         .arg(kMaxMountAngle_deg)
+                         .arg(v));
     }
   }
   for (auto it = route.teaching.begin(); it != route.teaching.end(); ++it) {

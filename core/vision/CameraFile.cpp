@@ -2,6 +2,8 @@
 
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <cmath>
+#include <utility>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/persistence.hpp>
 
@@ -34,7 +36,7 @@ std::optional<int> positiveInt(const cv::FileNode& node) {
 }  // namespace
 
 bool CameraCalibration::needsFullDistortion() const {
-  for (size_t i = 2; i < distortion.size(); ++i) {
+  for (size_t i = 5; i < distortion.size(); ++i) {
     if (distortion[i] != 0.0) return true;
   }
   return false;
@@ -115,6 +117,26 @@ std::optional<CameraCalibration> readCameraFile(const QString& path, QString* er
       calibration.distortion.assign(D.ptr<double>(), D.ptr<double>() + count);
       camera.k1 = calibration.distortion[0];
       camera.k2 = calibration.distortion[1];
+      camera.p1 = calibration.distortion[2];
+      camera.p2 = calibration.distortion[3];
+      if (count >= 5) camera.k3 = calibration.distortion[4];
+    }
+
+    // Optional: how the camera sits on the robot (Retrace's own keys; OpenCV's tools ignore them).
+    const std::pair<const char*, double*> mountKeys[] = {
+        {"camera_pitch_deg", &camera.mount.pitch_deg}, {"camera_roll_deg", &camera.mount.roll_deg}};
+    for (const auto& [key, value] : mountKeys) {
+      const cv::FileNode node = fs[key];
+      if (node.empty()) continue;
+      if (!(node.isReal() || node.isInt()) || !std::isfinite(node.real()) ||
+          std::abs(node.real()) > kMaxMountAngle_deg) {
+        fail(error, Tr::tr("%1: '%2' must be a number of degrees within ±%3")
+                        .arg(path, QLatin1String(key))
+                        .arg(kMaxMountAngle_deg));
+        return std::nullopt;
+      }
+      *value = node.real();
+      camera.mount.source = CameraMount::Source::Calibration;
     }
   } catch (const cv::Exception& ex) {
     fail(error, Tr::tr("%1: %2").arg(path, QString::fromStdString(ex.msg).simplified()));
@@ -133,8 +155,12 @@ bool writeCameraFile(const QString& path, const CameraCalibration& calibration, 
     fs << "camera_matrix"
        << cv::Mat(cv::Matx33d(c.fx_px, 0.0, c.cx_px, 0.0, c.fy_px, c.cy_px, 0.0, 0.0, 1.0));
     std::vector<double> d = calibration.distortion;
-    if (d.empty()) d = {c.k1, c.k2, 0.0, 0.0, 0.0};
+    if (d.empty()) d = {c.k1, c.k2, c.p1, c.p2, c.k3};
     fs << "distortion_coefficients" << cv::Mat(d).clone();
+    if (c.mount.source == CameraMount::Source::Calibration || !c.mount.isLevel()) {
+      fs << "camera_pitch_deg" << c.mount.pitch_deg;
+      fs << "camera_roll_deg" << c.mount.roll_deg;
+    }
     text = fs.releaseAndGetString();
   } catch (const cv::Exception& ex) {
     return fail(error, Tr::tr("%1: %2").arg(path, QString::fromStdString(ex.msg).simplified()));
@@ -148,7 +174,7 @@ std::vector<cv::Point2f> undistortPixels(const std::vector<cv::Point2f>& points,
   const CameraModel& c = calibration.camera;
   const cv::Matx33d K(c.fx_px, 0.0, c.cx_px, 0.0, c.fy_px, c.cy_px, 0.0, 0.0, 1.0);
   std::vector<double> d = calibration.distortion;
-  if (d.empty()) d = {c.k1, c.k2, 0.0, 0.0};
+  if (d.empty()) d = {c.k1, c.k2, c.p1, c.p2, c.k3};
   std::vector<cv::Point2f> out;
   cv::undistortPoints(points, out, K, d, cv::noArray(), K);
   return out;

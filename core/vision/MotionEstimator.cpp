@@ -8,6 +8,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "core/Logging.h"
+#include "core/vision/CameraGeometry.h"
 #include "core/vision/EssentialRefinement.h"
 #include "core/vision/MotionMeasures.h"
 #include "core/vision/PlanarEstimate.h"
@@ -77,16 +78,16 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   const CameraModel& model = camera ? *camera : params.nominalCamera;
   const cv::Matx33d K = matrixOf(model);
 
-  // Undistort into the ideal pinhole image of the same K, where the displacements are measured.
-  std::vector<cv::Point2f> undistortedCurrent, undistortedReference;
-  const bool distorted = camera && (camera->k1 != 0.0 || camera->k2 != 0.0);
-  if (distorted && n > 0) {
-    const cv::Vec4d dist(camera->k1, camera->k2, 0.0, 0.0);
-    cv::undistortPoints(currentIn, undistortedCurrent, K, dist, cv::noArray(), K);
-    cv::undistortPoints(referenceIn, undistortedReference, K, dist, cv::noArray(), K);
+  // Into the ideal, level pinhole image of the same K (lens model and mount undone), where the
+  // planar model holds and the displacements are measured.
+  std::vector<cv::Point2f> levelledCurrent, levelledReference;
+  const bool level = !camera || (!camera->distorted() && camera->mount.isLevel());
+  if (!level) {
+    levelledCurrent = levelledPixels(currentIn, *camera);
+    levelledReference = levelledPixels(referenceIn, *camera);
   }
-  const auto& current = distorted ? undistortedCurrent : currentIn;
-  const auto& reference = distorted ? undistortedReference : referenceIn;
+  const auto& current = level ? currentIn : levelledCurrent;
+  const auto& reference = level ? referenceIn : levelledReference;
 
   const int minimum = std::max(5, params.minCorrespondences);
   if (n < minimum || model.fx_px <= 0.0 || model.fy_px <= 0.0) {

@@ -91,8 +91,9 @@ Displacement meanDisplacement(const std::vector<cv::Point2f>& current,
                               const std::vector<unsigned char>& mask = {});
 
 /// The motion from the current view to the reference view, from point correspondences
-/// (current[i] ↔ reference[i], pixels). With a camera, the essential matrix (calibrated; points
-/// are undistorted first when the camera has k1/k2); without, the fundamental matrix picks the
+/// (current[i] ↔ reference[i], pixels). With a camera, the essential matrix (calibrated; the
+/// points are levelled first: lens model removed, rotated by the camera's mount, see
+/// levelledPixels()); without, the fundamental matrix picks the
 /// inliers and E = Kᵀ F K with params.nominalCamera gives φ and yaw (calibrated = false).
 MotionResult estimateMotion(const std::vector<cv::Point2f>& current,
                             const std::vector<cv::Point2f>& reference, const CameraModel* camera,

@@ -45,7 +45,38 @@ class TestCameraFile : public QObject {
     QVERIFY(std::abs(c->camera.cy_px - 235.5708) < 1e-3);
     QCOMPARE(int(c->distortion.size()), 5);
     QVERIFY(std::abs(c->camera.k1 - -0.26637) < 1e-4);
-    QVERIFY(c->needsFullDistortion());  // k3 = 0.238
+    // k3 = 0.238 and the tangential terms reach the camera model: no separate undistortion.
+    QVERIFY(std::abs(c->camera.k3 - 0.23839) < 1e-4);
+    QVERIFY(std::abs(c->camera.p1 - 0.0017832) < 1e-6);
+    QVERIFY(std::abs(c->camera.p2 - -0.00028122) < 1e-7);
+    QVERIFY(!c->needsFullDistortion());
+    QCOMPARE(c->camera.mount.source, retrace::CameraMount::Source::Assumed);
+  }
+
+  void readsTheMount() {
+    QTemporaryDir dir;
+    QByteArray text = kGood;
+    text += "camera_pitch_deg: 8.5\ncamera_roll_deg: -2.\n";
+    const QString path = writeText(dir, QStringLiteral("mount.yml"), text);
+    QString error;
+    const auto c = readCameraFile(path, &error);
+    QVERIFY2(c, qPrintable(error));
+    QCOMPARE(c->camera.mount.pitch_deg, 8.5);
+    QCOMPARE(c->camera.mount.roll_deg, -2.0);
+    QCOMPARE(c->camera.mount.source, retrace::CameraMount::Source::Calibration);
+    const QString copy = dir.filePath(QStringLiteral("copy.yml"));
+    QVERIFY2(writeCameraFile(copy, *c, &error), qPrintable(error));
+    const auto again = readCameraFile(copy, &error);
+    QVERIFY2(again, qPrintable(error));
+    QCOMPARE(again->camera, c->camera);
+
+    QByteArray bad = kGood;
+    bad += "camera_pitch_deg: 60.\n";
+    const QString badPath = writeText(dir, QStringLiteral("steep.yml"), bad);
+    QVERIFY(!readCameraFile(badPath, &error));
+    QVERIFY2(error.contains(QStringLiteral("steep.yml")) &&
+                 error.contains(QStringLiteral("camera_pitch_deg")),
+             qPrintable(error));
   }
 
   void roundTripsThroughWrite() {
