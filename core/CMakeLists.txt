@@ -132,6 +132,8 @@ set(RETRACE_CORE_SOURCES
   vision/FeatureMatcher.h
   vision/Features.cpp
   vision/Features.h
+  vision/GeneralEstimate.cpp
+  vision/GeneralEstimate.h
   vision/ImageDecoder.cpp
   vision/ImageDecoder.h
   vision/ImageFile.cpp

@@ -142,9 +142,9 @@ BenchRow benchConfiguration(const RenderedViews& views, const std::vector<PosePa
         currentPoints, referencePoints, &views.camera, settings.vision.motion);
     geometryStage.values.push_back(threadCpu_ms() - start);
     vision::MotionEstimate estimate = motion.estimate;
-    if (motion.shortBaseline()) {
+    if (motion.phiUnknown()) {
       estimate.phi_deg = 0.0;
-      estimate.shortBaseline = true;
+      estimate.phiUnknown = true;
     }
     start = threadCpu_ms();
     machine.step(kFramePeriod_s * double(k), estimate);

@@ -3,7 +3,10 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QJsonValue>
+#include <cmath>
+#include <initializer_list>
 #include <optional>
+#include <utility>
 
 #include "app/Command.h"
 #include "core/vision/CameraFile.h"
@@ -47,6 +50,16 @@ class MatchCommand : public Command {
                              "image_width, image_height). Without it a nominal camera is assumed: "
                              "62.2° horizontal field of view, square pixels, centred."),
                       Tr::tr("file")});
+    parser.addOption(
+        {QStringLiteral("camera-b"),
+         Tr::tr("Calibration file of the camera that took B, when another camera than A's (the "
+                "second camera of a stereo pair). Needs --camera; A's mount applies to both."),
+         Tr::tr("file")});
+    parser.addOption(
+        {QStringLiteral("general"),
+         Tr::tr("With --camera: fit a general essential matrix (five degrees of freedom, tested "
+                "for a planar scene) instead of a motion on a level floor (two), for a handheld "
+                "camera or one that also pitches or rolls between the views.")});
     parser.addOption({QStringLiteral("features"),
                       Tr::tr("Feature type: sift (default), orb or akaze."), Tr::tr("type"),
                       QStringLiteral("sift")});
@@ -89,17 +102,24 @@ class MatchCommand : public Command {
                               .arg(b.rows));
     }
 
-    std::optional<vision::CameraCalibration> calibration;
+    std::optional<vision::CameraCalibration> calibration, calibrationB;
     const QString cameraFile = parser.value(QStringLiteral("camera"));
-    if (parser.isSet(QStringLiteral("camera"))) {
-      calibration = vision::readCameraFile(cameraFile, &error);
-      if (!calibration) return console.fail(kExitUsage, Tr::tr("--camera: %1").arg(error));
-      const CameraModel& c = calibration->camera;
+    if (parser.isSet(QStringLiteral("camera-b")) && !parser.isSet(QStringLiteral("camera"))) {
+      return console.fail(kExitUsage, Tr::tr("--camera-b needs --camera (the calibration of A)"));
+    }
+    for (const char* option : {"camera", "camera-b"}) {
+      const QString name = QLatin1String(option);
+      if (!parser.isSet(name)) continue;
+      const QString file = parser.value(name);
+      auto& target = name == QLatin1String("camera") ? calibration : calibrationB;
+      target = vision::readCameraFile(file, &error);
+      if (!target) return console.fail(kExitUsage, Tr::tr("--%1: %2").arg(name, error));
+      const CameraModel& c = target->camera;
       if (c.width != a.cols || c.height != a.rows) {
         return console.fail(kExitUsage,
-                            Tr::tr("--camera: %1 is calibrated for %2×%3 images but the "
-                                   "images are %4×%5")
-                                .arg(cameraFile)
+                            Tr::tr("--%1: %2 is calibrated for %3×%4 images but the "
+                                   "images are %5×%6")
+                                .arg(name, file)
                                 .arg(c.width)
                                 .arg(c.height)
                                 .arg(a.cols)
@@ -120,13 +140,16 @@ class MatchCommand : public Command {
     vision::MotionParams params;
     const CameraModel nominal = vision::nominalCamera(a.cols, a.rows);
     params.nominalCamera = nominal;
+    params.planar = !parser.isSet(QStringLiteral("general"));
     vision::MotionResult result;
     if (calibration) {
       CameraModel camera = calibration->camera;
-      if (calibration->needsFullDistortion()) {
-        // CameraModel carries the first five coefficients only: remove the whole lens model here.
+      if (calibrationB || calibration->needsFullDistortion()) {
+        // CameraModel carries the first five coefficients only, and one camera: remove the whole
+        // lens models here, and see B's points through A's intrinsics.
         const auto ua = vision::undistortPixels(pa, *calibration);
-        const auto ub = vision::undistortPixels(pb, *calibration);
+        const auto ub =
+            vision::undistortPixels(pb, calibrationB ? *calibrationB : *calibration, &camera);
         camera.k1 = camera.k2 = camera.p1 = camera.p2 = camera.k3 = 0.0;
         result = vision::estimateMotion(ua, ub, &camera, params);
       } else {
@@ -145,18 +168,34 @@ class MatchCommand : public Command {
       }
     }
 
-    const bool phiKnown = e.geometryValid && !result.shortBaseline();
+    const bool phiKnown = e.geometryValid && !result.phiUnknown();
+    // A short baseline still measures the rotation; an off-floor or ambiguous planar fit not.
+    const bool yawKnown = e.geometryValid && (phiKnown || result.shortBaseline());
+    QJsonObject support;
+    const std::pair<const char*, int> supports[] = {{"planar", result.planarInliers},
+                                                    {"essential", result.generalInliers},
+                                                    {"homography", result.homographyInliers}};
+    for (const auto& [model, inliers] : supports) {
+      if (inliers >= 0) support[QLatin1String(model)] = inliers;
+    }
     if (parser.isSet(QStringLiteral("json"))) {
       QJsonObject o;
       o[QStringLiteral("matches")] = e.matches;
       o[QStringLiteral("inliers")] = e.inliers;
       o[QStringLiteral("phi_deg")] = phiKnown ? QJsonValue(e.phi_deg) : QJsonValue();
-      o[QStringLiteral("yaw_deg")] = e.geometryValid ? QJsonValue(e.yaw_deg) : QJsonValue();
+      o[QStringLiteral("yaw_deg")] = yawKnown ? QJsonValue(e.yaw_deg) : QJsonValue();
       o[QStringLiteral("mean_du_px")] = e.mean_du_px;
       o[QStringLiteral("mean_dv_px")] = e.mean_dv_px;
       o[QStringLiteral("mean_duv_px")] = e.mean_duv_px;
       o[QStringLiteral("calibrated")] = e.calibrated;
       o[QStringLiteral("nominal_camera")] = !calibration.has_value();
+      o[QStringLiteral("geometry")] = QLatin1String(vision::problemKey(result.problem));
+      o[QStringLiteral("model")] = QLatin1String(vision::motionModelName(result.model));
+      o[QStringLiteral("support")] = support;
+      o[QStringLiteral("phi_uncertainty_deg")] =
+          result.phiUncertainty_deg >= 0.0 && std::isfinite(result.phiUncertainty_deg)
+              ? QJsonValue(result.phiUncertainty_deg)
+              : QJsonValue();
       console.out() << QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented));
     } else {
       QTextStream& out = console.out();
@@ -167,7 +206,7 @@ class MatchCommand : public Command {
       out << "matches: " << e.matches << '\n';
       out << "inliers: " << e.inliers << '\n';
       out << "phi_deg: " << (phiKnown ? number(e.phi_deg) : unknown) << '\n';
-      out << "yaw_deg: " << (e.geometryValid ? number(e.yaw_deg) : unknown) << '\n';
+      out << "yaw_deg: " << (yawKnown ? number(e.yaw_deg) : unknown) << '\n';
       out << "mean_du_px: " << number(e.mean_du_px) << '\n';
       out << "mean_dv_px: " << number(e.mean_dv_px) << '\n';
       out << "mean_duv_px: " << number(e.mean_duv_px) << '\n';
@@ -195,6 +234,14 @@ class MatchCommand : public Command {
                   ? Tr::tr("valid")
                   : vision::describeProblem(result.problem))
           << '\n';
+      out << "model: " << vision::motionModelName(result.model) << '\n';
+      if (!support.isEmpty()) {
+        QStringList parts;
+        for (auto it = support.begin(); it != support.end(); ++it) {
+          parts << QStringLiteral("%1 %2").arg(it.key()).arg(it.value().toInt());
+        }
+        out << "support: " << parts.join(QStringLiteral(", ")) << '\n';
+      }
       if (parser.isSet(QStringLiteral("out"))) out << "picture: " << outFile << '\n';
     }
     console.out().flush();

@@ -56,7 +56,7 @@ homing::ReplayMethodStep EvhReplayMethod::step(const cv::Mat& frame, double t_s)
     motion = estimator_.estimate(frame, references_[target]);
     o.matches = motion.estimate.matches;
     o.mean_duv_px = motion.estimate.mean_duv_px;
-    o.shortBaseline = motion.shortBaseline();
+    o.shortBaseline = motion.phiUnknown();
     o.geometryValid = epipoles(motion, alpha_px_, &o.e_target_px, &o.e_current_px);
   }
   homing::ReplayMethodStep out;

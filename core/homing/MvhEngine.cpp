@@ -64,9 +64,9 @@ HomingStep MvhEngine::step(const cv::Mat& frame, double t_s) {
     out.motion = estimator_.estimate(frame, references_[target]);
   }
   vision::MotionEstimate estimate = out.motion.estimate;
-  if (out.motion.shortBaseline()) {
+  if (out.motion.phiUnknown()) {
     estimate.phi_deg = 0.0;
-    estimate.shortBaseline = true;
+    estimate.phiUnknown = true;
   }
   out.decision = machine_.step(t_s, estimate);
 

@@ -275,7 +275,7 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
     return d;
   }
 
-  const bool phiUsable = std::abs(e.phi_deg) <= p_.max_steer_phi_deg && !e.shortBaseline;
+  const bool phiUsable = std::abs(e.phi_deg) <= p_.max_steer_phi_deg && !e.phiUnknown;
   const double dv = dvSignal(e);
   // φ is trusted while the baseline is long enough; below that the last bearings are held.
   const bool fresh = phiUsable && (!moving_ || dv > p_.hold_heading_dv_px * scale_);

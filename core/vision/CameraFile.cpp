@@ -169,14 +169,17 @@ bool writeCameraFile(const QString& path, const CameraCalibration& calibration, 
 }
 
 std::vector<cv::Point2f> undistortPixels(const std::vector<cv::Point2f>& points,
-                                         const CameraCalibration& calibration) {
+                                         const CameraCalibration& calibration,
+                                         const CameraModel* into) {
   if (points.empty()) return {};
   const CameraModel& c = calibration.camera;
+  const CameraModel& p = into ? *into : c;
   const cv::Matx33d K(c.fx_px, 0.0, c.cx_px, 0.0, c.fy_px, c.cy_px, 0.0, 0.0, 1.0);
+  const cv::Matx33d P(p.fx_px, 0.0, p.cx_px, 0.0, p.fy_px, p.cy_px, 0.0, 0.0, 1.0);
   std::vector<double> d = calibration.distortion;
   if (d.empty()) d = {c.k1, c.k2, c.p1, c.p2, c.k3};
   std::vector<cv::Point2f> out;
-  cv::undistortPoints(points, out, K, d, cv::noArray(), K);
+  cv::undistortPoints(points, out, K, d, cv::noArray(), P);
   return out;
 }
 

@@ -35,8 +35,10 @@ bool writeCameraFile(const QString& path, const CameraCalibration& calibration,
                      QString* error = nullptr);
 
 /// The pixel positions of an ideal pinhole camera with the same intrinsics (all distortion
-/// coefficients removed).
+/// coefficients removed), or with the intrinsics of `into` (fx, fy, cx, cy) when given: the second
+/// camera of a stereo pair seen through the first one's K.
 std::vector<cv::Point2f> undistortPixels(const std::vector<cv::Point2f>& points,
-                                         const CameraCalibration& calibration);
+                                         const CameraCalibration& calibration,
+                                         const CameraModel* into = nullptr);
 
 }  // namespace retrace::vision

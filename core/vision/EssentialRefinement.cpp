@@ -2,6 +2,8 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <opencv2/calib3d.hpp>
 
 namespace retrace::vision {
@@ -123,6 +125,70 @@ cv::Matx33d refineEssential(const cv::Matx33d& E0, const std::vector<cv::Vec3d>&
     if (!improved) break;
   }
   return pose.essential();
+}
+
+namespace {
+
+double phiOf(const Pose& p) {
+  const cv::Vec3d c = -(p.R.t() * p.t);
+  return std::atan2(c[0], c[2]);
+}
+
+/// The pose moved by `d` (k = 2: yaw about the camera's y axis and a turn of t about it; k = 5:
+/// see perturbed()).
+Pose moved(const Pose& p, const double* d, int k) {
+  if (k == 5) {
+    Eigen::Matrix<double, 5, 1> v;
+    for (int i = 0; i < 5; ++i) v[i] = d[i];
+    return perturbed(p, v);
+  }
+  Pose q;
+  q.R = rodrigues(cv::Vec3d(0, d[0], 0)) * p.R;
+  q.t = cv::normalize(rodrigues(cv::Vec3d(0, d[1], 0)) * p.t);
+  return q;
+}
+
+}  // namespace
+
+double phiUncertainty_deg(const cv::Matx33d& R, const cv::Vec3d& t,
+                          const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
+                          const std::vector<unsigned char>& mask, bool planar) {
+  constexpr double kInfinite = std::numeric_limits<double>::infinity();
+  const int k = planar ? 2 : 5;
+  std::vector<int> used;
+  for (size_t i = 0; i < mask.size() && i < x1.size(); ++i) {
+    if (mask[i]) used.push_back(int(i));
+  }
+  if (int(used.size()) <= k + 1 || cv::norm(t) < 1e-12) return kInfinite;
+  const Pose pose{R, cv::normalize(t)};
+  const cv::Matx33d E = pose.essential();
+  const double h = 1e-6;
+  std::array<cv::Matx33d, 5> Ek;
+  std::array<Pose, 5> Pk;
+  for (int j = 0; j < k; ++j) {
+    double d[5] = {0, 0, 0, 0, 0};
+    d[j] = h;
+    Pk[j] = moved(pose, d, k);
+    Ek[j] = Pk[j].essential();
+  }
+  Eigen::MatrixXd JtJ = Eigen::MatrixXd::Zero(k, k);
+  double sum2 = 0.0;
+  for (int i : used) {
+    const double r = signedSampson(E, x1[i], x2[i]);
+    sum2 += r * r;
+    Eigen::VectorXd J(k);
+    for (int j = 0; j < k; ++j) J[j] = (signedSampson(Ek[j], x1[i], x2[i]) - r) / h;
+    JtJ.noalias() += J * J.transpose();
+  }
+  const double sigma2 = sum2 / double(int(used.size()) - k);
+  Eigen::VectorXd g(k);
+  const double phi = phiOf(pose);
+  for (int j = 0; j < k; ++j) g[j] = std::remainder(phiOf(Pk[j]) - phi, 2.0 * std::numbers::pi) / h;
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(JtJ);
+  if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().array() > 1e-18).all()) return kInfinite;
+  const double variance = sigma2 * g.dot(ldlt.solve(g));
+  if (!std::isfinite(variance) || variance < 0.0) return kInfinite;
+  return std::sqrt(variance) * 180.0 / std::numbers::pi;
 }
 
 }  // namespace retrace::vision

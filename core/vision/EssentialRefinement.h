@@ -18,4 +18,15 @@ cv::Matx33d refineEssential(const cv::Matx33d& E, const std::vector<cv::Vec3d>& 
                             const std::vector<cv::Vec3d>& x2,
                             const std::vector<unsigned char>& mask, int iterations = 3);
 
+/// The standard deviation of the direction φ (degrees) that the masked correspondences leave, for
+/// the motion X2 = R·X1 + t: the Gauss–Newton covariance of the model's parameters (σ² (JᵀJ)⁻¹ on
+/// the signed Sampson residuals, σ from their sum of squares) carried to φ = atan2(c.x, c.z),
+/// c = −Rᵀt. `planar`: the two parameters of a motion on a level floor (a yaw about y, the
+/// direction of t in the x–z plane); else the five of a general essential matrix. Large when
+/// the matches do not determine the direction (a short baseline, the bas-relief ambiguity of a
+/// narrow view, too few or clustered points); infinity when the problem is singular.
+double phiUncertainty_deg(const cv::Matx33d& R, const cv::Vec3d& t,
+                          const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
+                          const std::vector<unsigned char>& mask, bool planar);
+
 }  // namespace retrace::vision

@@ -10,8 +10,9 @@ struct MotionEstimate {
   int inliers = 0;             ///< correspondences consistent with the epipolar geometry
   bool geometryValid = false;  ///< E (or F) was estimated and decomposed from enough inliers
   bool calibrated = false;     ///< the essential matrix was used (else the fundamental matrix)
-  /// The baseline is too short for φ (it is then 0): hold the heading.
-  bool shortBaseline = false;
+  /// The geometry says nothing about φ (it is then 0): the baseline is too short, or a planar
+  /// scene's two readings disagree. Hold the heading; never drive along φ.
+  bool phiUnknown = false;
   /// Direction from the current camera to the reference camera's centre, degrees;
   /// > 0 means the reference was taken to the right. atan2(c.x, c.z) with c = -Rᵀt.
   double phi_deg = 0.0;

@@ -9,31 +9,11 @@
 
 #include "core/Logging.h"
 #include "core/vision/CameraGeometry.h"
-#include "core/vision/EssentialRefinement.h"
+#include "core/vision/GeneralEstimate.h"
 #include "core/vision/MotionMeasures.h"
 #include "core/vision/PlanarEstimate.h"
 
 namespace retrace::vision {
-
-namespace {
-
-using detail::applyDisplacement;
-using detail::matrixOf;
-using detail::meanDerotatedDv;
-using detail::median;
-using detail::medianParallax;
-
-constexpr double kToDeg = 180.0 / std::numbers::pi;
-
-/// The first 3×3 solution of a stacked result, as doubles; empty when there is none.
-cv::Mat firstSolution(const cv::Mat& stacked) {
-  if (stacked.rows < 3 || stacked.cols != 3) return {};
-  cv::Mat m;
-  stacked.rowRange(0, 3).convertTo(m, CV_64F);
-  return cv::checkRange(m) ? m : cv::Mat();
-}
-
-}  // namespace
 
 QString describeProblem(MotionProblem problem) {
   switch (problem) {
@@ -53,6 +33,16 @@ QString describeProblem(MotionProblem problem) {
           "MotionEstimator",
           "the baseline is too short for a direction (the views differ by a "
           "rotation only)");
+    case MotionProblem::PlanarScene:
+      return QCoreApplication::translate(
+          "MotionEstimator",
+          "one plane explains the matches and its two readings of the motion disagree: no "
+          "direction");
+    case MotionProblem::OffFloorMotion:
+      return QCoreApplication::translate(
+          "MotionEstimator",
+          "a general motion explains clearly more matches than one on a level floor: no "
+          "direction (check the camera's calibration and mount)");
     case MotionProblem::SizeMismatch:
       return QCoreApplication::translate("MotionEstimator",
                                          "the images (or the camera) differ in size");
@@ -61,6 +51,46 @@ QString describeProblem(MotionProblem problem) {
                                          "the feature sets are of different types");
   }
   return {};
+}
+
+const char* problemKey(MotionProblem problem) {
+  switch (problem) {
+    case MotionProblem::None:
+      return "valid";
+    case MotionProblem::TooFewMatches:
+      return "too few matches";
+    case MotionProblem::TooFewInliers:
+      return "too few inliers";
+    case MotionProblem::EstimationFailed:
+      return "estimation failed";
+    case MotionProblem::ShortBaseline:
+      return "short baseline";
+    case MotionProblem::PlanarScene:
+      return "planar scene";
+    case MotionProblem::OffFloorMotion:
+      return "off-floor motion";
+    case MotionProblem::SizeMismatch:
+      return "size mismatch";
+    case MotionProblem::TypeMismatch:
+      return "type mismatch";
+  }
+  return "estimation failed";
+}
+
+const char* motionModelName(MotionModel model) {
+  switch (model) {
+    case MotionModel::None:
+      return "none";
+    case MotionModel::Planar:
+      return "planar";
+    case MotionModel::Essential:
+      return "essential";
+    case MotionModel::Fundamental:
+      return "fundamental";
+    case MotionModel::Homography:
+      return "homography";
+  }
+  return "none";
 }
 
 MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
@@ -76,7 +106,7 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   e.matches = n;
   e.calibrated = camera != nullptr;
   const CameraModel& model = camera ? *camera : params.nominalCamera;
-  const cv::Matx33d K = matrixOf(model);
+  const cv::Matx33d K = detail::matrixOf(model);
 
   // Into the ideal, level pinhole image of the same K (lens model and mount undone), where the
   // planar model holds and the displacements are measured.
@@ -92,7 +122,7 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   const int minimum = std::max(5, params.minCorrespondences);
   if (n < minimum || model.fx_px <= 0.0 || model.fy_px <= 0.0) {
     r.problem = MotionProblem::TooFewMatches;
-    applyDisplacement(e, meanDisplacement(current, reference));
+    detail::applyDisplacement(e, meanDisplacement(current, reference));
     return r;
   }
 
@@ -105,137 +135,43 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   }
   const double focal = 0.5 * (model.fx_px + model.fy_px);
   const double threshold = threshold_px / focal;  // in normalized units
-  if (camera && params.planar) {
-    detail::estimatePlanar(r, current, reference, x1, x2, K, threshold, minimum, params, model);
+  if (!(camera && params.planar)) {
+    detail::estimateGeneral(r, current, reference, x1, x2, K, threshold, threshold_px, minimum,
+                            params, model, camera != nullptr);
     return r;
   }
 
-  cv::Mat mask;
-  cv::Mat E;
-  try {
-    if (camera) {
-      const int method = params.method == RobustMethod::Magsac ? cv::USAC_MAGSAC : cv::RANSAC;
-      E = firstSolution(cv::findEssentialMat(current, reference, K, method, params.confidence,
-                                             threshold_px, params.maxIterations, mask));
-    } else {
-      const int method =
-          params.method == RobustMethod::Magsac ? int(cv::USAC_MAGSAC) : int(cv::FM_RANSAC);
-      const cv::Mat F = firstSolution(cv::findFundamentalMat(
-          current, reference, method, threshold_px, params.confidence, params.maxIterations, mask));
-      if (!F.empty()) E = cv::Mat(K.t()) * F * cv::Mat(K);
-    }
-  } catch (const cv::Exception& ex) {
-    qCDebug(lcVision) << "epipolar geometry failed:" << ex.what();
-    E.release();
+  // Model selection: the planar fit (two degrees of freedom) stands while it explains about as
+  // many matches as a general essential matrix (five); when it does not, the camera is not where
+  // the mount says (or the robot is not on a level floor), and the general fit's φ is no
+  // direction the robot could drive either.
+  MotionResult planar = r;
+  detail::estimatePlanar(planar, current, reference, x1, x2, K, threshold, minimum, params, model);
+  planar.model = MotionModel::Planar;
+  planar.planarInliers = planar.estimate.inliers;
+  const bool planarFits =
+      planar.problem == MotionProblem::None || planar.problem == MotionProblem::ShortBaseline;
+  if (!params.selectModel ||
+      (planarFits && planar.estimate.inliers >= params.planarSupportRatio * n)) {
+    return planar;  // no general fit could beat it by the margin
   }
-  if (E.empty() || mask.total() != size_t(n)) {
-    r.problem = MotionProblem::EstimationFailed;
-    applyDisplacement(e, meanDisplacement(current, reference));
-    return r;
+  MotionParams generalParams = params;
+  generalParams.selectModel = false;  // only its support is wanted
+  MotionResult general = r;
+  detail::estimateGeneral(general, current, reference, x1, x2, K, threshold, threshold_px, minimum,
+                          generalParams, model, true);
+  planar.generalInliers = general.generalInliers;
+  if (!planarFits || planar.estimate.inliers >= params.planarSupportRatio * general.generalInliers) {
+    return planar;
   }
-  r.inlierMask.assign(mask.ptr<unsigned char>(), mask.ptr<unsigned char>() + n);
-  e.inliers = cv::countNonZero(mask);
-  if (e.inliers < minimum) {
-    r.problem = MotionProblem::TooFewInliers;
-    applyDisplacement(e, meanDisplacement(current, reference));
-    return r;
-  }
-
-  // Polish E on all inliers, take the inliers of the polished model, polish once more.
-  // The polish fits the points within a wider band than the inlier threshold: cutting the noise
-  // distribution at the threshold of the (biased) RANSAC model would keep the bias.
-  const double fitThreshold = params.refineBand * threshold;
-  auto score = [&](const cv::Matx33d& model) {  // MSAC: truncated squared Sampson distances
-    double sum = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const double d = sampsonDistance(model, x1[i], x2[i]);
-      sum += std::min(d * d, fitThreshold * fitThreshold);
-    }
-    return sum;
-  };
-  cv::Matx33d essential(E);
-  double best = score(essential);
-  std::vector<unsigned char> fitMask = r.inlierMask;
-  for (int round = 0; round < 3; ++round) {
-    if (camera) {
-      for (int i = 0; i < n; ++i) {
-        fitMask[i] = sampsonDistance(essential, x1[i], x2[i]) < fitThreshold ? 1 : 0;
-      }
-    }
-    const cv::Matx33d polished = refineEssential(essential, x1, x2, fitMask, 10);
-    const double polishedScore = score(polished);
-    if (!(polishedScore < best)) break;
-    essential = polished;
-    best = polishedScore;
-  }
-  // Uncalibrated, F chose the inliers: a nominal K need not fit them all as an essential matrix.
-  if (camera) {
-    for (int i = 0; i < n; ++i) {
-      r.inlierMask[i] = sampsonDistance(essential, x1[i], x2[i]) < threshold ? 1 : 0;
-    }
-  }
-  e.inliers = int(std::count(r.inlierMask.begin(), r.inlierMask.end(), 1));
-  if (e.inliers < minimum) {
-    r.problem = MotionProblem::TooFewInliers;
-    applyDisplacement(e, meanDisplacement(current, reference));
-    return r;
-  }
-  e.geometryValid = true;
-  applyDisplacement(e, meanDisplacement(current, reference, r.inlierMask));
-
-  // A rotation alone explains the flow when the baseline is too short: then t is noise. Of the
-  // two rotations E allows, the one that carries the points over best is the rotation.
-  cv::Mat R1, R2, tAny;
-  cv::decomposeEssentialMat(cv::Mat(essential), R1, R2, tAny);
-  const double parallax1 = medianParallax(current, reference, r.inlierMask, K, cv::Matx33d(R1));
-  const double parallax2 = medianParallax(current, reference, r.inlierMask, K, cv::Matx33d(R2));
-  std::vector<double> residuals;
-  residuals.reserve(e.inliers);
-  for (int i = 0; i < n; ++i) {
-    if (r.inlierMask[i]) residuals.push_back(sampsonDistance(essential, x1[i], x2[i]) * focal);
-  }
-  const double noise_px = median(residuals);
-  const double parallax = std::min(parallax1, parallax2);
-  const double shortBelow =
-      std::max(params.minParallax_px * pixelScale(model), params.parallaxToNoise * noise_px);
-  if (parallax < shortBelow) {
-    r.problem = MotionProblem::ShortBaseline;
-    r.R = cv::Matx33d(parallax1 <= parallax2 ? R1 : R2);
-    r.t = cv::Vec3d(0, 0, 0);
-    r.medianParallax_px = parallax;
-    e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
-    e.phi_deg = 0.0;
-    e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
-    return r;
-  }
-
-  cv::Mat Rm, tm;
-  cv::Mat cheirality(r.inlierMask, true);
-  int inFront = 0;
-  try {
-    inFront =
-        cv::recoverPose(cv::Mat(essential), current, reference, cv::Mat(K), Rm, tm, cheirality);
-  } catch (const cv::Exception& ex) {
-    qCDebug(lcVision) << "pose recovery failed:" << ex.what();
-  }
-  if (inFront <= 0 || Rm.empty() || tm.empty()) {
-    r.problem = MotionProblem::EstimationFailed;
-    e.geometryValid = false;
-    applyDisplacement(e, meanDisplacement(current, reference));
-    return r;
-  }
-  Rm.convertTo(Rm, CV_64F);
-  tm.convertTo(tm, CV_64F);
-  r.R = cv::Matx33d(Rm);
-  r.t = cv::Vec3d(tm.at<double>(0), tm.at<double>(1), tm.at<double>(2));
-  r.medianParallax_px = medianParallax(current, reference, r.inlierMask, K, r.R);
-  // The reference optical axis seen from the current camera is Rᵀ·(0, 0, 1): R's third row.
-  e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
-  // The reference camera's centre seen from the current camera: c = -Rᵀ t.
-  const cv::Vec3d c = -(r.R.t() * r.t);
-  e.phi_deg = std::atan2(c[0], c[2]) * kToDeg;
-  e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
-  return r;
+  qCDebug(lcVision) << "the planar model explains" << planar.estimate.inliers << "of" << n
+                    << "matches, a general essential matrix" << general.generalInliers
+                    << ": no direction (is the camera's calibration or mount wrong?)";
+  planar.problem = MotionProblem::OffFloorMotion;
+  planar.estimate.phi_deg = 0.0;
+  planar.t = cv::Vec3d(0, 0, 0);
+  planar.phiUncertainty_deg = -1.0;
+  return planar;
 }
 
 MotionResult estimateMotion(const FeatureSet& current, const FeatureSet& reference,

@@ -37,6 +37,20 @@ struct MotionParams {
   /// essential matrix (five). Much steadier φ, yaw and derotated Δv; false for a handheld or
   /// tilted camera.
   bool planar = true;
+  /// Model selection. With the planar model, also fit a general five-point essential matrix: the
+  /// planar fit stands while it explains at least planarSupportRatio of what the general one
+  /// does; below that φ is declared unknown (MotionProblem::OffFloorMotion), never taken from a
+  /// model the robot's motion cannot have. Without the planar model, test the general fit for a
+  /// planar scene with a homography. false: one fit, no test, as before.
+  bool selectModel = true;
+  double planarSupportRatio = 0.8;
+  /// A planar scene: a homography explains at least this share of the epipolar inliers.
+  double planarSceneRatio = 0.8;
+  /// The homography's transfer threshold as a multiple of the epipolar one: its error has two
+  /// degrees of freedom, the epipolar distance one (√(5.99 / 3.84), as in ORB-SLAM).
+  double homographyThresholdFactor = 1.25;
+  /// A planar scene's two readings count as one when their φ and yaw agree within this.
+  double planarSceneAgreement_deg = 5.0;
   /// Below this median parallax (what is left of the flow once the estimated rotation is undone)
   /// the translation cannot be told from noise: the baseline is too short for φ.
   double minParallax_px = 0.75;
@@ -53,12 +67,33 @@ enum class MotionProblem {
   TooFewInliers,     ///< the robust fit kept fewer inliers than that
   EstimationFailed,  ///< the robust fit or the decomposition found nothing
   ShortBaseline,     ///< geometry valid, but the translation is unobservable: φ is set to 0
+  PlanarScene,       ///< one plane explains the matches and its two motions disagree: no φ
+  /// With the planar model: a general essential matrix explains clearly more matches than a
+  /// motion on the level floor, so the camera is not where its calibration and mount say (or
+  /// the robot is not on a level floor). The planar fit's inliers and yaw are kept; φ is not.
+  OffFloorMotion,
   SizeMismatch,      ///< the two images (or the camera) differ in size
   TypeMismatch,      ///< the two feature sets are of different types
 };
 
 /// One line saying what the problem means (translated); empty for None.
 QString describeProblem(MotionProblem problem);
+
+/// The problem's fixed name for files and JSON: "valid" for None, else e.g. "planar scene",
+/// "too few inliers", "short baseline".
+const char* problemKey(MotionProblem problem);
+
+/// The model an estimate came from.
+enum class MotionModel {
+  None,         ///< no geometry
+  Planar,       ///< the two-degree-of-freedom motion on a level floor (calibrated)
+  Essential,    ///< a general five-point essential matrix (calibrated)
+  Fundamental,  ///< a fundamental matrix with a nominal camera (uncalibrated)
+  Homography,   ///< the decomposition of a homography (a planar scene)
+};
+
+/// "none", "planar", "essential", "fundamental" or "homography".
+const char* motionModelName(MotionModel model);
 
 /// A MotionEstimate plus what produced it.
 struct MotionResult {
@@ -67,6 +102,20 @@ struct MotionResult {
   /// True when the baseline is too short for φ: hold the last good heading. The inliers, yaw and
   /// the mean displacements are still valid (estimate.geometryValid stays true).
   bool shortBaseline() const { return problem == MotionProblem::ShortBaseline; }
+  /// True when the geometry holds but says nothing about the direction (a short baseline or an
+  /// ambiguous planar scene): hold the last bearing, never drive along φ.
+  bool phiUnknown() const {
+    return problem == MotionProblem::ShortBaseline || problem == MotionProblem::PlanarScene ||
+           problem == MotionProblem::OffFloorMotion;
+  }
+  MotionModel model = MotionModel::None;
+  /// Support of each model that was fitted (inliers at the same threshold); −1 when not fitted.
+  int planarInliers = -1;
+  int generalInliers = -1;
+  int homographyInliers = -1;
+  /// One standard deviation of φ that the inliers leave under the chosen model (degrees; see
+  /// phiUncertainty_deg() in EssentialRefinement.h); −1 when φ was not estimated.
+  double phiUncertainty_deg = -1.0;
   double medianParallax_px = 0.0;  ///< median derotated flow over the inliers
   /// Feature matches (queryIdx: current, trainIdx: reference); empty for the point API.
   std::vector<cv::DMatch> matches;

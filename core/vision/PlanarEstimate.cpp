@@ -67,6 +67,7 @@ void estimatePlanar(MotionResult& r, const std::vector<cv::Point2f>& current,
     r.t = planarTranslation(fit.motion.alpha_rad);
     const cv::Vec3d c = -(r.R.t() * r.t);
     e.phi_deg = std::atan2(c[0], c[2]) * kToDeg;
+    r.phiUncertainty_deg = phiUncertainty_deg(r.R, r.t, x1, x2, r.inlierMask, true);
   }
   e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
   e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);

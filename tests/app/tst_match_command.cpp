@@ -28,10 +28,18 @@ class TestMatchCommand : public QObject {
     QVERIFY2(doc.isObject(), qPrintable(parseError.errorString()));
     const QJsonObject o = doc.object();
     for (const char* key : {"matches", "inliers", "phi_deg", "yaw_deg", "mean_du_px", "mean_dv_px",
-                            "mean_duv_px", "calibrated", "nominal_camera"}) {
+                            "mean_duv_px", "calibrated", "nominal_camera", "geometry", "model",
+                            "support", "phi_uncertainty_deg"}) {
       QVERIFY2(o.contains(QLatin1String(key)), key);
     }
-    QCOMPARE(o.size(), 9);
+    QCOMPARE(o.size(), 13);
+    // Rectified stereo (the right camera straight to the right): a fundamental matrix, and a
+    // homography that explains clearly fewer matches, so the scene is not declared planar.
+    QCOMPARE(o.value("geometry").toString(), QStringLiteral("valid"));
+    QCOMPARE(o.value("model").toString(), QStringLiteral("fundamental"));
+    const QJsonObject support = o.value("support").toObject();
+    QCOMPARE(support.value("essential").toInt(), o.value("inliers").toInt());
+    QVERIFY(support.value("homography").toInt() < 0.8 * o.value("inliers").toInt());
     qInfo(
         "aloe, sift, nominal camera: %d matches, %d inliers, phi %.2f°, yaw %.2f°, "
         "mean |du| %.2f px, mean |dv| %.2f px",

@@ -1,0 +1,294 @@
+#include "core/vision/GeneralEstimate.h"
+
+#include <QLoggingCategory>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <opencv2/calib3d.hpp>
+
+#include "core/Logging.h"
+#include "core/vision/EssentialRefinement.h"
+#include "core/vision/MotionEstimator.h"
+#include "core/vision/MotionMeasures.h"
+
+namespace retrace::vision::detail {
+
+namespace {
+
+constexpr double kToDeg = 180.0 / std::numbers::pi;
+
+/// The first 3×3 solution of a stacked result, as doubles; empty when there is none.
+cv::Mat firstSolution(const cv::Mat& stacked) {
+  if (stacked.rows < 3 || stacked.cols != 3) return {};
+  cv::Mat m;
+  stacked.rowRange(0, 3).convertTo(m, CV_64F);
+  return cv::checkRange(m) ? m : cv::Mat();
+}
+
+}  // namespace
+
+void estimateGeneral(MotionResult& r, const std::vector<cv::Point2f>& current,
+                     const std::vector<cv::Point2f>& reference, const std::vector<cv::Vec3d>& x1,
+                     const std::vector<cv::Vec3d>& x2, const cv::Matx33d& K, double threshold,
+                     double threshold_px, int minimum, const MotionParams& params,
+                     const CameraModel& model, bool calibrated) {
+  MotionEstimate& e = r.estimate;
+  const int n = int(current.size());
+  const double focal = 0.5 * (model.fx_px + model.fy_px);
+  r.model = calibrated ? MotionModel::Essential : MotionModel::Fundamental;
+  cv::Mat mask;
+  cv::Mat E;
+  try {
+    if (calibrated) {
+      const int method = params.method == RobustMethod::Magsac ? cv::USAC_MAGSAC : cv::RANSAC;
+      E = firstSolution(cv::findEssentialMat(current, reference, K, method, params.confidence,
+                                             threshold_px, params.maxIterations, mask));
+    } else {
+      const int method =
+          params.method == RobustMethod::Magsac ? int(cv::USAC_MAGSAC) : int(cv::FM_RANSAC);
+      const cv::Mat F = firstSolution(cv::findFundamentalMat(
+          current, reference, method, threshold_px, params.confidence, params.maxIterations, mask));
+      if (!F.empty()) E = cv::Mat(K.t()) * F * cv::Mat(K);
+    }
+  } catch (const cv::Exception& ex) {
+    qCDebug(lcVision) << "epipolar geometry failed:" << ex.what();
+    E.release();
+  }
+  if (E.empty() || mask.total() != size_t(n)) {
+    r.problem = MotionProblem::EstimationFailed;
+    applyDisplacement(e, meanDisplacement(current, reference));
+    return;
+  }
+  r.inlierMask.assign(mask.ptr<unsigned char>(), mask.ptr<unsigned char>() + n);
+  e.inliers = cv::countNonZero(mask);
+  r.generalInliers = e.inliers;
+  if (e.inliers < minimum) {
+    r.problem = MotionProblem::TooFewInliers;
+    applyDisplacement(e, meanDisplacement(current, reference));
+    return;
+  }
+
+  // Polish E on all inliers, take the inliers of the polished model, polish once more.
+  // The polish fits the points within a wider band than the inlier threshold: cutting the noise
+  // distribution at the threshold of the (biased) RANSAC model would keep the bias.
+  const double fitThreshold = params.refineBand * threshold;
+  auto score = [&](const cv::Matx33d& model) {  // MSAC: truncated squared Sampson distances
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double d = sampsonDistance(model, x1[i], x2[i]);
+      sum += std::min(d * d, fitThreshold * fitThreshold);
+    }
+    return sum;
+  };
+  cv::Matx33d essential(E);
+  double best = score(essential);
+  std::vector<unsigned char> fitMask = r.inlierMask;
+  for (int round = 0; round < 3; ++round) {
+    if (calibrated) {
+      for (int i = 0; i < n; ++i) {
+        fitMask[i] = sampsonDistance(essential, x1[i], x2[i]) < fitThreshold ? 1 : 0;
+      }
+    }
+    const cv::Matx33d polished = refineEssential(essential, x1, x2, fitMask, 10);
+    const double polishedScore = score(polished);
+    if (!(polishedScore < best)) break;
+    essential = polished;
+    best = polishedScore;
+  }
+  // Uncalibrated, F chose the inliers: a nominal K need not fit them all as an essential matrix.
+  if (calibrated) {
+    for (int i = 0; i < n; ++i) {
+      r.inlierMask[i] = sampsonDistance(essential, x1[i], x2[i]) < threshold ? 1 : 0;
+    }
+  }
+  e.inliers = int(std::count(r.inlierMask.begin(), r.inlierMask.end(), 1));
+  r.generalInliers = e.inliers;
+  if (e.inliers < minimum) {
+    r.problem = MotionProblem::TooFewInliers;
+    applyDisplacement(e, meanDisplacement(current, reference));
+    return;
+  }
+  e.geometryValid = true;
+  applyDisplacement(e, meanDisplacement(current, reference, r.inlierMask));
+
+  // A rotation alone explains the flow when the baseline is too short: then t is noise. Of the
+  // two rotations E allows, the one that carries the points over best is the rotation.
+  cv::Mat R1, R2, tAny;
+  cv::decomposeEssentialMat(cv::Mat(essential), R1, R2, tAny);
+  const double parallax1 = medianParallax(current, reference, r.inlierMask, K, cv::Matx33d(R1));
+  const double parallax2 = medianParallax(current, reference, r.inlierMask, K, cv::Matx33d(R2));
+  std::vector<double> residuals;
+  residuals.reserve(e.inliers);
+  for (int i = 0; i < n; ++i) {
+    if (r.inlierMask[i]) residuals.push_back(sampsonDistance(essential, x1[i], x2[i]) * focal);
+  }
+  const double noise_px = median(residuals);
+  const double parallax = std::min(parallax1, parallax2);
+  const double shortBelow =
+      std::max(params.minParallax_px * pixelScale(model), params.parallaxToNoise * noise_px);
+  if (parallax < shortBelow) {
+    r.problem = MotionProblem::ShortBaseline;
+    r.R = cv::Matx33d(parallax1 <= parallax2 ? R1 : R2);
+    r.t = cv::Vec3d(0, 0, 0);
+    r.medianParallax_px = parallax;
+    e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
+    e.phi_deg = 0.0;
+    e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
+    return;
+  }
+
+  if (params.selectModel && resolvePlanarScene(r, current, reference, x1, x2, K, threshold_px,
+                                               minimum, params)) {
+    return;
+  }
+
+  cv::Mat Rm, tm;
+  cv::Mat cheirality(r.inlierMask, true);
+  int inFront = 0;
+  try {
+    inFront =
+        cv::recoverPose(cv::Mat(essential), current, reference, cv::Mat(K), Rm, tm, cheirality);
+  } catch (const cv::Exception& ex) {
+    qCDebug(lcVision) << "pose recovery failed:" << ex.what();
+  }
+  if (inFront <= 0 || Rm.empty() || tm.empty()) {
+    r.problem = MotionProblem::EstimationFailed;
+    e.geometryValid = false;
+    applyDisplacement(e, meanDisplacement(current, reference));
+    return;
+  }
+  Rm.convertTo(Rm, CV_64F);
+  tm.convertTo(tm, CV_64F);
+  r.R = cv::Matx33d(Rm);
+  r.t = cv::Vec3d(tm.at<double>(0), tm.at<double>(1), tm.at<double>(2));
+  r.medianParallax_px = medianParallax(current, reference, r.inlierMask, K, r.R);
+  // The reference optical axis seen from the current camera is Rᵀ·(0, 0, 1): R's third row.
+  e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
+  // The reference camera's centre seen from the current camera: c = -Rᵀ t.
+  const cv::Vec3d c = -(r.R.t() * r.t);
+  e.phi_deg = std::atan2(c[0], c[2]) * kToDeg;
+  e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
+  r.phiUncertainty_deg = phiUncertainty_deg(r.R, r.t, x1, x2, r.inlierMask, false);
+}
+
+
+namespace {
+
+/// One physically possible solution of a homography's decomposition.
+struct PlaneSolution {
+  cv::Matx33d R;
+  cv::Vec3d t;
+  double phi_deg = 0.0;
+  double yaw_deg = 0.0;
+  /// How far the motion is from one on a level floor: the rotation left once the yaw about the
+  /// vertical is undone, plus the climb of the translation (degrees).
+  double offFloor_deg = 0.0;
+};
+
+double angleOfRotation(const cv::Matx33d& R) {
+  return std::acos(std::clamp(0.5 * (cv::trace(R) - 1.0), -1.0, 1.0)) * kToDeg;
+}
+
+}  // namespace
+
+bool resolvePlanarScene(MotionResult& r, const std::vector<cv::Point2f>& current,
+                        const std::vector<cv::Point2f>& reference,
+                        const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
+                        const cv::Matx33d& K, double threshold_px, int minimum,
+                        const MotionParams& params) {
+  MotionEstimate& e = r.estimate;
+  const int n = int(current.size());
+  cv::Mat mask;
+  cv::Mat H;
+  try {
+    H = cv::findHomography(current, reference, cv::RANSAC,
+                           params.homographyThresholdFactor * threshold_px, mask,
+                           params.maxIterations, params.confidence);
+  } catch (const cv::Exception& ex) {
+    qCDebug(lcVision) << "homography failed:" << ex.what();
+    return false;
+  }
+  if (H.empty() || mask.total() != size_t(n) || !cv::checkRange(H)) return false;
+  r.homographyInliers = cv::countNonZero(mask);
+  if (r.homographyInliers < params.planarSceneRatio * e.inliers ||
+      r.homographyInliers < minimum) {
+    return false;
+  }
+
+  // One plane explains the matches: E is not determined by them, the homography's decomposition
+  // (Malis and Vargas 2007) gives the motion up to a two-fold ambiguity.
+  std::vector<unsigned char> inliers(mask.ptr<unsigned char>(), mask.ptr<unsigned char>() + n);
+  std::vector<cv::Mat> rotations, translations, normals;
+  H.convertTo(H, CV_64F);
+  cv::decomposeHomographyMat(H, cv::Mat(K), rotations, translations, normals);
+  std::vector<PlaneSolution> possible;
+  for (size_t s = 0; s < rotations.size(); ++s) {
+    PlaneSolution p;
+    p.R = cv::Matx33d(rotations[s]);
+    p.t = cv::Vec3d(translations[s]);
+    const cv::Vec3d normal(normals[s]);
+    const cv::Vec3d normal2 = p.R * normal;
+    int visible = 0;
+    for (int i = 0; i < n; ++i) {
+      if (inliers[i] && normal.dot(x1[i]) > 0.0 && normal2.dot(x2[i]) > 0.0) ++visible;
+    }
+    if (visible < 0.9 * r.homographyInliers || cv::norm(p.t) < 1e-9) continue;
+    p.t /= cv::norm(p.t);
+    const cv::Vec3d c = -(p.R.t() * p.t);
+    p.phi_deg = std::atan2(c[0], c[2]) * kToDeg;
+    p.yaw_deg = std::atan2(p.R(2, 0), p.R(2, 2)) * kToDeg;
+    const double yaw = p.yaw_deg / kToDeg;
+    const cv::Matx33d Ry(std::cos(yaw), 0, std::sin(yaw), 0, 1, 0, -std::sin(yaw), 0,
+                         std::cos(yaw));
+    p.offFloor_deg = angleOfRotation(p.R * Ry.t()) + std::asin(std::min(1.0, std::abs(c[1]))) * kToDeg;
+    possible.push_back(p);
+  }
+
+  const PlaneSolution* chosen = nullptr;
+  if (possible.size() == 1) {
+    chosen = &possible[0];
+  } else if (possible.size() >= 2) {
+    std::sort(possible.begin(), possible.end(),
+              [](const PlaneSolution& a, const PlaneSolution& b) {
+                return a.offFloor_deg < b.offFloor_deg;
+              });
+    const PlaneSolution& a = possible[0];
+    const PlaneSolution& b = possible[1];
+    const double dphi = std::abs(std::remainder(a.phi_deg - b.phi_deg, 360.0));
+    const double dyaw = std::abs(std::remainder(a.yaw_deg - b.yaw_deg, 360.0));
+    if (dphi <= params.planarSceneAgreement_deg && dyaw <= params.planarSceneAgreement_deg) {
+      chosen = &a;  // the two readings agree
+    } else if (params.planar && b.offFloor_deg > 2.0 * a.offFloor_deg &&
+               b.offFloor_deg - a.offFloor_deg > params.planarSceneAgreement_deg) {
+      chosen = &a;  // only one of them is a motion on the floor
+    }
+  }
+
+  r.inlierMask = std::move(inliers);
+  e.inliers = r.homographyInliers;
+  e.geometryValid = true;
+  applyDisplacement(e, meanDisplacement(current, reference, r.inlierMask));
+  if (!chosen) {
+    // Two motions explain the plane equally well: no direction, only the views' agreement.
+    r.problem = MotionProblem::PlanarScene;
+    r.model = MotionModel::Homography;
+    r.t = cv::Vec3d(0, 0, 0);
+    if (!possible.empty()) r.R = possible[0].R;
+    e.phi_deg = 0.0;
+    e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
+    e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
+    r.medianParallax_px = medianParallax(current, reference, r.inlierMask, K, r.R);
+    return true;
+  }
+  r.model = MotionModel::Homography;
+  r.problem = MotionProblem::None;
+  r.R = chosen->R;
+  r.t = chosen->t;
+  e.phi_deg = chosen->phi_deg;
+  e.yaw_deg = chosen->yaw_deg;
+  e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
+  r.medianParallax_px = medianParallax(current, reference, r.inlierMask, K, r.R);
+  return true;
+}
+
+}  // namespace retrace::vision::detail
