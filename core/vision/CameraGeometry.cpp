@@ -12,6 +12,8 @@ constexpr double kToRad = std::numbers::pi / 180.0;
 constexpr double kToDeg = 180.0 / std::numbers::pi;
 /// Bearings closer to the camera plane than this (z) are kept in front of it.
 constexpr double kMinDepth = 1e-6;
+const cv::TermCriteria kUndistortCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 50,
+                                          1e-10);
 
 cv::Matx33d intrinsics(const CameraModel& c) {
   return {c.fx_px, 0.0, c.cx_px, 0.0, c.fy_px, c.cy_px, 0.0, 0.0, 1.0};
@@ -44,7 +46,10 @@ std::vector<cv::Point2f> levelledPixels(const std::vector<cv::Point2f>& pixels,
   const cv::Matx33d K = intrinsics(camera);
   std::vector<cv::Point2f> normalized;
   if (camera.distorted()) {
-    cv::undistortPoints(pixels, normalized, K, distortionOf(camera));
+    // OpenCV's default of 5 fixed-point iterations leaves pixels near the corners of a strongly
+    // distorting lens off by a pixel or more.
+    cv::undistortPoints(pixels, normalized, K, distortionOf(camera), cv::noArray(), cv::noArray(),
+                        kUndistortCriteria);
   } else {
     normalized.resize(pixels.size());
     for (size_t i = 0; i < pixels.size(); ++i) {

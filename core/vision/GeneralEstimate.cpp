@@ -183,6 +183,9 @@ struct PlaneSolution {
   /// How far the motion is from one on a level floor: the rotation left once the yaw about the
   /// vertical is undone, plus the climb of the translation (degrees).
   double offFloor_deg = 0.0;
+  /// Correspondences of all (on the plane or not) within the epipolar threshold of this motion:
+  /// the points off the plane tell the readings apart.
+  int support = 0;
 };
 
 double angleOfRotation(const cv::Matx33d& R) {
@@ -216,7 +219,10 @@ bool resolvePlanarScene(MotionResult& r, const std::vector<cv::Point2f>& current
   }
 
   // One plane explains the matches: E is not determined by them, the homography's decomposition
-  // (Malis and Vargas 2007) gives the motion up to a two-fold ambiguity.
+  // (Malis and Vargas 2007) gives the motion up to a two-fold ambiguity. (For a vertical wall
+  // and a motion on the floor both readings are motions on the floor.)
+  const double focal = 0.5 * (K(0, 0) + K(1, 1));
+  const double epipolarThreshold = threshold_px / focal;
   std::vector<unsigned char> inliers(mask.ptr<unsigned char>(), mask.ptr<unsigned char>() + n);
   std::vector<cv::Mat> rotations, translations, normals;
   H.convertTo(H, CV_64F);
@@ -237,10 +243,18 @@ bool resolvePlanarScene(MotionResult& r, const std::vector<cv::Point2f>& current
     const cv::Vec3d c = -(p.R.t() * p.t);
     p.phi_deg = std::atan2(c[0], c[2]) * kToDeg;
     p.yaw_deg = std::atan2(p.R(2, 0), p.R(2, 2)) * kToDeg;
-    const double yaw = p.yaw_deg / kToDeg;
-    const cv::Matx33d Ry(std::cos(yaw), 0, std::sin(yaw), 0, 1, 0, -std::sin(yaw), 0,
-                         std::cos(yaw));
+    // The rotation about the vertical nearest to R: R_y(θ) with θ from its first row.
+    const double theta = std::atan2(p.R(0, 2), p.R(0, 0));
+    const cv::Matx33d Ry(std::cos(theta), 0, std::sin(theta), 0, 1, 0, -std::sin(theta), 0,
+                         std::cos(theta));
     p.offFloor_deg = angleOfRotation(p.R * Ry.t()) + std::asin(std::min(1.0, std::abs(c[1]))) * kToDeg;
+    const cv::Vec3d tt = p.t;
+    const cv::Matx33d E = cv::Matx33d(0, -tt[2], tt[1], tt[2], 0, -tt[0], -tt[1], tt[0], 0) * p.R;
+    for (int i = 0; i < n; ++i) {
+      if (sampsonDistance(E, x1[i], x2[i]) < epipolarThreshold) ++p.support;
+    }
+    qCDebug(lcVision) << "homography reading: phi" << p.phi_deg << "yaw" << p.yaw_deg
+                      << "off the floor by" << p.offFloor_deg << "deg, support" << p.support;
     possible.push_back(p);
   }
 
@@ -256,11 +270,21 @@ bool resolvePlanarScene(MotionResult& r, const std::vector<cv::Point2f>& current
     const PlaneSolution& b = possible[1];
     const double dphi = std::abs(std::remainder(a.phi_deg - b.phi_deg, 360.0));
     const double dyaw = std::abs(std::remainder(a.yaw_deg - b.yaw_deg, 360.0));
+    // Clearly more: by the margin and by half the points off the plane.
+    const double margin =
+        std::max(double(params.parallaxSupportMargin), 0.5 * (n - r.homographyInliers));
+    const auto clearlyMore = [&](const PlaneSolution& x, const PlaneSolution& y) {
+      return x.support >= y.support + margin;
+    };
     if (dphi <= params.planarSceneAgreement_deg && dyaw <= params.planarSceneAgreement_deg) {
       chosen = &a;  // the two readings agree
     } else if (params.planar && b.offFloor_deg > 2.0 * a.offFloor_deg &&
                b.offFloor_deg - a.offFloor_deg > params.planarSceneAgreement_deg) {
       chosen = &a;  // only one of them is a motion on the floor
+    } else if (clearlyMore(a, b)) {
+      chosen = &a;  // the points off the plane side with one reading
+    } else if (clearlyMore(b, a)) {
+      chosen = &b;
     }
   }
 

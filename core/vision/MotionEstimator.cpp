@@ -93,6 +93,40 @@ const char* motionModelName(MotionModel model) {
   return "none";
 }
 
+namespace {
+
+/// The planar fit is not degenerate on one plane in general, but it is on a wall the camera
+/// faces: a sideways translation and a turn move its points alike. When a homography explains
+/// the planar fit's matches as well, its decomposition decides: the planar fit stands if the
+/// homography's motion on the floor agrees with it, is replaced by that motion if not, and φ is
+/// unknown if the homography's two readings are both motions on the floor.
+MotionResult checkPlanarScene(const MotionResult& planar, const std::vector<cv::Point2f>& current,
+                              const std::vector<cv::Point2f>& reference,
+                              const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
+                              const cv::Matx33d& K, double threshold_px, int minimum,
+                              const MotionParams& params) {
+  MotionResult scene = planar;
+  if (!detail::resolvePlanarScene(scene, current, reference, x1, x2, K, threshold_px, minimum,
+                                  params)) {
+    MotionResult kept = planar;
+    kept.homographyInliers = scene.homographyInliers;
+    return kept;
+  }
+  if (scene.problem == MotionProblem::None &&
+      std::abs(std::remainder(scene.estimate.phi_deg - planar.estimate.phi_deg, 360.0)) <=
+          params.planarSceneAgreement_deg) {
+    MotionResult kept = planar;
+    kept.homographyInliers = scene.homographyInliers;
+    return kept;
+  }
+  qCDebug(lcVision) << "planar scene: the planar fit's phi" << planar.estimate.phi_deg
+                    << "is not the homography's" << scene.estimate.phi_deg
+                    << problemKey(scene.problem);
+  return scene;
+}
+
+}  // namespace
+
 MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
                             const std::vector<cv::Point2f>& referenceIn, const CameraModel* camera,
                             const MotionParams& params) {
@@ -151,9 +185,11 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   planar.planarInliers = planar.estimate.inliers;
   const bool planarFits =
       planar.problem == MotionProblem::None || planar.problem == MotionProblem::ShortBaseline;
-  if (!params.selectModel ||
-      (planarFits && planar.estimate.inliers >= params.planarSupportRatio * n)) {
-    return planar;  // no general fit could beat it by the margin
+  if (!params.selectModel) return planar;
+  if (planarFits && planar.estimate.inliers >= params.planarSupportRatio * n) {
+    // No general fit could beat it by the margin.
+    return planar.shortBaseline() ? planar : checkPlanarScene(planar, current, reference, x1, x2, K,
+                                                              threshold_px, minimum, params);
   }
   MotionParams generalParams = params;
   generalParams.selectModel = false;  // only its support is wanted
@@ -161,8 +197,10 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   detail::estimateGeneral(general, current, reference, x1, x2, K, threshold, threshold_px, minimum,
                           generalParams, model, true);
   planar.generalInliers = general.generalInliers;
-  if (!planarFits || planar.estimate.inliers >= params.planarSupportRatio * general.generalInliers) {
-    return planar;
+  if (!planarFits) return planar;
+  if (planar.estimate.inliers >= params.planarSupportRatio * general.generalInliers) {
+    return planar.shortBaseline() ? planar : checkPlanarScene(planar, current, reference, x1, x2, K,
+                                                              threshold_px, minimum, params);
   }
   qCDebug(lcVision) << "the planar model explains" << planar.estimate.inliers << "of" << n
                     << "matches, a general essential matrix" << general.generalInliers

@@ -51,6 +51,9 @@ struct MotionParams {
   double homographyThresholdFactor = 1.25;
   /// A planar scene's two readings count as one when their φ and yaw agree within this.
   double planarSceneAgreement_deg = 5.0;
+  /// ... and one of them is taken when the points off the plane give it at least this many
+  /// (and half the points off the plane) more epipolar inliers than the other.
+  int parallaxSupportMargin = 5;
   /// Below this median parallax (what is left of the flow once the estimated rotation is undone)
   /// the translation cannot be told from noise: the baseline is too short for φ.
   double minParallax_px = 0.75;

@@ -23,6 +23,10 @@ set_property(TEST tst_gui_replay_equals_cli APPEND PROPERTY ENVIRONMENT
 # `retrace match` as a user meets it: text and JSON, the picture, the refusals.
 retrace_add_test(tst_match_command SOURCES tst_match_command.cpp
                  LIBS core LABELS integration NEEDS_APP)
+# Real photographs with known motion (opencv-doc's stereo pairs, ground truth from this test's
+# stereo calibration): issue 16.
+retrace_add_test(tst_match_real_pairs SOURCES tst_match_real_pairs.cpp
+                 LIBS core LABELS integration NEEDS_APP)
 # The JSON reproducers of issue 14 (tests/data/reproducers/*-json, also the fuzz corpus seeds)
 # through `route check` and `world check`.
 retrace_add_test(tst_json_reproducers SOURCES tst_json_reproducers.cpp

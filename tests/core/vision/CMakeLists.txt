@@ -6,6 +6,8 @@ retrace_add_test(tst_displacement_geometry SOURCES tst_displacement_geometry.cpp
 retrace_add_test(tst_feature_matching SOURCES tst_feature_matching.cpp
                  LIBS core LABELS unit TIMEOUT 180)
 retrace_add_test(tst_camera_file SOURCES tst_camera_file.cpp LIBS core LABELS unit)
+retrace_add_test(tst_camera_mount_geometry SOURCES tst_camera_mount_geometry.cpp VisionScene.h
+                 LIBS core LABELS unit)
 retrace_add_test(tst_match_drawing SOURCES tst_match_drawing.cpp LIBS core LABELS unit)
 retrace_add_test(tst_planar_motion SOURCES tst_planar_motion.cpp VisionScene.h
                  LIBS core LABELS unit)
