@@ -75,12 +75,16 @@ route::Route oneWaypointRoute(const CameraModel& camera, vision::FeatureType typ
   return route;
 }
 
+/// `selectModel` false: the planar fit alone, as before model selection (issue 16), for the
+/// cost ratio measured in the same run.
 BenchRow benchConfiguration(const RenderedViews& views, const std::vector<PosePair>& pairs,
-                            vision::FeatureType type) {
+                            vision::FeatureType type, bool selectModel = true) {
   BenchRow row;
   row.configuration = QStringLiteral("%1-%2").arg(vision::featureTypeName(type), views.size);
+  if (!selectModel) row.configuration += QStringLiteral("-one-model");
   homing::MvhEngineSettings settings;
   settings.vision.features.type = type;
+  settings.vision.motion.selectModel = selectModel;
 
   // The route's feature cache, as a replay reads it: the references' features, extracted once.
   const auto setupStart = Clock::now();
@@ -168,6 +172,7 @@ std::vector<BenchRow> benchHoming(const BenchInput& in) {
     for (vision::FeatureType type : {vision::FeatureType::Sift, vision::FeatureType::Orb}) {
       rows.push_back(benchConfiguration(views, pairs, type));
     }
+    if (size[0] == 320) rows.push_back(benchConfiguration(views, pairs, vision::FeatureType::Sift, false));
   }
   return rows;
 }

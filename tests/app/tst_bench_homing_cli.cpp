@@ -55,7 +55,7 @@ class BenchHomingCliTest : public QObject {
     QVERIFY2(out.contains(QLatin1String("builtin:hallway-l35-similar")), qPrintable(out));
     const auto timings = table(out, QStringLiteral("median_ms"));
     const auto details = table(out, QStringLiteral("inliers"));
-    QCOMPARE(timings.size(), 4);
+    QCOMPARE(timings.size(), 5);  // and sift-320x240-one-model, the planar fit alone
     for (const QString& configuration : kConfigurations) {
       QVERIFY2(timings.contains(configuration),
                qPrintable(configuration + QLatin1Char('\n') + out));
