@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 
+#include "core/vision/CameraGeometry.h"
 #include "core/vision/MatBufferPool.h"
 #include "hardware/sim/RendererImpl.h"
 #include "hardware/sim/TextureGenerator.h"
@@ -56,7 +57,40 @@ Renderer::Impl::Impl(World w, RenderOptions o)
       channels(options.color.value_or(world.camera.color) ? 3 : 1),
       bank(world.seed, channels),
       sensor(model) {
+  prepareMount();
   prepareWorld();
+}
+
+void Renderer::Impl::prepareMount() {
+  scene = model;
+  scene.k1 = 0.0;
+  const CameraMount mount = world.camera.mount();
+  tilted = !mount.isLevel();
+  if (!tilted) return;
+  // Where the corners of the output image fall in a level camera with the same K: the view of a
+  // rotated pinhole camera is a convex quadrilateral there (every corner's ray points forward
+  // within the mount limits), so its bounding box, plus a border for the bilinear warp, is the
+  // scene to cast.
+  const cv::Matx33d K(model.fx_px, 0, model.cx_px, 0, model.fy_px, model.cy_px, 0, 0, 1);
+  const cv::Matx33d levelFromOutput = K * vision::robotFromCamera(mount) * K.inv();
+  double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
+  for (const double u : {-0.5, model.width - 0.5}) {
+    for (const double v : {-0.5, model.height - 0.5}) {
+      const cv::Vec3d p = levelFromOutput * cv::Vec3d(u, v, 1.0);
+      u0 = std::min(u0, p[0] / p[2]);
+      u1 = std::max(u1, p[0] / p[2]);
+      v0 = std::min(v0, p[1] / p[2]);
+      v1 = std::max(v1, p[1] / p[2]);
+    }
+  }
+  constexpr int kBorder_px = 2;
+  const int left = int(std::floor(u0)) - kBorder_px, top = int(std::floor(v0)) - kBorder_px;
+  scene.width = int(std::ceil(u1)) + kBorder_px - left + 1;
+  scene.height = int(std::ceil(v1)) + kBorder_px - top + 1;
+  scene.cx_px = model.cx_px - left;
+  scene.cy_px = model.cy_px - top;
+  const cv::Matx33d shift(1, 0, -left, 0, 1, -top, 0, 0, 1);
+  sceneFromOutput = shift * levelFromOutput;
 }
 
 void Renderer::Impl::prepareWorld() {
@@ -137,17 +171,17 @@ void Renderer::Impl::prepareWorld() {
     actorTex.push_back(bank.person(mixSeed(a.texture.seed, i + 1), a.height_m));
   }
 
-  const int w = model.width, h = model.height;
+  const int w = scene.width, h = scene.height;
   xn.resize(std::size_t(w));
-  for (int u = 0; u < w; ++u) xn[std::size_t(u)] = float((u - model.cx_px) / model.fx_px);
+  for (int u = 0; u < w; ++u) xn[std::size_t(u)] = float((u - scene.cx_px) / scene.fx_px);
   planeDepth.resize(std::size_t(h));
   for (int v = 0; v < h; ++v) {
-    const double dv = v - model.cy_px;
+    const double dv = v - scene.cy_px;
     double z = kMaxDepth_m;
     if (dv > 1e-9)
-      z = camH * model.fy_px / dv;
+      z = camH * scene.fy_px / dv;
     else if (dv < -1e-9 && hasCeiling)
-      z = (ceilH - camH) * model.fy_px / -dv;
+      z = (ceilH - camH) * scene.fy_px / -dv;
     planeDepth[std::size_t(v)] = float(std::min<double>(z, kMaxDepth_m));
   }
   hits.reserve(128);

@@ -29,10 +29,12 @@ struct CameraMotion {
   double period_s = 0.1;  ///< the frame (control) period; CameraSpec::motion_blur = 1 blurs over it
 };
 
-/// Renders what the robot's level pinhole camera sees in a World: column ray casting for the
-/// vertical surfaces (walls, doors, boxes, people), exact per-pixel inverse projection for the
-/// floor, the ceiling and box tops, rip-mapped texture filtering, antialiased edges, then the
-/// sensor (gain, motion blur, distortion, noise). Single-threaded and deterministic: the same
+/// Renders what the robot's pinhole camera sees in a World: column ray casting for the vertical
+/// surfaces (walls, doors, boxes, people), exact per-pixel inverse projection for the floor, the
+/// ceiling and box tops, rip-mapped texture filtering, antialiased edges, then the sensor (gain,
+/// motion blur, distortion, noise). Column casting is exact for a level camera; a tilted one
+/// (CameraSpec::pitch_deg, roll_deg) is a level view that covers its frustum, warped by the
+/// homography of the mount's rotation. Single-threaded and deterministic: the same
 /// world, pose and time give bit-identical images. Textures are generated once, on construction.
 class Renderer {
  public:
@@ -47,7 +49,8 @@ class Renderer {
   /// noise, gain 1, no blur or distortion.
   cv::Mat renderIdeal(const Pose2D& pose, double t_s);
 
-  /// The intrinsics of the rendered images (pinhole; k1 as configured).
+  /// The intrinsics of the rendered images (pinhole; k1 as configured), as the simulated camera
+  /// reports them: the mount is not reported (level, assumed); CameraSpec::mount() is the truth.
   const CameraModel& model() const;
   const World& world() const;
   /// Problems met while preparing textures (e.g. an image file that could not be read).

@@ -86,7 +86,14 @@ struct DepthSpan {
 struct Renderer::Impl {
   World world;
   RenderOptions options;
-  CameraModel model;
+  CameraModel model;  ///< the output camera (level as reported; k1 as configured)
+  /// The level pinhole camera the scene is cast in: `model` for a level camera; for a tilted one
+  /// the same fx, fy with a size and principal point that cover the tilted camera's whole view.
+  CameraModel scene;
+  bool tilted = false;
+  /// For a tilted camera: output pixel (homogeneous) to scene pixel, K_scene · R · K⁻¹ with R the
+  /// mount's robotFromCamera().
+  cv::Matx33d sceneFromOutput = cv::Matx33d::eye();
   int channels = 1;
   TextureBank bank;
   SensorModel sensor;
@@ -105,12 +112,15 @@ struct Renderer::Impl {
   std::vector<std::array<bool, 4>> frontFacing;
   std::vector<render::Hit> hits;
   std::vector<std::vector<render::DepthSpan>> spans;
-  cv::Mat columns;  ///< the scene, one row per image column (reused: no allocation per frame)
-  cv::Mat ideal;    ///< the scene as an image
+  cv::Mat columns;     ///< the scene, one row per image column (reused: no allocation per frame)
+  cv::Mat sceneImage;  ///< the scene as an image (a tilted camera's level view)
+  cv::Mat ideal;       ///< the output camera's ideal image
 
   const cv::Mat& renderIdealInto(const Pose2D& pose, double t_s);
 
   Impl(World w, RenderOptions o);
+  /// The scene camera and the warp for the world camera's mount.
+  void prepareMount();
   void prepareWorld();
   template <int C>
   void renderScene(const Pose2D& pose, double t_s, cv::Mat& columns);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "hardware/sim/RendererImpl.h"
 
@@ -28,7 +29,7 @@ void Renderer::Impl::paintPlane(float* col, int r0, int r1, const RipTexture& t,
   const float invTile = 1.0f / t.tileMetres();
   const float tpm = t.texelsPerMetre();
   const float adx = float(std::abs(dx)), adz = float(std::abs(dz));
-  const float invHf = float(1.0 / (planeHeight_m * model.fy_px));
+  const float invHf = float(1.0 / (planeHeight_m * scene.fy_px));
   const float lx = lateral_m * float(std::abs(dz)), lz = lateral_m * float(std::abs(dx));
   for (int v = r0; v <= r1; ++v) {
     const float z = planeDepth[std::size_t(v)];
@@ -45,8 +46,8 @@ void Renderer::Impl::paintPlane(float* col, int r0, int r1, const RipTexture& t,
 template <int C>
 void Renderer::Impl::paintHit(float* col, const Hit& h, double cx, double cz, double dx, double dz,
                               float lateral_m) const {
-  const int H = model.height;
-  const float cy = float(model.cy_px), fy = float(model.fy_px);
+  const int H = scene.height;
+  const float cy = float(scene.cy_px), fy = float(scene.fy_px);
   float tmp[C];
   if (h.topY >= 0.0f) {
     // The box top, exact per pixel like the floor.
@@ -118,15 +119,15 @@ void Renderer::Impl::paintHit(float* col, const Hit& h, double cx, double cz, do
 
 template <int C>
 void Renderer::Impl::renderScene(const Pose2D& pose, double t_s, cv::Mat& columns) {
-  const int W = model.width, H = model.height;
+  const int W = scene.width, H = scene.height;
   columns.create(W, H, CV_32FC(C));
   const double heading = pose.heading_deg * kDegToRad;
   const double fx = std::sin(heading), fz = std::cos(heading);   // forward
   const double rx = std::cos(heading), rz = -std::sin(heading);  // right
   const double cx = pose.x_m, cz = pose.z_m;
-  const double ex = rx / model.fx_px, ez = rz / model.fx_px;  // ray change per column
-  const float lateral = float(1.0 / model.fx_px);
-  const float cyF = float(model.cy_px), fyF = float(model.fy_px);
+  const double ex = rx / scene.fx_px, ez = rz / scene.fx_px;  // ray change per column
+  const float lateral = float(1.0 / scene.fx_px);
+  const float cyF = float(scene.cy_px), fyF = float(scene.fy_px);
 
   for (std::size_t b = 0; b < boxes.size(); ++b) {
     for (int k = 0; k < 4; ++k) {
@@ -158,7 +159,7 @@ void Renderer::Impl::renderScene(const Pose2D& pose, double t_s, cv::Mat& column
   }
 
   // The first row of the floor (the horizon row goes to the floor when cy is a pixel centre).
-  const int firstFloorRow = std::clamp(int(std::ceil(model.cy_px - 1e-9)), 0, H);
+  const int firstFloorRow = std::clamp(int(std::ceil(scene.cy_px - 1e-9)), 0, H);
   for (int u = 0; u < W; ++u) {
     float* col = columns.ptr<float>(u);
     const double dx = fx + xn[std::size_t(u)] * rx, dz = fz + xn[std::size_t(u)] * rz;
@@ -222,14 +223,14 @@ void Renderer::Impl::drawMarkers(const Pose2D& pose, cv::Mat& columns) const {
     const double xc = px * rx + pz * rz;
     const double yc = camH - m.y_m;
     // A disc facing the camera (parallel to the image plane) projects to an exact ellipse.
-    const double u0 = model.cx_px + model.fx_px * xc / zc;
-    const double v0 = model.cy_px + model.fy_px * yc / zc;
-    const double ru = model.fx_px * m.radius_m / zc, rv = model.fy_px * m.radius_m / zc;
+    const double u0 = scene.cx_px + scene.fx_px * xc / zc;
+    const double v0 = scene.cy_px + scene.fy_px * yc / zc;
+    const double ru = scene.fx_px * m.radius_m / zc, rv = scene.fy_px * m.radius_m / zc;
     const double rMean = 0.5 * (ru + rv);
     const int u1 = std::max(0, int(std::floor(u0 - ru - 1.5)));
-    const int u2 = std::min(model.width - 1, int(std::ceil(u0 + ru + 1.5)));
+    const int u2 = std::min(scene.width - 1, int(std::ceil(u0 + ru + 1.5)));
     const int v1 = std::max(0, int(std::floor(v0 - rv - 1.5)));
-    const int v2 = std::min(model.height - 1, int(std::ceil(v0 + rv + 1.5)));
+    const int v2 = std::min(scene.height - 1, int(std::ceil(v0 + rv + 1.5)));
     for (int u = u1; u <= u2; ++u) {
       float* col = const_cast<float*>(columns.ptr<float>(u));
       for (int v = v1; v <= v2; ++v) {
@@ -249,7 +250,16 @@ const cv::Mat& Renderer::Impl::renderIdealInto(const Pose2D& pose, double t_s) {
   } else {
     renderScene<3>(pose, t_s, columns);
   }
-  cv::transpose(columns, ideal);
+  if (!tilted) {
+    cv::transpose(columns, ideal);
+    return ideal;
+  }
+  // A rotation about the optical centre is a homography: the tilted camera's view is the level
+  // scene image warped (exact up to the bilinear interpolation).
+  cv::transpose(columns, sceneImage);
+  cv::warpPerspective(sceneImage, ideal, cv::Mat(sceneFromOutput),
+                      cv::Size(model.width, model.height), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                      cv::BORDER_REPLICATE);
   return ideal;
 }
 

@@ -30,7 +30,8 @@ struct TextureSpec {
   friend bool operator==(const TextureSpec&, const TextureSpec&) = default;
 };
 
-/// The robot's camera: a level pinhole camera looking along the heading.
+/// The robot's camera: a pinhole camera looking along the heading, tilted by pitch_deg and roll_deg
+/// (CameraMount's convention).
 struct CameraSpec {
   int width = 320;
   int height = 240;
@@ -41,7 +42,13 @@ struct CameraSpec {
   double motion_blur = 0.0;  ///< 0 = off; 1 = blur over the full exposure of one control period
   double radial_k1 = 0.0;    ///< radial distortion applied to the rendered image; 0 = none
   bool color = false;        ///< BGR output instead of grey
+  double pitch_deg = 0.0;    ///< the mount: positive looks down (WorldLimits::kMaxCameraPitch_deg)
+  double roll_deg = 0.0;     ///< positive: right side down (WorldLimits::kMaxCameraRoll_deg)
+  /// The intrinsics, as the simulated camera reports them: level (the mount is not reported, like
+  /// a calibration file without one; a teaching run estimates it).
   CameraModel model() const { return CameraModel::fromFov(width, height, hfov_deg, vfov_deg); }
+  /// The true mount (source World).
+  CameraMount mount() const { return {pitch_deg, roll_deg, CameraMount::Source::World, 0.0}; }
   friend bool operator==(const CameraSpec&, const CameraSpec&) = default;
 };
 

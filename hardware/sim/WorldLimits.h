@@ -20,6 +20,10 @@ struct WorldLimits {
   static constexpr int kRouteWaypoints = 1000;
   /// Textures of kind "image" (each a photo decoded in full when the renderer is built).
   static constexpr int kImageTextures = 64;
+  /// The camera's mount (camera.pitch_deg, camera.roll_deg), ± degrees: the renderer draws a
+  /// tilted camera from a level image that covers its whole view, which grows with the tilt.
+  static constexpr double kMaxCameraPitch_deg = 30.0;
+  static constexpr double kMaxCameraRoll_deg = 15.0;
 };
 
 namespace detail {

@@ -92,8 +92,9 @@ SurfaceSpec WorldReader::readCeiling(const JsonField& field) const {
 }
 
 CameraSpec WorldReader::readCamera(const JsonField& field) const {
-  const JsonObjectReader o = field.object({"width", "height", "hfov_deg", "vfov_deg", "height_m",
-                                           "noise_sigma", "motion_blur", "radial_k1", "color"});
+  const JsonObjectReader o =
+      field.object({"width", "height", "hfov_deg", "vfov_deg", "height_m", "noise_sigma",
+                    "motion_blur", "radial_k1", "color", "pitch_deg", "roll_deg"});
   CameraSpec c;
   c.width = static_cast<int>(o.required("width").integer(16, 4096));
   c.height = static_cast<int>(o.required("height").integer(16, 4096));
@@ -109,6 +110,13 @@ CameraSpec WorldReader::readCamera(const JsonField& field) const {
   if (auto blur = o.optional("motion_blur")) c.motion_blur = blur->nonNegative(1.0);
   if (auto k1 = o.optional("radial_k1")) c.radial_k1 = k1->between(-1.0, 1.0);
   if (auto color = o.optional("color")) c.color = color->boolean();
+  if (auto pitch = o.optional("pitch_deg")) {
+    c.pitch_deg =
+        pitch->between(-WorldLimits::kMaxCameraPitch_deg, WorldLimits::kMaxCameraPitch_deg);
+  }
+  if (auto roll = o.optional("roll_deg")) {
+    c.roll_deg = roll->between(-WorldLimits::kMaxCameraRoll_deg, WorldLimits::kMaxCameraRoll_deg);
+  }
   return c;
 }
 

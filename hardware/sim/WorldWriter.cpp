@@ -28,15 +28,19 @@ QJsonObject texture(const TextureSpec& spec, const QString& baseDir) {
 }
 
 QJsonObject camera(const CameraSpec& c) {
-  return QJsonObject{{"width", c.width},
-                     {"height", c.height},
-                     {"hfov_deg", c.hfov_deg},
-                     {"vfov_deg", c.vfov_deg},
-                     {"height_m", c.height_m},
-                     {"noise_sigma", c.noise_sigma},
-                     {"motion_blur", c.motion_blur},
-                     {"radial_k1", c.radial_k1},
-                     {"color", c.color}};
+  QJsonObject o{{"width", c.width},
+                {"height", c.height},
+                {"hfov_deg", c.hfov_deg},
+                {"vfov_deg", c.vfov_deg},
+                {"height_m", c.height_m},
+                {"noise_sigma", c.noise_sigma},
+                {"motion_blur", c.motion_blur},
+                {"radial_k1", c.radial_k1},
+                {"color", c.color}};
+  // The mount only when tilted, so that the files of level cameras read as before.
+  if (c.pitch_deg != 0.0) o.insert("pitch_deg", c.pitch_deg);
+  if (c.roll_deg != 0.0) o.insert("roll_deg", c.roll_deg);
+  return o;
 }
 
 QJsonObject robot(const RobotSpec& r) {

@@ -1,10 +1,12 @@
 // The rendered camera is an exact pinhole camera: markers at known 3D points appear where
-// CameraModel puts them.
+// CameraModel puts them, for a level camera and for a tilted one (the mount's rotation).
 #include <QTest>
 #include <cmath>
 #include <numbers>
 #include <opencv2/core.hpp>
 
+#include "MarkerCentroids.h"
+#include "core/vision/CameraGeometry.h"
 #include "hardware/sim/Renderer.h"
 #include "tst_render_worlds.h"
 
@@ -13,23 +15,39 @@ using namespace retrace::sim;
 
 namespace {
 
-struct Projection {
-  double u = 0, v = 0, z = 0, radius_px = 0;
-};
-
 /// The pinhole model of core/Pose.h and core/CameraModel.h, written out independently.
-Projection project(const CameraModel& m, const Pose2D& pose, double height_m, const Marker& p) {
+test::MarkerView project(const CameraModel& m, const Pose2D& pose, double height_m,
+                         const Marker& p) {
   const double h = pose.heading_deg * std::numbers::pi / 180.0;
   const double dx = p.x_m - pose.x_m, dz = p.z_m - pose.z_m;
   const double xc = dx * std::cos(h) - dz * std::sin(h);  // along the camera's right
   const double zc = dx * std::sin(h) + dz * std::cos(h);  // forward
   const double yc = -(p.y_m - height_m);                  // down
-  Projection r;
+  test::MarkerView r;
   r.z = zc;
   r.u = m.cx_px + m.fx_px * xc / zc;
   r.v = m.cy_px + m.fy_px * yc / zc;
   r.radius_px = m.fx_px * p.radius_m / zc;
   return r;
+}
+
+/// A large room in one plain paint, markers at three heights on a grid: the markers are the only
+/// contrast.
+World markerRoom() {
+  World world = test::room(8.0, test::texture(TextureKind::Paint, 1));
+  // One plain surface everywhere, so that the markers are the only contrast.
+  world.floor.texture = test::texture(TextureKind::Paint, 1);
+  world.ceiling.texture = test::texture(TextureKind::Paint, 1);
+  for (double mx = -3.0; mx <= 3.0; mx += 1.5) {
+    for (double mz = -3.0; mz <= 3.0; mz += 1.5) {
+      if (std::abs(mx) < 2.0 && std::abs(mz) < 2.0) continue;  // too close to the cameras
+      for (double my : {0.2, 0.45, 0.9}) {
+        // Offsets keep the markers off the rows and columns of pixel centres.
+        world.markers.push_back({mx + 0.013 * my, my + 0.02 * mx, mz + 0.11, 0.03});
+      }
+    }
+  }
+  return world;
 }
 
 }  // namespace
@@ -61,19 +79,7 @@ class RenderGeometryTest : public QObject {
     QFETCH(double, x);
     QFETCH(double, z);
     QFETCH(double, heading);
-    World world = test::room(8.0, test::texture(TextureKind::Paint, 1));
-    // One plain surface everywhere, so that the markers are the only contrast.
-    world.floor.texture = test::texture(TextureKind::Paint, 1);
-    world.ceiling.texture = test::texture(TextureKind::Paint, 1);
-    for (double mx = -3.0; mx <= 3.0; mx += 1.5) {
-      for (double mz = -3.0; mz <= 3.0; mz += 1.5) {
-        if (std::abs(mx) < 2.0 && std::abs(mz) < 2.0) continue;  // too close to the cameras
-        for (double my : {0.2, 0.45, 0.9}) {
-          // Offsets keep the markers off the rows and columns of pixel centres.
-          world.markers.push_back({mx + 0.013 * my, my + 0.02 * mx, mz + 0.11, 0.03});
-        }
-      }
-    }
+    const World world = markerRoom();
     RenderOptions options;
     options.width = width;
     options.height = height;
@@ -86,67 +92,97 @@ class RenderGeometryTest : public QObject {
     QCOMPARE(image.type(), CV_8UC1);
     QCOMPARE(image.cols, width);
 
-    std::vector<Projection> all;
+    std::vector<test::MarkerView> all;
     for (const Marker& marker : world.markers) all.push_back(project(m, pose, 0.45, marker));
-    int checked = 0;
-    double worst = 0.0;
-    for (std::size_t i = 0; i < all.size(); ++i) {
-      const Projection& p = all[i];
-      if (p.z < 1.0 || p.z > 5.5) continue;
-      const double window = 2.0 * p.radius_px + 4.0;
-      if (p.u < window || p.v < window || p.u > width - 1 - window || p.v > height - 1 - window) {
-        continue;
-      }
-      bool crowded = false;
-      for (std::size_t j = 0; j < all.size(); ++j) {
-        if (j != i && all[j].z > 0.02 &&
-            std::hypot(all[j].u - p.u, all[j].v - p.v) < 1.5 * window + 2.0 * all[j].radius_px) {
-          crowded = true;
-        }
-      }
-      if (crowded) continue;
-      // Centroid of the darkness in the window, against the background on the window's border.
-      const int u0 = int(std::floor(p.u - window)), u1 = int(std::ceil(p.u + window));
-      const int v0 = int(std::floor(p.v - window)), v1 = int(std::ceil(p.v + window));
-      std::vector<uchar> border;
-      for (int u = u0; u <= u1; ++u) {
-        border.push_back(image.at<uchar>(v0, u));
-        border.push_back(image.at<uchar>(v1, u));
-      }
-      std::nth_element(border.begin(), border.begin() + long(border.size() / 2), border.end());
-      const double background = border[border.size() / 2];
-      double mass = 0, su = 0, sv = 0;
-      for (int v = v0; v <= v1; ++v) {
-        for (int u = u0; u <= u1; ++u) {
-          const double w = std::max(0.0, background - image.at<uchar>(v, u) - 2.0);
-          mass += w;
-          su += w * u;
-          sv += w * v;
-        }
-      }
-      const double expectedMass =
-          background * std::numbers::pi * p.radius_px * p.radius_px * m.fy_px / m.fx_px;
-      QVERIFY2(mass > 0.6 * expectedMass,
-               qPrintable(QStringLiteral("marker %1 at (%2, %3) is missing: mass %4 of %5")
-                              .arg(i)
-                              .arg(p.u)
-                              .arg(p.v)
-                              .arg(mass)
-                              .arg(expectedMass)));
-      const double error = std::hypot(su / mass - p.u, sv / mass - p.v);
+    const test::MarkerCheck check = test::checkMarkerCentroids(image, all, m.fy_px / m.fx_px, 0.5);
+    QVERIFY2(check.failure.isEmpty(), qPrintable(check.failure));
+    qInfo("%d markers checked, worst error %.3f px", check.checked, check.worst_px);
+    QVERIFY2(check.checked >= 4, "too few markers in view to test the geometry");
+  }
 
-      worst = std::max(worst, error);
-      QVERIFY2(error < 0.5,
-               qPrintable(QStringLiteral("marker %1: expected (%2, %3), found (%4, %5)")
-                              .arg(i)
-                              .arg(p.u)
-                              .arg(p.v)
-                              .arg(su / mass)
-                              .arg(sv / mass)));
-      ++checked;
+  void tiltedCameraProjectsLikeTheMountedPinhole_data() {
+    QTest::addColumn<double>("pitch");
+    QTest::addColumn<double>("roll");
+    QTest::addColumn<double>("k1");
+    QTest::addColumn<double>("heading");
+    const double mounts[][3] = {{10, 3, 0}, {10, 3, -0.15}, {-12, -6, 0.1}, {20, -12, 0}};
+    for (const auto& m : mounts) {
+      for (const double heading : {0.0, 37.0, 200.5}) {
+        QTest::addRow("pitch %g roll %g k1 %g heading %g", m[0], m[1], m[2], heading)
+            << m[0] << m[1] << m[2] << heading;
+      }
     }
-    qInfo("%d markers checked, worst error %.3f px", checked, worst);
-    QVERIFY2(checked >= 4, "too few markers in view to test the geometry");
+  }
+
+  /// A tilted camera (camera.pitch_deg, roll_deg) sees each marker where the level pinhole model
+  /// rotated by the mount (and distorted by k1) puts it: the warp of the level view is exact.
+  void tiltedCameraProjectsLikeTheMountedPinhole() {
+    QFETCH(double, pitch);
+    QFETCH(double, roll);
+    QFETCH(double, k1);
+    QFETCH(double, heading);
+    World world = markerRoom();
+    const Pose2D pose{0.2, -0.3, heading};
+    // A ring of low markers around the camera: a camera that looks down sees them.
+    for (double a_deg = 1.0; a_deg < 360.0; a_deg += 24.0) {
+      const double a = a_deg * std::numbers::pi / 180.0;
+      world.markers.push_back(
+          {pose.x_m + 2.4 * std::sin(a), 0.1, pose.z_m + 2.4 * std::cos(a), 0.03});
+    }
+    world.camera.pitch_deg = pitch;
+    world.camera.roll_deg = roll;
+    world.camera.radial_k1 = k1;
+    RenderOptions options;
+    options.noise = false;
+    Renderer renderer(world, options);
+    const CameraModel& reported = renderer.model();
+    QCOMPARE(reported.mount, CameraMount{});  // the simulated camera does not report its mount
+    QCOMPARE(reported.k1, k1);
+    CameraModel truth = reported;
+    truth.mount = world.camera.mount();
+    const cv::Mat image = renderer.render(pose, 0.0);
+    QCOMPARE(image.cols, reported.width);
+    QCOMPARE(image.rows, reported.height);
+
+    CameraModel pinhole = truth;  // the ideal image, before the sensor's distortion
+    pinhole.k1 = 0.0;
+    std::vector<test::MarkerView> all;
+    double moved_px = 0.0;
+    for (const Marker& marker : world.markers) {
+      test::MarkerView view = project(reported, pose, world.camera.height_m, marker);
+      const cv::Point2d p = vision::cameraPixelOfLevelled({view.u, view.v}, truth);
+      moved_px = std::max(moved_px, std::hypot(p.x - view.u, p.y - view.v));
+      // The sensor distorts the ideal image of the output's size: a marker whose ideal position
+      // lies beyond it (barrel distortion near the corners) meets the replicated border there.
+      const cv::Point2d ideal = vision::cameraPixelOfLevelled({view.u, view.v}, pinhole);
+      const double margin = 2.0 * view.radius_px + 4.0;
+      view.measurable = ideal.x > margin && ideal.y > margin &&
+                        ideal.x < reported.width - 1 - margin &&
+                        ideal.y < reported.height - 1 - margin;
+      view.u = p.x;
+      view.v = p.y;
+      all.push_back(view);
+    }
+    QVERIFY2(moved_px > 20.0, "the mount hardly moves the markers: the test would prove nothing");
+    const test::MarkerCheck check =
+        test::checkMarkerCentroids(image, all, reported.fy_px / reported.fx_px, 0.5);
+    QVERIFY2(check.failure.isEmpty(), qPrintable(check.failure));
+    qInfo("%d markers checked, worst error %.3f px", check.checked, check.worst_px);
+    QVERIFY2(check.checked >= 4, "too few markers in view to test the geometry");
+  }
+
+  /// A level mount renders exactly what a world without the keys renders, bit for bit.
+  void levelMountChangesNothing() {
+    World world = test::hallway();
+    world.camera.radial_k1 = -0.1;
+    const cv::Mat before = Renderer(world).render({1.1, 1.0, 5.0}, 0.5);
+    world.camera.pitch_deg = 0.0;
+    world.camera.roll_deg = -0.0;
+    const cv::Mat after = Renderer(world).render({1.1, 1.0, 5.0}, 0.5);
+    QCOMPARE(cv::norm(before, after, cv::NORM_INF), 0.0);
+    world.camera.pitch_deg = 1.0;
+    const cv::Mat tilted = Renderer(world).render({1.1, 1.0, 5.0}, 0.5);
+    QVERIFY(cv::norm(before, tilted, cv::NORM_INF) > 0.0);
   }
 
   void markerBehindAWallIsHidden() {

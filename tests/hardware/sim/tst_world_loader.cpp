@@ -184,6 +184,18 @@ class TestWorldLoader : public QObject {
                                         << R"({"camera.fov_deg": 60})"
                                         << "camera.fov_deg"
                                         << "unknown key";
+    QTest::newRow("camera pitched too far") << ""
+                                            << R"({"camera.pitch_deg": 31})"
+                                            << "camera.pitch_deg"
+                                            << "must be between -30 and 30, got 31";
+    QTest::newRow("camera rolled too far") << ""
+                                           << R"({"camera.roll_deg": -15.5})"
+                                           << "camera.roll_deg"
+                                           << "must be between -15 and 15, got -15.5";
+    QTest::newRow("camera pitch not a number") << ""
+                                               << R"({"camera.pitch_deg": "10"})"
+                                               << "camera.pitch_deg"
+                                               << "number";
     QTest::newRow("required key missing") << ""
                                           << R"({"walls[2].from": "<delete>"})"
                                           << "walls[2].from"

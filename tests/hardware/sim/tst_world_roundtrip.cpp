@@ -57,7 +57,7 @@ class TestWorldRoundTrip : public QObject {
     World world = *base;
     world.sourcePath = dir.filePath(QStringLiteral("changed.json"));
     world.seed = 4000000000u;
-    world.camera = {640, 480, 90.5, 70.25, 0.3, 0.0, 0.4, -0.12, true};
+    world.camera = {640, 480, 90.5, 70.25, 0.3, 0.0, 0.4, -0.12, true, 12.5, -3.25};
     world.robot = {0.8, 0.5, 45, 200, 0.1, 0.02, 0.3, 0.25};
     world.ceiling = {3.1, {TextureKind::Noise, 77, {}, 0.75, -1}};
     world.floor.texture = {TextureKind::Image, 5, photo, 2.0, -1};
