@@ -145,6 +145,8 @@ set(RETRACE_CORE_SOURCES
   vision/MotionEstimator.h
   vision/MotionMeasures.cpp
   vision/MotionMeasures.h
+  vision/MountEstimation.cpp
+  vision/MountEstimation.h
   vision/PaperCamera.cpp
   vision/PaperCamera.h
   vision/PlanarEstimate.cpp

@@ -11,6 +11,8 @@ retrace_add_test(tst_planar_motion SOURCES tst_planar_motion.cpp VisionScene.h
                  LIBS core LABELS unit)
 retrace_add_test(tst_truncated_images SOURCES tst_truncated_images.cpp
                  LIBS core LABELS integration NEEDS_APP)
+retrace_add_test(tst_mount_estimation SOURCES tst_mount_estimation.cpp VisionScene.h
+                 LIBS core LABELS unit)
 retrace_add_test(tst_mat_buffer_pool SOURCES tst_mat_buffer_pool.cpp LIBS core LABELS unit)
 if("address" IN_LIST _retrace_sanitizers)
   # moc does not see the compiler's __SANITIZE_ADDRESS__: the poisoning test slot needs its own.
