@@ -117,6 +117,8 @@ set(RETRACE_CORE_SOURCES
 
   teach/ReferenceSelector.cpp
   teach/ReferenceSelector.h
+  teach/TeachMountEstimator.cpp
+  teach/TeachMountEstimator.h
   teach/TeachSession.cpp
   teach/TeachSession.h
 

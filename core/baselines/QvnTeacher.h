@@ -30,6 +30,8 @@ class QvnTeacher {
   int milestoneCount() const { return int(route_.waypoints.size()); }
   /// The route so far: milestones as waypoints, the segments in teaching.qvn_segments.
   route::Route route() const;
+  /// The camera mount the route stores.
+  void setCameraMount(const CameraMount& mount) { route_.camera.mount = mount; }
 
  private:
   void capture(const cv::Mat& grey, const cv::Mat& image, double t_s, const Pose2D& odometry,

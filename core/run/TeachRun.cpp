@@ -2,6 +2,7 @@
 
 #include "core/baselines/QvnTeacher.h"
 #include "core/run/Rig.h"
+#include "core/teach/TeachMountEstimator.h"
 #include "core/teach/TeachSession.h"
 
 namespace retrace::run {
@@ -21,6 +22,10 @@ void SessionRecorder::finish(const cv::Mat& image, double t_s, const Pose2D& odo
   session_.finish(image, t_s, odometry, truth);
 }
 
+void SessionRecorder::setCameraMount(const CameraMount& mount) {
+  session_.route().camera.mount = mount;
+}
+
 void QvnRecorder::onFrame(const cv::Mat& image, double t_s, teach::TeachMotion,
                           const Pose2D& odometry, const std::optional<Pose2D>& truth) {
   teacher_.onFrame(image, t_s, odometry, truth);
@@ -30,8 +35,15 @@ void QvnRecorder::finish(const cv::Mat& image, double t_s, const Pose2D& odometr
   teacher_.finish(image, t_s, odometry, truth);
 }
 
+void QvnRecorder::setCameraMount(const CameraMount& mount) { teacher_.setCameraMount(mount); }
+
 TeachRun::TeachRun(Rig& rig, TeachRecorder& recorder, StepTiming timing)
-    : rig_(rig), recorder_(recorder), timing_(timing) {}
+    : rig_(rig),
+      recorder_(recorder),
+      timing_(timing),
+      mount_(std::make_unique<teach::TeachMountEstimator>(rig.cameraModel())) {}
+
+TeachRun::~TeachRun() = default;
 
 TeachStep TeachRun::step(const TeachInput& input) {
   TeachStep out;
@@ -51,12 +63,14 @@ TeachStep TeachRun::step(const TeachInput& input) {
   const cv::Mat& image = out.frame->image;
   const Pose2D odometry = rig_.robot().odometry().pose;
   const std::optional<Pose2D> truth = rig_.groundTruth();
+  mount_->onFrame(image, odometry);
   if (pending_ != Pending::None && rig_.atRest()) {
     if (pending_ == Pending::Stop) {
       recorder_.markStop(image, t, odometry, truth);
       out.stopCaptured = true;
     } else {
       recorder_.finish(image, t, odometry, truth);
+      recorder_.setCameraMount(mount_->routeMount());
       finished_ = out.finished = true;
       pending_ = Pending::None;
       rig_.command(0.0, 0.0);

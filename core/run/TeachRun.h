@@ -1,8 +1,10 @@
 #pragma once
 
 #include <QString>
+#include <memory>
 #include <optional>
 
+#include "core/CameraModel.h"
 #include "core/Pose.h"
 #include "core/Twist.h"
 #include "core/run/CameraPort.h"
@@ -10,8 +12,9 @@
 #include "core/teach/ReferenceSelector.h"
 
 namespace retrace::teach {
+class TeachMountEstimator;
 class TeachSession;
-}
+}  // namespace retrace::teach
 namespace retrace::baselines {
 class QvnTeacher;
 }
@@ -32,6 +35,8 @@ class TeachRecorder {
                         const std::optional<Pose2D>& truth);
   virtual void finish(const cv::Mat& image, double t_s, const Pose2D& odometry,
                       const std::optional<Pose2D>& truth) = 0;
+  /// The camera mount the route stores (TeachRun: after finish()).
+  virtual void setCameraMount(const CameraMount& mount) = 0;
 
  protected:
   TeachRecorder() = default;
@@ -47,6 +52,7 @@ class SessionRecorder final : public TeachRecorder {
                 const std::optional<Pose2D>& truth) override;
   void finish(const cv::Mat& image, double t_s, const Pose2D& odometry,
               const std::optional<Pose2D>& truth) override;
+  void setCameraMount(const CameraMount& mount) override;
 
  private:
   teach::TeachSession& session_;
@@ -60,6 +66,7 @@ class QvnRecorder final : public TeachRecorder {
                const std::optional<Pose2D>& truth) override;
   void finish(const cv::Mat& image, double t_s, const Pose2D& odometry,
               const std::optional<Pose2D>& truth) override;
+  void setCameraMount(const CameraMount& mount) override;
 
  private:
   baselines::QvnTeacher& teacher_;
@@ -86,20 +93,24 @@ struct TeachStep {
 /// feeds it to the recorder with the odometry (and ground truth in the simulator); a stop or the
 /// finish is captured once the robot is at rest, and the robot is commanded zero until then; the
 /// operator's command goes out at once (it waits for no image processing) and the rig's time
-/// runs to the end of the period.
+/// runs to the end of the period. Every frame also feeds a teach::TeachMountEstimator: the
+/// finished route stores the camera mount it found (or the calibration's, see routeMount()).
 class TeachRun {
  public:
   TeachRun(Rig& rig, TeachRecorder& recorder, StepTiming timing);
+  ~TeachRun();
   TeachStep step(const TeachInput& input);
   /// A stop or the finish waits for the robot to come to rest.
   bool pending() const { return pending_ != Pending::None; }
   bool finished() const { return finished_; }
+  const teach::TeachMountEstimator& mountEstimator() const { return *mount_; }
 
  private:
   enum class Pending { None, Stop, Final };
   Rig& rig_;
   TeachRecorder& recorder_;
   StepTiming timing_;
+  std::unique_ptr<teach::TeachMountEstimator> mount_;
   Pending pending_ = Pending::None;
   bool finished_ = false;
 };

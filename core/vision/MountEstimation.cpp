@@ -19,6 +19,10 @@ struct Tr {
 };
 
 constexpr double kToDeg = 180.0 / std::numbers::pi;
+
+/// What a constraint says, each kind with its own precision.
+enum Kind { kTravel, kTurnAxis, kPureTurnAxis, kKinds };
+
 /// The rotation-only model's inlier threshold (pixels).
 constexpr double kRotationInlier_px = 1.5;
 constexpr int kRotationRansacIterations = 300;
@@ -26,6 +30,12 @@ constexpr int kRobustIterations = 5;
 /// Constraints are dropped beyond 3 robust standard deviations of their kind, never within this
 /// (degrees).
 constexpr double kMinRejection_deg = 1.0;
+/// The robust scale of each Kind is at least this; a kind with fewer than three constraints takes
+/// the default (degrees at unit weight). Travel directions and the axes of turns that also travel
+/// suffer the bas-relief ambiguity of a narrow field of view (rotation traded for translation);
+/// the axis of a turn on the spot does not.
+constexpr double kScaleFloor_deg[kKinds] = {1.0, 0.2, 0.05};
+constexpr double kScaleDefault_deg[kKinds] = {2.0, 1.0, 0.2};
 
 double median(std::vector<double> values) {
   if (values.empty()) return 0.0;
@@ -102,15 +112,17 @@ std::vector<cv::Vec3d> bearings(const std::vector<cv::Point2f>& normalized) {
 
 struct Constraint {
   cv::Vec3d v;
-  double weight = 0.0;
-  bool axis = false;  ///< d ∥ v; else d ⟂ v
+  double weight = 0.0;  ///< relative precision within its kind (angle, parallax)
+  Kind kind = kTravel;
   bool used = true;
+  double scale = 1.0;  ///< its kind's robust standard deviation (radians at weight 1)
+  bool axis() const { return kind != kTravel; }  ///< d ∥ v; else d ⟂ v
 };
 
 /// The angle by which d misses the constraint (radians).
 double miss(const Constraint& c, const cv::Vec3d& d) {
   const double dot = std::clamp(std::abs(c.v.dot(d)), 0.0, 1.0);
-  return c.axis ? std::acos(dot) : std::asin(dot);
+  return c.axis() ? std::acos(dot) : std::asin(dot);
 }
 
 struct Fit {
@@ -119,13 +131,16 @@ struct Fit {
   int used = 0;
 };
 
-Fit fitDown(const std::vector<Constraint>& constraints) {
+/// The d that minimises dᵀAd; `scaled`: each constraint weighed by weight / scale² (its
+/// inverse variance), else by its weight alone (the geometry of the motion).
+Fit fitDown(const std::vector<Constraint>& constraints, bool scaled = true) {
   cv::Matx33d A = cv::Matx33d::zeros();
   Fit fit;
   for (const Constraint& c : constraints) {
     if (!c.used) continue;
     const cv::Matx33d outer = c.v * c.v.t();
-    A += c.weight * (c.axis ? cv::Matx33d::eye() - outer : outer);
+    const double w = scaled ? c.weight / (c.scale * c.scale) : c.weight;
+    A += w * (c.axis() ? cv::Matx33d::eye() - outer : outer);
     ++fit.used;
   }
   cv::Mat values, vectors;
@@ -177,6 +192,7 @@ std::optional<ViewPairMotion> viewPairMotion(const std::vector<cv::Point2f>& fir
       double(rotationSet.size()) >= settings.pure_rotation_share * essentialInliers) {
     // A turn on the spot: the rotation explains the matches, the translation is noise.
     setRotation(rotation, &motion);
+    motion.pureRotation = true;
     std::vector<double> left;
     for (const int i : rotationSet) left.push_back(residual(rotation, a[size_t(i)], b[size_t(i)]));
     motion.parallax_px = median(left) * focal;
@@ -204,41 +220,52 @@ MountEstimate estimateMount(const std::vector<ViewPairMotion>& pairs,
   std::vector<Constraint> constraints;
   for (const ViewPairMotion& p : pairs) {
     if (p.angle_deg >= settings.min_rotation_deg) {
-      constraints.push_back({p.axis, std::min(p.angle_deg, 30.0) / 10.0, true});
+      constraints.push_back(
+          {p.axis, std::min(p.angle_deg, 30.0) / 10.0, p.pureRotation ? kPureTurnAxis : kTurnAxis});
     }
-    if (p.travel) constraints.push_back({*p.travel, std::min(p.parallax_px, 30.0) / 10.0, false});
+    if (p.travel) {
+      constraints.push_back({*p.travel, std::min(p.parallax_px, 30.0) / 10.0, kTravel});
+    }
   }
+  for (Constraint& c : constraints) c.scale = kScaleDefault_deg[c.kind] / kToDeg;
   Fit fit = fitDown(constraints);
   for (int iteration = 0; iteration < kRobustIterations && fit.used >= 3; ++iteration) {
-    // Rotation axes and travel directions miss d by different amounts: a robust scale for each.
-    double limit[2];
-    for (const bool axis : {false, true}) {
+    // Rotation axes and travel directions miss d by different amounts: a robust scale for each
+    // kind (of the misses at unit weight), which weighs them against each other, and beyond
+    // three of which a constraint is dropped.
+    for (int kind = 0; kind < kKinds; ++kind) {
       std::vector<double> misses;
       for (const Constraint& c : constraints) {
-        if (c.used && c.axis == axis) misses.push_back(miss(c, fit.d));
+        if (c.used && c.kind == kind) misses.push_back(miss(c, fit.d) * std::sqrt(c.weight));
       }
-      limit[axis] = std::max(3.0 * 1.4826 * median(misses), kMinRejection_deg / kToDeg);
+      const double scale = misses.size() >= 3
+                               ? std::max(1.4826 * median(misses), kScaleFloor_deg[kind] / kToDeg)
+                               : kScaleDefault_deg[kind] / kToDeg;
+      for (Constraint& c : constraints) {
+        if (c.kind == kind) c.scale = scale;
+      }
     }
     bool changed = false;
     for (Constraint& c : constraints) {
-      const bool keep = miss(c, fit.d) <= limit[c.axis];
+      const double m = miss(c, fit.d);
+      const bool keep = m * std::sqrt(c.weight) <= 3.0 * c.scale || m <= kMinRejection_deg / kToDeg;
       changed = changed || keep != c.used;
       c.used = keep;
     }
-    if (!changed) break;
     fit = fitDown(constraints);
+    if (!changed && iteration > 0) break;
   }
   for (const Constraint& c : constraints) {
     if (!c.used) {
       ++out.rejected;
-    } else if (c.axis) {
+    } else if (c.axis()) {
       ++out.rotations;
     } else {
       ++out.travels;
     }
   }
   out.down = fit.d;
-  out.conditioning = fit.middle;
+  out.conditioning = fitDown(constraints, /*scaled=*/false).middle;
   if (fit.used < 3) {
     out.reason = Tr::tr(
                      "only %n usable pair(s) of views (a turn of %1° or more, or travel with "
@@ -248,7 +275,7 @@ MountEstimate estimateMount(const std::vector<ViewPairMotion>& pairs,
                      .arg(settings.min_parallax_px);
     return out;
   }
-  if (fit.middle < settings.min_conditioning) {
+  if (out.conditioning < settings.min_conditioning) {
     out.reason =
         out.rotations == 0
             ? Tr::tr(
@@ -258,13 +285,14 @@ MountEstimate estimateMount(const std::vector<ViewPairMotion>& pairs,
             : Tr::tr(
                   "the motion leaves the floor's direction open (conditioning %1, at least %2 "
                   "needed): teach with turns")
-                  .arg(fit.middle, 0, 'g', 2)
+                  .arg(out.conditioning, 0, 'g', 2)
                   .arg(settings.min_conditioning);
     return out;
   }
-  // The standard error of d from the spread of the constraints about it: residual variance per
-  // unit weight over the degrees of freedom, through the weaker of the two directions d can move.
-  const double variance = fit.smallest / std::max(1, fit.used - 2);
+  // The standard error of d through the weaker of the two directions it can move: the inverse
+  // variances add up in A; the spread about d (per degree of freedom, at least the kinds' scales)
+  // widens it where the constraints disagree more than their scales say.
+  const double variance = std::max(1.0, fit.smallest / std::max(1, fit.used - 2));
   const double uncertainty_deg = std::sqrt(variance / fit.middle) * kToDeg;
   if (uncertainty_deg > settings.max_uncertainty_deg) {
     out.reason = Tr::tr("the pairs of views disagree: ±%1° (at most ±%2°)")

@@ -21,6 +21,9 @@ struct ViewPairMotion {
   std::optional<cv::Vec3d> travel;
   double parallax_px = 0.0;  ///< median image motion of the inliers left after the rotation
   int inliers = 0;
+  /// The rotation alone explains the matches (a turn on the spot): its axis is the most certain,
+  /// as no translation can be traded for rotation.
+  bool pureRotation = false;
 };
 
 /// Settings of viewPairMotion() and estimateMount().
