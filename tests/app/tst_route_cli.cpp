@@ -52,11 +52,52 @@ class TestRouteCli : public QObject {
     QVERIFY2(!out.contains("warning"), qPrintable(out));
   }
 
+  void mountAndLensAreShown_data() {
+    QTest::addColumn<int>("source");
+    QTest::addColumn<QString>("expected");
+    QTest::newRow("estimated")
+        << int(CameraMount::Source::Estimated)
+        << "camera mount:  pitch 9.8°, roll -3.1° (estimated from the teaching run, ±0.3°)";
+    QTest::newRow("calibration") << int(CameraMount::Source::Calibration)
+                                 << "camera mount:  pitch 9.8°, roll -3.1° (from the calibration "
+                                    "file)";
+  }
+
+  /// `route check` and `route info` show the camera mount, and p1, p2, k3 when they are not zero.
+  void mountAndLensAreShown() {
+    QFETCH(int, source);
+    QFETCH(QString, expected);
+    Route route = test::syntheticRoute(2);
+    route.camera.p1 = 0.001;
+    route.camera.p2 = -0.002;
+    route.camera.k3 = 0.05;
+    route.camera.mount = {9.81, -3.12, CameraMount::Source(source), 0.31};
+    const QString folder = dir_.filePath(QStringLiteral("mounted-%1.retrace").arg(source));
+    QVERIFY(RouteStorage::save(route, folder).ok());
+    const auto info = runRetrace({"route", "info", folder});
+    QCOMPARE(info.exitCode, 0);
+    const QStringList lines = QString::fromUtf8(info.out).split('\n', Qt::SkipEmptyParts);
+    QVERIFY2(lines.size() > 1, info.out.constData());
+    QCOMPARE(lines[1], expected);
+    const auto check = runRetrace({"route", "check", folder});
+    QCOMPARE(check.exitCode, 0);
+    const QString out = QString::fromUtf8(check.out);
+    QVERIFY2(out.contains(expected + '\n'), qPrintable(out));
+    QVERIFY2(out.contains(", p1 0.001, p2 -0.002, k3 0.05\n"), qPrintable(out));
+    // A route without them shows neither.
+    const QString plain = QString::fromUtf8(runRetrace({"route", "check", good_}).out);
+    QVERIFY2(plain.contains("camera mount:  level (assumed)\n"), qPrintable(plain));
+    QVERIFY2(!plain.contains("p1 "), qPrintable(plain));
+  }
+
   void infoListsEveryWaypoint() {
     const auto r = runRetrace({"route", "info", good_});
     QCOMPARE(r.exitCode, 0);
-    const QStringList lines = QString::fromUtf8(r.out).split('\n', Qt::SkipEmptyParts);
-    QVERIFY2(lines.size() == 5, r.out.constData());  // heading, 3 waypoints, legend
+    QStringList lines = QString::fromUtf8(r.out).split('\n', Qt::SkipEmptyParts);
+    // Heading, camera mount, 3 waypoints, legend.
+    QVERIFY2(lines.size() == 6, r.out.constData());
+    QCOMPARE(lines[1], QStringLiteral("camera mount:  level (assumed)"));
+    lines.removeAt(1);
     QVERIFY2(lines[1].contains(QRegularExpression(
                  "^\\s+0\\s+intermediate\\s+odometry \\(0\\.000, 0\\.000, 0\\.0\\)\\s+truth \\(")),
              qPrintable(lines[1]));
