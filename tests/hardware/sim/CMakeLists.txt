@@ -29,6 +29,10 @@ retrace_add_test(tst_world_builtins SOURCES tst_world_builtins.cpp LIBS hardware
 retrace_add_test(tst_world_limits SOURCES tst_world_limits.cpp
                  LIBS hardware opencv_imgcodecs LABELS unit)
 
+# A tilted camera: the teaching run estimates its mount (homing-arena, `retrace route info`).
+retrace_add_test(tst_sim_teach_mount SOURCES tst_sim_teach_mount.cpp LIBS hardware core
+                 LABELS integration NEEDS_APP)
+
 # Local homing and whole routes replayed in the simulated worlds.
 retrace_add_test(tst_sim_local_homing
                  SOURCES tst_sim_local_homing.cpp ${PROJECT_SOURCE_DIR}/app/experiments/StartOffset.cpp
