@@ -7,6 +7,7 @@
 #include "core/AtomicFile.h"
 #include "core/InputFile.h"
 #include "core/StrictJson.h"
+#include "core/route/RouteJson.h"
 
 namespace retrace::dataset {
 
@@ -29,10 +30,7 @@ QJsonObject completionJson(bool complete, std::uint64_t frames, std::uint64_t dr
 
 bool writeDatasetInfo(const QString& path, const DatasetInfo& info, const QJsonObject& recording,
                       QString* error) {
-  const CameraModel& c = info.camera;
-  QJsonObject camera{{"width", c.width}, {"height", c.height}, {"fx_px", c.fx_px},
-                     {"fy_px", c.fy_px}, {"cx_px", c.cx_px},   {"cy_px", c.cy_px},
-                     {"k1", c.k1},       {"k2", c.k2}};
+  const QJsonObject camera = route::cameraToJson(info.camera);
   QJsonObject root{{"format", kFormat},     {"version", kVersion},
                    {"source", info.source}, {"camera_uri", info.camera_uri},
                    {"camera", camera},      {"world", info.world},
@@ -79,6 +77,24 @@ bool readDatasetInfo(const QString& path, DatasetInfo* info, QString* error) {
   c.cy_px = camera["cy_px"].toDouble();
   c.k1 = camera["k1"].toDouble();
   c.k2 = camera["k2"].toDouble();
+  c.p1 = camera["p1"].toDouble();
+  c.p2 = camera["p2"].toDouble();
+  c.k3 = camera["k3"].toDouble();
+  if (camera.contains("mount")) {  // as route.json writes it (route::cameraToJson)
+    const QJsonObject mount = camera["mount"].toObject();
+    if (!mount["pitch_deg"].isDouble() || !mount["roll_deg"].isDouble()) {
+      return fail(Tr::tr("'camera.mount' needs the numbers pitch_deg and roll_deg"));
+    }
+    c.mount.pitch_deg = mount["pitch_deg"].toDouble();
+    c.mount.roll_deg = mount["roll_deg"].toDouble();
+    c.mount.uncertainty_deg = mount["uncertainty_deg"].toDouble();
+    const QString source = mount["source"].toString(QStringLiteral("assumed"));
+    if (!parseMountSource(source.toUtf8().constData(), &c.mount.source)) {
+      return fail(Tr::tr("'camera.mount.source' '%1' is unknown (use assumed, calibration, "
+                         "estimated or world)")
+                      .arg(source));
+    }
+  }
   info->source = root["source"].toString();
   info->camera_uri = root["camera_uri"].toString();
   info->world = root["world"].toString();

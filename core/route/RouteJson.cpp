@@ -17,29 +17,6 @@ QJsonObject poseToJson(const Pose2D& pose) {
                      {QStringLiteral("heading_deg"), pose.heading_deg}};
 }
 
-/// The camera; p1, p2, k3 and the mount only when they are not zero and assumed, so routes of a
-/// plain camera read as before.
-QJsonObject cameraToJson(const CameraModel& c) {
-  QJsonObject o{{QStringLiteral("width"), c.width},   {QStringLiteral("height"), c.height},
-                {QStringLiteral("fx_px"), c.fx_px},   {QStringLiteral("fy_px"), c.fy_px},
-                {QStringLiteral("cx_px"), c.cx_px},   {QStringLiteral("cy_px"), c.cy_px},
-                {QStringLiteral("k1"), c.k1},         {QStringLiteral("k2"), c.k2}};
-  if (c.p1 != 0.0 || c.p2 != 0.0 || c.k3 != 0.0) {
-    o.insert(QStringLiteral("p1"), c.p1);
-    o.insert(QStringLiteral("p2"), c.p2);
-    o.insert(QStringLiteral("k3"), c.k3);
-  }
-  const CameraMount& m = c.mount;
-  if (!m.isLevel() || m.source != CameraMount::Source::Assumed) {
-    QJsonObject mount{{QStringLiteral("pitch_deg"), m.pitch_deg},
-                      {QStringLiteral("roll_deg"), m.roll_deg},
-                      {QStringLiteral("source"), QLatin1String(mountSourceName(m.source))}};
-    if (m.uncertainty_deg != 0.0) mount.insert(QStringLiteral("uncertainty_deg"), m.uncertainty_deg);
-    o.insert(QStringLiteral("mount"), mount);
-  }
-  return o;
-}
-
 bool isSafeRelativePath(const QString& path) {
   if (path.isEmpty() || path.startsWith(QLatin1Char('/')) || path.startsWith(QLatin1Char('\\')))
     return false;
@@ -61,8 +38,7 @@ Pose2D readPose(const JsonField& field) {
 }
 
 CameraMount readMount(const JsonField& field) {
-  const JsonObjectReader o =
-      field.object({"pitch_deg", "roll_deg", "source", "uncertainty_deg"});
+  const JsonObjectReader o = field.object({"pitch_deg", "roll_deg", "source", "uncertainty_deg"});
   CameraMount mount;
   mount.pitch_deg = o.required("pitch_deg").number();
   mount.roll_deg = o.required("roll_deg").number();
@@ -70,18 +46,19 @@ CameraMount readMount(const JsonField& field) {
   if (auto source = o.optional("source")) {
     const QString name = source->string();
     if (!parseMountSource(name.toUtf8().constData(), &mount.source)) {
-      source->fail(QCoreApplication::translate(
-                       "RouteJson", "unknown mount source '%1' (use assumed, calibration, "
-                                    "estimated or world)")
-                       .arg(name));
+      source->fail(
+          QCoreApplication::translate("RouteJson",
+                                      "unknown mount source '%1' (use assumed, calibration, "
+                                      "estimated or world)")
+              .arg(name));
     }
   }
   return mount;
 }
 
 CameraModel readCamera(const JsonField& field) {
-  const JsonObjectReader o = field.object(
-      {"width", "height", "fx_px", "fy_px", "cx_px", "cy_px", "k1", "k2", "p1", "p2", "k3", "mount"});
+  const JsonObjectReader o = field.object({"width", "height", "fx_px", "fy_px", "cx_px", "cy_px",
+                                           "k1", "k2", "p1", "p2", "k3", "mount"});
   CameraModel camera;
   camera.width = o.required("width").integer();
   camera.height = o.required("height").integer();
@@ -175,6 +152,28 @@ void readRoute(const QJsonObject& root, Route* route, QStringList* paths) {
 }
 
 }  // namespace
+
+QJsonObject cameraToJson(const CameraModel& c) {
+  QJsonObject o{{QStringLiteral("width"), c.width}, {QStringLiteral("height"), c.height},
+                {QStringLiteral("fx_px"), c.fx_px}, {QStringLiteral("fy_px"), c.fy_px},
+                {QStringLiteral("cx_px"), c.cx_px}, {QStringLiteral("cy_px"), c.cy_px},
+                {QStringLiteral("k1"), c.k1},       {QStringLiteral("k2"), c.k2}};
+  if (c.p1 != 0.0 || c.p2 != 0.0 || c.k3 != 0.0) {
+    o.insert(QStringLiteral("p1"), c.p1);
+    o.insert(QStringLiteral("p2"), c.p2);
+    o.insert(QStringLiteral("k3"), c.k3);
+  }
+  const CameraMount& m = c.mount;
+  if (!m.isLevel() || m.source != CameraMount::Source::Assumed) {
+    QJsonObject mount{{QStringLiteral("pitch_deg"), m.pitch_deg},
+                      {QStringLiteral("roll_deg"), m.roll_deg},
+                      {QStringLiteral("source"), QLatin1String(mountSourceName(m.source))}};
+    if (m.uncertainty_deg != 0.0)
+      mount.insert(QStringLiteral("uncertainty_deg"), m.uncertainty_deg);
+    o.insert(QStringLiteral("mount"), mount);
+  }
+  return o;
+}
 
 QString waypointImageFileName(int index) {
   return QStringLiteral("images/%1.png").arg(index, 4, 10, QLatin1Char('0'));

@@ -18,6 +18,10 @@ inline constexpr int kRouteFormatVersion = 1;
 /// The image file of waypoint `index` inside a route folder: "images/0003.png".
 QString waypointImageFileName(int index);
 
+/// The camera as route.json (and a dataset's info) holds it; p1, p2, k3 and the mount only when
+/// they are not zero and assumed, so the files of a plain camera read as before.
+QJsonObject cameraToJson(const CameraModel& camera);
+
 /// The content of route.json for `route`, its images named by waypointImageFileName().
 QJsonObject routeToJson(const Route& route);
 

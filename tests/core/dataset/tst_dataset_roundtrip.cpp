@@ -18,6 +18,9 @@ dataset::DatasetInfo info() {
   i.source = "test";
   i.camera_uri = "images:/somewhere";
   i.camera = CameraModel::fromFov(64, 48, 62.2, 48.0);
+  i.camera.p1 = 0.001;  // the whole lens model and the mount survive
+  i.camera.k3 = -0.02;
+  i.camera.mount = {9.5, -2.25, CameraMount::Source::Estimated, 0.3};
   i.world = "builtin:hall-rectangle";
   i.route = "hall.retrace";
   i.notes = "round trip";
