@@ -117,6 +117,8 @@ set(RETRACE_CORE_SOURCES
 
   teach/ReferenceSelector.cpp
   teach/ReferenceSelector.h
+  teach/TeachMountEstimator.cpp
+  teach/TeachMountEstimator.h
   teach/TeachSession.cpp
   teach/TeachSession.h
 
@@ -147,6 +149,8 @@ set(RETRACE_CORE_SOURCES
   vision/MotionEstimator.h
   vision/MotionMeasures.cpp
   vision/MotionMeasures.h
+  vision/MountEstimation.cpp
+  vision/MountEstimation.h
   vision/PaperCamera.cpp
   vision/PaperCamera.h
   vision/PlanarEstimate.cpp
