@@ -67,6 +67,17 @@
     </message>
 </context>
 <context>
+    <name>BaselineParameters</name>
+    <message>
+        <source>%1: expected a number, got '%2'</source>
+        <translation>%1: erwartet wird eine Zahl, erhalten: '%2'</translation>
+    </message>
+    <message>
+        <source>unknown parameter '%1' (known: %2)</source>
+        <translation>unbekannter Parameter '%1' (bekannt: %2)</translation>
+    </message>
+</context>
+<context>
     <name>BenchCommand</name>
     <message>
         <source>ms per rendered camera frame at 320x240 and 640x480 along the route</source>
@@ -433,6 +444,10 @@
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <source>%1: '%2' must be a number of degrees within ±%3</source>
+        <translation>%1: '%2' muss eine Gradzahl innerhalb von ±%3 sein</translation>
+    </message>
 </context>
 <context>
     <name>CameraMatch</name>
@@ -734,6 +749,14 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>not JSON: %1 at byte %2</source>
         <translation>kein JSON: %1 bei Byte %2</translation>
+    </message>
+    <message>
+        <source>'camera.mount' needs the numbers pitch_deg and roll_deg</source>
+        <translation>'camera.mount' braucht die Zahlen pitch_deg und roll_deg</translation>
+    </message>
+    <message>
+        <source>'camera.mount.source' '%1' is unknown (use assumed, calibration, estimated or world)</source>
+        <translation>'camera.mount.source' '%1' ist unbekannt (assumed, calibration, estimated oder world verwenden)</translation>
     </message>
 </context>
 <context>
@@ -1551,14 +1574,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>%1 ist %2×%3, aber %4 ist %5×%6: beide Bilder müssen gleich groß sein</translation>
     </message>
     <message>
-        <source>--camera: %1</source>
-        <translation>--camera: %1</translation>
-    </message>
-    <message>
-        <source>--camera: %1 is calibrated for %2×%3 images but the images are %4×%5</source>
-        <translation>--camera: %1 ist für Bilder mit %2×%3 kalibriert, die Bilder sind aber %4×%5</translation>
-    </message>
-    <message>
         <source>--out: %1</source>
         <translation>--out: %1</translation>
     </message>
@@ -1577,6 +1592,26 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>valid</source>
         <translation>gültig</translation>
+    </message>
+    <message>
+        <source>Calibration file of the camera that took B, when another camera than A's (the second camera of a stereo pair). Needs --camera; A's mount applies to both.</source>
+        <translation>Kalibrierdatei der Kamera, die B aufgenommen hat, wenn es eine andere als die von A ist (die zweite Kamera eines Stereopaars). Braucht --camera; die Montage von A gilt für beide.</translation>
+    </message>
+    <message>
+        <source>With --camera: fit a general essential matrix (five degrees of freedom, tested for a planar scene) instead of a motion on a level floor (two), for a handheld camera or one that also pitches or rolls between the views.</source>
+        <translation>Mit --camera: eine allgemeine Essential-Matrix anpassen (fünf Freiheitsgrade, auf eine ebene Szene geprüft) statt einer Bewegung auf ebenem Boden (zwei), für eine Handkamera oder eine, die sich zwischen den Ansichten auch neigt oder rollt.</translation>
+    </message>
+    <message>
+        <source>--camera-b needs --camera (the calibration of A)</source>
+        <translation>--camera-b braucht --camera (die Kalibrierung von A)</translation>
+    </message>
+    <message>
+        <source>--%1: %2</source>
+        <translation>--%1: %2</translation>
+    </message>
+    <message>
+        <source>--%1: %2 is calibrated for %3×%4 images but the images are %5×%6</source>
+        <translation>--%1: %2 ist für Bilder von %3×%4 kalibriert, die Bilder sind aber %5×%6</translation>
     </message>
 </context>
 <context>
@@ -1604,6 +1639,36 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>the feature sets are of different types</source>
         <translation>die Merkmalsmengen sind von unterschiedlichem Typ</translation>
+    </message>
+    <message>
+        <source>one plane explains the matches and its two readings of the motion disagree: no direction</source>
+        <translation>eine Ebene erklärt die Zuordnungen, und ihre zwei Deutungen der Bewegung widersprechen sich: keine Richtung</translation>
+    </message>
+    <message>
+        <source>a general motion explains clearly more matches than one on a level floor: no direction (check the camera's calibration and mount)</source>
+        <translation>eine allgemeine Bewegung erklärt deutlich mehr Zuordnungen als eine auf ebenem Boden: keine Richtung (Kalibrierung und Montage der Kamera prüfen)</translation>
+    </message>
+</context>
+<context>
+    <name>MountEstimation</name>
+    <message numerus="yes">
+        <source>only %n usable pair(s) of views (a turn of %1° or more, or travel with %2 px of parallax; at least 3 needed)</source>
+        <translation>
+            <numerusform>nur %n brauchbares Ansichtspaar (eine Drehung um %1° oder mehr oder Fahrt mit %2 px Parallaxe; mindestens 3 nötig)</numerusform>
+            <numerusform>nur %n brauchbare Ansichtspaare (eine Drehung um %1° oder mehr oder Fahrt mit %2 px Parallaxe; mindestens 3 nötig)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the robot did not turn by %1° or more between views and travelled in one direction only: that fixes the camera's pitch but not its roll</source>
+        <translation>der Roboter drehte sich zwischen den Ansichten nicht um %1° oder mehr und fuhr nur in eine Richtung: das bestimmt die Neigung der Kamera, aber nicht ihr Rollen</translation>
+    </message>
+    <message>
+        <source>the motion leaves the floor's direction open (conditioning %1, at least %2 needed): teach with turns</source>
+        <translation>die Bewegung lässt die Richtung des Bodens offen (Kondition %1, mindestens %2 nötig): mit Drehungen einlernen</translation>
+    </message>
+    <message>
+        <source>the pairs of views disagree: ±%1° (at most ±%2°)</source>
+        <translation>die Ansichtspaare widersprechen sich: ±%1° (höchstens ±%2°)</translation>
     </message>
 </context>
 <context>
@@ -2332,6 +2397,34 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>warning: feature cache file %1; its features are computed again on first use</source>
         <translation>Warnung: Merkmalscache-Datei %1; ihre Merkmale werden bei der ersten Verwendung neu berechnet</translation>
     </message>
+    <message>
+        <source>camera mount:  level (assumed)</source>
+        <translation>Kameramontage: waagerecht (angenommen)</translation>
+    </message>
+    <message>
+        <source>assumed</source>
+        <translation>angenommen</translation>
+    </message>
+    <message>
+        <source>from the calibration file</source>
+        <translation>aus der Kalibrierdatei</translation>
+    </message>
+    <message>
+        <source>estimated from the teaching run, ±%1°</source>
+        <translation>aus der Lernfahrt geschätzt, ±%1°</translation>
+    </message>
+    <message>
+        <source>the simulated world's</source>
+        <translation>die der simulierten Welt</translation>
+    </message>
+    <message>
+        <source>camera mount:  pitch %1°, roll %2° (%3)</source>
+        <translation>Kameramontage: Neigung %1°, Rollen %2° (%3)</translation>
+    </message>
+    <message>
+        <source>, p1 %1, p2 %2, k3 %3</source>
+        <translation>, p1 %1, p2 %2, k3 %3</translation>
+    </message>
 </context>
 <context>
     <name>RouteJournal</name>
@@ -2456,6 +2549,14 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>only the last waypoint (waypoint %1) may be "final"</source>
         <translation>nur der letzte Wegpunkt (Wegpunkt %1) darf „final“ sein</translation>
+    </message>
+    <message>
+        <source>unknown mount source '%1' (use assumed, calibration, estimated or world)</source>
+        <translation>unbekannte Herkunft der Montage '%1' (assumed, calibration, estimated oder world verwenden)</translation>
+    </message>
+    <message>
+        <source>must be within ±%1°, got %2</source>
+        <translation>muss innerhalb von ±%1° liegen, erhalten: %2</translation>
     </message>
 </context>
 <context>
@@ -2832,6 +2933,21 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
             <numerusform>%n Wegpunkt eingelernt (%1 Zwischenpunkte, %2 Halt, %3 Ziel), %4 m, in %5 s simulierter Zeit</numerusform>
             <numerusform>%n Wegpunkte eingelernt (%1 Zwischenpunkte, %2 Halt, %3 Ziel), %4 m, in %5 s simulierter Zeit</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>TeachMount</name>
+    <message>
+        <source>camera mount not estimated from %1 keyframes (%2 pairs): %3; the route keeps the camera's mount (pitch %4°, roll %5°, %6)</source>
+        <translation>Kameramontage aus %1 Schlüsselbildern (%2 Paaren) nicht geschätzt: %3; die Route behält die Montage der Kamera (Neigung %4°, Rollen %5°, %6)</translation>
+    </message>
+    <message>
+        <source>camera mount estimated from %1 keyframes: pitch %2°, roll %3° (±%4°; %5 turns, %6 travels, %7 constraints dropped)</source>
+        <translation>Kameramontage aus %1 Schlüsselbildern geschätzt: Neigung %2°, Rollen %3° (±%4°; %5 Drehungen, %6 Fahrten, %7 Bedingungen verworfen)</translation>
+    </message>
+    <message>
+        <source>the calibration's camera mount (pitch %1°, roll %2°) differs from the one the teaching run shows (pitch %3°, roll %4°) by %5°: the route keeps the calibration's; check camera_pitch_deg and camera_roll_deg</source>
+        <translation>die Kameramontage der Kalibrierung (Neigung %1°, Rollen %2°) weicht von der der Lernfahrt (Neigung %3°, Rollen %4°) um %5° ab: die Route behält die der Kalibrierung; camera_pitch_deg und camera_roll_deg prüfen</translation>
     </message>
 </context>
 <context>

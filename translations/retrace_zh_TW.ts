@@ -67,6 +67,17 @@
     </message>
 </context>
 <context>
+    <name>BaselineParameters</name>
+    <message>
+        <source>%1: expected a number, got '%2'</source>
+        <translation>%1：應為數字，得到「%2」</translation>
+    </message>
+    <message>
+        <source>unknown parameter '%1' (known: %2)</source>
+        <translation>未知的參數「%1」（已知：%2）</translation>
+    </message>
+</context>
+<context>
     <name>BenchCommand</name>
     <message>
         <source>ms per rendered camera frame at 320x240 and 640x480 along the route</source>
@@ -432,6 +443,10 @@
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
+    <message>
+        <source>%1: '%2' must be a number of degrees within ±%3</source>
+        <translation>%1：「%2」必須是 ±%3 以內的度數</translation>
+    </message>
 </context>
 <context>
     <name>CameraMatch</name>
@@ -733,6 +748,14 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>not JSON: %1 at byte %2</source>
         <translation>不是 JSON：%1，位於第 %2 位元組</translation>
+    </message>
+    <message>
+        <source>'camera.mount' needs the numbers pitch_deg and roll_deg</source>
+        <translation>「camera.mount」需要數字 pitch_deg 與 roll_deg</translation>
+    </message>
+    <message>
+        <source>'camera.mount.source' '%1' is unknown (use assumed, calibration, estimated or world)</source>
+        <translation>「camera.mount.source」「%1」未知（請用 assumed、calibration、estimated 或 world）</translation>
     </message>
 </context>
 <context>
@@ -1550,14 +1573,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>%1 為 %2×%3，但 %4 為 %5×%6：兩張影像必須同樣大小</translation>
     </message>
     <message>
-        <source>--camera: %1</source>
-        <translation>--camera：%1</translation>
-    </message>
-    <message>
-        <source>--camera: %1 is calibrated for %2×%3 images but the images are %4×%5</source>
-        <translation>--camera：%1 是針對 %2×%3 影像校正的，但影像為 %4×%5</translation>
-    </message>
-    <message>
         <source>--out: %1</source>
         <translation>--out：%1</translation>
     </message>
@@ -1576,6 +1591,26 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>valid</source>
         <translation>有效</translation>
+    </message>
+    <message>
+        <source>Calibration file of the camera that took B, when another camera than A's (the second camera of a stereo pair). Needs --camera; A's mount applies to both.</source>
+        <translation>拍攝 B 的相機的校正檔，當它不是 A 的相機時（立體相機對的第二台）。需要 --camera；A 的安裝方式適用於兩者。</translation>
+    </message>
+    <message>
+        <source>With --camera: fit a general essential matrix (five degrees of freedom, tested for a planar scene) instead of a motion on a level floor (two), for a handheld camera or one that also pitches or rolls between the views.</source>
+        <translation>搭配 --camera：擬合一般本質矩陣（五個自由度，並檢查平面場景），而非水平地面上的運動（兩個自由度），用於手持相機或在兩個視角間也會俯仰或側傾的相機。</translation>
+    </message>
+    <message>
+        <source>--camera-b needs --camera (the calibration of A)</source>
+        <translation>--camera-b 需要 --camera（A 的校正）</translation>
+    </message>
+    <message>
+        <source>--%1: %2</source>
+        <translation>--%1：%2</translation>
+    </message>
+    <message>
+        <source>--%1: %2 is calibrated for %3×%4 images but the images are %5×%6</source>
+        <translation>--%1：%2 是為 %3×%4 的影像校正的，但影像是 %5×%6</translation>
     </message>
 </context>
 <context>
@@ -1603,6 +1638,35 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>the feature sets are of different types</source>
         <translation>特徵集的類型不同</translation>
+    </message>
+    <message>
+        <source>one plane explains the matches and its two readings of the motion disagree: no direction</source>
+        <translation>一個平面即可解釋這些配對，而它對運動的兩種解讀互相矛盾：沒有方向</translation>
+    </message>
+    <message>
+        <source>a general motion explains clearly more matches than one on a level floor: no direction (check the camera's calibration and mount)</source>
+        <translation>一般運動解釋的配對明顯多於水平地面上的運動：沒有方向（請檢查相機的校正與安裝）</translation>
+    </message>
+</context>
+<context>
+    <name>MountEstimation</name>
+    <message numerus="yes">
+        <source>only %n usable pair(s) of views (a turn of %1° or more, or travel with %2 px of parallax; at least 3 needed)</source>
+        <translation>
+            <numerusform>只有 %n 組可用的視角對（轉動 %1° 以上，或移動產生 %2 px 視差；至少需要 3 組）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>the robot did not turn by %1° or more between views and travelled in one direction only: that fixes the camera's pitch but not its roll</source>
+        <translation>機器人在視角之間沒有轉動 %1° 以上，且只朝一個方向移動：這能確定相機的俯仰，但無法確定側傾</translation>
+    </message>
+    <message>
+        <source>the motion leaves the floor's direction open (conditioning %1, at least %2 needed): teach with turns</source>
+        <translation>此運動無法確定地面的方向（條件數 %1，至少需要 %2）：教導時請加入轉彎</translation>
+    </message>
+    <message>
+        <source>the pairs of views disagree: ±%1° (at most ±%2°)</source>
+        <translation>各視角對互相矛盾：±%1°（最多 ±%2°）</translation>
     </message>
 </context>
 <context>
@@ -2328,6 +2392,34 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>warning: feature cache file %1; its features are computed again on first use</source>
         <translation>警告：特徵快取檔 %1；其特徵會在首次使用時重新計算</translation>
     </message>
+    <message>
+        <source>camera mount:  level (assumed)</source>
+        <translation>相機安裝：  水平（假設）</translation>
+    </message>
+    <message>
+        <source>assumed</source>
+        <translation>假設</translation>
+    </message>
+    <message>
+        <source>from the calibration file</source>
+        <translation>來自校正檔</translation>
+    </message>
+    <message>
+        <source>estimated from the teaching run, ±%1°</source>
+        <translation>由教導過程估計，±%1°</translation>
+    </message>
+    <message>
+        <source>the simulated world's</source>
+        <translation>模擬世界的</translation>
+    </message>
+    <message>
+        <source>camera mount:  pitch %1°, roll %2° (%3)</source>
+        <translation>相機安裝：  俯仰 %1°，側傾 %2°（%3）</translation>
+    </message>
+    <message>
+        <source>, p1 %1, p2 %2, k3 %3</source>
+        <translation>，p1 %1，p2 %2，k3 %3</translation>
+    </message>
 </context>
 <context>
     <name>RouteJournal</name>
@@ -2451,6 +2543,14 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>only the last waypoint (waypoint %1) may be "final"</source>
         <translation>只有最後一個航點（航點 %1）可以是「final」</translation>
+    </message>
+    <message>
+        <source>unknown mount source '%1' (use assumed, calibration, estimated or world)</source>
+        <translation>未知的安裝來源「%1」（請用 assumed、calibration、estimated 或 world）</translation>
+    </message>
+    <message>
+        <source>must be within ±%1°, got %2</source>
+        <translation>必須在 ±%1° 以內，得到 %2</translation>
     </message>
 </context>
 <context>
@@ -2825,6 +2925,21 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>
             <numerusform>已教導 %n 個航點（中途 %1、停靠 %2、終點 %3），%4 m，耗時模擬時間 %5 s</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>TeachMount</name>
+    <message>
+        <source>camera mount not estimated from %1 keyframes (%2 pairs): %3; the route keeps the camera's mount (pitch %4°, roll %5°, %6)</source>
+        <translation>未能從 %1 張關鍵影格（%2 組）估計相機安裝：%3；路線保留相機的安裝（俯仰 %4°，側傾 %5°，%6）</translation>
+    </message>
+    <message>
+        <source>camera mount estimated from %1 keyframes: pitch %2°, roll %3° (±%4°; %5 turns, %6 travels, %7 constraints dropped)</source>
+        <translation>由 %1 張關鍵影格估計相機安裝：俯仰 %2°，側傾 %3°（±%4°；%5 次轉彎，%6 段移動，捨棄 %7 個約束）</translation>
+    </message>
+    <message>
+        <source>the calibration's camera mount (pitch %1°, roll %2°) differs from the one the teaching run shows (pitch %3°, roll %4°) by %5°: the route keeps the calibration's; check camera_pitch_deg and camera_roll_deg</source>
+        <translation>校正檔的相機安裝（俯仰 %1°，側傾 %2°）與教導過程顯示的（俯仰 %3°，側傾 %4°）相差 %5°：路線保留校正檔的；請檢查 camera_pitch_deg 與 camera_roll_deg</translation>
     </message>
 </context>
 <context>
