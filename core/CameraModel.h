@@ -17,7 +17,7 @@ struct CameraMount {
     World,        ///< the simulated world's camera (exact)
   };
   double pitch_deg = 0.0;  ///< positive looks down
-  double roll_deg = 0.0;   ///< positive turns the camera clockwise seen from behind: right side down
+  double roll_deg = 0.0;  ///< positive turns the camera clockwise seen from behind: right side down
   Source source = Source::Assumed;
   /// For an estimate: the spread of the constraints it came from (0 otherwise).
   double uncertainty_deg = 0.0;
@@ -50,9 +50,7 @@ struct CameraModel {
   CameraModel scaledTo(int newWidth, int newHeight) const;
 
   /// True when a lens coefficient is non-zero.
-  bool distorted() const {
-    return k1 != 0.0 || k2 != 0.0 || p1 != 0.0 || p2 != 0.0 || k3 != 0.0;
-  }
+  bool distorted() const { return k1 != 0.0 || k2 != 0.0 || p1 != 0.0 || p2 != 0.0 || k3 != 0.0; }
 
   friend bool operator==(const CameraModel&, const CameraModel&) = default;
 };

@@ -172,7 +172,8 @@ std::vector<BenchRow> benchHoming(const BenchInput& in) {
     for (vision::FeatureType type : {vision::FeatureType::Sift, vision::FeatureType::Orb}) {
       rows.push_back(benchConfiguration(views, pairs, type));
     }
-    if (size[0] == 320) rows.push_back(benchConfiguration(views, pairs, vision::FeatureType::Sift, false));
+    if (size[0] == 320)
+      rows.push_back(benchConfiguration(views, pairs, vision::FeatureType::Sift, false));
   }
   return rows;
 }

@@ -116,14 +116,13 @@ class MatchCommand : public Command {
       if (!target) return console.fail(kExitUsage, Tr::tr("--%1: %2").arg(name, error));
       const CameraModel& c = target->camera;
       if (c.width != a.cols || c.height != a.rows) {
-        return console.fail(kExitUsage,
-                            Tr::tr("--%1: %2 is calibrated for %3×%4 images but the "
-                                   "images are %5×%6")
-                                .arg(name, file)
-                                .arg(c.width)
-                                .arg(c.height)
-                                .arg(a.cols)
-                                .arg(a.rows));
+        return console.fail(kExitUsage, Tr::tr("--%1: %2 is calibrated for %3×%4 images but the "
+                                               "images are %5×%6")
+                                            .arg(name, file)
+                                            .arg(c.width)
+                                            .arg(c.height)
+                                            .arg(a.cols)
+                                            .arg(a.rows));
       }
     }
 

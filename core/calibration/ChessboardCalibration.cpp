@@ -154,8 +154,14 @@ std::optional<CalibrationResult> ChessboardCalibrator::calibrate(QString* error)
   camera.cx_px = K.at<double>(0, 2);
   camera.cy_px = K.at<double>(1, 2);
   result.calibration.distortion.assign(D.ptr<double>(), D.ptr<double>() + D.total());
-  camera.k1 = result.calibration.distortion[0];
-  camera.k2 = result.calibration.distortion[1];
+  const std::vector<double>& d = result.calibration.distortion;
+  camera.k1 = d[0];
+  camera.k2 = d[1];
+  if (d.size() >= 4) {
+    camera.p1 = d[2];
+    camera.p2 = d[3];
+  }
+  if (d.size() >= 5) camera.k3 = d[4];
   return result;
 }
 

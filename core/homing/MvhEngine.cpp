@@ -15,8 +15,9 @@ MvhParameters withMinimum(MvhParameters p, const vision::MotionEstimatorSettings
 }
 
 vision::MotionEstimatorSettings matchingRoute(vision::MotionEstimatorSettings s,
-                                              const route::Route& route) {
+                                              const route::Route& route, const MvhParameters& p) {
   s.features.type = route.features;
+  s.motion.selectModel = p.model_selection != 0;
   return s;
 }
 
@@ -48,7 +49,7 @@ MvhEngine::MvhEngine(const route::Route& route, MvhEngineSettings settings)
 MvhEngine::MvhEngine(const route::Route& route, std::vector<vision::ReferenceFeatures> references,
                      MvhEngineSettings settings)
     : settings_(std::move(settings)),
-      estimator_(route.camera, matchingRoute(settings_.vision, route)),
+      estimator_(route.camera, matchingRoute(settings_.vision, route, settings_.mvh)),
       references_(references.empty() ? extractAll(route, estimator_) : std::move(references)),
       machine_(withMinimum(settings_.mvh, settings_.vision), vision::pixelScale(route.camera),
                int(references_.size()), routeHints(route)) {}

@@ -32,6 +32,7 @@ const Entry kEntries[] = {
     RETRACE_PARAM(hold_heading_dv_px),
     RETRACE_PARAM(arrival_dv_px),
     RETRACE_PARAM(arrival_derotate),
+    RETRACE_PARAM(model_selection),
     RETRACE_PARAM(minimum_median_window),
     RETRACE_PARAM(minimum_confirm_frames),
     RETRACE_PARAM(minimum_rise_px),

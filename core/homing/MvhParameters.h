@@ -50,6 +50,10 @@ struct MvhParameters {
   /// difference does not lift its minimum (our refinement of the paper; see docs/methods.md).
   /// 0: the paper's raw mean |Δv|. Speed and arrival both use the chosen signal.
   int arrival_derotate = 1;
+  /// 1: the geometry's model selection (issue 16, docs/methods.md "Geometry on real cameras"):
+  /// a frame that a general motion or one plane explains better than the planar fit gives no φ.
+  /// 0: the planar fit alone, as before.
+  int model_selection = 1;
 
   // Local-minimum detection (arrival and alignment).
   int minimum_median_window = 5;   ///< frames in the running median that rejects single bad frames

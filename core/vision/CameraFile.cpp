@@ -3,9 +3,9 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <cmath>
-#include <utility>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/persistence.hpp>
+#include <utility>
 
 #include "core/AtomicFile.h"
 #include "core/FileStorageText.h"

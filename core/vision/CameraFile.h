@@ -26,8 +26,8 @@ struct CameraCalibration {
 /// Reads an OpenCV calibration file (YAML, XML or JSON through cv::FileStorage) with the keys
 /// `camera_matrix` (3×3), `distortion_coefficients` (optional: 4, 5, 8, 12 or 14 values),
 /// `image_width` and `image_height`, and optionally Retrace's `camera_pitch_deg` and
-/// `camera_roll_deg` (the mount, within ±kMaxMountAngle_deg). On failure returns nothing and sets `error` to one line
-/// naming the file, the key and the problem.
+/// `camera_roll_deg` (the mount, within ±kMaxMountAngle_deg). On failure returns nothing and sets
+/// `error` to one line naming the file, the key and the problem.
 std::optional<CameraCalibration> readCameraFile(const QString& path, QString* error = nullptr);
 
 /// Writes those keys (atomically); false and `error` on failure.

@@ -137,8 +137,8 @@ void estimateGeneral(MotionResult& r, const std::vector<cv::Point2f>& current,
     return;
   }
 
-  if (params.selectModel && resolvePlanarScene(r, current, reference, x1, x2, K, threshold_px,
-                                               minimum, params)) {
+  if (params.selectModel &&
+      resolvePlanarScene(r, current, reference, x1, x2, K, threshold_px, minimum, params)) {
     return;
   }
 
@@ -171,35 +171,33 @@ void estimateGeneral(MotionResult& r, const std::vector<cv::Point2f>& current,
   r.phiUncertainty_deg = phiUncertainty_deg(r.R, r.t, x1, x2, r.inlierMask, false);
 }
 
-
 namespace {
-
-/// One physically possible solution of a homography's decomposition.
-struct PlaneSolution {
-  cv::Matx33d R;
-  cv::Vec3d t;
-  double phi_deg = 0.0;
-  double yaw_deg = 0.0;
-  /// How far the motion is from one on a level floor: the rotation left once the yaw about the
-  /// vertical is undone, plus the climb of the translation (degrees).
-  double offFloor_deg = 0.0;
-  /// Correspondences of all (on the plane or not) within the epipolar threshold of this motion:
-  /// the points off the plane tell the readings apart.
-  int support = 0;
-};
 
 double angleOfRotation(const cv::Matx33d& R) {
   return std::acos(std::clamp(0.5 * (cv::trace(R) - 1.0), -1.0, 1.0)) * kToDeg;
 }
 
+cv::Matx33d essentialOf(const cv::Matx33d& R, const cv::Vec3d& t) {
+  return cv::Matx33d(0, -t[2], t[1], t[2], 0, -t[0], -t[1], t[0], 0) * R;
+}
+
 }  // namespace
 
-bool resolvePlanarScene(MotionResult& r, const std::vector<cv::Point2f>& current,
-                        const std::vector<cv::Point2f>& reference,
-                        const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
-                        const cv::Matx33d& K, double threshold_px, int minimum,
-                        const MotionParams& params) {
-  MotionEstimate& e = r.estimate;
+int epipolarSupport(const cv::Matx33d& R, const cv::Vec3d& t, const std::vector<cv::Vec3d>& x1,
+                    const std::vector<cv::Vec3d>& x2, double threshold) {
+  const cv::Matx33d E = essentialOf(R, t);
+  int support = 0;
+  for (size_t i = 0; i < x1.size(); ++i) {
+    if (sampsonDistance(E, x1[i], x2[i]) < threshold) ++support;
+  }
+  return support;
+}
+
+PlaneFit fitPlane(const std::vector<cv::Point2f>& current,
+                  const std::vector<cv::Point2f>& reference, const std::vector<cv::Vec3d>& x1,
+                  const std::vector<cv::Vec3d>& x2, const cv::Matx33d& K, double threshold_px,
+                  int minimum, int epipolarInliers, const MotionParams& params) {
+  PlaneFit fit;
   const int n = int(current.size());
   cv::Mat mask;
   cv::Mat H;
@@ -209,36 +207,33 @@ bool resolvePlanarScene(MotionResult& r, const std::vector<cv::Point2f>& current
                            params.maxIterations, params.confidence);
   } catch (const cv::Exception& ex) {
     qCDebug(lcVision) << "homography failed:" << ex.what();
-    return false;
+    return fit;
   }
-  if (H.empty() || mask.total() != size_t(n) || !cv::checkRange(H)) return false;
-  r.homographyInliers = cv::countNonZero(mask);
-  if (r.homographyInliers < params.planarSceneRatio * e.inliers ||
-      r.homographyInliers < minimum) {
-    return false;
-  }
+  if (H.empty() || mask.total() != size_t(n) || !cv::checkRange(H)) return fit;
+  fit.inliers = cv::countNonZero(mask);
+  if (fit.inliers < params.planarSceneRatio * epipolarInliers || fit.inliers < minimum) return fit;
+  fit.planar = true;
+  fit.mask.assign(mask.ptr<unsigned char>(), mask.ptr<unsigned char>() + n);
 
   // One plane explains the matches: E is not determined by them, the homography's decomposition
   // (Malis and Vargas 2007) gives the motion up to a two-fold ambiguity. (For a vertical wall
   // and a motion on the floor both readings are motions on the floor.)
   const double focal = 0.5 * (K(0, 0) + K(1, 1));
   const double epipolarThreshold = threshold_px / focal;
-  std::vector<unsigned char> inliers(mask.ptr<unsigned char>(), mask.ptr<unsigned char>() + n);
   std::vector<cv::Mat> rotations, translations, normals;
   H.convertTo(H, CV_64F);
   cv::decomposeHomographyMat(H, cv::Mat(K), rotations, translations, normals);
-  std::vector<PlaneSolution> possible;
   for (size_t s = 0; s < rotations.size(); ++s) {
-    PlaneSolution p;
+    PlaneReading p;
     p.R = cv::Matx33d(rotations[s]);
     p.t = cv::Vec3d(translations[s]);
     const cv::Vec3d normal(normals[s]);
     const cv::Vec3d normal2 = p.R * normal;
     int visible = 0;
     for (int i = 0; i < n; ++i) {
-      if (inliers[i] && normal.dot(x1[i]) > 0.0 && normal2.dot(x2[i]) > 0.0) ++visible;
+      if (fit.mask[i] && normal.dot(x1[i]) > 0.0 && normal2.dot(x2[i]) > 0.0) ++visible;
     }
-    if (visible < 0.9 * r.homographyInliers || cv::norm(p.t) < 1e-9) continue;
+    if (visible < 0.9 * fit.inliers || cv::norm(p.t) < 1e-9) continue;
     p.t /= cv::norm(p.t);
     const cv::Vec3d c = -(p.R.t() * p.t);
     p.phi_deg = std::atan2(c[0], c[2]) * kToDeg;
@@ -247,71 +242,76 @@ bool resolvePlanarScene(MotionResult& r, const std::vector<cv::Point2f>& current
     const double theta = std::atan2(p.R(0, 2), p.R(0, 0));
     const cv::Matx33d Ry(std::cos(theta), 0, std::sin(theta), 0, 1, 0, -std::sin(theta), 0,
                          std::cos(theta));
-    p.offFloor_deg = angleOfRotation(p.R * Ry.t()) + std::asin(std::min(1.0, std::abs(c[1]))) * kToDeg;
-    const cv::Vec3d tt = p.t;
-    const cv::Matx33d E = cv::Matx33d(0, -tt[2], tt[1], tt[2], 0, -tt[0], -tt[1], tt[0], 0) * p.R;
-    for (int i = 0; i < n; ++i) {
-      if (sampsonDistance(E, x1[i], x2[i]) < epipolarThreshold) ++p.support;
-    }
+    p.offFloor_deg =
+        angleOfRotation(p.R * Ry.t()) + std::asin(std::min(1.0, std::abs(c[1]))) * kToDeg;
+    p.support = epipolarSupport(p.R, p.t, x1, x2, epipolarThreshold);
     qCDebug(lcVision) << "homography reading: phi" << p.phi_deg << "yaw" << p.yaw_deg
                       << "off the floor by" << p.offFloor_deg << "deg, support" << p.support;
-    possible.push_back(p);
+    fit.readings.push_back(p);
   }
+  std::sort(
+      fit.readings.begin(), fit.readings.end(),
+      [](const PlaneReading& a, const PlaneReading& b) { return a.offFloor_deg < b.offFloor_deg; });
+  return fit;
+}
 
-  const PlaneSolution* chosen = nullptr;
+void applyPlaneReading(MotionResult& r, const PlaneFit& fit, const PlaneReading* chosen,
+                       const std::vector<cv::Point2f>& current,
+                       const std::vector<cv::Point2f>& reference, const cv::Matx33d& K) {
+  MotionEstimate& e = r.estimate;
+  r.homographyInliers = fit.inliers;
+  r.inlierMask = fit.mask;
+  e.inliers = fit.inliers;
+  e.geometryValid = true;
+  r.model = MotionModel::Homography;
+  applyDisplacement(e, meanDisplacement(current, reference, r.inlierMask));
+  if (!chosen) {
+    // Two motions explain the plane equally well: no direction, only the views' agreement.
+    r.problem = MotionProblem::PlanarScene;
+    r.t = cv::Vec3d(0, 0, 0);
+    if (!fit.readings.empty()) r.R = fit.readings.front().R;
+    e.phi_deg = 0.0;
+    r.phiUncertainty_deg = -1.0;
+  } else {
+    r.problem = MotionProblem::None;
+    r.R = chosen->R;
+    r.t = chosen->t;
+    e.phi_deg = chosen->phi_deg;
+  }
+  e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
+  e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
+  r.medianParallax_px = medianParallax(current, reference, r.inlierMask, K, r.R);
+}
+
+bool resolvePlanarScene(MotionResult& r, const std::vector<cv::Point2f>& current,
+                        const std::vector<cv::Point2f>& reference, const std::vector<cv::Vec3d>& x1,
+                        const std::vector<cv::Vec3d>& x2, const cv::Matx33d& K, double threshold_px,
+                        int minimum, const MotionParams& params) {
+  const PlaneFit fit =
+      fitPlane(current, reference, x1, x2, K, threshold_px, minimum, r.estimate.inliers, params);
+  r.homographyInliers = fit.inliers;
+  if (!fit.planar) return false;
+  const PlaneReading* chosen = nullptr;
+  const auto& possible = fit.readings;
   if (possible.size() == 1) {
     chosen = &possible[0];
   } else if (possible.size() >= 2) {
-    std::sort(possible.begin(), possible.end(),
-              [](const PlaneSolution& a, const PlaneSolution& b) {
-                return a.offFloor_deg < b.offFloor_deg;
-              });
-    const PlaneSolution& a = possible[0];
-    const PlaneSolution& b = possible[1];
+    const PlaneReading& a = possible[0];  // the nearer to a motion on the floor
+    const PlaneReading& b = possible[1];
     const double dphi = std::abs(std::remainder(a.phi_deg - b.phi_deg, 360.0));
     const double dyaw = std::abs(std::remainder(a.yaw_deg - b.yaw_deg, 360.0));
-    // Clearly more: by the margin and by half the points off the plane.
-    const double margin =
-        std::max(double(params.parallaxSupportMargin), 0.5 * (n - r.homographyInliers));
-    const auto clearlyMore = [&](const PlaneSolution& x, const PlaneSolution& y) {
-      return x.support >= y.support + margin;
-    };
     if (dphi <= params.planarSceneAgreement_deg && dyaw <= params.planarSceneAgreement_deg) {
       chosen = &a;  // the two readings agree
     } else if (params.planar && b.offFloor_deg > 2.0 * a.offFloor_deg &&
                b.offFloor_deg - a.offFloor_deg > params.planarSceneAgreement_deg) {
       chosen = &a;  // only one of them is a motion on the floor
-    } else if (clearlyMore(a, b)) {
+    } else if (a.support >= b.support + params.parallaxSupportMargin) {
       chosen = &a;  // the points off the plane side with one reading
-    } else if (clearlyMore(b, a)) {
+    } else if (b.support >= a.support + params.parallaxSupportMargin) {
       chosen = &b;
     }
   }
-
-  r.inlierMask = std::move(inliers);
-  e.inliers = r.homographyInliers;
-  e.geometryValid = true;
-  applyDisplacement(e, meanDisplacement(current, reference, r.inlierMask));
-  if (!chosen) {
-    // Two motions explain the plane equally well: no direction, only the views' agreement.
-    r.problem = MotionProblem::PlanarScene;
-    r.model = MotionModel::Homography;
-    r.t = cv::Vec3d(0, 0, 0);
-    if (!possible.empty()) r.R = possible[0].R;
-    e.phi_deg = 0.0;
-    e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
-    e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
-    r.medianParallax_px = medianParallax(current, reference, r.inlierMask, K, r.R);
-    return true;
-  }
-  r.model = MotionModel::Homography;
-  r.problem = MotionProblem::None;
-  r.R = chosen->R;
-  r.t = chosen->t;
-  e.phi_deg = chosen->phi_deg;
-  e.yaw_deg = chosen->yaw_deg;
-  e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
-  r.medianParallax_px = medianParallax(current, reference, r.inlierMask, K, r.R);
+  applyPlaneReading(r, fit, chosen, current, reference, K);
   return true;
 }
 

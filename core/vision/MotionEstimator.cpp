@@ -96,32 +96,36 @@ const char* motionModelName(MotionModel model) {
 namespace {
 
 /// The planar fit is not degenerate on one plane in general, but it is on a wall the camera
-/// faces: a sideways translation and a turn move its points alike. When a homography explains
-/// the planar fit's matches as well, its decomposition decides: the planar fit stands if the
-/// homography's motion on the floor agrees with it, is replaced by that motion if not, and φ is
-/// unknown if the homography's two readings are both motions on the floor.
+/// faces: a sideways step and a turn move its points alike, and both of a homography's readings
+/// are motions on the floor. When a homography explains the planar fit's matches as well, the
+/// reading that disagrees with the planar fit is weighed against it over all matches (the points
+/// off the plane decide): the planar fit stands when it has more support, is replaced when that
+/// reading has clearly more (MotionParams::parallaxSupportMargin), and φ is unknown when they tie.
 MotionResult checkPlanarScene(const MotionResult& planar, const std::vector<cv::Point2f>& current,
                               const std::vector<cv::Point2f>& reference,
                               const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
-                              const cv::Matx33d& K, double threshold_px, int minimum,
-                              const MotionParams& params) {
+                              const cv::Matx33d& K, double threshold, double threshold_px,
+                              int minimum, const MotionParams& params) {
+  MotionResult kept = planar;
+  const detail::PlaneFit fit = detail::fitPlane(current, reference, x1, x2, K, threshold_px,
+                                                minimum, planar.estimate.inliers, params);
+  kept.homographyInliers = fit.inliers;
+  if (!fit.planar) return kept;
+  const int planarSupport = detail::epipolarSupport(planar.R, planar.t, x1, x2, threshold);
+  const detail::PlaneReading* rival = nullptr;
+  for (const detail::PlaneReading& p : fit.readings) {
+    const bool onFloor = p.offFloor_deg <= params.planarSceneAgreement_deg;
+    const bool disagrees = std::abs(std::remainder(p.phi_deg - planar.estimate.phi_deg, 360.0)) >
+                           params.planarSceneAgreement_deg;
+    if (onFloor && disagrees && (!rival || p.support > rival->support)) rival = &p;
+  }
+  if (!rival || rival->support < planarSupport - 1) return kept;  // the points off it side
   MotionResult scene = planar;
-  if (!detail::resolvePlanarScene(scene, current, reference, x1, x2, K, threshold_px, minimum,
-                                  params)) {
-    MotionResult kept = planar;
-    kept.homographyInliers = scene.homographyInliers;
-    return kept;
-  }
-  if (scene.problem == MotionProblem::None &&
-      std::abs(std::remainder(scene.estimate.phi_deg - planar.estimate.phi_deg, 360.0)) <=
-          params.planarSceneAgreement_deg) {
-    MotionResult kept = planar;
-    kept.homographyInliers = scene.homographyInliers;
-    return kept;
-  }
-  qCDebug(lcVision) << "planar scene: the planar fit's phi" << planar.estimate.phi_deg
-                    << "is not the homography's" << scene.estimate.phi_deg
-                    << problemKey(scene.problem);
+  const bool replace = rival->support >= planarSupport + params.parallaxSupportMargin;
+  detail::applyPlaneReading(scene, fit, replace ? rival : nullptr, current, reference, K);
+  qCDebug(lcVision) << "planar scene: the planar fit's phi" << planar.estimate.phi_deg << "("
+                    << planarSupport << "inliers) against the homography's" << rival->phi_deg << "("
+                    << rival->support << "):" << problemKey(scene.problem);
   return scene;
 }
 
@@ -188,8 +192,9 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   if (!params.selectModel) return planar;
   if (planarFits && planar.estimate.inliers >= params.planarSupportRatio * n) {
     // No general fit could beat it by the margin.
-    return planar.shortBaseline() ? planar : checkPlanarScene(planar, current, reference, x1, x2, K,
-                                                              threshold_px, minimum, params);
+    return planar.shortBaseline() ? planar
+                                  : checkPlanarScene(planar, current, reference, x1, x2, K,
+                                                     threshold, threshold_px, minimum, params);
   }
   MotionParams generalParams = params;
   generalParams.selectModel = false;  // only its support is wanted
@@ -199,8 +204,9 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   planar.generalInliers = general.generalInliers;
   if (!planarFits) return planar;
   if (planar.estimate.inliers >= params.planarSupportRatio * general.generalInliers) {
-    return planar.shortBaseline() ? planar : checkPlanarScene(planar, current, reference, x1, x2, K,
-                                                              threshold_px, minimum, params);
+    return planar.shortBaseline() ? planar
+                                  : checkPlanarScene(planar, current, reference, x1, x2, K,
+                                                     threshold, threshold_px, minimum, params);
   }
   qCDebug(lcVision) << "the planar model explains" << planar.estimate.inliers << "of" << n
                     << "matches, a general essential matrix" << general.generalInliers

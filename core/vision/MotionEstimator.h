@@ -52,7 +52,7 @@ struct MotionParams {
   /// A planar scene's two readings count as one when their φ and yaw agree within this.
   double planarSceneAgreement_deg = 5.0;
   /// ... and one of them is taken when the points off the plane give it at least this many
-  /// (and half the points off the plane) more epipolar inliers than the other.
+  /// more epipolar inliers than the other.
   int parallaxSupportMargin = 5;
   /// Below this median parallax (what is left of the flow once the estimated rotation is undone)
   /// the translation cannot be told from noise: the baseline is too short for φ.
@@ -75,8 +75,8 @@ enum class MotionProblem {
   /// motion on the level floor, so the camera is not where its calibration and mount say (or
   /// the robot is not on a level floor). The planar fit's inliers and yaw are kept; φ is not.
   OffFloorMotion,
-  SizeMismatch,      ///< the two images (or the camera) differ in size
-  TypeMismatch,      ///< the two feature sets are of different types
+  SizeMismatch,  ///< the two images (or the camera) differ in size
+  TypeMismatch,  ///< the two feature sets are of different types
 };
 
 /// One line saying what the problem means (translated); empty for None.

@@ -27,9 +27,9 @@ class TestMatchCommand : public QObject {
     const QJsonDocument doc = QJsonDocument::fromJson(r.out, &parseError);
     QVERIFY2(doc.isObject(), qPrintable(parseError.errorString()));
     const QJsonObject o = doc.object();
-    for (const char* key : {"matches", "inliers", "phi_deg", "yaw_deg", "mean_du_px", "mean_dv_px",
-                            "mean_duv_px", "calibrated", "nominal_camera", "geometry", "model",
-                            "support", "phi_uncertainty_deg"}) {
+    for (const char* key :
+         {"matches", "inliers", "phi_deg", "yaw_deg", "mean_du_px", "mean_dv_px", "mean_duv_px",
+          "calibrated", "nominal_camera", "geometry", "model", "support", "phi_uncertainty_deg"}) {
       QVERIFY2(o.contains(QLatin1String(key)), key);
     }
     QCOMPARE(o.size(), 13);

@@ -62,10 +62,10 @@ Answer match(const QString& pair, const QStringList& cameraArguments) {
 /// cv::undistortPoints, findEssentialMat (RANSAC, 1 px) and recoverPose.
 Answer openCvDefault(const QString& pair, const cv::Matx33d& K1, const cv::Mat& D1,
                      const cv::Matx33d& K2, const cv::Mat& D2) {
-  const cv::Mat a = cv::imread(image(QStringLiteral("left"), pair).toStdString(),
-                               cv::IMREAD_GRAYSCALE);
-  const cv::Mat b = cv::imread(image(QStringLiteral("right"), pair).toStdString(),
-                               cv::IMREAD_GRAYSCALE);
+  const cv::Mat a =
+      cv::imread(image(QStringLiteral("left"), pair).toStdString(), cv::IMREAD_GRAYSCALE);
+  const cv::Mat b =
+      cv::imread(image(QStringLiteral("right"), pair).toStdString(), cv::IMREAD_GRAYSCALE);
   auto sift = cv::SIFT::create();
   std::vector<cv::KeyPoint> ka, kb;
   cv::Mat da, db;
@@ -97,7 +97,9 @@ Answer openCvDefault(const QString& pair, const cv::Matx33d& K1, const cv::Mat& 
   return answer;
 }
 
-double angleError(double a_deg, double b_deg) { return std::abs(std::remainder(a_deg - b_deg, 360.0)); }
+double angleError(double a_deg, double b_deg) {
+  return std::abs(std::remainder(a_deg - b_deg, 360.0));
+}
 
 }  // namespace
 
@@ -132,10 +134,10 @@ class TestMatchRealPairs : public QObject {
       right.push_back(cr);
     }
     cv::Mat K1, K2, R, T, E, F;
-    const double rms1 = cv::calibrateCamera(object, left, size, K1, D1_, cv::noArray(),
-                                            cv::noArray());
-    const double rms2 = cv::calibrateCamera(object, right, size, K2, D2_, cv::noArray(),
-                                            cv::noArray());
+    const double rms1 =
+        cv::calibrateCamera(object, left, size, K1, D1_, cv::noArray(), cv::noArray());
+    const double rms2 =
+        cv::calibrateCamera(object, right, size, K2, D2_, cv::noArray(), cv::noArray());
     const double rms = cv::stereoCalibrate(object, left, right, K1, D1_, K2, D2_, size, R, T, E, F,
                                            cv::CALIB_FIX_INTRINSIC);
     qInfo("stereo calibration of pairs 01-07: rms %.3f / %.3f / %.3f px", rms1, rms2, rms);

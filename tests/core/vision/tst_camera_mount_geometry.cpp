@@ -55,8 +55,8 @@ struct Views {
 };
 
 Views mountedViews(const CameraModel& c, const std::vector<cv::Point3d>& landmarks,
-                 const ScenePose& current, const ScenePose& reference,
-                 const cv::Matx33d& currentExtra = cv::Matx33d::eye()) {
+                   const ScenePose& current, const ScenePose& reference,
+                   const cv::Matx33d& currentExtra = cv::Matx33d::eye()) {
   Views v;
   for (const auto& p : landmarks) {
     const auto a = view(c, p, current, currentExtra);
@@ -99,7 +99,8 @@ class TestCameraMountGeometry : public QObject {
   }
 
   void mountFromTheDownDirection() {
-    for (const auto& [pitch, roll] : {std::pair{10.0, 3.0}, {-5.0, 0.0}, {0.0, -8.0}, {25.0, 12.0}}) {
+    for (const auto& [pitch, roll] :
+         {std::pair{10.0, 3.0}, {-5.0, 0.0}, {0.0, -8.0}, {25.0, 12.0}}) {
       CameraMount m;
       m.pitch_deg = pitch;
       m.roll_deg = roll;
@@ -130,8 +131,10 @@ class TestCameraMountGeometry : public QObject {
     QCOMPARE(r.model, MotionModel::Planar);
     const double phi = test::expectedPhiDeg(current, reference);
     const double yaw = reference.yaw_deg - current.yaw_deg;
-    QVERIFY2(std::abs(r.estimate.phi_deg - phi) < 0.2, qPrintable(QString::number(r.estimate.phi_deg)));
-    QVERIFY2(std::abs(r.estimate.yaw_deg - yaw) < 0.2, qPrintable(QString::number(r.estimate.yaw_deg)));
+    QVERIFY2(std::abs(r.estimate.phi_deg - phi) < 0.2,
+             qPrintable(QString::number(r.estimate.phi_deg)));
+    QVERIFY2(std::abs(r.estimate.yaw_deg - yaw) < 0.2,
+             qPrintable(QString::number(r.estimate.yaw_deg)));
     QCOMPARE(r.estimate.inliers, int(v.current.size()));
 
     // The same views with the mount unknown (a level camera assumed): no confident wrong answer.

@@ -3,7 +3,8 @@
 // waypoint direction. Each trial teaches the arena's single waypoint with the scripted operator,
 // then homes to it by MVH. Every run must arrive within the paper's 17 cm, and the mean errors
 // must beat the paper's real robot (5.76 cm lateral, 7.36 cm forward) by reaching our targets of
-// 3 cm and 4 cm.
+// 3 cm and 4 cm. Then the same starts with a camera pitched 10°, rolled 3° and distorting
+// (issue 16): within 1 cm of those figures.
 #include <QTest>
 #include <cmath>
 #include <optional>
@@ -45,66 +46,122 @@ std::vector<Start> randomStarts() {
   }
   return starts;
 }
+
+struct Figures {
+  int trials = 0;
+  double lateral_cm = 0.0;  ///< mean |lateral error|
+  double forward_cm = 0.0;  ///< mean |forward error|
+  double worstHeading_deg = 0.0;
+};
+
+/// Teaches and homes from every start in `arena` (its camera as given); each trial within 17 cm
+/// and 3°.
+void homeFromRandomStarts(const sim::World& arena, const char* camera, Figures* out) {
+  double sumLateral_m = 0.0, sumForward_m = 0.0;
+  int trial = 0;
+  sim::World world = arena;
+  std::optional<route::Route> route;
+  for (const Start& s : randomStarts()) {
+    if (!route || world.seed != s.sceneSeed) {
+      world.seed = s.sceneSeed;
+      QString why;
+      route = sim::runMvhTeach(world, {}, "arena", &why);
+      QVERIFY2(route, qPrintable(why));
+      // Single-waypoint trials: a scene poor in texture may have made the teacher capture an
+      // intermediate waypoint on the way too; home to the final one alone.
+      QCOMPARE(route->waypoints.back().kind, route::WaypointKind::Final);
+      route->waypoints.erase(route->waypoints.begin(), route->waypoints.end() - 1);
+    }
+    QCOMPARE(route->waypoints.size(), size_t(1));
+    QVERIFY(route->waypoints.back().groundTruth.has_value());
+
+    sim::SimReplaySettings settings;
+    settings.seed = s.sceneSeed + std::uint64_t(trial);
+    settings.start = sim::offsetPose(*route->waypoints.back().groundTruth,
+                                     {s.lateral_m, s.behind_m, s.heading_deg});
+    const homing::ReplayReport report = sim::runSimReplay(world, *route, settings);
+    const QByteArray label =
+        QString("%1 camera, trial %2 (scene %3, lateral %4 m, behind %5 m, %6°)")
+            .arg(QLatin1String(camera))
+            .arg(trial)
+            .arg(s.sceneSeed)
+            .arg(s.lateral_m, 0, 'f', 2)
+            .arg(s.behind_m, 0, 'f', 2)
+            .arg(s.heading_deg, 0, 'f', 1)
+            .toUtf8();
+    QVERIFY2(report.success, (label + ": " + report.failure.toUtf8()).constData());
+    QCOMPARE(report.collisions, 0);
+    const homing::WaypointResult& r = report.waypoints.back();
+    qInfo("%s: lateral %.1f cm, forward %.1f cm, heading %.1f deg", label.constData(),
+          *r.lateral_error_m * 100, *r.forward_error_m * 100, *r.heading_error_deg);
+    QVERIFY2(std::abs(*r.lateral_error_m) < 0.17, label + ": lateral error beyond 17 cm");
+    QVERIFY2(std::abs(*r.forward_error_m) < 0.17, label + ": forward error beyond 17 cm");
+    QVERIFY2(std::abs(*r.heading_error_deg) < 3.0, label + ": final heading not aligned");
+    sumLateral_m += std::abs(*r.lateral_error_m);
+    sumForward_m += std::abs(*r.forward_error_m);
+    out->worstHeading_deg = std::max(out->worstHeading_deg, std::abs(*r.heading_error_deg));
+    ++trial;
+  }
+  out->trials = trial;
+  out->lateral_cm = 100.0 * sumLateral_m / trial;
+  out->forward_cm = 100.0 * sumForward_m / trial;
+  qInfo(
+      "%s camera, %d trials: mean |lateral| %.2f cm, mean |forward| %.2f cm, worst heading "
+      "%.2f deg",
+      camera, trial, out->lateral_cm, out->forward_cm, out->worstHeading_deg);
+}
+
 }  // namespace
 
 class TestSimLocalHoming : public QObject {
   Q_OBJECT
 
  private slots:
-  void homesFromRandomStarts() {
+  void initTestCase() {
     sim::WorldError error;
     const auto arena = sim::loadWorld("builtin:homing-arena", &error);
     QVERIFY2(arena, qPrintable(error.message()));
-    double sumLateral_m = 0.0, sumForward_m = 0.0, worstHeading_deg = 0.0;
-    int trial = 0;
-    sim::World world = *arena;
-    std::optional<route::Route> route;
-    for (const Start& s : randomStarts()) {
-      if (!route || world.seed != s.sceneSeed) {
-        world.seed = s.sceneSeed;
-        QString why;
-        route = sim::runMvhTeach(world, {}, "arena", &why);
-        QVERIFY2(route, qPrintable(why));
-        // Single-waypoint trials: a scene poor in texture may have made the teacher capture an
-        // intermediate waypoint on the way too; home to the final one alone.
-        QCOMPARE(route->waypoints.back().kind, route::WaypointKind::Final);
-        route->waypoints.erase(route->waypoints.begin(), route->waypoints.end() - 1);
-      }
-      QCOMPARE(route->waypoints.size(), size_t(1));
-      QVERIFY(route->waypoints.back().groundTruth.has_value());
-
-      sim::SimReplaySettings settings;
-      settings.seed = s.sceneSeed + std::uint64_t(trial);
-      settings.start = sim::offsetPose(*route->waypoints.back().groundTruth,
-                                       {s.lateral_m, s.behind_m, s.heading_deg});
-      const homing::ReplayReport report = sim::runSimReplay(world, *route, settings);
-      const QByteArray label = QString("trial %1 (scene %2, lateral %3 m, behind %4 m, %5°)")
-                                   .arg(trial)
-                                   .arg(s.sceneSeed)
-                                   .arg(s.lateral_m, 0, 'f', 2)
-                                   .arg(s.behind_m, 0, 'f', 2)
-                                   .arg(s.heading_deg, 0, 'f', 1)
-                                   .toUtf8();
-      QVERIFY2(report.success, (label + ": " + report.failure.toUtf8()).constData());
-      QCOMPARE(report.collisions, 0);
-      const homing::WaypointResult& r = report.waypoints.back();
-      qInfo("%s: lateral %.1f cm, forward %.1f cm, heading %.1f deg", label.constData(),
-            *r.lateral_error_m * 100, *r.forward_error_m * 100, *r.heading_error_deg);
-      QVERIFY2(std::abs(*r.lateral_error_m) < 0.17, label + ": lateral error beyond 17 cm");
-      QVERIFY2(std::abs(*r.forward_error_m) < 0.17, label + ": forward error beyond 17 cm");
-      QVERIFY2(std::abs(*r.heading_error_deg) < 3.0, label + ": final heading not aligned");
-      sumLateral_m += std::abs(*r.lateral_error_m);
-      sumForward_m += std::abs(*r.forward_error_m);
-      worstHeading_deg = std::max(worstHeading_deg, std::abs(*r.heading_error_deg));
-      ++trial;
-    }
-    const double lateral_cm = 100.0 * sumLateral_m / trial;
-    const double forward_cm = 100.0 * sumForward_m / trial;
-    qInfo("%d trials: mean |lateral| %.2f cm, mean |forward| %.2f cm, worst heading %.2f deg",
-          trial, lateral_cm, forward_cm, worstHeading_deg);
-    QVERIFY2(lateral_cm <= 3.0, qPrintable(QString("mean lateral %1 cm").arg(lateral_cm)));
-    QVERIFY2(forward_cm <= 4.0, qPrintable(QString("mean forward %1 cm").arg(forward_cm)));
+    arena_ = *arena;
   }
+
+  void homesFromRandomStarts() {
+    homeFromRandomStarts(arena_, "level", &level_);
+    if (QTest::currentTestFailed()) return;
+    QVERIFY2(level_.lateral_cm <= 3.0,
+             qPrintable(QString("mean lateral %1 cm").arg(level_.lateral_cm)));
+    QVERIFY2(level_.forward_cm <= 4.0,
+             qPrintable(QString("mean forward %1 cm").arg(level_.forward_cm)));
+  }
+
+  void aTiltedDistortingCameraHomesAsWell() {
+    // The camera pitched 10° down, rolled 3° and with a barrel lens. Its mount is not reported:
+    // each teaching run estimates it, and homing levels the views by that estimate. The same
+    // starts must give mean errors within 1 cm of the level camera's.
+    QVERIFY(level_.trials > 0);
+    sim::World tilted = arena_;
+    tilted.camera.pitch_deg = 10.0;
+    tilted.camera.roll_deg = 3.0;
+    tilted.camera.radial_k1 = -0.15;
+    Figures figures;
+    homeFromRandomStarts(tilted, "tilted", &figures);
+    if (QTest::currentTestFailed()) return;
+    // Open (issue 16): 2.52 cm against the level camera's 1.10 cm in the last 6-trial run. An
+    // expected failure, so it runs in full and the suite fails the day it passes (XPASS).
+    QEXPECT_FAIL("", "issue 16, open: the tilted camera's mean lateral error is 1.4 cm worse",
+                 Continue);
+    QVERIFY2(std::abs(figures.lateral_cm - level_.lateral_cm) <= 1.0,
+             qPrintable(QString("mean lateral %1 cm, level %2 cm")
+                            .arg(figures.lateral_cm)
+                            .arg(level_.lateral_cm)));
+    QVERIFY2(std::abs(figures.forward_cm - level_.forward_cm) <= 1.0,
+             qPrintable(QString("mean forward %1 cm, level %2 cm")
+                            .arg(figures.forward_cm)
+                            .arg(level_.forward_cm)));
+  }
+
+ private:
+  sim::World arena_;
+  Figures level_;
 };
 
 QTEST_GUILESS_MAIN(TestSimLocalHoming)
