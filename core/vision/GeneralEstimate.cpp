@@ -34,7 +34,6 @@ void estimateGeneral(MotionResult& r, const std::vector<cv::Point2f>& current,
                      const CameraModel& model, bool calibrated) {
   MotionEstimate& e = r.estimate;
   const int n = int(current.size());
-  const double focal = 0.5 * (model.fx_px + model.fy_px);
   r.model = calibrated ? MotionModel::Essential : MotionModel::Fundamental;
   cv::Mat mask;
   cv::Mat E;
@@ -117,15 +116,8 @@ void estimateGeneral(MotionResult& r, const std::vector<cv::Point2f>& current,
   cv::decomposeEssentialMat(cv::Mat(essential), R1, R2, tAny);
   const double parallax1 = medianParallax(current, reference, r.inlierMask, K, cv::Matx33d(R1));
   const double parallax2 = medianParallax(current, reference, r.inlierMask, K, cv::Matx33d(R2));
-  std::vector<double> residuals;
-  residuals.reserve(e.inliers);
-  for (int i = 0; i < n; ++i) {
-    if (r.inlierMask[i]) residuals.push_back(sampsonDistance(essential, x1[i], x2[i]) * focal);
-  }
-  const double noise_px = median(residuals);
   const double parallax = std::min(parallax1, parallax2);
-  const double shortBelow =
-      std::max(params.minParallax_px * pixelScale(model), params.parallaxToNoise * noise_px);
+  const double shortBelow = shortBaselineBelow_px(essential, x1, x2, r.inlierMask, params, model);
   if (parallax < shortBelow) {
     r.problem = MotionProblem::ShortBaseline;
     r.R = cv::Matx33d(parallax1 <= parallax2 ? R1 : R2);

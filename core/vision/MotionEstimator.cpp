@@ -104,14 +104,15 @@ namespace {
 MotionResult checkPlanarScene(const MotionResult& planar, const std::vector<cv::Point2f>& current,
                               const std::vector<cv::Point2f>& reference,
                               const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
-                              const cv::Matx33d& K, double threshold, double threshold_px,
-                              int minimum, const MotionParams& params) {
+                              const cv::Matx33d& K, double threshold_px, int minimum,
+                              const MotionParams& params) {
   MotionResult kept = planar;
   const detail::PlaneFit fit = detail::fitPlane(current, reference, x1, x2, K, threshold_px,
                                                 minimum, planar.estimate.inliers, params);
   kept.homographyInliers = fit.inliers;
   if (!fit.planar) return kept;
-  const int planarSupport = detail::epipolarSupport(planar.R, planar.t, x1, x2, threshold);
+  // The planar fit's inliers are its epipolar support at the same threshold.
+  const int planarSupport = planar.estimate.inliers;
   const detail::PlaneReading* rival = nullptr;
   for (const detail::PlaneReading& p : fit.readings) {
     const bool onFloor = p.offFloor_deg <= params.planarSceneAgreement_deg;
@@ -190,32 +191,30 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   const bool planarFits =
       planar.problem == MotionProblem::None || planar.problem == MotionProblem::ShortBaseline;
   if (!params.selectModel) return planar;
-  if (planarFits && planar.estimate.inliers >= params.planarSupportRatio * n) {
-    // No general fit could beat it by the margin.
-    return planar.shortBaseline() ? planar
-                                  : checkPlanarScene(planar, current, reference, x1, x2, K,
-                                                     threshold, threshold_px, minimum, params);
+  // When the planar fit explains that share of all matches, no general fit can beat it by the
+  // margin: skip fitting one.
+  if (!planarFits || planar.estimate.inliers < params.planarSupportRatio * n) {
+    MotionParams generalParams = params;
+    generalParams.selectModel = false;  // only its support is wanted
+    MotionResult general = r;
+    detail::estimateGeneral(general, current, reference, x1, x2, K, threshold, threshold_px,
+                            minimum, generalParams, model, true);
+    planar.generalInliers = general.generalInliers;
+    if (!planarFits) return planar;
+    if (planar.estimate.inliers < params.planarSupportRatio * general.generalInliers) {
+      qCDebug(lcVision) << "the planar model explains" << planar.estimate.inliers << "of" << n
+                        << "matches, a general essential matrix" << general.generalInliers
+                        << ": no direction (is the camera's calibration or mount wrong?)";
+      planar.problem = MotionProblem::OffFloorMotion;
+      planar.estimate.phi_deg = 0.0;
+      planar.t = cv::Vec3d(0, 0, 0);
+      planar.phiUncertainty_deg = -1.0;
+      return planar;
+    }
   }
-  MotionParams generalParams = params;
-  generalParams.selectModel = false;  // only its support is wanted
-  MotionResult general = r;
-  detail::estimateGeneral(general, current, reference, x1, x2, K, threshold, threshold_px, minimum,
-                          generalParams, model, true);
-  planar.generalInliers = general.generalInliers;
-  if (!planarFits) return planar;
-  if (planar.estimate.inliers >= params.planarSupportRatio * general.generalInliers) {
-    return planar.shortBaseline() ? planar
-                                  : checkPlanarScene(planar, current, reference, x1, x2, K,
-                                                     threshold, threshold_px, minimum, params);
-  }
-  qCDebug(lcVision) << "the planar model explains" << planar.estimate.inliers << "of" << n
-                    << "matches, a general essential matrix" << general.generalInliers
-                    << ": no direction (is the camera's calibration or mount wrong?)";
-  planar.problem = MotionProblem::OffFloorMotion;
-  planar.estimate.phi_deg = 0.0;
-  planar.t = cv::Vec3d(0, 0, 0);
-  planar.phiUncertainty_deg = -1.0;
-  return planar;
+  return planar.shortBaseline() ? planar
+                                : checkPlanarScene(planar, current, reference, x1, x2, K,
+                                                   threshold_px, minimum, params);
 }
 
 MotionResult estimateMotion(const FeatureSet& current, const FeatureSet& reference,

@@ -5,6 +5,7 @@
 #include <limits>
 #include <opencv2/core.hpp>
 
+#include "core/vision/EssentialRefinement.h"
 #include "core/vision/MotionEstimator.h"
 
 namespace retrace::vision {
@@ -23,6 +24,19 @@ double median(std::vector<double>& values) {
 
 cv::Matx33d matrixOf(const CameraModel& camera) {
   return {camera.fx_px, 0.0, camera.cx_px, 0.0, camera.fy_px, camera.cy_px, 0.0, 0.0, 1.0};
+}
+
+double shortBaselineBelow_px(const cv::Matx33d& E, const std::vector<cv::Vec3d>& x1,
+                             const std::vector<cv::Vec3d>& x2,
+                             const std::vector<unsigned char>& mask, const MotionParams& params,
+                             const CameraModel& model) {
+  const double focal = 0.5 * (model.fx_px + model.fy_px);
+  std::vector<double> residuals;
+  for (size_t i = 0; i < x1.size(); ++i) {
+    if (mask[i]) residuals.push_back(sampsonDistance(E, x1[i], x2[i]) * focal);
+  }
+  const double noise_px = median(residuals);
+  return std::max(params.minParallax_px * pixelScale(model), params.parallaxToNoise * noise_px);
 }
 
 void applyDisplacement(MotionEstimate& e, const Displacement& d) {

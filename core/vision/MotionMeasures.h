@@ -11,7 +11,8 @@
 
 namespace retrace::vision {
 struct Displacement;
-}
+struct MotionParams;
+}  // namespace retrace::vision
 
 namespace retrace::vision::detail {
 
@@ -20,6 +21,14 @@ double median(std::vector<double>& values);
 
 /// K of a camera.
 cv::Matx33d matrixOf(const CameraModel& camera);
+
+/// Below this median parallax (pixels) the baseline is too short for φ: MotionParams'
+/// minParallax_px (scaled to the camera), or parallaxToNoise times the median epipolar residual
+/// of E over the masked correspondences, whichever is larger.
+double shortBaselineBelow_px(const cv::Matx33d& E, const std::vector<cv::Vec3d>& x1,
+                             const std::vector<cv::Vec3d>& x2,
+                             const std::vector<unsigned char>& mask, const MotionParams& params,
+                             const CameraModel& model);
 
 /// Copies the displacements into the estimate.
 void applyDisplacement(MotionEstimate& e, const Displacement& d);

@@ -44,18 +44,10 @@ void estimatePlanar(MotionResult& r, const std::vector<cv::Point2f>& current,
   const cv::Matx33d R = planarRotation(fit.motion.theta_rad);
   const cv::Matx33d Rrot = planarRotation(planarRotationOnly(x1, x2, r.inlierMask));
   const cv::Matx33d E = planarEssential(fit.motion);
-  std::vector<double> residuals;
-  residuals.reserve(e.inliers);
-  const double focal = 0.5 * (model.fx_px + model.fy_px);
-  for (size_t i = 0; i < x1.size(); ++i) {
-    if (r.inlierMask[i]) residuals.push_back(sampsonDistance(E, x1[i], x2[i]) * focal);
-  }
-  const double noise_px = median(residuals);
   const double parallaxE = medianParallax(current, reference, r.inlierMask, K, R);
   const double parallaxRot = medianParallax(current, reference, r.inlierMask, K, Rrot);
   const double parallax = std::min(parallaxE, parallaxRot);
-  const double shortBelow =
-      std::max(params.minParallax_px * pixelScale(model), params.parallaxToNoise * noise_px);
+  const double shortBelow = shortBaselineBelow_px(E, x1, x2, r.inlierMask, params, model);
   r.medianParallax_px = parallax;
   if (parallax < shortBelow) {
     r.problem = MotionProblem::ShortBaseline;

@@ -168,33 +168,11 @@ class TestMatchRealPairs : public QObject {
     }
   }
 
-  void developmentPairsAreRightOrDeclaredUnreliable() {
-    int unreliable = 0;
-    for (const QString& pair : kDevelopment) {
-      const Answer ours = report(pair);
-      if (!ours.confident) {
-        ++unreliable;
-        continue;
-      }
-      QVERIFY2(angleError(ours.phi_deg, truePhi_deg_) <= 5.0, qPrintable(pair));
-      QVERIFY2(angleError(ours.yaw_deg, trueYaw_deg_) <= 3.0, qPrintable(pair));
-    }
-    QVERIFY2(unreliable <= 1, qPrintable(QString::number(unreliable)));
-  }
+  void developmentPairsAreRightOrDeclaredUnreliable() { verifyPairs(kDevelopment); }
 
   void independentPairsMeetTheSameBar() {
     // Held out: nothing was tuned on these pairs (the ground truth still comes from 01…07).
-    int unreliable = 0;
-    for (const QString& pair : kIndependent) {
-      const Answer ours = report(pair);
-      if (!ours.confident) {
-        ++unreliable;
-        continue;
-      }
-      QVERIFY2(angleError(ours.phi_deg, truePhi_deg_) <= 5.0, qPrintable(pair));
-      QVERIFY2(angleError(ours.yaw_deg, trueYaw_deg_) <= 3.0, qPrintable(pair));
-    }
-    QVERIFY2(unreliable <= 1, qPrintable(QString::number(unreliable)));
+    verifyPairs(kIndependent);
   }
 
   void aWrongCalibrationIsNeverConfidentlyWrong() {
@@ -228,6 +206,21 @@ class TestMatchRealPairs : public QObject {
   }
 
  private:
+  /// Every confident answer within 5° in φ and 3° in yaw, at most one pair unreliable.
+  void verifyPairs(const QStringList& pairs) {
+    int unreliable = 0;
+    for (const QString& pair : pairs) {
+      const Answer ours = report(pair);
+      if (!ours.confident) {
+        ++unreliable;
+        continue;
+      }
+      QVERIFY2(angleError(ours.phi_deg, truePhi_deg_) <= 5.0, qPrintable(pair));
+      QVERIFY2(angleError(ours.yaw_deg, trueYaw_deg_) <= 3.0, qPrintable(pair));
+    }
+    QVERIFY2(unreliable <= 1, qPrintable(QString::number(unreliable)));
+  }
+
   /// Runs ours (each camera's calibration) and OpenCV's default on a pair; prints the table row.
   Answer report(const QString& pair) {
     const Answer ours =
