@@ -6,6 +6,8 @@ set(RETRACE_CORE_SOURCES
   AtomicFile.h
   CameraModel.cpp
   CameraModel.h
+  CameraMountText.cpp
+  CameraMountText.h
   Clock.cpp
   Clock.h
   Elide.cpp

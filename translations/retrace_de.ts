@@ -489,6 +489,33 @@
     </message>
 </context>
 <context>
+    <name>CameraMountText</name>
+    <message>
+        <source>level (assumed)</source>
+        <translation>waagerecht (angenommen)</translation>
+    </message>
+    <message>
+        <source>assumed</source>
+        <translation>angenommen</translation>
+    </message>
+    <message>
+        <source>from the calibration file</source>
+        <translation>aus der Kalibrierdatei</translation>
+    </message>
+    <message>
+        <source>estimated from the teaching run, ±%1°</source>
+        <translation>aus der Lernfahrt geschätzt, ±%1°</translation>
+    </message>
+    <message>
+        <source>the simulated world's</source>
+        <translation>die der simulierten Welt</translation>
+    </message>
+    <message>
+        <source>pitch %1°, roll %2° (%3)</source>
+        <translation>Neigung %1°, Rollwinkel %2° (%3)</translation>
+    </message>
+</context>
+<context>
     <name>CameraWatchdog</name>
     <message>
         <source>%1: reopened</source>
@@ -2398,32 +2425,12 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Warnung: Merkmalscache-Datei %1; ihre Merkmale werden bei der ersten Verwendung neu berechnet</translation>
     </message>
     <message>
-        <source>camera mount:  level (assumed)</source>
-        <translation>Kameramontage: waagerecht (angenommen)</translation>
-    </message>
-    <message>
-        <source>assumed</source>
-        <translation>angenommen</translation>
-    </message>
-    <message>
-        <source>from the calibration file</source>
-        <translation>aus der Kalibrierdatei</translation>
-    </message>
-    <message>
-        <source>estimated from the teaching run, ±%1°</source>
-        <translation>aus der Lernfahrt geschätzt, ±%1°</translation>
-    </message>
-    <message>
-        <source>the simulated world's</source>
-        <translation>die der simulierten Welt</translation>
-    </message>
-    <message>
-        <source>camera mount:  pitch %1°, roll %2° (%3)</source>
-        <translation>Kameramontage: Neigung %1°, Rollen %2° (%3)</translation>
-    </message>
-    <message>
         <source>, p1 %1, p2 %2, k3 %3</source>
         <translation>, p1 %1, p2 %2, k3 %3</translation>
+    </message>
+    <message>
+        <source>camera mount:  %1</source>
+        <translation>Montage:       %1</translation>
     </message>
 </context>
 <context>
@@ -4258,6 +4265,10 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
             <numerusform>%n Wegpunkt (%1 Halt), %2 m eingelernt</numerusform>
             <numerusform>%n Wegpunkte (%1 Halt), %2 m eingelernt</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>camera %1×%2 px, mount %3</source>
+        <translation>Kamera %1×%2 px, Montage %3</translation>
     </message>
 </context>
 <context>

@@ -488,6 +488,33 @@
     </message>
 </context>
 <context>
+    <name>CameraMountText</name>
+    <message>
+        <source>level (assumed)</source>
+        <translation>水平（假設）</translation>
+    </message>
+    <message>
+        <source>assumed</source>
+        <translation>假設</translation>
+    </message>
+    <message>
+        <source>from the calibration file</source>
+        <translation>來自校正檔</translation>
+    </message>
+    <message>
+        <source>estimated from the teaching run, ±%1°</source>
+        <translation>由教導行程估計，±%1°</translation>
+    </message>
+    <message>
+        <source>the simulated world's</source>
+        <translation>模擬世界的設定</translation>
+    </message>
+    <message>
+        <source>pitch %1°, roll %2° (%3)</source>
+        <translation>俯仰 %1°，翻滾 %2°（%3）</translation>
+    </message>
+</context>
+<context>
     <name>CameraWatchdog</name>
     <message>
         <source>%1: reopened</source>
@@ -2393,32 +2420,12 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>警告：特徵快取檔 %1；其特徵會在首次使用時重新計算</translation>
     </message>
     <message>
-        <source>camera mount:  level (assumed)</source>
-        <translation>相機安裝：  水平（假設）</translation>
-    </message>
-    <message>
-        <source>assumed</source>
-        <translation>假設</translation>
-    </message>
-    <message>
-        <source>from the calibration file</source>
-        <translation>來自校正檔</translation>
-    </message>
-    <message>
-        <source>estimated from the teaching run, ±%1°</source>
-        <translation>由教導過程估計，±%1°</translation>
-    </message>
-    <message>
-        <source>the simulated world's</source>
-        <translation>模擬世界的</translation>
-    </message>
-    <message>
-        <source>camera mount:  pitch %1°, roll %2° (%3)</source>
-        <translation>相機安裝：  俯仰 %1°，側傾 %2°（%3）</translation>
-    </message>
-    <message>
         <source>, p1 %1, p2 %2, k3 %3</source>
         <translation>，p1 %1，p2 %2，k3 %3</translation>
+    </message>
+    <message>
+        <source>camera mount:  %1</source>
+        <translation>相機安裝：  %1</translation>
     </message>
 </context>
 <context>
@@ -4240,6 +4247,10 @@ The copy on disk is unchanged.</source>
         <translation>
             <numerusform>%n 個航點（%1 個停止點），教導 %2 m</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>camera %1×%2 px, mount %3</source>
+        <translation>相機 %1×%2 px，安裝 %3</translation>
     </message>
 </context>
 <context>

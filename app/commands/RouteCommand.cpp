@@ -5,6 +5,7 @@
 #include <QFileInfo>
 
 #include "app/Command.h"
+#include "core/CameraMountText.h"
 #include "core/route/FeatureCache.h"
 #include "core/route/RouteStorage.h"
 #include "core/run/ReplayMethods.h"
@@ -68,31 +69,6 @@ class RouteCommand : public Command {
   }
 
  private:
-  /// "camera mount:  pitch 9.8°, roll 3.1° (estimated from the teaching run, ±0.3°)".
-  static QString mountLine(const CameraMount& m) {
-    using Source = CameraMount::Source;
-    if (m.isLevel() && m.source == Source::Assumed) return tr("camera mount:  level (assumed)");
-    QString origin;
-    switch (m.source) {
-      case Source::Assumed:
-        origin = tr("assumed");
-        break;
-      case Source::Calibration:
-        origin = tr("from the calibration file");
-        break;
-      case Source::Estimated:
-        origin = tr("estimated from the teaching run, ±%1°").arg(m.uncertainty_deg, 0, 'f', 1);
-        break;
-      case Source::World:
-        origin = tr("the simulated world's");
-        break;
-    }
-    return tr("camera mount:  pitch %1°, roll %2° (%3)")
-        .arg(m.pitch_deg, 0, 'f', 1)
-        .arg(m.roll_deg, 0, 'f', 1)
-        .arg(origin);
-  }
-
   static void printSummary(const route::Route& r, const QString& folder, QTextStream& out) {
     using route::WaypointKind;
     const CameraModel& c = r.camera;
@@ -110,7 +86,7 @@ class RouteCommand : public Command {
     if (c.p1 != 0.0 || c.p2 != 0.0 || c.k3 != 0.0) {
       out << tr(", p1 %1, p2 %2, k3 %3").arg(c.p1).arg(c.p2).arg(c.k3);
     }
-    out << '\n' << mountLine(c.mount) << '\n';
+    out << '\n' << tr("camera mount:  %1").arg(describeMount(c.mount)) << '\n';
     out << tr("features:      %1").arg(vision::featureTypeName(r.features)) << '\n';
     if (!r.world.isEmpty()) out << tr("world:         %1").arg(r.world) << '\n';
     if (!r.teaching.isEmpty()) {
@@ -164,7 +140,7 @@ class RouteCommand : public Command {
   static void printWaypoints(const route::Route& r, const QString& folder, QTextStream& out) {
     const QDir dir(QFileInfo(folder).absoluteFilePath());
     out << tr("%1: %n waypoint(s)", nullptr, int(r.waypoints.size())).arg(r.name) << '\n';
-    out << mountLine(r.camera.mount) << '\n';
+    out << tr("camera mount:  %1").arg(describeMount(r.camera.mount)) << '\n';
     for (size_t i = 0; i < r.waypoints.size(); ++i) {
       const route::Waypoint& w = r.waypoints[i];
       QString line = QStringLiteral("%1  %2  ")

@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 #include <opencv2/imgproc.hpp>
 
+#include "core/CameraMountText.h"
 #include "ui/ImageConversion.h"
 #include "ui/Logging.h"
 #include "ui/route/RetakeSource.h"
@@ -208,7 +209,12 @@ void RouteModeWidget::rebuild(int focus) {
   if (name_->text() != route.name) name_->setText(route.name);
   header_->setText(tr("%n waypoint(s) (%1 stop), %2 m taught", nullptr, int(route.waypoints.size()))
                        .arg(route.count(route::WaypointKind::Stop))
-                       .arg(route.taughtLength_m(), 0, 'f', 1));
+                       .arg(route.taughtLength_m(), 0, 'f', 1) +
+                   QStringLiteral(" · ") +
+                   tr("camera %1×%2 px, mount %3")
+                       .arg(route.camera.width)
+                       .arg(route.camera.height)
+                       .arg(describeMount(route.camera.mount)));
   header_->setToolTip(document_->path());
   shownWaypoint_ = -1;  // the list's new selection shows it again
   list_->showRoute(route, focus < 0 ? std::max(0, list_->currentRow()) : focus);

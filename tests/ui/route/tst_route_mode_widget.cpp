@@ -78,6 +78,18 @@ void TestRouteModeWidget::listShowsTheDocument() {
   widget_->selectWaypoint(2);
   QVERIFY(child<QLabel>("waypointDetails")->text().contains(QStringLiteral("Waypoint 3")));
   QCOMPARE(child<QComboBox>("waypointKind")->currentIndex(), int(route::WaypointKind::Stop));
+  // The header names the camera and its mount, as `retrace route info` does.
+  const QString header = child<QLabel>("routeHeader")->text();
+  QVERIFY2(header.contains(QStringLiteral("5 waypoint")), qPrintable(header));
+  QVERIFY2(header.contains(QStringLiteral("camera 64×48 px, mount level (assumed)")),
+           qPrintable(header));
+  route::Route tilted = doc_->route();
+  tilted.camera.mount = {9.84, -3.06, CameraMount::Source::Estimated, 0.27};
+  doc_->reset(QStringLiteral("/nonexistent/tilted.retrace"), tilted);
+  const QString tiltedHeader = child<QLabel>("routeHeader")->text();
+  QVERIFY2(tiltedHeader.contains(QStringLiteral(
+               "mount pitch 9.8°, roll -3.1° (estimated from the teaching run, ±0.3°)")),
+           qPrintable(tiltedHeader));
 }
 
 void TestRouteModeWidget::deleteKeyDeletesTheSelectedWaypoint() {
