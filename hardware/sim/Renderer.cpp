@@ -51,7 +51,7 @@ Renderer::Impl::Impl(World w, RenderOptions o)
           spec.height = options.height;
         }
         CameraModel m = spec.model();
-        m.k1 = options.distortion ? spec.radial_k1 : 0.0;
+        if (!options.distortion) m.k1 = 0.0;
         return m;
       }()),
       channels(options.color.value_or(world.camera.color) ? 3 : 1),

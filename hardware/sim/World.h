@@ -44,9 +44,14 @@ struct CameraSpec {
   bool color = false;        ///< BGR output instead of grey
   double pitch_deg = 0.0;    ///< the mount: positive looks down (WorldLimits::kMaxCameraPitch_deg)
   double roll_deg = 0.0;     ///< positive: right side down (WorldLimits::kMaxCameraRoll_deg)
-  /// The intrinsics, as the simulated camera reports them: level (the mount is not reported, like
-  /// a calibration file without one; a teaching run estimates it).
-  CameraModel model() const { return CameraModel::fromFov(width, height, hfov_deg, vfov_deg); }
+  /// The camera as the simulated camera reports it: the intrinsics and the lens (radial_k1), and a
+  /// level mount (the mount is not reported, like a calibration file without one; a teaching run
+  /// estimates it).
+  CameraModel model() const {
+    CameraModel m = CameraModel::fromFov(width, height, hfov_deg, vfov_deg);
+    m.k1 = radial_k1;
+    return m;
+  }
   /// The true mount (source World).
   CameraMount mount() const { return {pitch_deg, roll_deg, CameraMount::Source::World, 0.0}; }
   friend bool operator==(const CameraSpec&, const CameraSpec&) = default;

@@ -1,6 +1,8 @@
 // A camera mounted tilted on the simulated robot: the teaching run estimates the mount, the route
 // stores it, `retrace route info` shows it, and a replay's camera check accepts the rig that does
 // not report it (core/teach/TeachMountEstimator through run::TeachRun).
+#include <QFile>
+#include <QJsonDocument>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
@@ -74,13 +76,12 @@ class SimTeachMountTest : public QObject {
     QVERIFY(mount.uncertainty_deg > 0.0 && mount.uncertainty_deg < 1.0);
     // The intrinsics and the lens are the simulated camera's, exactly.
     CameraModel expected = world.camera.model();
-    expected.k1 = -0.15;
+    QCOMPARE(expected.k1, -0.15);
     expected.mount = mount;
     QCOMPARE(route->camera, expected);
 
     // The rig reports no mount (assumed, level): a replay accepts it for the estimated route.
-    CameraModel rig = world.camera.model();
-    rig.k1 = -0.15;
+    const CameraModel rig = world.camera.model();
     QString mismatch;
     QVERIFY2(route::checkCameraMatchesRoute(rig, *route, false, &mismatch), qPrintable(mismatch));
 
@@ -97,6 +98,17 @@ class SimTeachMountTest : public QObject {
             .arg(mount.roll_deg, 0, 'f', 1)
             .arg(mount.uncertainty_deg, 0, 'f', 1);
     QVERIFY2(QString::fromUtf8(info.out).contains(expectedLine), info.out.constData());
+
+    // `retrace replay` in that world accepts the route's camera (it compared the world's camera
+    // without its lens and refused every route taught with radial_k1) and replays it.
+    const QString worldFile = dir_.filePath(QStringLiteral("tilted-world.json"));
+    QFile file(worldFile);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(QJsonDocument(worldToJson(world)).toJson());
+    file.close();
+    const auto replay = test::runRetrace({"replay", "--route", folder, "--world", worldFile,
+                                          "--out", dir_.filePath(QStringLiteral("tilted-replay"))});
+    QVERIFY2(replay.exitCode == 0, replay.err.constData());
   }
 
   /// The same run with the built-in level camera estimates a level mount.
