@@ -4,11 +4,39 @@
 #include <QMutexLocker>
 #include <QThread>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
 
 #include "hardware/Logging.h"
 #include "hardware/serial/SerialRobotWorker.h"
 
 namespace retrace::hw::serial {
+
+namespace {
+
+/// Runs `f` on the worker's thread and waits until it has run, as a blocking queued call does, but
+/// waits on a std::mutex and condition variable. Qt's own wait is a semaphore on a futex inside
+/// Debian's uninstrumented Qt, so ThreadSanitizer saw no hand-over and reported every result the
+/// worker wrote (open()'s `ok`) as a race; this one it sees.
+template <class F>
+void runOnWorker(QObject* worker, F f) {
+  std::mutex m;
+  std::condition_variable cv;
+  bool done = false;
+  QMetaObject::invokeMethod(
+      worker,
+      [&] {
+        f();
+        std::lock_guard lock(m);  // notified under the lock: the waiter's cv outlives the call
+        done = true;
+        cv.notify_one();
+      },
+      Qt::QueuedConnection);
+  std::unique_lock lock(m);
+  cv.wait(lock, [&] { return done; });
+}
+
+}  // namespace
 
 SerialRobot::SerialRobot(std::unique_ptr<SerialDialect> dialect, SerialRobotSettings settings,
                          QObject* parent)
@@ -32,8 +60,7 @@ bool SerialRobot::open(QString* error) {
   if (open_) return true;
   bool ok = false;
   QString message;
-  QMetaObject::invokeMethod(
-      worker_, [&] { ok = worker_->start(&message); }, Qt::BlockingQueuedConnection);
+  runOnWorker(worker_, [&] { ok = worker_->start(&message); });
   if (!ok) {
     if (error) *error = message;
     return false;
@@ -45,8 +72,7 @@ bool SerialRobot::open(QString* error) {
 void SerialRobot::close() {
   if (!open_) return;
   open_ = false;
-  QMetaObject::invokeMethod(
-      worker_, [w = worker_] { w->shutdown(); }, Qt::BlockingQueuedConnection);
+  runOnWorker(worker_, [w = worker_] { w->shutdown(); });
 }
 
 void SerialRobot::command(double v_mps, double w_dps) {
@@ -68,8 +94,7 @@ void SerialRobot::command(double v_mps, double w_dps) {
 
 void SerialRobot::step() {
   if (!open_) return;
-  QMetaObject::invokeMethod(
-      worker_, [w = worker_] { w->tick(); }, Qt::BlockingQueuedConnection);
+  runOnWorker(worker_, [w = worker_] { w->tick(); });
 }
 
 void SerialRobot::emergencyStop() {
