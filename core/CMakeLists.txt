@@ -83,6 +83,8 @@ set(RETRACE_CORE_SOURCES
   homing/Telemetry.h
   homing/TelemetryCsv.cpp
   homing/TelemetryCsv.h
+  homing/YawTracker.cpp
+  homing/YawTracker.h
 
   route/CameraMatch.cpp
   route/CameraMatch.h

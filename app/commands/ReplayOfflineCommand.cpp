@@ -91,12 +91,13 @@ class ReplayOfflineCommand : public Command {
                    cv::INTER_AREA);
         image = scaled;
       }
-      const homing::HomingStep step = engine.step(image, f.t_s);
+      const std::optional<Pose2D> odometry = dataset::poseAt(dataset->odometry, f.t_s);
+      const homing::HomingStep step = engine.step(image, f.t_s, odometry);
       ++steps;
       homing::TelemetryRow row;
       row.record = step.record;
       row.groundTruth = dataset::poseAt(dataset->groundTruth, f.t_s);
-      row.odometry = dataset::poseAt(dataset->odometry, f.t_s);
+      row.odometry = odometry;
       telemetry.write(row);
       if (step.decision.arrived) {
         arrivals += QStringLiteral("%1,%2,%3\n")

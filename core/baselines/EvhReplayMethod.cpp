@@ -45,7 +45,8 @@ bool EvhReplayMethod::epipoles(const vision::MotionResult& motion, double alpha_
   return std::isfinite(*e_target_px) && std::isfinite(*e_current_px);
 }
 
-homing::ReplayMethodStep EvhReplayMethod::step(const cv::Mat& frame, double t_s) {
+homing::ReplayMethodStep EvhReplayMethod::step(const cv::Mat& frame, double t_s,
+                                               const Pose2D& /*odometry: EVH is purely visual*/) {
   const auto started = std::chrono::steady_clock::now();
   EvhObservation o;
   vision::MotionResult motion;

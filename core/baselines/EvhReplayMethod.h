@@ -16,7 +16,7 @@ class EvhReplayMethod final : public homing::ReplayMethod {
                   vision::MotionEstimatorSettings vision);
 
   QString name() const override { return QStringLiteral("evh"); }
-  homing::ReplayMethodStep step(const cv::Mat& frame, double t_s) override;
+  homing::ReplayMethodStep step(const cv::Mat& frame, double t_s, const Pose2D& odometry) override;
   homing::HomingState state() const override { return controller_.state(); }
   int target() const override { return controller_.target(); }
   void stop() override { controller_.stop(); }

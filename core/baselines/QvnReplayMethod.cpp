@@ -66,7 +66,8 @@ void QvnReplayMethod::track(const cv::Mat& grey) {
   qvnTrack(previous_, grey, p_, &current_, &destination_);
 }
 
-homing::ReplayMethodStep QvnReplayMethod::step(const cv::Mat& frame, double t_s) {
+homing::ReplayMethodStep QvnReplayMethod::step(const cv::Mat& frame, double t_s,
+                                               const Pose2D& /*odometry: QVN is purely visual*/) {
   const auto started = std::chrono::steady_clock::now();
   homing::ReplayMethodStep out;
   homing::HomingDecision& d = out.decision;

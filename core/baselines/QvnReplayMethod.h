@@ -21,7 +21,7 @@ class QvnReplayMethod final : public homing::ReplayMethod {
                   const QvnParameters& parameters);
 
   QString name() const override { return QStringLiteral("qvn"); }
-  homing::ReplayMethodStep step(const cv::Mat& frame, double t_s) override;
+  homing::ReplayMethodStep step(const cv::Mat& frame, double t_s, const Pose2D& odometry) override;
   homing::HomingState state() const override { return state_; }
   int target() const override { return segment_ + 1; }
   void stop() override { state_ = homing::HomingState::Stopped; }

@@ -54,15 +54,32 @@ MvhEngine::MvhEngine(const route::Route& route, std::vector<vision::ReferenceFea
       machine_(withMinimum(settings_.mvh, settings_.vision), vision::pixelScale(route.camera),
                int(references_.size()), routeHints(route)) {}
 
-HomingStep MvhEngine::step(const cv::Mat& frame, double t_s) {
+HomingStep MvhEngine::step(const cv::Mat& frame, double t_s,
+                           const std::optional<Pose2D>& odometry) {
   const auto started = std::chrono::steady_clock::now();
   HomingStep out;
   const int target = machine_.target();
   const bool active = machine_.state() == HomingState::Search ||
                       machine_.state() == HomingState::Approach ||
                       machine_.state() == HomingState::Align;
+  if (target != yawTarget_) {
+    yaw_.reset();
+    yawTarget_ = target;
+  }
+  const bool tracking = odometry && settings_.mvh.track_yaw != 0;
   if (active && target < int(references_.size())) {
-    out.motion = estimator_.estimate(frame, references_[target]);
+    std::optional<double> knownYaw_deg;
+    if (tracking && machine_.state() == HomingState::Approach) {
+      knownYaw_deg = yaw_.predictYaw_deg(odometry->heading_deg);
+    }
+    out.motion = estimator_.estimate(frame, references_[target], knownYaw_deg);
+    const vision::MotionResult& m = out.motion;
+    const bool yawMeasured = m.model == vision::MotionModel::Planar && m.estimate.geometryValid &&
+                             (m.problem == vision::MotionProblem::None || m.shortBaseline()) &&
+                             m.estimate.inliers >= settings_.mvh.geometry_min_matches;
+    if (tracking && yawMeasured) {
+      yaw_.add(odometry->heading_deg, m.yawFixed ? m.freeYaw_deg : m.estimate.yaw_deg);
+    }
   }
   vision::MotionEstimate estimate = out.motion.estimate;
   if (out.motion.phiUnknown()) {

@@ -1,10 +1,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "core/Pose.h"
 #include "core/homing/MvhStateMachine.h"
 #include "core/homing/Telemetry.h"
+#include "core/homing/YawTracker.h"
 #include "core/vision/MotionEstimator.h"
 
 namespace retrace::route {
@@ -36,7 +39,10 @@ class MvhEngine {
   MvhEngine(const route::Route& route, std::vector<vision::ReferenceFeatures> references,
             MvhEngineSettings settings = {});
 
-  HomingStep step(const cv::Mat& frame, double t_s);
+  /// `odometry`: the robot's odometry pose when the frame was taken (none: φ and yaw from the
+  /// frame alone, whatever MvhParameters::track_yaw says).
+  HomingStep step(const cv::Mat& frame, double t_s,
+                  const std::optional<Pose2D>& odometry = std::nullopt);
   /// The operator stopped the replay.
   void stop() { machine_.stop(); }
 
@@ -55,6 +61,8 @@ class MvhEngine {
   vision::MotionEstimator estimator_;
   std::vector<vision::ReferenceFeatures> references_;
   MvhStateMachine machine_;
+  YawTracker yaw_;
+  int yawTarget_ = -1;  ///< the waypoint yaw_ tracks
 };
 
 }  // namespace retrace::homing

@@ -33,6 +33,7 @@ const Entry kEntries[] = {
     RETRACE_PARAM(arrival_dv_px),
     RETRACE_PARAM(arrival_derotate),
     RETRACE_PARAM(model_selection),
+    RETRACE_PARAM(track_yaw),
     RETRACE_PARAM(minimum_median_window),
     RETRACE_PARAM(minimum_confirm_frames),
     RETRACE_PARAM(minimum_rise_px),

@@ -54,6 +54,13 @@ struct MvhParameters {
   /// a frame that a general motion or one plane explains better than the planar fit gives no φ.
   /// 0: the planar fit alone, as before.
   int model_selection = 1;
+  /// 1: track the target's heading in the odometry's frame (homing::YawTracker: each frame's
+  /// yaw plus the odometry's heading, the median of the last 15) and, while approaching, fit φ
+  /// with the yaw it predicts held fixed (vision::MotionParams::knownYaw_deg); the free fit stands
+  /// when the prediction explains fewer than 80 % of its inliers. With few matches, or all of
+  /// them on one wall, the free two-parameter fit trades yaw for sideways translation (issue 16:
+  /// a tilted, distorting camera). 0: φ and yaw from each frame alone, as in the paper.
+  int track_yaw = 1;
 
   // Local-minimum detection (arrival and alignment).
   int minimum_median_window = 5;   ///< frames in the running median that rejects single bad frames

@@ -9,8 +9,8 @@ MvhReplayMethod::MvhReplayMethod(QString name, const route::Route& route,
                                  std::vector<vision::ReferenceFeatures> references)
     : name_(std::move(name)), engine_(route, std::move(references), std::move(settings)) {}
 
-ReplayMethodStep MvhReplayMethod::step(const cv::Mat& frame, double t_s) {
-  HomingStep s = engine_.step(frame, t_s);
+ReplayMethodStep MvhReplayMethod::step(const cv::Mat& frame, double t_s, const Pose2D& odometry) {
+  HomingStep s = engine_.step(frame, t_s, odometry);
   return {s.decision, s.record};
 }
 

@@ -12,7 +12,7 @@ class MvhReplayMethod final : public ReplayMethod {
                   std::vector<vision::ReferenceFeatures> references = {});
 
   QString name() const override { return name_; }
-  ReplayMethodStep step(const cv::Mat& frame, double t_s) override;
+  ReplayMethodStep step(const cv::Mat& frame, double t_s, const Pose2D& odometry) override;
   HomingState state() const override { return engine_.state(); }
   int target() const override { return engine_.target(); }
   void stop() override { engine_.stop(); }

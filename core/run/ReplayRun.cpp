@@ -145,11 +145,12 @@ ReplayStep ReplayRun::step() {
   }
 
   out.target = method_->target();
-  const homing::ReplayMethodStep step = method_->step(frame->image, t);
+  const Pose2D odometry = rig_.robot().odometry().pose;
+  const homing::ReplayMethodStep step = method_->step(frame->image, t, odometry);
   homing::TelemetryRow row;
   row.record = step.record;
   row.groundTruth = rig_.groundTruth();
-  row.odometry = rig_.robot().odometry().pose;
+  row.odometry = odometry;
   if (csv_) csv_->write(row);
   if (settings_.recorder) record(t, *frame, row, step.decision.command);
   out.telemetry = row;

@@ -130,6 +130,34 @@ MotionResult checkPlanarScene(const MotionResult& planar, const std::vector<cv::
   return scene;
 }
 
+/// The planar estimate `free`, with φ fitted again at the known yaw (MotionParams::knownYaw_deg)
+/// when that explains the frame about as well as the free fit; `free` unchanged otherwise.
+MotionResult withKnownYaw(const MotionResult& free, const std::vector<cv::Point2f>& current,
+                          const std::vector<cv::Point2f>& reference,
+                          const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
+                          const cv::Matx33d& K, double threshold, int minimum,
+                          const MotionParams& params, const CameraModel& model) {
+  MotionResult out = free;
+  out.freeYaw_deg = free.estimate.yaw_deg;
+  if (!params.knownYaw_deg || free.model != MotionModel::Planar ||
+      free.problem != MotionProblem::None) {
+    return out;
+  }
+  MotionResult fixed = free;
+  detail::estimatePlanar(fixed, current, reference, x1, x2, K, threshold, minimum, params, model,
+                         params.knownYaw_deg);
+  if (fixed.problem != MotionProblem::None ||
+      fixed.estimate.inliers < params.knownYawSupportRatio * free.estimate.inliers) {
+    qCDebug(lcVision) << "the known yaw" << *params.knownYaw_deg << "explains"
+                      << fixed.estimate.inliers << "of the free fit's" << free.estimate.inliers
+                      << "inliers (yaw" << free.estimate.yaw_deg << "): the free fit stands";
+    return out;
+  }
+  fixed.yawFixed = true;
+  fixed.freeYaw_deg = free.estimate.yaw_deg;
+  return fixed;
+}
+
 }  // namespace
 
 MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
@@ -190,7 +218,10 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   planar.planarInliers = planar.estimate.inliers;
   const bool planarFits =
       planar.problem == MotionProblem::None || planar.problem == MotionProblem::ShortBaseline;
-  if (!params.selectModel) return planar;
+  const auto chosen = [&](const MotionResult& m) {
+    return withKnownYaw(m, current, reference, x1, x2, K, threshold, minimum, params, model);
+  };
+  if (!params.selectModel) return chosen(planar);
   // When the planar fit explains that share of all matches, no general fit can beat it by the
   // margin: skip fitting one.
   if (!planarFits || planar.estimate.inliers < params.planarSupportRatio * n) {
@@ -212,9 +243,9 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
       return planar;
     }
   }
-  return planar.shortBaseline() ? planar
-                                : checkPlanarScene(planar, current, reference, x1, x2, K,
-                                                   threshold_px, minimum, params);
+  return chosen(planar.shortBaseline() ? planar
+                                       : checkPlanarScene(planar, current, reference, x1, x2, K,
+                                                          threshold_px, minimum, params));
 }
 
 MotionResult estimateMotion(const FeatureSet& current, const FeatureSet& reference,
@@ -246,12 +277,14 @@ ReferenceFeatures MotionEstimator::makeReference(const cv::Mat& image) {
 }
 
 MotionResult MotionEstimator::estimate(const cv::Mat& currentImage,
-                                       const ReferenceFeatures& reference) {
-  return estimate(extractor_.extract(currentImage), currentImage.size(), reference);
+                                       const ReferenceFeatures& reference,
+                                       std::optional<double> knownYaw_deg) {
+  return estimate(extractor_.extract(currentImage), currentImage.size(), reference, knownYaw_deg);
 }
 
 MotionResult MotionEstimator::estimate(const FeatureSet& current, cv::Size currentSize,
-                                       const ReferenceFeatures& reference) {
+                                       const ReferenceFeatures& reference,
+                                       std::optional<double> knownYaw_deg) {
   MotionResult r;
   if (current.type != reference.type()) {
     qCWarning(lcVision) << "current features are" << featureTypeName(current.type)
@@ -269,7 +302,13 @@ MotionResult MotionEstimator::estimate(const FeatureSet& current, cv::Size curre
   std::vector<cv::DMatch> matches = matcher_.match(current, reference.features());
   matchedPoints(current, reference.features(), matches, currentPoints_, referencePoints_);
   if (camera_) {
-    r = estimateMotion(currentPoints_, referencePoints_, &*camera_, settings_.motion);
+    if (knownYaw_deg) {
+      MotionParams params = settings_.motion;
+      params.knownYaw_deg = knownYaw_deg;
+      r = estimateMotion(currentPoints_, referencePoints_, &*camera_, params);
+    } else {
+      r = estimateMotion(currentPoints_, referencePoints_, &*camera_, settings_.motion);
+    }
   } else {
     MotionParams params = settings_.motion;
     params.nominalCamera = nominalCamera(currentSize.width, currentSize.height);

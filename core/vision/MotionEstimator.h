@@ -54,6 +54,14 @@ struct MotionParams {
   /// ... and one of them is taken when the points off the plane give it at least this many
   /// more epipolar inliers than the other.
   int parallaxSupportMargin = 5;
+  /// Per call, when known: the yaw (degrees, as MotionEstimate::yaw_deg) that earlier frames and
+  /// the odometry's turn since give (MVH's track_yaw). A valid planar estimate is fitted again
+  /// with this yaw fixed, φ alone: with few matches, or all of them at one depth, the free fit
+  /// trades yaw for sideways translation (a 1° yaw error was a 10° φ error 0.3 m from a
+  /// waypoint). The fixed fit is kept only while it explains knownYawSupportRatio of the free
+  /// fit's inliers, so a wrong prior is never forced on a frame.
+  std::optional<double> knownYaw_deg;
+  double knownYawSupportRatio = 0.8;
   /// Below this median parallax (what is left of the flow once the estimated rotation is undone)
   /// the translation cannot be told from noise: the baseline is too short for φ.
   double minParallax_px = 0.75;
@@ -120,6 +128,10 @@ struct MotionResult {
   /// phiUncertainty_deg() in EssentialRefinement.h); −1 when φ was not estimated.
   double phiUncertainty_deg = -1.0;
   double medianParallax_px = 0.0;  ///< median derotated flow over the inliers
+  /// φ was fitted with MotionParams::knownYaw_deg fixed (estimate.yaw_deg is that yaw); the free
+  /// planar fit's yaw is then freeYaw_deg (the yaw this frame itself measures).
+  bool yawFixed = false;
+  double freeYaw_deg = 0.0;
   /// Feature matches (queryIdx: current, trainIdx: reference); empty for the point API.
   std::vector<cv::DMatch> matches;
   std::vector<unsigned char> inlierMask;  ///< per correspondence: 1 for an inlier
@@ -179,10 +191,13 @@ class MotionEstimator {
   FeatureSet extract(const cv::Mat& image) { return extractor_.extract(image); }
   ReferenceFeatures makeReference(const cv::Mat& image);
 
-  MotionResult estimate(const cv::Mat& currentImage, const ReferenceFeatures& reference);
+  /// `knownYaw_deg`: see MotionParams::knownYaw_deg (calibrated, planar model only).
+  MotionResult estimate(const cv::Mat& currentImage, const ReferenceFeatures& reference,
+                        std::optional<double> knownYaw_deg = std::nullopt);
   /// With the current frame's features already extracted (e.g. to try several references).
   MotionResult estimate(const FeatureSet& current, cv::Size currentSize,
-                        const ReferenceFeatures& reference);
+                        const ReferenceFeatures& reference,
+                        std::optional<double> knownYaw_deg = std::nullopt);
 
  private:
   std::optional<CameraModel> camera_;

@@ -18,9 +18,11 @@ constexpr double kToDeg = 180.0 / std::numbers::pi;
 void estimatePlanar(MotionResult& r, const std::vector<cv::Point2f>& current,
                     const std::vector<cv::Point2f>& reference, const std::vector<cv::Vec3d>& x1,
                     const std::vector<cv::Vec3d>& x2, const cv::Matx33d& K, double threshold,
-                    int minimum, const MotionParams& params, const CameraModel& model) {
+                    int minimum, const MotionParams& params, const CameraModel& model,
+                    std::optional<double> fixedYaw_deg) {
   MotionEstimate& e = r.estimate;
   PlanarFitParams fitParams;
+  if (fixedYaw_deg) fitParams.fixedTheta_rad = -*fixedYaw_deg / kToDeg;  // yaw = −θ
   fitParams.threshold = threshold;
   fitParams.refineBand = params.refineBand;
   fitParams.confidence = params.confidence;

@@ -4,6 +4,7 @@
 
 #include <opencv2/core/matx.hpp>
 #include <opencv2/core/types.hpp>
+#include <optional>
 #include <vector>
 
 #include "core/CameraModel.h"
@@ -16,10 +17,12 @@ struct MotionResult;
 namespace retrace::vision::detail {
 
 /// The calibrated estimate under the planar-motion model (rotation about the vertical axis,
-/// translation in the floor plane): see PlanarMotion.h.
+/// translation in the floor plane): see PlanarMotion.h. With `fixedYaw_deg` the yaw is taken as
+/// given and φ alone is fitted.
 void estimatePlanar(MotionResult& r, const std::vector<cv::Point2f>& current,
                     const std::vector<cv::Point2f>& reference, const std::vector<cv::Vec3d>& x1,
                     const std::vector<cv::Vec3d>& x2, const cv::Matx33d& K, double threshold,
-                    int minimum, const MotionParams& params, const CameraModel& model);
+                    int minimum, const MotionParams& params, const CameraModel& model,
+                    std::optional<double> fixedYaw_deg = std::nullopt);
 
 }  // namespace retrace::vision::detail

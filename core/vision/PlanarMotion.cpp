@@ -65,9 +65,17 @@ double truncatedCost(const PlanarMotion& m, const std::vector<cv::Vec3d>& x1,
   return sum;
 }
 
-/// Gauss–Newton on (θ, α) over the points within `band` of the current model.
+/// The direction of travel through one correspondence when the rotation is known: t ⟂ (R x1) × x2
+/// in the x–z plane (up to its sign).
+double solveOnePoint(double theta_rad, const cv::Vec3d& x1, const cv::Vec3d& x2) {
+  const cv::Vec3d n = (planarRotation(theta_rad) * x1).cross(x2);
+  return std::atan2(-n[2], n[0]);
+}
+
+/// Gauss–Newton on (θ, α) over the points within `band` of the current model; on α alone when
+/// `fixTheta`.
 PlanarMotion polish(PlanarMotion m, const std::vector<cv::Vec3d>& x1,
-                    const std::vector<cv::Vec3d>& x2, double band) {
+                    const std::vector<cv::Vec3d>& x2, double band, bool fixTheta) {
   constexpr double h = 1e-6;
   for (int iteration = 0; iteration < 10; ++iteration) {
     const cv::Matx33d E = planarEssential(m);
@@ -84,7 +92,7 @@ PlanarMotion polish(PlanarMotion m, const std::vector<cv::Vec3d>& x1,
       };
       const double r = residual(E);
       if (std::abs(r) > band) continue;
-      const cv::Vec2d J((residual(Et) - r) / h, (residual(Ea) - r) / h);
+      const cv::Vec2d J(fixTheta ? 0.0 : (residual(Et) - r) / h, (residual(Ea) - r) / h);
       JtJ += J * J.t();
       Jtr += J * r;
     }
@@ -138,11 +146,19 @@ PlanarFit fitPlanarMotion(const std::vector<cv::Vec3d>& x1, const std::vector<cv
   double best = std::numeric_limits<double>::infinity();
   PlanarMotion bestMotion;
   int needed = params.maxIterations;
+  const bool fixed = params.fixedTheta_rad.has_value();
   for (int iteration = 0; iteration < std::min(needed, params.maxIterations); ++iteration) {
     const int i = rng.uniform(0, n);
-    int j = rng.uniform(0, n - 1);
-    if (j >= i) ++j;
-    for (const PlanarMotion& m : solveTwoPoint(x1[i], x2[i], x1[j], x2[j])) {
+    std::vector<PlanarMotion> hypotheses;
+    if (fixed) {
+      hypotheses.push_back(
+          {*params.fixedTheta_rad, solveOnePoint(*params.fixedTheta_rad, x1[i], x2[i])});
+    } else {
+      int j = rng.uniform(0, n - 1);
+      if (j >= i) ++j;
+      hypotheses = solveTwoPoint(x1[i], x2[i], x1[j], x2[j]);
+    }
+    for (const PlanarMotion& m : hypotheses) {
       const double cost = truncatedCost(m, x1, x2, params.threshold);
       if (cost >= best) continue;
       best = cost;
@@ -151,7 +167,7 @@ PlanarFit fitPlanarMotion(const std::vector<cv::Vec3d>& x1, const std::vector<cv
       int inliers = 0;
       for (int k = 0; k < n; ++k) inliers += sampsonDistance(E, x1[k], x2[k]) < params.threshold;
       const double w = double(inliers) / n;
-      const double miss = 1.0 - w * w;
+      const double miss = 1.0 - (fixed ? w : w * w);  // a sample of one point or of two
       if (miss <= 1e-9) {
         needed = iteration + 1;
       } else {
@@ -161,7 +177,7 @@ PlanarFit fitPlanarMotion(const std::vector<cv::Vec3d>& x1, const std::vector<cv
   }
   if (!std::isfinite(best)) return fit;
 
-  PlanarMotion m = polish(bestMotion, x1, x2, params.refineBand * params.threshold);
+  PlanarMotion m = polish(bestMotion, x1, x2, params.refineBand * params.threshold, fixed);
   const cv::Matx33d E = planarEssential(m);
   fit.inliers.assign(size_t(n), 0);
   for (int k = 0; k < n; ++k) fit.inliers[k] = sampsonDistance(E, x1[k], x2[k]) < params.threshold;

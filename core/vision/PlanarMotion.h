@@ -1,6 +1,7 @@
 #pragma once
 
 #include <opencv2/core.hpp>
+#include <optional>
 #include <vector>
 
 namespace retrace::vision {
@@ -24,6 +25,9 @@ struct PlanarFitParams {
   double refineBand = 2.0;   ///< the polish fits the points within this multiple of it
   double confidence = 0.999;
   int maxIterations = 1000;
+  /// When set, the rotation is known and only the direction of travel is fitted (one degree of
+  /// freedom: RANSAC over one point, the polish on α alone).
+  std::optional<double> fixedTheta_rad;
 };
 
 struct PlanarFit {
@@ -37,7 +41,8 @@ struct PlanarFit {
 /// view, x2 the second), by RANSAC over the 2-point minimal solver, a Gauss–Newton polish on the
 /// inliers and a cheirality test for the sign of t. Two degrees of freedom instead of the five
 /// of a general essential matrix: far less noise in the direction, and no degeneracy when the
-/// scene is one wall. Deterministic (fixed random seed).
+/// scene is one wall. With PlanarFitParams::fixedTheta_rad only α is fitted. Deterministic (fixed
+/// random seed).
 PlanarFit fitPlanarMotion(const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
                           const PlanarFitParams& params);
 

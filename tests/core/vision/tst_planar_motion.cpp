@@ -108,6 +108,61 @@ class TestPlanarMotion : public QObject {
     QVERIFY(mean(planarPhi) < mean(generalPhi));
     QVERIFY(spread(planarDv) < 0.5 * spread(generalDv));
   }
+
+  void aKnownYawSteadiesPhiInFrontOfOneWall() {
+    // Few matches on one wall, close to the waypoint (0.3 m behind it, 8 cm to the side): the
+    // free fit trades yaw for sideways translation. With the yaw known (MVH's track_yaw), φ
+    // alone is fitted, and its error drops.
+    const CameraModel camera = paperCamera();
+    const ScenePose current{-0.08, -0.3, 3.0}, reference{0.0, 0.0, 0.0};
+    const double phi = test::expectedPhiDeg(current, reference);
+    const double yaw = reference.yaw_deg - current.yaw_deg;
+    double freeError = 0.0, knownError = 0.0;
+    int trials = 0;
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+      const test::Correspondences c =
+          test::correspond(camera, wall(2.5, 30, seed), current, reference, 0.7, seed + 300);
+      const MotionResult free = estimateMotion(c.current, c.reference, &camera);
+      if (free.problem != MotionProblem::None) continue;  // too short a baseline for φ
+      MotionParams known;
+      known.knownYaw_deg = yaw;
+      const MotionResult fixed = estimateMotion(c.current, c.reference, &camera, known);
+      QVERIFY(fixed.yawFixed);
+      QCOMPARE(fixed.estimate.yaw_deg, yaw);
+      QCOMPARE(fixed.freeYaw_deg, free.estimate.yaw_deg);
+      freeError += std::abs(wrap(free.estimate.phi_deg - phi));
+      knownError += std::abs(wrap(fixed.estimate.phi_deg - phi));
+      ++trials;
+    }
+    QVERIFY2(trials >= 10, qPrintable(QString("%1 frames with a valid φ").arg(trials)));
+    qInfo("one wall, 0.3 m behind: mean |phi error| %.2f° free, %.2f° with the yaw known",
+          freeError / trials, knownError / trials);
+    QVERIFY(knownError < 0.5 * freeError);
+  }
+
+  void aWrongKnownYawIsNotForcedWhereDepthsTellIt() {
+    // Landmarks at 2–8 m: the matches fix the yaw themselves, and a prediction 4° off explains
+    // too few of them; the free fit stands. (On one wall they cannot tell it: there the
+    // prediction is only as good as the tracking that made it.)
+    const CameraModel camera = paperCamera();
+    const ScenePose current{-0.3, -1.2, 8.0}, reference{0.0, 0.0, 0.0};
+    const double yaw = reference.yaw_deg - current.yaw_deg;
+    const auto landmarks = test::landmarksInView(camera, current, 150, 2.0, 8.0, 5);
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const test::Correspondences c =
+          test::correspond(camera, landmarks, current, reference, 0.5, seed);
+      const MotionResult free = estimateMotion(c.current, c.reference, &camera);
+      QCOMPARE(free.problem, MotionProblem::None);
+      MotionParams right, wrong;
+      right.knownYaw_deg = yaw;
+      wrong.knownYaw_deg = yaw + 4.0;
+      QVERIFY(estimateMotion(c.current, c.reference, &camera, right).yawFixed);
+      const MotionResult refused = estimateMotion(c.current, c.reference, &camera, wrong);
+      QVERIFY(!refused.yawFixed);
+      QCOMPARE(refused.estimate.phi_deg, free.estimate.phi_deg);
+      QCOMPARE(refused.estimate.yaw_deg, free.estimate.yaw_deg);
+    }
+  }
 };
 
 QTEST_GUILESS_MAIN(TestPlanarMotion)
