@@ -33,10 +33,12 @@ class TestSimRouteReplay : public QObject {
         << "builtin:hall-rectangle" << 0.0 << 0.0 << 0.0 << 0.17 << QString();
     // Issue 16: a distorting lens on a tilted mount, which the teaching run estimates; every
     // waypoint within 10 cm.
-    // Open (issue 16): 11.6 cm, 10.3 cm and lost at waypoint 5 in the last runs.
+    // With the tracked yaw (track_yaw) the level mount passes: worst waypoint 6.4 cm (11.6 cm
+    // before). Open (issue 16): 24.2 cm at the 5° mount (10.3 cm before) and lost at waypoint 9
+    // at the 10° mount (at waypoint 5 before) in the last run.
     const QString open = QStringLiteral("issue 16, open: not every waypoint within 10 cm yet");
     QTest::newRow("office-u, barrel lens")
-        << "builtin:office-u" << 0.0 << 0.0 << -0.15 << 0.10 << open;
+        << "builtin:office-u" << 0.0 << 0.0 << -0.15 << 0.10 << QString();
     QTest::newRow("office-u, pitch 5°, roll 1.5°, barrel lens")
         << "builtin:office-u" << 5.0 << 1.5 << -0.15 << 0.10 << open;
     QTest::newRow("office-u, pitch 10°, roll 3°, barrel lens")
