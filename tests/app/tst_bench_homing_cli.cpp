@@ -71,10 +71,15 @@ class BenchHomingCliTest : public QObject {
                qPrintable(out));
       QVERIFY2(d.value(QStringLiteral("extract_cpu_ms")) > 0.0, qPrintable(out));
     }
-    // Four times the pixels cost more for the same detector.
-    QVERIFY2(timings[QStringLiteral("sift-640x480")][QStringLiteral("cpu_median_ms")] >
-                 timings[QStringLiteral("sift-320x240")][QStringLiteral("cpu_median_ms")],
-             qPrintable(out));
+    // Four times the pixels give each detector more to match (a count, not a time: the CPU time
+    // of 5 frames was once equal at both sizes on a loaded machine, 106.8 against 107.6 ms).
+    for (const char* detector : {"sift", "orb"}) {
+      const QString small = QStringLiteral("%1-320x240").arg(QLatin1String(detector));
+      const QString large = QStringLiteral("%1-640x480").arg(QLatin1String(detector));
+      QVERIFY2(details[large].value(QStringLiteral("matches")) >
+                   details[small].value(QStringLiteral("matches")),
+               qPrintable(out));
+    }
   }
 
   void refusesAWorldWithoutARoute() {
