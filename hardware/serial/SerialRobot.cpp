@@ -15,24 +15,27 @@ namespace retrace::hw::serial {
 namespace {
 
 /// Runs `f` on the worker's thread and waits until it has run, as a blocking queued call does, but
-/// waits on a std::mutex and condition variable. Qt's own wait is a semaphore on a futex inside
-/// Debian's uninstrumented Qt, so ThreadSanitizer saw no hand-over and reported every result the
-/// worker wrote (open()'s `ok`) as a race; this one it sees.
+/// hands over on a std::mutex and condition variable. Qt's own wait is a semaphore on a futex
+/// inside Debian's uninstrumented Qt, so ThreadSanitizer saw no hand-over and reported every
+/// result the worker wrote (open()'s `ok`) as a race. The caller holds the mutex from before the
+/// post until its wait releases it, and the worker takes it before `f`: what the caller wrote
+/// before the call (`f` itself) happens before `f` runs, and what `f` writes before the caller
+/// reads it.
 template <class F>
 void runOnWorker(QObject* worker, F f) {
   std::mutex m;
   std::condition_variable cv;
   bool done = false;
+  std::unique_lock lock(m);
   QMetaObject::invokeMethod(
       worker,
       [&] {
+        std::lock_guard workerLock(m);  // notified under the lock: the caller's cv outlives it
         f();
-        std::lock_guard lock(m);  // notified under the lock: the waiter's cv outlives the call
         done = true;
         cv.notify_one();
       },
       Qt::QueuedConnection);
-  std::unique_lock lock(m);
   cv.wait(lock, [&] { return done; });
 }
 
