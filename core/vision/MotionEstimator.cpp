@@ -137,11 +137,9 @@ MotionResult withKnownYaw(const MotionResult& free, const std::vector<cv::Point2
                           const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
                           const cv::Matx33d& K, double threshold, int minimum,
                           const MotionParams& params, const CameraModel& model) {
-  MotionResult out = free;
-  out.freeYaw_deg = free.estimate.yaw_deg;
   if (!params.knownYaw_deg || free.model != MotionModel::Planar ||
       free.problem != MotionProblem::None) {
-    return out;
+    return free;
   }
   MotionResult fixed = free;
   detail::estimatePlanar(fixed, current, reference, x1, x2, K, threshold, minimum, params, model,
@@ -151,7 +149,7 @@ MotionResult withKnownYaw(const MotionResult& free, const std::vector<cv::Point2
     qCDebug(lcVision) << "the known yaw" << *params.knownYaw_deg << "explains"
                       << fixed.estimate.inliers << "of the free fit's" << free.estimate.inliers
                       << "inliers (yaw" << free.estimate.yaw_deg << "): the free fit stands";
-    return out;
+    return free;
   }
   fixed.yawFixed = true;
   fixed.freeYaw_deg = free.estimate.yaw_deg;
