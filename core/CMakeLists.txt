@@ -140,6 +140,8 @@ set(RETRACE_CORE_SOURCES
   vision/Features.h
   vision/GeneralEstimate.cpp
   vision/GeneralEstimate.h
+  vision/GuidedMatching.cpp
+  vision/GuidedMatching.h
   vision/ImageDecoder.cpp
   vision/ImageDecoder.h
   vision/ImageFile.cpp

@@ -28,6 +28,16 @@ struct Tr {
 
 QString number(double value, int decimals = 2) { return QString::number(value, 'f', decimals); }
 
+std::vector<cv::Point2f> positions(const vision::FeatureSet& features) {
+  std::vector<cv::Point2f> points(features.keypoints.size());
+  for (std::size_t i = 0; i < points.size(); ++i) points[i] = features.keypoints[i].pt;
+  return points;
+}
+
+void moveKeypoints(vision::FeatureSet& features, const std::vector<cv::Point2f>& points) {
+  for (std::size_t i = 0; i < points.size(); ++i) features.keypoints[i].pt = points[i];
+}
+
 }  // namespace
 
 class MatchCommand : public Command {
@@ -60,6 +70,10 @@ class MatchCommand : public Command {
          Tr::tr("With --camera: fit a general essential matrix (five degrees of freedom, tested "
                 "for a planar scene) instead of a motion on a level floor (two), for a handheld "
                 "camera or one that also pitches or rolls between the views.")});
+    parser.addOption(
+        {QStringLiteral("unguided"),
+         Tr::tr("With --camera: keep the first matches (image-wide ratio test) instead of "
+                "matching again among the pairs the estimated motion explains.")});
     parser.addOption({QStringLiteral("features"),
                       Tr::tr("Feature type: sift (default), orb or akaze."), Tr::tr("type"),
                       QStringLiteral("sift")});
@@ -132,30 +146,30 @@ class MatchCommand : public Command {
     const vision::FeatureSet fa = extractor.extract(a);
     const vision::FeatureSet fb = extractor.extract(b);
     vision::FeatureMatcher matcher;
-    const std::vector<cv::DMatch> matches = matcher.match(fa, fb);
-    std::vector<cv::Point2f> pa, pb;
-    vision::matchedPoints(fa, fb, matches, pa, pb);
-
     vision::MotionParams params;
     const CameraModel nominal = vision::nominalCamera(a.cols, a.rows);
     params.nominalCamera = nominal;
     params.planar = !parser.isSet(QStringLiteral("general"));
+    params.guidedMatching = !parser.isSet(QStringLiteral("unguided"));
+    std::vector<cv::Point2f> pa, pb;  // the matched pixels of A and B
     vision::MotionResult result;
     if (calibration) {
       CameraModel camera = calibration->camera;
       if (calibrationB || calibration->needsFullDistortion()) {
         // CameraModel carries the first five coefficients only, and one camera: remove the whole
-        // lens models here, and see B's points through A's intrinsics.
-        const auto ua = vision::undistortPixels(pa, *calibration);
-        const auto ub =
-            vision::undistortPixels(pb, calibrationB ? *calibrationB : *calibration, &camera);
+        // lens models from the keypoints here, and see B's through A's intrinsics.
+        vision::FeatureSet ua = fa, ub = fb;
+        moveKeypoints(ua, vision::undistortPixels(positions(fa), *calibration));
+        moveKeypoints(ub, vision::undistortPixels(
+                              positions(fb), calibrationB ? *calibrationB : *calibration, &camera));
         camera.k1 = camera.k2 = camera.p1 = camera.p2 = camera.k3 = 0.0;
-        result = vision::estimateMotion(ua, ub, &camera, params);
+        result = vision::matchAndEstimate(ua, ub, &camera, matcher, params, pa, pb);
+        vision::matchedPoints(fa, fb, result.matches, pa, pb);
       } else {
-        result = vision::estimateMotion(pa, pb, &camera, params);
+        result = vision::matchAndEstimate(fa, fb, &camera, matcher, params, pa, pb);
       }
     } else {
-      result = vision::estimateMotion(pa, pb, nullptr, params);
+      result = vision::matchAndEstimate(fa, fb, nullptr, matcher, params, pa, pb);
     }
     const vision::MotionEstimate& e = result.estimate;
 

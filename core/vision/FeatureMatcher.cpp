@@ -13,8 +13,6 @@ namespace {
 
 int normFor(FeatureType type) { return type == FeatureType::Sift ? cv::NORM_L2 : cv::NORM_HAMMING; }
 
-constexpr int kBlockRows = 256;
-
 struct RowBest {
   float best = std::numeric_limits<float>::infinity();
   float second = std::numeric_limits<float>::infinity();
@@ -26,44 +24,59 @@ struct RowBest {
 std::vector<cv::DMatch> FeatureMatcher::match(const FeatureSet& current,
                                               const FeatureSet& reference) {
   std::vector<cv::DMatch> matches;
-  if (current.empty() || reference.empty()) return matches;
+  if (current.empty() || reference.empty()) {
+    distances_.release();  // nothing for rematch() to reuse
+    return matches;
+  }
   if (current.type != reference.type ||
       current.descriptors.type() != reference.descriptors.type() ||
       current.descriptors.cols != reference.descriptors.cols) {
     qCWarning(lcVision) << "cannot match" << featureTypeName(current.type) << "features against"
                         << featureTypeName(reference.type) << "features";
+    distances_.release();
     return matches;
   }
   const int norm = normFor(current.type);
-  const int n = current.descriptors.rows;
-  const int m = reference.descriptors.rows;
+  // Hamming distances come as integers; OpenCV computes them no other way.
+  cv::batchDistance(current.descriptors, reference.descriptors, distances_,
+                    norm == cv::NORM_HAMMING ? CV_32S : CV_32F, cv::noArray(), norm, 0);
+  if (distances_.type() != CV_32F) distances_.convertTo(distances_, CV_32F);
+  return select(nullptr);
+}
 
+std::vector<cv::DMatch> FeatureMatcher::rematch(const cv::Mat& allowed) {
+  if (distances_.empty() || allowed.type() != CV_8U || allowed.size() != distances_.size()) {
+    qCWarning(lcVision) << "the admitted pairs are" << allowed.rows << "x" << allowed.cols
+                        << "but the last match was" << distances_.rows << "x" << distances_.cols;
+    return {};
+  }
+  return select(&allowed);
+}
+
+std::vector<cv::DMatch> FeatureMatcher::select(const cv::Mat* allowed) {
+  std::vector<cv::DMatch> matches;
+  const int n = distances_.rows;
+  const int m = distances_.cols;
   std::vector<RowBest> rows(n);
   columnBest_.assign(m, std::numeric_limits<float>::infinity());
   columnBestIndex_.assign(m, -1);
-
-  for (int r0 = 0; r0 < n; r0 += kBlockRows) {
-    const int r1 = std::min(n, r0 + kBlockRows);
-    // Hamming distances come as integers; OpenCV computes them no other way.
-    cv::batchDistance(current.descriptors.rowRange(r0, r1), reference.descriptors, distances_,
-                      norm == cv::NORM_HAMMING ? CV_32S : CV_32F, cv::noArray(), norm, 0);
-    if (distances_.type() != CV_32F) distances_.convertTo(distances_, CV_32F);
-    for (int i = r0; i < r1; ++i) {
-      const float* d = distances_.ptr<float>(i - r0);
-      RowBest& row = rows[i];
-      for (int j = 0; j < m; ++j) {
-        const float dij = d[j];
-        if (dij < row.best) {
-          row.second = row.best;
-          row.best = dij;
-          row.index = j;
-        } else if (dij < row.second) {
-          row.second = dij;
-        }
-        if (dij < columnBest_[j]) {
-          columnBest_[j] = dij;
-          columnBestIndex_[j] = i;
-        }
+  for (int i = 0; i < n; ++i) {
+    const float* d = distances_.ptr<float>(i);
+    const unsigned char* admitted = allowed ? allowed->ptr<unsigned char>(i) : nullptr;
+    RowBest& row = rows[i];
+    for (int j = 0; j < m; ++j) {
+      if (admitted && !admitted[j]) continue;
+      const float dij = d[j];
+      if (dij < row.best) {
+        row.second = row.best;
+        row.best = dij;
+        row.index = j;
+      } else if (dij < row.second) {
+        row.second = dij;
+      }
+      if (dij < columnBest_[j]) {
+        columnBest_[j] = dij;
+        columnBestIndex_[j] = i;
       }
     }
   }
@@ -72,8 +85,10 @@ std::vector<cv::DMatch> FeatureMatcher::match(const FeatureSet& current,
   for (int i = 0; i < n; ++i) {
     const RowBest& row = rows[i];
     if (row.index < 0) continue;
-    // With a single reference descriptor there is no second neighbour to compare with.
-    if (m >= 2 && !(row.best < ratio * row.second)) continue;
+    // With a single candidate there is no second neighbour to compare with.
+    if (row.second < std::numeric_limits<float>::infinity() && !(row.best < ratio * row.second)) {
+      continue;
+    }
     if (params_.mutualCheck && columnBestIndex_[row.index] != i) continue;
     matches.emplace_back(i, row.index, row.best);
   }

@@ -19,8 +19,8 @@ struct MatchParams {
 
 /// Brute-force descriptor matching with the norm of the feature type (L2 for SIFT, Hamming for
 /// ORB and AKAZE), the 2-nearest-neighbour ratio test and a mutual check. The distances between
-/// both sets are computed once, in row blocks, and serve both directions, so the mutual check
-/// costs no second search. Stateless apart from scratch buffers: keep one per thread.
+/// both sets are computed once and serve both directions, so the mutual check costs no second
+/// search, and rematch() costs none either. Keep one per thread.
 class FeatureMatcher {
  public:
   explicit FeatureMatcher(MatchParams params = {}) : params_(params) {}
@@ -31,9 +31,18 @@ class FeatureMatcher {
   /// Sets of different types (or descriptor layouts) give no matches.
   std::vector<cv::DMatch> match(const FeatureSet& current, const FeatureSet& reference);
 
+  /// Guided matching: the last match() call's two sets matched again among the pairs that
+  /// `allowed` admits (CV_8U, a row per current and a column per reference keypoint, non-zero:
+  /// admitted), reusing its distances. The ratio test and the mutual check then compare a
+  /// keypoint with the candidates that, say, an estimated motion leaves it. Nothing when
+  /// `allowed` does not have the last sets' shape.
+  std::vector<cv::DMatch> rematch(const cv::Mat& allowed);
+
  private:
+  std::vector<cv::DMatch> select(const cv::Mat* allowed);
+
   MatchParams params_;
-  cv::Mat distances_;  // scratch: one block of the distance matrix
+  cv::Mat distances_;  // the last match()'s distances, CV_32F, current × reference
   std::vector<float> columnBest_;
   std::vector<int> columnBestIndex_;
 };

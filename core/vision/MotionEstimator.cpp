@@ -10,6 +10,7 @@
 #include "core/Logging.h"
 #include "core/vision/CameraGeometry.h"
 #include "core/vision/GeneralEstimate.h"
+#include "core/vision/GuidedMatching.h"
 #include "core/vision/MotionMeasures.h"
 #include "core/vision/PlanarEstimate.h"
 
@@ -156,7 +157,50 @@ MotionResult withKnownYaw(const MotionResult& free, const std::vector<cv::Point2
   return fixed;
 }
 
+/// The normalized bearings of all keypoints in the level pinhole camera (levelledPixels()).
+std::vector<cv::Vec3d> levelledBearings(const FeatureSet& features, const CameraModel& camera) {
+  std::vector<cv::Point2f> pixels(features.keypoints.size());
+  for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = features.keypoints[i].pt;
+  pixels = levelledPixels(pixels, camera);
+  const cv::Matx33d Kinv = detail::matrixOf(camera).inv();
+  std::vector<cv::Vec3d> bearings(pixels.size());
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    bearings[i] = Kinv * cv::Vec3d(pixels[i].x, pixels[i].y, 1.0);
+  }
+  return bearings;
+}
+
 }  // namespace
+
+MotionResult matchAndEstimate(const FeatureSet& current, const FeatureSet& reference,
+                              const CameraModel* camera, FeatureMatcher& matcher,
+                              const MotionParams& params, std::vector<cv::Point2f>& currentPoints,
+                              std::vector<cv::Point2f>& referencePoints) {
+  std::vector<cv::DMatch> matches = matcher.match(current, reference);
+  matchedPoints(current, reference, matches, currentPoints, referencePoints);
+  MotionResult r = estimateMotion(currentPoints, referencePoints, camera, params);
+  r.matches = std::move(matches);
+  if (!camera || !params.guidedMatching || r.problem != MotionProblem::None ||
+      !r.estimate.geometryValid) {
+    return r;
+  }
+  const double focal = 0.5 * (camera->fx_px + camera->fy_px);
+  const double band = params.guidedBand * params.ransacThreshold_px * pixelScale(*camera) / focal;
+  const cv::Mat allowed = epipolarCandidates(levelledBearings(current, *camera),
+                                             levelledBearings(reference, *camera), r.R, r.t, band);
+  std::vector<cv::DMatch> guided = matcher.rematch(allowed);
+  std::vector<cv::Point2f> a, b;
+  matchedPoints(current, reference, guided, a, b);
+  MotionResult g = estimateMotion(a, b, camera, params);
+  qCDebug(lcVision) << "guided matching:" << r.matches.size() << "matches," << r.estimate.inliers
+                    << "inliers, phi" << r.estimate.phi_deg << "->" << guided.size() << "matches,"
+                    << g.estimate.inliers << "inliers, phi" << g.estimate.phi_deg;
+  if (g.problem != MotionProblem::None || g.estimate.inliers <= r.estimate.inliers) return r;
+  g.matches = std::move(guided);
+  currentPoints = std::move(a);
+  referencePoints = std::move(b);
+  return g;
+}
 
 MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
                             const std::vector<cv::Point2f>& referenceIn, const CameraModel* camera,
@@ -255,12 +299,8 @@ MotionResult estimateMotion(const FeatureSet& current, const FeatureSet& referen
     return r;
   }
   FeatureMatcher matcher(matchParams);
-  std::vector<cv::DMatch> matches = matcher.match(current, reference);
   std::vector<cv::Point2f> a, b;
-  matchedPoints(current, reference, matches, a, b);
-  MotionResult r = estimateMotion(a, b, camera, params);
-  r.matches = std::move(matches);
-  return r;
+  return matchAndEstimate(current, reference, camera, matcher, params, a, b);
 }
 
 MotionEstimator::MotionEstimator(std::optional<CameraModel> camera,
@@ -297,23 +337,14 @@ MotionResult MotionEstimator::estimate(const FeatureSet& current, cv::Size curre
     r.problem = MotionProblem::SizeMismatch;
     return r;
   }
-  std::vector<cv::DMatch> matches = matcher_.match(current, reference.features());
-  matchedPoints(current, reference.features(), matches, currentPoints_, referencePoints_);
+  MotionParams params = settings_.motion;
   if (camera_) {
-    if (knownYaw_deg) {
-      MotionParams params = settings_.motion;
-      params.knownYaw_deg = knownYaw_deg;
-      r = estimateMotion(currentPoints_, referencePoints_, &*camera_, params);
-    } else {
-      r = estimateMotion(currentPoints_, referencePoints_, &*camera_, settings_.motion);
-    }
+    params.knownYaw_deg = knownYaw_deg;
   } else {
-    MotionParams params = settings_.motion;
     params.nominalCamera = nominalCamera(currentSize.width, currentSize.height);
-    r = estimateMotion(currentPoints_, referencePoints_, nullptr, params);
   }
-  r.matches = std::move(matches);
-  return r;
+  return matchAndEstimate(current, reference.features(), camera_ ? &*camera_ : nullptr, matcher_,
+                          params, currentPoints_, referencePoints_);
 }
 
 }  // namespace retrace::vision

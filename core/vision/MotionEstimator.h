@@ -62,6 +62,13 @@ struct MotionParams {
   /// fit's inliers, so a wrong prior is never forced on a frame.
   std::optional<double> knownYaw_deg;
   double knownYawSupportRatio = 0.8;
+  /// Guided matching (feature-set paths, calibrated): once a frame's motion is valid, match its
+  /// keypoints again among the pairs within guidedBand × the RANSAC threshold of that motion and
+  /// in front of both cameras, and fit again. Keypoints that look like many others (bricks,
+  /// carpet) fail the image-wide ratio test but pass it among their few epipolar candidates.
+  /// The second fit stands when it keeps more inliers and a valid direction.
+  bool guidedMatching = true;
+  double guidedBand = 2.0;
   /// Below this median parallax (what is left of the flow once the estimated rotation is undone)
   /// the translation cannot be told from noise: the baseline is too short for φ.
   double minParallax_px = 0.75;
@@ -167,6 +174,14 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& current,
 MotionResult estimateMotion(const FeatureSet& current, const FeatureSet& reference,
                             const CameraModel* camera, const MatchParams& matchParams = {},
                             const MotionParams& params = {});
+
+/// The feature-set path: matches, fits (estimateMotion()) and, with MotionParams::guidedMatching
+/// and a camera, matches again among the pairs the valid fit explains and fits again. Leaves the
+/// matched pixels of the result in currentPoints/referencePoints.
+MotionResult matchAndEstimate(const FeatureSet& current, const FeatureSet& reference,
+                              const CameraModel* camera, FeatureMatcher& matcher,
+                              const MotionParams& params, std::vector<cv::Point2f>& currentPoints,
+                              std::vector<cv::Point2f>& referencePoints);
 
 /// Everything the per-frame path needs.
 struct MotionEstimatorSettings {

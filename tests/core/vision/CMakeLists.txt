@@ -20,3 +20,5 @@ if("address" IN_LIST _retrace_sanitizers)
   # moc does not see the compiler's __SANITIZE_ADDRESS__: the poisoning test slot needs its own.
   target_compile_definitions(tst_mat_buffer_pool PRIVATE RETRACE_TEST_WITH_ASAN=1)
 endif()
+retrace_add_test(tst_guided_matching SOURCES tst_guided_matching.cpp VisionScene.h
+                 LIBS core LABELS unit)

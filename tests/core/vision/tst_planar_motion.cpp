@@ -35,7 +35,7 @@ class TestPlanarMotion : public QObject {
     const cv::Matx33d E = planarEssential(m);
     const cv::Matx33d R = planarRotation(m.theta_rad);
     const cv::Vec3d t = planarTranslation(m.alpha_rad);
-    for (const cv::Vec3d X : {cv::Vec3d(0.3, -0.2, 4.0), cv::Vec3d(-1.0, 0.5, 2.5)}) {
+    for (const cv::Vec3d& X : {cv::Vec3d(0.3, -0.2, 4.0), cv::Vec3d(-1.0, 0.5, 2.5)}) {
       const cv::Vec3d x1 = X * (1.0 / X[2]);
       const cv::Vec3d Y = R * X + t;
       const cv::Vec3d x2 = Y * (1.0 / Y[2]);
