@@ -12,6 +12,11 @@ QString extractorStamp(const vision::FeatureExtractorParams& p) {
     stamp += QStringLiteral(" contrast=%1 edge=%2")
                  .arg(p.siftContrastThreshold)
                  .arg(p.siftEdgeThreshold);
+    if (p.siftMinKeypoints > 0 && p.siftFallbackContrastThreshold > 0.0) {
+      stamp += QStringLiteral(" poor=%1@%2")
+                   .arg(p.siftMinKeypoints)
+                   .arg(p.siftFallbackContrastThreshold);
+    }
   } else if (p.type == vision::FeatureType::Akaze) {
     stamp += QStringLiteral(" threshold=%1").arg(double(p.akazeThreshold));
   }

@@ -13,7 +13,7 @@ struct Route;
 namespace retrace::homing {
 
 /// The extractor settings that decide a feature file's contents, as the feature cache stamps
-/// them (e.g. "sift max=1000 contrast=0.04 edge=10").
+/// them (e.g. "sift max=1000 contrast=0.04 edge=10 poor=400@0.02").
 QString extractorStamp(const vision::FeatureExtractorParams& params);
 
 /// The route's reference features in waypoint order, read from the feature cache in

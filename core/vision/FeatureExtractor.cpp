@@ -9,6 +9,7 @@ namespace retrace::vision {
 
 struct FeatureExtractor::Detector {
   cv::Ptr<cv::Feature2D> feature2d;
+  cv::Ptr<cv::Feature2D> poorView;  ///< SIFT at the fallback threshold, when there is one
 };
 
 namespace {
@@ -35,6 +36,13 @@ FeatureExtractor::FeatureExtractor(FeatureExtractorParams params)
     : params_(params), detector_(std::make_unique<Detector>()) {
   installMatBufferPool();
   detector_->feature2d = makeDetector(params_);
+  if (params_.type == FeatureType::Sift && params_.siftMinKeypoints > 0 &&
+      params_.siftFallbackContrastThreshold > 0.0 &&
+      params_.siftFallbackContrastThreshold < params_.siftContrastThreshold) {
+    FeatureExtractorParams fallback = params_;
+    fallback.siftContrastThreshold = params_.siftFallbackContrastThreshold;
+    detector_->poorView = makeDetector(fallback);
+  }
 }
 
 FeatureExtractor::FeatureExtractor(FeatureType type)
@@ -83,6 +91,9 @@ FeatureSet FeatureExtractor::extract(const cv::Mat& image) {
   const cv::Mat grey = toGrey8(image);
   if (grey.empty()) return set;
   detector_->feature2d->detectAndCompute(grey, cv::noArray(), set.keypoints, set.descriptors);
+  if (detector_->poorView && int(set.keypoints.size()) < params_.siftMinKeypoints) {
+    detector_->poorView->detectAndCompute(grey, cv::noArray(), set.keypoints, set.descriptors);
+  }
   if (set.descriptors.rows != int(set.keypoints.size())) {
     set.keypoints.clear();
     set.descriptors.release();

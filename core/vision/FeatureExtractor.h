@@ -12,8 +12,14 @@ struct FeatureExtractorParams {
   /// Keep at most this many keypoints, the strongest first (SIFT and ORB; 0 = all for SIFT).
   int maxFeatures = 1000;
   double siftContrastThreshold = 0.04;  ///< OpenCV's default
-  double siftEdgeThreshold = 10.0;      ///< OpenCV's default
-  float akazeThreshold = 0.001f;        ///< OpenCV's default detector response threshold
+  /// A view poorer than this (fewer keypoints at siftContrastThreshold) is detected again at
+  /// siftFallbackContrastThreshold: at 320×240 the default found 120–250 keypoints in simulated
+  /// views, and a third of that where a camera pitched down sees half floor, too few for φ
+  /// (docs/methods.md). 0 turns the second detection off.
+  int siftMinKeypoints = 400;
+  double siftFallbackContrastThreshold = 0.02;
+  double siftEdgeThreshold = 10.0;  ///< OpenCV's default
+  float akazeThreshold = 0.001f;    ///< OpenCV's default detector response threshold
 };
 
 /// Detects keypoints and computes descriptors of one type. Colour images are converted to grey.
