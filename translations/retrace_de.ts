@@ -1640,6 +1640,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>--%1: %2 is calibrated for %3×%4 images but the images are %5×%6</source>
         <translation>--%1: %2 ist für Bilder von %3×%4 kalibriert, die Bilder sind aber %5×%6</translation>
     </message>
+    <message>
+        <source>With --camera: keep the first matches (image-wide ratio test) instead of matching again among the pairs the estimated motion explains.</source>
+        <translation>Mit --camera: die ersten Zuordnungen (Verhältnistest über das ganze Bild) behalten, statt unter den Paaren, die die geschätzte Bewegung erklärt, erneut zuzuordnen.</translation>
+    </message>
 </context>
 <context>
     <name>MotionEstimator</name>

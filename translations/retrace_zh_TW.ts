@@ -1639,6 +1639,10 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>--%1: %2 is calibrated for %3×%4 images but the images are %5×%6</source>
         <translation>--%1：%2 是為 %3×%4 的影像校正的，但影像是 %5×%6</translation>
     </message>
+    <message>
+        <source>With --camera: keep the first matches (image-wide ratio test) instead of matching again among the pairs the estimated motion explains.</source>
+        <translation>搭配 --camera：保留第一次的匹配（全影像比值檢定），而不在估計運動所能解釋的配對中重新匹配。</translation>
+    </message>
 </context>
 <context>
     <name>MotionEstimator</name>
