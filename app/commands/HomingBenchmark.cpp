@@ -75,16 +75,27 @@ route::Route oneWaypointRoute(const CameraModel& camera, vision::FeatureType typ
   return route;
 }
 
-/// `selectModel` false: the planar fit alone, as before model selection (issue 16), for the
-/// cost ratio measured in the same run.
+/// What a configuration leaves out, for cost ratios measured in the same run.
+enum class Variant {
+  Full,
+  OneModel,   ///< the planar fit alone, as before model selection (issue 16)
+  FirstPass,  ///< no guided matching and no second SIFT detection of a poor view
+};
+
 BenchRow benchConfiguration(const RenderedViews& views, const std::vector<PosePair>& pairs,
-                            vision::FeatureType type, bool selectModel = true) {
+                            vision::FeatureType type, Variant variant = Variant::Full) {
   BenchRow row;
   row.configuration = QStringLiteral("%1-%2").arg(vision::featureTypeName(type), views.size);
-  if (!selectModel) row.configuration += QStringLiteral("-one-model");
   homing::MvhEngineSettings settings;
   settings.vision.features.type = type;
-  settings.vision.motion.selectModel = selectModel;
+  if (variant == Variant::OneModel) {
+    row.configuration += QStringLiteral("-one-model");
+    settings.vision.motion.selectModel = false;
+  } else if (variant == Variant::FirstPass) {
+    row.configuration += QStringLiteral("-first-pass");
+    settings.vision.motion.guidedMatching = false;
+    settings.vision.features.siftMinKeypoints = 0;
+  }
 
   // The route's feature cache, as a replay reads it: the references' features, extracted once.
   const auto setupStart = Clock::now();
@@ -120,7 +131,9 @@ BenchRow benchConfiguration(const RenderedViews& views, const std::vector<PosePa
 
   // A second pass through the same pipeline by its parts (as MotionEstimator::estimate and
   // MvhEngine::step run them), to show where the time goes: CPU time of the thread, which a
-  // loaded machine inflates less than the wall clock.
+  // loaded machine inflates less than the wall clock. The geometry stage is the whole of
+  // matchAndEstimate() (with guided matching: a second match among the admitted pairs and a
+  // second fit) less the first match, timed alone before it.
   BenchDetail extractStage{detailName(QT_TRANSLATE_NOOP("BenchCommand", "extract_cpu_ms")), {}};
   BenchDetail matchStage{detailName(QT_TRANSLATE_NOOP("BenchCommand", "match_cpu_ms")), {}};
   BenchDetail geometryStage{detailName(QT_TRANSLATE_NOOP("BenchCommand", "geometry_cpu_ms")), {}};
@@ -137,14 +150,14 @@ BenchRow benchConfiguration(const RenderedViews& views, const std::vector<PosePa
     const vision::FeatureSet features = extractor.extract(views.frames[k]);
     extractStage.values.push_back(threadCpu_ms() - start);
     start = threadCpu_ms();
-    const std::vector<cv::DMatch> found = matcher.match(features, references[k].features());
-    vision::matchedPoints(features, references[k].features(), found, currentPoints,
-                          referencePoints);
-    matchStage.values.push_back(threadCpu_ms() - start);
+    matcher.match(features, references[k].features());
+    const double match_ms = threadCpu_ms() - start;
+    matchStage.values.push_back(match_ms);
     start = threadCpu_ms();
-    const vision::MotionResult motion = vision::estimateMotion(
-        currentPoints, referencePoints, &views.camera, settings.vision.motion);
-    geometryStage.values.push_back(threadCpu_ms() - start);
+    const vision::MotionResult motion =
+        vision::matchAndEstimate(features, references[k].features(), &views.camera, matcher,
+                                 settings.vision.motion, currentPoints, referencePoints);
+    geometryStage.values.push_back(std::max(0.0, threadCpu_ms() - start - match_ms));
     vision::MotionEstimate estimate = motion.estimate;
     if (motion.phiUnknown()) {
       estimate.phi_deg = 0.0;
@@ -172,8 +185,11 @@ std::vector<BenchRow> benchHoming(const BenchInput& in) {
     for (vision::FeatureType type : {vision::FeatureType::Sift, vision::FeatureType::Orb}) {
       rows.push_back(benchConfiguration(views, pairs, type));
     }
-    if (size[0] == 320)
-      rows.push_back(benchConfiguration(views, pairs, vision::FeatureType::Sift, false));
+    if (size[0] == 320) {
+      for (Variant variant : {Variant::OneModel, Variant::FirstPass}) {
+        rows.push_back(benchConfiguration(views, pairs, vision::FeatureType::Sift, variant));
+      }
+    }
   }
   return rows;
 }
