@@ -196,6 +196,13 @@ MotionResult matchAndEstimate(const FeatureSet& current, const FeatureSet& refer
                     << "inliers, phi" << r.estimate.phi_deg << "->" << guided.size() << "matches,"
                     << g.estimate.inliers << "inliers, phi" << g.estimate.phi_deg;
   if (g.problem != MotionProblem::None || g.estimate.inliers <= r.estimate.inliers) return r;
+  if (r.yawFixed) {
+    // The candidates came from the motion at the known yaw, so a free fit to them finds that yaw
+    // again: the frame's own measurement of the yaw is the first pass's free fit, and a second
+    // pass that dropped the known yaw has none.
+    if (!g.yawFixed) return r;
+    g.freeYaw_deg = r.freeYaw_deg;
+  }
   g.matches = std::move(guided);
   currentPoints = std::move(a);
   referencePoints = std::move(b);

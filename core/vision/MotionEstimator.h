@@ -66,7 +66,9 @@ struct MotionParams {
   /// keypoints again among the pairs within guidedBand × the RANSAC threshold of that motion and
   /// in front of both cameras, and fit again. Keypoints that look like many others (bricks,
   /// carpet) fail the image-wide ratio test but pass it among their few epipolar candidates.
-  /// The second fit stands when it keeps more inliers and a valid direction.
+  /// The second fit stands when it keeps more inliers and a valid direction; with the yaw known,
+  /// the frame's free yaw (MotionResult::freeYaw_deg) stays the first pass's, which the prior
+  /// did not pick the matches for.
   bool guidedMatching = true;
   double guidedBand = 2.0;
   /// Below this median parallax (what is left of the flow once the estimated rotation is undone)
