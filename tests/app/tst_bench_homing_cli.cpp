@@ -1,4 +1,4 @@
-// `retrace bench homing` from the command line: four configurations, real work in each.
+// `retrace bench homing` from the command line: six configurations, real work in each.
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -46,7 +46,7 @@ class BenchHomingCliTest : public QObject {
   Q_OBJECT
 
  private slots:
-  void measuresFourConfigurationsWithRealWork() {
+  void measuresEveryConfigurationWithRealWork() {
     const auto r = runRetrace({QStringLiteral("bench"), QStringLiteral("homing"),
                                QStringLiteral("--frames"), QStringLiteral("5")},
                               300000);
@@ -55,7 +55,17 @@ class BenchHomingCliTest : public QObject {
     QVERIFY2(out.contains(QLatin1String("builtin:hallway-l35-similar")), qPrintable(out));
     const auto timings = table(out, QStringLiteral("median_ms"));
     const auto details = table(out, QStringLiteral("inliers"));
-    QCOMPARE(timings.size(), 5);  // and sift-320x240-one-model, the planar fit alone
+    // And sift-320x240-one-model (the planar fit alone) and sift-320x240-first-pass (no guided
+    // matching, no second detection of a poor view).
+    QCOMPARE(timings.size(), 6);
+    QVERIFY2(timings.contains(QStringLiteral("sift-320x240-one-model")), qPrintable(out));
+    QVERIFY2(timings.contains(QStringLiteral("sift-320x240-first-pass")), qPrintable(out));
+    // The simulated hallway's views are poor (under 400 SIFT keypoints at OpenCV's threshold):
+    // detected again and matched under the first fit's geometry, they give more inliers.
+    QVERIFY2(
+        details[QStringLiteral("sift-320x240")].value(QStringLiteral("inliers")) >
+            details[QStringLiteral("sift-320x240-first-pass")].value(QStringLiteral("inliers")),
+        qPrintable(out));
     for (const QString& configuration : kConfigurations) {
       QVERIFY2(timings.contains(configuration),
                qPrintable(configuration + QLatin1Char('\n') + out));

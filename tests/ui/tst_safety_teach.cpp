@@ -29,10 +29,12 @@ void TestSafetyTeach::aWaypointCapturedBeforeAStopAndATurnIsKept() {
   QVERIFY(ready.wait(30000));
   teach.startTeaching(QStringLiteral("reversing"));
   // Forward, then backwards until the view has changed enough for a waypoint to be captured.
+  // Backing straight away keeps the whole reference in view (the arena's wall came first, 3 m
+  // back, once poor views were detected again at a lower SIFT threshold): back in an arc.
   teach.setDrive(0.2, 0.0);
   QVERIFY(test::stepAndWait(teach, 40));
   const int forward = int(captured.size());
-  teach.setDrive(-0.2, 0.0);
+  teach.setDrive(-0.2, 15.0);
   for (int i = 0; i < 600 && captured.size() == forward; ++i) QVERIFY(test::stepAndWait(teach, 1));
   QVERIFY2(captured.size() > forward, "no waypoint was captured while reversing");
   const QImage reversing = captured.last().at(1).value<QImage>();

@@ -145,11 +145,8 @@ class TestSimLocalHoming : public QObject {
     Figures figures;
     homeFromRandomStarts(tilted, "tilted", &figures);
     if (QTest::currentTestFailed()) return;
-    // Open (issue 16): 2.16 cm against the level camera's 0.59 cm over 10 starts with the
-    // tracked yaw (1.97 and 0.89 cm without it). An expected failure, so it runs in full and the
-    // suite fails the day it passes (XPASS).
-    QEXPECT_FAIL("", "issue 16, open: the tilted camera's mean lateral error is over 1 cm worse",
-                 Continue);
+    // 2.16 cm against 0.59 cm over 10 starts before poor views were detected again and matched
+    // under the first fit's geometry (docs/methods.md); 0.14 cm against 0.15 cm after, 6 starts.
     QVERIFY2(std::abs(figures.lateral_cm - level_.lateral_cm) <= 1.0,
              qPrintable(QString("mean lateral %1 cm, level %2 cm")
                             .arg(figures.lateral_cm)
