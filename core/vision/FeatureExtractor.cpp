@@ -1,5 +1,7 @@
 #include "core/vision/FeatureExtractor.h"
 
+#include <algorithm>
+
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -90,9 +92,25 @@ FeatureSet FeatureExtractor::extract(const cv::Mat& image) {
   set.type = params_.type;
   const cv::Mat grey = toGrey8(image);
   if (grey.empty()) return set;
-  detector_->feature2d->detectAndCompute(grey, cv::noArray(), set.keypoints, set.descriptors);
-  if (detector_->poorView && int(set.keypoints.size()) < params_.siftMinKeypoints) {
-    detector_->poorView->detectAndCompute(grey, cv::noArray(), set.keypoints, set.descriptors);
+  if (!detector_->poorView) {
+    detector_->feature2d->detectAndCompute(grey, cv::noArray(), set.keypoints, set.descriptors);
+  } else {
+    // A stream of views (a replay, a teaching run) is poor or rich for many frames in a row:
+    // after a poor view, detect at the fallback threshold at once, and go back to the usual one
+    // when a view has enough keypoints that it admits. OpenCV's SIFT keeps a keypoint when
+    // |contrast| · nOctaveLayers (3) reaches the threshold and reports |contrast| as its response.
+    if (!lastViewPoor_) {
+      detector_->feature2d->detectAndCompute(grey, cv::noArray(), set.keypoints, set.descriptors);
+      lastViewPoor_ = int(set.keypoints.size()) < params_.siftMinKeypoints;
+    }
+    if (lastViewPoor_) {
+      detector_->poorView->detectAndCompute(grey, cv::noArray(), set.keypoints, set.descriptors);
+      const float strong = float(params_.siftContrastThreshold / 3.0);
+      const auto admitted =
+          std::count_if(set.keypoints.begin(), set.keypoints.end(),
+                        [strong](const cv::KeyPoint& k) { return k.response >= strong; });
+      lastViewPoor_ = admitted < params_.siftMinKeypoints;
+    }
   }
   if (set.descriptors.rows != int(set.keypoints.size())) {
     set.keypoints.clear();

@@ -15,7 +15,9 @@ struct FeatureExtractorParams {
   /// A view poorer than this (fewer keypoints at siftContrastThreshold) is detected again at
   /// siftFallbackContrastThreshold: at 320×240 the default found 120–250 keypoints in simulated
   /// views, and a third of that where a camera pitched down sees half floor, too few for φ
-  /// (docs/methods.md). 0 turns the second detection off.
+  /// (docs/methods.md). After a poor view the extractor detects at the fallback threshold at
+  /// once, until a view has this many keypoints of the usual threshold's response (so in a
+  /// stream one SIFT pass per frame). 0 turns the fallback off.
   int siftMinKeypoints = 400;
   double siftFallbackContrastThreshold = 0.02;
   double siftEdgeThreshold = 10.0;  ///< OpenCV's default
@@ -45,6 +47,7 @@ class FeatureExtractor {
   struct Detector;
   FeatureExtractorParams params_;
   std::unique_ptr<Detector> detector_;
+  bool lastViewPoor_ = false;  ///< the last view needed the fallback threshold
 };
 
 /// The 8-bit grey version of `image` (a view when it already is one).
