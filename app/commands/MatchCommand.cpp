@@ -29,8 +29,8 @@ struct Tr {
 QString number(double value, int decimals = 2) { return QString::number(value, 'f', decimals); }
 
 std::vector<cv::Point2f> positions(const vision::FeatureSet& features) {
-  std::vector<cv::Point2f> points(features.keypoints.size());
-  for (std::size_t i = 0; i < points.size(); ++i) points[i] = features.keypoints[i].pt;
+  std::vector<cv::Point2f> points;
+  cv::KeyPoint::convert(features.keypoints, points);
   return points;
 }
 

@@ -159,8 +159,8 @@ MotionResult withKnownYaw(const MotionResult& free, const std::vector<cv::Point2
 
 /// The normalized bearings of all keypoints in the level pinhole camera (levelledPixels()).
 std::vector<cv::Vec3d> levelledBearings(const FeatureSet& features, const CameraModel& camera) {
-  std::vector<cv::Point2f> pixels(features.keypoints.size());
-  for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = features.keypoints[i].pt;
+  std::vector<cv::Point2f> pixels;
+  cv::KeyPoint::convert(features.keypoints, pixels);
   pixels = levelledPixels(pixels, camera);
   const cv::Matx33d Kinv = detail::matrixOf(camera).inv();
   std::vector<cv::Vec3d> bearings(pixels.size());

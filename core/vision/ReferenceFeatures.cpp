@@ -6,8 +6,7 @@ namespace retrace::vision {
 
 ReferenceFeatures::ReferenceFeatures(FeatureSet features, cv::Size imageSize) {
   auto data = std::make_shared<Data>();
-  data->points.reserve(features.keypoints.size());
-  for (const cv::KeyPoint& k : features.keypoints) data->points.push_back(k.pt);
+  cv::KeyPoint::convert(features.keypoints, data->points);
   data->features = std::move(features);
   data->imageSize = imageSize;
   data_ = std::move(data);
