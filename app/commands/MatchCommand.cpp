@@ -187,7 +187,8 @@ class MatchCommand : public Command {
     QJsonObject support;
     const std::pair<const char*, int> supports[] = {{"planar", result.planarInliers},
                                                     {"essential", result.generalInliers},
-                                                    {"homography", result.homographyInliers}};
+                                                    {"homography", result.homographyInliers},
+                                                    {"floor_alias", result.floorAliasInliers}};
     for (const auto& [model, inliers] : supports) {
       if (inliers >= 0) support[QLatin1String(model)] = inliers;
     }

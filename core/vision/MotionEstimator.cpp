@@ -270,7 +270,9 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   const auto chosen = [&](const MotionResult& m) {
     return withKnownYaw(m, current, reference, x1, x2, K, threshold, minimum, params, model);
   };
-  if (!params.selectModel) return chosen(planar);
+  // A floor alias set aside is a planar motion, which the general fit and a homography of the
+  // floor would only find again: the matches above the horizon have decided.
+  if (!params.selectModel || planar.floorAliasInliers >= 0) return chosen(planar);
   // When the planar fit explains that share of all matches, no general fit can beat it by the
   // margin: skip fitting one.
   if (!planarFits || planar.estimate.inliers < params.planarSupportRatio * n) {

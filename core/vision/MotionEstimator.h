@@ -71,6 +71,13 @@ struct MotionParams {
   /// did not pick the matches for.
   bool guidedMatching = true;
   double guidedBand = 2.0;
+  /// The floor-alias check (planar model): a repeating floor matched one period away gives a
+  /// coherent false motion that can outvote the scene. The matches above the horizon (by this
+  /// margin, in both levelled views) are fitted on their own, and their motion is taken when it
+  /// disagrees with the fit to all and explains clearly more of them. false: the fit to all
+  /// stands, as before.
+  bool floorAliasCheck = true;
+  double floorAliasHorizon_deg = 1.0;
   /// Below this median parallax (what is left of the flow once the estimated rotation is undone)
   /// the translation cannot be told from noise: the baseline is too short for φ.
   double minParallax_px = 0.75;
@@ -133,6 +140,9 @@ struct MotionResult {
   int planarInliers = -1;
   int generalInliers = -1;
   int homographyInliers = -1;
+  /// The support of the fit to all matches that the floor-alias check set aside (its matches
+  /// above the horizon disagreed; MotionParams::floorAliasCheck); −1 when it did not.
+  int floorAliasInliers = -1;
   /// One standard deviation of φ that the inliers leave under the chosen model (degrees; see
   /// phiUncertainty_deg() in EssentialRefinement.h); −1 when φ was not estimated.
   double phiUncertainty_deg = -1.0;

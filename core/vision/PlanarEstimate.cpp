@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/Logging.h"
 #include "core/vision/EssentialRefinement.h"
 #include "core/vision/MotionEstimator.h"
 #include "core/vision/MotionMeasures.h"
@@ -13,6 +14,49 @@ namespace retrace::vision::detail {
 
 namespace {
 constexpr double kToDeg = 180.0 / std::numbers::pi;
+
+/// φ of a planar motion, degrees: the direction of the second camera's centre seen from the
+/// first (c = −Rᵀt).
+double phiOf(const PlanarMotion& m) {
+  const cv::Vec3d c = -(planarRotation(m.theta_rad).t() * planarTranslation(m.alpha_rad));
+  return std::atan2(c[0], c[2]) * kToDeg;
+}
+
+/// A repeating floor (tiles, a carpet's pattern) matches itself one period away, and its matches
+/// then agree on a false motion: the true one shifted by the period. Where the floor fills much
+/// of the view, that alias can outvote the scene above it. Nothing above the camera's horizon
+/// is floor, so the matches seen above it in both views are fitted on their own; when their fit
+/// disagrees in φ with the fit to all (MotionParams::planarSceneAgreement_deg) and explains
+/// clearly more of them (MotionParams::parallaxSupportMargin), the floor outvoted them: their
+/// motion is taken and finished over all matches. `fit` unchanged otherwise.
+PlanarFit checkFloorAlias(const PlanarFit& fit, const std::vector<cv::Vec3d>& x1,
+                          const std::vector<cv::Vec3d>& x2, const PlanarFitParams& fitParams,
+                          int minimum, const MotionParams& params) {
+  const double limit = -std::tan(params.floorAliasHorizon_deg / kToDeg);  // y points down
+  std::vector<cv::Vec3d> a1, a2;
+  int fitAbove = 0;
+  for (std::size_t i = 0; i < x1.size(); ++i) {
+    if (!(x1[i][1] < limit && x2[i][1] < limit)) continue;
+    a1.push_back(x1[i]);
+    a2.push_back(x2[i]);
+    fitAbove += fit.inliers[i];
+  }
+  if (int(a1.size()) < minimum || a1.size() == x1.size()) return fit;
+  const PlanarFit above = fitPlanarMotion(a1, a2, fitParams);
+  if (!above.ok || above.inlierCount < std::max(minimum, fitAbove + params.parallaxSupportMargin)) {
+    return fit;
+  }
+  const double phiAll = phiOf(fit.motion), phiAbove = phiOf(above.motion);
+  if (std::abs(std::remainder(phiAbove - phiAll, 360.0)) <= params.planarSceneAgreement_deg) {
+    return fit;
+  }
+  PlanarFit finished = finishPlanarFit(above.motion, x1, x2, fitParams);
+  qCDebug(lcVision) << "floor alias: phi" << phiAll << "from all" << fit.inlierCount << "inliers ("
+                    << fitAbove << "of" << a1.size() << "above the horizon), phi" << phiAbove
+                    << "from those above (" << above.inlierCount << "):" << finished.inlierCount
+                    << "inliers, phi" << phiOf(finished.motion);
+  return finished.ok ? finished : fit;
+}
 }  // namespace
 
 void estimatePlanar(MotionResult& r, const std::vector<cv::Point2f>& current,
@@ -27,7 +71,14 @@ void estimatePlanar(MotionResult& r, const std::vector<cv::Point2f>& current,
   fitParams.refineBand = params.refineBand;
   fitParams.confidence = params.confidence;
   fitParams.maxIterations = params.maxIterations;
-  const PlanarFit fit = fitPlanarMotion(x1, x2, fitParams);
+  PlanarFit fit = fitPlanarMotion(x1, x2, fitParams);
+  if (fit.ok && params.floorAliasCheck) {
+    PlanarFit checked = checkFloorAlias(fit, x1, x2, fitParams, minimum, params);
+    if (checked.inliers != fit.inliers) {
+      r.floorAliasInliers = fit.inlierCount;
+      fit = std::move(checked);
+    }
+  }
   if (!fit.ok) {
     r.problem = MotionProblem::EstimationFailed;
     applyDisplacement(e, meanDisplacement(current, reference));

@@ -176,8 +176,15 @@ PlanarFit fitPlanarMotion(const std::vector<cv::Vec3d>& x1, const std::vector<cv
     }
   }
   if (!std::isfinite(best)) return fit;
+  return finishPlanarFit(bestMotion, x1, x2, params);
+}
 
-  PlanarMotion m = polish(bestMotion, x1, x2, params.refineBand * params.threshold, fixed);
+PlanarFit finishPlanarFit(const PlanarMotion& start, const std::vector<cv::Vec3d>& x1,
+                          const std::vector<cv::Vec3d>& x2, const PlanarFitParams& params) {
+  PlanarFit fit;
+  const int n = int(std::min(x1.size(), x2.size()));
+  const bool fixed = params.fixedTheta_rad.has_value();
+  PlanarMotion m = polish(start, x1, x2, params.refineBand * params.threshold, fixed);
   const cv::Matx33d E = planarEssential(m);
   fit.inliers.assign(size_t(n), 0);
   for (int k = 0; k < n; ++k) fit.inliers[k] = sampsonDistance(E, x1[k], x2[k]) < params.threshold;

@@ -46,6 +46,12 @@ struct PlanarFit {
 PlanarFit fitPlanarMotion(const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
                           const PlanarFitParams& params);
 
+/// The end of fitPlanarMotion() from the motion `start` (a RANSAC winner): the polish on the
+/// points near it, the inliers and the sign of t. Also finishes a motion found on a subset of
+/// the correspondences, over all of them.
+PlanarFit finishPlanarFit(const PlanarMotion& start, const std::vector<cv::Vec3d>& x1,
+                          const std::vector<cv::Vec3d>& x2, const PlanarFitParams& params);
+
 /// The rotation about the vertical axis that best carries x1 onto x2 when the views differ by a
 /// rotation only: the median difference of the horizontal angles.
 double planarRotationOnly(const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
