@@ -34,6 +34,10 @@ MvhRouteHints MvhEngine::routeHints(const route::Route& route) {
   MvhRouteHints hints;
   hints.searchDirections.assign(route.waypoints.size(), 1);
   hints.legLengths_m.assign(route.waypoints.size(), 0.0);
+  hints.stops.assign(route.waypoints.size(), false);
+  for (size_t i = 0; i < route.waypoints.size(); ++i) {
+    hints.stops[i] = route.waypoints[i].kind == route::WaypointKind::Stop;
+  }
   for (size_t i = 1; i < route.waypoints.size(); ++i) {
     const Pose2D& a = route.waypoints[i - 1].odometry;
     const Pose2D& b = route.waypoints[i].odometry;

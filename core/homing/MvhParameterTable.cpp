@@ -48,6 +48,7 @@ const Entry kEntries[] = {
     RETRACE_PARAM(steer_median_window),
     RETRACE_PARAM(arrival_min_travel_fraction),
     RETRACE_PARAM(final_backtrack),
+    RETRACE_PARAM(stop_backtrack),
     RETRACE_PARAM(backtrack_speed_mps),
     RETRACE_PARAM(search_return_to_best),
     RETRACE_PARAM(max_searches_after_loss),

@@ -74,6 +74,11 @@ struct MvhParameters {
   /// turn back by the angle turned since the minimum of mean |Δu|. 0: stop where each minimum
   /// was confirmed, as the paper.
   int final_backtrack = 1;
+  /// 1: at a stop waypoint (where the taught route stops to turn), back up the same way by the
+  /// distance driven since the arrival signal's minimum before searching for the next waypoint:
+  /// the overshoot would otherwise be an error of the waypoint and an offset across the next
+  /// leg. 0: search from where the minimum was confirmed, as the paper.
+  int stop_backtrack = 1;
   double backtrack_speed_mps = 0.03;
   double align_turn_dps = 4.0;  ///< fixed angular velocity (the teaching turn rate)
   double align_du_px = 10.0;    ///< paper: local minimum of mean |Δu| below 10 px

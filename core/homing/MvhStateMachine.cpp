@@ -119,6 +119,7 @@ void MvhStateMachine::enterSearch(double t_s, bool afterLoss) {
   bestInliers_ = 0;
   bestAngle_deg_ = 0.0;
   returnedToBest_ = false;
+  searchBacktrack_m_ = 0.0;
   if (afterLoss) qCInfo(lcHoming) << "lost the view of waypoint" << target_ << "- searching";
 }
 
@@ -152,6 +153,7 @@ HomingDecision MvhStateMachine::step(double t_s, const vision::MotionEstimate& e
   switch (state_) {
     case HomingState::Search:
       searchAngle_deg_ += lastCommand_.w_dps * dt;
+      searchBacktrack_m_ -= std::abs(moved_m);
       d = searchStep(t_s, e);
       break;
     case HomingState::Approach:
@@ -177,6 +179,14 @@ HomingDecision MvhStateMachine::step(double t_s, const vision::MotionEstimate& e
 }
 
 HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstimate& e) {
+  // Undo the overshoot at a stop waypoint first, straight back along the leg.
+  if (searchBacktrack_m_ > 1e-4) return decision({-p_.backtrack_speed_mps, 0.0});
+  if (searchBacktrack_m_ != 0.0) {
+    searchBacktrack_m_ = 0.0;
+    HomingDecision d = searchStep(t_s, e);
+    d.settledWaypoint = target_ - 1;
+    return d;
+  }
   // Any frame that matches well enough ends the search, even mid-rotation.
   if (e.matches >= p_.search_min_matches) {
     enterApproach();
@@ -264,11 +274,16 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
       const double overshoot_m = motionSinceMinimum(arrival_, p_.minimum_median_window).moved_m;
       enterAlign(e, std::clamp(overshoot_m, 0.0, kMaxBacktrack_m));
     } else {
+      const bool stop = size_t(target_) < hints_.stops.size() && hints_.stops[size_t(target_)];
+      const double overshoot_m =
+          p_.stop_backtrack && stop ? motionSinceMinimum(arrival_, p_.minimum_median_window).moved_m
+                                    : 0.0;
       ++target_;
       travelled_m_ = 0.0;
       searchesAfterLoss_ = 0;
       returnUsed_ = false;
       enterSearch(t_s, false);
+      searchBacktrack_m_ = std::clamp(overshoot_m, 0.0, kMaxBacktrack_m);
     }
     d.state = state_;
     d.waypoint = target_;
@@ -281,11 +296,16 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
   const bool fresh = phiUsable && (!moving_ || dv > p_.hold_heading_dv_px * scale_);
   const bool known = fresh || !bearings_deg_.empty();
   const double bearing = steeringBearing(e, fresh);
-  if (!moving_ && (!known || std::abs(bearing) > p_.turn_in_place_deg)) {
+  // A median of fewer than three bearings rejects no bad one: the first frames after a search
+  // see the target at the edge of the view, and one of them had a yaw 50° off.
+  const bool steady = bearings_deg_.size() >= size_t(std::clamp(p_.steer_median_window, 1, 3));
+  if (!moving_ && (!known || !steady || std::abs(bearing) > p_.turn_in_place_deg)) {
     // Rotate at the departing waypoint to face the target, then drive straight at it. A target
-    // that is not ahead (or whose direction is unknown) is not driven to: keep turning.
-    const double w = known ? clampAbs(p_.steer_gain_per_s * bearing, p_.max_steer_dps)
-                           : searchDirection() * p_.search_turn_dps;
+    // that is not ahead (or whose direction is unknown) is not driven to: keep turning. A
+    // direction from too few frames is waited on, standing.
+    const double w = !known   ? searchDirection() * p_.search_turn_dps
+                     : steady ? clampAbs(p_.steer_gain_per_s * bearing, p_.max_steer_dps)
+                              : 0.0;
     HomingDecision d = decision({0.0, w});
     d.signal_px = signal;
     return d;

@@ -23,6 +23,9 @@ struct HomingDecision {
   int waypoint = 0;      ///< target after this step
   bool arrived = false;  ///< this step detected the arrival at the previous target
   int arrivedWaypoint = -1;
+  /// This step ended the backtrack at this stop waypoint (MvhParameters::stop_backtrack): the
+  /// robot stands where it will turn, which is where the waypoint is measured.
+  int settledWaypoint = -1;
   const char* reason = "";  ///< why the replay is lost or stopped; empty otherwise
   double signal_px = -1.0;  ///< the arrival (or alignment) signal of this frame; < 0 if none
 };
@@ -35,6 +38,9 @@ struct MvhRouteHints {
   /// Taught distance from waypoint i-1 to waypoint i, metres (entry 0 unused); missing or
   /// non-positive entries mean unknown.
   std::vector<double> legLengths_m;
+  /// True for waypoint i when the taught route stops there to turn (a stop waypoint); missing
+  /// entries mean false.
+  std::vector<bool> stops;
 };
 
 /// Multi-waypoint visual homing as the paper's Fig. 5: search (rotate in steps until the target
@@ -101,8 +107,9 @@ class MvhStateMachine {
   int bestInliers_ = 0;           ///< best view short of a match, and where it was
   double bestAngle_deg_ = 0.0;
   bool returnedToBest_ = false;
-  bool returnUsed_ = false;    ///< the return to the best view was tried for this waypoint
-  int searchesAfterLoss_ = 0;  ///< for this waypoint
+  bool returnUsed_ = false;         ///< the return to the best view was tried for this waypoint
+  double searchBacktrack_m_ = 0.0;  ///< left to back up before searching (stop_backtrack)
+  int searchesAfterLoss_ = 0;       ///< for this waypoint
 
   // Approach.
   LocalMinimumDetector arrival_;

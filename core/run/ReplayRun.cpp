@@ -184,6 +184,13 @@ ReplayStep ReplayRun::step() {
 
 void ReplayRun::noteArrival(const homing::ReplayMethodStep& step,
                             const std::optional<Pose2D>& truth) {
+  // A stop waypoint is measured again where the robot settled after backing up its overshoot.
+  const int settled = step.decision.settledWaypoint;
+  if (settled >= 0 && settled < int(report_.waypoints.size()) && truth &&
+      route_.waypoints[size_t(settled)].groundTruth) {
+    homing::measureWaypointError(report_.waypoints[size_t(settled)], *truth,
+                                 *route_.waypoints[size_t(settled)].groundTruth);
+  }
   if (!step.decision.arrived) return;
   const int i = step.decision.arrivedWaypoint;
   if (i < 0 || i >= int(report_.waypoints.size())) return;
