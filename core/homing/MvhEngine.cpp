@@ -18,6 +18,7 @@ vision::MotionEstimatorSettings matchingRoute(vision::MotionEstimatorSettings s,
                                               const route::Route& route, const MvhParameters& p) {
   s.features.type = route.features;
   s.motion.selectModel = p.model_selection != 0;
+  s.motion.floorAliasCheck = p.floor_alias_check != 0;
   return s;
 }
 

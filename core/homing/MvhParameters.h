@@ -41,6 +41,14 @@ struct MvhParameters {
   /// Below this mean |Δv| the baseline is too short for a reliable φ: hold the heading.
   double hold_heading_dv_px = 5.0;
   double arrival_dv_px = 4.0;  ///< paper: local minimum of mean |Δv| below 4 px
+  /// Arrival on passing: this many consecutive frames (unknown φ neither counts nor breaks the
+  /// run) whose valid φ puts the target more than arrival_passed_phi_deg off the heading, i.e.
+  /// behind, once the arrival gate is open: the robot has passed the waypoint, whether or not
+  /// the detector has confirmed the minimum of Δv yet (near a waypoint of a camera that sees
+  /// the floor close by, Δv dips for a frame or two and its median's minimum is confirmed
+  /// 10 cm late). 0: the minimum of Δv alone, as the paper.
+  int arrival_passed_frames = 3;
+  double arrival_passed_phi_deg = 120.0;
   ArrivalSignal arrival_signal = ArrivalSignal::MeanAbsDv;
   /// After an arrival, the next arrival needs at least this fraction of the taught distance
   /// between the two waypoints driven (dead-reckoned from the commanded speeds), so that a noisy
@@ -54,6 +62,10 @@ struct MvhParameters {
   /// a frame that a general motion or one plane explains better than the planar fit gives no φ.
   /// 0: the planar fit alone, as before.
   int model_selection = 1;
+  /// 1: the geometry's floor-alias check (vision::MotionParams::floorAliasCheck): when the
+  /// matches above the horizon disagree with the fit to all, a repeating floor outvoted them,
+  /// and their motion is taken. 0: the fit to all stands, as before.
+  int floor_alias_check = 1;
   /// 1: track the target's heading in the odometry's frame (homing::YawTracker: each frame's
   /// yaw plus the odometry's heading, the median of the last 15) and, while approaching, fit φ
   /// with the yaw it predicts held fixed (vision::MotionParams::knownYaw_deg); the free fit stands

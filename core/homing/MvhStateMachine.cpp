@@ -127,6 +127,7 @@ void MvhStateMachine::enterApproach() {
   state_ = HomingState::Approach;
   arrival_.reset();
   moving_ = false;
+  behindFrames_ = 0;
   lastGood_s_ = lastStep_s_;
   bearings_deg_.clear();
 }
@@ -183,6 +184,7 @@ HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstim
   if (searchBacktrack_m_ > 1e-4) return decision({-p_.backtrack_speed_mps, 0.0});
   if (searchBacktrack_m_ != 0.0) {
     searchBacktrack_m_ = 0.0;
+    travelled_m_ = 0.0;  // backing up was no progress along the next leg
     HomingDecision d = searchStep(t_s, e);
     d.settledWaypoint = target_ - 1;
     return d;
@@ -263,13 +265,21 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
   lastGood_s_ = t_s;
 
   const double signal = approachSignal(e);
-  if (moving_ && arrivalGateOpen() && arrival_.add(signal)) {
+  if (moving_ && !e.phiUnknown) {
+    behindFrames_ = std::abs(e.phi_deg) > p_.arrival_passed_phi_deg ? behindFrames_ + 1 : 0;
+  }
+  const bool gate = moving_ && arrivalGateOpen();
+  const bool minimum = gate && arrival_.add(signal);
+  const bool passed = gate && p_.arrival_passed_frames > 0 &&
+                      behindFrames_ >= p_.arrival_passed_frames &&
+                      std::isfinite(arrival_.minimum());
+  if (minimum || passed) {
     HomingDecision d;
     d.arrived = true;
     d.arrivedWaypoint = target_;
     d.signal_px = signal;
     qCInfo(lcHoming) << "arrived at waypoint" << target_ << "at t =" << t_s << "s, min"
-                     << arrival_.minimum() << "px";
+                     << arrival_.minimum() << "px" << (minimum ? "" : "(passed: target behind)");
     if (target_ + 1 >= waypointCount_) {
       const double overshoot_m = motionSinceMinimum(arrival_, p_.minimum_median_window).moved_m;
       enterAlign(e, std::clamp(overshoot_m, 0.0, kMaxBacktrack_m));
@@ -301,11 +311,10 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
   const bool steady = bearings_deg_.size() >= size_t(std::clamp(p_.steer_median_window, 1, 3));
   if (!moving_ && (!known || !steady || std::abs(bearing) > p_.turn_in_place_deg)) {
     // Rotate at the departing waypoint to face the target, then drive straight at it. A target
-    // that is not ahead (or whose direction is unknown) is not driven to: keep turning. A
-    // direction from too few frames is waited on, standing.
-    const double w = !known   ? searchDirection() * p_.search_turn_dps
-                     : steady ? clampAbs(p_.steer_gain_per_s * bearing, p_.max_steer_dps)
-                              : 0.0;
+    // that is not ahead (or whose direction is unknown, or known from too few frames) is not
+    // driven to: keep turning.
+    const double w = known ? clampAbs(p_.steer_gain_per_s * bearing, p_.max_steer_dps)
+                           : searchDirection() * p_.search_turn_dps;
     HomingDecision d = decision({0.0, w});
     d.signal_px = signal;
     return d;

@@ -118,6 +118,7 @@ class MvhStateMachine {
   std::deque<double> bearings_deg_;      ///< φ − yaw of the recent usable frames
   std::deque<StepMotion> recentMotion_;  ///< what the recent commands did, newest last
   double travelled_m_ = 0.0;             ///< since the arrival at the previous waypoint
+  int behindFrames_ = 0;                 ///< consecutive frames with the target behind
   bool gateWasOpen_ = false;
   DriveCommand lastCommand_;
 

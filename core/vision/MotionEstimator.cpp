@@ -270,12 +270,13 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
   const auto chosen = [&](const MotionResult& m) {
     return withKnownYaw(m, current, reference, x1, x2, K, threshold, minimum, params, model);
   };
-  // A floor alias set aside is a planar motion, which the general fit and a homography of the
-  // floor would only find again: the matches above the horizon have decided.
-  if (!params.selectModel || planar.floorAliasInliers >= 0) return chosen(planar);
+  if (!params.selectModel) return chosen(planar);
+  // A floor alias that the check set aside is a motion on the floor too: the planar model's
+  // support is the larger of the two fits'.
+  const int planarSupport = std::max(planar.estimate.inliers, planar.floorAliasInliers);
   // When the planar fit explains that share of all matches, no general fit can beat it by the
   // margin: skip fitting one.
-  if (!planarFits || planar.estimate.inliers < params.planarSupportRatio * n) {
+  if (!planarFits || planarSupport < params.planarSupportRatio * n) {
     MotionParams generalParams = params;
     generalParams.selectModel = false;  // only its support is wanted
     MotionResult general = r;
@@ -283,7 +284,7 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
                             minimum, generalParams, model, true);
     planar.generalInliers = general.generalInliers;
     if (!planarFits) return planar;
-    if (planar.estimate.inliers < params.planarSupportRatio * general.generalInliers) {
+    if (planarSupport < params.planarSupportRatio * general.generalInliers) {
       qCDebug(lcVision) << "the planar model explains" << planar.estimate.inliers << "of" << n
                         << "matches, a general essential matrix" << general.generalInliers
                         << ": no direction (is the camera's calibration or mount wrong?)";
@@ -294,9 +295,11 @@ MotionResult estimateMotion(const std::vector<cv::Point2f>& currentIn,
       return planar;
     }
   }
-  return chosen(planar.shortBaseline() ? planar
-                                       : checkPlanarScene(planar, current, reference, x1, x2, K,
-                                                          threshold_px, minimum, params));
+  // A homography of the floor would only find the alias again: the matches above the horizon
+  // have decided.
+  if (planar.shortBaseline() || planar.floorAliasInliers >= 0) return chosen(planar);
+  return chosen(
+      checkPlanarScene(planar, current, reference, x1, x2, K, threshold_px, minimum, params));
 }
 
 MotionResult estimateMotion(const FeatureSet& current, const FeatureSet& reference,

@@ -32,7 +32,7 @@ class TestMvhStateMachine : public QObject {
  private slots:
   void searchRotatesInStepsAndGivesUpAfterAFullTurn() {
     MvhParameters p;
-    MvhStateMachine m(p, 1.0, 3, MvhRouteHints{{-1}, {}});
+    MvhStateMachine m(p, 1.0, 3, MvhRouteHints{{-1}, {}, {}});
     double turned = 0.0;
     double t = 0.0;
     HomingDecision d;
@@ -51,15 +51,34 @@ class TestMvhStateMachine : public QObject {
 
   void aMatchingViewEndsTheSearchAtOnce() {
     MvhStateMachine m(MvhParameters{}, 1.0, 2);
-    const HomingDecision d = m.step(0.0, seen(20.0, 2.0));
+    HomingDecision d = m.step(0.0, seen(20.0, 2.0));
     QCOMPARE(d.state, HomingState::Approach);
+    // It drives once three frames agree on the direction (a median of fewer rejects nothing).
+    QCOMPARE(d.command.v_mps, 0.0);
+    QCOMPARE(m.step(0.1, seen(20.0, 2.0)).command.v_mps, 0.0);
+    d = m.step(0.2, seen(20.0, 2.0));
     QVERIFY(d.command.v_mps > 0.0);
+  }
+
+  void oneWildFrameAtTheStartIsNotDrivenAlong() {
+    // The first frames after a search: one φ 40° off among good ones (a yaw 50° off did this in
+    // office-u with a tilted camera). The robot turns, but drives only on their median.
+    MvhStateMachine m(MvhParameters{}, 1.0, 2);
+    HomingDecision d = m.step(0.0, seen(20.0, -8.0));
+    QCOMPARE(d.command.v_mps, 0.0);
+    d = m.step(0.1, seen(20.0, 30.0));
+    QCOMPARE(d.command.v_mps, 0.0);
+    d = m.step(0.2, seen(20.0, 2.0));
+    QVERIFY(d.command.v_mps > 0.0);
+    QCOMPARE(d.command.w_dps, 2.0 * MvhParameters{}.steer_gain_per_s);
   }
 
   void speedFollowsDvBetweenFloorAndCap() {
     MvhParameters p;
     p.max_speed_mps = 0.4;
     MvhStateMachine m(p, 1.0, 2);
+    m.step(-0.2, seen(100.0));
+    m.step(-0.1, seen(100.0));
     QCOMPARE(m.step(0.0, seen(100.0)).command.v_mps, 0.4);
     QCOMPARE(m.step(0.1, seen(99.0)).command.v_mps, 0.4);
     QVERIFY(qFuzzyCompare(m.step(0.2, seen(10.0)).command.v_mps, 10.0 * p.speed_gain_mps_per_px));
@@ -122,6 +141,31 @@ class TestMvhStateMachine : public QObject {
     QVERIFY2(distance_m < 0.0 && distance_m > -0.06, qPrintable(QString::number(distance_m)));
   }
 
+  void passingTheWaypointIsAnArrival() {
+    // Δv's minimum is confirmed late (here very late: 40 frames); φ turning to behind the robot
+    // says at once that it has passed the waypoint. Without the rule it drives on until the
+    // minimum is confirmed.
+    for (const int frames : {3, 0}) {
+      MvhParameters p;
+      p.minimum_confirm_frames = 40;
+      p.arrival_passed_frames = frames;
+      MvhStateMachine m(p, 1.0, 2);
+      double distance_m = 1.0;
+      HomingDecision d;
+      for (double t = 0.0; t < 100.0 && !d.arrived; t += kDt) {
+        d = m.step(t, seen(12.0 * std::abs(distance_m), distance_m > 0.0 ? 0.0 : 178.0));
+        distance_m -= d.command.v_mps * kDt;
+      }
+      QVERIFY(d.arrived);
+      QCOMPARE(d.arrivedWaypoint, 0);
+      if (frames) {
+        QVERIFY2(distance_m > -0.02, qPrintable(QString::number(distance_m)));
+      } else {
+        QVERIFY2(distance_m < -0.05, qPrintable(QString::number(distance_m)));
+      }
+    }
+  }
+
   void lastWaypointBacksUpThenAlignsTheHeadingThenFinishes() {
     MvhParameters p;
     MvhStateMachine m(p, 1.0, 1);
@@ -177,10 +221,55 @@ class TestMvhStateMachine : public QObject {
     QCOMPARE(d.command.w_dps, p.align_turn_dps);
   }
 
+  void aStopWaypointBacksUpItsOvershootBeforeTheNextSearch() {
+    // Waypoint 0 is a stop (the taught route turns there). The late-confirmed minimum carried
+    // the robot past it; it backs up straight by what it drove since the minimum, reports the
+    // waypoint settled, then searches. Without stop_backtrack it searches where it stopped.
+    for (const int backtrack : {1, 0}) {
+      MvhParameters p;
+      p.stop_backtrack = backtrack;
+      MvhRouteHints hints;
+      hints.stops = {true, false};
+      MvhStateMachine m(p, 1.0, 2, hints);
+      double distance_m = 1.0;
+      HomingDecision d;
+      double t = 0.0;
+      for (; t < 100.0 && !d.arrived; t += kDt) {
+        d = m.step(t, seen(8.0 * std::abs(distance_m)));
+        distance_m -= d.command.v_mps * kDt;
+      }
+      QVERIFY(d.arrived);
+      QCOMPARE(d.waypoint, 1);
+      const double overshoot_m = -distance_m;
+      QVERIFY2(overshoot_m > 0.01, qPrintable(QString::number(overshoot_m)));
+      int settled = -1;
+      for (int i = 0; i < 200 && settled < 0; ++i, t += kDt) {
+        d = m.step(t, unseen());
+        QCOMPARE(d.state, HomingState::Search);
+        if (d.command.v_mps < 0.0) QCOMPARE(d.command.w_dps, 0.0);
+        distance_m -= d.command.v_mps * kDt;
+        settled = d.settledWaypoint;
+        if (!backtrack) break;
+      }
+      if (backtrack) {
+        QCOMPARE(settled, 0);
+        QVERIFY2(
+            std::abs(distance_m) < 0.01,
+            qPrintable(
+                QString("overshoot %1 m, after backing up %2 m").arg(overshoot_m).arg(distance_m)));
+        QVERIFY(d.command.w_dps != 0.0);  // searching now
+      } else {
+        QCOMPARE(settled, -1);
+        QCOMPARE(d.command.v_mps, 0.0);
+        QCOMPARE(distance_m, -overshoot_m);
+      }
+    }
+  }
+
   void aDipRightAfterTheSwitchIsNotTheNextWaypoint() {
     // Waypoint 1 lies 1 m past waypoint 0. Right after the switch, the signal dips and rises
     // (a noisy view); the arrival waits until half the taught leg has been driven.
-    MvhStateMachine m(MvhParameters{}, 1.0, 3, MvhRouteHints{{}, {0.0, 1.0, 1.0}});
+    MvhStateMachine m(MvhParameters{}, 1.0, 3, MvhRouteHints{{}, {0.0, 1.0, 1.0}, {}});
     double distance_m = 0.5;  // to waypoint 0
     double t = 0.0;
     HomingDecision d;
@@ -243,7 +332,10 @@ class TestMvhStateMachine : public QObject {
     // At twice the focal length, Δv doubles for the same geometry: speed and arrival agree.
     MvhStateMachine a(MvhParameters{}, 1.0, 2);
     MvhStateMachine b(MvhParameters{}, 2.0, 2);
-    QCOMPARE(a.step(0.0, seen(10.0)).command.v_mps, b.step(0.0, seen(20.0)).command.v_mps);
+    for (double t : {0.0, 0.1}) QCOMPARE(a.step(t, seen(10.0)).state, b.step(t, seen(20.0)).state);
+    const double v = a.step(0.2, seen(10.0)).command.v_mps;
+    QVERIFY(v > 0.0);
+    QCOMPARE(v, b.step(0.2, seen(20.0)).command.v_mps);
   }
 
   void operatorStopCommandsZero() {

@@ -220,6 +220,57 @@ class TestCameraMountGeometry : public QObject {
              qPrintable(QString::number(r.estimate.phi_deg)));
   }
 
+  void aRepeatingFloorDoesNotOutvoteTheScene() {
+    // A floor whose texture repeats every 2 m along the route (tiles; the simulator's carpet),
+    // seen by a camera pitched down, 2 m behind the waypoint and 0.4 m to the side: the floor
+    // in view matches itself one period away, and those matches agree on a false motion, the
+    // true one less the period (nearly sideways). They outnumber the walls' three to one. The
+    // homing-arena start that got lost this way had φ 99° for a true 1.9°.
+    const CameraModel camera = mountedCamera(10.0, 3.0, -0.15);
+    const ScenePose current{0.4, -1.95, 10.0}, reference;
+    Views v;
+    for (const cv::Point3d& p :
+         test::landmarksInView(paperCamera(), current, 1500, 3.0, 8.0, 11, 1.3)) {
+      if (p.y > -0.1) continue;  // the walls above the camera
+      const auto a = view(camera, p, current), b = view(camera, p, reference);
+      if (!a || !b) continue;
+      v.current.push_back(*a);
+      v.reference.push_back(*b);
+    }
+    const int walls = int(v.current.size());
+    for (int i = 0; i < 40; ++i) {
+      for (int j = 0; j < 30; ++j) {
+        const cv::Point3d p(-2.0 + 0.1 * i, 0.45, -1.0 + 0.12 * j);
+        const auto a = view(camera, p, current);
+        const auto b = view(camera, p + cv::Point3d(0.0, 0.0, 2.0), reference);
+        if (!a || !b) continue;
+        v.current.push_back(*a);
+        v.reference.push_back(*b);
+      }
+    }
+    const int floor = int(v.current.size()) - walls;
+    QVERIFY2(walls >= 40 && floor >= 3 * walls,
+             qPrintable(QString("%1 wall and %2 floor matches").arg(walls).arg(floor)));
+    const double phi = test::expectedPhiDeg(current, reference);
+
+    MotionParams off;
+    off.floorAliasCheck = false;
+    const MotionResult fooled = estimateMotion(v.current, v.reference, &camera, off);
+    QVERIFY2(
+        std::abs(fooled.estimate.phi_deg - phi) > 30.0,
+        qPrintable(
+            QString("without the check: phi %1, true %2").arg(fooled.estimate.phi_deg).arg(phi)));
+
+    const MotionResult r = estimateMotion(v.current, v.reference, &camera);
+    QVERIFY2(r.problem == MotionProblem::None, problemKey(r.problem));
+    QVERIFY(r.floorAliasInliers > r.estimate.inliers);
+    QVERIFY2(std::abs(r.estimate.phi_deg - phi) < 0.5,
+             qPrintable(QString("phi %1, true %2").arg(r.estimate.phi_deg).arg(phi)));
+    QVERIFY2(std::abs(r.estimate.yaw_deg - (reference.yaw_deg - current.yaw_deg)) < 0.2,
+             qPrintable(QString::number(r.estimate.yaw_deg)));
+    QVERIFY(r.estimate.inliers >= walls);
+  }
+
  private:
   /// A wall of landmarks through (0, 0, 4 m), turned by `angle_deg` about the vertical.
   static std::vector<cv::Point3d> wall(double angle_deg) {
