@@ -78,8 +78,9 @@ route::Route oneWaypointRoute(const CameraModel& camera, vision::FeatureType typ
 /// What a configuration leaves out, for cost ratios measured in the same run.
 enum class Variant {
   Full,
-  OneModel,   ///< the planar fit alone, as before model selection (issue 16)
-  FirstPass,  ///< no guided matching and no second SIFT detection of a poor view
+  OneModel,      ///< the planar fit alone, as before model selection (issue 16)
+  NoFloorAlias,  ///< without the floor-alias check's fit to the matches above the horizon
+  FirstPass,     ///< no guided matching and no second SIFT detection of a poor view
 };
 
 BenchRow benchConfiguration(const RenderedViews& views, const std::vector<PosePair>& pairs,
@@ -91,6 +92,9 @@ BenchRow benchConfiguration(const RenderedViews& views, const std::vector<PosePa
   if (variant == Variant::OneModel) {
     row.configuration += QStringLiteral("-one-model");
     settings.vision.motion.selectModel = false;
+  } else if (variant == Variant::NoFloorAlias) {
+    row.configuration += QStringLiteral("-no-floor-alias");
+    settings.vision.motion.floorAliasCheck = false;
   } else if (variant == Variant::FirstPass) {
     row.configuration += QStringLiteral("-first-pass");
     settings.vision.motion.guidedMatching = false;
@@ -186,7 +190,7 @@ std::vector<BenchRow> benchHoming(const BenchInput& in) {
       rows.push_back(benchConfiguration(views, pairs, type));
     }
     if (size[0] == 320) {
-      for (Variant variant : {Variant::OneModel, Variant::FirstPass}) {
+      for (Variant variant : {Variant::OneModel, Variant::NoFloorAlias, Variant::FirstPass}) {
         rows.push_back(benchConfiguration(views, pairs, vision::FeatureType::Sift, variant));
       }
     }

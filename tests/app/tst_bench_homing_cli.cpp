@@ -55,10 +55,11 @@ class BenchHomingCliTest : public QObject {
     QVERIFY2(out.contains(QLatin1String("builtin:hallway-l35-similar")), qPrintable(out));
     const auto timings = table(out, QStringLiteral("median_ms"));
     const auto details = table(out, QStringLiteral("inliers"));
-    // And sift-320x240-one-model (the planar fit alone) and sift-320x240-first-pass (no guided
-    // matching, no second detection of a poor view).
-    QCOMPARE(timings.size(), 6);
+    // And sift-320x240-one-model (the planar fit alone), sift-320x240-no-floor-alias and
+    // sift-320x240-first-pass (no guided matching, no second detection of a poor view).
+    QCOMPARE(timings.size(), 7);
     QVERIFY2(timings.contains(QStringLiteral("sift-320x240-one-model")), qPrintable(out));
+    QVERIFY2(timings.contains(QStringLiteral("sift-320x240-no-floor-alias")), qPrintable(out));
     QVERIFY2(timings.contains(QStringLiteral("sift-320x240-first-pass")), qPrintable(out));
     // The simulated hallway's views are poor (under 400 SIFT keypoints at OpenCV's threshold):
     // detected again and matched under the first fit's geometry, they give more inliers.

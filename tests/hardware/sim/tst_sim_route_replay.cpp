@@ -32,18 +32,18 @@ class TestSimRouteReplay : public QObject {
     QTest::newRow("hall-rectangle")
         << "builtin:hall-rectangle" << 0.0 << 0.0 << 0.0 << 0.17 << QString();
     // Issue 16: a distorting lens on a tilted mount, which the teaching run estimates; every
-    // waypoint within 10 cm. With guided matching and the poor-view SIFT threshold the 5° mount
-    // passes (worst waypoint 5.8 cm; 24.2 cm before). Open: the level mount with the lens,
-    // which passed before them (6.4 cm), now teaches 6 waypoints instead of 9 (the richer views
-    // keep matching the last reference longer), misses waypoint 4 by 10.6 cm and loses the final
-    // one; the 10° mount misses waypoint 4 by 17.1 cm and hits a box before waypoint 10.
+    // waypoint within 10 cm. The 5° and 10° mounts pass (worst waypoint 4.1 and 3.5 cm, ASan
+    // build): guided matching and the poor-view SIFT threshold, then the floor-alias check, the
+    // arrival on passing and the backtrack at stop waypoints. Open: the level mount with the
+    // lens misses its final waypoint by 10.8 cm (the final view is one poster, whose planar fit
+    // trades 6° of yaw for sideways travel).
     const QString open = QStringLiteral("issue 16, open: not every waypoint within 10 cm yet");
     QTest::newRow("office-u, barrel lens")
         << "builtin:office-u" << 0.0 << 0.0 << -0.15 << 0.10 << open;
     QTest::newRow("office-u, pitch 5°, roll 1.5°, barrel lens")
         << "builtin:office-u" << 5.0 << 1.5 << -0.15 << 0.10 << QString();
     QTest::newRow("office-u, pitch 10°, roll 3°, barrel lens")
-        << "builtin:office-u" << 10.0 << 3.0 << -0.15 << 0.10 << open;
+        << "builtin:office-u" << 10.0 << 3.0 << -0.15 << 0.10 << QString();
     if (qEnvironmentVariable("RETRACE_ROUTE_REPLAY_WORLDS") == QLatin1String("all")) {
       QTest::newRow("hallway-l35-similar")
           << "builtin:hallway-l35-similar" << 0.0 << 0.0 << 0.0 << 0.17;
