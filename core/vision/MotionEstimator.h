@@ -74,10 +74,13 @@ struct MotionParams {
   /// The floor-alias check (planar model): a repeating floor matched one period away gives a
   /// coherent false motion that can outvote the scene. The matches above the horizon (by this
   /// margin, in both levelled views) are fitted on their own, and their motion is taken when it
-  /// disagrees with the fit to all and explains clearly more of them. false: the fit to all
-  /// stands, as before.
+  /// explains floorAliasCoherence of them, disagrees with the fit to all, and the fit to all
+  /// explains at most floorAliasAboveShare of what it explains of them (the arena's alias: 16 of
+  /// 18 above against 0). false: the fit to all stands, as before.
   bool floorAliasCheck = true;
   double floorAliasHorizon_deg = 1.0;
+  double floorAliasAboveShare = 0.5;
+  double floorAliasCoherence = 0.75;
   /// Below this median parallax (what is left of the flow once the estimated rotation is undone)
   /// the translation cannot be told from noise: the baseline is too short for φ.
   double minParallax_px = 0.75;

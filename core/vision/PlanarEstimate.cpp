@@ -26,9 +26,10 @@ double phiOf(const PlanarMotion& m) {
 /// then agree on a false motion: the true one shifted by the period. Where the floor fills much
 /// of the view, that alias can outvote the scene above it. Nothing above the camera's horizon
 /// is floor, so the matches seen above it in both views are fitted on their own; when their fit
-/// disagrees in φ with the fit to all (MotionParams::planarSceneAgreement_deg) and explains
-/// clearly more of them (MotionParams::parallaxSupportMargin), the floor outvoted them: their
-/// motion is taken and finished over all matches. `fit` unchanged otherwise.
+/// agrees on one motion (MotionParams::floorAliasCoherence of them), disagrees in φ with the fit
+/// to all (MotionParams::planarSceneAgreement_deg), and the fit to all explains at most
+/// MotionParams::floorAliasAboveShare of what it explains of them, the floor outvoted them:
+/// their motion is taken and finished over all matches. `fit` unchanged otherwise.
 PlanarFit checkFloorAlias(const PlanarFit& fit, const std::vector<cv::Vec3d>& x1,
                           const std::vector<cv::Vec3d>& x2, const PlanarFitParams& fitParams,
                           int minimum, const MotionParams& params) {
@@ -43,7 +44,12 @@ PlanarFit checkFloorAlias(const PlanarFit& fit, const std::vector<cv::Vec3d>& x1
   }
   if (int(a1.size()) < minimum || a1.size() == x1.size()) return fit;
   const PlanarFit above = fitPlanarMotion(a1, a2, fitParams);
-  if (!above.ok || above.inlierCount < std::max(minimum, fitAbove + params.parallaxSupportMargin)) {
+  // An alias leaves a coherent scene above unexplained. The few matches above the horizon of
+  // opencv-doc's photographs (a chessboard below, clutter above) are mostly wrong: their own fit
+  // keeps 30–61 % of them, against 89 % in the arena, and must not decide.
+  if (!above.ok || above.inlierCount < std::max(minimum, fitAbove + params.parallaxSupportMargin) ||
+      fitAbove > params.floorAliasAboveShare * above.inlierCount ||
+      above.inlierCount < params.floorAliasCoherence * double(a1.size())) {
     return fit;
   }
   const double phiAll = phiOf(fit.motion), phiAbove = phiOf(above.motion);
