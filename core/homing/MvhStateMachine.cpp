@@ -280,20 +280,19 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
     d.signal_px = signal;
     qCInfo(lcHoming) << "arrived at waypoint" << target_ << "at t =" << t_s << "s, min"
                      << arrival_.minimum() << "px" << (minimum ? "" : "(passed: target behind)");
+    // Driven since the arrival signal's minimum: what a backtrack undoes.
+    const double overshoot_m = std::clamp(
+        motionSinceMinimum(arrival_, p_.minimum_median_window).moved_m, 0.0, kMaxBacktrack_m);
     if (target_ + 1 >= waypointCount_) {
-      const double overshoot_m = motionSinceMinimum(arrival_, p_.minimum_median_window).moved_m;
-      enterAlign(e, std::clamp(overshoot_m, 0.0, kMaxBacktrack_m));
+      enterAlign(e, overshoot_m);
     } else {
       const bool stop = size_t(target_) < hints_.stops.size() && hints_.stops[size_t(target_)];
-      const double overshoot_m =
-          p_.stop_backtrack && stop ? motionSinceMinimum(arrival_, p_.minimum_median_window).moved_m
-                                    : 0.0;
       ++target_;
       travelled_m_ = 0.0;
       searchesAfterLoss_ = 0;
       returnUsed_ = false;
       enterSearch(t_s, false);
-      searchBacktrack_m_ = std::clamp(overshoot_m, 0.0, kMaxBacktrack_m);
+      searchBacktrack_m_ = p_.stop_backtrack && stop ? overshoot_m : 0.0;
     }
     d.state = state_;
     d.waypoint = target_;

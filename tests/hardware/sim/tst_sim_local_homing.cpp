@@ -147,6 +147,8 @@ class TestSimLocalHoming : public QObject {
     if (QTest::currentTestFailed()) return;
     // 2.16 cm against 0.59 cm over 10 starts before poor views were detected again and matched
     // under the first fit's geometry (docs/methods.md); 0.14 cm against 0.15 cm after, 6 starts.
+    // The 30 starts (Release build, with the floor-alias check): 0.19 cm against 0.18 cm
+    // lateral, 0.18 cm against 0.24 cm forward.
     QVERIFY2(std::abs(figures.lateral_cm - level_.lateral_cm) <= 1.0,
              qPrintable(QString("mean lateral %1 cm, level %2 cm")
                             .arg(figures.lateral_cm)
