@@ -32,7 +32,7 @@ class TestSimRouteReplay : public QObject {
     QTest::newRow("hall-rectangle")
         << "builtin:hall-rectangle" << 0.0 << 0.0 << 0.0 << 0.17 << QString();
     // Issue 16: a distorting lens on a tilted mount, which the teaching run estimates; every
-    // waypoint within 10 cm. The 5° and 10° mounts pass (worst waypoint 4.1 and 3.5 cm, ASan
+    // waypoint within 10 cm. The 5° and 10° mounts pass (worst waypoint 4.1 and 4.2 cm, ASan
     // build): guided matching and the poor-view SIFT threshold, then the floor-alias check, the
     // arrival on passing and the backtrack at stop waypoints. Open: the level mount with the
     // lens misses its final waypoint by 10.8 cm (the final view is one poster, whose planar fit
