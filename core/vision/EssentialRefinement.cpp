@@ -43,7 +43,7 @@ void tangentBasis(const cv::Vec3d& t, cv::Vec3d& b1, cv::Vec3d& b2) {
 struct Pose {
   cv::Matx33d R;
   cv::Vec3d t;
-  cv::Matx33d essential() const { return skew(t) * R; }
+  cv::Matx33d essential() const { return essentialOf(R, t); }
 };
 
 Pose perturbed(const Pose& p, const Eigen::Matrix<double, 5, 1>& d) {
@@ -190,5 +190,7 @@ double phiUncertainty_deg(const cv::Matx33d& R, const cv::Vec3d& t,
   if (!std::isfinite(variance) || variance < 0.0) return kInfinite;
   return std::sqrt(variance) * 180.0 / std::numbers::pi;
 }
+
+cv::Matx33d essentialOf(const cv::Matx33d& R, const cv::Vec3d& t) { return skew(t) * R; }
 
 }  // namespace retrace::vision

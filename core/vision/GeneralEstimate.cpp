@@ -169,10 +169,6 @@ double angleOfRotation(const cv::Matx33d& R) {
   return std::acos(std::clamp(0.5 * (cv::trace(R) - 1.0), -1.0, 1.0)) * kToDeg;
 }
 
-cv::Matx33d essentialOf(const cv::Matx33d& R, const cv::Vec3d& t) {
-  return cv::Matx33d(0, -t[2], t[1], t[2], 0, -t[0], -t[1], t[0], 0) * R;
-}
-
 }  // namespace
 
 int epipolarSupport(const cv::Matx33d& R, const cv::Vec3d& t, const std::vector<cv::Vec3d>& x1,

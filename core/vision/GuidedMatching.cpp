@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/vision/EssentialRefinement.h"
+
 namespace retrace::vision {
 
 cv::Mat epipolarCandidates(const std::vector<cv::Vec3d>& current,
@@ -10,7 +12,7 @@ cv::Mat epipolarCandidates(const std::vector<cv::Vec3d>& current,
   const int n = int(current.size()), m = int(reference.size());
   cv::Mat allowed(n, m, CV_8U, cv::Scalar(0));
   if (n == 0 || m == 0) return allowed;
-  const cv::Matx33d E = cv::Matx33d(0, -t[2], t[1], t[2], 0, -t[0], -t[1], t[0], 0) * R;
+  const cv::Matx33d E = essentialOf(R, t);
   // Per reference bearing: Eᵀ x2, the part of the Sampson denominator it contributes.
   std::vector<cv::Vec3d> Etx2(m);
   std::vector<double> denominator2(m);

@@ -132,9 +132,7 @@ cv::Vec3d planarTranslation(double alpha_rad) {
 }
 
 cv::Matx33d planarEssential(const PlanarMotion& m) {
-  const cv::Vec3d t = planarTranslation(m.alpha_rad);
-  const cv::Matx33d tx(0.0, -t[2], t[1], t[2], 0.0, -t[0], -t[1], t[0], 0.0);
-  return tx * planarRotation(m.theta_rad);
+  return essentialOf(planarRotation(m.theta_rad), planarTranslation(m.alpha_rad));
 }
 
 PlanarFit fitPlanarMotion(const std::vector<cv::Vec3d>& x1, const std::vector<cv::Vec3d>& x2,
