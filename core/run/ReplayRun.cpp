@@ -105,11 +105,7 @@ ReplayStep ReplayRun::step() {
   if (!started_) start();
   const double t = rig_.time_s();
   if (measurePending_ >= 0 && rig_.atRest()) {
-    const route::Waypoint& w = route_.waypoints[size_t(measurePending_)];
-    if (w.groundTruth && rig_.groundTruth()) {
-      homing::measureWaypointError(report_.waypoints[size_t(measurePending_)], *rig_.groundTruth(),
-                                   *w.groundTruth);
-    }
+    measure(measurePending_, rig_.groundTruth());
     measurePending_ = -1;
     if (homingFinished_) {
       end({});
@@ -185,20 +181,22 @@ ReplayStep ReplayRun::step() {
 void ReplayRun::noteArrival(const homing::ReplayMethodStep& step,
                             const std::optional<Pose2D>& truth) {
   // A stop waypoint is measured again where the robot settled after backing up its overshoot.
-  const int settled = step.decision.settledWaypoint;
-  if (settled >= 0 && settled < int(report_.waypoints.size()) && truth &&
-      route_.waypoints[size_t(settled)].groundTruth) {
-    homing::measureWaypointError(report_.waypoints[size_t(settled)], *truth,
-                                 *route_.waypoints[size_t(settled)].groundTruth);
-  }
+  measure(step.decision.settledWaypoint, truth);
   if (!step.decision.arrived) return;
   const int i = step.decision.arrivedWaypoint;
   if (i < 0 || i >= int(report_.waypoints.size())) return;
   homing::WaypointResult& w = report_.waypoints[size_t(i)];
   w.reached = true;
   w.arrival_time_s = elapsed_s();
+  measure(i, truth);
+}
+
+void ReplayRun::measure(int i, const std::optional<Pose2D>& truth) {
+  if (i < 0 || i >= int(report_.waypoints.size()) || !truth) return;
   const route::Waypoint& taught = route_.waypoints[size_t(i)];
-  if (taught.groundTruth && truth) homing::measureWaypointError(w, *truth, *taught.groundTruth);
+  if (taught.groundTruth) {
+    homing::measureWaypointError(report_.waypoints[size_t(i)], *truth, *taught.groundTruth);
+  }
 }
 
 void ReplayRun::record(double t_s, const Frame& frame, const homing::TelemetryRow& row,

@@ -107,6 +107,8 @@ class ReplayRun {
 
  private:
   void noteArrival(const homing::ReplayMethodStep& step, const std::optional<Pose2D>& truth);
+  /// Waypoint i's error at the ground-truth pose `truth` (nothing without either).
+  void measure(int i, const std::optional<Pose2D>& truth);
   void record(double t_s, const Frame& frame, const homing::TelemetryRow& row,
               const homing::DriveCommand& command);
   Pose2D where() const;

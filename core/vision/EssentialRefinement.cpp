@@ -193,4 +193,9 @@ double phiUncertainty_deg(const cv::Matx33d& R, const cv::Vec3d& t,
 
 cv::Matx33d essentialOf(const cv::Matx33d& R, const cv::Vec3d& t) { return skew(t) * R; }
 
+double phiOf_deg(const cv::Matx33d& R, const cv::Vec3d& t) {
+  const cv::Vec3d c = -(R.t() * t);
+  return std::atan2(c[0], c[2]) * (180.0 / std::numbers::pi);
+}
+
 }  // namespace retrace::vision

@@ -13,6 +13,10 @@ double sampsonDistance(const cv::Matx33d& E, const cv::Vec3d& x1, const cv::Vec3
 /// E = [t]× R, the essential matrix of the motion X2 = R·X1 + t.
 cv::Matx33d essentialOf(const cv::Matx33d& R, const cv::Vec3d& t);
 
+/// φ of the motion X2 = R·X1 + t, degrees: the direction in which the first camera sees the
+/// second one's centre c = −Rᵀt, atan2(c.x, c.z).
+double phiOf_deg(const cv::Matx33d& R, const cv::Vec3d& t);
+
 /// Least-squares polish of an essential matrix on the masked correspondences (RANSAC keeps the
 /// best minimal sample, which is noisy): Levenberg–Marquardt over its five degrees of freedom
 /// (rotation, direction of translation) on the squared Sampson distances. Points are normalized

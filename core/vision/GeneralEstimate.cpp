@@ -156,9 +156,7 @@ void estimateGeneral(MotionResult& r, const std::vector<cv::Point2f>& current,
   r.medianParallax_px = medianParallax(current, reference, r.inlierMask, K, r.R);
   // The reference optical axis seen from the current camera is Rᵀ·(0, 0, 1): R's third row.
   e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
-  // The reference camera's centre seen from the current camera: c = -Rᵀ t.
-  const cv::Vec3d c = -(r.R.t() * r.t);
-  e.phi_deg = std::atan2(c[0], c[2]) * kToDeg;
+  e.phi_deg = phiOf_deg(r.R, r.t);  // the reference camera's centre seen from the current one
   e.mean_dv_derotated_px = meanDerotatedDv(current, reference, r.inlierMask, K, r.R);
   r.phiUncertainty_deg = phiUncertainty_deg(r.R, r.t, x1, x2, r.inlierMask, false);
 }
@@ -223,7 +221,7 @@ PlaneFit fitPlane(const std::vector<cv::Point2f>& current,
     }
     if (visible < 0.9 * fit.inliers || cv::norm(p.t) < 1e-9) continue;
     p.t /= cv::norm(p.t);
-    const cv::Vec3d c = -(p.R.t() * p.t);
+    const cv::Vec3d c = -(p.R.t() * p.t);  // c[1] also gives the reading's angle off the floor
     p.phi_deg = std::atan2(c[0], c[2]) * kToDeg;
     p.yaw_deg = std::atan2(p.R(2, 0), p.R(2, 2)) * kToDeg;
     // The rotation about the vertical nearest to R: R_y(θ) with θ from its first row.

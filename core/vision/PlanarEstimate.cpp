@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/Logging.h"
 #include "core/vision/EssentialRefinement.h"
@@ -15,11 +16,8 @@ namespace retrace::vision::detail {
 namespace {
 constexpr double kToDeg = 180.0 / std::numbers::pi;
 
-/// φ of a planar motion, degrees: the direction of the second camera's centre seen from the
-/// first (c = −Rᵀt).
 double phiOf(const PlanarMotion& m) {
-  const cv::Vec3d c = -(planarRotation(m.theta_rad).t() * planarTranslation(m.alpha_rad));
-  return std::atan2(c[0], c[2]) * kToDeg;
+  return phiOf_deg(planarRotation(m.theta_rad), planarTranslation(m.alpha_rad));
 }
 
 /// A repeating floor (tiles, a carpet's pattern) matches itself one period away, and its matches
@@ -29,10 +27,11 @@ double phiOf(const PlanarMotion& m) {
 /// agrees on one motion (MotionParams::floorAliasCoherence of them), disagrees in φ with the fit
 /// to all (MotionParams::planarSceneAgreement_deg), and the fit to all explains at most
 /// MotionParams::floorAliasAboveShare of what it explains of them, the floor outvoted them:
-/// their motion is taken and finished over all matches. `fit` unchanged otherwise.
-PlanarFit checkFloorAlias(const PlanarFit& fit, const std::vector<cv::Vec3d>& x1,
-                          const std::vector<cv::Vec3d>& x2, const PlanarFitParams& fitParams,
-                          int minimum, const MotionParams& params) {
+/// their motion is taken and finished over all matches; nothing otherwise.
+std::optional<PlanarFit> checkFloorAlias(const PlanarFit& fit, const std::vector<cv::Vec3d>& x1,
+                                         const std::vector<cv::Vec3d>& x2,
+                                         const PlanarFitParams& fitParams, int minimum,
+                                         const MotionParams& params) {
   const double limit = -std::tan(params.floorAliasHorizon_deg / kToDeg);  // y points down
   std::vector<cv::Vec3d> a1, a2;
   int fitAbove = 0;
@@ -42,7 +41,7 @@ PlanarFit checkFloorAlias(const PlanarFit& fit, const std::vector<cv::Vec3d>& x1
     a2.push_back(x2[i]);
     fitAbove += fit.inliers[i];
   }
-  if (int(a1.size()) < minimum || a1.size() == x1.size()) return fit;
+  if (int(a1.size()) < minimum || a1.size() == x1.size()) return std::nullopt;
   const PlanarFit above = fitPlanarMotion(a1, a2, fitParams);
   // An alias leaves a coherent scene above unexplained. The few matches above the horizon of
   // opencv-doc's photographs (a chessboard below, clutter above) are mostly wrong: their own fit
@@ -50,18 +49,19 @@ PlanarFit checkFloorAlias(const PlanarFit& fit, const std::vector<cv::Vec3d>& x1
   if (!above.ok || above.inlierCount < std::max(minimum, fitAbove + params.parallaxSupportMargin) ||
       fitAbove > params.floorAliasAboveShare * above.inlierCount ||
       above.inlierCount < params.floorAliasCoherence * double(a1.size())) {
-    return fit;
+    return std::nullopt;
   }
   const double phiAll = phiOf(fit.motion), phiAbove = phiOf(above.motion);
   if (std::abs(std::remainder(phiAbove - phiAll, 360.0)) <= params.planarSceneAgreement_deg) {
-    return fit;
+    return std::nullopt;
   }
   PlanarFit finished = finishPlanarFit(above.motion, x1, x2, fitParams);
   qCDebug(lcVision) << "floor alias: phi" << phiAll << "from all" << fit.inlierCount << "inliers ("
                     << fitAbove << "of" << a1.size() << "above the horizon), phi" << phiAbove
                     << "from those above (" << above.inlierCount << "):" << finished.inlierCount
                     << "inliers, phi" << phiOf(finished.motion);
-  return finished.ok ? finished : fit;
+  if (!finished.ok) return std::nullopt;
+  return finished;
 }
 }  // namespace
 
@@ -79,10 +79,10 @@ void estimatePlanar(MotionResult& r, const std::vector<cv::Point2f>& current,
   fitParams.maxIterations = params.maxIterations;
   PlanarFit fit = fitPlanarMotion(x1, x2, fitParams);
   if (fit.ok && params.floorAliasCheck) {
-    PlanarFit checked = checkFloorAlias(fit, x1, x2, fitParams, minimum, params);
-    if (checked.inliers != fit.inliers) {
+    if (std::optional<PlanarFit> checked =
+            checkFloorAlias(fit, x1, x2, fitParams, minimum, params)) {
       r.floorAliasInliers = fit.inlierCount;
-      fit = std::move(checked);
+      fit = std::move(*checked);
     }
   }
   if (!fit.ok) {
@@ -116,8 +116,7 @@ void estimatePlanar(MotionResult& r, const std::vector<cv::Point2f>& current,
   } else {
     r.R = R;
     r.t = planarTranslation(fit.motion.alpha_rad);
-    const cv::Vec3d c = -(r.R.t() * r.t);
-    e.phi_deg = std::atan2(c[0], c[2]) * kToDeg;
+    e.phi_deg = phiOf_deg(r.R, r.t);
     r.phiUncertainty_deg = phiUncertainty_deg(r.R, r.t, x1, x2, r.inlierMask, true);
   }
   e.yaw_deg = std::atan2(r.R(2, 0), r.R(2, 2)) * kToDeg;
