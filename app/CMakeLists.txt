@@ -47,6 +47,7 @@ set(RETRACE_APP_SOURCES
   experiments/Table3Experiment.cpp
   experiments/TrialPool.cpp
   experiments/TrialPool.h
+  experiments/UnseenExperiment.cpp
 )
 qt_add_executable(retrace ${RETRACE_APP_SOURCES})
 retrace_layer_include_root(retrace PRIVATE app)  # and every library's, through the links below

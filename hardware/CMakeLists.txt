@@ -106,6 +106,8 @@ set(RETRACE_HARDWARE_SOURCES
   sim/TextureGenerator.h
   sim/World.cpp
   sim/World.h
+  sim/WorldGenerator.cpp
+  sim/WorldGenerator.h
   sim/WorldLimits.cpp
   sim/WorldLimits.h
   sim/WorldLoader.cpp

@@ -22,15 +22,17 @@ class ExperimentCommand : public Command {
   QString summary() const override {
     return tr(
         "Rerun one of the paper's experiments (table1, table2, table3, fig6) in the "
-        "simulator.");
+        "simulator, or homing in generated worlds (unseen).");
   }
   void addOptions(QCommandLineParser& parser) const override {
-    parser.addPositionalArgument(QStringLiteral("name"), tr("table1, table2, table3 or fig6."));
+    parser.addPositionalArgument(QStringLiteral("name"),
+                                 tr("table1, table2, table3, fig6 or unseen."));
     parser.addOption({"out", tr("Folder for NAME.json, NAME.md and the plots."), tr("dir")});
     parser.addOption({"trials",
                       tr("Trials (table2: 30, table3: 3 per cell, table1: 1 per world, fig6: "
                          "landmark sets, 1)."),
                       tr("n")});
+    parser.addOption({"worlds", tr("unseen: generated worlds (default 50)."), tr("n")});
     parser.addOption({"seed", tr("Seed of the whole run (default 1)."), tr("n")});
     parser.addOption({"jobs", tr("Trials run in parallel (default: all cores)."), tr("n")});
     parser.addOption({"speeds",
@@ -54,6 +56,11 @@ class ExperimentCommand : public Command {
     if (!out) return kExitUsage;
     const auto trials = integerOption(parser, "trials", -1, 1, 10000, console);
     if (!trials) return kExitUsage;
+    const auto worlds = integerOption(parser, "worlds", -1, 1, 10000, console);
+    if (!worlds) return kExitUsage;
+    if (parser.isSet("worlds") && args.first() != QLatin1String("unseen")) {
+      return console.fail(kExitUsage, tr("--worlds is for the unseen experiment"));
+    }
     const auto seed = integerOption(parser, "seed", 1, 0, 4294967295, console);
     if (!seed) return kExitUsage;
     const auto jobs = integerOption(parser, "jobs", TrialPool::defaultJobs(), 1, 256, console);
@@ -64,6 +71,7 @@ class ExperimentCommand : public Command {
     ExperimentOptions options;
     options.outDir = *out;
     options.trials = int(*trials);
+    options.worlds = int(*worlds);
     options.seed = std::uint64_t(*seed);
     options.jobs = int(*jobs);
     options.speeds_mps = *speeds;

@@ -1,12 +1,14 @@
 // `retrace world check|list|map`: inspect world files and the built-in worlds.
 #include <QCoreApplication>
 #include <QFileInfo>
+#include <QJsonDocument>
 #include <algorithm>
 #include <limits>
 
 #include "app/Arguments.h"
 #include "app/Command.h"
 #include "core/AtomicFile.h"
+#include "hardware/sim/WorldGenerator.h"
 #include "hardware/sim/WorldLoader.h"
 #include "hardware/sim/WorldMap.h"
 
@@ -51,8 +53,8 @@ class WorldCommand : public Command {
   QString name() const override { return QStringLiteral("world"); }
   QString summary() const override {
     return QCoreApplication::translate("WorldCommand",
-                                       "Check a world file, list the built-in worlds or draw a map "
-                                       "of a world.");
+                                       "Check a world file, list the built-in worlds, draw a map "
+                                       "of a world or generate a random one.");
   }
 
   void addOptions(QCommandLineParser& parser) const override {
@@ -60,8 +62,9 @@ class WorldCommand : public Command {
         QStringLiteral("action"),
         QCoreApplication::translate("WorldCommand",
                                     "check FILE|builtin:NAME: validate and summarise a world; "
-                                    "list: the built-in worlds; map: draw a top-down map."),
-        QStringLiteral("check|list|map"));
+                                    "list: the built-in worlds; map: draw a top-down map; "
+                                    "generate: a random building with a route (--seed, --out)."),
+        QStringLiteral("check|list|map|generate"));
     parser.addPositionalArgument(
         QStringLiteral("world"),
         QCoreApplication::translate("WorldCommand", "The world file or builtin:NAME (check)."),
@@ -69,21 +72,28 @@ class WorldCommand : public Command {
     parser.addOption(worldOption_);
     parser.addOption(outOption_);
     parser.addOption(scaleOption_);
+    parser.addOption(seedOption_);
+    parser.addOption(photosOption_);
   }
 
   int run(const QCommandLineParser& parser, Console& console) override {
     const QStringList args = parser.positionalArguments();
     if (args.isEmpty()) {
-      return console.fail(kExitUsage, tr("give an action: check, list or map"));
+      return console.fail(kExitUsage, tr("give an action: check, list, map or generate"));
     }
     const QString action = args.first();
     if (action == QLatin1String("list")) {
       if (args.size() > 1) return console.fail(kExitUsage, tr("list takes no argument"));
       return list(console);
     }
+    if (action == QLatin1String("generate")) {
+      if (args.size() > 1) return console.fail(kExitUsage, tr("generate takes no argument"));
+      return generate(parser, console);
+    }
     if (action != QLatin1String("check") && action != QLatin1String("map")) {
-      return console.fail(kExitUsage,
-                          tr("unknown action '%1' (expected check, list or map)").arg(action));
+      return console.fail(
+          kExitUsage,
+          tr("unknown action '%1' (expected check, list, map or generate)").arg(action));
     }
     if (args.size() > 2) {
       return console.fail(kExitUsage, tr("unexpected argument '%1'").arg(args.at(2)));
@@ -195,18 +205,58 @@ class WorldCommand : public Command {
     return kExitSuccess;
   }
 
+  int generate(const QCommandLineParser& parser, Console& console) const {
+    const QString outPath = parser.value(outOption_);
+    if (outPath.isEmpty()) return console.fail(kExitUsage, tr("generate needs --out FILE.json"));
+    if (!parser.isSet(seedOption_)) return console.fail(kExitUsage, tr("generate needs --seed N"));
+    const auto seed = integerOption(parser, seedOption_.names().first(), 0, 0, 4294967295, console);
+    if (!seed) return kExitUsage;
+    sim::WorldGeneratorSettings settings;
+    if (parser.isSet(photosOption_)) settings.photoFolder = parser.value(photosOption_);
+    QString error;
+    sim::GeneratedPlan plan;
+    const auto world = sim::generateWorld(std::uint32_t(*seed), settings, &error, &plan);
+    if (!world) return console.fail(kExitUsage, error);
+    const QByteArray json = QJsonDocument(sim::worldToJson(*world)).toJson(QJsonDocument::Indented);
+    if (!writeFileAtomically(outPath, json, &error)) return console.fail(kExitUsage, error);
+    console.out() << tr("wrote %1: %2").arg(outPath, world->name) << '\n'
+                  << tr("%1 turns, %2 walls, %3 doors, %4 boxes, %5 people; camera pitch %6 deg, "
+                        "roll %7 deg, k1 %8")
+                         .arg(plan.turns)
+                         .arg(world->walls.size())
+                         .arg(world->doors.size())
+                         .arg(world->boxes.size())
+                         .arg(world->actors.size())
+                         .arg(world->camera.pitch_deg, 0, 'f', 1)
+                         .arg(world->camera.roll_deg, 0, 'f', 1)
+                         .arg(world->camera.radial_k1, 0, 'f', 3)
+                  << Qt::endl;
+    return kExitSuccess;
+  }
+
   QCommandLineOption worldOption_{
       QStringLiteral("world"),
       QCoreApplication::translate("WorldCommand", "The world: FILE or builtin:NAME."),
       QCoreApplication::translate("WorldCommand", "world")};
   QCommandLineOption outOption_{
       QStringLiteral("out"),
-      QCoreApplication::translate("WorldCommand", "Where to write the map (PNG)."),
+      QCoreApplication::translate("WorldCommand",
+                                  "Where to write the map (PNG) or the generated world (JSON)."),
       QCoreApplication::translate("WorldCommand", "file")};
   QCommandLineOption scaleOption_{
       QStringLiteral("scale-px-per-m"),
       QCoreApplication::translate("WorldCommand", "Pixels per metre of the map (default 40)."),
       QCoreApplication::translate("WorldCommand", "N")};
+  QCommandLineOption seedOption_{
+      QStringLiteral("seed"),
+      QCoreApplication::translate("WorldCommand", "generate: the world's seed (0 to 4294967295)."),
+      QCoreApplication::translate("WorldCommand", "N")};
+  QCommandLineOption photosOption_{
+      QStringLiteral("photos"),
+      QCoreApplication::translate("WorldCommand",
+                                  "generate: the folder of the wall photos (default: opencv-doc's "
+                                  "examples)."),
+      QCoreApplication::translate("WorldCommand", "dir")};
 };
 
 RETRACE_REGISTER_COMMAND(WorldCommand)

@@ -11,7 +11,7 @@ namespace retrace::app {
 
 QStringList experimentNames() {
   return {QStringLiteral("table1"), QStringLiteral("table2"), QStringLiteral("table3"),
-          QStringLiteral("fig6")};
+          QStringLiteral("fig6"), QStringLiteral("unseen")};
 }
 
 QString experimentDescription(const QString& name) {
@@ -32,6 +32,10 @@ QString experimentDescription(const QString& name) {
     return QCoreApplication::translate("Experiments",
                                        "the mean |v - v'| field around a waypoint (pure geometry)");
   }
+  if (name == QLatin1String("unseen")) {
+    return QCoreApplication::translate(
+        "Experiments", "generated buildings, taught and replayed, also under changed conditions");
+  }
   return {};
 }
 
@@ -40,6 +44,7 @@ std::optional<ExperimentFunction> experimentByName(const QString& name) {
   if (name == QLatin1String("table2")) return ExperimentFunction(runTable2);
   if (name == QLatin1String("table3")) return ExperimentFunction(runTable3);
   if (name == QLatin1String("fig6")) return ExperimentFunction(runFig6);
+  if (name == QLatin1String("unseen")) return ExperimentFunction(runUnseen);
   return std::nullopt;
 }
 

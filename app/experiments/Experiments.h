@@ -20,6 +20,7 @@ namespace retrace::app {
 struct ExperimentOptions {
   QString outDir;
   int trials = -1;  ///< < 0: the experiment's default
+  int worlds = -1;  ///< unseen: generated worlds (< 0: 50)
   std::uint64_t seed = 1;
   int jobs = 1;
   std::vector<double> speeds_mps;   ///< table3: the replay speeds (empty: the paper's and 1 m/s)
@@ -38,7 +39,7 @@ struct ExperimentResult {
 
 using ExperimentFunction = std::function<ExperimentResult(const ExperimentOptions&)>;
 
-/// "table1", "table2", "table3", "fig6".
+/// "table1", "table2", "table3", "fig6", "unseen".
 QStringList experimentNames();
 /// The experiment's one-line description (translated); empty for an unknown name.
 QString experimentDescription(const QString& name);
@@ -48,6 +49,7 @@ ExperimentResult runTable1(const ExperimentOptions& options);
 ExperimentResult runTable2(const ExperimentOptions& options);
 ExperimentResult runTable3(const ExperimentOptions& options);
 ExperimentResult runFig6(const ExperimentOptions& options);
+ExperimentResult runUnseen(const ExperimentOptions& options);
 
 /// The latency model of the paper's platform (a 2009 laptop, Core 2 Duo P7450, SIFT on the GPU,
 /// a USB webcam and a serial link to the robot's DSP), per method: see

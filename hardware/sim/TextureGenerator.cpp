@@ -237,6 +237,27 @@ cv::Mat ceilingTiles(cv::RNG& rng, int side) {
   return img;
 }
 
+// A glazed partition: pale panes between thin mullions, with faint blurred reflections. The
+// contrast is a few grey levels, below what SIFT keeps, except at the mullions and the rail.
+cv::Mat glass(cv::RNG& rng, int side, double tile_m) {
+  const double pxPerM = side / tile_m;
+  cv::Mat img = paint(rng, side, jitter(rng, cv::Vec3b(200, 196, 184), 10), 0.01);
+  cv::Mat reflections = fractalNoise(rng, side, 3, 2, 2, 0.4);
+  cv::GaussianBlur(reflections, reflections, cv::Size(0, 0), side / 40.0);
+  modulate(img, reflections, 0.03);
+  const cv::Scalar frame(150, 150, 145);
+  const int bar = std::max(2, int(0.04 * pxPerM));
+  const int panes = std::max(1, int(std::lround(tile_m / rng.uniform(1.0, 1.6))));
+  for (int k = 0; k < panes; ++k) {
+    const int x = k * side / panes;
+    img.colRange(x, std::min(side, x + bar)).setTo(frame);
+  }
+  const int rail = int(std::lround(side - 0.9 * pxPerM));
+  if (rail > bar && rail < side - bar) img.rowRange(rail, rail + bar / 2 + 1).setTo(frame);
+  img.rowRange(side - std::max(bar, int(0.08 * pxPerM)), side).setTo(frame);
+  return img;
+}
+
 cv::Mat imageTexture(const TextureSpec& spec, QString* error) {
   QString problem;
   const cv::Mat img = vision::readImageFile(spec.imagePath, cv::IMREAD_COLOR, &problem);
@@ -281,6 +302,8 @@ double defaultTileMetres(TextureKind kind) {
       return 2.4;
     case TextureKind::Image:
       return 2.0;
+    case TextureKind::Glass:
+      return 3.0;
   }
   return 1.0;
 }
@@ -316,6 +339,8 @@ cv::Mat generateTexture(const TextureSpec& spec, std::uint32_t worldSeed, QStrin
       return ceilingTiles(rng, sideFor(tile_m));
     case TextureKind::Image:
       return imageTexture(spec, error);
+    case TextureKind::Glass:
+      return glass(rng, sideFor(tile_m), tile_m);
   }
   return paint(rng, 64, cv::Vec3b(128, 128, 128), 0.0);
 }

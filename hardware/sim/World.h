@@ -17,7 +17,8 @@ struct Vec2 {
   friend bool operator==(const Vec2&, const Vec2&) = default;
 };
 
-enum class TextureKind { Posters, Brick, Wood, Noise, Paint, Carpet, CeilingTiles, Image };
+/// Glass comes last so that the seeds of the older kinds (mixed with the kind's index) stay put.
+enum class TextureKind { Posters, Brick, Wood, Noise, Paint, Carpet, CeilingTiles, Image, Glass };
 
 /// How a surface looks. Every kind but Image is generated deterministically from `seed`
 /// (mixed with the world's seed).

@@ -47,6 +47,8 @@ cv::Scalar kindColour(TextureKind kind) {
       return {190, 190, 190};
     case TextureKind::Image:
       return {170, 60, 160};
+    case TextureKind::Glass:
+      return {220, 220, 120};
   }
   return kInk;
 }

@@ -21,14 +21,15 @@ struct KindName {
   TextureKind kind;
   const char* name;
 };
-constexpr std::array<KindName, 8> kKindNames{{{TextureKind::Posters, "posters"},
+constexpr std::array<KindName, 9> kKindNames{{{TextureKind::Posters, "posters"},
                                               {TextureKind::Brick, "brick"},
                                               {TextureKind::Wood, "wood"},
                                               {TextureKind::Noise, "noise"},
                                               {TextureKind::Paint, "paint"},
                                               {TextureKind::Carpet, "carpet"},
                                               {TextureKind::CeilingTiles, "ceiling-tiles"},
-                                              {TextureKind::Image, "image"}}};
+                                              {TextureKind::Image, "image"},
+                                              {TextureKind::Glass, "glass"}}};
 
 QStringList kindNames() {
   QStringList names;

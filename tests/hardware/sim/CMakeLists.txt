@@ -26,6 +26,7 @@ retrace_add_test(tst_world_loader SOURCES tst_world_loader.cpp
 retrace_add_test(tst_world_roundtrip SOURCES tst_world_roundtrip.cpp
                  LIBS hardware opencv_imgcodecs LABELS unit)
 retrace_add_test(tst_world_builtins SOURCES tst_world_builtins.cpp LIBS hardware LABELS unit)
+retrace_add_test(tst_world_generator SOURCES tst_world_generator.cpp LIBS hardware LABELS unit)
 retrace_add_test(tst_world_limits SOURCES tst_world_limits.cpp
                  LIBS hardware opencv_imgcodecs LABELS unit)
 

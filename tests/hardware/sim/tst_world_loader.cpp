@@ -433,9 +433,9 @@ class TestWorldLoader : public QObject {
   }
 
   void textureKindNamesMapBothWays() {
-    for (TextureKind kind :
-         {TextureKind::Posters, TextureKind::Brick, TextureKind::Wood, TextureKind::Noise,
-          TextureKind::Paint, TextureKind::Carpet, TextureKind::CeilingTiles, TextureKind::Image}) {
+    for (TextureKind kind : {TextureKind::Posters, TextureKind::Brick, TextureKind::Wood,
+                             TextureKind::Noise, TextureKind::Paint, TextureKind::Carpet,
+                             TextureKind::CeilingTiles, TextureKind::Image, TextureKind::Glass}) {
       const QString name = textureKindName(kind);
       QVERIFY(!name.isEmpty());
       QCOMPARE(textureKindFromName(name), std::optional<TextureKind>(kind));
