@@ -31,7 +31,9 @@ std::vector<vision::ReferenceFeatures> extractAll(const route::Route& route,
 }
 }  // namespace
 
-MvhRouteHints MvhEngine::routeHints(const route::Route& route) {
+MvhRouteHints MvhEngine::routeHints(const route::Route& route,
+                                    const std::vector<vision::ReferenceFeatures>& references,
+                                    int poorFeatures) {
   MvhRouteHints hints;
   hints.searchDirections.assign(route.waypoints.size(), 1);
   hints.legLengths_m.assign(route.waypoints.size(), 0.0);
@@ -45,6 +47,22 @@ MvhRouteHints MvhEngine::routeHints(const route::Route& route) {
     hints.searchDirections[i] = wrapDeg(b.heading_deg - a.heading_deg) < 0.0 ? -1 : 1;
     hints.legLengths_m[i] = std::hypot(b.x_m - a.x_m, b.z_m - a.z_m);
   }
+  for (const route::Waypoint& w : route.waypoints) hints.taughtPoses.push_back(w.odometry);
+  const QJsonObject& t = route.teaching;
+  if (t.contains("start_x_m") && t.contains("start_z_m") && t.contains("start_heading_deg")) {
+    hints.taughtStart = Pose2D{t["start_x_m"].toDouble(), t["start_z_m"].toDouble(),
+                               t["start_heading_deg"].toDouble()};
+    if (!route.waypoints.empty()) {
+      const Pose2D& w0 = route.waypoints.front().odometry;
+      hints.legLengths_m[0] =
+          std::hypot(w0.x_m - hints.taughtStart->x_m, w0.z_m - hints.taughtStart->z_m);
+    }
+  }
+  if (poorFeatures > 0 && references.size() == route.waypoints.size()) {
+    for (const vision::ReferenceFeatures& r : references) {
+      hints.poorViews.push_back(int(r.points().size()) < poorFeatures);
+    }
+  }
   return hints;
 }
 
@@ -57,7 +75,8 @@ MvhEngine::MvhEngine(const route::Route& route, std::vector<vision::ReferenceFea
       estimator_(route.camera, matchingRoute(settings_.vision, route, settings_.mvh)),
       references_(references.empty() ? extractAll(route, estimator_) : std::move(references)),
       machine_(withMinimum(settings_.mvh, settings_.vision), vision::pixelScale(route.camera),
-               int(references_.size()), routeHints(route)) {}
+               int(references_.size()),
+               routeHints(route, references_, settings_.mvh.odometry_poor_features)) {}
 
 HomingStep MvhEngine::step(const cv::Mat& frame, double t_s,
                            const std::optional<Pose2D>& odometry) {
@@ -91,7 +110,14 @@ HomingStep MvhEngine::step(const cv::Mat& frame, double t_s,
     estimate.phi_deg = 0.0;
     estimate.phiUnknown = true;
   }
-  out.decision = machine_.step(t_s, estimate);
+  std::optional<OdometryInput> odometryInput;
+  if (odometry) {
+    odometryInput = OdometryInput{*odometry, std::nullopt};
+    if (const auto yaw = yaw_.predictYaw_deg(odometry->heading_deg)) {
+      odometryInput->targetHeading_deg = wrapDeg(odometry->heading_deg + *yaw);
+    }
+  }
+  out.decision = machine_.step(t_s, estimate, odometryInput);
 
   TelemetryRecord& r = out.record;
   r.t_s = t_s;

@@ -53,8 +53,13 @@ class MvhEngine {
   const MvhEngineSettings& settings() const { return settings_; }
 
   /// What the state machine learns from the taught poses: the search direction of waypoint i
-  /// (the sign of the turn taught before it) and the taught distance from waypoint i-1 to i.
-  static MvhRouteHints routeHints(const route::Route& route);
+  /// (the sign of the turn taught before it), the taught distance from waypoint i-1 to i (and to
+  /// waypoint 0 from the teaching start, when the route records it), the poses themselves, and
+  /// which references have fewer than `poorFeatures` features (`references`, one per waypoint;
+  /// none: unknown).
+  static MvhRouteHints routeHints(const route::Route& route,
+                                  const std::vector<vision::ReferenceFeatures>& references = {},
+                                  int poorFeatures = 0);
 
  private:
   MvhEngineSettings settings_;

@@ -55,6 +55,14 @@ const Entry kEntries[] = {
     RETRACE_PARAM(backtrack_speed_mps),
     RETRACE_PARAM(search_return_to_best),
     RETRACE_PARAM(max_searches_after_loss),
+    RETRACE_PARAM(odometry_poor_features),
+    RETRACE_PARAM(odometry_finish),
+    RETRACE_PARAM(odometry_max_m),
+    RETRACE_PARAM(odometry_speed_mps),
+    RETRACE_PARAM(search_taught_heading),
+    RETRACE_PARAM(taught_window_deg),
+    RETRACE_PARAM(recover_last_match),
+    RETRACE_PARAM(recover_max_m),
 };
 #undef RETRACE_PARAM
 }  // namespace

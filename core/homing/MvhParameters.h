@@ -100,6 +100,34 @@ struct MvhParameters {
   int align_confirm_frames = 2;
   double align_max_deg = 90.0;  ///< give up aligning (lost) beyond this much rotation
 
+  // Feature-poor stretches (issue 17, docs/methods.md "Where the view runs out"): the route's
+  // taught odometry between waypoints, placed in the replay's odometry at the last waypoint
+  // reached by sight (its position, and its reference heading from the yaw track). They need the
+  // robot's odometry and the taught poses; a replay without them behaves as the paper.
+  /// A reference image with fewer features than this can be neither found by the search
+  /// (search_min_matches) nor homed on: its waypoint is reached by driving the taught odometry
+  /// from the waypoint before, when it is at most odometry_max_m away. 0: off, as the paper.
+  int odometry_poor_features = 30;
+  /// 1: when the view of the target runs out (or it is not seen around its taught heading) and
+  /// the target is within odometry_max_m, finish the leg on the taught odometry instead of
+  /// searching; at the final waypoint, turn to its taught heading on odometry when the view is
+  /// too poor to align on. 0: off, as the paper.
+  int odometry_finish = 1;
+  /// The most driven on odometry alone since the last waypoint reached by sight, metres (the
+  /// odometry drifts about 1 % of the distance).
+  double odometry_max_m = 2.5;
+  double odometry_speed_mps = 0.15;  ///< the cap while driving on odometry
+  /// 1: at a waypoint, turn first to the next waypoint's taught heading (the taught turn), and
+  /// look there and at search_step_deg steps around it up to ±taught_window_deg before the full
+  /// turn. 0: the full turn in the taught turn's direction, as the paper's search.
+  int search_taught_heading = 1;
+  double taught_window_deg = 40.0;
+  /// 1: when a search fails, go back along the odometry to the pose where the target's view last
+  /// matched (at most recover_max_m away), face as it did there and look again; only then lost.
+  /// 0: lost when the search fails.
+  int recover_last_match = 1;
+  double recover_max_m = 3.0;
+
   // Lost: never drive blind.
   double lost_after_s = 2.0;  ///< too few matches this long in approach → stop and search again
   /// Searches after a lost view allowed per waypoint; one more and the replay ends as lost, so

@@ -20,6 +20,22 @@ double median(std::vector<double> values) {
 constexpr size_t kRecentSteps = 200;  ///< steps of motion history kept for the backtrack
 constexpr double kMaxBacktrack_m = 0.3;
 constexpr double kReturnTolerance_deg = 1.5;
+constexpr double kDegToRad = M_PI / 180.0;
+/// Driving on odometry: the goal is reached when it is this little ahead, and the speed is the
+/// distance left over this time (so the robot slows down over the last few centimetres).
+constexpr double kOdometryReached_m = 0.005;
+constexpr double kOdometryApproach_s = 0.5;
+constexpr double kOdometryAligned_deg = 0.3;
+
+double distance(const Pose2D& a, const Pose2D& b) {
+  return std::hypot(a.x_m - b.x_m, a.z_m - b.z_m);
+}
+
+/// A turn towards `error_deg` at most `limit_dps`, and at least 2°/s so that it ends.
+double turnTowards(double error_deg, double limit_dps) {
+  const double w = std::clamp(2.0 * error_deg, -limit_dps, limit_dps);
+  return std::abs(w) < 2.0 ? std::copysign(2.0, error_deg) : w;
+}
 }  // namespace
 
 MvhStateMachine::MvhStateMachine(const MvhParameters& parameters, double pixelScale,
@@ -57,9 +73,42 @@ int MvhStateMachine::searchDirection() const {
   return 1;
 }
 
+bool MvhStateMachine::poorView(int i) const {
+  return p_.odometry_poor_features > 0 && i >= 0 && i < int(hints_.poorViews.size()) &&
+         hints_.poorViews[size_t(i)];
+}
+
+std::optional<Pose2D> MvhStateMachine::predicted(int i) const {
+  if (!frameKnown_ || i < 0 || i >= int(hints_.taughtPoses.size())) return std::nullopt;
+  const Pose2D& t = hints_.taughtPoses[size_t(i)];
+  const double turn_deg = anchorOdom_.heading_deg - anchorTaught_.heading_deg;
+  const double c = std::cos(turn_deg * kDegToRad), s = std::sin(turn_deg * kDegToRad);
+  const double dx = t.x_m - anchorTaught_.x_m, dz = t.z_m - anchorTaught_.z_m;
+  // A heading turn (clockwise seen from above) takes +z to (sin, cos).
+  return Pose2D{anchorOdom_.x_m + dx * c + dz * s, anchorOdom_.z_m - dx * s + dz * c,
+                wrapDeg(t.heading_deg + turn_deg)};
+}
+
+void MvhStateMachine::anchorAt(int i, const vision::MotionEstimate& e, double overshoot_m) {
+  if (!odo_ || i < 0 || i >= int(hints_.taughtPoses.size())) return;
+  const Pose2D& o = odo_->pose;
+  // The reference's heading: the yaw track's, else this frame's yaw, else the robot's own.
+  double heading = o.heading_deg;
+  if (odo_->targetHeading_deg) {
+    heading = *odo_->targetHeading_deg;
+  } else if (e.geometryValid && !e.phiUnknown) {
+    heading = o.heading_deg + e.yaw_deg;
+  }
+  const double h = o.heading_deg * kDegToRad;
+  anchorTaught_ = hints_.taughtPoses[size_t(i)];
+  anchorOdom_ = {o.x_m - overshoot_m * std::sin(h), o.z_m - overshoot_m * std::cos(h),
+                 wrapDeg(heading)};
+  frameKnown_ = true;
+  blind_m_ = 0.0;
+}
+
 bool MvhStateMachine::arrivalGateOpen() const {
-  if (p_.arrival_min_travel_fraction <= 0.0 || target_ < 1 ||
-      target_ >= int(hints_.legLengths_m.size())) {
+  if (p_.arrival_min_travel_fraction <= 0.0 || target_ >= int(hints_.legLengths_m.size())) {
     return true;
   }
   const double leg = hints_.legLengths_m[target_];
@@ -120,7 +169,54 @@ void MvhStateMachine::enterSearch(double t_s, bool afterLoss) {
   bestAngle_deg_ = 0.0;
   returnedToBest_ = false;
   searchBacktrack_m_ = 0.0;
+  window_deg_.clear();
+  windowBest_ = false;
+  inWindow_ = false;
   if (afterLoss) qCInfo(lcHoming) << "lost the view of waypoint" << target_ << "- searching";
+}
+
+void MvhStateMachine::beginTarget(double t_s, bool afterLoss) {
+  enterSearch(t_s, afterLoss);
+  const auto goal = predicted(target_);
+  if (!goal || !odo_) return;
+  const double dist = distance(*goal, odo_->pose);
+  if (poorView(target_) && blind_m_ + dist <= p_.odometry_max_m) {
+    qCInfo(lcHoming) << "waypoint" << target_ << "has too few features to home on: driving" << dist
+                     << "m to it on the taught odometry";
+    enterOdometry(*goal, false);
+    return;
+  }
+  if (p_.search_taught_heading && p_.search_step_deg > 0.0) {
+    // Look at the taught heading first, then ever wider on both sides (the last entry is next).
+    std::vector<double> order{goal->heading_deg};
+    for (double off = p_.search_step_deg; off <= p_.taught_window_deg + 1e-9;
+         off += p_.search_step_deg) {
+      order.push_back(goal->heading_deg + searchDirection() * off);
+      order.push_back(goal->heading_deg - searchDirection() * off);
+    }
+    window_deg_.assign(order.rbegin(), order.rend());
+    windowGoal_deg_ = window_deg_.back();
+    window_deg_.pop_back();
+    searchPhase_ = SearchPhase::Window;
+  }
+}
+
+void MvhStateMachine::enterOdometry(const Pose2D& goal, bool alignOnly) {
+  state_ = HomingState::Odometry;
+  goal_ = goal;
+  drivePhase_ = alignOnly ? DrivePhase::Align : DrivePhase::Turn;
+}
+
+bool MvhStateMachine::tryRecover() {
+  if (!p_.recover_last_match || recoverUsed_ || !lastMatch_ || !odo_) return false;
+  const double dist = distance(*lastMatch_, odo_->pose);
+  if (dist > p_.recover_max_m) return false;
+  recoverUsed_ = true;
+  goal_ = *lastMatch_;
+  state_ = HomingState::Recover;
+  drivePhase_ = DrivePhase::Turn;
+  qCInfo(lcHoming) << "going back" << dist << "m to where waypoint" << target_ << "last matched";
+  return true;
 }
 
 void MvhStateMachine::enterApproach() {
@@ -129,6 +225,7 @@ void MvhStateMachine::enterApproach() {
   moving_ = false;
   behindFrames_ = 0;
   lastGood_s_ = lastStep_s_;
+  lastFresh_s_ = lastStep_s_;
   bearings_deg_.clear();
 }
 
@@ -141,7 +238,15 @@ void MvhStateMachine::enterAlign(const vision::MotionEstimate& estimate, double 
   alignPhase_ = backtrackLeft_m_ > 0.0 ? AlignPhase::Backtrack : AlignPhase::Rotate;
 }
 
-HomingDecision MvhStateMachine::step(double t_s, const vision::MotionEstimate& e) {
+HomingDecision MvhStateMachine::step(double t_s, const vision::MotionEstimate& e,
+                                     const std::optional<OdometryInput>& odometry) {
+  odo_ = odometry;
+  if (lastStep_s_ < 0.0 && odo_ && hints_.taughtStart) {
+    // The replay starts where the teaching did: the taught poses lie as taught from here.
+    anchorTaught_ = *hints_.taughtStart;
+    anchorOdom_ = odo_->pose;
+    frameKnown_ = true;
+  }
   const double dt = lastStep_s_ < 0.0 ? 0.0 : std::max(0.0, t_s - lastStep_s_);
   lastStep_s_ = t_s;
   // Dead reckoning from the commands: how far the last command moved the robot.
@@ -149,6 +254,9 @@ HomingDecision MvhStateMachine::step(double t_s, const vision::MotionEstimate& e
   travelled_m_ += std::abs(moved_m);
   recentMotion_.push_back({moved_m, lastCommand_.w_dps * dt});
   while (recentMotion_.size() > kRecentSteps) recentMotion_.pop_front();
+  if (state_ == HomingState::Odometry || state_ == HomingState::Recover) {
+    blind_m_ += std::abs(moved_m);
+  }
 
   HomingDecision d = decision({});
   switch (state_) {
@@ -169,6 +277,12 @@ HomingDecision MvhStateMachine::step(double t_s, const vision::MotionEstimate& e
         turnBackLeft_deg_ -= std::abs(lastCommand_.w_dps * dt);
       }
       d = alignStep(t_s, e);
+      break;
+    case HomingState::Odometry:
+      d = odometryStep(t_s, e);
+      break;
+    case HomingState::Recover:
+      d = recoverStep(t_s, e);
       break;
     case HomingState::Finished:
     case HomingState::Lost:
@@ -199,6 +313,23 @@ HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstim
   if (e.geometryValid && e.inliers >= p_.geometry_min_matches && e.inliers > bestInliers_) {
     bestInliers_ = e.inliers;
     bestAngle_deg_ = searchAngle_deg_;
+    if (odo_) bestHeading_deg_ = odo_->pose.heading_deg;
+  }
+  if (searchPhase_ == SearchPhase::Window) {
+    // Turn to the next heading of the taught window (on odometry), then settle and look.
+    if (!odo_) {
+      searchPhase_ = SearchPhase::Evaluate;
+      window_deg_.clear();
+      windowBest_ = false;
+    } else {
+      const double remaining = wrapDeg(windowGoal_deg_ - odo_->pose.heading_deg);
+      if (std::abs(remaining) > kReturnTolerance_deg) {
+        return decision({0.0, turnTowards(remaining, p_.search_turn_dps)});
+      }
+      searchPhase_ = SearchPhase::Settle;
+      phaseUntil_s_ = t_s + p_.search_settle_s;
+      inWindow_ = true;
+    }
   }
   if (searchPhase_ == SearchPhase::ReturnToBest) {
     const double remaining = wrapDeg(bestAngle_deg_ - searchAngle_deg_);
@@ -219,6 +350,45 @@ HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstim
     if (t_s < phaseUntil_s_) return decision({});
     searchPhase_ = SearchPhase::Evaluate;
   }
+  if (inWindow_) {
+    // A look in the taught window did not match: the next heading, then its best view, then
+    // the full turn.
+    inWindow_ = false;
+    if (windowBest_ && e.geometryValid && e.inliers >= p_.geometry_min_matches) {
+      qCInfo(lcHoming) << "waypoint" << target_
+                       << "found at the best view around its taught heading (" << e.inliers
+                       << "inliers)";
+      enterApproach();
+      lastGood_s_ = t_s;
+      return approachStep(t_s, e);
+    }
+    if (!window_deg_.empty()) {
+      windowGoal_deg_ = window_deg_.back();
+      window_deg_.pop_back();
+      searchPhase_ = SearchPhase::Window;
+      return searchStep(t_s, e);
+    }
+    if (!windowBest_ && bestInliers_ > 0 && odo_) {
+      windowBest_ = true;
+      windowGoal_deg_ = bestHeading_deg_;
+      searchPhase_ = SearchPhase::Window;
+      return searchStep(t_s, e);
+    }
+    windowBest_ = false;
+    // Not seen around its taught heading, but near: drive there on the taught odometry.
+    if (p_.odometry_finish && odo_) {
+      if (const auto goal = predicted(target_)) {
+        const double dist = distance(*goal, odo_->pose);
+        if (blind_m_ + dist <= p_.odometry_max_m) {
+          qCInfo(lcHoming) << "waypoint" << target_
+                           << "was not seen around its taught heading: driving" << dist
+                           << "m to it on the taught odometry";
+          enterOdometry(*goal, false);
+          return odometryStep(t_s, e);
+        }
+      }
+    }
+  }
   if (returnedToBest_) {
     // Back at the best view of the turn: approach when it still gives a geometry, else lost.
     if (e.geometryValid && e.inliers >= p_.geometry_min_matches) {
@@ -228,6 +398,7 @@ HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstim
       lastGood_s_ = t_s;
       return approachStep(t_s, e);
     }
+    if (tryRecover()) return recoverStep(t_s, e);
     state_ = HomingState::Lost;
     return decision({}, "the target image was not found in a full turn");
   }
@@ -238,6 +409,7 @@ HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstim
       searchPhase_ = SearchPhase::ReturnToBest;
       return searchStep(t_s, e);
     }
+    if (tryRecover()) return recoverStep(t_s, e);
     state_ = HomingState::Lost;
     return decision({}, "the target image was not found in a full turn");
   }
@@ -248,21 +420,39 @@ HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstim
   return decision({0.0, searchDirection() * p_.search_turn_dps});
 }
 
+HomingDecision MvhStateMachine::viewLost(double t_s, const vision::MotionEstimate& e,
+                                         double lostFor_s) {
+  // The view ran out near the end of the leg (a blank wall filling it): finish on odometry.
+  if (p_.odometry_finish && odo_) {
+    if (auto goal = predicted(target_)) {
+      const double dist = distance(*goal, odo_->pose);
+      if (blind_m_ + dist <= p_.odometry_max_m) {
+        qCInfo(lcHoming) << "the view of waypoint" << target_ << "ran out" << dist
+                         << "m before it: finishing the leg on the taught odometry";
+        goal->heading_deg = odo_->targetHeading_deg.value_or(goal->heading_deg);
+        enterOdometry(*goal, false);
+        return odometryStep(t_s, e);
+      }
+    }
+  }
+  // Never drive blind: stop, and search again when the view does not come back.
+  if (lostFor_s > p_.lost_after_s) {
+    // A view that keeps coming and going must not make the robot search forever.
+    if (++searchesAfterLoss_ > p_.max_searches_after_loss) {
+      state_ = HomingState::Lost;
+      return decision({}, "the view of the target kept getting lost");
+    }
+    beginTarget(t_s, true);
+  }
+  return decision({});
+}
+
 HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEstimate& e) {
   if (e.matches < p_.geometry_min_matches || !e.geometryValid) {
-    // Never drive blind: stop, and search again when the view does not come back.
-    if (t_s - lastGood_s_ > p_.lost_after_s) {
-      // A view that keeps coming and going must not make the robot search forever.
-      if (++searchesAfterLoss_ > p_.max_searches_after_loss) {
-        state_ = HomingState::Lost;
-        return decision({}, "the view of the target kept getting lost");
-      }
-      enterSearch(t_s, true);
-      return decision({});
-    }
-    return decision({});
+    return viewLost(t_s, e, t_s - lastGood_s_);
   }
   lastGood_s_ = t_s;
+  if (odo_) lastMatch_ = odo_->pose;
 
   const double signal = approachSignal(e);
   if (moving_ && !e.phiUnknown) {
@@ -270,32 +460,20 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
   }
   const bool gate = moving_ && arrivalGateOpen();
   const bool minimum = gate && arrival_.add(signal);
+  // Passing needs the signal to have come down near the waypoint: far from it, in a long
+  // corridor, φ can flip to behind for a few frames (the forward-backward ambiguity).
   const bool passed = gate && p_.arrival_passed_frames > 0 &&
                       behindFrames_ >= p_.arrival_passed_frames &&
-                      std::isfinite(arrival_.minimum());
+                      arrival_.minimum() <= p_.arrival_dv_px * scale_;
   if (minimum || passed) {
-    HomingDecision d;
-    d.arrived = true;
-    d.arrivedWaypoint = target_;
-    d.signal_px = signal;
     qCInfo(lcHoming) << "arrived at waypoint" << target_ << "at t =" << t_s << "s, min"
                      << arrival_.minimum() << "px" << (minimum ? "" : "(passed: target behind)");
     // Driven since the arrival signal's minimum: what a backtrack undoes.
     const double overshoot_m = std::clamp(
         motionSinceMinimum(arrival_, p_.minimum_median_window).moved_m, 0.0, kMaxBacktrack_m);
-    if (target_ + 1 >= waypointCount_) {
-      enterAlign(e, overshoot_m);
-    } else {
-      const bool stop = size_t(target_) < hints_.stops.size() && hints_.stops[size_t(target_)];
-      ++target_;
-      travelled_m_ = 0.0;
-      searchesAfterLoss_ = 0;
-      returnUsed_ = false;
-      enterSearch(t_s, false);
-      searchBacktrack_m_ = p_.stop_backtrack && stop ? overshoot_m : 0.0;
-    }
-    d.state = state_;
-    d.waypoint = target_;
+    anchorAt(target_, e, overshoot_m);
+    HomingDecision d = arrive(t_s, e, overshoot_m);
+    d.signal_px = signal;
     return d;
   }
 
@@ -308,6 +486,12 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
   // A median of fewer than three bearings rejects no bad one: the first frames after a search
   // see the target at the edge of the view, and one of them had a yaw 50° off.
   const bool steady = bearings_deg_.size() >= size_t(std::clamp(p_.steer_median_window, 1, 3));
+  if (fresh) lastFresh_s_ = t_s;
+  // A view that matches but never gives a usable direction (φ behind, or unknown) before the
+  // robot has set off is as good as lost.
+  if (!moving_ && !fresh && t_s - lastFresh_s_ > p_.lost_after_s) {
+    return viewLost(t_s, e, t_s - lastFresh_s_);
+  }
   if (!moving_ && (!known || !steady || std::abs(bearing) > p_.turn_in_place_deg)) {
     // Rotate at the departing waypoint to face the target, then drive straight at it. A target
     // that is not ahead (or whose direction is unknown, or known from too few frames) is not
@@ -327,13 +511,128 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
   return d;
 }
 
+HomingDecision MvhStateMachine::arrive(double t_s, const vision::MotionEstimate& e,
+                                       double overshoot_m) {
+  HomingDecision d;
+  d.arrived = true;
+  d.arrivedWaypoint = target_;
+  if (target_ + 1 >= waypointCount_) {
+    enterAlign(e, overshoot_m);
+  } else {
+    const bool stop = size_t(target_) < hints_.stops.size() && hints_.stops[size_t(target_)];
+    ++target_;
+    travelled_m_ = 0.0;
+    searchesAfterLoss_ = 0;
+    returnUsed_ = false;
+    recoverUsed_ = false;
+    lastMatch_.reset();
+    beginTarget(t_s, false);
+    if (state_ == HomingState::Search) {
+      searchBacktrack_m_ = p_.stop_backtrack && stop ? overshoot_m : 0.0;
+    }
+  }
+  d.state = state_;
+  d.waypoint = target_;
+  return d;
+}
+
+HomingDecision MvhStateMachine::odometryStep(double t_s, const vision::MotionEstimate& e) {
+  if (!odo_) {
+    state_ = HomingState::Lost;
+    return decision({}, "the odometry stopped while driving on it");
+  }
+  const Pose2D& o = odo_->pose;
+  if (drivePhase_ == DrivePhase::Align) {
+    const double error = wrapDeg(goal_.heading_deg - o.heading_deg);
+    if (std::abs(error) <= kOdometryAligned_deg) {
+      qCInfo(lcHoming) << "aligned at waypoint" << target_ << "on the taught odometry";
+      state_ = HomingState::Finished;
+      return decision({});
+    }
+    return decision({0.0, turnTowards(error, p_.align_turn_dps)});
+  }
+  const Pose2D rel = poseInFrameOf({goal_.x_m, goal_.z_m, 0.0}, o);
+  if (rel.z_m <= kOdometryReached_m) {
+    if (target_ + 1 >= waypointCount_) {
+      drivePhase_ = DrivePhase::Align;
+      return odometryStep(t_s, e);
+    }
+    qCInfo(lcHoming) << "arrived at waypoint" << target_ << "at t =" << t_s
+                     << "s on the taught odometry";
+    return arrive(t_s, e, 0.0);
+  }
+  const double bearing = std::atan2(rel.x_m, rel.z_m) / kDegToRad;
+  if (drivePhase_ == DrivePhase::Turn) {
+    if (std::abs(bearing) > kReturnTolerance_deg) {
+      return decision({0.0, turnTowards(bearing, p_.max_steer_dps)});
+    }
+    drivePhase_ = DrivePhase::Drive;
+  }
+  // Close to the goal the bearing of a centimetre aside swings: hold the heading there.
+  const double w = std::hypot(rel.x_m, rel.z_m) > 0.1
+                       ? clampAbs(p_.steer_gain_per_s * bearing, p_.max_steer_dps)
+                       : 0.0;
+  const double v =
+      std::clamp(rel.z_m / kOdometryApproach_s, p_.min_speed_mps, p_.odometry_speed_mps);
+  return decision({v, w});
+}
+
+HomingDecision MvhStateMachine::recoverStep(double t_s, const vision::MotionEstimate& e) {
+  if (!odo_) {
+    state_ = HomingState::Lost;
+    return decision({}, "the odometry stopped while going back");
+  }
+  const Pose2D& o = odo_->pose;
+  if (drivePhase_ == DrivePhase::Turn) {
+    // Face as the robot did where the view last matched, then go straight back (or on) to it.
+    const double error = wrapDeg(goal_.heading_deg - o.heading_deg);
+    if (std::abs(error) > kReturnTolerance_deg) {
+      return decision({0.0, turnTowards(error, p_.search_turn_dps)});
+    }
+    drivePhase_ = DrivePhase::Drive;
+  }
+  if (drivePhase_ == DrivePhase::Drive) {
+    const double along = poseInFrameOf({goal_.x_m, goal_.z_m, 0.0}, o).z_m;
+    if (std::abs(along) > 0.01) {
+      const double v = std::clamp(std::abs(along) / kOdometryApproach_s, p_.min_speed_mps,
+                                  p_.odometry_speed_mps);
+      return decision({std::copysign(v, along), 0.0});
+    }
+    drivePhase_ = DrivePhase::Align;
+    settleUntil_s_ = t_s + p_.search_settle_s;
+  }
+  if (t_s < settleUntil_s_) return decision({});
+  if (e.geometryValid && e.inliers >= p_.geometry_min_matches) {
+    qCInfo(lcHoming) << "waypoint" << target_ << "found again where it last matched (" << e.inliers
+                     << "inliers)";
+    enterApproach();
+    lastGood_s_ = t_s;
+    return approachStep(t_s, e);
+  }
+  state_ = HomingState::Lost;
+  return decision({}, "the target image was not found in a full turn, nor where it last matched");
+}
+
 HomingDecision MvhStateMachine::alignStep(double t_s, const vision::MotionEstimate& e) {
-  (void)t_s;
   if (alignPhase_ == AlignPhase::Backtrack) {
     // Undo the overshoot of the late-confirmed minimum, then align from there.
     if (backtrackLeft_m_ > 1e-4) return decision({-p_.backtrack_speed_mps, 0.0});
     alignPhase_ = AlignPhase::Rotate;
     alignDirection_ = e.median_du_px >= 0.0 ? 1 : -1;
+  }
+  // Too few matches to align on (a blank final view): turn to the taught heading on odometry.
+  if (e.matches < p_.geometry_min_matches && p_.odometry_finish && odo_ &&
+      alignPhase_ == AlignPhase::Rotate) {
+    std::optional<double> heading = odo_->targetHeading_deg;
+    if (!heading) {
+      if (const auto goal = predicted(target_)) heading = goal->heading_deg;
+    }
+    if (heading) {
+      qCInfo(lcHoming) << "too few matches to align at waypoint" << target_
+                       << ": turning to its taught heading on odometry";
+      enterOdometry({odo_->pose.x_m, odo_->pose.z_m, *heading}, true);
+      return odometryStep(t_s, e);
+    }
   }
   if (alignTurned_deg_ > p_.align_max_deg) {
     state_ = HomingState::Lost;

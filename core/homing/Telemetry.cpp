@@ -10,6 +10,10 @@ const char* homingStateName(HomingState state) {
       return "approach";
     case HomingState::Align:
       return "align";
+    case HomingState::Odometry:
+      return "odometry";
+    case HomingState::Recover:
+      return "recover";
     case HomingState::Finished:
       return "finished";
     case HomingState::Lost:

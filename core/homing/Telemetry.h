@@ -9,12 +9,14 @@ enum class HomingState : std::uint8_t {
   Search,    ///< state 1: rotating in steps until the target image matches
   Approach,  ///< state 2: driving along φ until mean |Δv| is at its local minimum
   Align,     ///< state 3: final heading alignment on mean |Δu|
+  Odometry,  ///< driving the taught odometry where the view is too poor (MvhParameters)
+  Recover,   ///< going back along the odometry to where the target's view last matched
   Finished,  ///< the last waypoint was reached and aligned
   Lost,      ///< the target could not be found again; the robot stopped
   Stopped,   ///< stopped by the operator or a fault
 };
 
-/// "search", "approach", "align", "finished", "lost", "stopped".
+/// "search", "approach", "align", "odometry", "recover", "finished", "lost", "stopped".
 const char* homingStateName(HomingState state);
 
 /// One record per homing step, emitted by the homing worker (a small value type).

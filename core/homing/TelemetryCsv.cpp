@@ -35,8 +35,9 @@ void appendPose(QStringList& cells, const std::optional<Pose2D>& pose) {
 }
 
 std::optional<HomingState> parseState(const QString& name) {
-  for (HomingState s : {HomingState::Search, HomingState::Approach, HomingState::Align,
-                        HomingState::Finished, HomingState::Lost, HomingState::Stopped}) {
+  for (HomingState s :
+       {HomingState::Search, HomingState::Approach, HomingState::Align, HomingState::Odometry,
+        HomingState::Recover, HomingState::Finished, HomingState::Lost, HomingState::Stopped}) {
     if (name == QLatin1String(homingStateName(s))) return s;
   }
   return std::nullopt;

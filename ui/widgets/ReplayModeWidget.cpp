@@ -333,6 +333,12 @@ QString ReplayModeWidget::stateText(const homing::TelemetryRow& row) const {
       return tr("Approaching waypoint %1 of %2").arg(w).arg(n);
     case homing::HomingState::Align:
       return tr("Aligning heading at waypoint %1 of %2").arg(w).arg(n);
+    case homing::HomingState::Odometry:
+      return tr("Driving to waypoint %1 of %2 on the taught odometry (too few features in view)")
+          .arg(w)
+          .arg(n);
+    case homing::HomingState::Recover:
+      return tr("Going back to where waypoint %1 was last seen").arg(w);
     case homing::HomingState::Finished:
       return tr("Arrived: route finished");
     case homing::HomingState::Lost:

@@ -24,6 +24,46 @@ MotionEstimate seen(double dv_px, double phi_deg = 0.0, double du_px = 0.0, int 
 }
 
 MotionEstimate unseen() { return seen(0.0, 0.0, 0.0, 3); }
+
+/// A unicycle driven by the machine's commands; its odometry is exact.
+struct Unicycle {
+  retrace::Pose2D pose;
+  void apply(const DriveCommand& c) {
+    pose.heading_deg += c.w_dps * kDt;
+    const double h = pose.heading_deg * M_PI / 180.0;
+    pose.x_m += c.v_mps * kDt * std::sin(h);
+    pose.z_m += c.v_mps * kDt * std::cos(h);
+  }
+};
+
+/// The view of a target's reference from `robot`: φ its bearing, Δv proportional to its
+/// distance, the yaw its heading less the robot's; nothing outside a 60° field of view.
+MotionEstimate viewOf(const retrace::Pose2D& robot, const retrace::Pose2D& target) {
+  const retrace::Pose2D rel = retrace::poseInFrameOf({target.x_m, target.z_m, 0.0}, robot);
+  const double phi = std::atan2(rel.x_m, rel.z_m) * 180.0 / M_PI;
+  if (std::abs(phi) > 30.0 && std::hypot(rel.x_m, rel.z_m) > 0.3) return unseen();
+  MotionEstimate e = seen(40.0 * std::hypot(rel.x_m, rel.z_m), phi);
+  e.yaw_deg = retrace::wrapDeg(target.heading_deg - robot.heading_deg);
+  return e;
+}
+
+/// Hints for a route taught from (0, 0) heading 0 through `poses`.
+MvhRouteHints taughtRoute(const std::vector<retrace::Pose2D>& poses, std::vector<bool> poor,
+                          std::vector<bool> stops) {
+  MvhRouteHints h;
+  h.taughtStart = retrace::Pose2D{0.0, 0.0, 0.0};
+  h.taughtPoses = poses;
+  h.poorViews = std::move(poor);
+  h.stops = std::move(stops);
+  retrace::Pose2D previous = *h.taughtStart;
+  for (const retrace::Pose2D& p : poses) {
+    h.legLengths_m.push_back(std::hypot(p.x_m - previous.x_m, p.z_m - previous.z_m));
+    h.searchDirections.push_back(retrace::wrapDeg(p.heading_deg - previous.heading_deg) < 0 ? -1
+                                                                                            : 1);
+    previous = p;
+  }
+  return h;
+}
 }  // namespace
 
 class TestMvhStateMachine : public QObject {
@@ -326,6 +366,128 @@ class TestMvhStateMachine : public QObject {
     QCOMPARE(d.state, HomingState::Lost);
     QVERIFY(QByteArray(d.reason).contains("kept getting lost"));
     QCOMPARE(d.command.v_mps, 0.0);
+  }
+
+  void aPoorWaypointIsReachedOnTheTaughtOdometry() {
+    // Waypoint 1, a stop before a right turn, and the final waypoint 3 show a blank wall: no
+    // view of them ever matches. With the taught odometry the robot drives to them from the
+    // waypoint before, turns to waypoint 2's taught heading and finds it there, and aligns at
+    // the end on odometry. Without it (the paper), it is lost at waypoint 1.
+    const std::vector<retrace::Pose2D> taught{
+        {0.0, 1.0, 0.0}, {0.0, 1.6, 0.0}, {1.5, 1.6, 90.0}, {2.5, 1.6, 90.0}};
+    for (const bool odometry : {true, false}) {
+      MvhParameters p;
+      if (!odometry) {
+        p.odometry_poor_features = 0;
+        p.odometry_finish = 0;
+        p.search_taught_heading = 0;
+        p.recover_last_match = 0;
+      }
+      MvhStateMachine m(
+          p, 1.0, 4, taughtRoute(taught, {false, true, false, true}, {false, true, false, false}));
+      Unicycle robot;
+      HomingDecision d;
+      std::vector<retrace::Pose2D> arrivals(4);
+      bool drovePoor = false;
+      double t = 0.0;
+      for (; t < 400.0 && (d.state == HomingState::Search || d.state == HomingState::Approach ||
+                           d.state == HomingState::Align || d.state == HomingState::Odometry);
+           t += kDt) {
+        const int target = m.target();
+        const bool poor = target == 1 || target == 3;
+        d = m.step(t, poor ? unseen() : viewOf(robot.pose, taught[size_t(target)]),
+                   OdometryInput{robot.pose, std::nullopt});
+        if (d.arrived) arrivals[size_t(d.arrivedWaypoint)] = robot.pose;
+        drovePoor = drovePoor || d.state == HomingState::Odometry;
+        robot.apply(d.command);
+      }
+      if (!odometry) {
+        QCOMPARE(d.state, HomingState::Lost);
+        QCOMPARE(m.target(), 1);
+        QVERIFY(!drovePoor);
+        continue;
+      }
+      QCOMPARE(d.state, HomingState::Finished);
+      QVERIFY(drovePoor);
+      const double off =
+          std::hypot(arrivals[1].x_m - taught[1].x_m, arrivals[1].z_m - taught[1].z_m);
+      QVERIFY2(off < 0.03, qPrintable(QString("waypoint 1 missed by %1 m").arg(off)));
+      QVERIFY2(std::hypot(robot.pose.x_m - 2.5, robot.pose.z_m - 1.6) < 0.03,
+               qPrintable(QString("ended at %1, %2").arg(robot.pose.x_m).arg(robot.pose.z_m)));
+      QVERIFY2(std::abs(robot.pose.heading_deg - 90.0) < 0.5,
+               qPrintable(QString::number(robot.pose.heading_deg)));
+    }
+  }
+
+  void aLegWhoseViewRunsOutIsFinishedOnOdometry() {
+    // The final waypoint faces a blank wall: its view matches until 1.2 m before it, then
+    // nothing. The leg is finished on the taught odometry and the heading aligned on it; without
+    // it the search finds nothing and the replay ends lost.
+    const retrace::Pose2D goal{0.0, 3.0, 0.0};
+    for (const bool odometry : {true, false}) {
+      MvhParameters p;
+      p.odometry_finish = odometry ? 1 : 0;
+      MvhStateMachine m(p, 1.0, 1, taughtRoute({goal}, {false}, {false}));
+      Unicycle robot;
+      HomingDecision d;
+      bool sawOdometry = false;
+      for (double t = 0.0;
+           t < 400.0 && (d.state != HomingState::Finished && d.state != HomingState::Lost);
+           t += kDt) {
+        const bool blank = std::hypot(robot.pose.x_m - goal.x_m, robot.pose.z_m - goal.z_m) < 1.2;
+        d = m.step(t, blank ? unseen() : viewOf(robot.pose, goal),
+                   OdometryInput{robot.pose, std::nullopt});
+        sawOdometry = sawOdometry || d.state == HomingState::Odometry;
+        robot.apply(d.command);
+      }
+      QCOMPARE(sawOdometry, odometry);
+      if (!odometry) {
+        QCOMPARE(d.state, HomingState::Lost);
+        QCOMPARE(d.command.v_mps, 0.0);
+        continue;
+      }
+      QCOMPARE(d.state, HomingState::Finished);
+      QVERIFY2(std::hypot(robot.pose.x_m - goal.x_m, robot.pose.z_m - goal.z_m) < 0.02,
+               qPrintable(QString("ended at %1, %2").arg(robot.pose.x_m).arg(robot.pose.z_m)));
+      QVERIFY(std::abs(robot.pose.heading_deg) < 0.5);
+    }
+  }
+
+  void aFailedSearchGoesBackToWhereTheViewLastMatched() {
+    // Past z = 1.8 m nothing of waypoint 1 can be seen, from any heading. The search there
+    // fails; the robot goes back along the odometry to where the view last matched, faces as it
+    // did there, sees the target and approaches again. It cannot get through, so in the end it
+    // is lost, standing still. Without recover_last_match it is lost at the first failed search.
+    const std::vector<retrace::Pose2D> taught{{0.0, 1.0, 0.0}, {0.0, 3.5, 0.0}};
+    for (const bool recover : {true, false}) {
+      MvhParameters p;
+      p.odometry_finish = 0;
+      p.recover_last_match = recover ? 1 : 0;
+      MvhStateMachine m(p, 1.0, 2, taughtRoute(taught, {false, false}, {false, false}));
+      Unicycle robot;
+      HomingDecision d;
+      bool recovered = false, approachedAgain = false;
+      double backAt_z = 0.0;
+      for (double t = 0.0; t < 600.0 && d.state != HomingState::Lost; t += kDt) {
+        const bool hidden = m.target() == 1 && robot.pose.z_m > 1.8;
+        d = m.step(t, hidden ? unseen() : viewOf(robot.pose, taught[size_t(m.target())]),
+                   OdometryInput{robot.pose, std::nullopt});
+        if (d.state == HomingState::Recover) {
+          recovered = true;
+          backAt_z = robot.pose.z_m;
+        }
+        if (recovered && d.state == HomingState::Approach && d.command.v_mps > 0.0) {
+          approachedAgain = true;
+        }
+        robot.apply(d.command);
+      }
+      QCOMPARE(d.state, HomingState::Lost);
+      QCOMPARE(d.command.v_mps, 0.0);
+      QCOMPARE(m.target(), 1);
+      QCOMPARE(recovered, recover);
+      QCOMPARE(approachedAgain, recover);
+      if (recover) QVERIFY2(backAt_z < 1.8, qPrintable(QString::number(backAt_z)));
+    }
   }
 
   void pixelThresholdsScaleWithTheFocalLength() {
