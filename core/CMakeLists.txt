@@ -124,6 +124,8 @@ set(RETRACE_CORE_SOURCES
   teach/TeachMountEstimator.cpp
   teach/TeachMountEstimator.h
   teach/TeachSession.cpp
+  teach/ViewWarnings.cpp
+  teach/ViewWarnings.h
   teach/TeachSession.h
 
   vision/CameraFile.cpp

@@ -59,6 +59,8 @@ const Entry kEntries[] = {
     RETRACE_PARAM(odometry_finish),
     RETRACE_PARAM(odometry_max_m),
     RETRACE_PARAM(odometry_speed_mps),
+    RETRACE_PARAM(arrival_odometry_gate_m),
+    RETRACE_PARAM(odometry_bearing_check_deg),
     RETRACE_PARAM(search_taught_heading),
     RETRACE_PARAM(taught_window_deg),
     RETRACE_PARAM(recover_last_match),

@@ -117,6 +117,13 @@ struct MvhParameters {
   /// odometry drifts about 1 % of the distance).
   double odometry_max_m = 2.5;
   double odometry_speed_mps = 0.15;  ///< the cap while driving on odometry
+  /// Where the taught odometry is reliable (the target at most odometry_max_m from where it was
+  /// placed): an arrival needs the target predicted at most this far ahead (a dip of Δv, or φ
+  /// flipped behind, further off is not the waypoint), and a φ more than
+  /// odometry_bearing_check_deg from the bearing it predicts (or no usable φ) is replaced by that
+  /// bearing. 0: off.
+  double arrival_odometry_gate_m = 0.2;
+  double odometry_bearing_check_deg = 8.0;
   /// 1: at a waypoint, turn first to the next waypoint's taught heading (the taught turn), and
   /// look there and at search_step_deg steps around it up to ±taught_window_deg before the full
   /// turn. 0: the full turn in the taught turn's direction, as the paper's search.

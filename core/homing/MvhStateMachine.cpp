@@ -26,6 +26,7 @@ constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kOdometryReached_m = 0.005;
 constexpr double kOdometryApproach_s = 0.5;
 constexpr double kOdometryAligned_deg = 0.3;
+constexpr double kPassedNear_m = 0.3;
 
 double distance(const Pose2D& a, const Pose2D& b) {
   return std::hypot(a.x_m - b.x_m, a.z_m - b.z_m);
@@ -128,15 +129,28 @@ MvhStateMachine::StepMotion MvhStateMachine::motionSinceMinimum(
   return sum;
 }
 
-double MvhStateMachine::steeringBearing(const vision::MotionEstimate& e, bool fresh) {
+double MvhStateMachine::steeringBearing(double phi_deg, double yaw_deg, bool fresh) {
   if (fresh) {
-    bearings_deg_.push_back(e.phi_deg - e.yaw_deg);
+    bearings_deg_.push_back(phi_deg - yaw_deg);
     while (int(bearings_deg_.size()) > std::max(1, p_.steer_median_window)) {
       bearings_deg_.pop_front();
     }
   }
-  if (bearings_deg_.empty()) return e.phi_deg;
-  return median({bearings_deg_.begin(), bearings_deg_.end()}) + e.yaw_deg;
+  if (bearings_deg_.empty()) return phi_deg;
+  return median({bearings_deg_.begin(), bearings_deg_.end()}) + yaw_deg;
+}
+
+std::optional<Pose2D> MvhStateMachine::reliablePrediction() const {
+  if (!odo_ || target_ < 0 || target_ >= int(hints_.taughtPoses.size())) return std::nullopt;
+  const Pose2D& t = hints_.taughtPoses[size_t(target_)];
+  // Reliable as far from where it was placed as the robot may drive on it blind.
+  if (std::hypot(t.x_m - anchorTaught_.x_m, t.z_m - anchorTaught_.z_m) + blind_m_ >
+      p_.odometry_max_m) {
+    return std::nullopt;
+  }
+  const auto goal = predicted(target_);
+  if (!goal) return std::nullopt;
+  return poseInFrameOf({goal->x_m, goal->z_m, 0.0}, odo_->pose);
 }
 
 double MvhStateMachine::dvSignal(const vision::MotionEstimate& e) const {
@@ -458,13 +472,20 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
   if (moving_ && !e.phiUnknown) {
     behindFrames_ = std::abs(e.phi_deg) > p_.arrival_passed_phi_deg ? behindFrames_ + 1 : 0;
   }
-  const bool gate = moving_ && arrivalGateOpen();
+  const auto ahead = reliablePrediction();
+  // The taught odometry says the target is still well ahead: a dip here is not the waypoint.
+  const bool odometryGate =
+      p_.arrival_odometry_gate_m <= 0.0 || !ahead || ahead->z_m <= p_.arrival_odometry_gate_m;
+  const bool gate = moving_ && arrivalGateOpen() && odometryGate;
   const bool minimum = gate && arrival_.add(signal);
   // Passing needs the signal to have come down near the waypoint: far from it, in a long
   // corridor, φ can flip to behind for a few frames (the forward-backward ambiguity).
+  // The taught odometry can confirm it too: the robot is within kPassedNear_m of (or past) where
+  // the target should be.
+  const bool nearByOdometry = ahead && ahead->z_m <= kPassedNear_m;
   const bool passed = gate && p_.arrival_passed_frames > 0 &&
                       behindFrames_ >= p_.arrival_passed_frames &&
-                      arrival_.minimum() <= p_.arrival_dv_px * scale_;
+                      (arrival_.minimum() <= p_.arrival_dv_px * scale_ || nearByOdometry);
   if (minimum || passed) {
     qCInfo(lcHoming) << "arrived at waypoint" << target_ << "at t =" << t_s << "s, min"
                      << arrival_.minimum() << "px" << (minimum ? "" : "(passed: target behind)");
@@ -477,12 +498,24 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
     return d;
   }
 
-  const bool phiUsable = std::abs(e.phi_deg) <= p_.max_steer_phi_deg && !e.phiUnknown;
+  double phi_deg = e.phi_deg;
+  bool phiUsable = std::abs(e.phi_deg) <= p_.max_steer_phi_deg && !e.phiUnknown;
   const double dv = dvSignal(e);
   // φ is trusted while the baseline is long enough; below that the last bearings are held.
-  const bool fresh = phiUsable && (!moving_ || dv > p_.hold_heading_dv_px * scale_);
+  bool fresh = phiUsable && (!moving_ || dv > p_.hold_heading_dv_px * scale_);
+  // Where the taught odometry is reliable, a φ far from the bearing it predicts (a poor view
+  // trading yaw for sideways travel, or no φ at all) is replaced by that bearing.
+  if (ahead && p_.odometry_bearing_check_deg > 0.0 && std::hypot(ahead->x_m, ahead->z_m) > 0.3) {
+    const double predicted_deg = std::atan2(ahead->x_m, ahead->z_m) / kDegToRad;
+    if (!phiUsable ||
+        std::abs(wrapDeg(e.phi_deg - predicted_deg)) > p_.odometry_bearing_check_deg) {
+      phi_deg = predicted_deg;
+      phiUsable = true;
+      fresh = true;
+    }
+  }
   const bool known = fresh || !bearings_deg_.empty();
-  const double bearing = steeringBearing(e, fresh);
+  const double bearing = steeringBearing(phi_deg, e.yaw_deg, fresh);
   // A median of fewer than three bearings rejects no bad one: the first frames after a search
   // see the target at the edge of the view, and one of them had a yaw 50° off.
   const bool steady = bearings_deg_.size() >= size_t(std::clamp(p_.steer_median_window, 1, 3));
@@ -552,14 +585,32 @@ HomingDecision MvhStateMachine::odometryStep(double t_s, const vision::MotionEst
     return decision({0.0, turnTowards(error, p_.align_turn_dps)});
   }
   const Pose2D rel = poseInFrameOf({goal_.x_m, goal_.z_m, 0.0}, o);
-  if (rel.z_m <= kOdometryReached_m) {
+  if (drivePhase_ == DrivePhase::Turn && rel.z_m < -kOdometryReached_m &&
+      std::abs(rel.x_m) < std::abs(rel.z_m)) {
+    drivePhase_ = DrivePhase::Reverse;  // the robot has passed it: back up to it
+  }
+  const bool reached = drivePhase_ == DrivePhase::Reverse ? rel.z_m >= -kOdometryReached_m
+                                                          : rel.z_m <= kOdometryReached_m;
+  if (reached) {
+    HomingDecision d;
     if (target_ + 1 >= waypointCount_) {
+      // The final waypoint: reached; its heading is aligned on odometry next.
+      qCInfo(lcHoming) << "arrived at waypoint" << target_ << "at t =" << t_s
+                       << "s on the taught odometry";
       drivePhase_ = DrivePhase::Align;
-      return odometryStep(t_s, e);
+      d = odometryStep(t_s, e);
+      d.arrived = true;
+      d.arrivedWaypoint = target_;
+      return d;
     }
     qCInfo(lcHoming) << "arrived at waypoint" << target_ << "at t =" << t_s
                      << "s on the taught odometry";
     return arrive(t_s, e, 0.0);
+  }
+  if (drivePhase_ == DrivePhase::Reverse) {
+    const double v =
+        std::clamp(-rel.z_m / kOdometryApproach_s, p_.min_speed_mps, p_.odometry_speed_mps);
+    return decision({-v, 0.0});
   }
   const double bearing = std::atan2(rel.x_m, rel.z_m) / kDegToRad;
   if (drivePhase_ == DrivePhase::Turn) {

@@ -88,7 +88,7 @@ class MvhStateMachine {
 
  private:
   enum class SearchPhase { Evaluate, Rotate, Settle, ReturnToBest, Window };
-  enum class DrivePhase { Turn, Drive, Align };
+  enum class DrivePhase { Turn, Drive, Reverse, Align };
   enum class AlignPhase { Backtrack, Rotate, TurnBack };
   struct StepMotion {
     double moved_m = 0.0;     ///< v·dt of the step
@@ -129,7 +129,10 @@ class MvhStateMachine {
   int searchDirection() const;
   /// The steering bearing: the median of the recent bearings relative to the reference heading
   /// plus the current yaw; `fresh` adds this frame's φ to the median first.
-  double steeringBearing(const vision::MotionEstimate& e, bool fresh);
+  double steeringBearing(double phi_deg, double yaw_deg, bool fresh);
+  /// The target's predicted pose in the robot's frame (x right, z ahead) where the taught
+  /// odometry is reliable: placed at most odometry_max_m from it (blind driving included).
+  std::optional<Pose2D> reliablePrediction() const;
   bool arrivalGateOpen() const;
   /// What the commands did since the frame of the detector's smoothed minimum.
   StepMotion motionSinceMinimum(const LocalMinimumDetector& detector, int medianWindow) const;

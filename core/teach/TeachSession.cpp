@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/Logging.h"
+#include "core/vision/FeatureMatcher.h"
 
 namespace retrace::teach {
 
@@ -50,9 +51,23 @@ TeachEvent TeachSession::capture(ReferenceAction action, const cv::Mat& frame, d
   qCInfo(lcRoute) << "captured waypoint" << event.waypoint
                   << route::waypointKindName(route_.waypoints.back().kind) << "at t =" << t_s
                   << "s," << event.features << "features";
-  if (event.features < settings_.warn_below_features) {
-    qCWarning(lcRoute) << "waypoint" << event.waypoint << "has only" << event.features
-                       << "features: the replay may not find it again (a blank wall?)";
+  // Flag at once a view the replay will struggle with: too few features, or one that looks like
+  // an earlier waypoint's.
+  const int i = event.waypoint;
+  waypointFeatures_.resize(size_t(i));
+  waypointFeatures_.push_back(reference_.empty() ? vision::FeatureSet{} : reference_.features());
+  std::erase_if(warnings_, [i](const ViewWarning& w) { return w.waypoint >= i; });
+  vision::FeatureMatcher matcher(settings_.vision.matching);
+  event.warnings = viewWarnings(
+      route_, i, [this](int k) { return int(waypointFeatures_[size_t(k)].keypoints.size()); },
+      [&](int k, int j) {
+        return int(
+            matcher.match(waypointFeatures_[size_t(j)], waypointFeatures_[size_t(k)]).size());
+      },
+      settings_.warnings);
+  for (const ViewWarning& w : event.warnings) {
+    qCWarning(lcRoute).noquote() << viewWarningText(w);
+    warnings_.push_back(w);
   }
   return event;
 }

@@ -7,6 +7,7 @@
 #include "core/Pose.h"
 #include "core/route/Route.h"
 #include "core/teach/ReferenceSelector.h"
+#include "core/teach/ViewWarnings.h"
 #include "core/vision/MotionEstimator.h"
 
 namespace retrace::teach {
@@ -16,9 +17,10 @@ struct TeachSessionSettings {
   vision::MotionEstimatorSettings vision;
   /// Compare the view with the last reference at most this often while driving.
   double compare_period_s = 0.5;
-  /// A waypoint image with fewer features than this is hard to find again on replay (MVH's
-  /// search needs 20 matches): its capture is logged as a warning.
-  int warn_below_features = 40;
+  /// What makes a waypoint's view hard to find again on replay (too few features, or it looks
+  /// like an earlier waypoint's): flagged at its capture (TeachEvent::warnings, warnings()) and
+  /// logged as a warning.
+  ViewWarningSettings warnings;
   /// An intermediate waypoint closer than selection.min_spacing_m to the stop or final waypoint
   /// that follows is dropped (the scripted operator's runs). Off where a person teaches and has
   /// seen the waypoint captured: no captured waypoint is lost without the operator deleting it.
@@ -34,6 +36,7 @@ struct TeachEvent {
   /// waypoint and was dropped: this one took its index.
   bool replacedPrevious = false;
   int features = -1;  ///< features of the waypoint image captured, -1 when none was captured
+  std::vector<ViewWarning> warnings;  ///< about the waypoint captured
 };
 
 /// Records a route while an operator (a person, or the simulator's scripted operator) drives:
@@ -56,6 +59,8 @@ class TeachSession {
 
   bool started() const { return started_; }
   bool finished() const { return finished_; }
+  /// The warnings about the route's waypoints so far (a replaced waypoint's go with it).
+  const std::vector<ViewWarning>& warnings() const { return warnings_; }
   /// Inliers of the last comparison with the current reference (-1 before the first).
   int lastMatches() const { return lastMatches_; }
   /// The image the view is compared with now (a waypoint or a departing image).
@@ -83,6 +88,8 @@ class TeachSession {
   double lastCompare_s_ = -1e9;
   double distance_m_ = 0.0;
   std::optional<Pose2D> lastOdometry_;
+  std::vector<vision::FeatureSet> waypointFeatures_;  ///< one per waypoint of route_
+  std::vector<ViewWarning> warnings_;
 };
 
 }  // namespace retrace::teach

@@ -3,6 +3,11 @@ retrace_add_test(tst_experiments SOURCES tst_experiments.cpp LIBS core LABELS in
                  TIMEOUT 3000 NEEDS_APP)
 # Qt Test's own limit per test function (300 s by default) is too short for the reduced tables.
 set_property(TEST tst_experiments APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=2900000)
+# Issue 17's unseen worlds, reduced: four generated buildings, taught, replayed and replayed again
+# under changed conditions.
+retrace_add_test(tst_unseen_worlds SOURCES tst_unseen_worlds.cpp LIBS core LABELS integration slow
+                 TIMEOUT 1800 NEEDS_APP)
+set_property(TEST tst_unseen_worlds APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=1700000)
 # `retrace drive` ended by each termination signal while it drives an emulated robot on a pty.
 retrace_add_test(tst_drive_signals SOURCES tst_drive_signals.cpp LIBS hardware LABELS integration
                  NEEDS_APP TIMEOUT 600)

@@ -36,6 +36,7 @@ void TeachController::connectRig(const RigSettings& rig) {
             waypoints_ = index + 1;
             emit waypointCaptured(index, image, kind);
           });
+  connect(worker_, &TeachWorker::viewWarning, this, &TeachController::viewWarning);
   connect(worker_, &TeachWorker::teachingChanged, this, [this](bool teaching) {
     teaching_ = teaching;
     if (teaching) waypoints_ = 0;

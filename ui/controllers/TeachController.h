@@ -57,6 +57,7 @@ class TeachController : public QObject {
   void frame(const QImage& image, int matches);
   void referenceChanged(const QImage& image);
   void waypointCaptured(int index, const QImage& image, const QString& kind);
+  void viewWarning(int index, const QString& text);
   void teachingChanged(bool teaching);
   void saved(const QString& destination, int waypoints);
   void saveFailed(const QString& message);

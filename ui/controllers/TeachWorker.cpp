@@ -131,6 +131,9 @@ void TeachWorker::syncJournal() {
       }
     }
     emit waypointCaptured(i, matToQImage(w.image), route::waypointKindName(w.kind));
+    for (const teach::ViewWarning& warning : session_->warnings()) {
+      if (warning.waypoint == i) emit viewWarning(i, teach::viewWarningText(warning));
+    }
   }
   journaled_ = count;
   const cv::Mat& reference = session_->currentReference();

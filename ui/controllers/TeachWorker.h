@@ -49,6 +49,8 @@ class TeachWorker : public RigWorker {
   void referenceChanged(const QImage& image);
   /// A waypoint was captured (its index, image and kind name).
   void waypointCaptured(int index, const QImage& image, const QString& kind);
+  /// A waypoint just captured has a view the replay will struggle with: what and what to do.
+  void viewWarning(int index, const QString& text);
   void teachingChanged(bool teaching);
   /// The route was saved; `waypoints` is how many it has.
   void saved(const QString& destination, int waypoints);

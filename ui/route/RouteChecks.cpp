@@ -130,6 +130,22 @@ std::vector<RouteWarning> checkRoute(const route::Route& route, const RouteCheck
                .arg(settings.minMatches)});
     }
   }
+  for (int i = 0; i < n; ++i) {
+    auto featureCount = [&](int k) {
+      const cv::Mat& image = route.waypoints[size_t(k)].image;
+      return int(source.features(source.key(image), image).keypoints.size());
+    };
+    auto matchCount = [&](int k, int j) {
+      return source.matches(route.waypoints[size_t(j)].image, route.waypoints[size_t(k)].image);
+    };
+    for (const teach::ViewWarning& w :
+         teach::viewWarnings(route, i, featureCount, matchCount, settings.views)) {
+      warnings.push_back({w.kind == teach::ViewWarning::Kind::FewFeatures
+                              ? RouteWarning::Kind::FewFeatures
+                              : RouteWarning::Kind::LooksLike,
+                          i, teach::viewWarningText(w)});
+    }
+  }
   return warnings;
 }
 

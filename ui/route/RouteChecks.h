@@ -8,6 +8,7 @@
 
 #include "core/homing/MvhParameters.h"
 #include "core/route/Route.h"
+#include "core/teach/ViewWarnings.h"
 #include "core/vision/FeatureExtractor.h"
 #include "core/vision/FeatureMatcher.h"
 
@@ -19,6 +20,8 @@ struct RouteWarning {
     NoFinalWaypoint,    ///< nothing to align the heading at; the replay never "finishes"
     FewMatches,         ///< two consecutive images share too few features: the robot gets lost
     MissingIntrinsics,  ///< no usable focal length or principal point: no geometry
+    FewFeatures,        ///< a waypoint's image has too few features (teach::ViewWarnings)
+    LooksLike,          ///< a waypoint's image looks like a distant waypoint's
   };
   Kind kind;
   int waypoint = -1;  ///< the waypoint concerned (0-based); -1 for the route as a whole
@@ -39,6 +42,8 @@ struct RouteCheckSettings {
   /// views do not overlap by design: the replay turns on the spot and searches for the next
   /// image, which two reference images alone cannot predict.
   double maxTurnFraction = 0.5;
+  /// The views the replay will struggle with, as teaching flags them.
+  teach::ViewWarningSettings views;
 };
 
 /// What the checks computed, keyed by image content (imageContentHash()), so that checking again
@@ -67,7 +72,8 @@ struct ConsecutiveMatches {
 
 /// Checks `route` for what will likely make its replay fail: no final waypoint, two consecutive
 /// images with fewer than settings.minMatches matches between them (pairs across a wide turn are
-/// not compared; see maxTurnFraction), missing camera intrinsics.
+/// not compared; see maxTurnFraction), missing camera intrinsics, and the views that teaching
+/// flags (teach::viewWarnings: too few features, or like a distant waypoint's).
 /// A pure function of the route (the memo only saves work); an empty list means nothing found.
 /// `counted` (optional) receives the match count of every consecutive pair.
 std::vector<RouteWarning> checkRoute(const route::Route& route,

@@ -10,6 +10,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSlider>
+#include <QStyle>
 #include <QVBoxLayout>
 
 #include "ui/SafetySupervisor.h"
@@ -145,10 +146,22 @@ TeachModeWidget::TeachModeWidget(TeachController* controller, QWidget* parent)
                 new QListWidgetItem(QIcon(QPixmap::fromImage(image.scaled(
                                         96, 72, Qt::KeepAspectRatio, Qt::SmoothTransformation))),
                                     tr("%1 %2").arg(index + 1).arg(kind));
+            item->setData(Qt::UserRole, index);
             strip_->addItem(item);
             strip_->scrollToItem(item);
             status_->setText(tr("Waypoint %1 captured (%2).").arg(index + 1).arg(kind));
           });
+  connect(controller_, &TeachController::viewWarning, this, [this](int index, const QString& text) {
+    // Flag the waypoint in the strip and say at once what to do.
+    for (int row = strip_->count() - 1; row >= 0; --row) {
+      QListWidgetItem* item = strip_->item(row);
+      if (item->data(Qt::UserRole).toInt() != index) continue;
+      item->setIcon(style()->standardIcon(QStyle::SP_MessageBoxWarning));
+      item->setToolTip(item->toolTip().isEmpty() ? text : item->toolTip() + '\n' + text);
+      break;
+    }
+    status_->setText(tr("Warning: %1").arg(text));
+  });
   connect(controller_, &TeachController::teachingChanged, this, [this](bool teaching) {
     if (teaching) {
       strip_->clear();

@@ -35,6 +35,7 @@ class TestRouteChecks : public QObject {
   void aGoodRouteGivesNoWarning();
   void noFinalWaypointWarns();
   void anImageWithTooFewMatchesWarnsAtBothPairs();
+  void aViewLikeADistantWaypointsWarns();
   void theMatchThresholdIsMvhsSearchMinimum();
   void missingIntrinsicsWarn_data();
   void missingIntrinsicsWarn();
@@ -95,10 +96,32 @@ void TestRouteChecks::anImageWithTooFewMatchesWarnsAtBothPairs() {
   image = cv::Mat(image.size(), image.type(), cv::Scalar::all(40));
   const auto warnings = ui::checkRoute(r);
   QCOMPARE(countOf(warnings, Kind::FewMatches), 2);
-  QCOMPARE(int(warnings.size()), 2);
+  // And the view itself has no features, as teaching flags it (issue 17).
+  QCOMPARE(countOf(warnings, Kind::FewFeatures), 1);
+  QCOMPARE(int(warnings.size()), 3);
   QCOMPARE(warnings[0].waypoint, 1);  // between 1 and 2
   QCOMPARE(warnings[1].waypoint, 2);  // between 2 and 3
   QVERIFY(warnings[0].message.contains(QStringLiteral("only 0")));
+  QCOMPARE(warnings[2].kind, Kind::FewFeatures);
+  QCOMPARE(warnings[2].waypoint, 1);
+  QVERIFY2(warnings[2].message.contains(QStringLiteral("Stop earlier")),
+           qPrintable(warnings[2].message));
+}
+
+void TestRouteChecks::aViewLikeADistantWaypointsWarns() {
+  // The last waypoint's image replaced by the first's and its taught pose put 3 m away: the
+  // replay may take one for the other.
+  route::Route r = good_;
+  r.waypoints.back().image = r.waypoints.front().image.clone();
+  r.waypoints.back().odometry.z_m = r.waypoints.front().odometry.z_m + 3.0;
+  const auto warnings = ui::checkRoute(r);
+  QCOMPARE(countOf(warnings, Kind::LooksLike), 1);
+  const auto alike = std::find_if(warnings.begin(), warnings.end(), [](const ui::RouteWarning& w) {
+    return w.kind == Kind::LooksLike;
+  });
+  QCOMPARE(alike->waypoint, int(r.waypoints.size()) - 1);
+  QVERIFY2(alike->message.contains(QStringLiteral("looks like waypoint 1")),
+           qPrintable(alike->message));
 }
 
 void TestRouteChecks::theMatchThresholdIsMvhsSearchMinimum() {
@@ -151,13 +174,15 @@ void TestRouteChecks::theMemoSavesWorkAcrossChecks() {
   int comparedPairs = 0;
   for (const auto& m : goodMatches_) comparedPairs += m.matches >= 0 ? 1 : 0;
   const int images = int(memo.features.size());
-  QCOMPARE(images, comparedPairs + 1);  // the straight pairs form one chain of images
-  QCOMPARE(int(memo.matches.size()), comparedPairs);
+  // Every image, for its feature count (the view warnings), not only the compared chain.
+  QCOMPARE(images, int(good_.waypoints.size()));
+  const int matched = int(memo.matches.size());
+  QVERIFY(matched >= comparedPairs);
   route::Route r = good_;
   std::swap(r.waypoints[0], r.waypoints[1]);  // two new pairs (2-1, 1-3) of known images
   ui::checkRoute(r, {}, &memo);
   QCOMPARE(int(memo.features.size()), images);  // no image extracted again
-  QCOMPARE(int(memo.matches.size()), comparedPairs + 2);
+  QVERIFY(int(memo.matches.size()) >= matched + 2);
   std::vector<ui::ConsecutiveMatches> counted;
   ui::checkRoute(r, {}, &memo, &counted);
   // The memo gives the same counts as checking from scratch.
