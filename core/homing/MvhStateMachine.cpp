@@ -90,7 +90,7 @@ std::optional<Pose2D> MvhStateMachine::predicted(int i) const {
                 wrapDeg(t.heading_deg + turn_deg)};
 }
 
-void MvhStateMachine::anchorAt(int i, const vision::MotionEstimate& e, double overshoot_m) {
+void MvhStateMachine::anchorAt(int i, const vision::MotionEstimate& e) {
   if (!odo_ || i < 0 || i >= int(hints_.taughtPoses.size())) return;
   const Pose2D& o = odo_->pose;
   // The reference's heading: the yaw track's, else this frame's yaw, else the robot's own.
@@ -100,10 +100,8 @@ void MvhStateMachine::anchorAt(int i, const vision::MotionEstimate& e, double ov
   } else if (e.geometryValid && !e.phiUnknown) {
     heading = o.heading_deg + e.yaw_deg;
   }
-  const double h = o.heading_deg * kDegToRad;
   anchorTaught_ = hints_.taughtPoses[size_t(i)];
-  anchorOdom_ = {o.x_m - overshoot_m * std::sin(h), o.z_m - overshoot_m * std::cos(h),
-                 wrapDeg(heading)};
+  anchorOdom_ = {o.x_m, o.z_m, wrapDeg(heading)};
   frameKnown_ = true;
   blind_m_ = 0.0;
 }
@@ -492,7 +490,10 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
     // Driven since the arrival signal's minimum: what a backtrack undoes.
     const double overshoot_m = std::clamp(
         motionSinceMinimum(arrival_, p_.minimum_median_window).moved_m, 0.0, kMaxBacktrack_m);
-    anchorAt(target_, e, overshoot_m);
+    // The arrival pose, overshoot and all: the overshoot estimate (driven since the smoothed
+    // minimum) runs 10 cm long where Δv's minimum lies short of the waypoint, and an anchor
+    // placed short puts every waypoint driven on odometry after it short.
+    anchorAt(target_, e);
     HomingDecision d = arrive(t_s, e, overshoot_m);
     d.signal_px = signal;
     return d;

@@ -113,9 +113,9 @@ class MvhStateMachine {
   HomingDecision arrive(double t_s, const vision::MotionEstimate& e, double overshoot_m);
   /// Where waypoint i's taught pose lies in the odometry's frame; none when unknown.
   std::optional<Pose2D> predicted(int i) const;
-  /// The target reached by sight at the current odometry (less the overshoot): it places the
-  /// taught poses from here on.
-  void anchorAt(int i, const vision::MotionEstimate& e, double overshoot_m);
+  /// Waypoint i reached by sight at the current odometry: it places the taught poses from here
+  /// on.
+  void anchorAt(int i, const vision::MotionEstimate& e);
   bool poorView(int i) const;
   /// Drives to goal_ on odometry (state Odometry); `alignOnly` turns to its heading in place.
   void enterOdometry(const Pose2D& goal, bool alignOnly);
