@@ -984,14 +984,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
 <context>
     <name>ExperimentCommand</name>
     <message>
-        <source>Rerun one of the paper's experiments (table1, table2, table3, fig6) in the simulator.</source>
-        <translation>Eines der Experimente des Artikels (table1, table2, table3, fig6) im Simulator wiederholen.</translation>
-    </message>
-    <message>
-        <source>table1, table2, table3 or fig6.</source>
-        <translation>table1, table2, table3 oder fig6.</translation>
-    </message>
-    <message>
         <source>Folder for NAME.json, NAME.md and the plots.</source>
         <translation>Ordner für NAME.json, NAME.md und die Diagramme.</translation>
     </message>
@@ -1035,6 +1027,22 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <source>%1 done in %2 s with %3 jobs; wrote %4</source>
         <translation>%1 fertig in %2 s mit %3 Jobs; %4 geschrieben</translation>
     </message>
+    <message>
+        <source>Rerun one of the paper's experiments (table1, table2, table3, fig6) in the simulator, or homing in generated worlds (unseen).</source>
+        <translation>Eines der Experimente des Artikels (table1, table2, table3, fig6) im Simulator wiederholen, oder Homing in generierten Welten (unseen).</translation>
+    </message>
+    <message>
+        <source>table1, table2, table3, fig6 or unseen.</source>
+        <translation>table1, table2, table3, fig6 oder unseen.</translation>
+    </message>
+    <message>
+        <source>unseen: generated worlds (default 50).</source>
+        <translation>unseen: generierte Welten (Standard 50).</translation>
+    </message>
+    <message>
+        <source>--worlds is for the unseen experiment</source>
+        <translation>--worlds gilt nur für das Experiment unseen</translation>
+    </message>
 </context>
 <context>
     <name>Experiments</name>
@@ -1053,6 +1061,10 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>the mean |v - v'| field around a waypoint (pure geometry)</source>
         <translation>das Feld des mittleren |v - v'| um einen Wegpunkt (reine Geometrie)</translation>
+    </message>
+    <message>
+        <source>generated buildings, taught and replayed, also under changed conditions</source>
+        <translation>generierte Gebäude, eingelernt und wiedergegeben, auch unter veränderten Bedingungen</translation>
     </message>
 </context>
 <context>
@@ -3011,6 +3023,17 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>Unseen</name>
+    <message>
+        <source>MVH in %1 generated buildings (run seed %2): each taught once by the scripted operator at 10 cm/s, replayed in the teaching conditions and under changed ones (exposure gain ×0.5–1.5, boxes moved or added, more people). Success: the replay finished with every waypoint within 17 cm (|lateral| and |forward|).</source>
+        <translation>MVH in %1 generierten Gebäuden (Lauf-Seed %2): jedes einmal vom Skript-Bediener mit 10 cm/s eingelernt, unter den Einlernbedingungen und unter veränderten wiedergegeben (Belichtungsverstärkung ×0,5–1,5, Kisten verschoben oder hinzugefügt, mehr Personen). Erfolg: die Wiedergabe endete mit jedem Wegpunkt innerhalb von 17 cm (|seitlich| und |vorwärts|).</translation>
+    </message>
+    <message>
+        <source>Taught conditions: %1 of %2 within 17 cm (%3 %), %4 within 10 cm (%5 %). Changed conditions: %6 within 17 cm (%7 %).</source>
+        <translation>Einlernbedingungen: %1 von %2 innerhalb von 17 cm (%3 %), %4 innerhalb von 10 cm (%5 %). Veränderte Bedingungen: %6 innerhalb von 17 cm (%7 %).</translation>
+    </message>
+</context>
+<context>
     <name>VideoFileCamera</name>
     <message>
         <source>%1: no such file</source>
@@ -3034,6 +3057,17 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     </message>
 </context>
 <context>
+    <name>ViewWarnings</name>
+    <message>
+        <source>Waypoint %1 sees only %2 features (a blank wall?): the replay cannot find it by sight and will drive to it on odometry. Stop earlier, while the view is richer, face something with texture, or add a waypoint before it.</source>
+        <translation>Wegpunkt %1 sieht nur %2 Merkmale (eine leere Wand?): die Wiedergabe kann ihn nicht mit der Kamera finden und fährt auf Odometrie zu ihm. Früher anhalten, solange die Sicht reicher ist, auf etwas mit Struktur blicken oder davor einen Wegpunkt einfügen.</translation>
+    </message>
+    <message>
+        <source>Waypoint %1 looks like waypoint %2 (%3 matches): the replay may take one for the other. Face something that tells them apart, or add a waypoint between them.</source>
+        <translation>Wegpunkt %1 sieht aus wie Wegpunkt %2 (%3 Übereinstimmungen): die Wiedergabe kann den einen für den anderen halten. Auf etwas blicken, das sie unterscheidet, oder einen Wegpunkt dazwischen einfügen.</translation>
+    </message>
+</context>
+<context>
     <name>WheelTravelFilter</name>
     <message>
         <source>implausible encoder reading %1 %2: the wheels would have moved %3 m and %4 m in %5 s, faster than %6 m/s; not integrated</source>
@@ -3043,28 +3077,12 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
 <context>
     <name>WorldCommand</name>
     <message>
-        <source>Check a world file, list the built-in worlds or draw a map of a world.</source>
-        <translation>Eine Weltdatei prüfen, die eingebauten Welten auflisten oder eine Karte einer Welt zeichnen.</translation>
-    </message>
-    <message>
-        <source>check FILE|builtin:NAME: validate and summarise a world; list: the built-in worlds; map: draw a top-down map.</source>
-        <translation>check DATEI|builtin:NAME: eine Welt prüfen und zusammenfassen; list: die eingebauten Welten; map: eine Draufsicht-Karte zeichnen.</translation>
-    </message>
-    <message>
         <source>The world file or builtin:NAME (check).</source>
         <translation>Die Weltdatei oder builtin:NAME (check).</translation>
     </message>
     <message>
-        <source>give an action: check, list or map</source>
-        <translation>eine Aktion angeben: check, list oder map</translation>
-    </message>
-    <message>
         <source>list takes no argument</source>
         <translation>list nimmt kein Argument</translation>
-    </message>
-    <message>
-        <source>unknown action '%1' (expected check, list or map)</source>
-        <translation>unbekannte Aktion '%1' (erwartet: check, list oder map)</translation>
     </message>
     <message>
         <source>unexpected argument '%1'</source>
@@ -3135,10 +3153,6 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
         <translation>Welt</translation>
     </message>
     <message>
-        <source>Where to write the map (PNG).</source>
-        <translation>Wohin die Karte geschrieben wird (PNG).</translation>
-    </message>
-    <message>
         <source>file</source>
         <translation>Datei</translation>
     </message>
@@ -3149,6 +3163,65 @@ Ohne Unterbefehl öffnet retrace die grafische Anwendung.</translation>
     <message>
         <source>N</source>
         <translation>N</translation>
+    </message>
+    <message>
+        <source>Check a world file, list the built-in worlds, draw a map of a world or generate a random one.</source>
+        <translation>Eine Weltdatei prüfen, die eingebauten Welten auflisten, eine Karte einer Welt zeichnen oder eine zufällige erzeugen.</translation>
+    </message>
+    <message>
+        <source>check FILE|builtin:NAME: validate and summarise a world; list: the built-in worlds; map: draw a top-down map; generate: a random building with a route (--seed, --out).</source>
+        <translation>check DATEI|builtin:NAME: eine Welt prüfen und zusammenfassen; list: die eingebauten Welten; map: eine Draufsicht zeichnen; generate: ein zufälliges Gebäude mit einer Route (--seed, --out).</translation>
+    </message>
+    <message>
+        <source>give an action: check, list, map or generate</source>
+        <translation>eine Aktion angeben: check, list, map oder generate</translation>
+    </message>
+    <message>
+        <source>generate takes no argument</source>
+        <translation>generate nimmt kein Argument</translation>
+    </message>
+    <message>
+        <source>unknown action '%1' (expected check, list, map or generate)</source>
+        <translation>unbekannte Aktion '%1' (erwartet: check, list, map oder generate)</translation>
+    </message>
+    <message>
+        <source>generate needs --out FILE.json</source>
+        <translation>generate braucht --out DATEI.json</translation>
+    </message>
+    <message>
+        <source>generate needs --seed N</source>
+        <translation>generate braucht --seed N</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2</source>
+        <translation>%1 geschrieben: %2</translation>
+    </message>
+    <message>
+        <source>%1 turns, %2 walls, %3 doors, %4 boxes, %5 people; camera pitch %6 deg, roll %7 deg, k1 %8</source>
+        <translation>%1 Kurven, %2 Wände, %3 Türen, %4 Kisten, %5 Personen; Kamera-Nickwinkel %6°, Rollwinkel %7°, k1 %8</translation>
+    </message>
+    <message>
+        <source>Where to write the map (PNG) or the generated world (JSON).</source>
+        <translation>Wohin die Karte (PNG) oder die erzeugte Welt (JSON) geschrieben wird.</translation>
+    </message>
+    <message>
+        <source>generate: the world's seed (0 to 4294967295).</source>
+        <translation>generate: der Seed der Welt (0 bis 4294967295).</translation>
+    </message>
+    <message>
+        <source>generate: the folder of the wall photos (default: opencv-doc's examples).</source>
+        <translation>generate: der Ordner der Wandfotos (Standard: die Beispiele von opencv-doc).</translation>
+    </message>
+    <message>
+        <source>dir</source>
+        <translation>Ordner</translation>
+    </message>
+</context>
+<context>
+    <name>WorldGenerator</name>
+    <message>
+        <source>%1: no such photo (scripts/install-deps.sh installs opencv-doc's photos)</source>
+        <translation>%1: kein solches Foto (scripts/install-deps.sh installiert die Fotos von opencv-doc)</translation>
     </message>
 </context>
 <context>
@@ -4127,6 +4200,14 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
             <numerusform>%1 (%n Wegpunkte)</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Driving to waypoint %1 of %2 on the taught odometry (too few features in view)</source>
+        <translation>Fahre auf der eingelernten Odometrie zu Wegpunkt %1 von %2 (zu wenige Merkmale in Sicht)</translation>
+    </message>
+    <message>
+        <source>Going back to where waypoint %1 was last seen</source>
+        <translation>Fahre zurück, wo Wegpunkt %1 zuletzt gesehen wurde</translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::ReplayWorker</name>
@@ -4569,6 +4650,10 @@ Die Kopie auf der Festplatte ist unverändert.</translation>
             <numerusform>%n Wegpunkt in %1 gespeichert.</numerusform>
             <numerusform>%n Wegpunkte in %1 gespeichert.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>Warnung: %1</translation>
     </message>
 </context>
 <context>

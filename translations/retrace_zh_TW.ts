@@ -983,14 +983,6 @@ Without a subcommand, retrace opens the graphical application.</source>
 <context>
     <name>ExperimentCommand</name>
     <message>
-        <source>Rerun one of the paper's experiments (table1, table2, table3, fig6) in the simulator.</source>
-        <translation>在模擬器中重跑論文的某個實驗（table1、table2、table3、fig6）。</translation>
-    </message>
-    <message>
-        <source>table1, table2, table3 or fig6.</source>
-        <translation>table1、table2、table3 或 fig6。</translation>
-    </message>
-    <message>
         <source>Folder for NAME.json, NAME.md and the plots.</source>
         <translation>存放 NAME.json、NAME.md 與圖表的資料夾。</translation>
     </message>
@@ -1034,6 +1026,22 @@ Without a subcommand, retrace opens the graphical application.</source>
         <source>%1 done in %2 s with %3 jobs; wrote %4</source>
         <translation>%1 以 %3 個工作在 %2 s 內完成；已寫出 %4</translation>
     </message>
+    <message>
+        <source>Rerun one of the paper's experiments (table1, table2, table3, fig6) in the simulator, or homing in generated worlds (unseen).</source>
+        <translation>在模擬器中重跑論文的實驗之一（table1、table2、table3、fig6），或在生成的世界中歸航（unseen）。</translation>
+    </message>
+    <message>
+        <source>table1, table2, table3, fig6 or unseen.</source>
+        <translation>table1、table2、table3、fig6 或 unseen。</translation>
+    </message>
+    <message>
+        <source>unseen: generated worlds (default 50).</source>
+        <translation>unseen：生成的世界數（預設 50）。</translation>
+    </message>
+    <message>
+        <source>--worlds is for the unseen experiment</source>
+        <translation>--worlds 只用於 unseen 實驗</translation>
+    </message>
 </context>
 <context>
     <name>Experiments</name>
@@ -1052,6 +1060,10 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>the mean |v - v'| field around a waypoint (pure geometry)</source>
         <translation>航點周圍的平均 |v - v'| 場（純幾何）</translation>
+    </message>
+    <message>
+        <source>generated buildings, taught and replayed, also under changed conditions</source>
+        <translation>生成的建築，示教並重播，也在改變的條件下</translation>
     </message>
 </context>
 <context>
@@ -3003,6 +3015,17 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>Unseen</name>
+    <message>
+        <source>MVH in %1 generated buildings (run seed %2): each taught once by the scripted operator at 10 cm/s, replayed in the teaching conditions and under changed ones (exposure gain ×0.5–1.5, boxes moved or added, more people). Success: the replay finished with every waypoint within 17 cm (|lateral| and |forward|).</source>
+        <translation>MVH 在 %1 棟生成的建築中（執行種子 %2）：每棟由腳本操作員以 10 cm/s 示教一次，在示教條件及改變的條件下重播（曝光增益 ×0.5–1.5、箱子移動或增加、更多人）。成功：重播完成且每個航點都在 17 cm 以內（|橫向| 與 |前向|）。</translation>
+    </message>
+    <message>
+        <source>Taught conditions: %1 of %2 within 17 cm (%3 %), %4 within 10 cm (%5 %). Changed conditions: %6 within 17 cm (%7 %).</source>
+        <translation>示教條件：%2 中有 %1 在 17 cm 以內（%3 %），%4 在 10 cm 以內（%5 %）。改變的條件：%6 在 17 cm 以內（%7 %）。</translation>
+    </message>
+</context>
+<context>
     <name>VideoFileCamera</name>
     <message>
         <source>%1: no such file</source>
@@ -3026,6 +3049,17 @@ Without a subcommand, retrace opens the graphical application.</source>
     </message>
 </context>
 <context>
+    <name>ViewWarnings</name>
+    <message>
+        <source>Waypoint %1 sees only %2 features (a blank wall?): the replay cannot find it by sight and will drive to it on odometry. Stop earlier, while the view is richer, face something with texture, or add a waypoint before it.</source>
+        <translation>航點 %1 只看到 %2 個特徵（空白的牆？）：重播無法以視覺找到它，將依里程計駛向它。請在視野較豐富時提早停下、面向有紋理的東西，或在它之前加一個航點。</translation>
+    </message>
+    <message>
+        <source>Waypoint %1 looks like waypoint %2 (%3 matches): the replay may take one for the other. Face something that tells them apart, or add a waypoint between them.</source>
+        <translation>航點 %1 看起來像航點 %2（%3 個匹配）：重播可能把其中一個當成另一個。請面向能區分它們的東西，或在兩者之間加一個航點。</translation>
+    </message>
+</context>
+<context>
     <name>WheelTravelFilter</name>
     <message>
         <source>implausible encoder reading %1 %2: the wheels would have moved %3 m and %4 m in %5 s, faster than %6 m/s; not integrated</source>
@@ -3035,28 +3069,12 @@ Without a subcommand, retrace opens the graphical application.</source>
 <context>
     <name>WorldCommand</name>
     <message>
-        <source>Check a world file, list the built-in worlds or draw a map of a world.</source>
-        <translation>檢查世界檔案、列出內建世界，或繪製世界的地圖。</translation>
-    </message>
-    <message>
-        <source>check FILE|builtin:NAME: validate and summarise a world; list: the built-in worlds; map: draw a top-down map.</source>
-        <translation>check FILE|builtin:NAME：驗證並摘要一個世界；list：內建世界；map：繪製俯視地圖。</translation>
-    </message>
-    <message>
         <source>The world file or builtin:NAME (check).</source>
         <translation>世界檔案或 builtin:NAME（check）。</translation>
     </message>
     <message>
-        <source>give an action: check, list or map</source>
-        <translation>請指定一個動作：check、list 或 map</translation>
-    </message>
-    <message>
         <source>list takes no argument</source>
         <translation>list 不接受引數</translation>
-    </message>
-    <message>
-        <source>unknown action '%1' (expected check, list or map)</source>
-        <translation>未知的動作「%1」（應為 check、list 或 map）</translation>
     </message>
     <message>
         <source>unexpected argument '%1'</source>
@@ -3127,10 +3145,6 @@ Without a subcommand, retrace opens the graphical application.</source>
         <translation>世界</translation>
     </message>
     <message>
-        <source>Where to write the map (PNG).</source>
-        <translation>地圖的寫出位置（PNG）。</translation>
-    </message>
-    <message>
         <source>file</source>
         <translation>檔案</translation>
     </message>
@@ -3141,6 +3155,65 @@ Without a subcommand, retrace opens the graphical application.</source>
     <message>
         <source>N</source>
         <translation>N</translation>
+    </message>
+    <message>
+        <source>Check a world file, list the built-in worlds, draw a map of a world or generate a random one.</source>
+        <translation>檢查世界檔、列出內建世界、繪製世界地圖或生成隨機世界。</translation>
+    </message>
+    <message>
+        <source>check FILE|builtin:NAME: validate and summarise a world; list: the built-in worlds; map: draw a top-down map; generate: a random building with a route (--seed, --out).</source>
+        <translation>check 檔案|builtin:名稱：驗證並摘要一個世界；list：內建世界；map：繪製俯視地圖；generate：帶路線的隨機建築（--seed、--out）。</translation>
+    </message>
+    <message>
+        <source>give an action: check, list, map or generate</source>
+        <translation>請給一個動作：check、list、map 或 generate</translation>
+    </message>
+    <message>
+        <source>generate takes no argument</source>
+        <translation>generate 不接受引數</translation>
+    </message>
+    <message>
+        <source>unknown action '%1' (expected check, list, map or generate)</source>
+        <translation>未知的動作「%1」（應為 check、list、map 或 generate）</translation>
+    </message>
+    <message>
+        <source>generate needs --out FILE.json</source>
+        <translation>generate 需要 --out 檔案.json</translation>
+    </message>
+    <message>
+        <source>generate needs --seed N</source>
+        <translation>generate 需要 --seed N</translation>
+    </message>
+    <message>
+        <source>wrote %1: %2</source>
+        <translation>已寫入 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1 turns, %2 walls, %3 doors, %4 boxes, %5 people; camera pitch %6 deg, roll %7 deg, k1 %8</source>
+        <translation>%1 個轉彎、%2 面牆、%3 扇門、%4 個箱子、%5 個人；相機俯仰 %6°、滾轉 %7°、k1 %8</translation>
+    </message>
+    <message>
+        <source>Where to write the map (PNG) or the generated world (JSON).</source>
+        <translation>地圖（PNG）或生成的世界（JSON）寫入的位置。</translation>
+    </message>
+    <message>
+        <source>generate: the world's seed (0 to 4294967295).</source>
+        <translation>generate：世界的種子（0 至 4294967295）。</translation>
+    </message>
+    <message>
+        <source>generate: the folder of the wall photos (default: opencv-doc's examples).</source>
+        <translation>generate：牆面照片的資料夾（預設：opencv-doc 的範例）。</translation>
+    </message>
+    <message>
+        <source>dir</source>
+        <translation>資料夾</translation>
+    </message>
+</context>
+<context>
+    <name>WorldGenerator</name>
+    <message>
+        <source>%1: no such photo (scripts/install-deps.sh installs opencv-doc's photos)</source>
+        <translation>%1：沒有這張照片（scripts/install-deps.sh 會安裝 opencv-doc 的照片）</translation>
     </message>
 </context>
 <context>
@@ -4110,6 +4183,14 @@ The copy on disk is unchanged.</source>
             <numerusform>%1（%n 個航點）</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Driving to waypoint %1 of %2 on the taught odometry (too few features in view)</source>
+        <translation>依示教的里程計駛向航點 %1／%2（視野中特徵太少）</translation>
+    </message>
+    <message>
+        <source>Going back to where waypoint %1 was last seen</source>
+        <translation>返回最後看到航點 %1 的位置</translation>
+    </message>
 </context>
 <context>
     <name>retrace::ui::ReplayWorker</name>
@@ -4549,6 +4630,10 @@ The copy on disk is unchanged.</source>
         <translation>
             <numerusform>已將 %n 個航點儲存到 %1。</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>警告：%1</translation>
     </message>
 </context>
 <context>
