@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "core/Logging.h"
-#include "core/vision/FeatureMatcher.h"
 
 namespace retrace::teach {
 
@@ -57,12 +56,11 @@ TeachEvent TeachSession::capture(ReferenceAction action, const cv::Mat& frame, d
   waypointFeatures_.resize(size_t(i));
   waypointFeatures_.push_back(reference_.empty() ? vision::FeatureSet{} : reference_.features());
   std::erase_if(warnings_, [i](const ViewWarning& w) { return w.waypoint >= i; });
-  vision::FeatureMatcher matcher(settings_.vision.matching);
   event.warnings = viewWarnings(
       route_, i, [this](int k) { return int(waypointFeatures_[size_t(k)].keypoints.size()); },
-      [&](int k, int j) {
-        return int(
-            matcher.match(waypointFeatures_[size_t(j)], waypointFeatures_[size_t(k)]).size());
+      [this](int k, int j) {
+        return compareViews(waypointFeatures_[size_t(j)], waypointFeatures_[size_t(k)],
+                            settings_.vision.matching);
       },
       settings_.warnings);
   for (const ViewWarning& w : event.warnings) {

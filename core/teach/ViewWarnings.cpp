@@ -31,9 +31,23 @@ QString viewWarningText(const ViewWarning& w) {
       .arg(w.matches);
 }
 
+ViewComparison compareViews(const vision::FeatureSet& a, const vision::FeatureSet& b,
+                            const vision::MatchParams& matching) {
+  vision::FeatureMatcher matcher(matching);
+  const std::vector<cv::DMatch> found = matcher.match(a, b);
+  ViewComparison c;
+  c.matches = int(found.size());
+  for (const cv::DMatch& m : found) {
+    c.mean_dv_px +=
+        std::abs(a.keypoints[size_t(m.queryIdx)].pt.y - b.keypoints[size_t(m.trainIdx)].pt.y);
+  }
+  if (c.matches > 0) c.mean_dv_px /= c.matches;
+  return c;
+}
+
 std::vector<ViewWarning> viewWarnings(const route::Route& route, int i,
                                       const std::function<int(int)>& features,
-                                      const std::function<int(int, int)>& matches,
+                                      const std::function<ViewComparison(int, int)>& compare,
                                       const ViewWarningSettings& s) {
   std::vector<ViewWarning> out;
   if (i < 0 || i >= int(route.waypoints.size())) return out;
@@ -53,8 +67,10 @@ std::vector<ViewWarning> viewWarnings(const route::Route& route, int i,
     if (std::hypot(other.x_m - at.x_m, other.z_m - at.z_m) < s.alikeMinDistance_m) continue;
     const int fewer = std::min(own, features(k));
     if (fewer < s.alikeMinMatches) continue;
-    const int n = matches(k, i);
-    if (n >= s.alikeMinMatches && n >= s.alikeFraction * fewer && n > alike.matches) {
+    const ViewComparison c = compare(k, i);
+    const int n = c.matches;
+    if (n >= s.alikeMinMatches && n >= s.alikeFraction * fewer && c.mean_dv_px < s.alikeMaxDv_px &&
+        n > alike.matches) {
       alike.kind = ViewWarning::Kind::LooksLike;
       alike.waypoint = i;
       alike.other = k;

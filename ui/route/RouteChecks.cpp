@@ -39,6 +39,19 @@ class FeatureSource {
     return n;
   }
 
+  teach::ViewComparison compare(const cv::Mat& a, const cv::Mat& b) {
+    const QByteArray ha = key(a);
+    const QByteArray hb = key(b);
+    const QByteArray key = ha + hb;
+    if (const auto known = memo_->views.constFind(key); known != memo_->views.cend()) {
+      return *known;
+    }
+    const teach::ViewComparison c =
+        teach::compareViews(features(ha, a), features(hb, b), matcher_.params());
+    memo_->views.insert(key, c);
+    return c;
+  }
+
   const vision::FeatureSet& features(const QByteArray& hash, const cv::Mat& image) {
     auto found = memo_->features.find(hash);
     if (found == memo_->features.end()) {
@@ -135,11 +148,11 @@ std::vector<RouteWarning> checkRoute(const route::Route& route, const RouteCheck
       const cv::Mat& image = route.waypoints[size_t(k)].image;
       return int(source.features(source.key(image), image).keypoints.size());
     };
-    auto matchCount = [&](int k, int j) {
-      return source.matches(route.waypoints[size_t(j)].image, route.waypoints[size_t(k)].image);
+    auto compare = [&](int k, int j) {
+      return source.compare(route.waypoints[size_t(j)].image, route.waypoints[size_t(k)].image);
     };
     for (const teach::ViewWarning& w :
-         teach::viewWarnings(route, i, featureCount, matchCount, settings.views)) {
+         teach::viewWarnings(route, i, featureCount, compare, settings.views)) {
       warnings.push_back({w.kind == teach::ViewWarning::Kind::FewFeatures
                               ? RouteWarning::Kind::FewFeatures
                               : RouteWarning::Kind::LooksLike,

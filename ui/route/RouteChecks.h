@@ -51,6 +51,8 @@ struct RouteCheckSettings {
 struct RouteCheckMemo {
   QHash<QByteArray, vision::FeatureSet> features;  ///< by pixel hash (and feature type)
   QHash<QByteArray, int> matches;                  ///< by the two hashes, concatenated
+  /// The view warnings' comparisons (teach::compareViews), keyed likewise.
+  QHash<QByteArray, teach::ViewComparison> views;
 };
 
 /// The features of `image` as the checks extract them (the type given, the settings' extractor),

@@ -38,7 +38,8 @@ class TestViewWarnings : public QObject {
   void fewFeaturesAreFlaggedWithWhatToDo() {
     const route::Route r = routeAt({0.0, 1.0});
     const auto warnings = teach::viewWarnings(
-        r, 1, [](int k) { return k == 1 ? 12 : 300; }, [](int, int) { return 0; });
+        r, 1, [](int k) { return k == 1 ? 12 : 300; },
+        [](int, int) { return teach::ViewComparison{}; });
     QCOMPARE(int(warnings.size()), 1);
     QCOMPARE(warnings[0].kind, ViewWarning::Kind::FewFeatures);
     QCOMPARE(warnings[0].features, 12);
@@ -48,19 +49,20 @@ class TestViewWarnings : public QObject {
              qPrintable(text));
     // At the threshold: nothing.
     QVERIFY(teach::viewWarnings(
-                r, 1, [](int) { return 40; }, [](int, int) { return 0; })
+                r, 1, [](int) { return 40; }, [](int, int) { return teach::ViewComparison{}; })
                 .empty());
   }
 
   void aViewLikeADistantOneIsFlaggedNotItsNeighbours() {
-    // Waypoints at 0, 1, 3 and 6 m; waypoint 3 (at 6 m) shares 150 matches with every other.
+    // Waypoints at 0, 1, 3 and 6 m; waypoint 3 (at 6 m) shares 150 matches, at the same place
+    // in both images, with every other.
     const route::Route r = routeAt({0.0, 1.0, 3.0, 6.0});
     std::vector<std::pair<int, int>> asked;
     const auto warnings = teach::viewWarnings(
         r, 3, [](int) { return 200; },
         [&](int k, int i) {
           asked.emplace_back(k, i);
-          return k == 1 ? 160 : 150;
+          return teach::ViewComparison{k == 1 ? 160 : 150, 1.0};
         });
     // Only pairs at least 2 m apart are compared: 0-3, 1-3 and 2-3 are 6, 5 and 3 m apart.
     QCOMPARE(int(asked.size()), 3);
@@ -73,12 +75,25 @@ class TestViewWarnings : public QObject {
              qPrintable(text));
     // Half the fewer features is the bar: 99 of 200 is not alike.
     QVERIFY(teach::viewWarnings(
-                r, 3, [](int) { return 200; }, [](int, int) { return 99; })
+                r, 3, [](int) { return 200; },
+                [](int, int) {
+                  return teach::ViewComparison{99, 1.0};
+                })
+                .empty());
+    // Features that moved (the same far wall seen from further back) are not alike.
+    QVERIFY(teach::viewWarnings(
+                r, 3, [](int) { return 200; },
+                [](int, int) {
+                  return teach::ViewComparison{200, 4.0};
+                })
                 .empty());
     // Neighbours closer than 2 m are never compared.
     const route::Route close = routeAt({0.0, 1.5});
     QVERIFY(teach::viewWarnings(
-                close, 1, [](int) { return 200; }, [](int, int) { return 200; })
+                close, 1, [](int) { return 200; },
+                [](int, int) {
+                  return teach::ViewComparison{200, 0.0};
+                })
                 .empty());
   }
 
