@@ -108,10 +108,10 @@ struct MvhParameters {
   /// (search_min_matches) nor homed on: its waypoint is reached by driving the taught odometry
   /// from the waypoint before, when it is at most odometry_max_m away. 0: off, as the paper.
   int odometry_poor_features = 30;
-  /// 1: when the view of the target runs out (or it is not seen around its taught heading) and
-  /// the target is within odometry_max_m, finish the leg on the taught odometry instead of
-  /// searching; at the final waypoint, turn to its taught heading on odometry when the view is
-  /// too poor to align on. 0: off, as the paper.
+  /// 1: when the view of the target runs out (no geometry for lost_after_s, or it is not seen
+  /// around its taught heading) and the target is within odometry_max_m, finish the leg on the
+  /// taught odometry instead of searching; at the final waypoint, turn to its taught heading on
+  /// odometry when the view is too poor to align on. 0: off, as the paper.
   int odometry_finish = 1;
   /// The most driven on odometry alone since the last waypoint reached by sight, metres (the
   /// odometry drifts about 1 % of the distance).

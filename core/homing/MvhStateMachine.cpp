@@ -434,8 +434,9 @@ HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstim
 
 HomingDecision MvhStateMachine::viewLost(double t_s, const vision::MotionEstimate& e,
                                          double lostFor_s) {
-  // The view ran out near the end of the leg (a blank wall filling it): finish on odometry.
-  if (p_.odometry_finish && odo_) {
+  // The view ran out near the end of the leg (a blank wall filling it): finish on odometry
+  // where the paper would search. A frame or two without a geometry is not a view that ran out.
+  if (p_.odometry_finish && odo_ && lostFor_s > p_.lost_after_s) {
     if (auto goal = predicted(target_)) {
       const double dist = distance(*goal, odo_->pose);
       if (blind_m_ + dist <= p_.odometry_max_m) {

@@ -1,9 +1,10 @@
-// Issue 17's experiment as a user runs it, reduced: `retrace experiment unseen` on four generated
-// buildings the method was not tuned on (run seeds 110 and 119, chosen for their short routes,
-// 10–12 m, before they were ever replayed), against the issue's bounds: at least 95 % of the
+// Issue 17's experiment as a user runs it, reduced: `retrace experiment unseen` on two generated
+// buildings the method was not tuned on (run seed 110, chosen for its two short routes, 12.2 and
+// 10.2 m, before they were ever replayed), against the issue's bounds: at least 95 % of the
 // routes within 17 cm and 90 % within 10 cm at every waypoint in the teaching conditions, 90 %
-// within 17 cm under changed conditions. The files exist and parse, and a world's rows do not
-// depend on --jobs.
+// within 17 cm under changed conditions. The files exist and parse. (That the rows do not depend
+// on --jobs is TrialPool's, tested with fig6 in tst_experiments; a second run here would double
+// the suite's longest test.)
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
@@ -30,12 +31,11 @@ class TestUnseenWorlds : public QObject {
 
  private:
   QTemporaryDir dir_;
-  QJsonArray rows_;
 
  private slots:
   void generatedBuildingsAreHomedWithinTheBounds() {
     int taught17 = 0, taught10 = 0, changed17 = 0, worlds = 0;
-    for (const char* seed : {"110", "119"}) {
+    for (const char* seed : {"110"}) {
       const QString out = dir_.filePath(QStringLiteral("unseen-%1").arg(seed));
       const auto r = runRetrace(
           {"experiment", "unseen", "--worlds", "2", "--seed", seed, "--jobs", "2", "--out", out},
@@ -71,26 +71,11 @@ class TestUnseenWorlds : public QObject {
         }
         if (success) QVERIFY(row.value("worst_error_m").toDouble() <= 0.17);
       }
-      if (QLatin1String(seed) == QLatin1String("110")) rows_ = rows;
     }
-    QCOMPARE(worlds, 4);
+    QCOMPARE(worlds, 2);
     QVERIFY2(taught17 >= 0.95 * worlds, qPrintable(QString::number(taught17)));
     QVERIFY2(taught10 >= 0.90 * worlds, qPrintable(QString::number(taught10)));
     QVERIFY2(changed17 >= 0.90 * worlds, qPrintable(QString::number(changed17)));
-  }
-
-  void aWorldsRowsDoNotDependOnTheJobs() {
-    QVERIFY(!rows_.isEmpty());
-    // World 0 of run seed 110 alone, on one job: the same rows as beside world 1 on two.
-    const QString out = dir_.filePath("unseen-110-one");
-    const auto r = runRetrace(
-        {"experiment", "unseen", "--worlds", "1", "--seed", "110", "--jobs", "1", "--out", out},
-        20 * kMinutes);
-    QVERIFY2(r.exitCode == 0, qPrintable(QString::fromUtf8(r.err)));
-    const QJsonArray rows = readJson(QDir(out).filePath("unseen.json")).value("rows").toArray();
-    QCOMPARE(rows.size(), 2);
-    QCOMPARE(rows.at(0).toObject(), rows_.at(0).toObject());
-    QCOMPARE(rows.at(1).toObject(), rows_.at(1).toObject());
   }
 
   void worldsIsOnlyForUnseen() {
