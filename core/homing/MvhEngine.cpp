@@ -33,7 +33,7 @@ std::vector<vision::ReferenceFeatures> extractAll(const route::Route& route,
 
 MvhRouteHints MvhEngine::routeHints(const route::Route& route,
                                     const std::vector<vision::ReferenceFeatures>& references,
-                                    int poorFeatures) {
+                                    int poorFeatures, bool fromTeachingStart) {
   MvhRouteHints hints;
   hints.searchDirections.assign(route.waypoints.size(), 1);
   hints.legLengths_m.assign(route.waypoints.size(), 0.0);
@@ -48,10 +48,8 @@ MvhRouteHints MvhEngine::routeHints(const route::Route& route,
     hints.legLengths_m[i] = std::hypot(b.x_m - a.x_m, b.z_m - a.z_m);
   }
   for (const route::Waypoint& w : route.waypoints) hints.taughtPoses.push_back(w.odometry);
-  const QJsonObject& t = route.teaching;
-  if (t.contains("start_x_m") && t.contains("start_z_m") && t.contains("start_heading_deg")) {
-    hints.taughtStart = Pose2D{t["start_x_m"].toDouble(), t["start_z_m"].toDouble(),
-                               t["start_heading_deg"].toDouble()};
+  if (fromTeachingStart) hints.taughtStart = route::teachingStart(route);
+  if (hints.taughtStart) {
     if (!route.waypoints.empty()) {
       const Pose2D& w0 = route.waypoints.front().odometry;
       hints.legLengths_m[0] =
@@ -76,7 +74,8 @@ MvhEngine::MvhEngine(const route::Route& route, std::vector<vision::ReferenceFea
       references_(references.empty() ? extractAll(route, estimator_) : std::move(references)),
       machine_(withMinimum(settings_.mvh, settings_.vision), vision::pixelScale(route.camera),
                int(references_.size()),
-               routeHints(route, references_, settings_.mvh.odometry_poor_features)) {}
+               routeHints(route, references_, settings_.mvh.odometry_poor_features,
+                          settings_.startsAtTeachingStart)) {}
 
 HomingStep MvhEngine::step(const cv::Mat& frame, double t_s,
                            const std::optional<Pose2D>& odometry) {

@@ -19,6 +19,11 @@ namespace retrace::homing {
 struct MvhEngineSettings {
   MvhParameters mvh;
   vision::MotionEstimatorSettings vision;
+  /// The replay starts where the teaching did (route::teachingStart): the taught poses are placed
+  /// in the odometry from the start, not only from the first waypoint reached by sight, and the
+  /// first leg's taught length gates the first arrival. The replay sets it when it puts the
+  /// robot there.
+  bool startsAtTeachingStart = false;
 };
 
 /// The result of one homing step.
@@ -54,12 +59,12 @@ class MvhEngine {
 
   /// What the state machine learns from the taught poses: the search direction of waypoint i
   /// (the sign of the turn taught before it), the taught distance from waypoint i-1 to i (and to
-  /// waypoint 0 from the teaching start, when the route records it), the poses themselves, and
+  /// waypoint 0 from the teaching start, when the replay starts there), the poses themselves, and
   /// which references have fewer than `poorFeatures` features (`references`, one per waypoint;
   /// none: unknown).
   static MvhRouteHints routeHints(const route::Route& route,
                                   const std::vector<vision::ReferenceFeatures>& references = {},
-                                  int poorFeatures = 0);
+                                  int poorFeatures = 0, bool fromTeachingStart = false);
 
  private:
   MvhEngineSettings settings_;

@@ -57,6 +57,15 @@ int Route::count(WaypointKind kind) const {
   return n;
 }
 
+std::optional<Pose2D> teachingStart(const Route& route) {
+  const QJsonObject& t = route.teaching;
+  if (!t.contains("start_x_m") || !t.contains("start_z_m") || !t.contains("start_heading_deg")) {
+    return std::nullopt;
+  }
+  return Pose2D{t["start_x_m"].toDouble(), t["start_z_m"].toDouble(),
+                t["start_heading_deg"].toDouble()};
+}
+
 double Route::taughtLength_m() const {
   double length = 0.0;
   for (size_t i = 1; i < waypoints.size(); ++i) {

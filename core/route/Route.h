@@ -69,6 +69,10 @@ struct Route {
   friend bool operator==(const Route& a, const Route& b);
 };
 
+/// Where the teaching run started (the route's teaching.start_x_m, start_z_m and
+/// start_heading_deg, which the simulator's scripted operator records); nothing without them.
+std::optional<Pose2D> teachingStart(const Route& route);
+
 /// True when both images have the same size, type and bytes (two empty images are the same).
 bool sameImage(const cv::Mat& a, const cv::Mat& b);
 

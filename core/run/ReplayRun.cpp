@@ -47,6 +47,13 @@ ReplayRun::ReplayRun(Rig& rig, const route::Route& route, ReplayRunSettings sett
   timeout_s_ = settings_.timeout_s > 0 ? settings_.timeout_s
                                        : 120.0 + 60.0 * double(route_.waypoints.size()) +
                                              20.0 * route_.taughtLength_m();
+  // Put where the teaching started (the simulator's default start), MVH may place the taught
+  // poses from the start on.
+  if (const auto taught = route::teachingStart(route_); taught && settings_.start) {
+    settings_.engine.startsAtTeachingStart =
+        std::hypot(settings_.start->x_m - taught->x_m, settings_.start->z_m - taught->z_m) < 0.01 &&
+        std::abs(wrapDeg(settings_.start->heading_deg - taught->heading_deg)) < 0.5;
+  }
   QString why;
   std::unique_ptr<homing::ReplayMethod> method =
       makeReplayMethod(settings_.method, route_, settings_, &why);

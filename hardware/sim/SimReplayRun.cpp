@@ -8,11 +8,7 @@
 namespace retrace::sim {
 
 Pose2D defaultReplayStart(const World& world, const route::Route& route) {
-  const QJsonObject& t = route.teaching;
-  if (t.contains("start_x_m") && t.contains("start_z_m") && t.contains("start_heading_deg")) {
-    return {t["start_x_m"].toDouble(), t["start_z_m"].toDouble(),
-            t["start_heading_deg"].toDouble()};
-  }
+  if (const auto start = route::teachingStart(route)) return *start;
   if (world.route) return world.route->start;
   if (!route.waypoints.empty()) {
     return route.waypoints.front().groundTruth.value_or(route.waypoints.front().odometry);

@@ -32,14 +32,14 @@ class TestSimRouteReplay : public QObject {
     QTest::newRow("hall-rectangle")
         << "builtin:hall-rectangle" << 0.0 << 0.0 << 0.0 << 0.17 << QString();
     // Issue 16: a distorting lens on a tilted mount, which the teaching run estimates; every
-    // waypoint within 10 cm. The 5° and 10° mounts pass (worst waypoint 4.1 and 4.2 cm, ASan
-    // build): guided matching and the poor-view SIFT threshold, then the floor-alias check, the
-    // arrival on passing and the backtrack at stop waypoints. Open: the level mount with the
-    // lens misses its final waypoint by 10.8 cm (the final view is one poster, whose planar fit
-    // trades 6° of yaw for sideways travel).
-    const QString open = QStringLiteral("issue 16, open: not every waypoint within 10 cm yet");
+    // waypoint within 10 cm (worst waypoint 4.5, 4.0 and 3.4 cm for the level, 5° and 10°
+    // mounts, ASan build): guided matching and the poor-view SIFT threshold, the floor-alias
+    // check, the arrival on passing and the backtrack at stop waypoints; and (issue 17) the
+    // taught odometry's check on φ, which mended the level mount's last leg: its one poster's
+    // planar fit traded 6° of yaw for sideways travel, and the robot missed the final waypoint
+    // by 10.8 cm.
     QTest::newRow("office-u, barrel lens")
-        << "builtin:office-u" << 0.0 << 0.0 << -0.15 << 0.10 << open;
+        << "builtin:office-u" << 0.0 << 0.0 << -0.15 << 0.10 << QString();
     QTest::newRow("office-u, pitch 5°, roll 1.5°, barrel lens")
         << "builtin:office-u" << 5.0 << 1.5 << -0.15 << 0.10 << QString();
     QTest::newRow("office-u, pitch 10°, roll 3°, barrel lens")
