@@ -1,6 +1,7 @@
-// Issue 17's experiment as a user runs it, reduced: `retrace experiment unseen` on two generated
-// buildings the method was not tuned on (run seed 110, chosen for its two short routes, 12.2 and
-// 10.2 m, before they were ever replayed), against the issue's bounds: at least 95 % of the
+// Issue 17's experiment as a user runs it, reduced: `retrace experiment unseen` on a generated
+// building the method was not tuned on (run seed 110's first world, an L of 12.2 m, chosen for its
+// short route before it was ever replayed; one world, as the suite is near its 15 minutes),
+// against the issue's bounds: at least 95 % of the
 // routes within 17 cm and 90 % within 10 cm at every waypoint in the teaching conditions, 90 %
 // within 17 cm under changed conditions. The files exist and parse. (That the rows do not depend
 // on --jobs is TrialPool's, tested with fig6 in tst_experiments; a second run here would double
@@ -38,7 +39,7 @@ class TestUnseenWorlds : public QObject {
     for (const char* seed : {"110"}) {
       const QString out = dir_.filePath(QStringLiteral("unseen-%1").arg(seed));
       const auto r = runRetrace(
-          {"experiment", "unseen", "--worlds", "2", "--seed", seed, "--jobs", "2", "--out", out},
+          {"experiment", "unseen", "--worlds", "1", "--seed", seed, "--jobs", "1", "--out", out},
           30 * kMinutes);
       QVERIFY2(r.exitCode == 0, qPrintable(QString::fromUtf8(r.err)));
       for (const char* file : {"unseen.json", "unseen.md", "unseen.png"}) {
@@ -47,7 +48,7 @@ class TestUnseenWorlds : public QObject {
       const QJsonObject json = readJson(QDir(out).filePath("unseen.json"));
       QCOMPARE(json.value("experiment").toString(), QStringLiteral("unseen"));
       const QJsonArray rows = json.value("rows").toArray();
-      QCOMPARE(rows.size(), 4);  // two worlds, each taught and changed
+      QCOMPARE(rows.size(), 2);  // the world taught, and changed
       for (const QJsonValue& v : rows) {
         const QJsonObject row = v.toObject();
         for (const char* key : {"world", "seed", "condition", "success", "failure", "worst_error_m",
@@ -72,7 +73,7 @@ class TestUnseenWorlds : public QObject {
         if (success) QVERIFY(row.value("worst_error_m").toDouble() <= 0.17);
       }
     }
-    QCOMPARE(worlds, 2);
+    QCOMPARE(worlds, 1);
     QVERIFY2(taught17 >= 0.95 * worlds, qPrintable(QString::number(taught17)));
     QVERIFY2(taught10 >= 0.90 * worlds, qPrintable(QString::number(taught10)));
     QVERIFY2(changed17 >= 0.90 * worlds, qPrintable(QString::number(changed17)));
