@@ -138,6 +138,14 @@ double MvhStateMachine::steeringBearing(double phi_deg, double yaw_deg, bool fre
   return median({bearings_deg_.begin(), bearings_deg_.end()}) + yaw_deg;
 }
 
+std::optional<Pose2D> MvhStateMachine::reachableTarget() const {
+  const auto goal = predicted(target_);
+  if (!goal || !odo_ || blind_m_ + distance(*goal, odo_->pose) > p_.odometry_max_m) {
+    return std::nullopt;
+  }
+  return goal;
+}
+
 std::optional<Pose2D> MvhStateMachine::reliablePrediction() const {
   if (!odo_ || target_ < 0 || target_ >= int(hints_.taughtPoses.size())) return std::nullopt;
   const Pose2D& t = hints_.taughtPoses[size_t(target_)];
@@ -191,10 +199,9 @@ void MvhStateMachine::beginTarget(double t_s, bool afterLoss) {
   enterSearch(t_s, afterLoss);
   const auto goal = predicted(target_);
   if (!goal || !odo_) return;
-  const double dist = distance(*goal, odo_->pose);
-  if (poorView(target_) && blind_m_ + dist <= p_.odometry_max_m) {
-    qCInfo(lcHoming) << "waypoint" << target_ << "has too few features to home on: driving" << dist
-                     << "m to it on the taught odometry";
+  if (poorView(target_) && reachableTarget()) {
+    qCInfo(lcHoming) << "waypoint" << target_ << "has too few features to home on: driving"
+                     << distance(*goal, odo_->pose) << "m to it on the taught odometry";
     enterOdometry(*goal, false);
     return;
   }
@@ -388,17 +395,11 @@ HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstim
     }
     windowBest_ = false;
     // Not seen around its taught heading, but near: drive there on the taught odometry.
-    if (p_.odometry_finish && odo_) {
-      if (const auto goal = predicted(target_)) {
-        const double dist = distance(*goal, odo_->pose);
-        if (blind_m_ + dist <= p_.odometry_max_m) {
-          qCInfo(lcHoming) << "waypoint" << target_
-                           << "was not seen around its taught heading: driving" << dist
-                           << "m to it on the taught odometry";
-          enterOdometry(*goal, false);
-          return odometryStep(t_s, e);
-        }
-      }
+    if (const auto goal = p_.odometry_finish ? reachableTarget() : std::nullopt) {
+      qCInfo(lcHoming) << "waypoint" << target_ << "was not seen around its taught heading: driving"
+                       << distance(*goal, odo_->pose) << "m to it on the taught odometry";
+      enterOdometry(*goal, false);
+      return odometryStep(t_s, e);
     }
   }
   if (returnedToBest_) {
@@ -436,17 +437,14 @@ HomingDecision MvhStateMachine::viewLost(double t_s, const vision::MotionEstimat
                                          double lostFor_s) {
   // The view ran out near the end of the leg (a blank wall filling it): finish on odometry
   // where the paper would search. A frame or two without a geometry is not a view that ran out.
-  if (p_.odometry_finish && odo_ && lostFor_s > p_.lost_after_s) {
-    if (auto goal = predicted(target_)) {
-      const double dist = distance(*goal, odo_->pose);
-      if (blind_m_ + dist <= p_.odometry_max_m) {
-        qCInfo(lcHoming) << "the view of waypoint" << target_ << "ran out" << dist
-                         << "m before it: finishing the leg on the taught odometry";
-        goal->heading_deg = odo_->targetHeading_deg.value_or(goal->heading_deg);
-        enterOdometry(*goal, false);
-        return odometryStep(t_s, e);
-      }
-    }
+  if (auto goal =
+          p_.odometry_finish && lostFor_s > p_.lost_after_s ? reachableTarget() : std::nullopt) {
+    qCInfo(lcHoming) << "the view of waypoint" << target_ << "ran out"
+                     << distance(*goal, odo_->pose)
+                     << "m before it: finishing the leg on the taught odometry";
+    goal->heading_deg = odo_->targetHeading_deg.value_or(goal->heading_deg);
+    enterOdometry(*goal, false);
+    return odometryStep(t_s, e);
   }
   // Never drive blind: stop, and search again when the view does not come back.
   if (lostFor_s > p_.lost_after_s) {
