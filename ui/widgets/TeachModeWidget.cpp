@@ -1,5 +1,6 @@
 #include "ui/widgets/TeachModeWidget.h"
 
+#include <QColor>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -10,7 +11,6 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSlider>
-#include <QStyle>
 #include <QVBoxLayout>
 
 #include "ui/SafetySupervisor.h"
@@ -156,7 +156,9 @@ TeachModeWidget::TeachModeWidget(TeachController* controller, QWidget* parent)
     for (int row = strip_->count() - 1; row >= 0; --row) {
       QListWidgetItem* item = strip_->item(row);
       if (item->data(Qt::UserRole).toInt() != index) continue;
-      item->setIcon(style()->standardIcon(QStyle::SP_MessageBoxWarning));
+      // Marked, not hidden: the operator still sees the view that was flagged.
+      item->setForeground(QColor(150, 0, 0));
+      item->setBackground(QColor(255, 236, 179));
       item->setToolTip(item->toolTip().isEmpty() ? text : item->toolTip() + '\n' + text);
       break;
     }
