@@ -514,6 +514,21 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
       fresh = true;
     }
   }
+  // At the departure the robot stands at the prediction's anchor (the waypoint it just reached),
+  // so even a target too far to drive to blind is about where the taught odometry puts it: a
+  // view that matches but gives no φ (a flat wall far ahead) sets off that way, instead of
+  // turning at the search rate until the view is gone.
+  if (!moving_ && !phiUsable && p_.odometry_bearing_check_deg > 0.0 &&
+      blind_m_ < p_.odometry_max_m) {
+    if (const auto goal = predicted(target_); goal && odo_) {
+      const Pose2D rel = poseInFrameOf({goal->x_m, goal->z_m, 0.0}, odo_->pose);
+      if (std::hypot(rel.x_m, rel.z_m) > 0.3) {
+        phi_deg = std::atan2(rel.x_m, rel.z_m) / kDegToRad;
+        phiUsable = true;
+        fresh = true;
+      }
+    }
+  }
   const bool known = fresh || !bearings_deg_.empty();
   const double bearing = steeringBearing(phi_deg, e.yaw_deg, fresh);
   // A median of fewer than three bearings rejects no bad one: the first frames after a search
