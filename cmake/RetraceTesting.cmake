@@ -7,14 +7,19 @@
 #                  [USES_ARENA_ROUTE]    the test copies the homing-arena route taught once for the
 #                                        suite (fixture arena_route, $RETRACE_ARENA_ROUTE;
 #                                        tests/support/ArenaRoute.h)
-#                  [ARGS arg...])
-# Builds a Qt Test executable and registers it with CTest. Each test runs headless
+#                  [ARGS arg...]
+#                  [CASES case qtest-args ...])
+# Builds a Qt Test executable and registers it with CTest. With CASES, the executable is
+# registered once per pair as NAME/case, run with that pair's Qt Test arguments (test functions,
+# or function:row): a long test split so that CTest runs its parts side by side. Every test
+# function of such an executable must be named in one of its cases. Each test runs headless
 # (QT_QPA_PLATFORM=offscreen) with its own temporary directory as TMPDIR, which QTemporaryDir
 # and QDir::tempPath() use.
 set(RETRACE_TEST_LABELS unit integration gui slow)
 
 function(retrace_add_test name)
-  cmake_parse_arguments(T "NEEDS_APP;USES_ARENA_ROUTE" "TIMEOUT" "SOURCES;LIBS;LABELS;ARGS" ${ARGN})
+  cmake_parse_arguments(T "NEEDS_APP;USES_ARENA_ROUTE" "TIMEOUT" "SOURCES;LIBS;LABELS;ARGS;CASES"
+                        ${ARGN})
   if(NOT T_SOURCES)
     message(FATAL_ERROR "retrace_add_test(${name}): SOURCES is required")
   endif()
@@ -53,12 +58,32 @@ function(retrace_add_test name)
     retrace_add_arena_route_fixture()
     list(APPEND env RETRACE_ARENA_ROUTE=${RETRACE_ARENA_ROUTE})
   endif()
-  add_test(NAME ${name} COMMAND ${name} ${T_ARGS})
-  set_tests_properties(${name} PROPERTIES
+  set(tests)
+  if(T_CASES)
+    list(LENGTH T_CASES n)
+    math(EXPR odd "${n} % 2")
+    if(odd)
+      message(FATAL_ERROR "retrace_add_test(${name}): CASES takes pairs: case qtest-args")
+    endif()
+    math(EXPR last "${n} - 1")
+    foreach(i RANGE 0 ${last} 2)
+      math(EXPR j "${i} + 1")
+      list(GET T_CASES ${i} case)
+      list(GET T_CASES ${j} case_args)
+      separate_arguments(case_args UNIX_COMMAND "${case_args}")
+      add_test(NAME ${name}/${case} COMMAND ${name} ${T_ARGS} ${case_args})
+      list(APPEND tests ${name}/${case})
+    endforeach()
+  else()
+    add_test(NAME ${name} COMMAND ${name} ${T_ARGS})
+    set(tests ${name})
+  endif()
+  set_tests_properties(${tests} PROPERTIES
     LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${env}")
   if(T_USES_ARENA_ROUTE)
-    set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED arena_route)
+    set_tests_properties(${tests} PROPERTIES FIXTURES_REQUIRED arena_route)
   endif()
+  set(RETRACE_LAST_TESTS ${tests} PARENT_SCOPE)
 endfunction()
 
 # The homing-arena route, taught once by `retrace teach` before the tests that replay it

@@ -1,9 +1,11 @@
 retrace_add_test(tst_cli SOURCES tst_cli.cpp LABELS integration NEEDS_APP)
 retrace_add_test(tst_experiments SOURCES tst_experiments.cpp LIBS core LABELS integration slow
-                 TIMEOUT 3000 NEEDS_APP)
+                 TIMEOUT 3000 NEEDS_APP
+                 CASES fig6 fig6IsIdenticalWhateverTheJobs table2 reducedTable2
+                       table3 "table3OneSpeedPerMethodHasCompleteOutput refusesAMethodTheRouteWasNotTaughtFor")
 # Qt Test's own limit per test function (300 s by default) is too short for the reduced tables.
-set_property(TEST tst_experiments APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=2900000)
-# Issue 17's unseen worlds, reduced: four generated buildings, taught, replayed and replayed again
+set_property(TEST ${RETRACE_LAST_TESTS} APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=2900000)
+# Issue 17's unseen worlds, reduced: one generated building, taught, replayed and replayed again
 # under changed conditions.
 retrace_add_test(tst_unseen_worlds SOURCES tst_unseen_worlds.cpp LIBS core LABELS integration slow
                  TIMEOUT 1800 NEEDS_APP)
@@ -21,9 +23,12 @@ retrace_add_test(tst_command_guard
                  LIBS core opencv_core LABELS unit)
 # The window's replay and `retrace replay` give the same report (issue 15: one ReplayRun).
 retrace_add_test(tst_gui_replay_equals_cli SOURCES tst_gui_replay_equals_cli.cpp LIBS core
-                 LABELS integration gui slow TIMEOUT 1800 NEEDS_APP)
-set_property(TEST tst_gui_replay_equals_cli APPEND PROPERTY ENVIRONMENT
-             QTEST_FUNCTION_TIMEOUT=1700000)
+                 LABELS integration gui slow TIMEOUT 1800 NEEDS_APP
+                 CASES arena-mvh sameReportBothWays:homing-arena-mvh
+                       arena-qvn sameReportBothWays:homing-arena-qvn
+                       office-u-mvh sameReportBothWays:office-u-mvh
+                       office-u-qvn sameReportBothWays:office-u-qvn)
+set_property(TEST ${RETRACE_LAST_TESTS} APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=1700000)
 
 # `retrace match` as a user meets it: text and JSON, the picture, the refusals.
 retrace_add_test(tst_match_command SOURCES tst_match_command.cpp

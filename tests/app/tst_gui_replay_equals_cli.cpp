@@ -2,7 +2,8 @@
 // route and seed, `retrace gui --replay-and-quit --rate 0 --out DIR` writes the report.json and
 // telemetry.csv that `retrace replay --out DIR2` writes: the same success, the same waypoints
 // reached, every waypoint error within 1 mm, as many telemetry rows. For MVH and QVN, on
-// homing-arena and office-u (issue 15).
+// homing-arena and office-u (issue 15). CTest runs each row as a test of its own
+// (tests/app/CMakeLists.txt, CASES).
 #include <QDir>
 #include <QFile>
 #include <QJsonDocument>
@@ -60,7 +61,7 @@ class TestGuiReplayEqualsCli : public QObject {
     QTest::addColumn<QString>("method");
     for (const char* world : {"homing-arena", "office-u"}) {
       for (const char* method : {"mvh", "qvn"}) {
-        QTest::addRow("%s %s", world, method)
+        QTest::addRow("%s-%s", world, method)
             << QString::fromLatin1(world) << QString::fromLatin1(method);
       }
     }

@@ -35,13 +35,18 @@ retrace_add_test(tst_sim_teach_mount SOURCES tst_sim_teach_mount.cpp LIBS hardwa
                  LABELS integration NEEDS_APP)
 
 # Local homing and whole routes replayed in the simulated worlds.
+# Each is split into cases that CTest runs side by side (the suite's two longest tests).
 retrace_add_test(tst_sim_local_homing
                  SOURCES tst_sim_local_homing.cpp ${PROJECT_SOURCE_DIR}/app/experiments/StartOffset.cpp
-                 LIBS hardware core LABELS integration slow TIMEOUT 900)
+                 LIBS hardware core LABELS integration slow TIMEOUT 900
+                 CASES level homesFromRandomStarts tilted aTiltedDistortingCameraHomesAsWell)
+set_property(TEST ${RETRACE_LAST_TESTS} APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=880000)
 retrace_add_test(tst_sim_route_replay SOURCES tst_sim_route_replay.cpp
-                 LIBS hardware core LABELS integration slow TIMEOUT 900)
-# One Qt Test function runs every trial (a whole route): beyond Qt Test's 300 s default under the
-# sanitizers, where a replay of hall-rectangle alone takes about 4 minutes
-# (RETRACE_ROUTE_REPLAY_WORLDS=all adds the hallways: run that one with --timeout 2400).
-set_property(TEST tst_sim_local_homing APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=880000)
-set_property(TEST tst_sim_route_replay APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=2390000)
+                 LIBS hardware core LABELS integration slow TIMEOUT 900
+                 CASES hall-rectangle replaysTheTaughtRoute:hall-rectangle
+                       office-u-level replaysTheTaughtRoute:office-u-level-lens
+                       office-u-pitch5 replaysTheTaughtRoute:office-u-pitch5-roll1.5-lens
+                       office-u-pitch10 replaysTheTaughtRoute:office-u-pitch10-roll3-lens)
+# One Qt Test function runs a whole route: beyond Qt Test's 300 s default under the sanitizers
+# (RETRACE_ROUTE_REPLAY_WORLDS=all adds the hallways: run the executable by hand for them).
+set_property(TEST ${RETRACE_LAST_TESTS} APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=890000)

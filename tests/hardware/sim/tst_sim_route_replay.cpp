@@ -3,7 +3,9 @@
 // waypoint must be reached within the paper's 17 cm, and the final heading within 3°. office-u is
 // taught and replayed with a barrel lens on a level, a 5° and a 10° pitched mount (issue 16): every
 // waypoint within 10 cm.
-// By default it runs hall-rectangle (13 waypoints, about 4 minutes under the sanitizers); with
+// CTest runs each row as a test of its own (tests/hardware/sim/CMakeLists.txt, CASES): a row added
+// here must be added there. By default it runs hall-rectangle (13 waypoints, about 2 minutes
+// under the sanitizers) and office-u's three mounts; with
 // RETRACE_ROUTE_REPLAY_WORLDS=all it also runs the two L-shaped hallways, which would take the
 // suite past its time budget (`retrace experiment table1` replays all three in about a minute in
 // a Release build).
@@ -38,11 +40,11 @@ class TestSimRouteReplay : public QObject {
     // taught odometry's check on φ, which mended the level mount's last leg: its one poster's
     // planar fit traded 6° of yaw for sideways travel, and the robot missed the final waypoint
     // by 10.8 cm.
-    QTest::newRow("office-u, barrel lens")
+    QTest::newRow("office-u-level-lens")
         << "builtin:office-u" << 0.0 << 0.0 << -0.15 << 0.10 << QString();
-    QTest::newRow("office-u, pitch 5°, roll 1.5°, barrel lens")
+    QTest::newRow("office-u-pitch5-roll1.5-lens")
         << "builtin:office-u" << 5.0 << 1.5 << -0.15 << 0.10 << QString();
-    QTest::newRow("office-u, pitch 10°, roll 3°, barrel lens")
+    QTest::newRow("office-u-pitch10-roll3-lens")
         << "builtin:office-u" << 10.0 << 3.0 << -0.15 << 0.10 << QString();
     if (qEnvironmentVariable("RETRACE_ROUTE_REPLAY_WORLDS") == QLatin1String("all")) {
       QTest::newRow("hallway-l35-similar")
