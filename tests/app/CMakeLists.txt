@@ -1,7 +1,9 @@
 retrace_add_test(tst_cli SOURCES tst_cli.cpp LABELS integration NEEDS_APP)
 retrace_add_test(tst_experiments SOURCES tst_experiments.cpp LIBS core LABELS integration slow
                  TIMEOUT 3000 NEEDS_APP
-                 CASES fig6 fig6IsIdenticalWhateverTheJobs table2 reducedTable2
+                 USES_ROUTES office-u office-u-qvn
+                 CASES fig6 "fig6IsIdenticalWhateverTheJobs fig6FieldHasItsMinimumAtTheWaypoint"
+                       table2 reducedTable2
                        table3 "table3OneSpeedPerMethodHasCompleteOutput refusesAMethodTheRouteWasNotTaughtFor")
 # Qt Test's own limit per test function (300 s by default) is too short for the reduced tables.
 set_property(TEST ${RETRACE_LAST_TESTS} APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=2900000)
@@ -24,6 +26,7 @@ retrace_add_test(tst_command_guard
 # The window's replay and `retrace replay` give the same report (issue 15: one ReplayRun).
 retrace_add_test(tst_gui_replay_equals_cli SOURCES tst_gui_replay_equals_cli.cpp LIBS core
                  LABELS integration gui slow TIMEOUT 1800 NEEDS_APP
+                 USES_ARENA_ROUTE USES_ROUTES arena-qvn office-u office-u-qvn
                  CASES arena-mvh sameReportBothWays:homing-arena-mvh
                        arena-qvn sameReportBothWays:homing-arena-qvn
                        office-u-mvh sameReportBothWays:office-u-mvh

@@ -11,16 +11,13 @@
 
 #include "core/homing/ReplayReport.h"
 #include "core/homing/TelemetryCsv.h"
+#include "tests/support/ArenaRoute.h"
 #include "tests/support/RetraceProcess.h"
+#include "tests/support/SyntheticRoutes.h"
 
 using retrace::test::runRetrace;
 
 namespace {
-QJsonObject readJson(const QString& path) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) return {};
-  return QJsonDocument::fromJson(f.readAll()).object();
-}
 QJsonObject row(const QJsonArray& rows, const QString& method) {
   for (const QJsonValue& r : rows) {
     if (r.toObject().value("method").toString() == method) return r.toObject();
@@ -69,7 +66,7 @@ class TestExperiments : public QObject {
         {"experiment", "table2", "--trials", "2", "--seed", "7", "--jobs", "2", "--out", two},
         25 * kMinutes);
     QVERIFY2(b.exitCode == 0, b.err.constData());
-    const QJsonObject json = readJson(QDir(two).filePath("table2.json"));
+    const QJsonObject json = retrace::test::readJsonObject(QDir(two).filePath("table2.json"));
     const QJsonArray rows = json.value("rows").toArray();
     QCOMPARE(rows.size(), 3);
     QVERIFY(json.value("paper").isObject());
@@ -104,11 +101,12 @@ class TestExperiments : public QObject {
   void table3OneSpeedPerMethodHasCompleteOutput() {
     QFETCH(QString, method);
     QFETCH(bool, mustArrive);
+    // office-u taught for the method once for the suite (`retrace teach --world builtin:office-u
+    // --method M`, the fixture route_office-u[-qvn]).
     const QString route = dir_.filePath(method + ".retrace");
-    const auto taught =
-        runRetrace({"teach", "--world", "builtin:office-u", "--method", method, "--out", route},
-                   20 * kMinutes);
-    QVERIFY2(taught.exitCode == 0, taught.err.constData());
+    const QString copied = retrace::test::copyTaughtRoute(
+        method == "qvn" ? QStringLiteral("office-u-qvn") : QStringLiteral("office-u"), route);
+    QVERIFY2(copied.isEmpty(), qPrintable(copied));
     const QString out = dir_.filePath(method + "-replay");
     const auto replayed = runRetrace(
         {"replay", "--route", route, "--method", method, "--max-speed-mps", "0.1", "--out", out},
@@ -118,7 +116,7 @@ class TestExperiments : public QObject {
 
     QString error;
     const auto report = retrace::homing::ReplayReport::fromJson(
-        readJson(QDir(out).filePath("report.json")), &error);
+        retrace::test::readJsonObject(QDir(out).filePath("report.json")), &error);
     QVERIFY2(report, qPrintable(error));
     QCOMPARE(report->method, method);
     QCOMPARE(report->success, replayed.exitCode == 0);
@@ -160,7 +158,7 @@ class TestExperiments : public QObject {
     const QString out = dir_.filePath("fig6");
     const auto r = runRetrace({"experiment", "fig6", "--out", out, "--jobs", "2"});
     QVERIFY2(r.exitCode == 0, r.err.constData());
-    const QJsonObject json = readJson(QDir(out).filePath("fig6.json"));
+    const QJsonObject json = retrace::test::readJsonObject(QDir(out).filePath("fig6.json"));
     const QJsonObject minimum = json.value("minimum").toObject();
     QVERIFY(std::abs(minimum.value("lateral_m").toDouble()) < 0.05);
     QVERIFY(std::abs(minimum.value("forward_m").toDouble()) < 0.05);

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "core/homing/ReplayReport.h"
+#include "tests/support/ArenaRoute.h"
 #include "tests/support/RetraceProcess.h"
 
 using retrace::test::runRetrace;
@@ -72,10 +73,14 @@ class TestGuiReplayEqualsCli : public QObject {
     QFETCH(QString, method);
     const QString w = QStringLiteral("builtin:") + world;
     const QString tag = world + QLatin1Char('-') + method;
+    // The route `retrace teach --world W --method M` taught once for the suite (the fixtures
+    // arena_route and route_NAME), copied: both replays write the feature cache into it.
     const QString route = dir_.filePath(tag + QStringLiteral(".retrace"));
-    const auto taught =
-        runRetrace({"teach", "--world", w, "--method", method, "--out", route}, 20 * kMinutes);
-    QVERIFY2(taught.exitCode == 0, taught.err.constData());
+    const QString name =
+        (world == QLatin1String("homing-arena") ? QStringLiteral("arena") : world) +
+        (method == QLatin1String("qvn") ? QStringLiteral("-qvn") : QString());
+    const QString copied = test::copyTaughtRoute(name, route);
+    QVERIFY2(copied.isEmpty(), qPrintable(copied));
 
     const QString cliOut = dir_.filePath(tag + QStringLiteral("-cli"));
     const auto cli =

@@ -15,15 +15,11 @@
 #include <QTest>
 
 #include "tests/support/RetraceProcess.h"
+#include "tests/support/SyntheticRoutes.h"
 
 using retrace::test::runRetrace;
 
 namespace {
-QJsonObject readJson(const QString& path) {
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly)) return {};
-  return QJsonDocument::fromJson(f.readAll()).object();
-}
 constexpr int kMinutes = 60 * 1000;
 }  // namespace
 
@@ -45,7 +41,7 @@ class TestUnseenWorlds : public QObject {
       for (const char* file : {"unseen.json", "unseen.md", "unseen.png"}) {
         QVERIFY2(QFile::exists(QDir(out).filePath(file)), file);
       }
-      const QJsonObject json = readJson(QDir(out).filePath("unseen.json"));
+      const QJsonObject json = retrace::test::readJsonObject(QDir(out).filePath("unseen.json"));
       QCOMPARE(json.value("experiment").toString(), QStringLiteral("unseen"));
       const QJsonArray rows = json.value("rows").toArray();
       QCOMPARE(rows.size(), 2);  // the world taught, and changed

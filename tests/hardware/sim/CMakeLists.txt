@@ -35,12 +35,12 @@ retrace_add_test(tst_sim_teach_mount SOURCES tst_sim_teach_mount.cpp LIBS hardwa
                  LABELS integration NEEDS_APP)
 
 # Local homing and whole routes replayed in the simulated worlds.
-# Each is split into cases that CTest runs side by side (the suite's two longest tests).
+# One test: the tilted camera's figures are compared with the level camera's of the same run.
 retrace_add_test(tst_sim_local_homing
                  SOURCES tst_sim_local_homing.cpp ${PROJECT_SOURCE_DIR}/app/experiments/StartOffset.cpp
-                 LIBS hardware core LABELS integration slow TIMEOUT 900
-                 CASES level homesFromRandomStarts tilted aTiltedDistortingCameraHomesAsWell)
-set_property(TEST ${RETRACE_LAST_TESTS} APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=880000)
+                 LIBS hardware core LABELS integration slow TIMEOUT 900)
+set_property(TEST tst_sim_local_homing APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=880000)
+# Split into cases that CTest runs side by side (the suite's longest test).
 retrace_add_test(tst_sim_route_replay SOURCES tst_sim_route_replay.cpp
                  LIBS hardware core LABELS integration slow TIMEOUT 900
                  CASES hall-rectangle replaysTheTaughtRoute:hall-rectangle
