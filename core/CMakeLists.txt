@@ -74,8 +74,11 @@ set(RETRACE_CORE_SOURCES
   homing/MvhParameters.h
   homing/MvhReplayMethod.cpp
   homing/MvhReplayMethod.h
+  homing/MvhSearch.cpp
   homing/MvhStateMachine.cpp
   homing/MvhStateMachine.h
+  homing/MvhStepMath.h
+  homing/MvhTaughtOdometry.cpp
   homing/ReplayMethod.h
   homing/ReplayReport.cpp
   homing/ReplayReport.h

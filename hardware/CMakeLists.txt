@@ -68,6 +68,7 @@ set(RETRACE_HARDWARE_SOURCES
 
   sim/Collision.cpp
   sim/Collision.h
+  sim/GeneratorGeometry.h
   sim/Kinematics.cpp
   sim/Kinematics.h
   sim/MapGeometry.cpp
@@ -106,6 +107,7 @@ set(RETRACE_HARDWARE_SOURCES
   sim/TextureGenerator.h
   sim/World.cpp
   sim/World.h
+  sim/WorldConditions.cpp
   sim/WorldGenerator.cpp
   sim/WorldGenerator.h
   sim/WorldLimits.cpp

@@ -5,39 +5,11 @@
 
 #include "core/Logging.h"
 #include "core/Pose.h"
+#include "core/homing/MvhStepMath.h"
 
 namespace retrace::homing {
 
-namespace {
-double clampAbs(double value, double limit) { return std::clamp(value, -limit, limit); }
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-constexpr size_t kRecentSteps = 200;  ///< steps of motion history kept for the backtrack
-constexpr double kMaxBacktrack_m = 0.3;
-constexpr double kReturnTolerance_deg = 1.5;
-constexpr double kDegToRad = M_PI / 180.0;
-/// Driving on odometry: the goal is reached when it is this little ahead, and the speed is the
-/// distance left over this time (so the robot slows down over the last few centimetres).
-constexpr double kOdometryReached_m = 0.005;
-constexpr double kOdometryApproach_s = 0.5;
-constexpr double kOdometryAligned_deg = 0.3;
-constexpr double kPassedNear_m = 0.3;
-
-double distance(const Pose2D& a, const Pose2D& b) {
-  return std::hypot(a.x_m - b.x_m, a.z_m - b.z_m);
-}
-
-/// A turn towards `error_deg` at most `limit_dps`, and at least 2°/s so that it ends.
-double turnTowards(double error_deg, double limit_dps) {
-  const double w = std::clamp(2.0 * error_deg, -limit_dps, limit_dps);
-  return std::abs(w) < 2.0 ? std::copysign(2.0, error_deg) : w;
-}
-}  // namespace
+using namespace mvh_detail;
 
 MvhStateMachine::MvhStateMachine(const MvhParameters& parameters, double pixelScale,
                                  int waypointCount, MvhRouteHints hints)
@@ -65,45 +37,6 @@ LocalMinimumDetector::Settings MvhStateMachine::alignmentSettings() const {
   s.medianWindow = p_.align_median_window;
   s.confirmFrames = p_.align_confirm_frames;
   return s;
-}
-
-int MvhStateMachine::searchDirection() const {
-  if (target_ < int(hints_.searchDirections.size()) && hints_.searchDirections[target_] < 0) {
-    return -1;
-  }
-  return 1;
-}
-
-bool MvhStateMachine::poorView(int i) const {
-  return p_.odometry_poor_features > 0 && i >= 0 && i < int(hints_.poorViews.size()) &&
-         hints_.poorViews[size_t(i)];
-}
-
-std::optional<Pose2D> MvhStateMachine::predicted(int i) const {
-  if (!frameKnown_ || i < 0 || i >= int(hints_.taughtPoses.size())) return std::nullopt;
-  const Pose2D& t = hints_.taughtPoses[size_t(i)];
-  const double turn_deg = anchorOdom_.heading_deg - anchorTaught_.heading_deg;
-  const double c = std::cos(turn_deg * kDegToRad), s = std::sin(turn_deg * kDegToRad);
-  const double dx = t.x_m - anchorTaught_.x_m, dz = t.z_m - anchorTaught_.z_m;
-  // A heading turn (clockwise seen from above) takes +z to (sin, cos).
-  return Pose2D{anchorOdom_.x_m + dx * c + dz * s, anchorOdom_.z_m - dx * s + dz * c,
-                wrapDeg(t.heading_deg + turn_deg)};
-}
-
-void MvhStateMachine::anchorAt(int i, const vision::MotionEstimate& e) {
-  if (!odo_ || i < 0 || i >= int(hints_.taughtPoses.size())) return;
-  const Pose2D& o = odo_->pose;
-  // The reference's heading: the yaw track's, else this frame's yaw, else the robot's own.
-  double heading = o.heading_deg;
-  if (odo_->targetHeading_deg) {
-    heading = *odo_->targetHeading_deg;
-  } else if (e.geometryValid && !e.phiUnknown) {
-    heading = o.heading_deg + e.yaw_deg;
-  }
-  anchorTaught_ = hints_.taughtPoses[size_t(i)];
-  anchorOdom_ = {o.x_m, o.z_m, wrapDeg(heading)};
-  frameKnown_ = true;
-  blind_m_ = 0.0;
 }
 
 bool MvhStateMachine::arrivalGateOpen() const {
@@ -138,27 +71,6 @@ double MvhStateMachine::steeringBearing(double phi_deg, double yaw_deg, bool fre
   return median({bearings_deg_.begin(), bearings_deg_.end()}) + yaw_deg;
 }
 
-std::optional<Pose2D> MvhStateMachine::reachableTarget() const {
-  const auto goal = predicted(target_);
-  if (!goal || !odo_ || blind_m_ + distance(*goal, odo_->pose) > p_.odometry_max_m) {
-    return std::nullopt;
-  }
-  return goal;
-}
-
-std::optional<Pose2D> MvhStateMachine::reliablePrediction() const {
-  if (!odo_ || target_ < 0 || target_ >= int(hints_.taughtPoses.size())) return std::nullopt;
-  const Pose2D& t = hints_.taughtPoses[size_t(target_)];
-  // Reliable as far from where it was placed as the robot may drive on it blind.
-  if (std::hypot(t.x_m - anchorTaught_.x_m, t.z_m - anchorTaught_.z_m) + blind_m_ >
-      p_.odometry_max_m) {
-    return std::nullopt;
-  }
-  const auto goal = predicted(target_);
-  if (!goal) return std::nullopt;
-  return poseInFrameOf({goal->x_m, goal->z_m, 0.0}, odo_->pose);
-}
-
 double MvhStateMachine::dvSignal(const vision::MotionEstimate& e) const {
   return p_.arrival_derotate && e.mean_dv_derotated_px >= 0.0 ? e.mean_dv_derotated_px
                                                               : e.mean_dv_px;
@@ -178,65 +90,6 @@ HomingDecision MvhStateMachine::decision(DriveCommand command, const char* reaso
 }
 
 void MvhStateMachine::stop() { state_ = HomingState::Stopped; }
-
-void MvhStateMachine::enterSearch(double t_s, bool afterLoss) {
-  state_ = HomingState::Search;
-  searchPhase_ = SearchPhase::Evaluate;
-  phaseUntil_s_ = t_s;
-  searchTurned_deg_ = 0.0;
-  searchAngle_deg_ = 0.0;
-  bestInliers_ = 0;
-  bestAngle_deg_ = 0.0;
-  returnedToBest_ = false;
-  searchBacktrack_m_ = 0.0;
-  window_deg_.clear();
-  windowBest_ = false;
-  inWindow_ = false;
-  if (afterLoss) qCInfo(lcHoming) << "lost the view of waypoint" << target_ << "- searching";
-}
-
-void MvhStateMachine::beginTarget(double t_s, bool afterLoss) {
-  enterSearch(t_s, afterLoss);
-  const auto goal = predicted(target_);
-  if (!goal || !odo_) return;
-  if (poorView(target_) && reachableTarget()) {
-    qCInfo(lcHoming) << "waypoint" << target_ << "has too few features to home on: driving"
-                     << distance(*goal, odo_->pose) << "m to it on the taught odometry";
-    enterOdometry(*goal, false);
-    return;
-  }
-  if (p_.search_taught_heading && p_.search_step_deg > 0.0) {
-    // Look at the taught heading first, then ever wider on both sides (the last entry is next).
-    std::vector<double> order{goal->heading_deg};
-    for (double off = p_.search_step_deg; off <= p_.taught_window_deg + 1e-9;
-         off += p_.search_step_deg) {
-      order.push_back(goal->heading_deg + searchDirection() * off);
-      order.push_back(goal->heading_deg - searchDirection() * off);
-    }
-    window_deg_.assign(order.rbegin(), order.rend());
-    windowGoal_deg_ = window_deg_.back();
-    window_deg_.pop_back();
-    searchPhase_ = SearchPhase::Window;
-  }
-}
-
-void MvhStateMachine::enterOdometry(const Pose2D& goal, bool alignOnly) {
-  state_ = HomingState::Odometry;
-  goal_ = goal;
-  drivePhase_ = alignOnly ? DrivePhase::Align : DrivePhase::Turn;
-}
-
-bool MvhStateMachine::tryRecover() {
-  if (!p_.recover_last_match || recoverUsed_ || !lastMatch_ || !odo_) return false;
-  const double dist = distance(*lastMatch_, odo_->pose);
-  if (dist > p_.recover_max_m) return false;
-  recoverUsed_ = true;
-  goal_ = *lastMatch_;
-  state_ = HomingState::Recover;
-  drivePhase_ = DrivePhase::Turn;
-  qCInfo(lcHoming) << "going back" << dist << "m to where waypoint" << target_ << "last matched";
-  return true;
-}
 
 void MvhStateMachine::enterApproach() {
   state_ = HomingState::Approach;
@@ -310,152 +163,6 @@ HomingDecision MvhStateMachine::step(double t_s, const vision::MotionEstimate& e
   }
   lastCommand_ = d.command;
   return d;
-}
-
-HomingDecision MvhStateMachine::searchStep(double t_s, const vision::MotionEstimate& e) {
-  // Undo the overshoot at a stop waypoint first, straight back along the leg.
-  if (searchBacktrack_m_ > 1e-4) return decision({-p_.backtrack_speed_mps, 0.0});
-  if (searchBacktrack_m_ != 0.0) {
-    searchBacktrack_m_ = 0.0;
-    travelled_m_ = 0.0;  // backing up was no progress along the next leg
-    HomingDecision d = searchStep(t_s, e);
-    d.settledWaypoint = target_ - 1;
-    return d;
-  }
-  // Any frame that matches well enough ends the search, even mid-rotation.
-  if (e.matches >= p_.search_min_matches) {
-    enterApproach();
-    lastGood_s_ = t_s;
-    return approachStep(t_s, e);
-  }
-  // Remember the direction of the best view short of a match, to come back to after a full turn.
-  if (e.geometryValid && e.inliers >= p_.geometry_min_matches && e.inliers > bestInliers_) {
-    bestInliers_ = e.inliers;
-    bestAngle_deg_ = searchAngle_deg_;
-    if (odo_) bestHeading_deg_ = odo_->pose.heading_deg;
-  }
-  if (searchPhase_ == SearchPhase::Window) {
-    // Turn to the next heading of the taught window (on odometry), then settle and look.
-    if (!odo_) {
-      searchPhase_ = SearchPhase::Evaluate;
-      window_deg_.clear();
-      windowBest_ = false;
-    } else {
-      const double remaining = wrapDeg(windowGoal_deg_ - odo_->pose.heading_deg);
-      if (std::abs(remaining) > kReturnTolerance_deg) {
-        return decision({0.0, turnTowards(remaining, p_.search_turn_dps)});
-      }
-      searchPhase_ = SearchPhase::Settle;
-      phaseUntil_s_ = t_s + p_.search_settle_s;
-      inWindow_ = true;
-    }
-  }
-  if (searchPhase_ == SearchPhase::ReturnToBest) {
-    const double remaining = wrapDeg(bestAngle_deg_ - searchAngle_deg_);
-    if (std::abs(remaining) > kReturnTolerance_deg) {
-      const double w = std::clamp(2.0 * remaining, -p_.search_turn_dps, p_.search_turn_dps);
-      return decision({0.0, std::abs(w) < 2.0 ? std::copysign(2.0, remaining) : w});
-    }
-    searchPhase_ = SearchPhase::Settle;
-    phaseUntil_s_ = t_s + p_.search_settle_s;
-    returnedToBest_ = true;
-  }
-  if (searchPhase_ == SearchPhase::Rotate) {
-    if (t_s < phaseUntil_s_) return decision({0.0, searchDirection() * p_.search_turn_dps});
-    searchPhase_ = SearchPhase::Settle;
-    phaseUntil_s_ = t_s + p_.search_settle_s;
-  }
-  if (searchPhase_ == SearchPhase::Settle) {
-    if (t_s < phaseUntil_s_) return decision({});
-    searchPhase_ = SearchPhase::Evaluate;
-  }
-  if (inWindow_) {
-    // A look in the taught window did not match: the next heading, then its best view, then
-    // the full turn.
-    inWindow_ = false;
-    if (windowBest_ && e.geometryValid && e.inliers >= p_.geometry_min_matches) {
-      qCInfo(lcHoming) << "waypoint" << target_
-                       << "found at the best view around its taught heading (" << e.inliers
-                       << "inliers)";
-      enterApproach();
-      lastGood_s_ = t_s;
-      return approachStep(t_s, e);
-    }
-    if (!window_deg_.empty()) {
-      windowGoal_deg_ = window_deg_.back();
-      window_deg_.pop_back();
-      searchPhase_ = SearchPhase::Window;
-      return searchStep(t_s, e);
-    }
-    if (!windowBest_ && bestInliers_ > 0 && odo_) {
-      windowBest_ = true;
-      windowGoal_deg_ = bestHeading_deg_;
-      searchPhase_ = SearchPhase::Window;
-      return searchStep(t_s, e);
-    }
-    windowBest_ = false;
-    // Not seen around its taught heading, but near: drive there on the taught odometry.
-    if (const auto goal = p_.odometry_finish ? reachableTarget() : std::nullopt) {
-      qCInfo(lcHoming) << "waypoint" << target_ << "was not seen around its taught heading: driving"
-                       << distance(*goal, odo_->pose) << "m to it on the taught odometry";
-      enterOdometry(*goal, false);
-      return odometryStep(t_s, e);
-    }
-  }
-  if (returnedToBest_) {
-    // Back at the best view of the turn: approach when it still gives a geometry, else lost.
-    if (e.geometryValid && e.inliers >= p_.geometry_min_matches) {
-      qCInfo(lcHoming) << "waypoint" << target_ << "found again at its best view (" << e.inliers
-                       << "inliers)";
-      enterApproach();
-      lastGood_s_ = t_s;
-      return approachStep(t_s, e);
-    }
-    if (tryRecover()) return recoverStep(t_s, e);
-    state_ = HomingState::Lost;
-    return decision({}, "the target image was not found in a full turn");
-  }
-  // Evaluate: this frame did not match; turn one more step, or give up after a full turn.
-  if (searchTurned_deg_ >= p_.search_full_turn_deg) {
-    if (p_.search_return_to_best && bestInliers_ > 0 && !returnUsed_) {
-      returnUsed_ = true;  // once per waypoint: a second full turn without a match is lost
-      searchPhase_ = SearchPhase::ReturnToBest;
-      return searchStep(t_s, e);
-    }
-    if (tryRecover()) return recoverStep(t_s, e);
-    state_ = HomingState::Lost;
-    return decision({}, "the target image was not found in a full turn");
-  }
-  searchPhase_ = SearchPhase::Rotate;
-  const double step_s = p_.search_step_deg / std::max(1e-6, p_.search_turn_dps);
-  phaseUntil_s_ = t_s + step_s;
-  searchTurned_deg_ += p_.search_step_deg;
-  return decision({0.0, searchDirection() * p_.search_turn_dps});
-}
-
-HomingDecision MvhStateMachine::viewLost(double t_s, const vision::MotionEstimate& e,
-                                         double lostFor_s) {
-  // The view ran out near the end of the leg (a blank wall filling it): finish on odometry
-  // where the paper would search. A frame or two without a geometry is not a view that ran out.
-  if (auto goal =
-          p_.odometry_finish && lostFor_s > p_.lost_after_s ? reachableTarget() : std::nullopt) {
-    qCInfo(lcHoming) << "the view of waypoint" << target_ << "ran out"
-                     << distance(*goal, odo_->pose)
-                     << "m before it: finishing the leg on the taught odometry";
-    goal->heading_deg = odo_->targetHeading_deg.value_or(goal->heading_deg);
-    enterOdometry(*goal, false);
-    return odometryStep(t_s, e);
-  }
-  // Never drive blind: stop, and search again when the view does not come back.
-  if (lostFor_s > p_.lost_after_s) {
-    // A view that keeps coming and going must not make the robot search forever.
-    if (++searchesAfterLoss_ > p_.max_searches_after_loss) {
-      state_ = HomingState::Lost;
-      return decision({}, "the view of the target kept getting lost");
-    }
-    beginTarget(t_s, true);
-  }
-  return decision({});
 }
 
 HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEstimate& e) {
@@ -582,101 +289,6 @@ HomingDecision MvhStateMachine::arrive(double t_s, const vision::MotionEstimate&
   d.state = state_;
   d.waypoint = target_;
   return d;
-}
-
-HomingDecision MvhStateMachine::odometryStep(double t_s, const vision::MotionEstimate& e) {
-  if (!odo_) {
-    state_ = HomingState::Lost;
-    return decision({}, "the odometry stopped while driving on it");
-  }
-  const Pose2D& o = odo_->pose;
-  if (drivePhase_ == DrivePhase::Align) {
-    const double error = wrapDeg(goal_.heading_deg - o.heading_deg);
-    if (std::abs(error) <= kOdometryAligned_deg) {
-      qCInfo(lcHoming) << "aligned at waypoint" << target_ << "on the taught odometry";
-      state_ = HomingState::Finished;
-      return decision({});
-    }
-    return decision({0.0, turnTowards(error, p_.align_turn_dps)});
-  }
-  const Pose2D rel = poseInFrameOf({goal_.x_m, goal_.z_m, 0.0}, o);
-  if (drivePhase_ == DrivePhase::Turn && rel.z_m < -kOdometryReached_m &&
-      std::abs(rel.x_m) < std::abs(rel.z_m)) {
-    drivePhase_ = DrivePhase::Reverse;  // the robot has passed it: back up to it
-  }
-  const bool reached = drivePhase_ == DrivePhase::Reverse ? rel.z_m >= -kOdometryReached_m
-                                                          : rel.z_m <= kOdometryReached_m;
-  if (reached) {
-    HomingDecision d;
-    if (target_ + 1 >= waypointCount_) {
-      // The final waypoint: reached; its heading is aligned on odometry next.
-      qCInfo(lcHoming) << "arrived at waypoint" << target_ << "at t =" << t_s
-                       << "s on the taught odometry";
-      drivePhase_ = DrivePhase::Align;
-      d = odometryStep(t_s, e);
-      d.arrived = true;
-      d.arrivedWaypoint = target_;
-      return d;
-    }
-    qCInfo(lcHoming) << "arrived at waypoint" << target_ << "at t =" << t_s
-                     << "s on the taught odometry";
-    return arrive(t_s, e, 0.0);
-  }
-  if (drivePhase_ == DrivePhase::Reverse) {
-    const double v =
-        std::clamp(-rel.z_m / kOdometryApproach_s, p_.min_speed_mps, p_.odometry_speed_mps);
-    return decision({-v, 0.0});
-  }
-  const double bearing = std::atan2(rel.x_m, rel.z_m) / kDegToRad;
-  if (drivePhase_ == DrivePhase::Turn) {
-    if (std::abs(bearing) > kReturnTolerance_deg) {
-      return decision({0.0, turnTowards(bearing, p_.max_steer_dps)});
-    }
-    drivePhase_ = DrivePhase::Drive;
-  }
-  // Close to the goal the bearing of a centimetre aside swings: hold the heading there.
-  const double w = std::hypot(rel.x_m, rel.z_m) > 0.1
-                       ? clampAbs(p_.steer_gain_per_s * bearing, p_.max_steer_dps)
-                       : 0.0;
-  const double v =
-      std::clamp(rel.z_m / kOdometryApproach_s, p_.min_speed_mps, p_.odometry_speed_mps);
-  return decision({v, w});
-}
-
-HomingDecision MvhStateMachine::recoverStep(double t_s, const vision::MotionEstimate& e) {
-  if (!odo_) {
-    state_ = HomingState::Lost;
-    return decision({}, "the odometry stopped while going back");
-  }
-  const Pose2D& o = odo_->pose;
-  if (drivePhase_ == DrivePhase::Turn) {
-    // Face as the robot did where the view last matched, then go straight back (or on) to it.
-    const double error = wrapDeg(goal_.heading_deg - o.heading_deg);
-    if (std::abs(error) > kReturnTolerance_deg) {
-      return decision({0.0, turnTowards(error, p_.search_turn_dps)});
-    }
-    drivePhase_ = DrivePhase::Drive;
-  }
-  if (drivePhase_ == DrivePhase::Drive) {
-    const double along = poseInFrameOf({goal_.x_m, goal_.z_m, 0.0}, o).z_m;
-    if (std::abs(along) > 0.01) {
-      const double v = std::clamp(std::abs(along) / kOdometryApproach_s, p_.min_speed_mps,
-                                  p_.odometry_speed_mps);
-      return decision({std::copysign(v, along), 0.0});
-    }
-    drivePhase_ = DrivePhase::Align;
-    settleUntil_s_ = t_s + p_.search_settle_s;
-  }
-  if (t_s < settleUntil_s_) return decision({});
-  if (e.geometryValid && e.inliers >= p_.geometry_min_matches) {
-    qCInfo(lcHoming) << "waypoint" << target_ << "found again where it last matched (" << e.inliers
-                     << "inliers)";
-    enterApproach();
-    lastGood_s_ = t_s;
-    return approachStep(t_s, e);
-  }
-  state_ = HomingState::Lost;
-  return decision({}, "the target image was not found in a full turn, nor where it last matched");
 }
 
 HomingDecision MvhStateMachine::alignStep(double t_s, const vision::MotionEstimate& e) {
