@@ -1,6 +1,7 @@
 // The MVH state machine on synthetic motion estimates: search, approach, arrival, alignment, loss.
 #include <QTest>
 #include <cmath>
+#include <optional>
 
 #include "core/homing/MvhStateMachine.h"
 
@@ -450,6 +451,45 @@ class TestMvhStateMachine : public QObject {
       QVERIFY2(std::hypot(robot.pose.x_m - goal.x_m, robot.pose.z_m - goal.z_m) < 0.02,
                qPrintable(QString("ended at %1, %2").arg(robot.pose.x_m).arg(robot.pose.z_m)));
       QVERIFY(std::abs(robot.pose.heading_deg) < 0.5);
+    }
+  }
+
+  void aViewWithoutPhiAtTheDepartureSetsOffOnTheTaughtBearing() {
+    // The target is 3 m ahead, beyond odometry_max_m, in front of a flat wall: its view matches
+    // from the start but gives no φ until 1.5 m before it. At the departure the taught odometry
+    // gives the bearing, and the robot sets off straight and arrives. Without the bearing check
+    // (the paper) it turns at the search rate while the direction is unknown, away from the view.
+    const retrace::Pose2D goal{0.0, 3.0, 0.0};
+    for (const bool check : {true, false}) {
+      MvhParameters p;
+      if (!check) p.odometry_bearing_check_deg = 0.0;
+      QVERIFY(p.odometry_max_m < 3.0);
+      MvhStateMachine m(p, 1.0, 1, taughtRoute({goal}, {false}, {false}));
+      Unicycle robot;
+      HomingDecision d;
+      double widest_deg = 0.0;
+      std::optional<retrace::Pose2D> arrival;
+      for (double t = 0.0; t < 60.0 && !arrival && d.state != HomingState::Lost; t += kDt) {
+        MotionEstimate e = viewOf(robot.pose, goal);
+        if (std::hypot(robot.pose.x_m - goal.x_m, robot.pose.z_m - goal.z_m) > 1.5) {
+          e.phiUnknown = true;
+          e.phi_deg = 0.0;
+        }
+        d = m.step(t, e, OdometryInput{robot.pose, std::nullopt});
+        if (d.arrived) arrival = robot.pose;
+        if (robot.pose.z_m < 0.5) {
+          widest_deg = std::max(widest_deg, std::abs(retrace::wrapDeg(robot.pose.heading_deg)));
+        }
+        robot.apply(d.command);
+      }
+      if (!check) {
+        QVERIFY2(widest_deg > 25.0, qPrintable(QString::number(widest_deg)));
+        continue;
+      }
+      QVERIFY2(widest_deg < 2.0, qPrintable(QString::number(widest_deg)));
+      QVERIFY(arrival);
+      QVERIFY2(std::hypot(arrival->x_m - goal.x_m, arrival->z_m - goal.z_m) < 0.1,
+               qPrintable(QString("arrived at %1, %2").arg(arrival->x_m).arg(arrival->z_m)));
     }
   }
 
