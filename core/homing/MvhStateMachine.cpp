@@ -211,29 +211,22 @@ HomingDecision MvhStateMachine::approachStep(double t_s, const vision::MotionEst
   // φ is trusted while the baseline is long enough; below that the last bearings are held.
   bool fresh = phiUsable && (!moving_ || dv > p_.hold_heading_dv_px * scale_);
   // Where the taught odometry is reliable, a φ far from the bearing it predicts (a poor view
-  // trading yaw for sideways travel, or no φ at all) is replaced by that bearing.
-  if (ahead && p_.odometry_bearing_check_deg > 0.0 && std::hypot(ahead->x_m, ahead->z_m) > 0.3) {
-    const double predicted_deg = std::atan2(ahead->x_m, ahead->z_m) / kDegToRad;
+  // trading yaw for sideways travel, or no φ at all) is replaced by that bearing. At the
+  // departure the robot stands at the prediction's anchor (the waypoint it just reached), so
+  // even a target too far to drive to blind is about where the taught odometry puts it: a view
+  // that matches but gives no φ (a flat wall far ahead) sets off that way, instead of turning at
+  // the search rate until the view is gone.
+  std::optional<Pose2D> guide = ahead;
+  if (!guide && !moving_ && !phiUsable && blind_m_ < p_.odometry_max_m) {
+    guide = targetInRobotFrame();
+  }
+  if (guide && p_.odometry_bearing_check_deg > 0.0 && std::hypot(guide->x_m, guide->z_m) > 0.3) {
+    const double predicted_deg = std::atan2(guide->x_m, guide->z_m) / kDegToRad;
     if (!phiUsable ||
         std::abs(wrapDeg(e.phi_deg - predicted_deg)) > p_.odometry_bearing_check_deg) {
       phi_deg = predicted_deg;
       phiUsable = true;
       fresh = true;
-    }
-  }
-  // At the departure the robot stands at the prediction's anchor (the waypoint it just reached),
-  // so even a target too far to drive to blind is about where the taught odometry puts it: a
-  // view that matches but gives no φ (a flat wall far ahead) sets off that way, instead of
-  // turning at the search rate until the view is gone.
-  if (!moving_ && !phiUsable && p_.odometry_bearing_check_deg > 0.0 &&
-      blind_m_ < p_.odometry_max_m) {
-    if (const auto goal = predicted(target_); goal && odo_) {
-      const Pose2D rel = poseInFrameOf({goal->x_m, goal->z_m, 0.0}, odo_->pose);
-      if (std::hypot(rel.x_m, rel.z_m) > 0.3) {
-        phi_deg = std::atan2(rel.x_m, rel.z_m) / kDegToRad;
-        phiUsable = true;
-        fresh = true;
-      }
     }
   }
   const bool known = fresh || !bearings_deg_.empty();

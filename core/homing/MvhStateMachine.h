@@ -133,6 +133,8 @@ class MvhStateMachine {
   /// The target's predicted pose in the robot's frame (x right, z ahead) where the taught
   /// odometry is reliable: placed at most odometry_max_m from it (blind driving included).
   std::optional<Pose2D> reliablePrediction() const;
+  /// The target's predicted pose in the robot's frame, however far from its anchor.
+  std::optional<Pose2D> targetInRobotFrame() const;
   /// The target's predicted pose (odometry frame) when the robot may drive there blind: it lies
   /// within odometry_max_m, counting what was driven blind since the last waypoint seen.
   std::optional<Pose2D> reachableTarget() const;

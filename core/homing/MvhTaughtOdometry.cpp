@@ -61,8 +61,12 @@ std::optional<Pose2D> MvhStateMachine::reliablePrediction() const {
       p_.odometry_max_m) {
     return std::nullopt;
   }
+  return targetInRobotFrame();
+}
+
+std::optional<Pose2D> MvhStateMachine::targetInRobotFrame() const {
   const auto goal = predicted(target_);
-  if (!goal) return std::nullopt;
+  if (!goal || !odo_) return std::nullopt;
   return poseInFrameOf({goal->x_m, goal->z_m, 0.0}, odo_->pose);
 }
 
